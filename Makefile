@@ -1,0 +1,97 @@
+# libnormal and shellrender.  `make` builds, `make check` tests (also under
+# ASan+UBSan), `make bench` benchmarks, `make install PREFIX=... DESTDIR=...`.
+# Missing Debian packages are installed first (tools/install-deps.sh).
+
+PREFIX ?= /usr/local
+DESTDIR ?=
+CC ?= cc
+ifeq ($(origin CC),default)
+CC := gcc
+endif
+
+WARN := -Wall -Wextra -Wpedantic -Werror
+STD := -std=c11 -D_DEFAULT_SOURCE
+# No FMA contraction and no fast-math: the numerics are what this project measures.
+FP := -ffp-contract=off
+CFLAGS ?= -O2 -g
+ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) -Ilib
+SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+
+DEB_PACKAGES := gcc make pkgconf libcmocka-dev
+
+LIB_SRC := $(wildcard lib/*.c)
+CLI_SRC := $(wildcard cli/*.c)
+TEST_SRC := $(wildcard tests/test_*.c)
+TEST_NAMES := $(patsubst tests/%.c,%,$(TEST_SRC))
+TOOL_SRC := tools/minimax.c
+HEADERS := $(wildcard lib/nrm/*.h) $(wildcard lib/*.h) $(wildcard cli/*.h) $(wildcard tools/*.h)
+
+# SIMD kernels are built for their instruction sets and only run after the
+# run-time CPU check (lib/simd_dispatch.c).
+SIMD_FLAGS_normalize_avx2 := -mavx2 -mfma
+SIMD_FLAGS_normalize_avx512 := -mavx512f
+
+.PHONY: all deps check bench install uninstall clean calibrate derive demo
+all: lib/libnormal.a shellrender
+
+deps:
+	@sh tools/install-deps.sh $(DEB_PACKAGES)
+
+# --- objects: build/rel for the release, build/san for the sanitized twin ---
+build/rel/%.o: %.c $(HEADERS) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(SIMD_FLAGS_$(notdir $*)) -c $< -o $@
+build/san/%.o: %.c $(HEADERS) | deps
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(SAN) $(SIMD_FLAGS_$(notdir $*)) -c $< -o $@
+
+lib/libnormal.a: $(LIB_SRC:%.c=build/rel/%.o)
+	rm -f $@ && ar rcs $@ $^
+build/san/libnormal.a: $(LIB_SRC:%.c=build/san/%.o)
+	rm -f $@ && ar rcs $@ $^
+
+shellrender: $(CLI_SRC:%.c=build/rel/%.o) lib/libnormal.a
+	$(CC) $(CFLAGS) -o $@ $(CLI_SRC:%.c=build/rel/%.o) lib/libnormal.a -lm
+build/san/shellrender: $(CLI_SRC:%.c=build/san/%.o) build/san/libnormal.a
+	$(CC) $(CFLAGS) $(SAN) -o $@ $^ -lm
+
+# --- tests: every tests/test_*.c, linked with tools/minimax.c, both builds ---
+build/rel/tests/%: build/rel/tests/%.o build/rel/tools/minimax.o lib/libnormal.a
+	$(CC) $(CFLAGS) -o $@ $^ -lcmocka -lm
+build/san/tests/%: build/san/tests/%.o build/san/tools/minimax.o build/san/libnormal.a
+	$(CC) $(CFLAGS) $(SAN) -o $@ $^ -lcmocka -lm
+
+check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%)
+	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
+	@SHELLRENDER=build/san/shellrender sh tests/run-tests.sh build/san $(TEST_NAMES)
+	@sh tests/test_install.sh
+
+# --- generated sources, rebuilt on request only (their output is committed) ---
+build/rel/tools/derive_dichotomy_coeffs: build/rel/tools/derive_dichotomy_coeffs.o build/rel/tools/minimax.o
+	$(CC) $(CFLAGS) -o $@ $^ -lm
+derive: build/rel/tools/derive_dichotomy_coeffs
+	$< > lib/dichotomy_coeffs.h.tmp && mv lib/dichotomy_coeffs.h.tmp lib/dichotomy_coeffs.h
+build/rel/tools/calibrate_error_model: build/rel/tools/calibrate_error_model.o lib/libnormal.a
+	$(CC) $(CFLAGS) -o $@ $^ -lm
+calibrate: build/rel/tools/calibrate_error_model
+	$< > lib/error_table.c.tmp && mv lib/error_table.c.tmp lib/error_table.c
+
+demo: all
+	./shellrender table
+
+bench: all
+	./shellrender bench
+
+# --- install: the archive, the headers, a pkg-config file ---
+install: lib/libnormal.a
+	install -d $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/nrm
+	install -m 644 lib/libnormal.a $(DESTDIR)$(PREFIX)/lib/
+	install -m 644 lib/nrm/*.h $(DESTDIR)$(PREFIX)/include/nrm/
+	sed -e 's|@PREFIX@|$(PREFIX)|' lib/libnormal.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/libnormal.pc
+uninstall:
+	rm -rf $(DESTDIR)$(PREFIX)/include/nrm $(DESTDIR)$(PREFIX)/lib/libnormal.a $(DESTDIR)$(PREFIX)/lib/pkgconfig/libnormal.pc
+
+clean:
+	rm -rf build lib/libnormal.a shellrender
+
+.SECONDARY:

@@ -1,0 +1,41 @@
+/* cli.h - what the shellrender subcommands share: exit codes, the one-line
+ * error reporter, and argument parsing.
+ *
+ * Exit codes (documented in README.md):
+ *   0  success
+ *   1-4 reserved for `diff` (warn, fail, size mismatch, unreadable image)
+ *   64 usage: unknown subcommand or option, malformed or out-of-range argument
+ *   65 bad input data: the input parsed but the library rejected it
+ *   70 internal error (out of memory) */
+#ifndef SHELLRENDER_CLI_H
+#define SHELLRENDER_CLI_H
+
+#include <stddef.h>
+#include "nrm/methods.h"
+
+enum { EXIT_USAGE = 64, EXIT_DATA = 65, EXIT_INTERNAL = 70 };
+
+/* Print "shellrender CMD: message" as one line on stderr; return code. */
+int cli_fail(int code, const char *cmd, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+/* Parsers: 0 on success, else print the error naming the input and return EXIT_USAGE. */
+int cli_parse_vec3(const char *cmd, const char *what, const char *s, nrm_vec3 *out);
+int cli_parse_size(const char *cmd, const char *what, const char *s, size_t lo, size_t hi, size_t *out);
+int cli_parse_method(const char *cmd, const char *s, nrm_method *out);
+/* A comma-separated list of numbers in [lo, hi], at most cap of them. */
+int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
+                   size_t cap, size_t *n);
+
+/* Report a getopt failure; optind_after is getopt's optind after it returned '?'. */
+int cli_bad_option(const char *cmd, char **argv, int optind_after);
+/* A copy of argv (free() it) in which positional arguments such as "-1,0,0"
+ * follow a "--", so that getopt does not read them as options.  NULL if out of memory. */
+char **cli_protect_negative_numbers(int argc, char **argv);
+
+/* Subcommands: argv[0] is the subcommand's name. */
+int cmd_methods(int argc, char **argv);
+int cmd_normalize(int argc, char **argv);
+int cmd_span(int argc, char **argv);
+int cmd_table(int argc, char **argv);
+
+#endif

@@ -1,0 +1,90 @@
+/* cmd_table.c - `shellrender table [--angles LIST] [--pixels LIST] [--pairs N] [--csv]`:
+ * every method's worst measured error over random endpoint pairs (fixed seed,
+ * so the table is reproducible) against the double-precision exact models:
+ * angle to nlerp, angle to the method's own model, and length error. */
+#include <getopt.h>
+#include <stdio.h>
+#include "cli.h"
+#include "nrm/reference.h"
+
+#define MAX_LIST 16
+
+static const char *const help =
+    "usage: shellrender table [--angles DEG,...] [--pixels M,...] [--pairs N] [--csv]\n"
+    "Measure every method's worst error over N random endpoint pairs (default 16)\n"
+    "per angle (default 10,30,45,90,120 deg) and span length (default 64,4096).\n";
+
+static const char *const metric_titles[3] = {"worst angle to nlerp (deg)", "worst angle to own model (deg)",
+                                             "worst length error |len-1|"};
+
+static double metric(const nrm_span_error *e, int k)
+{
+    return k == 0 ? e->angle_nlerp * 180 / M_PI : k == 1 ? e->angle_model * 180 / M_PI : e->length;
+}
+
+int cmd_table(int argc, char **argv)
+{
+    static const struct option opts[] = {{"angles", required_argument, 0, 'a'}, {"pixels", required_argument, 0, 'p'},
+                                         {"pairs", required_argument, 0, 'n'}, {"csv", no_argument, 0, 'c'},
+                                         {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+    double angles[MAX_LIST] = {10, 30, 45, 90, 120}, pix[MAX_LIST] = {64, 4096};
+    size_t na = 5, np = 2, pairs = 16;
+    int csv = 0, c, rc;
+    opterr = 0;
+    optind = 1;
+    while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        switch (c) {
+        case 'a': if ((rc = cli_parse_list("table", "--angles", optarg, 0, 180, angles, MAX_LIST, &na))) return rc; break;
+        case 'p': if ((rc = cli_parse_list("table", "--pixels", optarg, 1, 65536, pix, MAX_LIST, &np))) return rc; break;
+        case 'n': if ((rc = cli_parse_size("table", "--pairs", optarg, 1, 10000, &pairs))) return rc; break;
+        case 'c': csv = 1; break;
+        case 'h': fputs(help, stdout); return 0;
+        default: return cli_bad_option("table", argv, optind);
+        }
+    }
+    if (optind != argc)
+        return cli_fail(EXIT_USAGE, "table", "takes no positional arguments (try --help)");
+    size_t nm = nrm_method_count();
+    static nrm_span_error worst[64][MAX_LIST][MAX_LIST];
+    for (size_t mi = 0; mi < nm && mi < 64; mi++)
+        for (size_t p = 0; p < np; p++)
+            for (size_t a = 0; a < na; a++) {
+                uint64_t rng = 1; /* the same pairs for every method */
+                nrm_span_error w = {0, 0, 0};
+                for (size_t r = 0; r < pairs; r++) {
+                    nrm_vec3 va, vb;
+                    nrm_span_error e;
+                    nrm_ref_pair(angles[a] * M_PI / 180, &rng, &va, &vb);
+                    if (nrm_span_measure(nrm_method_at(mi)->method, va, vb, (size_t)pix[p], &e) != NRM_OK)
+                        return cli_fail(EXIT_INTERNAL, "table", "measurement failed (out of memory?)");
+                    w.length = fmax(w.length, e.length);
+                    w.angle_model = fmax(w.angle_model, e.angle_model);
+                    w.angle_nlerp = fmax(w.angle_nlerp, e.angle_nlerp);
+                }
+                worst[mi][p][a] = w;
+            }
+    if (csv) {
+        puts("method,pixels,psi_deg,angle_nlerp_deg,angle_model_deg,length");
+        for (size_t mi = 0; mi < nm; mi++)
+            for (size_t p = 0; p < np; p++)
+                for (size_t a = 0; a < na; a++)
+                    printf("%s,%g,%g,%.3g,%.3g,%.3g\n", nrm_method_at(mi)->name, pix[p], angles[a],
+                           metric(&worst[mi][p][a], 0), metric(&worst[mi][p][a], 1), metric(&worst[mi][p][a], 2));
+        return 0;
+    }
+    printf("worst over %zu random endpoint pairs per cell (shellrender table, seed 1)\n", pairs);
+    for (size_t p = 0; p < np; p++)
+        for (int k = 0; k < 3; k++) {
+            printf("\n%g-pixel span: %s\n%-19s", pix[p], metric_titles[k], "method");
+            for (size_t a = 0; a < na; a++)
+                printf(" %9g deg", angles[a]);
+            putchar('\n');
+            for (size_t mi = 0; mi < nm; mi++) {
+                printf("%-19s", nrm_method_at(mi)->name);
+                for (size_t a = 0; a < na; a++)
+                    printf(" %13.2g", metric(&worst[mi][p][a], k));
+                putchar('\n');
+            }
+        }
+    return 0;
+}

@@ -1,0 +1,40 @@
+/* main.c - shellrender: dispatch to one subcommand per file. */
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+static const struct {
+    const char *name;
+    int (*run)(int, char **);
+    const char *summary;
+} commands[] = {
+    {"methods", cmd_methods, "list every method: source, cost, error"},
+    {"normalize", cmd_normalize, "normalize one vector: --method NAME X,Y,Z"},
+    {"span", cmd_span, "interpolate a span: --method NAME --from X,Y,Z --to X,Y,Z --pixels M [--csv]"},
+    {"table", cmd_table, "measure every method's worst error: [--angles LIST] [--pixels LIST] [--csv]"},
+};
+
+static void usage(FILE *f)
+{
+    fprintf(f, "usage: shellrender COMMAND [OPTIONS]\n\ncommands:\n");
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
+    fprintf(f, "\n'shellrender COMMAND --help' describes one command.\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return EXIT_USAGE;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+        usage(stdout);
+        return 0;
+    }
+    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+        if (strcmp(argv[1], commands[i].name) == 0)
+            return commands[i].run(argc - 1, argv + 1);
+    fprintf(stderr, "shellrender: unknown command '%s' (try 'shellrender --help')\n", argv[1]);
+    return EXIT_USAGE;
+}

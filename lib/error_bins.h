@@ -1,0 +1,37 @@
+/* error_bins.h - internal: the cells of the tabulated error model, shared by
+ * lib/error_model.c and tools/calibrate_error_model.c.
+ * psi cells are [edge[j], edge[j+1]] in degrees, finer toward 180 where
+ * slerp's direct form breaks down; M cells are (2^(k-1), 2^k]. */
+#ifndef NRM_ERROR_BINS_H
+#define NRM_ERROR_BINS_H
+
+#include <stddef.h>
+
+static const double nrm_psi_edges_deg_[] = {
+    0, 0.5, 2, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90,
+    95, 100, 105, 110, 115, 120, 125, 130, 135, 140, 145, 150, 155, 160, 165, 170, 175,
+    178, 179.5, 179.9, 179.99, 180};
+#define NRM_PSI_BINS (sizeof nrm_psi_edges_deg_ / sizeof nrm_psi_edges_deg_[0] - 1)
+#define NRM_M_BINS 14 /* M <= 2, 4, 8, ..., 16384 */
+
+static inline size_t nrm_psi_bin_(double psi_deg)
+{
+    size_t j = 0;
+    while (j + 1 < NRM_PSI_BINS && psi_deg > nrm_psi_edges_deg_[j + 1])
+        j++;
+    return j;
+}
+
+static inline size_t nrm_m_bin_(size_t M)
+{
+    size_t k = 0;
+    while (((size_t)2 << k) < M)
+        k++;
+    return k;
+}
+
+/* error_table.c: [method][psi bin][M bin] = {length, angle_model (radians)}. */
+extern const float nrm_error_table_[][NRM_PSI_BINS][NRM_M_BINS][2];
+extern const size_t nrm_error_table_methods_;
+
+#endif

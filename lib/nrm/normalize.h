@@ -1,0 +1,170 @@
+/* nrm/normalize.h - single-vector normalizers, N -> N/|N|, in float32.
+ *
+ * Every normalizer has a *domain* of d = N.N where it runs its own formula.
+ * Outside it (zero, NaN, Inf, N.N overflowing or underflowing, or an input
+ * too far from unit length for a near-unit method) it returns exactly what
+ * nrm_normalize_robust() returns, so that no method ever returns NaN or Inf
+ * for a finite non-zero input:
+ *   zero vector        -> the input, signed zeros kept;
+ *   any NaN component  -> (NaN, NaN, NaN);
+ *   Inf components     -> each Inf becomes +-1, each finite one +-0, then normalized
+ *                         ((Inf,-Inf,3) -> (0.7071068,-0.7071068,0)), as OpenCL's normalize();
+ *   finite non-zero    -> the unit vector, each component within 1 ulp.
+ *
+ * The error bounds quoted are relative errors of the length, measured
+ * exhaustively over the domain (tests/test_normalize.c holds them). */
+#ifndef NRM_NORMALIZE_H
+#define NRM_NORMALIZE_H
+
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+#include "nrm/vec3.h"
+
+typedef enum nrm_normalizer {
+    NRM_CLASSICAL,      /* 1 sqrt, 1 divide, 3 multiplies; domain FLT_MIN <= d <= FLT_MAX */
+    NRM_CLASSICAL_3DIV, /* the paper's literal form: 1 sqrt, 3 divides; same domain */
+    NRM_ROBUST,         /* any input; <= 1 ulp per component */
+    NRM_NEWTON,         /* seed eq. (4) corrected: N(3 - N.N)/2; domain FLT_MIN <= d < 3 */
+    NRM_TAYLOR,         /* seed eq. (5), Lyon's 3-term series; domain FLT_MIN <= d < 3 */
+    NRM_FASTINV,        /* 0x5f3759df + 1 Newton step; domain FLT_MIN <= d <= FLT_MAX */
+    NRM_FASTINV_WM,     /* Walczyk-Moroz improved constants; same domain */
+    NRM_RSQRT,          /* hardware rsqrt estimate + 1 Newton step (portable twin: 3 steps) */
+    NRM_NORMALIZER_COUNT
+} nrm_normalizer;
+
+/* Relative length-error bounds |(|out| - 1)| over each method's domain,
+ * excluding near-unit methods whose error depends on d (see nrm_error_model.h). */
+#define NRM_FASTINV_REL_ERR    1.76e-3  /* Lomont 2003: 1.75e-3 */
+#define NRM_FASTINV_WM_REL_ERR 6.6e-4   /* Walczyk, Moroz & Cieslinski 2019, InvSqrt1: 6.502e-4 */
+#define NRM_RSQRT_REL_ERR      6.0e-7   /* 1.5*2^-12 estimate squared by Newton, plus rounding */
+
+static inline uint32_t nrm_float_bits_(float f) { uint32_t u; memcpy(&u, &f, sizeof u); return u; }
+static inline float nrm_bits_float_(uint32_t u) { float f; memcpy(&f, &u, sizeof f); return f; }
+
+/* robust: widen to double, where N.N of any float vector, subnormals
+ * included, neither overflows nor underflows and each square is exact;
+ * one correctly rounded division per component gives <= 0.5 ulp + 2^-50. */
+static inline nrm_vec3 nrm_normalize_robust(nrm_vec3 v)
+{
+    if (isnan(v.x) || isnan(v.y) || isnan(v.z))
+        return nrm_v3(NAN, NAN, NAN);
+    if (isinf(v.x) || isinf(v.y) || isinf(v.z))
+        v = nrm_v3(isinf(v.x) ? copysignf(1.0f, v.x) : copysignf(0.0f, v.x),
+                   isinf(v.y) ? copysignf(1.0f, v.y) : copysignf(0.0f, v.y),
+                   isinf(v.z) ? copysignf(1.0f, v.z) : copysignf(0.0f, v.z));
+    double x = v.x, y = v.y, z = v.z;
+    double d = x * x + y * y + z * z;
+    if (d == 0.0)
+        return v;
+    double l = sqrt(d);
+    return nrm_v3((float)(x / l), (float)(y / l), (float)(z / l));
+}
+
+/* True when FLT_MIN <= d <= FLT_MAX; false for NaN, Inf, zero and subnormal d. */
+static inline int nrm_d_in_range_(float d) { return d >= FLT_MIN && d <= FLT_MAX; }
+
+/* classical: r = 1/sqrt(d), N*r.  <= 1.5 ulp length error. */
+static inline nrm_vec3 nrm_normalize_classical(nrm_vec3 v)
+{
+    float d = nrm_v3_dot(v, v);
+    if (!nrm_d_in_range_(d))
+        return nrm_normalize_robust(v);
+    float r = 1.0f / sqrtf(d);
+    return nrm_v3(v.x * r, v.y * r, v.z * r);
+}
+
+/* classical-3div: the seed paper's operation count, N/l with l = sqrt(d) (eq. 2). */
+static inline nrm_vec3 nrm_normalize_classical_3div(nrm_vec3 v)
+{
+    float d = nrm_v3_dot(v, v);
+    if (!nrm_d_in_range_(d))
+        return nrm_normalize_robust(v);
+    float l = sqrtf(d);
+    return nrm_v3(v.x / l, v.y / l, v.z / l);
+}
+
+/* newton: one Newton-Raphson step for 1/sqrt(d) from y0 = 1 (Barrera, Hast &
+ * Bengtsson 2006; the seed's eq. (4) misprints /2 as /3).  Length becomes
+ * sqrt(d)(3 - d)/2: error (3/8)(d-1)^2 near d = 1. */
+static inline nrm_vec3 nrm_normalize_newton(nrm_vec3 v)
+{
+    float d = nrm_v3_dot(v, v);
+    if (!(d >= FLT_MIN && d < 3.0f))
+        return nrm_normalize_robust(v);
+    return nrm_v3_scale(v, 0.5f * (3.0f - d));
+}
+
+/* taylor: seed eq. (5), Lyon 1993: 1/sqrt(d) ~ 1 - e/2 + 3e^2/8, e = d - 1.
+ * Length error (5/16)|e|^3 near d = 1. */
+static inline nrm_vec3 nrm_normalize_taylor(nrm_vec3 v)
+{
+    float d = nrm_v3_dot(v, v);
+    if (!(d >= FLT_MIN && d < 3.0f))
+        return nrm_normalize_robust(v);
+    float e = d - 1.0f;
+    return nrm_v3_scale(v, 1.0f - 0.5f * e + 0.375f * e * e);
+}
+
+/* fastinv: integer estimate 0x5f3759df - (bits(d) >> 1), then one Newton step
+ * (Quake III; Lomont 2003).  Relative error <= NRM_FASTINV_REL_ERR. */
+static inline nrm_vec3 nrm_normalize_fastinv(nrm_vec3 v)
+{
+    float d = nrm_v3_dot(v, v);
+    if (!nrm_d_in_range_(d))
+        return nrm_normalize_robust(v);
+    float y = nrm_bits_float_(0x5f3759dfu - (nrm_float_bits_(d) >> 1));
+    y = y * (1.5f - 0.5f * d * y * y);
+    return nrm_v3_scale(v, y);
+}
+
+/* fastinv-wm: Walczyk, Moroz & Cieslinski 2019 (Computation 7(3):41), InvSqrt1: magic 0x5f1ffff9
+ * and a Newton step with tuned constants.  Relative error <= NRM_FASTINV_WM_REL_ERR. */
+static inline nrm_vec3 nrm_normalize_fastinv_wm(nrm_vec3 v)
+{
+    float d = nrm_v3_dot(v, v);
+    if (!nrm_d_in_range_(d))
+        return nrm_normalize_robust(v);
+    float y = nrm_bits_float_(0x5f1ffff9u - (nrm_float_bits_(d) >> 1));
+    y = 0.703952253f * y * (2.38924456f - d * y * y);
+    return nrm_v3_scale(v, y);
+}
+
+/* Portable twin of the SIMD rsqrt estimate: the 0x5f3759df estimate and three
+ * Newton steps, reaching the SIMD paths' bound NRM_RSQRT_REL_ERR. */
+static inline float nrm_rsqrt_portable_(float d)
+{
+    float y = nrm_bits_float_(0x5f3759dfu - (nrm_float_bits_(d) >> 1));
+    y = y * (1.5f - 0.5f * d * y * y);
+    y = y * (1.5f - 0.5f * d * y * y);
+    return y * (1.5f - 0.5f * d * y * y);
+}
+
+/* rsqrt, portable path.  The batch entry point nrm_normalize_soa() runs the
+ * SSE2/AVX2/AVX-512 estimate + 1 Newton step where the CPU has it. */
+static inline nrm_vec3 nrm_normalize_rsqrt(nrm_vec3 v)
+{
+    float d = nrm_v3_dot(v, v);
+    if (!nrm_d_in_range_(d))
+        return nrm_normalize_robust(v);
+    return nrm_v3_scale(v, nrm_rsqrt_portable_(d));
+}
+
+/* Any normalizer by id (an unknown id behaves as NRM_ROBUST).  Keep the
+ * switch out of per-pixel loops: select once per span. */
+static inline nrm_vec3 nrm_normalize(nrm_normalizer m, nrm_vec3 v)
+{
+    switch (m) {
+    case NRM_CLASSICAL: return nrm_normalize_classical(v);
+    case NRM_CLASSICAL_3DIV: return nrm_normalize_classical_3div(v);
+    case NRM_NEWTON: return nrm_normalize_newton(v);
+    case NRM_TAYLOR: return nrm_normalize_taylor(v);
+    case NRM_FASTINV: return nrm_normalize_fastinv(v);
+    case NRM_FASTINV_WM: return nrm_normalize_fastinv_wm(v);
+    case NRM_RSQRT: return nrm_normalize_rsqrt(v);
+    default: return nrm_normalize_robust(v);
+    }
+}
+
+#endif

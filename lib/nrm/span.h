@@ -1,0 +1,68 @@
+/* nrm/span.h - span interpolators: M normals between two endpoint normals.
+ *
+ * A span of M pixels has t_i = i/(M-1), i = 0..M-1, endpoints included;
+ * M = 1 writes Na alone.  Output is structure-of-arrays (x[], y[], z[]).
+ * Each method approximates one exact *model* (nrm/reference.h):
+ *   nlerp                  normalize((1-t)Na + t Nb)        Phong's model
+ *   slerp, angular*        rotation by t*psi in the plane of Na, Nb   (seed 6, 12, 13)
+ *   dichotomy*             slerp at the dyadic fraction that recursive
+ *                          bisection assigns to each pixel (seed 7); equals
+ *                          slerp when M-1 is a power of two
+ *   quadratic*             the parabola through Na, the arc midpoint, Nb (seed 10, 11)
+ * None of the slerp-type models equals nlerp, even in exact arithmetic.
+ *
+ * Endpoints: nlerp takes any finite endpoints (so that edge-interpolated,
+ * unnormalized normals give GL's smooth shading).  The other methods first
+ * normalize both endpoints with nrm_normalize_robust().  Degenerate pairs:
+ *   identical (psi = 0)      every pixel is Na;
+ *   antiparallel (Na+Nb = 0) the plane of rotation is taken through the fixed
+ *                            perpendicular nrm_perpendicular(Na); every method
+ *                            gives a finite unit-length path from Na to Nb
+ *                            (nlerp passes through the zero vector, which its
+ *                            normalizer returns as zero at t = 1/2).
+ * Errors: NRM_E_ARG for M = 0 or M > NRM_SPAN_MAX, NULL outputs, a non-finite
+ * endpoint, or a zero endpoint for a method other than nlerp; the outputs are
+ * then untouched. */
+#ifndef NRM_SPAN_H
+#define NRM_SPAN_H
+
+#include <stddef.h>
+#include "nrm/normalize.h"
+#include "nrm/status.h"
+
+#define NRM_SPAN_MAX ((size_t)1 << 20)
+
+typedef enum nrm_span_kind {
+    NRM_SPAN_NLERP,              /* lerp, then the chosen normalizer per pixel */
+    NRM_SPAN_SLERP,              /* seed (6), direct: 2 sinf per pixel */
+    NRM_SPAN_DICHOTOMY,          /* seed (7), exact shared denominators */
+    NRM_SPAN_DICHOTOMY_CHEB1,    /* seed (7)+(8), our degree-1 minimax denominators */
+    NRM_SPAN_DICHOTOMY_CHEB2,    /* seed (7)+(9), our degree-2 minimax denominators */
+    NRM_SPAN_DICHOTOMY_PAPER,    /* seed (7)+(9) with the paper's printed coefficients */
+    NRM_SPAN_QUADRATIC,          /* seed (10)+(11) by forward differences */
+    NRM_SPAN_QUADRATIC_HORNER,   /* the same parabola by Horner's rule per pixel */
+    NRM_SPAN_ANGULAR,            /* seed (12), direct sinf/cosf per pixel */
+    NRM_SPAN_ANGULAR_RECURRENCE, /* seed (13) exactly as printed */
+    NRM_SPAN_ANGULAR_STABLE,     /* Reinsch's form of (13), re-anchored every NRM_ANGULAR_ANCHOR pixels */
+    NRM_SPAN_KIND_COUNT
+} nrm_span_kind;
+
+/* A method: the span kind, and for nlerp the per-pixel normalizer. */
+typedef struct nrm_method {
+    nrm_span_kind span;
+    nrm_normalizer norm; /* read only when span == NRM_SPAN_NLERP */
+} nrm_method;
+
+/* Pixels between exact re-anchorings in angular-stable: with the offset form
+ * (lib/span_angular_stable.c) 256 keeps the error at angular's up to M = 16384. */
+#define NRM_ANGULAR_ANCHOR 256
+
+/* Interpolate a span of M pixels from na to nb with method m (see above). */
+nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z);
+
+/* The fixed unit perpendicular used for antiparallel endpoints: n x e, where e
+ * is the axis of n's smallest-magnitude component (the first on ties), normalized.
+ * n must be unit; the result is exactly orthogonal to within 1 ulp. */
+nrm_vec3 nrm_perpendicular(nrm_vec3 n);
+
+#endif

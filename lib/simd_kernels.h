@@ -1,0 +1,22 @@
+/* simd_kernels.h - internal: the per-path batch kernels behind nrm_normalize_soa().
+ * Each SIMD kernel handles NRM_CLASSICAL and NRM_RSQRT and returns 0 for any
+ * other method, which then runs the portable loop. */
+#ifndef NRM_SIMD_KERNELS_H
+#define NRM_SIMD_KERNELS_H
+
+#include <stddef.h>
+#include "nrm/normalize.h"
+
+void nrm_normalize_soa_portable_(nrm_normalizer m, float *x, float *y, float *z, size_t n);
+int nrm_normalize_soa_sse2_(nrm_normalizer m, float *x, float *y, float *z, size_t n);
+int nrm_normalize_soa_avx2_(nrm_normalizer m, float *x, float *y, float *z, size_t n);
+int nrm_normalize_soa_avx512_(nrm_normalizer m, float *x, float *y, float *z, size_t n);
+
+/* Lanes a vector kernel flagged as outside the domain get the scalar rule. */
+static inline void nrm_fix_lane_(float *x, float *y, float *z, size_t i, float ox, float oy, float oz)
+{
+    nrm_vec3 r = nrm_normalize_robust(nrm_v3(ox, oy, oz));
+    x[i] = r.x; y[i] = r.y; z[i] = r.z;
+}
+
+#endif

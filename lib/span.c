@@ -1,0 +1,43 @@
+/* span.c - nrm_span(): argument checks, endpoint preparation, kernel choice. */
+#include "span_internal.h"
+
+static int finite3(nrm_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
+static int zero3(nrm_vec3 v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
+
+nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
+{
+    if ((unsigned)m.span >= NRM_SPAN_KIND_COUNT || (unsigned)m.norm >= NRM_NORMALIZER_COUNT)
+        return NRM_E_ARG;
+    if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !finite3(na) || !finite3(nb))
+        return NRM_E_ARG;
+    if (m.span == NRM_SPAN_NLERP) {
+        if (M == 1) {
+            nrm_put_(x, y, z, 0, nrm_normalize(m.norm, na));
+            return NRM_OK;
+        }
+        nrm_span_nlerp_(m.norm, na, nb, M, x, y, z);
+        return NRM_OK;
+    }
+    if (zero3(na) || zero3(nb))
+        return NRM_E_ARG;
+    nrm_vec3 a = nrm_normalize_robust(na), b = nrm_normalize_robust(nb);
+    if (M == 1) {
+        nrm_put_(x, y, z, 0, a);
+        return NRM_OK;
+    }
+    nrm_arc_ arc;
+    nrm_arc_setup_(a, b, &arc);
+    switch (m.span) {
+    case NRM_SPAN_SLERP: nrm_span_slerp_(&arc, M, x, y, z); break;
+    case NRM_SPAN_DICHOTOMY:
+    case NRM_SPAN_DICHOTOMY_CHEB1:
+    case NRM_SPAN_DICHOTOMY_CHEB2:
+    case NRM_SPAN_DICHOTOMY_PAPER: nrm_span_dichotomy_(m.span, &arc, M, x, y, z); break;
+    case NRM_SPAN_QUADRATIC:
+    case NRM_SPAN_QUADRATIC_HORNER: nrm_span_quadratic_(m.span, &arc, M, x, y, z); break;
+    case NRM_SPAN_ANGULAR: nrm_span_angular_(&arc, M, x, y, z); break;
+    case NRM_SPAN_ANGULAR_RECURRENCE: nrm_span_angular_recurrence_(&arc, M, x, y, z); break;
+    default: nrm_span_angular_stable_(&arc, M, x, y, z); break;
+    }
+    return NRM_OK;
+}

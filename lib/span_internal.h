@@ -1,0 +1,41 @@
+/* span_internal.h - internal: what the span kernels share. */
+#ifndef NRM_SPAN_INTERNAL_H
+#define NRM_SPAN_INTERNAL_H
+
+#include "nrm/span.h"
+
+/* The plane and angle of a pair of unit endpoints, set up once per span. */
+typedef struct nrm_arc_ {
+    nrm_vec3 a, b;  /* the endpoints */
+    nrm_vec3 k;     /* unit, orthogonal to a, in the plane of a and b (toward b) */
+    nrm_vec3 mid;   /* the unit arc midpoint (a+b)/|a+b|, or k when a = -b */
+    float psi;      /* angle from a to b, [0, pi] */
+    float sin_psi;  /* sin(psi) >= 0, from |a-b||a+b|/2 */
+    float sum_len;  /* |a+b| = 2cos(psi/2) */
+} nrm_arc_;
+
+/* Kahan's angle psi = 2 atan2(|a-b|, |a+b|) (accurate at both ends, unlike
+ * acos(a.b)); k from the difference or the sum, whichever does not cancel. */
+void nrm_arc_setup_(nrm_vec3 a, nrm_vec3 b, nrm_arc_ *arc);
+
+/* t_i = i/(M-1) with t_{M-1} exactly 1; h = 1/(M-1). */
+static inline float nrm_span_t_(size_t i, size_t M, float h)
+{
+    return i + 1 == M ? 1.0f : (float)i * h;
+}
+
+static inline void nrm_put_(float *x, float *y, float *z, size_t i, nrm_vec3 v)
+{
+    x[i] = v.x; y[i] = v.y; z[i] = v.z;
+}
+
+/* Kernels: M >= 2, endpoints validated (unit for all but nlerp). */
+void nrm_span_nlerp_(nrm_normalizer norm, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z);
+void nrm_span_slerp_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+void nrm_span_dichotomy_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+void nrm_span_quadratic_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+void nrm_span_angular_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+void nrm_span_angular_recurrence_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+void nrm_span_angular_stable_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+
+#endif

@@ -1,0 +1,113 @@
+/* test_cli.c - shellrender's methods, normalize and span commands, run as a
+ * user would run them ($SHELLRENDER, default ./shellrender): formats, exit
+ * codes, and one-line errors that name the input. */
+#include <stdlib.h>
+#include <string.h>
+#include "nrm/methods.h"
+#include "testing.h"
+
+static char out[1 << 20], err[4096];
+
+/* Run shellrender with args; capture stdout and stderr; return the exit code. */
+static int run(const char *args)
+{
+    const char *bin = getenv("SHELLRENDER") ? getenv("SHELLRENDER") : "./shellrender";
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd, "%s %s 2>build/test_cli.err", bin, args);
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    size_t n = fread(out, 1, sizeof out - 1, p);
+    out[n] = '\0';
+    int st = pclose(p);
+    FILE *e = fopen("build/test_cli.err", "r");
+    n = e ? fread(err, 1, sizeof err - 1, e) : 0;
+    err[n] = '\0';
+    if (e) fclose(e);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int count_lines(const char *s)
+{
+    int n = 0;
+    for (; *s; s++) n += *s == '\n';
+    return n;
+}
+
+static void test_methods_lists_every_method(void **state)
+{
+    (void)state;
+    assert_int_equal(run("methods --csv"), 0);
+    assert_int_equal(count_lines(out), 1 + (int)nrm_method_count());
+    for (size_t i = 0; i < nrm_method_count(); i++) {
+        char key[64];
+        snprintf(key, sizeof key, "\n%s,", nrm_method_at(i)->name);
+        assert_non_null(strstr(out, key));
+    }
+}
+
+static void test_normalize_prints_nine_digits(void **state)
+{
+    (void)state;
+    assert_int_equal(run("normalize --method classical 3,4,0"), 0);
+    assert_string_equal(out, "0.600000024,0.800000012,0\n");
+    assert_int_equal(run("normalize --method robust -- -1e38,1e38,-1e38"), 0);
+    assert_string_equal(out, "-0.577350259,0.577350259,-0.577350259\n");
+    assert_int_equal(run("normalize -2,0,0 --method newton"), 0); /* a leading minus is a number */
+    assert_string_equal(out, "-1,0,0\n");
+    assert_int_equal(run("normalize --method fastinv 0,0,0"), 0);
+    assert_string_equal(out, "0,0,0\n");
+    assert_int_equal(run("normalize --method rsqrt --simd portable 0,1e-30,0"), 0);
+    assert_string_equal(out, "0,1,0\n");
+}
+
+static void test_span_rows_and_header(void **state)
+{
+    (void)state;
+    assert_int_equal(run("span --method angular --from 2,0,0 --to 0,0,3 --pixels 3 --csv"), 0);
+    const char *head = "i,t,x,y,z\n0,0,1,0,0\n1,0.5,0.707106";
+    assert_true(strncmp(out, head, strlen(head)) == 0);
+    assert_non_null(strstr(out, "\n2,1,"));
+    assert_int_equal(count_lines(out), 4);
+    assert_int_equal(run("span --method newton --from 1,0,0 --to 0,1,0 --pixels 8192"), 0);
+    assert_int_equal(count_lines(out), 8192);
+    assert_true(strncmp(out, "0,0,1,0,0\n", 10) == 0);
+}
+
+static void test_bad_input_one_line_and_exit_code(void **state)
+{
+    (void)state;
+    const char *bad[] = {"normalize --method classical 1,2", "normalize --method nope 1,2,3",
+                         "normalize --method slerp 1,2,3", "normalize --method classical 1,2,nan",
+                         "normalize --method classical 1,2,1e39", "span --method angular --from 1,0,0 --to 0,1,0",
+                         "span --method angular --from 1,0,0 --to 0,1,0 --pixels 0",
+                         "span --method angular --from 1,0,0 --to 0,1,0 --pixels 99999999999999999999",
+                         "span --method angular --from 1,0 --to 0,1,0 --pixels 4", "frobnicate", "methods --bogus",
+                         "table --angles 200"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        int rc = run(bad[i]);
+        if (rc != 64 || count_lines(err) != 1 || out[0] != '\0' || strncmp(err, "shellrender", 11) != 0)
+            fail_msg("'%s': exit %d, stderr '%s', stdout '%.40s'", bad[i], rc, err, out);
+    }
+    assert_int_equal(run("span --method angular --from 0,0,0 --to 0,1,0 --pixels 4"), 65);
+    assert_non_null(strstr(err, "--from"));
+}
+
+static void test_table_runs(void **state)
+{
+    (void)state;
+    assert_int_equal(run("table --angles 45 --pixels 64 --pairs 2 --csv"), 0);
+    assert_int_equal(count_lines(out), 1 + (int)nrm_method_count());
+    assert_non_null(strstr(out, "\nangular-stable,64,45,"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_methods_lists_every_method),
+        cmocka_unit_test(test_normalize_prints_nine_digits),
+        cmocka_unit_test(test_span_rows_and_header),
+        cmocka_unit_test(test_bad_input_one_line_and_exit_code),
+        cmocka_unit_test(test_table_runs),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

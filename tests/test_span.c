@@ -1,0 +1,185 @@
+/* test_span.c - the span interpolators: arguments, degenerate and extreme
+ * endpoint pairs, and the behaviours each method's comment promises. */
+#include <stdlib.h>
+#include "nrm/methods.h"
+#include "testing.h"
+
+#define MAXM 8192
+static float X[MAXM], Y[MAXM], Z[MAXM];
+
+static nrm_method method(const char *name)
+{
+    nrm_method m;
+    if (nrm_method_parse(name, &m) != NRM_OK)
+        fail_msg("unknown method %s", name);
+    return m;
+}
+
+static void test_arguments(void **state)
+{
+    (void)state;
+    nrm_method nl = method("classical"), sl = method("angular");
+    nrm_vec3 a = nrm_v3(1, 0, 0), b = nrm_v3(0, 1, 0), zero = nrm_v3(0, 0, 0);
+    X[0] = 42.0f;
+    assert_int_equal(nrm_span(nl, a, b, 0, X, Y, Z), NRM_E_ARG);
+    assert_int_equal(nrm_span(nl, a, b, NRM_SPAN_MAX + 1, X, Y, Z), NRM_E_ARG);
+    assert_int_equal(nrm_span(nl, a, b, 4, NULL, Y, Z), NRM_E_ARG);
+    assert_int_equal(nrm_span(nl, nrm_v3(NAN, 0, 0), b, 4, X, Y, Z), NRM_E_ARG);
+    assert_int_equal(nrm_span(sl, a, nrm_v3(0, INFINITY, 0), 4, X, Y, Z), NRM_E_ARG);
+    assert_int_equal(nrm_span(sl, zero, b, 4, X, Y, Z), NRM_E_ARG);
+    assert_true(X[0] == 42.0f); /* outputs untouched on error */
+    /* nlerp takes a zero endpoint: the lerp starts at the origin */
+    assert_int_equal(nrm_span(nl, zero, b, 3, X, Y, Z), NRM_OK);
+    assert_true(X[0] == 0.0f && Y[1] == 1.0f && Y[2] == 1.0f);
+}
+
+/* Every method: M = 1 gives Na, M = 2 the endpoints, and spans of every
+ * length reproduce both endpoints to within the method's length error. */
+static void test_endpoints_every_method(void **state)
+{
+    (void)state;
+    nrm_vec3 a = nrm_normalize_robust(nrm_v3(0.3f, -0.4f, 0.8f)), b = nrm_normalize_robust(nrm_v3(-0.5f, 0.7f, 0.2f));
+    for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+        const nrm_method_info *in = nrm_method_at(mi);
+        assert_int_equal(nrm_span(in->method, a, b, 1, X, Y, Z), NRM_OK);
+        assert_le(nrm_dangle((nrm_dvec3){X[0], Y[0], Z[0]}, (nrm_dvec3){a.x, a.y, a.z}), 1e-6, in->name);
+        const size_t ms[] = {2, 3, 4, 17, 100};
+        for (size_t k = 0; k < 5; k++) {
+            assert_int_equal(nrm_span(in->method, a, b, ms[k], X, Y, Z), NRM_OK);
+            size_t l = ms[k] - 1;
+            assert_le(nrm_dangle((nrm_dvec3){X[0], Y[0], Z[0]}, (nrm_dvec3){a.x, a.y, a.z}), 2e-6, in->name);
+            /* (13) as printed drifts even over 100 pixels; all others land on Nb */
+            double tol = in->method.span == NRM_SPAN_ANGULAR_RECURRENCE ? 1e-2 : 2e-5;
+            assert_le(nrm_dangle((nrm_dvec3){X[l], Y[l], Z[l]}, (nrm_dvec3){b.x, b.y, b.z}), tol, in->name);
+        }
+    }
+}
+
+static void check_all_finite(const char *name, size_t M)
+{
+    for (size_t i = 0; i < M; i++)
+        if (!isfinite(X[i]) || !isfinite(Y[i]) || !isfinite(Z[i]))
+            fail_msg("%s: pixel %zu of %zu is (%g,%g,%g)", name, i, M, X[i], Y[i], Z[i]);
+}
+
+static void test_identical_endpoints(void **state)
+{
+    (void)state;
+    nrm_vec3 a = nrm_normalize_robust(nrm_v3(0.2f, 0.9f, -0.1f));
+    for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+        const nrm_method_info *in = nrm_method_at(mi);
+        assert_int_equal(nrm_span(in->method, a, a, 257, X, Y, Z), NRM_OK);
+        check_all_finite(in->name, 257);
+        for (size_t i = 0; i < 257; i++)
+            assert_le(nrm_dangle((nrm_dvec3){X[i], Y[i], Z[i]}, (nrm_dvec3){a.x, a.y, a.z}), 1e-6, in->name);
+    }
+}
+
+/* Antiparallel endpoints: the plane is undefined; every slerp-type method
+ * rotates through nrm_perpendicular(Na) and stays unit; nlerp passes through
+ * zero, returned as the zero vector at t = 1/2. */
+static void test_antiparallel_endpoints(void **state)
+{
+    (void)state;
+    nrm_vec3 a = nrm_normalize_robust(nrm_v3(0.6f, -0.3f, 0.7f)), b = nrm_v3(-a.x, -a.y, -a.z);
+    nrm_vec3 p = nrm_perpendicular(a);
+    assert_le(fabs(nrm_v3_dot(a, p)), 1e-7, "perpendicular");
+    for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+        const nrm_method_info *in = nrm_method_at(mi);
+        const size_t M = 65;
+        assert_int_equal(nrm_span(in->method, a, b, M, X, Y, Z), NRM_OK);
+        check_all_finite(in->name, M);
+        if (in->method.span == NRM_SPAN_NLERP) {
+            assert_true(X[32] == 0.0f && Y[32] == 0.0f && Z[32] == 0.0f);
+            assert_le(nrm_dangle((nrm_dvec3){X[31], Y[31], Z[31]}, (nrm_dvec3){a.x, a.y, a.z}), 1e-6, in->name);
+            continue;
+        }
+        if (in->method.span != NRM_SPAN_ANGULAR_RECURRENCE)
+            assert_le(nrm_dangle((nrm_dvec3){X[32], Y[32], Z[32]}, (nrm_dvec3){p.x, p.y, p.z}), 1e-5, in->name);
+    }
+}
+
+/* Nearly identical and nearly antiparallel pairs, where 1 - (Na.Nb)^2
+ * cancels: every method stays finite and follows its model. */
+static void test_near_degenerate_pairs(void **state)
+{
+    (void)state;
+    const double psis_deg[] = {1e-7, 1e-4, 0.01, 179.9, 179.999, 179.99999};
+    uint64_t rng = 3;
+    for (size_t pi = 0; pi < sizeof psis_deg / sizeof psis_deg[0]; pi++) {
+        nrm_vec3 a, b;
+        nrm_ref_pair(psis_deg[pi] * M_PI / 180.0, &rng, &a, &b);
+        for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+            const nrm_method_info *in = nrm_method_at(mi);
+            assert_int_equal(nrm_span(in->method, a, b, 4096, X, Y, Z), NRM_OK);
+            check_all_finite(in->name, 4096);
+        }
+    }
+}
+
+static double worst_angle(const char *name, double psi_deg, size_t M)
+{
+    uint64_t rng = 11;
+    double worst = 0;
+    for (int r = 0; r < 4; r++) {
+        nrm_vec3 a, b;
+        nrm_span_error e;
+        nrm_ref_pair(psi_deg * M_PI / 180.0, &rng, &a, &b);
+        assert_int_equal(nrm_span_measure(method(name), a, b, M, &e), NRM_OK);
+        worst = fmax(worst, e.angle_model);
+    }
+    return worst * 180.0 / M_PI;
+}
+
+/* (13) as printed drifts by degrees over a long span; the stable form and
+ * the direct form (12) stay within a few ulp-sized angles. */
+static void test_recurrence_drift_and_stable_form(void **state)
+{
+    (void)state;
+    double printed = worst_angle("angular-recurrence", 45, 8192);
+    double stable = worst_angle("angular-stable", 45, 8192), direct = worst_angle("angular", 45, 8192);
+    print_message("45 deg, 8192 px: (13) %.3g deg, stable %.3g deg, direct %.3g deg\n", printed, stable, direct);
+    assert_true(printed > 1.0);
+    assert_le(stable, 1e-4, "angular-stable at 8192 px");
+    assert_le(stable, 4 * direct, "angular-stable against direct");
+    /* also at the small angles where 2cos(phi) loses its low bits, and up to pi */
+    assert_le(worst_angle("angular-stable", 0.5, 8192), 1e-4, "angular-stable at 0.5 deg");
+    assert_le(worst_angle("angular-stable", 170, 8192), 1e-4, "angular-stable at 170 deg");
+}
+
+/* Forward differences accumulate rounding along the span; Horner does not. */
+static void test_quadratic_forward_differences_drift(void **state)
+{
+    (void)state;
+    double fd = worst_angle("quadratic", 10, 8192), horner = worst_angle("quadratic-horner", 10, 8192);
+    print_message("10 deg, 8192 px: forward differences %.3g deg, Horner %.3g deg\n", fd, horner);
+    assert_true(fd > 10 * horner);
+    assert_le(horner, 1e-4, "quadratic-horner");
+}
+
+/* Dichotomy: with M-1 a power of two its model is slerp itself. */
+static void test_dichotomy_power_of_two_is_slerp(void **state)
+{
+    (void)state;
+    for (size_t M = 2; M <= 4097; M = 2 * M - 1)
+        for (size_t i = 0; i < M; i++)
+            assert_true(nrm_dyadic_fraction(i, M) == (double)i / (double)(M - 1));
+    /* 3 intervals: the split is uneven, pixels 1 and 2 (t = 1/3, 2/3) get 1/2 and 3/4 */
+    assert_true(nrm_dyadic_fraction(1, 4) == 0.5 && nrm_dyadic_fraction(2, 4) == 0.75);
+    assert_le(worst_angle("dichotomy", 90, 1025), 1e-4, "dichotomy exact denominators");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_arguments),
+        cmocka_unit_test(test_endpoints_every_method),
+        cmocka_unit_test(test_identical_endpoints),
+        cmocka_unit_test(test_antiparallel_endpoints),
+        cmocka_unit_test(test_near_degenerate_pairs),
+        cmocka_unit_test(test_recurrence_drift_and_stable_form),
+        cmocka_unit_test(test_quadratic_forward_differences_drift),
+        cmocka_unit_test(test_dichotomy_power_of_two_is_slerp),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
