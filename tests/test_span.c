@@ -117,6 +117,27 @@ static void test_near_degenerate_pairs(void **state)
     }
 }
 
+/* Endpoints at the ends of the float range: every method's output is finite
+ * and, apart from nlerp's unnormalized lerp, starts from the normalized Na. */
+static void test_extreme_endpoint_magnitudes(void **state)
+{
+    (void)state;
+    const nrm_vec3 pairs[][2] = {{{FLT_MAX, 0, 0}, {0, FLT_MAX, -FLT_MAX}},
+                                 {{1e-38f, 1e-38f, 0}, {0, 0, 0x1p-149f}},
+                                 {{FLT_MAX, 1e-45f, 0}, {-1e-40f, 3e38f, 0}}};
+    for (size_t k = 0; k < sizeof pairs / sizeof pairs[0]; k++)
+        for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+            const nrm_method_info *in = nrm_method_at(mi);
+            assert_int_equal(nrm_span(in->method, pairs[k][0], pairs[k][1], 33, X, Y, Z), NRM_OK);
+            check_all_finite(in->name, 33);
+            nrm_vec3 a = nrm_normalize_robust(pairs[k][0]);
+            assert_le(nrm_dangle((nrm_dvec3){X[0], Y[0], Z[0]}, (nrm_dvec3){a.x, a.y, a.z}), 1e-6, in->name);
+            if (in->method.span != NRM_SPAN_NLERP || in->method.norm != NRM_NEWTON)
+                for (size_t i = 0; i < 33; i++)
+                    assert_le(fabs(len3(nrm_v3(X[i], Y[i], Z[i])) - 1.0), 0.35, in->name);
+        }
+}
+
 static double worst_angle(const char *name, double psi_deg, size_t M)
 {
     uint64_t rng = 11;
@@ -177,6 +198,7 @@ int main(void)
         cmocka_unit_test(test_identical_endpoints),
         cmocka_unit_test(test_antiparallel_endpoints),
         cmocka_unit_test(test_near_degenerate_pairs),
+        cmocka_unit_test(test_extreme_endpoint_magnitudes),
         cmocka_unit_test(test_recurrence_drift_and_stable_form),
         cmocka_unit_test(test_quadratic_forward_differences_drift),
         cmocka_unit_test(test_dichotomy_power_of_two_is_slerp),
