@@ -17,7 +17,7 @@ CFLAGS ?= -O2 -g
 ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) -Ilib
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-DEB_PACKAGES := gcc make pkgconf libcmocka-dev
+DEB_PACKAGES := gcc make pkgconf binutils libcmocka-dev gcc-arm-none-eabi
 
 LIB_SRC := $(wildcard lib/*.c)
 CLI_SRC := $(wildcard cli/*.c)
@@ -65,12 +65,17 @@ check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@SHELLRENDER=build/san/shellrender sh tests/run-tests.sh build/san $(TEST_NAMES)
 	@sh tests/test_install.sh
+	@sh tests/check_fixed_purity.sh
+	@./shellrender bench --spans 8 --rounds 1 >/dev/null && echo "bench smoke: 1 passed, 0 failed"
 
 # --- generated sources, rebuilt on request only (their output is committed) ---
 build/rel/tools/derive_dichotomy_coeffs: build/rel/tools/derive_dichotomy_coeffs.o build/rel/tools/minimax.o
 	$(CC) $(CFLAGS) -o $@ $^ -lm
-derive: build/rel/tools/derive_dichotomy_coeffs
-	$< > lib/dichotomy_coeffs.h.tmp && mv lib/dichotomy_coeffs.h.tmp lib/dichotomy_coeffs.h
+build/rel/tools/derive_fixed_tables: build/rel/tools/derive_fixed_tables.o
+	$(CC) $(CFLAGS) -o $@ $^ -lm
+derive: build/rel/tools/derive_dichotomy_coeffs build/rel/tools/derive_fixed_tables
+	build/rel/tools/derive_dichotomy_coeffs > lib/dichotomy_coeffs.h.tmp && mv lib/dichotomy_coeffs.h.tmp lib/dichotomy_coeffs.h
+	build/rel/tools/derive_fixed_tables > lib/fixed_tables.h.tmp && mv lib/fixed_tables.h.tmp lib/fixed_tables.h
 build/rel/tools/calibrate_error_model: build/rel/tools/calibrate_error_model.o lib/libnormal.a
 	$(CC) $(CFLAGS) -o $@ $^ -lm
 calibrate: build/rel/tools/calibrate_error_model

@@ -11,6 +11,7 @@
 #define SHELLRENDER_CLI_H
 
 #include <stddef.h>
+#include "nrm/fixed.h"
 #include "nrm/methods.h"
 
 enum { EXIT_USAGE = 64, EXIT_DATA = 65, EXIT_INTERNAL = 70 };
@@ -26,6 +27,20 @@ int cli_parse_method(const char *cmd, const char *s, nrm_method *out);
 int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
                    size_t cap, size_t *n);
 
+/* Formats (cli_format.c). */
+int cli_parse_format(const char *cmd, const char *s, nrm_format *out);
+/* Decimal vector to raw format f, rounded; out-of-range components are a usage error. */
+int cli_quantize(const char *cmd, const char *what, nrm_format f, nrm_vec3 v, nrm_fx3 *out);
+/* A value of format f in decimal: %.9g for f32, exact for fixed formats. */
+void cli_print_value(nrm_format f, double v);
+/* The endpoints as format f holds them (rounded to its grid). */
+nrm_vec3 cli_quantized_endpoint(nrm_format f, nrm_vec3 v);
+/* A span of unit endpoints in any format, outputs as float; scratch holds 3M int32. */
+nrm_status cli_span_any(nrm_format f, nrm_method m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z,
+                        int32_t *scratch);
+/* "f32|q2.13|q16.16": the formats method m runs in. */
+void cli_print_formats(nrm_method m);
+
 /* Report a getopt failure; optind_after is getopt's optind after it returned '?'. */
 int cli_bad_option(const char *cmd, char **argv, int optind_after);
 /* A copy of argv (free() it) in which positional arguments such as "-1,0,0"
@@ -37,5 +52,6 @@ int cmd_methods(int argc, char **argv);
 int cmd_normalize(int argc, char **argv);
 int cmd_span(int argc, char **argv);
 int cmd_table(int argc, char **argv);
+int cmd_bench(int argc, char **argv);
 
 #endif

@@ -31,13 +31,17 @@ int cmd_methods(int argc, char **argv)
         nrm_span_error b;
         nrm_error_model(in->method, M_PI / 4, 64, &b);
         const char *model = nrm_model_name(nrm_method_model(in->method));
-        if (csv)
-            printf("%s,%s,f32,\"%s\",\"%s\",\"%s\",%.3g,%.3g\n", in->name, model, in->source, in->cost, in->error,
-                   b.angle_nlerp * 180 / M_PI, b.length);
-        else
-            printf("%-19s %-12s f32  %s\n%19s cost: %s; error: %s\n%19s bound at 45 deg, 64 px: %.3g deg to nlerp, "
-                   "length %.3g\n",
-                   in->name, model, in->source, "", in->cost, in->error, "", b.angle_nlerp * 180 / M_PI, b.length);
+        if (csv) {
+            printf("%s,%s,", in->name, model);
+            cli_print_formats(in->method);
+            printf(",\"%s\",\"%s\",\"%s\",%.3g,%.3g\n", in->source, in->cost, in->error, b.angle_nlerp * 180 / M_PI,
+                   b.length);
+        } else {
+            printf("%-19s %-12s ", in->name, model);
+            cli_print_formats(in->method);
+            printf("\n%19s %s\n%19s cost: %s; error: %s\n%19s bound at 45 deg, 64 px: %.3g deg to nlerp, length %.3g\n",
+                   "", in->source, "", in->cost, in->error, "", b.angle_nlerp * 180 / M_PI, b.length);
+        }
     }
     return 0;
 }

@@ -1,6 +1,7 @@
-/* cmd_normalize.c - `shellrender normalize [--method NAME] [--simd PATH] X,Y,Z`:
- * one vector through one normalizer, printed as x,y,z with 9 significant
- * digits (enough to read back the exact float). */
+/* cmd_normalize.c - `shellrender normalize [--method NAME] [--format F] [--simd PATH] X,Y,Z`:
+ * one vector through one normalizer, printed as x,y,z: 9 significant digits
+ * in f32 (enough to read back the exact float), the exact decimal value of
+ * the raw result in a fixed format. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,14 +9,18 @@
 #include "nrm/simd.h"
 
 static const char *const help =
-    "usage: shellrender normalize [--method NAME] [--simd portable|sse2|avx2|avx512] X,Y,Z\n"
-    "Normalize one vector with a normalizer (default classical) on a SIMD path\n"
-    "(default: the best this CPU runs).  Prints x,y,z with 9 significant digits.\n";
+    "usage: shellrender normalize [--method NAME] [--format f32|q2.13|q16.16]\n"
+    "                             [--simd portable|sse2|avx2|avx512] X,Y,Z\n"
+    "Normalize one vector with a normalizer (default classical), in a format\n"
+    "(default f32; X,Y,Z are rounded to a fixed format's grid first), on a SIMD\n"
+    "path (f32; default: the best this CPU runs).  Prints x,y,z.\n";
 
 static int run(int argc, char **argv)
 {
     static const struct option opts[] = {
-        {"method", required_argument, 0, 'm'}, {"simd", required_argument, 0, 's'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+        {"method", required_argument, 0, 'm'}, {"format", required_argument, 0, 'f'},
+        {"simd", required_argument, 0, 's'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+    nrm_format fmt = NRM_FORMAT_F32;
     nrm_method m = {NRM_SPAN_NLERP, NRM_CLASSICAL};
     nrm_simd path = nrm_simd_best();
     int c, rc;
@@ -28,6 +33,10 @@ static int run(int argc, char **argv)
                 return rc;
             if (m.span != NRM_SPAN_NLERP)
                 return cli_fail(EXIT_USAGE, "normalize", "'%s' is a span method; normalize takes a normalizer", optarg);
+            break;
+        case 'f':
+            if ((rc = cli_parse_format("normalize", optarg, &fmt)))
+                return rc;
             break;
         case 's':
             if (nrm_simd_parse(optarg, &path) != NRM_OK)
@@ -44,8 +53,25 @@ static int run(int argc, char **argv)
     nrm_vec3 v;
     if ((rc = cli_parse_vec3("normalize", "vector", argv[optind], &v)))
         return rc;
-    nrm_normalize_soa_on(path, m.norm, &v.x, &v.y, &v.z, 1);
-    printf("%.9g,%.9g,%.9g\n", v.x, v.y, v.z);
+    if (!nrm_format_supports(fmt, m))
+        return cli_fail(EXIT_USAGE, "normalize", "%s does not run in %s (see 'shellrender methods')",
+                        nrm_method_name(m), nrm_format_name(fmt));
+    double r[3];
+    if (fmt == NRM_FORMAT_F32) {
+        nrm_normalize_soa_on(path, m.norm, &v.x, &v.y, &v.z, 1);
+        r[0] = v.x; r[1] = v.y; r[2] = v.z;
+    } else {
+        nrm_fx3 q, out;
+        if ((rc = cli_quantize("normalize", "vector", fmt, v, &q)))
+            return rc;
+        nrm_fx_normalize(fmt, m.norm, q, &out);
+        double one = 1 << nrm_format_frac_bits(fmt);
+        r[0] = out.x / one; r[1] = out.y / one; r[2] = out.z / one;
+    }
+    for (int i = 0; i < 3; i++) {
+        cli_print_value(fmt, r[i]);
+        putchar(i < 2 ? ',' : '\n');
+    }
     return 0;
 }
 

@@ -1,16 +1,20 @@
-/* cmd_table.c - `shellrender table [--angles LIST] [--pixels LIST] [--pairs N] [--csv]`:
- * every method's worst measured error over random endpoint pairs (fixed seed,
- * so the table is reproducible) against the double-precision exact models:
- * angle to nlerp, angle to the method's own model, and length error. */
+/* cmd_table.c - `shellrender table [--angles LIST] [--pixels LIST] [--pairs N]
+ * [--format F] [--csv]`: every method's worst measured error over random
+ * endpoint pairs (fixed seed, so the table is reproducible) against the
+ * double-precision exact models: angle to nlerp, angle to the method's own
+ * model, and length error.  In a fixed format the endpoints are rounded to
+ * its grid and the models evaluated on the rounded endpoints. */
 #include <getopt.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include "cli.h"
 #include "nrm/reference.h"
 
 #define MAX_LIST 16
 
 static const char *const help =
-    "usage: shellrender table [--angles DEG,...] [--pixels M,...] [--pairs N] [--csv]\n"
+    "usage: shellrender table [--angles DEG,...] [--pixels M,...] [--pairs N]\n"
+    "                         [--format f32|q2.13|q16.16] [--csv]\n"
     "Measure every method's worst error over N random endpoint pairs (default 16)\n"
     "per angle (default 10,30,45,90,120 deg) and span length (default 64,4096).\n";
 
@@ -26,9 +30,11 @@ int cmd_table(int argc, char **argv)
 {
     static const struct option opts[] = {{"angles", required_argument, 0, 'a'}, {"pixels", required_argument, 0, 'p'},
                                          {"pairs", required_argument, 0, 'n'}, {"csv", no_argument, 0, 'c'},
+                                         {"format", required_argument, 0, 'F'},
                                          {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     double angles[MAX_LIST] = {10, 30, 45, 90, 120}, pix[MAX_LIST] = {64, 4096};
     size_t na = 5, np = 2, pairs = 16;
+    nrm_format fmt = NRM_FORMAT_F32;
     int csv = 0, c, rc;
     opterr = 0;
     optind = 1;
@@ -37,6 +43,7 @@ int cmd_table(int argc, char **argv)
         case 'a': if ((rc = cli_parse_list("table", "--angles", optarg, 0, 180, angles, MAX_LIST, &na))) return rc; break;
         case 'p': if ((rc = cli_parse_list("table", "--pixels", optarg, 1, 65536, pix, MAX_LIST, &np))) return rc; break;
         case 'n': if ((rc = cli_parse_size("table", "--pairs", optarg, 1, 10000, &pairs))) return rc; break;
+        case 'F': if ((rc = cli_parse_format("table", optarg, &fmt))) return rc; break;
         case 'c': csv = 1; break;
         case 'h': fputs(help, stdout); return 0;
         default: return cli_bad_option("table", argv, optind);
@@ -44,35 +51,54 @@ int cmd_table(int argc, char **argv)
     }
     if (optind != argc)
         return cli_fail(EXIT_USAGE, "table", "takes no positional arguments (try --help)");
-    size_t nm = nrm_method_count();
+    size_t nm = nrm_method_count(), maxm = 1;
+    for (size_t p = 0; p < np; p++)
+        maxm = (size_t)pix[p] > maxm ? (size_t)pix[p] : maxm;
+    float *buf = malloc(3 * maxm * sizeof *buf);
+    int32_t *scratch = malloc(3 * maxm * sizeof *scratch);
+    if (!buf || !scratch) {
+        free(buf);
+        free(scratch);
+        return cli_fail(EXIT_INTERNAL, "table", "out of memory");
+    }
     static nrm_span_error worst[64][MAX_LIST][MAX_LIST];
-    for (size_t mi = 0; mi < nm && mi < 64; mi++)
+    for (size_t mi = 0; mi < nm && mi < 64; mi++) {
+        nrm_method m = nrm_method_at(mi)->method;
+        if (!nrm_format_supports(fmt, m))
+            continue;
         for (size_t p = 0; p < np; p++)
             for (size_t a = 0; a < na; a++) {
                 uint64_t rng = 1; /* the same pairs for every method */
                 nrm_span_error w = {0, 0, 0};
+                size_t M = (size_t)pix[p];
                 for (size_t r = 0; r < pairs; r++) {
                     nrm_vec3 va, vb;
                     nrm_span_error e;
                     nrm_ref_pair(angles[a] * M_PI / 180, &rng, &va, &vb);
-                    if (nrm_span_measure(nrm_method_at(mi)->method, va, vb, (size_t)pix[p], &e) != NRM_OK)
-                        return cli_fail(EXIT_INTERNAL, "table", "measurement failed (out of memory?)");
+                    if (cli_span_any(fmt, m, va, vb, M, buf, buf + M, buf + 2 * M, scratch) != NRM_OK)
+                        return cli_fail(EXIT_INTERNAL, "table", "%s failed", nrm_method_name(m));
+                    nrm_span_measure_output(m, cli_quantized_endpoint(fmt, va), cli_quantized_endpoint(fmt, vb), M, buf,
+                                            buf + M, buf + 2 * M, &e);
                     w.length = fmax(w.length, e.length);
                     w.angle_model = fmax(w.angle_model, e.angle_model);
                     w.angle_nlerp = fmax(w.angle_nlerp, e.angle_nlerp);
                 }
                 worst[mi][p][a] = w;
             }
+    }
+    free(buf);
+    free(scratch);
     if (csv) {
-        puts("method,pixels,psi_deg,angle_nlerp_deg,angle_model_deg,length");
+        puts("method,format,pixels,psi_deg,angle_nlerp_deg,angle_model_deg,length");
         for (size_t mi = 0; mi < nm; mi++)
             for (size_t p = 0; p < np; p++)
-                for (size_t a = 0; a < na; a++)
-                    printf("%s,%g,%g,%.3g,%.3g,%.3g\n", nrm_method_at(mi)->name, pix[p], angles[a],
+                for (size_t a = 0; a < na && nrm_format_supports(fmt, nrm_method_at(mi)->method); a++)
+                    printf("%s,%s,%g,%g,%.3g,%.3g,%.3g\n", nrm_method_at(mi)->name, nrm_format_name(fmt), pix[p], angles[a],
                            metric(&worst[mi][p][a], 0), metric(&worst[mi][p][a], 1), metric(&worst[mi][p][a], 2));
         return 0;
     }
-    printf("worst over %zu random endpoint pairs per cell (shellrender table, seed 1)\n", pairs);
+    printf("%s: worst over %zu random endpoint pairs per cell (shellrender table, seed 1)\n", nrm_format_name(fmt),
+           pairs);
     for (size_t p = 0; p < np; p++)
         for (int k = 0; k < 3; k++) {
             printf("\n%g-pixel span: %s\n%-19s", pix[p], metric_titles[k], "method");
@@ -80,6 +106,8 @@ int cmd_table(int argc, char **argv)
                 printf(" %9g deg", angles[a]);
             putchar('\n');
             for (size_t mi = 0; mi < nm; mi++) {
+                if (!nrm_format_supports(fmt, nrm_method_at(mi)->method))
+                    continue;
                 printf("%-19s", nrm_method_at(mi)->name);
                 for (size_t a = 0; a < na; a++)
                     printf(" %13.2g", metric(&worst[mi][p][a], k));

@@ -9,9 +9,10 @@ static const struct {
     const char *summary;
 } commands[] = {
     {"methods", cmd_methods, "list every method: source, cost, error"},
-    {"normalize", cmd_normalize, "normalize one vector: --method NAME X,Y,Z"},
-    {"span", cmd_span, "interpolate a span: --method NAME --from X,Y,Z --to X,Y,Z --pixels M [--csv]"},
-    {"table", cmd_table, "measure every method's worst error: [--angles LIST] [--pixels LIST] [--csv]"},
+    {"normalize", cmd_normalize, "normalize one vector: --method NAME [--format F] X,Y,Z"},
+    {"span", cmd_span, "interpolate a span: --method NAME --from X,Y,Z --to X,Y,Z --pixels M [--format F] [--csv]"},
+    {"table", cmd_table, "measure every method's worst error: [--angles LIST] [--pixels LIST] [--format F] [--csv]"},
+    {"bench", cmd_bench, "time every method and format: [--spans LIST] [--rounds N] [--csv]"},
 };
 
 static void usage(FILE *f)

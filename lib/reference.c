@@ -140,6 +140,27 @@ double nrm_pair_angle(nrm_vec3 na, nrm_vec3 nb)
     return nrm_dangle(dfrom(na), dfrom(nb));
 }
 
+void nrm_span_measure_output(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, const float *x, const float *y,
+                             const float *z, nrm_span_error *out)
+{
+    nrm_model md = nrm_method_model(m);
+    nrm_span_error e = {0, 0, 0};
+    ref_pair r;
+    ref_setup(na, nb, &r);
+    for (size_t i = 0; i < M; i++) {
+        nrm_dvec3 v = dv(x[i], y[i], z[i]);
+        nrm_dvec3 ref_nlerp = ref_eval(&r, NRM_MODEL_NLERP, i, M);
+        nrm_dvec3 ref_model = md == NRM_MODEL_NLERP ? ref_nlerp : ref_eval(&r, md, i, M);
+        e.length = fmax(e.length, fabs(nrm_dlen(v) - 1.0));
+        /* nlerp's own midpoint for a = -b is the zero vector: no direction to miss. */
+        if (nrm_dlen(ref_model) > 0.0)
+            e.angle_model = fmax(e.angle_model, nrm_dangle(v, ref_model));
+        if (nrm_dlen(ref_nlerp) > 0.0)
+            e.angle_nlerp = fmax(e.angle_nlerp, nrm_dangle(v, ref_nlerp));
+    }
+    *out = e;
+}
+
 nrm_status nrm_span_measure(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, nrm_span_error *out)
 {
     if (M == 0 || M > NRM_SPAN_MAX || !out)
@@ -149,24 +170,8 @@ nrm_status nrm_span_measure(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, nr
         return NRM_E_NOMEM;
     float *x = buf, *y = buf + M, *z = buf + 2 * M;
     nrm_status st = nrm_span(m, na, nb, M, x, y, z);
-    if (st == NRM_OK) {
-        nrm_model md = nrm_method_model(m);
-        nrm_span_error e = {0, 0, 0};
-        ref_pair r;
-        ref_setup(na, nb, &r);
-        for (size_t i = 0; i < M; i++) {
-            nrm_dvec3 v = dv(x[i], y[i], z[i]);
-            nrm_dvec3 ref_nlerp = ref_eval(&r, NRM_MODEL_NLERP, i, M);
-            nrm_dvec3 ref_model = md == NRM_MODEL_NLERP ? ref_nlerp : ref_eval(&r, md, i, M);
-            e.length = fmax(e.length, fabs(nrm_dlen(v) - 1.0));
-            /* nlerp's own midpoint for a = -b is the zero vector: no direction to miss. */
-            if (nrm_dlen(ref_model) > 0.0)
-                e.angle_model = fmax(e.angle_model, nrm_dangle(v, ref_model));
-            if (nrm_dlen(ref_nlerp) > 0.0)
-                e.angle_nlerp = fmax(e.angle_nlerp, nrm_dangle(v, ref_nlerp));
-        }
-        *out = e;
-    }
+    if (st == NRM_OK)
+        nrm_span_measure_output(m, na, nb, M, x, y, z, out);
     free(buf);
     return st;
 }

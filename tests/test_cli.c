@@ -92,12 +92,34 @@ static void test_bad_input_one_line_and_exit_code(void **state)
     assert_non_null(strstr(err, "--from"));
 }
 
+/* Fixed formats: exact decimal of the raw result, and their ranges enforced. */
+static void test_fixed_formats(void **state)
+{
+    (void)state;
+    assert_int_equal(run("normalize --format q2.13 0.3,0.4,0"), 0);
+    /* (2458, 3277)/8192 normalized: 4915.56 and 6553.4 round to 4916 and 6553 */
+    assert_string_equal(out, "0.60009765625,0.7999267578125,0\n");
+    assert_int_equal(run("normalize --format q16.16 --method classical 300,-400,0"), 0);
+    assert_string_equal(out, "0.600006103515625,-0.8000030517578125,0\n"); /* 39321.6, -52428.8 rounded */
+    assert_int_equal(run("normalize --format q2.13 4,0,0"), 64); /* 4 is outside [-4, 4) */
+    assert_non_null(strstr(err, "q2.13"));
+    assert_int_equal(run("normalize --format q2.13 --method fastinv 1,0,0"), 64);
+    assert_int_equal(run("span --format q2.13 --method angular-stable --from 1,0,0 --to 0,1,0 --pixels 3"), 0);
+    assert_string_equal(out, "0,0,1,0,0\n1,0.5,0.7071533203125,0.7071533203125,0\n2,1,0,1,0\n");
+    assert_int_equal(run("methods --csv"), 0);
+    assert_non_null(strstr(out, "\nangular-stable,slerp,f32|q2.13|q16.16,"));
+    assert_non_null(strstr(out, "\nrsqrt,nlerp,f32,"));
+}
+
 static void test_table_runs(void **state)
 {
     (void)state;
     assert_int_equal(run("table --angles 45 --pixels 64 --pairs 2 --csv"), 0);
     assert_int_equal(count_lines(out), 1 + (int)nrm_method_count());
-    assert_non_null(strstr(out, "\nangular-stable,64,45,"));
+    assert_non_null(strstr(out, "\nangular-stable,f32,64,45,"));
+    assert_int_equal(run("table --angles 45 --pixels 64 --pairs 2 --csv --format q2.13"), 0);
+    assert_non_null(strstr(out, "\nangular-stable,q2.13,64,45,"));
+    assert_null(strstr(out, "\nrsqrt,"));
 }
 
 int main(void)
@@ -107,6 +129,7 @@ int main(void)
         cmocka_unit_test(test_normalize_prints_nine_digits),
         cmocka_unit_test(test_span_rows_and_header),
         cmocka_unit_test(test_bad_input_one_line_and_exit_code),
+        cmocka_unit_test(test_fixed_formats),
         cmocka_unit_test(test_table_runs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -20,19 +20,8 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#include "nrm/method_id.h"
 #include "nrm/vec3.h"
-
-typedef enum nrm_normalizer {
-    NRM_CLASSICAL,      /* 1 sqrt, 1 divide, 3 multiplies; domain FLT_MIN <= d <= FLT_MAX */
-    NRM_CLASSICAL_3DIV, /* the paper's literal form: 1 sqrt, 3 divides; same domain */
-    NRM_ROBUST,         /* any input; <= 1 ulp per component */
-    NRM_NEWTON,         /* seed eq. (4) corrected: N(3 - N.N)/2; domain FLT_MIN <= d < 3 */
-    NRM_TAYLOR,         /* seed eq. (5), Lyon's 3-term series; domain FLT_MIN <= d < 3 */
-    NRM_FASTINV,        /* 0x5f3759df + 1 Newton step; domain FLT_MIN <= d <= FLT_MAX */
-    NRM_FASTINV_WM,     /* Walczyk-Moroz improved constants; same domain */
-    NRM_RSQRT,          /* hardware rsqrt estimate + 1 Newton step (portable twin: 3 steps) */
-    NRM_NORMALIZER_COUNT
-} nrm_normalizer;
 
 /* Relative length-error bounds |(|out| - 1)| over each method's domain,
  * excluding near-unit methods whose error depends on d (see nrm_error_model.h). */

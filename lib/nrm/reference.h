@@ -51,6 +51,11 @@ typedef struct nrm_span_error {
     double angle_nlerp; /* max angle to nlerp, radians */
 } nrm_span_error;
 
+/* Measure a span x, y, z already computed by method m (any format, converted
+ * to float) from the endpoints na, nb. */
+void nrm_span_measure_output(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, const float *x, const float *y,
+                             const float *z, nrm_span_error *out);
+
 /* Run method m on (na, nb, M) and measure it.  NRM_E_NOMEM, or nrm_span()'s errors. */
 nrm_status nrm_span_measure(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, nrm_span_error *out);
 

@@ -32,27 +32,6 @@
 
 #define NRM_SPAN_MAX ((size_t)1 << 20)
 
-typedef enum nrm_span_kind {
-    NRM_SPAN_NLERP,              /* lerp, then the chosen normalizer per pixel */
-    NRM_SPAN_SLERP,              /* seed (6), direct: 2 sinf per pixel */
-    NRM_SPAN_DICHOTOMY,          /* seed (7), exact shared denominators */
-    NRM_SPAN_DICHOTOMY_CHEB1,    /* seed (7)+(8), our degree-1 minimax denominators */
-    NRM_SPAN_DICHOTOMY_CHEB2,    /* seed (7)+(9), our degree-2 minimax denominators */
-    NRM_SPAN_DICHOTOMY_PAPER,    /* seed (7)+(9) with the paper's printed coefficients */
-    NRM_SPAN_QUADRATIC,          /* seed (10)+(11) by forward differences */
-    NRM_SPAN_QUADRATIC_HORNER,   /* the same parabola by Horner's rule per pixel */
-    NRM_SPAN_ANGULAR,            /* seed (12), direct sinf/cosf per pixel */
-    NRM_SPAN_ANGULAR_RECURRENCE, /* seed (13) exactly as printed */
-    NRM_SPAN_ANGULAR_STABLE,     /* Reinsch's form of (13), re-anchored every NRM_ANGULAR_ANCHOR pixels */
-    NRM_SPAN_KIND_COUNT
-} nrm_span_kind;
-
-/* A method: the span kind, and for nlerp the per-pixel normalizer. */
-typedef struct nrm_method {
-    nrm_span_kind span;
-    nrm_normalizer norm; /* read only when span == NRM_SPAN_NLERP */
-} nrm_method;
-
 /* Pixels between exact re-anchorings in angular-stable: with the offset form
  * (lib/span_angular_stable.c) 256 keeps the error at angular's up to M = 16384. */
 #define NRM_ANGULAR_ANCHOR 256

@@ -1,0 +1,82 @@
+/* cli_format.c - the number formats on the command line: parsing, the
+ * conversion of decimal input to raw fixed-point values, exact decimal
+ * output, and one entry point that runs a span in any format. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+
+int cli_parse_format(const char *cmd, const char *s, nrm_format *out)
+{
+    if (nrm_format_parse(s, out) == NRM_OK)
+        return 0;
+    return cli_fail(EXIT_USAGE, cmd, "unknown format '%s' (f32, q2.13 or q16.16)", s);
+}
+
+int cli_quantize(const char *cmd, const char *what, nrm_format f, nrm_vec3 v, nrm_fx3 *out)
+{
+    double one = ldexp(1.0, nrm_format_frac_bits(f)), c[3] = {v.x, v.y, v.z};
+    int32_t r[3];
+    for (int i = 0; i < 3; i++) {
+        double q = nearbyint(c[i] * one);
+        if (!(q >= nrm_format_raw_min(f) && q <= nrm_format_raw_max(f)))
+            return cli_fail(EXIT_USAGE, cmd, "%s component %.9g is outside %s's range [%g, %g]", what, c[i],
+                            nrm_format_name(f), nrm_format_raw_min(f) / one, nrm_format_raw_max(f) / one);
+        r[i] = (int32_t)q;
+    }
+    *out = (nrm_fx3){r[0], r[1], r[2]};
+    return 0;
+}
+
+void cli_print_value(nrm_format f, double v)
+{
+    if (f == NRM_FORMAT_F32) {
+        printf("%.9g", v);
+        return;
+    }
+    /* raw / 2^F has at most F decimals: print them all, exactly, then trim */
+    char buf[64];
+    snprintf(buf, sizeof buf, "%.*f", nrm_format_frac_bits(f), v);
+    char *e = buf + strlen(buf) - 1;
+    while (*e == '0') *e-- = '\0';
+    if (*e == '.') *e = '\0';
+    fputs(strcmp(buf, "-0") == 0 ? "0" : buf, stdout);
+}
+
+nrm_status cli_span_any(nrm_format f, nrm_method m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z,
+                        int32_t *scratch)
+{
+    if (f == NRM_FORMAT_F32)
+        return nrm_span(m, a, b, M, x, y, z);
+    double one = ldexp(1.0, nrm_format_frac_bits(f));
+    nrm_fx3 qa = {(int32_t)lrint(a.x * one), (int32_t)lrint(a.y * one), (int32_t)lrint(a.z * one)};
+    nrm_fx3 qb = {(int32_t)lrint(b.x * one), (int32_t)lrint(b.y * one), (int32_t)lrint(b.z * one)};
+    int32_t *rx = scratch, *ry = scratch + M, *rz = scratch + 2 * M;
+    nrm_status st = nrm_fx_span(f, m, qa, qb, M, rx, ry, rz);
+    if (st != NRM_OK)
+        return st;
+    for (size_t i = 0; i < M; i++) {
+        x[i] = (float)(rx[i] / one);
+        y[i] = (float)(ry[i] / one);
+        z[i] = (float)(rz[i] / one);
+    }
+    return NRM_OK;
+}
+
+nrm_vec3 cli_quantized_endpoint(nrm_format f, nrm_vec3 v)
+{
+    if (f == NRM_FORMAT_F32)
+        return v;
+    double one = ldexp(1.0, nrm_format_frac_bits(f));
+    return nrm_v3((float)(lrint(v.x * one) / one), (float)(lrint(v.y * one) / one), (float)(lrint(v.z * one) / one));
+}
+
+void cli_print_formats(nrm_method m)
+{
+    const char *sep = "";
+    for (int f = 0; f < NRM_FORMAT_COUNT; f++)
+        if (nrm_format_supports((nrm_format)f, m)) {
+            printf("%s%s", sep, nrm_format_name((nrm_format)f));
+            sep = "|";
+        }
+}

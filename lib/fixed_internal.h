@@ -1,0 +1,53 @@
+/* fixed_internal.h - internal: the integer helpers of the fixed-point core.
+ * Internal vectors are Q2.30 in int64 (unit vectors and sums of two). */
+#ifndef NRM_FIXED_INTERNAL_H
+#define NRM_FIXED_INTERNAL_H
+
+#include "nrm/fixed.h"
+
+#define NRM_FX_ONE30 ((int64_t)1 << 30)
+
+typedef struct nrm_fq3_ { int64_t x, y, z; } nrm_fq3_;
+
+/* floor(sqrt(n)), digit by digit (Crenshaw's integer square root). */
+uint32_t nrm_fx_isqrt64_(uint64_t n);
+/* v / 2^sh rounded to nearest, half away from zero (sh >= 0). */
+int64_t nrm_fx_round_shift_(int64_t v, int sh);
+/* The value clamped to the raw range of format f. */
+int32_t nrm_fx_saturate_(nrm_format f, int64_t v);
+/* Exact normalization of (x, y, z), any common scale, |components| < 2^62,
+ * into `frac` fraction bits (<= 30); zero gives zero. */
+nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac);
+/* The fixed perpendicular of a unit Q30 vector (as nrm_perpendicular()). */
+nrm_fq3_ nrm_fx_perpendicular_(nrm_fq3_ n);
+/* CORDIC (Volder 1959): cos and sin of a Q3.29 angle in [-pi, pi], as Q30. */
+void nrm_fx_sincos_(int32_t angle, int64_t *c, int64_t *s);
+/* CORDIC vectoring: atan2(y, x) for x, y >= 0 (Q30, <= 4), as a Q3.29 angle. */
+int32_t nrm_fx_atan2_(int64_t y, int64_t x);
+/* Every raw component of v lies in format f's range. */
+static inline int nrm_fx_in_format_(nrm_format f, nrm_fx3 v)
+{
+    int32_t lo = nrm_format_raw_min(f), hi = nrm_format_raw_max(f);
+    return v.x >= lo && v.x <= hi && v.y >= lo && v.y <= hi && v.z >= lo && v.z <= hi;
+}
+
+/* t_i = i/(M-1) in Q30, rounded, stepped exactly without a divide per
+ * pixel (a DDA): t_0 = 0 and t_{M-1} = 2^30. */
+typedef struct nrm_fx_tstep_ { int64_t t, rem, dq, dr, den; } nrm_fx_tstep_;
+static inline nrm_fx_tstep_ nrm_fx_tstep_start_(size_t M)
+{
+    int64_t den = (int64_t)M - 1;
+    nrm_fx_tstep_ s = {0, den / 2, NRM_FX_ONE30 / den, NRM_FX_ONE30 % den, den};
+    return s;
+}
+static inline void nrm_fx_tstep_next_(nrm_fx_tstep_ *s)
+{
+    s->t += s->dq;
+    s->rem += s->dr;
+    if (s->rem >= s->den) { s->t++; s->rem -= s->den; }
+}
+
+/* (a . b) >> 30 for Q30 vectors. */
+int64_t nrm_fx_dot30_(nrm_fq3_ a, nrm_fq3_ b);
+
+#endif
