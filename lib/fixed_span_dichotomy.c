@@ -43,7 +43,10 @@ void nrm_fx_span_dichotomy_(nrm_span_kind kind, const nrm_fx_arc_ *arc, size_t M
     int F = o->F;
     int64_t r[MAX_DEPTH + 1];
     int64_t zl = nrm_fx_round_shift_(arc->sum_len, 30 - F); /* z_1 = |a+b|, F bits */
-    for (int L = 1; L <= MAX_DEPTH; L++) {
+    int depth = 1; /* levels below the first that M - 1 intervals need */
+    while (depth < MAX_DEPTH && ((size_t)1 << depth) < M - 1)
+        depth++;
+    for (int L = 1; L <= depth; L++) {
         r[L] = reciprocal(kind, F, zl);
         zl = nrm_fx_round_shift_((((int64_t)2 << F) + zl) * r[L], F);
     }

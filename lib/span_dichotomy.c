@@ -41,7 +41,10 @@ void nrm_span_dichotomy_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, floa
 {
     float r[NRM_DICHOTOMY_MAX_DEPTH + 1];
     float zl = arc->sum_len; /* z_1 = |a+b| = 2cos(psi/2) */
-    for (int L = 1; L <= NRM_DICHOTOMY_MAX_DEPTH; L++) {
+    int depth = 1; /* levels below the first that M - 1 intervals need */
+    while (depth < NRM_DICHOTOMY_MAX_DEPTH && ((size_t)1 << depth) < M - 1)
+        depth++;
+    for (int L = 1; L <= depth; L++) {
         r[L] = reciprocal(kind, zl);
         zl = (2.0f + zl) * r[L];
     }
