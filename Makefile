@@ -8,6 +8,9 @@ CC ?= cc
 ifeq ($(origin CC),default)
 CC := gcc
 endif
+ifeq ($(origin CXX),default)
+CXX := g++
+endif
 
 WARN := -Wall -Wextra -Wpedantic -Werror
 STD := -std=c11 -D_DEFAULT_SOURCE
@@ -15,12 +18,18 @@ STD := -std=c11 -D_DEFAULT_SOURCE
 FP := -ffp-contract=off
 CFLAGS ?= -O2 -g
 ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) -Ilib
+# The one C++ translation unit: the tinygltf loader behind cli/gltf_io.h.
+ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CFLAGS) -Ilib
+CLI_LIBS := -ltinygltf -lstdc++ -lm
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-DEB_PACKAGES := gcc make pkgconf binutils libcmocka-dev gcc-arm-none-eabi
+DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev
 
 LIB_SRC := $(wildcard lib/*.c)
-CLI_SRC := $(wildcard cli/*.c)
+CLI_SRC := $(wildcard cli/*.c) $(wildcard cli/*.cpp)
+CLI_OBJ = $(patsubst %.cpp,%.o,$(CLI_SRC:%.c=%.o))
+# what tests and tools link from cli/: everything but main()
+CLI_PARTS = $(filter-out cli/main.o,$(CLI_OBJ))
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_NAMES := $(patsubst tests/%.c,%,$(TEST_SRC))
 TOOL_SRC := tools/minimax.c
@@ -31,7 +40,7 @@ HEADERS := $(wildcard lib/nrm/*.h) $(wildcard lib/*.h) $(wildcard cli/*.h) $(wil
 SIMD_FLAGS_normalize_avx2 := -mavx2 -mfma
 SIMD_FLAGS_normalize_avx512 := -mavx512f
 
-.PHONY: all deps check bench install uninstall clean calibrate derive demo
+.PHONY: all deps check bench install uninstall clean calibrate derive demo data
 all: lib/libnormal.a shellrender
 
 deps:
@@ -44,26 +53,32 @@ build/rel/%.o: %.c $(HEADERS) | deps
 build/san/%.o: %.c $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(SAN) $(SIMD_FLAGS_$(notdir $*)) -c $< -o $@
+build/rel/%.o: %.cpp $(HEADERS) | deps
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALL_CXXFLAGS) -c $< -o $@
+build/san/%.o: %.cpp $(HEADERS) | deps
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALL_CXXFLAGS) $(SAN) -c $< -o $@
 
 lib/libnormal.a: $(LIB_SRC:%.c=build/rel/%.o)
 	rm -f $@ && ar rcs $@ $^
 build/san/libnormal.a: $(LIB_SRC:%.c=build/san/%.o)
 	rm -f $@ && ar rcs $@ $^
 
-shellrender: $(CLI_SRC:%.c=build/rel/%.o) lib/libnormal.a
-	$(CC) $(CFLAGS) -o $@ $(CLI_SRC:%.c=build/rel/%.o) lib/libnormal.a -lm
-build/san/shellrender: $(CLI_SRC:%.c=build/san/%.o) build/san/libnormal.a
-	$(CC) $(CFLAGS) $(SAN) -o $@ $^ -lm
+shellrender: $(CLI_OBJ:%=build/rel/%) lib/libnormal.a
+	$(CC) $(CFLAGS) -o $@ $^ $(CLI_LIBS)
+build/san/shellrender: $(CLI_OBJ:%=build/san/%) build/san/libnormal.a
+	$(CC) $(CFLAGS) $(SAN) -o $@ $^ $(CLI_LIBS)
 
 # --- tests: every tests/test_*.c, linked with tools/minimax.c, both builds ---
-build/rel/tests/%: build/rel/tests/%.o build/rel/tools/minimax.o lib/libnormal.a
-	$(CC) $(CFLAGS) -o $@ $^ -lcmocka -lm
-build/san/tests/%: build/san/tests/%.o build/san/tools/minimax.o build/san/libnormal.a
-	$(CC) $(CFLAGS) $(SAN) -o $@ $^ -lcmocka -lm
+build/rel/tests/%: build/rel/tests/%.o build/rel/tools/minimax.o $(CLI_PARTS:%=build/rel/%) lib/libnormal.a
+	$(CC) $(CFLAGS) -o $@ $^ -lcmocka $(CLI_LIBS)
+build/san/tests/%: build/san/tests/%.o build/san/tools/minimax.o $(CLI_PARTS:%=build/san/%) build/san/libnormal.a
+	$(CC) $(CFLAGS) $(SAN) -o $@ $^ -lcmocka $(CLI_LIBS)
 
 check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%)
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
-	@SHELLRENDER=build/san/shellrender sh tests/run-tests.sh build/san $(TEST_NAMES)
+	@SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender sh tests/run-tests.sh build/san $(TEST_NAMES)
 	@sh tests/test_install.sh
 	@sh tests/check_fixed_purity.sh
 	@./shellrender bench --spans 8 --rounds 1 >/dev/null && echo "bench smoke: 1 passed, 0 failed"
@@ -80,6 +95,11 @@ build/rel/tools/calibrate_error_model: build/rel/tools/calibrate_error_model.o l
 	$(CC) $(CFLAGS) -o $@ $^ -lm
 calibrate: build/rel/tools/calibrate_error_model
 	$< > lib/error_table.c.tmp && mv lib/error_table.c.tmp lib/error_table.c
+
+build/rel/tools/make_scenes: build/rel/tools/make_scenes.o $(CLI_PARTS:%=build/rel/%) lib/libnormal.a
+	$(CC) $(CFLAGS) -o $@ $^ $(CLI_LIBS)
+data: build/rel/tools/make_scenes
+	$< data
 
 demo: all
 	./shellrender table

@@ -5,7 +5,8 @@
  *   0  success
  *   1-4 reserved for `diff` (warn, fail, size mismatch, unreadable image)
  *   64 usage: unknown subcommand or option, malformed or out-of-range argument
- *   65 bad input data: the input parsed but the library rejected it
+ *   65 bad input data: a malformed scene file, or input the library rejects
+ *   66 an input file that cannot be opened
  *   70 internal error (out of memory) */
 #ifndef SHELLRENDER_CLI_H
 #define SHELLRENDER_CLI_H
@@ -53,5 +54,7 @@ int cmd_normalize(int argc, char **argv);
 int cmd_span(int argc, char **argv);
 int cmd_table(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
+int cmd_scene(int argc, char **argv);
+int cmd_surface(int argc, char **argv);
 
 #endif

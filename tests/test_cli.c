@@ -111,6 +111,40 @@ static void test_fixed_formats(void **state)
     assert_non_null(strstr(out, "\nrsqrt,nlerp,f32,"));
 }
 
+/* The seed paper's analytic example, with sqrt(96) exact. */
+static void test_surface_example(void **state)
+{
+    (void)state;
+    assert_int_equal(run("surface --x 2*s --y t^2 --z 4+2*s*t --at 2,1"), 0);
+    assert_string_equal(out, "point 4,1,8\ndV/ds 2,0,2\ndV/dt 0,2,4\ncross -4,-8,4\nlength 9.79795897\n"
+                             "normal -0.40824829,-0.816496581,0.40824829\n");
+    assert_int_equal(run("surface --x 2*s --y 'sin(' --z 1 --at 2,1"), 64);
+    assert_non_null(strstr(err, "--y"));
+    assert_int_equal(run("surface --x s --y s --z 1 --at 0,0"), 65); /* dV/ds x dV/dt = 0 */
+}
+
+/* Scenes by name, by path, built in; bad ones fail in one line naming the file. */
+static void test_scene_command(void **state)
+{
+    (void)state;
+    assert_int_equal(run("scene"), 0);
+    assert_non_null(strstr(out, "triangles 9024\n"));
+    assert_int_equal(run("scene torus"), 0);
+    assert_non_null(strstr(out, "triangles 4096\n"));
+    assert_int_equal(run("scene data/Box.glb"), 0);
+    assert_non_null(strstr(err, "has no camera"));
+    assert_int_equal(run("scene cube-hard --normals smooth"), 0);
+    assert_non_null(strstr(out, "vertices 8\n"));
+    assert_int_equal(run("scene cube-hard --normals flat"), 0);
+    assert_non_null(strstr(out, "vertices 24\n"));
+    assert_int_equal(run("scene tests/malformed/invalid-primitive-indices.gltf"), 65);
+    assert_int_equal(count_lines(err), 1);
+    assert_non_null(strstr(err, "invalid-primitive-indices.gltf"));
+    assert_int_equal(run("scene no-such-scene"), 66);
+    assert_int_equal(run("scene torus --normals wobbly"), 64);
+    assert_int_equal(run("scene 'bad name!'"), 64);
+}
+
 static void test_table_runs(void **state)
 {
     (void)state;
@@ -130,6 +164,8 @@ int main(void)
         cmocka_unit_test(test_span_rows_and_header),
         cmocka_unit_test(test_bad_input_one_line_and_exit_code),
         cmocka_unit_test(test_fixed_formats),
+        cmocka_unit_test(test_surface_example),
+        cmocka_unit_test(test_scene_command),
         cmocka_unit_test(test_table_runs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

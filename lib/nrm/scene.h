@@ -1,0 +1,84 @@
+/* nrm/scene.h - what both renderers draw: triangle meshes with their node
+ * transforms, Phong materials, directional and point lights, a perspective
+ * camera.  Nothing here that no renderer reads.
+ *
+ * A scene owns its arrays; build it with nrm_scene_create() and the _add_
+ * functions (which copy their input), free it with nrm_scene_destroy(). */
+#ifndef NRM_SCENE_H
+#define NRM_SCENE_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "nrm/status.h"
+#include "nrm/vec3.h"
+
+/* Limits checked before any allocation (raise them in a build if you must). */
+#define NRM_SCENE_MAX_VERTICES ((size_t)1 << 26)
+#define NRM_SCENE_MAX_TRIANGLES ((size_t)1 << 26)
+
+typedef struct nrm_mesh {
+    float *positions;   /* 3 per vertex, object space, finite */
+    float *normals;     /* 3 per vertex, unit */
+    uint32_t *indices;  /* 3 per triangle, each < vertex_count */
+    size_t vertex_count, triangle_count;
+    float model[16];    /* object to world, column-major (nrm/mat4.h) */
+    uint32_t material;  /* index into the scene's materials */
+} nrm_mesh;
+
+/* Phong: ambient + diffuse max(N.L, 0) + specular max(N.H, 0)^shininess (Blinn). */
+typedef struct nrm_material {
+    float ambient[3], diffuse[3], specular[3];
+    float shininess;
+} nrm_material;
+
+typedef enum nrm_light_type { NRM_LIGHT_DIRECTIONAL, NRM_LIGHT_POINT } nrm_light_type;
+
+typedef struct nrm_light {
+    nrm_light_type type;
+    float color[3];     /* linear RGB times intensity */
+    nrm_vec3 position;  /* world, point lights */
+    nrm_vec3 direction; /* world, unit, the way the light travels (directional) */
+} nrm_light;
+
+typedef struct nrm_camera {
+    float view[16];     /* world to eye */
+    float yfov;         /* radians */
+    float znear, zfar;  /* 0 < znear < zfar */
+} nrm_camera;
+
+typedef struct nrm_scene {
+    nrm_mesh *meshes;
+    size_t mesh_count;
+    nrm_material *materials;
+    size_t material_count;
+    nrm_light *lights;
+    size_t light_count;
+    nrm_camera camera;
+    int has_camera;     /* 0 until a camera is set or framed */
+} nrm_scene;
+
+nrm_scene *nrm_scene_create(void);
+void nrm_scene_destroy(nrm_scene *s); /* NULL is a no-op */
+
+/* Copy a mesh in.  normals may be NULL (then zero: generate them with
+ * nrm/mesh_normals.h).  NRM_E_ARG for NULL arrays, a count of zero,
+ * out-of-range indices, non-finite positions or a material index not yet
+ * added; NRM_E_RANGE past the limits above; NRM_E_NOMEM. */
+nrm_status nrm_scene_add_mesh(nrm_scene *s, const float *positions, const float *normals, size_t vertex_count,
+                              const uint32_t *indices, size_t triangle_count, const float model[16],
+                              uint32_t material);
+nrm_status nrm_scene_add_material(nrm_scene *s, const nrm_material *m);
+nrm_status nrm_scene_add_light(nrm_scene *s, const nrm_light *l);
+
+/* World-space bounding box of every vertex; 0 if the scene has no vertices. */
+int nrm_scene_bounds(const nrm_scene *s, nrm_vec3 *lo, nrm_vec3 *hi);
+size_t nrm_scene_triangle_count(const nrm_scene *s);
+
+/* The defaults for a scene that brings none: a camera at 45 deg field of
+ * view looking at the bounding sphere from (+x, +y, +z) / 3 of the way up,
+ * framing it; one white directional light from over the camera's left
+ * shoulder.  NRM_E_ARG for an empty scene. */
+nrm_status nrm_scene_frame_camera(nrm_scene *s);
+nrm_status nrm_scene_add_default_light(nrm_scene *s);
+
+#endif

@@ -1,0 +1,232 @@
+/* test_scene.c - glTF loading: every scene in data/ with its counts and
+ * normals checked against independent computation, the malformed files and
+ * hand-made broken ones rejected cleanly, and save/load round trips. */
+#include <stdlib.h>
+#include <string.h>
+#include "../cli/gltf_io.h"
+#include "../cli/scene_shapes.h"
+#include "nrm/mat4.h"
+#include "nrm/mesh_normals.h"
+#include "testing.h"
+
+static nrm_scene *load_ok(const char *path)
+{
+    nrm_scene *s;
+    gltf_report r;
+    char err[256];
+    nrm_status st = gltf_load(path, &s, &r, err, sizeof err);
+    if (st != NRM_OK)
+        fail_msg("%s: %s", path, err);
+    return s;
+}
+
+static nrm_vec3 P(const nrm_mesh *m, size_t i) { return nrm_v3(m->positions[3 * i], m->positions[3 * i + 1], m->positions[3 * i + 2]); }
+static nrm_vec3 N(const nrm_mesh *m, size_t i) { return nrm_v3(m->normals[3 * i], m->normals[3 * i + 1], m->normals[3 * i + 2]); }
+static double angle(nrm_vec3 a, nrm_vec3 b) { return nrm_dangle((nrm_dvec3){a.x, a.y, a.z}, (nrm_dvec3){b.x, b.y, b.z}); }
+
+/* Every vertex normal is unit and on the front side of every face that uses it
+ * (up to max_angle from the face normal). */
+static void check_normals_agree_with_faces(const char *name, const nrm_mesh *m, double max_angle)
+{
+    for (size_t v = 0; v < m->vertex_count; v++)
+        assert_le(fabs(len3(N(m, v)) - 1.0), 1e-6, name);
+    for (size_t t = 0; t < m->triangle_count; t++) {
+        const uint32_t *ix = m->indices + 3 * t;
+        nrm_vec3 f = nrm_face_normal(P(m, ix[0]), P(m, ix[1]), P(m, ix[2]));
+        for (int k = 0; k < 3; k++)
+            if (!(angle(f, N(m, ix[k])) <= max_angle))
+                fail_msg("%s: triangle %zu corner %d: normal %.3g deg from its face", name, t, k,
+                         angle(f, N(m, ix[k])) * 180 / M_PI);
+    }
+}
+
+/* Counts from the generators' closed forms and, for the Khronos models, from
+ * their accessors as Python's json module reads them. */
+static void test_every_scene_in_data(void **state)
+{
+    (void)state;
+    const struct { const char *file; size_t v, t; double face_angle_deg; } sc[] = {
+        {"data/sphere-coarse.gltf", 9 * 5, 8 * 2 * 2 + 2 * 8, 50}, {"data/sphere-fine.gltf", 97 * 49, 96 * 46 * 2 + 2 * 96, 5},
+        {"data/torus.gltf", 65 * 33, 64 * 32 * 2, 8},          {"data/paper-surface.gltf", 33 * 33, 32 * 32 * 2, 6},
+        {"data/cube-hard.gltf", 24, 12, 1e-4},                 {"data/big-triangles.gltf", 4, 2, 40.01},
+        {"data/near-parallel.gltf", 4, 2, 0.01},               {"data/near-antiparallel.gltf", 4, 2, 89.96},
+        {"data/Box.glb", 24, 12, 1e-4},                        {"data/BoxVertexColors.gltf", 24, 12, 1e-4},
+        {"data/RiggedSimple.gltf", 96, 188, 90}};
+    for (size_t i = 0; i < sizeof sc / sizeof sc[0]; i++) {
+        nrm_scene *s = load_ok(sc[i].file);
+        assert_int_equal(s->mesh_count, 1);
+        if (s->meshes[0].vertex_count != sc[i].v || s->meshes[0].triangle_count != sc[i].t)
+            fail_msg("%s: %zu vertices, %zu triangles; expected %zu, %zu", sc[i].file, s->meshes[0].vertex_count,
+                     s->meshes[0].triangle_count, sc[i].v, sc[i].t);
+        check_normals_agree_with_faces(sc[i].file, &s->meshes[0], sc[i].face_angle_deg * M_PI / 180);
+        nrm_scene_destroy(s);
+    }
+}
+
+/* Analytic normals, computed here from the positions alone. */
+static void test_analytic_normals(void **state)
+{
+    (void)state;
+    nrm_scene *s = load_ok("data/sphere-fine.gltf");
+    const nrm_mesh *m = &s->meshes[0];
+    for (size_t v = 0; v < m->vertex_count; v++)
+        assert_le(angle(N(m, v), P(m, v)), 1e-6, "sphere normal = position");
+    nrm_scene_destroy(s);
+    s = load_ok("data/torus.gltf");
+    m = &s->meshes[0];
+    for (size_t v = 0; v < m->vertex_count; v++) { /* p - R * (its direction in the xz plane) */
+        nrm_vec3 p = P(m, v);
+        double r = sqrt((double)p.x * p.x + (double)p.z * p.z);
+        nrm_vec3 n = nrm_v3((float)(p.x - p.x / r), p.y, (float)(p.z - p.z / r));
+        assert_le(angle(N(m, v), n), 1e-5, "torus normal");
+    }
+    nrm_scene_destroy(s);
+    s = load_ok("data/paper-surface.gltf");
+    m = &s->meshes[0];
+    for (size_t v = 0; v < m->vertex_count; v++) { /* s = x/2, t = sqrt(y): (-4t^2, -4s, 4t) */
+        nrm_vec3 p = P(m, v);
+        double ss = p.x / 2.0, t = sqrt(p.y);
+        assert_le(angle(N(m, v), nrm_v3((float)(-4 * t * t), (float)(-4 * ss), (float)(4 * t))), 1e-5, "paper surface");
+    }
+    nrm_scene_destroy(s);
+}
+
+static void expect_rejected(const char *path, const char *needle)
+{
+    nrm_scene *s = (nrm_scene *)1;
+    gltf_report r;
+    char err[256] = "";
+    nrm_status st = gltf_load(path, &s, &r, err, sizeof err);
+    if (st == NRM_OK || s != NULL || !err[0] || strchr(err, '\n') || (needle && !strstr(err, needle)))
+        fail_msg("%s: status %d, error '%s' (expected one line containing '%s')", path, st, err, needle ? needle : "");
+}
+
+static void test_malformed_files_rejected(void **state)
+{
+    (void)state;
+    expect_rejected("tests/malformed/integer-out-of-bounds.gltf", NULL);
+    expect_rejected("tests/malformed/invalid-buffer-index.gltf", NULL);
+    expect_rejected("tests/malformed/invalid-buffer-view-index.gltf", NULL);
+    expect_rejected("tests/malformed/invalid-primitive-indices.gltf", NULL);
+    expect_rejected("tests/malformed/simpleTriangle.bin", NULL);
+    expect_rejected("tests/no-such-file.gltf", "cannot open");
+    /* valid after all (see tests/malformed/SOURCES.md) */
+    nrm_scene *s = load_ok("tests/malformed/zero-sized-bin-chunk-issue-440.glb");
+    assert_int_equal(s->meshes[0].triangle_count, 1);
+    nrm_scene_destroy(s);
+}
+
+/* Truncations of a real GLB: every prefix is rejected, none crashes. */
+static void test_truncated_files(void **state)
+{
+    (void)state;
+    FILE *f = fopen("data/Box.glb", "rb");
+    assert_non_null(f);
+    unsigned char buf[4096];
+    size_t n = fread(buf, 1, sizeof buf, f);
+    fclose(f);
+    char path[] = "build/truncated.glb";
+    for (size_t len = 0; len < n; len += len < 64 ? 1 : 37) {
+        FILE *o = fopen(path, "wb");
+        fwrite(buf, 1, len, o);
+        fclose(o);
+        expect_rejected(path, NULL);
+    }
+    remove(path);
+}
+
+/* Hand-made files: a 3-vertex buffer (positions, then indices), broken one way each. */
+static void write_case(const char *json_accessors, const float pos[9], const uint16_t idx[3])
+{
+    FILE *b = fopen("build/case.bin", "wb");
+    fwrite(pos, 4, 9, b);
+    fwrite(idx, 2, 3, b);
+    fclose(b);
+    FILE *g = fopen("build/case.gltf", "w");
+    fprintf(g, "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"uri\":\"case.bin\",\"byteLength\":42}],"
+               "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":6}],"
+               "\"accessors\":[%s],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
+               "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}",
+            json_accessors);
+    fclose(g);
+}
+
+static void test_broken_accessors(void **state)
+{
+    (void)state;
+    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const uint16_t idx[3] = {0, 1, 2}, bad_idx[3] = {0, 1, 7};
+    const char *good_pos = "{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]}";
+    const char *good_idx = "{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}";
+    char acc[512];
+    snprintf(acc, sizeof acc, "%s,%s", good_pos, good_idx);
+    write_case(acc, pos, idx);
+    nrm_scene *s = load_ok("build/case.gltf");
+    assert_int_equal(s->meshes[0].triangle_count, 1);
+    nrm_scene_destroy(s);
+    /* indices out of range */
+    write_case(acc, pos, bad_idx);
+    expect_rejected("build/case.gltf", "past the 3 vertices");
+    /* wrong type, wrong component type, too many elements for the view */
+    snprintf(acc, sizeof acc, "%s,%s", "{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC2\"}", good_idx);
+    write_case(acc, pos, idx);
+    expect_rejected("build/case.gltf", "wrong type");
+    snprintf(acc, sizeof acc, "%s,%s", good_pos, "{\"bufferView\":1,\"componentType\":5126,\"count\":3,\"type\":\"SCALAR\"}");
+    write_case(acc, pos, idx);
+    expect_rejected("build/case.gltf", "component type");
+    snprintf(acc, sizeof acc, "%s,%s", "{\"bufferView\":0,\"componentType\":5126,\"count\":4,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]}", good_idx);
+    write_case(acc, pos, idx);
+    expect_rejected("build/case.gltf", NULL);
+    /* a NaN position */
+    const float nan_pos[9] = {0, 0, 0, NAN, 0, 0, 0, 1, 0};
+    snprintf(acc, sizeof acc, "%s,%s", good_pos, good_idx);
+    write_case(acc, nan_pos, idx);
+    expect_rejected("build/case.gltf", "not finite");
+    /* a zero-area triangle loads, and its flat normal is finite */
+    const float flat[9] = {0, 0, 0, 1, 0, 0, 2, 0, 0};
+    write_case(acc, flat, idx);
+    s = load_ok("build/case.gltf");
+    for (int i = 0; i < 3 * (int)s->meshes[0].vertex_count; i++)
+        assert_true(isfinite(s->meshes[0].normals[i]));
+    nrm_scene_destroy(s);
+    remove("build/case.gltf");
+    remove("build/case.bin");
+}
+
+/* gltf_save then gltf_load gives back the scene. */
+static void test_round_trip(void **state)
+{
+    (void)state;
+    nrm_scene *a = shape_scene("torus");
+    assert_non_null(a);
+    char err[256];
+    assert_int_equal(gltf_save("build/roundtrip.gltf", a, err, sizeof err), NRM_OK);
+    nrm_scene *b = load_ok("build/roundtrip.gltf");
+    assert_int_equal(a->meshes[0].vertex_count, b->meshes[0].vertex_count);
+    assert_memory_equal(a->meshes[0].positions, b->meshes[0].positions, 12 * a->meshes[0].vertex_count);
+    assert_memory_equal(a->meshes[0].indices, b->meshes[0].indices, 12 * a->meshes[0].triangle_count);
+    for (size_t i = 0; i < a->meshes[0].vertex_count; i++)
+        assert_le(angle(N(&a->meshes[0], i), N(&b->meshes[0], i)), 1e-6, "normal round trip");
+    assert_true(b->has_camera && b->light_count == 1);
+    assert_memory_equal(a->materials[0].diffuse, b->materials[0].diffuse, sizeof(float) * 3);
+    assert_true(a->materials[0].shininess == b->materials[0].shininess);
+    for (int i = 0; i < 16; i++)
+        assert_le(fabs(a->camera.view[i] - b->camera.view[i]), 1e-5, "camera");
+    assert_le(angle(a->lights[0].direction, b->lights[0].direction), 1e-6, "light direction");
+    nrm_scene_destroy(a);
+    nrm_scene_destroy(b);
+    remove("build/roundtrip.gltf");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_every_scene_in_data),
+        cmocka_unit_test(test_analytic_normals),
+        cmocka_unit_test(test_malformed_files_rejected),
+        cmocka_unit_test(test_truncated_files),
+        cmocka_unit_test(test_broken_accessors),
+        cmocka_unit_test(test_round_trip),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
