@@ -17,13 +17,14 @@ STD := -std=c11 -D_DEFAULT_SOURCE
 # No FMA contraction and no fast-math: the numerics are what this project measures.
 FP := -ffp-contract=off
 CFLAGS ?= -O2 -g
-ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) -Ilib
+ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) -Ilib -I/usr/include/OpenEXR
 # The one C++ translation unit: the tinygltf loader behind cli/gltf_io.h.
 ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CFLAGS) -Ilib
-CLI_LIBS := -ltinygltf -lstdc++ -lm
+CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lm
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev
+DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev \
+                libopenexr-dev openexr
 
 LIB_SRC := $(wildcard lib/*.c)
 CLI_SRC := $(wildcard cli/*.c) $(wildcard cli/*.cpp)

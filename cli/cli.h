@@ -7,7 +7,8 @@
  *   64 usage: unknown subcommand or option, malformed or out-of-range argument
  *   65 bad input data: a malformed scene file, or input the library rejects
  *   66 an input file that cannot be opened
- *   70 internal error (out of memory) */
+ *   70 internal error (out of memory)
+ *   73 an output file that cannot be written */
 #ifndef SHELLRENDER_CLI_H
 #define SHELLRENDER_CLI_H
 
@@ -42,6 +43,12 @@ nrm_status cli_span_any(nrm_format f, nrm_method m, nrm_vec3 a, nrm_vec3 b, size
 /* "f32|q2.13|q16.16": the formats method m runs in. */
 void cli_print_formats(nrm_method m);
 
+/* --size WxH, each from 1 to NRM_RASTER_MAX_SIZE (cmd_render.c). */
+int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h);
+/* A colour framebuffer to path: 8-bit sRGB PNG or float EXR by extension, via a temporary file. */
+struct nrm_framebuffer;
+int cli_write_color(const char *cmd, const char *path, const struct nrm_framebuffer *fb);
+
 /* Report a getopt failure; optind_after is getopt's optind after it returned '?'. */
 int cli_bad_option(const char *cmd, char **argv, int optind_after);
 /* A copy of argv (free() it) in which positional arguments such as "-1,0,0"
@@ -56,5 +63,6 @@ int cmd_table(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
 int cmd_scene(int argc, char **argv);
 int cmd_surface(int argc, char **argv);
+int cmd_render(int argc, char **argv);
 
 #endif

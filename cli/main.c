@@ -12,6 +12,7 @@ static const struct {
     {"normalize", cmd_normalize, "normalize one vector: --method NAME [--format F] X,Y,Z"},
     {"span", cmd_span, "interpolate a span: --method NAME --from X,Y,Z --to X,Y,Z --pixels M [--format F] [--csv]"},
     {"table", cmd_table, "measure every method's worst error: [--angles LIST] [--pixels LIST] [--format F] [--csv]"},
+    {"render", cmd_render, "draw a scene with the software rasterizer: [SCENE] [-o FILE] [--method NAME] [--size WxH]"},
     {"scene", cmd_scene, "load and describe a scene: [SCENE] [--normals MODE] [--weight W] [--list]"},
     {"surface", cmd_surface, "point and true normal of V(s,t): --x EXPR --y EXPR --z EXPR --at S,T"},
     {"bench", cmd_bench, "time every method and format: [--spans LIST] [--rounds N] [--csv]"},

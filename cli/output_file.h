@@ -1,0 +1,14 @@
+/* output_file.h - every output file is written to a temporary name beside
+ * it and renamed into place, so that an error or an interruption (SIGINT,
+ * SIGTERM, SIGHUP) leaves no partial file. */
+#ifndef SHELLRENDER_OUTPUT_FILE_H
+#define SHELLRENDER_OUTPUT_FILE_H
+
+#include <stddef.h>
+
+/* Write `path` through writer(tmp_path, ctx, err, errlen) (0 on success).
+ * Returns 0, or an exit code after printing one line naming the file. */
+int output_commit(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),
+                  const void *ctx);
+
+#endif

@@ -1,0 +1,69 @@
+/* nrm/raster.h - the software rasterizer: per-pixel Phong shading with the
+ * normals of every span from a libnormal method.  GL's conventions, so that
+ * its images compare pixel for pixel with OpenGL's:
+ *   - clip space from the scene's view and a gluPerspective projection
+ *     (aspect = width/height); triangles are clipped against the near and
+ *     far planes and a guard band of 4x the screen (never dropped);
+ *   - window coordinates snapped to 1/256 pixel, pixel centres at +0.5, rows
+ *     top-down (row 0 is the top of the image);
+ *   - scanline edge walking with the top-left rule: a centre on a left or
+ *     top edge is inside, on a right or bottom edge outside; depth test LESS;
+ *     no culling: both faces are drawn;
+ *   - span endpoints: the vertex normals (normal matrix, then normalized per
+ *     vertex) interpolated perspective-correctly (or screen-linearly with
+ *     perspective = 0, GL's noperspective) at the span's first and last pixel
+ *     centres, exactly as GL's smooth interpolation there.  nlerp methods
+ *     take them as N/w, so that their screen-linear lerp across the span is
+ *     perspective-correct and, normalized, equals GL's normalize() per pixel;
+ *     the other methods take them normalized and interpolate across the span
+ *     in screen space (their model);
+ *   - Blinn-Phong: ambient + sum over lights of colour * (diffuse max(N.L, 0)
+ *     + specular max(N.H, 0)^shininess when N.L > 0), with L, V and H
+ *     normalized exactly; point lights are not attenuated.
+ * The colour buffer holds linear RGB; nrm/color.h encodes it.  Rendering is
+ * split into bands of rows, one per thread; the result is bit-identical
+ * whatever the thread count. */
+#ifndef NRM_RASTER_H
+#define NRM_RASTER_H
+
+#include <stddef.h>
+#include "nrm/fixed.h"
+#include "nrm/scene.h"
+#include "nrm/span.h"
+
+#define NRM_RASTER_MAX_SIZE 8192 /* width and height */
+
+typedef struct nrm_framebuffer nrm_framebuffer;
+
+/* A w x h framebuffer cleared to black, depth 1 and zero normals; NULL when
+ * out of memory.  1 <= w, h <= NRM_RASTER_MAX_SIZE (else NULL). */
+nrm_framebuffer *nrm_framebuffer_create(int w, int h);
+void nrm_framebuffer_destroy(nrm_framebuffer *fb);
+int nrm_framebuffer_width(const nrm_framebuffer *fb);
+int nrm_framebuffer_height(const nrm_framebuffer *fb);
+/* Row-major, top row first: 3 floats a pixel (linear RGB; unit normals, zero
+ * where nothing was drawn) and 1 float (window depth, 1 = far). */
+const float *nrm_framebuffer_color(const nrm_framebuffer *fb);
+const float *nrm_framebuffer_normals(const nrm_framebuffer *fb);
+const float *nrm_framebuffer_depth(const nrm_framebuffer *fb);
+
+typedef struct nrm_raster_options {
+    nrm_method method;  /* the span method for the normals */
+    nrm_format format;  /* f32 or a fixed format the method runs in */
+    int perspective;    /* 1: perspective-correct (GL smooth); 0: screen-linear */
+    int threads;        /* >= 1 */
+} nrm_raster_options;
+
+typedef struct nrm_render_stats {
+    size_t triangles_drawn; /* after clipping, with at least one row of pixels */
+    size_t pixels_shaded;   /* pixels that passed the depth test */
+} nrm_render_stats;
+
+/* Draw s into fb.  NRM_E_ARG for a scene without a camera, bad options or a
+ * method the format lacks; NRM_E_NOMEM. */
+nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, nrm_render_stats *stats);
+
+/* The projection nrm_render() uses for a w x h target (glref uses it too). */
+void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16]);
+
+#endif

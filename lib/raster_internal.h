@@ -1,0 +1,54 @@
+/* raster_internal.h - internal: what the rasterizer's stages share. */
+#ifndef NRM_RASTER_INTERNAL_H
+#define NRM_RASTER_INTERNAL_H
+
+#include <stdint.h>
+#include "nrm/raster.h"
+
+struct nrm_framebuffer {
+    int w, h;
+    float *color, *normals, *depth;
+};
+
+/* A vertex after clipping and the viewport transform. */
+typedef struct nrm_rvert_ {
+    int64_t x, y;   /* window position in 1/256 pixel, y down */
+    double z;       /* window depth in [0, 1] */
+    double inv_w;   /* 1 / clip w */
+    nrm_vec3 n;     /* world normal (unit at the mesh's vertices) */
+    nrm_vec3 p;     /* world position */
+} nrm_rvert_;
+
+typedef struct nrm_rtri_ {
+    nrm_rvert_ v[3]; /* sorted top to bottom */
+    int left_short;  /* the two short edges are on the left */
+    const nrm_material *mat;
+} nrm_rtri_;
+
+/* ceil(n / d) for d > 0, any sign of n. */
+static inline int64_t nrm_ceil_div_(int64_t n, int64_t d) { return n >= 0 ? (n + d - 1) / d : -((-n) / d); }
+
+/* The pixel rows a triangle covers (centres at 256 r + 128 in [top, bottom)). */
+static inline int64_t nrm_tri_first_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[0].y - 128, 256); }
+static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[2].y - 128, 256) - 1; }
+
+/* Transform, clip and snap every triangle of s: *out (malloc'd) and *n. */
+nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, size_t *n);
+
+/* What one thread needs to draw rows [row0, row1). */
+typedef struct nrm_band_ {
+    const nrm_scene *scene;
+    const nrm_raster_options *opt;
+    nrm_framebuffer *fb;
+    const nrm_rtri_ *tris;
+    size_t ntris;
+    int row0, row1;
+    nrm_vec3 eye;
+    size_t shaded;
+    nrm_status status;
+} nrm_band_;
+
+/* Draw every triangle's rows inside the band, in order (thrd_start_t). */
+int nrm_raster_band_(void *band);
+
+#endif
