@@ -103,6 +103,7 @@ data: build/rel/tools/make_scenes
 	$< data
 
 demo: all
+	./shellrender render -o render.png
 	./shellrender table
 
 bench: all

@@ -154,7 +154,15 @@ nrm_scene *shape_scene(const char *name)
         int ok = nrm_scene_add_material(s, &mat) == NRM_OK &&
                  nrm_scene_add_mesh(s, b.p, b.n, b.nv, b.ix, b.nt, id, 0) == NRM_OK &&
                  (!crease || nrm_mesh_smooth_normals(&s->meshes[0], NRM_WEIGHT_ANGLE, 30 * M_PI / 180) == NRM_OK) &&
-                 nrm_scene_frame_camera(s) == NRM_OK && nrm_scene_add_default_light(s) == NRM_OK;
+                 nrm_scene_frame_camera(s) == NRM_OK;
+        if (ok && strcmp(name, "big-triangles") == 0) {
+            /* face-on and close: the quad fills the height, spans run for thousands of pixels at 4K */
+            ok = nrm_mat4_look_at(s->camera.view, nrm_v3(0, 0, 1.0f), nrm_v3(0, 0, 0), nrm_v3(0, 1, 0));
+            s->camera.yfov = (float)(M_PI / 2);
+            s->camera.znear = 0.1f;
+            s->camera.zfar = 10.0f;
+        }
+        ok = ok && nrm_scene_add_default_light(s) == NRM_OK;
         if (!ok) {
             nrm_scene_destroy(s);
             s = NULL;

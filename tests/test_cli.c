@@ -1,8 +1,10 @@
 /* test_cli.c - shellrender's methods, normalize and span commands, run as a
  * user would run them ($SHELLRENDER, default ./shellrender): formats, exit
  * codes, and one-line errors that name the input. */
+#include <png.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "nrm/methods.h"
 #include "testing.h"
 
@@ -145,6 +147,40 @@ static void test_scene_command(void **state)
     assert_int_equal(run("scene 'bad name!'"), 64);
 }
 
+/* render: PNG and EXR that standard readers open, a summary line, and no
+ * file at all when anything fails. */
+static void test_render_command(void **state)
+{
+    (void)state;
+    remove("build/cli.png");
+    assert_int_equal(run("render -o build/cli.png --size 160x120 --threads 2"), 0);
+    assert_non_null(strstr(out, "160x120, "));
+    assert_non_null(strstr(out, " pixels shaded, "));
+    png_image im;
+    memset(&im, 0, sizeof im);
+    im.version = PNG_IMAGE_VERSION;
+    assert_true(png_image_begin_read_from_file(&im, "build/cli.png"));
+    assert_true(im.width == 160 && im.height == 120);
+    im.format = PNG_FORMAT_RGB;
+    unsigned char *px = malloc(PNG_IMAGE_SIZE(im));
+    assert_true(png_image_finish_read(&im, NULL, px, 0, NULL));
+    assert_true(px[0] == 0 && px[3 * (60 * 160 + 80)] > 50); /* black corner, lit centre */
+    free(px);
+    assert_int_equal(run("render torus -o build/cli.exr --size 64x48 --normals-out build/cli-n.exr --method angular-stable --format q2.13"), 0);
+    assert_int_equal(system("exrheader build/cli.exr >/dev/null && exrheader build/cli-n.exr >/dev/null"), 0);
+    const char *bad[] = {"render --size 100000x10 -o build/bad.png", "render --size 0x10 -o build/bad.png",
+                         "render -o build/bad.jpg", "render --method rsqrt --format q2.13 -o build/bad.png",
+                         "render --threads 0 -o build/bad.png", "render no-such-scene -o build/bad.png"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        int rc = run(bad[i]);
+        if ((rc != 64 && rc != 66) || count_lines(err) != 1 || access("build/bad.png", F_OK) == 0)
+            fail_msg("'%s': exit %d, stderr '%s'", bad[i], rc, err);
+    }
+    assert_int_equal(run("render -o build/no-such-dir/x.png --size 8x8"), 73);
+    assert_non_null(strstr(err, "build/no-such-dir/x.png"));
+    assert_int_equal(system("ls build/no-such-dir 2>/dev/null | grep -q ."), 256);
+}
+
 static void test_table_runs(void **state)
 {
     (void)state;
@@ -166,6 +202,7 @@ int main(void)
         cmocka_unit_test(test_fixed_formats),
         cmocka_unit_test(test_surface_example),
         cmocka_unit_test(test_scene_command),
+        cmocka_unit_test(test_render_command),
         cmocka_unit_test(test_table_runs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

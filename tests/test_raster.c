@@ -1,0 +1,298 @@
+/* test_raster.c - the rasterizer against independent computation: coverage
+ * by a point-in-polygon count in double, shading in closed form, the depth
+ * test, near-plane clipping, thread-count invariance, and every method on
+ * every scene without a NaN. */
+#include <dirent.h>
+#include <stdlib.h>
+#include <string.h>
+#include "../cli/gltf_io.h"
+#include "nrm/mat4.h"
+#include "nrm/methods.h"
+#include "nrm/raster.h"
+#include "testing.h"
+
+/* A scene of one mesh seen by a camera at the origin looking down -z (90 deg). */
+static nrm_scene *scene_of(const float *pos, const float *nrm, size_t nv, const uint32_t *ix, size_t nt,
+                           nrm_material mat, nrm_vec3 light_dir)
+{
+    nrm_scene *s = nrm_scene_create();
+    float id[16];
+    nrm_mat4_identity(id);
+    nrm_scene_add_material(s, &mat);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, nv, ix, nt, id, 0), NRM_OK);
+    nrm_light l = {NRM_LIGHT_DIRECTIONAL, {1, 1, 1}, nrm_v3(0, 0, 0), light_dir};
+    nrm_scene_add_light(s, &l);
+    nrm_mat4_identity(s->camera.view);
+    s->camera.yfov = (float)(M_PI / 2);
+    s->camera.znear = 0.1f;
+    s->camera.zfar = 10.0f;
+    s->has_camera = 1;
+    return s;
+}
+
+static const nrm_raster_options classical = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, 1};
+
+/* The oracle: pixel centres strictly inside the eye-space polygon (z < 0)
+ * projected with the same camera, by the sign of every edge, in double. */
+static int inside(double (*q)[2], int n, double x, double y)
+{
+    int pos = 0, neg = 0;
+    for (int i = 0; i < n; i++) {
+        const double *a = q[i], *b = q[(i + 1) % n];
+        double e = (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]);
+        pos |= e > 0;
+        neg |= e < 0;
+    }
+    return !(pos && neg);
+}
+
+static void project(const float *p, int W, int H, double out[2])
+{
+    double xn = p[0] / (-p[2]) / ((double)W / H), yn = p[1] / (-p[2]);
+    out[0] = (xn + 1) * 0.5 * W;
+    out[1] = (1 - yn) * 0.5 * H;
+}
+
+static void test_triangle_coverage(void **state)
+{
+    (void)state;
+    const int W = 64, H = 48;
+    const float pos[] = {-0.93f, 0.71f, -1.3f, 0.87f, 0.33f, -1.1f, -0.21f, -0.77f, -0.9f};
+    const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const uint32_t ix[] = {0, 1, 2};
+    nrm_scene *s = scene_of(pos, nrm, 3, ix, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+    nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+    nrm_render_stats st;
+    assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
+    double q[3][2];
+    for (int i = 0; i < 3; i++) project(pos + 3 * i, W, H, q[i]);
+    size_t expected = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            int want = inside(q, 3, x + 0.5, y + 0.5), got = nrm_framebuffer_depth(fb)[y * W + x] < 1.0f;
+            if (want != got)
+                fail_msg("pixel (%d, %d): covered %d, expected %d", x, y, got, want);
+            expected += (size_t)want;
+        }
+    assert_int_equal(st.pixels_shaded, expected);
+    assert_int_equal(st.triangles_drawn, 1);
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+}
+
+/* Exact ties: the top-left rule.  Two triangles sharing the diagonal of a
+ * square cover every pixel of it exactly once. */
+static void test_top_left_rule_shared_edge(void **state)
+{
+    (void)state;
+    const int W = 8, H = 8; /* at z = -1 with 90 deg, window = 4x + 4, 4 - 4y */
+    const float pos[] = {-1, 1, -1, 1, 1, -1, 1, -1, -1, -1, -1, -1};
+    const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const uint32_t one[] = {0, 1, 3}, both[] = {0, 1, 3, 1, 2, 3};
+    nrm_scene *s = scene_of(pos, nrm, 4, one, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+    nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+    nrm_render_stats st;
+    assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
+    /* centres with x + y + 1 < 8 are strictly inside; on the diagonal (a right edge) they are out */
+    assert_int_equal(st.pixels_shaded, 28);
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+    s = scene_of(pos, nrm, 4, both, 2, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+    fb = nrm_framebuffer_create(W, H);
+    assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
+    assert_int_equal(st.pixels_shaded, 64); /* no gap, no pixel twice */
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+}
+
+/* A full-screen quad at z = -1 whose normals tilt from -a to +a across x:
+ * at every pixel, nlerp's normal and Blinn-Phong have a closed form. */
+static void test_full_screen_shading_closed_form(void **state)
+{
+    (void)state;
+    const int W = 40, H = 30;
+    const double a = 0.6, aspect = (double)W / H;
+    float ax = (float)aspect * 1.2f;
+    const float pos[] = {-ax, -1.2f, -1, ax, -1.2f, -1, ax, 1.2f, -1, -ax, 1.2f, -1};
+    const float sa = (float)sin(a), ca = (float)cos(a);
+    const float nrm[] = {-sa, 0, ca, sa, 0, ca, sa, 0, ca, -sa, 0, ca};
+    const uint32_t ix[] = {0, 1, 2, 0, 2, 3};
+    nrm_material mat = {{0.05f, 0.04f, 0.03f}, {0.6f, 0.5f, 0.4f}, {0.3f, 0.3f, 0.3f}, 20};
+    nrm_vec3 ld = nrm_normalize_robust(nrm_v3(0.3f, -0.2f, -1.0f));
+    nrm_scene *s = scene_of(pos, nrm, 4, ix, 2, mat, ld);
+    nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+    assert_int_equal(nrm_render(s, &classical, fb, NULL), NRM_OK);
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            double xn = (2.0 * (x + 0.5) / W - 1), yn = 1 - 2.0 * (y + 0.5) / H;
+            double px = xn * aspect, py = yn, pz = -1;             /* the eye-space point (z = -1) */
+            double u = (px + 1.2 * aspect) / (2.4 * aspect);       /* its place between the quad's sides */
+            double nx = -sin(a) + 2 * u * sin(a), nz = cos(a), nl = sqrt(nx * nx + nz * nz);
+            nx /= nl; nz /= nl;
+            double L[3] = {-ld.x, -ld.y, -ld.z}, vl = sqrt(px * px + py * py + 1), V[3] = {-px / vl, -py / vl, -pz / vl};
+            double Hh[3] = {L[0] + V[0], L[1] + V[1], L[2] + V[2]}, hl = sqrt(Hh[0] * Hh[0] + Hh[1] * Hh[1] + Hh[2] * Hh[2]);
+            double nd = nx * L[0] + nz * L[2], nh = (nx * Hh[0] + nz * Hh[2]) / hl;
+            for (int k = 0; k < 3; k++) {
+                double want = mat.ambient[k] + (nd > 0 ? mat.diffuse[k] * nd + mat.specular[k] * pow(fmax(nh, 0), 20) : 0);
+                double got = nrm_framebuffer_color(fb)[3 * (y * W + x) + k];
+                if (!(fabs(got - want) <= 2e-5))
+                    fail_msg("pixel (%d, %d) channel %d: %.7f, closed form %.7f", x, y, k, got, want);
+            }
+        }
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+}
+
+/* Two overlapping squares: the nearer wins whatever the drawing order. */
+static void test_depth(void **state)
+{
+    (void)state;
+    const float pos[] = {-1, -1, -2, 1, -1, -2, 1, 1, -2, -1, 1, -2, -0.5f, -0.5f, -1.5f, 1.5f, -0.5f, -1.5f, 1.5f, 1.5f, -1.5f, -0.5f, 1.5f, -1.5f};
+    float nrm[24];
+    for (int i = 0; i < 8; i++) { nrm[3 * i] = 0; nrm[3 * i + 1] = 0; nrm[3 * i + 2] = 1; }
+    const uint32_t far_first[] = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7}, near_first[] = {4, 5, 6, 4, 6, 7, 0, 1, 2, 0, 2, 3};
+    const uint32_t *orders[2] = {far_first, near_first};
+    for (int o = 0; o < 2; o++) {
+        nrm_scene *s = scene_of(pos, nrm, 8, orders[o], 4, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+        nrm_framebuffer *fb = nrm_framebuffer_create(32, 32);
+        assert_int_equal(nrm_render(s, &classical, fb, NULL), NRM_OK);
+        /* pixel (20, 12) is in both squares: its depth is the near square's */
+        float z = nrm_framebuffer_depth(fb)[12 * 32 + 20];
+        /* gluPerspective (n = 0.1, f = 10) at z = -1.5: z_clip = A z + B, w = 1.5 */
+        double A = (10.0 + 0.1) / (0.1 - 10.0), B = 2 * 10.0 * 0.1 / (0.1 - 10.0), zn = ((A * -1.5 + B) / 1.5 + 1) * 0.5;
+        assert_le(fabs(z - zn), 1e-5, "nearer depth wins");
+        nrm_framebuffer_destroy(fb);
+        nrm_scene_destroy(s);
+    }
+}
+
+/* A floor triangle reaching behind the camera: clipped at the near plane, its
+ * visible part is exactly the clipped polygon's coverage. */
+static void test_near_plane_clipping(void **state)
+{
+    (void)state;
+    const int W = 48, H = 36;
+    const float pos[] = {-3.1f, -1.0f, -6.3f, 2.7f, -1.0f, -5.9f, 0.13f, -1.0f, 2.2f};
+    const float nrm[] = {0, 1, 0, 0, 1, 0, 0, 1, 0};
+    const uint32_t ix[] = {0, 1, 2};
+    nrm_scene *s = scene_of(pos, nrm, 3, ix, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, -1, 0));
+    nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+    nrm_render_stats st;
+    assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
+    /* the oracle clips at z = -znear by hand: two edges cross it */
+    double q[4][2];
+    float c1[3], c2[3];
+    const float *A = pos, *B = pos + 3, *C = pos + 6;
+    double t1 = (-0.1 - A[2]) / (C[2] - A[2]), t2 = (-0.1 - B[2]) / (C[2] - B[2]);
+    for (int k = 0; k < 3; k++) { c1[k] = (float)(A[k] + t1 * (C[k] - A[k])); c2[k] = (float)(B[k] + t2 * (C[k] - B[k])); }
+    project(A, W, H, q[0]);
+    project(B, W, H, q[1]);
+    project(c2, W, H, q[2]);
+    project(c1, W, H, q[3]);
+    size_t want = 0, diff = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            int in = inside(q, 4, x + 0.5, y + 0.5);
+            want += (size_t)in;
+            diff += (size_t)(in != (nrm_framebuffer_depth(fb)[y * W + x] < 1.0f));
+        }
+    print_message("clipped floor: %zu pixels, %zu differ from the oracle\n", want, diff);
+    assert_true(want > 300); /* a quarter of the image, at least */
+    assert_int_equal(diff, 0);
+    assert_int_equal(st.pixels_shaded, want);
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+}
+
+static nrm_scene *load(const char *path)
+{
+    nrm_scene *s;
+    gltf_report r;
+    char err[256];
+    if (gltf_load(path, &s, &r, err, sizeof err) != NRM_OK)
+        fail_msg("%s: %s", path, err);
+    if (!s->has_camera) nrm_scene_frame_camera(s);
+    if (!s->light_count) nrm_scene_add_default_light(s);
+    return s;
+}
+
+static void test_thread_count_invariance(void **state)
+{
+    (void)state;
+    nrm_scene *s = load("data/torus.gltf");
+    nrm_framebuffer *fb[3];
+    const int threads[3] = {1, 2, 4};
+    for (int i = 0; i < 3; i++) {
+        nrm_raster_options o = {{NRM_SPAN_ANGULAR_STABLE, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, threads[i]};
+        fb[i] = nrm_framebuffer_create(203, 151);
+        assert_int_equal(nrm_render(s, &o, fb[i], NULL), NRM_OK);
+    }
+    for (int i = 1; i < 3; i++) {
+        assert_memory_equal(nrm_framebuffer_color(fb[0]), nrm_framebuffer_color(fb[i]), 3 * 203 * 151 * sizeof(float));
+        assert_memory_equal(nrm_framebuffer_normals(fb[0]), nrm_framebuffer_normals(fb[i]), 3 * 203 * 151 * sizeof(float));
+    }
+    for (int i = 0; i < 3; i++) nrm_framebuffer_destroy(fb[i]);
+    nrm_scene_destroy(s);
+}
+
+static void test_every_method_every_scene(void **state)
+{
+    (void)state;
+    DIR *d = opendir("data");
+    assert_non_null(d);
+    struct dirent *e;
+    int scenes = 0;
+    while ((e = readdir(d)) != NULL) {
+        size_t n = strlen(e->d_name);
+        if (!(n > 5 && strcmp(e->d_name + n - 5, ".gltf") == 0) && !(n > 4 && strcmp(e->d_name + n - 4, ".glb") == 0))
+            continue;
+        char path[300];
+        snprintf(path, sizeof path, "data/%s", e->d_name);
+        nrm_scene *s = load(path);
+        scenes++;
+        for (int f = 0; f < NRM_FORMAT_COUNT; f++)
+            for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+                nrm_raster_options o = {nrm_method_at(mi)->method, (nrm_format)f, 1, 2};
+                if (!nrm_format_supports(o.format, o.method))
+                    continue;
+                nrm_framebuffer *fb = nrm_framebuffer_create(96, 72);
+                nrm_render_stats st;
+                assert_int_equal(nrm_render(s, &o, fb, &st), NRM_OK);
+                const float *nb = nrm_framebuffer_normals(fb);
+                for (int i = 0; i < 3 * 96 * 72; i++)
+                    if (!isfinite(nb[i]))
+                        fail_msg("%s with %s in %s: a non-finite normal", path, nrm_method_at(mi)->name, nrm_format_name(o.format));
+                if (st.pixels_shaded == 0)
+                    fail_msg("%s: nothing drawn", path);
+                nrm_framebuffer_destroy(fb);
+            }
+        nrm_scene_destroy(s);
+    }
+    closedir(d);
+    assert_true(scenes >= 11);
+}
+
+static void test_sizes(void **state)
+{
+    (void)state;
+    assert_null(nrm_framebuffer_create(0, 10));
+    assert_null(nrm_framebuffer_create(NRM_RASTER_MAX_SIZE + 1, 10));
+    nrm_framebuffer *fb = nrm_framebuffer_create(NRM_RASTER_MAX_SIZE, 1);
+    assert_non_null(fb);
+    nrm_framebuffer_destroy(fb);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_triangle_coverage),
+        cmocka_unit_test(test_top_left_rule_shared_edge),
+        cmocka_unit_test(test_full_screen_shading_closed_form),
+        cmocka_unit_test(test_depth),
+        cmocka_unit_test(test_near_plane_clipping),
+        cmocka_unit_test(test_thread_count_invariance),
+        cmocka_unit_test(test_every_method_every_scene),
+        cmocka_unit_test(test_sizes),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
