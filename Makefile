@@ -20,21 +20,21 @@ CFLAGS ?= -O2 -g
 ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) -Ilib -I/usr/include/OpenEXR
 # The one C++ translation unit: the tinygltf loader behind cli/gltf_io.h.
 ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CFLAGS) -Ilib
-CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lm
+CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lOSMesa -lm
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev \
-                libopenexr-dev openexr
+                libopenexr-dev openexr libosmesa6-dev
 
 LIB_SRC := $(wildcard lib/*.c)
-CLI_SRC := $(wildcard cli/*.c) $(wildcard cli/*.cpp)
+CLI_SRC := $(wildcard cli/*.c) $(wildcard cli/*.cpp) $(wildcard glref/*.c)
 CLI_OBJ = $(patsubst %.cpp,%.o,$(CLI_SRC:%.c=%.o))
 # what tests and tools link from cli/: everything but main()
 CLI_PARTS = $(filter-out cli/main.o,$(CLI_OBJ))
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_NAMES := $(patsubst tests/%.c,%,$(TEST_SRC))
 TOOL_SRC := tools/minimax.c
-HEADERS := $(wildcard lib/nrm/*.h) $(wildcard lib/*.h) $(wildcard cli/*.h) $(wildcard tools/*.h)
+HEADERS := $(wildcard lib/nrm/*.h) $(wildcard lib/*.h) $(wildcard cli/*.h) $(wildcard tools/*.h) $(wildcard glref/*.h)
 
 # SIMD kernels are built for their instruction sets and only run after the
 # run-time CPU check (lib/simd_dispatch.c).
@@ -79,7 +79,8 @@ build/san/tests/%: build/san/tests/%.o build/san/tools/minimax.o $(CLI_PARTS:%=b
 
 check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%)
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
-	@SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender sh tests/run-tests.sh build/san $(TEST_NAMES)
+	@LSAN_OPTIONS=suppressions=tests/lsan.supp SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
+	    sh tests/run-tests.sh build/san $(TEST_NAMES)
 	@sh tests/test_install.sh
 	@sh tests/check_fixed_purity.sh
 	@./shellrender bench --spans 8 --rounds 1 >/dev/null && echo "bench smoke: 1 passed, 0 failed"

@@ -7,6 +7,7 @@
  *   64 usage: unknown subcommand or option, malformed or out-of-range argument
  *   65 bad input data: a malformed scene file, or input the library rejects
  *   66 an input file that cannot be opened
+ *   69 no OpenGL context could be made
  *   70 internal error (out of memory)
  *   73 an output file that cannot be written */
 #ifndef SHELLRENDER_CLI_H
@@ -15,6 +16,7 @@
 #include <stddef.h>
 #include "nrm/fixed.h"
 #include "nrm/methods.h"
+#include "nrm/reference.h"
 
 enum { EXIT_USAGE = 64, EXIT_DATA = 65, EXIT_INTERNAL = 70 };
 
@@ -49,6 +51,9 @@ int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h);
 struct nrm_framebuffer;
 int cli_write_color(const char *cmd, const char *path, const struct nrm_framebuffer *fb);
 
+/* --model nlerp|slerp|dyadic-slerp|parabola (cmd_ref.c). */
+int cli_parse_model(const char *cmd, const char *s, nrm_model *out);
+
 /* Report a getopt failure; optind_after is getopt's optind after it returned '?'. */
 int cli_bad_option(const char *cmd, char **argv, int optind_after);
 /* A copy of argv (free() it) in which positional arguments such as "-1,0,0"
@@ -64,5 +69,8 @@ int cmd_bench(int argc, char **argv);
 int cmd_scene(int argc, char **argv);
 int cmd_surface(int argc, char **argv);
 int cmd_render(int argc, char **argv);
+int cmd_ref(int argc, char **argv);
+int cmd_diff(int argc, char **argv);
+int cmd_compare(int argc, char **argv);
 
 #endif

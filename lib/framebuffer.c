@@ -39,3 +39,4 @@ int nrm_framebuffer_height(const nrm_framebuffer *fb) { return fb->h; }
 const float *nrm_framebuffer_color(const nrm_framebuffer *fb) { return fb->color; }
 const float *nrm_framebuffer_normals(const nrm_framebuffer *fb) { return fb->normals; }
 const float *nrm_framebuffer_depth(const nrm_framebuffer *fb) { return fb->depth; }
+float *nrm_framebuffer_color_mut_(nrm_framebuffer *fb) { return fb->color; }

@@ -17,15 +17,23 @@ static int64_t edge_first_pixel(const nrm_rvert_ *a, const nrm_rvert_ *b, int64_
 static nrm_status span_normals(const nrm_raster_options *o, nrm_vec3 ea, nrm_vec3 eb, size_t M, float *x, float *y,
                                float *z, int32_t *raw)
 {
+    /* N/w endpoints have lengths near 1/w: one common scale brings them near
+     * unit length for the near-unit normalizers without changing the lerp's
+     * directions.  (1/w stays far from the float range's ends.) */
+    float la = sqrtf(nrm_v3_dot(ea, ea)), lb = sqrtf(nrm_v3_dot(eb, eb));
+    if (la + lb > 0.0f) {
+        float k = 2.0f / (la + lb);
+        ea = nrm_v3_scale(ea, k);
+        eb = nrm_v3_scale(eb, k);
+    }
     if (o->format == NRM_FORMAT_F32) {
         nrm_status st = nrm_span(o->method, ea, eb, M, x, y, z);
         if (st == NRM_E_ARG) /* a zero endpoint (normals cancelling exactly): Phong's value */
             st = nrm_span((nrm_method){NRM_SPAN_NLERP, NRM_ROBUST}, ea, eb, M, x, y, z);
         return st;
     }
-    /* one scale for both endpoints keeps nlerp's ratio; the others normalize anyway */
-    float m = fmaxf(fmaxf(fmaxf(fabsf(ea.x), fabsf(ea.y)), fmaxf(fabsf(ea.z), fabsf(eb.x))), fmaxf(fabsf(eb.y), fabsf(eb.z)));
-    double one = (double)(1 << nrm_format_frac_bits(o->format)), k = m > 0 ? one / m : 0;
+    /* near unit already; the headroom of q2.13 holds the lerp */
+    double one = (double)(1 << nrm_format_frac_bits(o->format)), k = one;
     nrm_fx3 qa = {(int32_t)lrint(ea.x * k), (int32_t)lrint(ea.y * k), (int32_t)lrint(ea.z * k)};
     nrm_fx3 qb = {(int32_t)lrint(eb.x * k), (int32_t)lrint(eb.y * k), (int32_t)lrint(eb.z * k)};
     nrm_status st = nrm_fx_span(o->format, o->method, qa, qb, M, raw, raw + M, raw + 2 * M);

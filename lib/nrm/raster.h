@@ -46,6 +46,8 @@ int nrm_framebuffer_height(const nrm_framebuffer *fb);
 const float *nrm_framebuffer_color(const nrm_framebuffer *fb);
 const float *nrm_framebuffer_normals(const nrm_framebuffer *fb);
 const float *nrm_framebuffer_depth(const nrm_framebuffer *fb);
+/* The colour buffer for writing: for images made elsewhere (the GL reference). */
+float *nrm_framebuffer_color_mut_(nrm_framebuffer *fb);
 
 typedef struct nrm_raster_options {
     nrm_method method;  /* the span method for the normals */

@@ -1,0 +1,231 @@
+/* cmd_compare.c - `shellrender compare [SCENE] [--methods all|LIST] [--formats LIST]
+ * [--size WxH] [--repeat N] [--threads N] [--noperspective] [--json]`: every
+ * method rendered by the software rasterizer beside the OpenGL reference, in
+ * one run: median frame times and their ratios to software classical and to
+ * GL, and the error in 8-bit levels and in normal angle against GL's nlerp. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include "../glref/glref.h"
+#include "cli.h"
+#include "image_compare.h"
+#include "nrm/color.h"
+#include "nrm/raster.h"
+#include "scene_source.h"
+
+#define MAX_ROWS 64
+#define MAX_REPEAT 101
+
+static const char *const help =
+    "usage: shellrender compare [SCENE] [--methods all|NAME,...] [--formats f32,q2.13,q16.16] [--size WxH]\n"
+    "                           [--repeat N] [--threads N] [--noperspective] [--json]\n"
+    "Render SCENE with every method (default all, in f32) and with OpenGL; print one\n"
+    "row per method: median frame time of N frames after one warm-up (default 5),\n"
+    "ratios to software classical and to GL, and errors against GL's nlerp.\n";
+
+static double now_ms(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
+
+static int cmp_d(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
+static double median(double *v, size_t n) { qsort(v, n, sizeof *v, cmp_d); return v[n / 2]; }
+
+typedef struct row {
+    nrm_method m;
+    nrm_format f;
+    double ms, max_lv, mean_lv, psnr, pct_over1, max_deg;
+} row;
+
+static void cpu_model(char *out, size_t n)
+{
+    snprintf(out, n, "unknown CPU");
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    char line[256];
+    while (f && fgets(line, sizeof line, f))
+        if (strncmp(line, "model name", 10) == 0) {
+            char *p = strchr(line, ':');
+            if (p) { snprintf(out, n, "%s", p + 2); out[strcspn(out, "\n")] = '\0'; }
+            break;
+        }
+    if (f) fclose(f);
+}
+
+/* Errors of a software image against the reference, in 8-bit levels, and the
+ * normals' largest angle, over the pixels either covers. */
+static void errors(const float *c, const float *n, const float *rc, const float *rn, size_t px, row *r)
+{
+    double sum = 0, sum2 = 0, mx = 0, deg = 0;
+    size_t cov = 0, over = 0;
+    for (size_t i = 0; i < px; i++) {
+        int a = n[3 * i] != 0 || n[3 * i + 1] != 0 || n[3 * i + 2] != 0;
+        int b = rn[3 * i] != 0 || rn[3 * i + 1] != 0 || rn[3 * i + 2] != 0;
+        if (!a && !b)
+            continue;
+        cov++;
+        double pm = 0;
+        for (int k = 0; k < 3; k++) {
+            double d = abs((int)nrm_srgb8(c[3 * i + k]) - (int)nrm_srgb8(rc[3 * i + k]));
+            sum += d;
+            sum2 += d * d;
+            pm = pm > d ? pm : d;
+        }
+        mx = mx > pm ? mx : pm;
+        over += pm > 1;
+        if (a && b)
+            deg = fmax(deg, nrm_dangle((nrm_dvec3){n[3 * i], n[3 * i + 1], n[3 * i + 2]},
+                                       (nrm_dvec3){rn[3 * i], rn[3 * i + 1], rn[3 * i + 2]}) * 180 / M_PI);
+    }
+    double m = 3.0 * (double)(cov ? cov : 1);
+    r->max_lv = mx;
+    r->mean_lv = sum / m;
+    r->psnr = sum2 > 0 ? 20 * log10(255.0 / sqrt(sum2 / m)) : INFINITY;
+    r->pct_over1 = 100.0 * (double)over / (double)(cov ? cov : 1);
+    r->max_deg = deg;
+}
+
+int cmd_compare(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"methods", required_argument, 0, 'm'}, {"formats", required_argument, 0, 'f'}, {"size", required_argument, 0, 's'},
+        {"repeat", required_argument, 0, 'r'}, {"threads", required_argument, 0, 't'}, {"noperspective", no_argument, 0, 'p'},
+        {"json", no_argument, 0, 'j'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+    const char *methods = "all", *formats = "f32";
+    int w = 640, h = 480, persp = 1, json = 0, c, rc, threads = (int)sysconf(_SC_NPROCESSORS_ONLN);
+    size_t repeat = 5, t;
+    opterr = 0;
+    optind = 1;
+    while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        switch (c) {
+        case 'm': methods = optarg; break;
+        case 'f': formats = optarg; break;
+        case 's': if ((rc = cli_parse_image_size("compare", optarg, &w, &h))) return rc; break;
+        case 'r': if ((rc = cli_parse_size("compare", "--repeat", optarg, 1, MAX_REPEAT, &repeat))) return rc; break;
+        case 't': if ((rc = cli_parse_size("compare", "--threads", optarg, 1, 256, &t))) return rc; threads = (int)t; break;
+        case 'p': persp = 0; break;
+        case 'j': json = 1; break;
+        case 'h': fputs(help, stdout); return 0;
+        default: return cli_bad_option("compare", argv, optind);
+        }
+    }
+    if (argc - optind > 1)
+        return cli_fail(EXIT_USAGE, "compare", "takes at most one scene (try --help)");
+    /* the rows: methods x formats, classical f32 first (the ratio's baseline) */
+    row rows[MAX_ROWS];
+    size_t nr = 0;
+    rows[nr++] = (row){{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0, 0, 0, 0, 0, 0};
+    char fbuf[128], mbuf[1024];
+    snprintf(fbuf, sizeof fbuf, "%s", formats);
+    for (char *fs = strtok(fbuf, ","); fs; fs = strtok(NULL, ",")) {
+        nrm_format f;
+        if ((rc = cli_parse_format("compare", fs, &f)))
+            return rc;
+        for (size_t i = 0; i < nrm_method_count(); i++) {
+            nrm_method m = nrm_method_at(i)->method;
+            int wanted = strcmp(methods, "all") == 0;
+            snprintf(mbuf, sizeof mbuf, ",%s,", methods);
+            char key[64];
+            snprintf(key, sizeof key, ",%s,", nrm_method_at(i)->name);
+            wanted = wanted || strstr(mbuf, key) != NULL;
+            if (!wanted || !nrm_format_supports(f, m) || (f == NRM_FORMAT_F32 && i == 0) || nr == MAX_ROWS)
+                continue;
+            rows[nr++] = (row){m, f, 0, 0, 0, 0, 0, 0};
+        }
+    }
+    if (strcmp(methods, "all") != 0) { /* every name given must exist */
+        snprintf(mbuf, sizeof mbuf, "%s", methods);
+        for (char *ms = strtok(mbuf, ","); ms; ms = strtok(NULL, ",")) {
+            nrm_method m;
+            if ((rc = cli_parse_method("compare", ms, &m)))
+                return rc;
+        }
+    }
+    normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
+    nrm_scene *s;
+    if ((rc = scene_open("compare", optind < argc ? argv[optind] : NULL, &no, &s)))
+        return rc;
+    char err[300];
+    glref *g = glref_create(w, h, err, sizeof err);
+    if (!g) {
+        nrm_scene_destroy(s);
+        return cli_fail(69, "compare", "%s", err);
+    }
+    size_t px = (size_t)w * (size_t)h;
+    float *rcol = malloc(3 * px * sizeof(float)), *rnrm = malloc(3 * px * sizeof(float));
+    nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
+    double times[MAX_REPEAT], gl_ms = 0;
+    nrm_status st = rcol && rnrm && fb ? glref_load(g, s) : NRM_E_NOMEM;
+    for (size_t k = 0; k <= repeat && st == NRM_OK; k++) /* frame 0 warms up */
+        st = glref_draw(g, NRM_MODEL_NLERP, persp, k ? &times[k - 1] : &gl_ms);
+    if (st == NRM_OK) {
+        gl_ms = median(times, repeat);
+        glref_read(g, rcol, rnrm);
+    }
+    for (size_t r = 0; r < nr && st == NRM_OK; r++) {
+        nrm_raster_options o = {rows[r].m, rows[r].f, persp, threads};
+        for (size_t k = 0; k <= repeat && st == NRM_OK; k++) {
+            nrm_framebuffer_destroy(fb);
+            fb = nrm_framebuffer_create(w, h); /* cleared, like GL's frame */
+            double t0 = now_ms();
+            st = fb ? nrm_render(s, &o, fb, NULL) : NRM_E_NOMEM;
+            if (k) times[k - 1] = now_ms() - t0;
+        }
+        if (st != NRM_OK)
+            break;
+        rows[r].ms = median(times, repeat);
+        errors(nrm_framebuffer_color(fb), nrm_framebuffer_normals(fb), rcol, rnrm, px, &rows[r]);
+        if (isatty(2))
+            fprintf(stderr, "\rcompare: %zu/%zu", r + 1, nr);
+    }
+    if (isatty(2))
+        fputc('\n', stderr);
+    if (st != NRM_OK) {
+        rc = cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, "compare", "%s", nrm_strerror(st));
+    } else {
+        char cpu[128];
+        cpu_model(cpu, sizeof cpu);
+        const char *lp = getenv("LP_NUM_THREADS");
+        const glref_timing *gt = glref_timings(g);
+        if (json) {
+            printf("{\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"perspective\": %d, \"cpu\": \"%s\", \"threads\": %d, "
+                   "\"llvmpipe_threads\": \"%s\", \"gl\": \"%s\", \"gl_context_ms\": %.3f, \"gl_compile_ms\": %.3f, "
+                   "\"gl_upload_ms\": %.3f, \"gl_frame_ms\": %.4f, \"repeat\": %zu, \"rows\": [",
+                   optind < argc ? argv[optind] : "default", w, h, persp, cpu, threads, lp ? lp : "default", glref_describe(g),
+                   gt->context_ms, gt->compile_ms, gt->upload_ms, gl_ms, repeat);
+            for (size_t r = 0; r < nr; r++)
+                printf("%s{\"method\": \"%s\", \"format\": \"%s\", \"ms\": %.4f, \"ratio_classical\": %.4f, \"ratio_gl\": %.4f, "
+                       "\"reference\": \"nlerp\", \"max_levels\": %g, \"mean_levels\": %.5f, \"psnr\": %.3f, "
+                       "\"percent_over_1_level\": %.5f, \"max_normal_deg\": %.6g}",
+                       r ? ", " : "", nrm_method_name(rows[r].m), nrm_format_name(rows[r].f), rows[r].ms, rows[r].ms / rows[0].ms,
+                       rows[r].ms / gl_ms, rows[r].max_lv, rows[r].mean_lv, isfinite(rows[r].psnr) ? rows[r].psnr : 999.0,
+                       rows[r].pct_over1, rows[r].max_deg);
+            printf("]}\n");
+        } else {
+            printf("scene %s, %dx%d, %s; %s; software threads %d; llvmpipe threads %s\n",
+                   optind < argc ? argv[optind] : "default (sphere-fine)", w, h, persp ? "perspective" : "noperspective", cpu,
+                   threads, lp ? lp : "default (one per core)");
+            printf("GL: %s; context %.1f ms, shaders %.1f ms, upload %.1f ms, frame %.3f ms (median of %zu after a warm-up)\n",
+                   glref_describe(g), gt->context_ms, gt->compile_ms, gt->upload_ms, gl_ms, repeat);
+            printf("errors against GL's nlerp: 8-bit levels over pixels either covers, normal angle where both do\n");
+            printf("%-19s %-7s %9s %8s %7s %6s %8s %7s %8s %11s\n", "method", "format", "ms", "/classic", "/GL", "max lv",
+                   "mean lv", "PSNR", ">1 lv %", "max angle");
+            for (size_t r = 0; r < nr; r++)
+                printf("%-19s %-7s %9.3f %8.2f %7.3f %6g %8.4f %7.1f %8.4f %10.4g°\n", nrm_method_name(rows[r].m),
+                       nrm_format_name(rows[r].f), rows[r].ms, rows[r].ms / rows[0].ms, rows[r].ms / gl_ms, rows[r].max_lv,
+                       rows[r].mean_lv, rows[r].psnr, rows[r].pct_over1, rows[r].max_deg);
+        }
+        rc = 0;
+    }
+    nrm_framebuffer_destroy(fb);
+    free(rcol);
+    free(rnrm);
+    glref_destroy(g);
+    nrm_scene_destroy(s);
+    return rc;
+}

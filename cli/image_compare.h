@@ -1,0 +1,28 @@
+/* image_compare.h - the figures `diff` and `compare` report, after
+ * OpenImageIO's idiff: over every channel of every pixel, mean and RMS
+ * absolute error, peak SNR (20 log10(1 / RMS)), the largest error and
+ * where, and how many pixels have any channel over the warn and fail
+ * thresholds (compared with a relative slack of 1e-5, so that 8-bit levels
+ * read as v/255 floats count as the whole levels they are). */
+#ifndef SHELLRENDER_IMAGE_COMPARE_H
+#define SHELLRENDER_IMAGE_COMPARE_H
+
+#include <stddef.h>
+
+typedef struct image_diff_stats {
+    double mean, rms, psnr, max;
+    int max_x, max_y, max_c;
+    float max_a[3], max_b[3];
+    size_t pixels, over_warn, over_fail;
+} image_diff_stats;
+
+/* a and b: w x h, 3 floats a pixel.  mask (NULL: every pixel) limits the
+ * pixels counted; heat (NULL: none) receives each pixel's largest channel error. */
+void image_diff(const float *a, const float *b, int w, int h, const unsigned char *mask, double warn, double fail,
+                image_diff_stats *out, float *heat);
+
+/* The heatmap of heat (errors in [0, 1] units): black at 0, then blue, red,
+ * yellow and white at `full` (8-bit RGB, 3 bytes a pixel). */
+void image_heatmap(const float *heat, size_t n, double full, unsigned char *rgb);
+
+#endif

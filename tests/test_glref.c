@@ -1,0 +1,99 @@
+/* test_glref.c - the OpenGL reference (OSMesa, software: no GPU needed)
+ * against the software rasterizer and against closed forms. */
+#include <stdlib.h>
+#include <string.h>
+#include "../cli/gltf_io.h"
+#include "../glref/glref.h"
+#include "nrm/color.h"
+#include "nrm/raster.h"
+#include "testing.h"
+
+static nrm_scene *load(const char *path)
+{
+    nrm_scene *s;
+    gltf_report r;
+    char err[256];
+    if (gltf_load(path, &s, &r, err, sizeof err) != NRM_OK)
+        fail_msg("%s: %s", path, err);
+    if (!s->has_camera) nrm_scene_frame_camera(s);
+    if (!s->light_count) nrm_scene_add_default_light(s);
+    return s;
+}
+
+/* Every scene in data/: software classical within one 8-bit level of GL's
+ * nlerp on at least 99.9% of the pixels either covers. */
+static void test_classical_matches_gl_on_every_scene(void **state)
+{
+    (void)state;
+    const char *scenes[] = {"sphere-coarse", "sphere-fine", "torus", "paper-surface", "cube-hard", "big-triangles",
+                            "near-parallel", "near-antiparallel", "Box", "BoxVertexColors", "RiggedSimple"};
+    const int W = 320, H = 240;
+    char err[300];
+    glref *g = glref_create(W, H, err, sizeof err);
+    if (!g) fail_msg("no GL: %s", err);
+    float *rc = malloc(3 * W * H * sizeof(float)), *rn = malloc(3 * W * H * sizeof(float));
+    for (size_t k = 0; k < sizeof scenes / sizeof scenes[0]; k++) {
+        char path[128];
+        snprintf(path, sizeof path, "data/%s.%s", scenes[k], strcmp(scenes[k], "Box") == 0 ? "glb" : "gltf");
+        nrm_scene *s = load(path);
+        for (int persp = 0; persp < 2; persp++) {
+            assert_int_equal(glref_load(g, s), NRM_OK);
+            assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, persp, NULL), NRM_OK);
+            glref_read(g, rc, rn);
+            nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+            nrm_raster_options o = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, persp, 2};
+            assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+            const float *c = nrm_framebuffer_color(fb), *n = nrm_framebuffer_normals(fb);
+            size_t covered = 0, off = 0;
+            int worst = 0;
+            for (int i = 0; i < W * H; i++) {
+                int a = n[3 * i] || n[3 * i + 1] || n[3 * i + 2], b = rn[3 * i] || rn[3 * i + 1] || rn[3 * i + 2];
+                if (!a && !b) continue;
+                covered++;
+                int d = 0;
+                for (int ch = 0; ch < 3; ch++) {
+                    int e = abs((int)nrm_srgb8(c[3 * i + ch]) - (int)nrm_srgb8(rc[3 * i + ch]));
+                    d = e > d ? e : d;
+                }
+                off += d > 1;
+                worst = d > worst ? d : worst;
+            }
+            print_message("%-18s %s: %zu covered, %zu more than 1 level off (worst %d)\n", scenes[k],
+                          persp ? "smooth" : "noperspective", covered, off, worst);
+            assert_true(covered > 0 && off * 1000 <= covered);
+            nrm_framebuffer_destroy(fb);
+        }
+        nrm_scene_destroy(s);
+    }
+    free(rc);
+    free(rn);
+    glref_destroy(g);
+}
+
+static void test_models_and_errors(void **state)
+{
+    (void)state;
+    char err[300];
+    assert_null(glref_create(0, 10, err, sizeof err));
+    glref *g = glref_create(16, 16, err, sizeof err);
+    assert_non_null(g);
+    assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, 1, NULL), NRM_E_ARG); /* nothing loaded */
+    nrm_scene *s = load("data/cube-hard.gltf");
+    assert_int_equal(glref_load(g, s), NRM_OK);
+    assert_int_equal(glref_draw(g, NRM_MODEL_SLERP, 1, NULL), NRM_E_UNSUPPORTED);
+    double ms = -1;
+    assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, 1, &ms), NRM_OK);
+    assert_true(ms >= 0 && glref_timings(g)->compile_ms > 0);
+    assert_non_null(strstr(glref_describe(g), "OSMesa"));
+    nrm_scene_destroy(s);
+    glref_destroy(g);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_classical_matches_gl_on_every_scene),
+        cmocka_unit_test(test_models_and_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
