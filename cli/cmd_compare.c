@@ -37,10 +37,13 @@ static double now_ms(void)
 static int cmp_d(const void *a, const void *b) { double x = *(const double *)a, y = *(const double *)b; return (x > y) - (x < y); }
 static double median(double *v, size_t n) { qsort(v, n, sizeof *v, cmp_d); return v[n / 2]; }
 
+typedef struct errs { double max_lv, mean_lv, psnr, pct_over1, max_deg; } errs;
+
 typedef struct row {
     nrm_method m;
     nrm_format f;
-    double ms, max_lv, mean_lv, psnr, pct_over1, max_deg;
+    double ms;
+    errs own, nlerp; /* against GL's exact evaluation of the method's own model, and of nlerp */
 } row;
 
 static void cpu_model(char *out, size_t n)
@@ -59,7 +62,7 @@ static void cpu_model(char *out, size_t n)
 
 /* Errors of a software image against the reference, in 8-bit levels, and the
  * normals' largest angle, over the pixels either covers. */
-static void errors(const float *c, const float *n, const float *rc, const float *rn, size_t px, row *r)
+static void errors(const float *c, const float *n, const float *rc, const float *rn, size_t px, errs *r)
 {
     double sum = 0, sum2 = 0, mx = 0, deg = 0;
     size_t cov = 0, over = 0;
@@ -119,7 +122,7 @@ int cmd_compare(int argc, char **argv)
     /* the rows: methods x formats, classical f32 first (the ratio's baseline) */
     row rows[MAX_ROWS];
     size_t nr = 0;
-    rows[nr++] = (row){{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0, 0, 0, 0, 0, 0};
+    rows[nr++] = (row){{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};
     char fbuf[128], mbuf[1024];
     snprintf(fbuf, sizeof fbuf, "%s", formats);
     for (char *fs = strtok(fbuf, ","); fs; fs = strtok(NULL, ",")) {
@@ -135,7 +138,7 @@ int cmd_compare(int argc, char **argv)
             wanted = wanted || strstr(mbuf, key) != NULL;
             if (!wanted || !nrm_format_supports(f, m) || (f == NRM_FORMAT_F32 && i == 0) || nr == MAX_ROWS)
                 continue;
-            rows[nr++] = (row){m, f, 0, 0, 0, 0, 0, 0};
+            rows[nr++] = (row){m, f, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};
         }
     }
     if (strcmp(methods, "all") != 0) { /* every name given must exist */
@@ -157,15 +160,25 @@ int cmd_compare(int argc, char **argv)
         return cli_fail(69, "compare", "%s", err);
     }
     size_t px = (size_t)w * (size_t)h;
-    float *rcol = malloc(3 * px * sizeof(float)), *rnrm = malloc(3 * px * sizeof(float));
+    float *rcol[NRM_MODEL_COUNT] = {0}, *rnrm[NRM_MODEL_COUNT] = {0};
     nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
     double times[MAX_REPEAT], gl_ms = 0;
-    nrm_status st = rcol && rnrm && fb ? glref_load(g, s) : NRM_E_NOMEM;
-    for (size_t k = 0; k <= repeat && st == NRM_OK; k++) /* frame 0 warms up */
-        st = glref_draw(g, NRM_MODEL_NLERP, persp, k ? &times[k - 1] : &gl_ms);
-    if (st == NRM_OK) {
-        gl_ms = median(times, repeat);
-        glref_read(g, rcol, rnrm);
+    nrm_status st = fb ? glref_load(g, s) : NRM_E_NOMEM;
+    /* the references: every model a row needs, nlerp timed (frame 0 warms up) */
+    for (size_t r = 0; r <= nr && st == NRM_OK; r++) {
+        nrm_model md = r == nr ? NRM_MODEL_NLERP : nrm_method_model(rows[r].m);
+        if (rcol[md])
+            continue;
+        rcol[md] = malloc(3 * px * sizeof(float));
+        rnrm[md] = malloc(3 * px * sizeof(float));
+        if (!rcol[md] || !rnrm[md]) { st = NRM_E_NOMEM; break; }
+        size_t frames = md == NRM_MODEL_NLERP ? repeat + 1 : 1;
+        for (size_t k = 0; k < frames && st == NRM_OK; k++)
+            st = glref_draw(g, md, persp, k ? &times[k - 1] : &gl_ms);
+        if (st == NRM_OK && md == NRM_MODEL_NLERP)
+            gl_ms = median(times, repeat);
+        if (st == NRM_OK)
+            glref_read(g, rcol[md], rnrm[md]);
     }
     for (size_t r = 0; r < nr && st == NRM_OK; r++) {
         nrm_raster_options o = {rows[r].m, rows[r].f, persp, threads};
@@ -179,7 +192,10 @@ int cmd_compare(int argc, char **argv)
         if (st != NRM_OK)
             break;
         rows[r].ms = median(times, repeat);
-        errors(nrm_framebuffer_color(fb), nrm_framebuffer_normals(fb), rcol, rnrm, px, &rows[r]);
+        nrm_model md = nrm_method_model(rows[r].m);
+        const float *c = nrm_framebuffer_color(fb), *n = nrm_framebuffer_normals(fb);
+        errors(c, n, rcol[NRM_MODEL_NLERP], rnrm[NRM_MODEL_NLERP], px, &rows[r].nlerp);
+        errors(c, n, rcol[md], rnrm[md], px, &rows[r].own);
         if (isatty(2))
             fprintf(stderr, "\rcompare: %zu/%zu", r + 1, nr);
     }
@@ -198,13 +214,18 @@ int cmd_compare(int argc, char **argv)
                    "\"gl_upload_ms\": %.3f, \"gl_frame_ms\": %.4f, \"repeat\": %zu, \"rows\": [",
                    optind < argc ? argv[optind] : "default", w, h, persp, cpu, threads, lp ? lp : "default", glref_describe(g),
                    gt->context_ms, gt->compile_ms, gt->upload_ms, gl_ms, repeat);
-            for (size_t r = 0; r < nr; r++)
-                printf("%s{\"method\": \"%s\", \"format\": \"%s\", \"ms\": %.4f, \"ratio_classical\": %.4f, \"ratio_gl\": %.4f, "
-                       "\"reference\": \"nlerp\", \"max_levels\": %g, \"mean_levels\": %.5f, \"psnr\": %.3f, "
-                       "\"percent_over_1_level\": %.5f, \"max_normal_deg\": %.6g}",
-                       r ? ", " : "", nrm_method_name(rows[r].m), nrm_format_name(rows[r].f), rows[r].ms, rows[r].ms / rows[0].ms,
-                       rows[r].ms / gl_ms, rows[r].max_lv, rows[r].mean_lv, isfinite(rows[r].psnr) ? rows[r].psnr : 999.0,
-                       rows[r].pct_over1, rows[r].max_deg);
+            for (size_t r = 0; r < nr; r++) {
+                printf("%s{\"method\": \"%s\", \"format\": \"%s\", \"model\": \"%s\", \"ms\": %.4f, \"ratio_classical\": %.4f, "
+                       "\"ratio_gl\": %.4f", r ? ", " : "", nrm_method_name(rows[r].m), nrm_format_name(rows[r].f),
+                       nrm_model_name(nrm_method_model(rows[r].m)), rows[r].ms, rows[r].ms / rows[0].ms, rows[r].ms / gl_ms);
+                const errs *e[2] = {&rows[r].own, &rows[r].nlerp};
+                const char *nm[2] = {"own", "nlerp"};
+                for (int k = 0; k < 2; k++)
+                    printf(", \"%s\": {\"max_levels\": %g, \"mean_levels\": %.5f, \"psnr\": %.3f, \"percent_over_1_level\": %.5f, "
+                           "\"max_normal_deg\": %.6g}", nm[k], e[k]->max_lv, e[k]->mean_lv, isfinite(e[k]->psnr) ? e[k]->psnr : 999.0,
+                           e[k]->pct_over1, e[k]->max_deg);
+                printf("}");
+            }
             printf("]}\n");
         } else {
             printf("scene %s, %dx%d, %s; %s; software threads %d; llvmpipe threads %s\n",
@@ -212,19 +233,26 @@ int cmd_compare(int argc, char **argv)
                    threads, lp ? lp : "default (one per core)");
             printf("GL: %s; context %.1f ms, shaders %.1f ms, upload %.1f ms, frame %.3f ms (median of %zu after a warm-up)\n",
                    glref_describe(g), gt->context_ms, gt->compile_ms, gt->upload_ms, gl_ms, repeat);
-            printf("errors against GL's nlerp: 8-bit levels over pixels either covers, normal angle where both do\n");
-            printf("%-19s %-7s %9s %8s %7s %6s %8s %7s %8s %11s\n", "method", "format", "ms", "/classic", "/GL", "max lv",
-                   "mean lv", "PSNR", ">1 lv %", "max angle");
+            printf("errors in 8-bit levels over pixels either covers, normal angle where both do; against GL's exact\n"
+                   "evaluation of the method's own model, and of nlerp\n");
+            printf("%-19s %-7s %8s %6s %6s | %-13s %5s %6s %8s | %-6s %5s %6s %8s\n", "", "", "", "", "", "own model",
+                   "", "", "", "nlerp", "", "", "");
+            printf("%-19s %-7s %8s %6s %6s | %-13s %5s %6s %8s | %6s %5s %6s %8s\n", "method", "format", "ms", "/clas", "/GL",
+                   "model", "max", ">1lv%", "angle", "max", "PSNR", ">1lv%", "angle");
             for (size_t r = 0; r < nr; r++)
-                printf("%-19s %-7s %9.3f %8.2f %7.3f %6g %8.4f %7.1f %8.4f %10.4g°\n", nrm_method_name(rows[r].m),
-                       nrm_format_name(rows[r].f), rows[r].ms, rows[r].ms / rows[0].ms, rows[r].ms / gl_ms, rows[r].max_lv,
-                       rows[r].mean_lv, rows[r].psnr, rows[r].pct_over1, rows[r].max_deg);
+                printf("%-19s %-7s %8.3f %6.2f %6.3f | %-13s %5g %6.3f %7.3g° | %6g %5.1f %6.3f %7.3g°\n",
+                       nrm_method_name(rows[r].m), nrm_format_name(rows[r].f), rows[r].ms, rows[r].ms / rows[0].ms,
+                       rows[r].ms / gl_ms, nrm_model_name(nrm_method_model(rows[r].m)), rows[r].own.max_lv,
+                       rows[r].own.pct_over1, rows[r].own.max_deg, rows[r].nlerp.max_lv, rows[r].nlerp.psnr,
+                       rows[r].nlerp.pct_over1, rows[r].nlerp.max_deg);
         }
         rc = 0;
     }
     nrm_framebuffer_destroy(fb);
-    free(rcol);
-    free(rnrm);
+    for (int k = 0; k < NRM_MODEL_COUNT; k++) {
+        free(rcol[k]);
+        free(rnrm[k]);
+    }
     glref_destroy(g);
     nrm_scene_destroy(s);
     return rc;

@@ -13,9 +13,10 @@
 #include "scene_source.h"
 
 static const char *const help =
-    "usage: shellrender ref [SCENE] [-o FILE.png|FILE.exr] [--model nlerp] [--size WxH]\n"
+    "usage: shellrender ref [SCENE] [-o FILE.png|FILE.exr] [--model nlerp|slerp|dyadic-slerp|parabola] [--size WxH]\n"
     "                       [--normals-out FILE.exr] [--noperspective] [--normals MODE] [--weight W]\n"
-    "Draw SCENE with OpenGL (OSMesa), the normal normalized exactly per pixel.\n";
+    "Draw SCENE with OpenGL (OSMesa) under an interpolation model evaluated exactly\n"
+    "per pixel: nlerp (default: normalize() per pixel, Phong) or a span model.\n";
 
 int cli_parse_model(const char *cmd, const char *s, nrm_model *out)
 {
@@ -52,8 +53,6 @@ int cmd_ref(int argc, char **argv)
     }
     if (argc - optind > 1)
         return cli_fail(EXIT_USAGE, "ref", "takes at most one scene (try --help)");
-    if (model != NRM_MODEL_NLERP)
-        return cli_fail(EXIT_USAGE, "ref", "the %s model has no GL reference yet (only nlerp)", nrm_model_name(model));
     size_t len = strlen(out);
     if (len < 4 || (strcmp(out + len - 4, ".png") && strcmp(out + len - 4, ".exr")))
         return cli_fail(EXIT_USAGE, "ref", "bad -o '%s': the name must end in .png or .exr", out);

@@ -21,14 +21,15 @@ struct glref {
     gl_context *ctx;
     int w, h;
     GLuint fbo, tex[2], depth;
-    GLuint prog[2]; /* [perspective] */
+    GLuint prog[2];      /* nlerp, [perspective] */
+    GLuint span_prog[2]; /* the span models, [perspective]; 0 where GLSL 4.00 is missing */
     gl_mesh *meshes;
     size_t nmeshes;
     const nrm_scene *scene;
     float vp[16];
     nrm_vec3 eye;
     glref_timing t;
-    char description[300];
+    char description[512];
 };
 
 static double now_ms(void)
@@ -38,16 +39,20 @@ static double now_ms(void)
     return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
 }
 
-/* Compile src with INTERP replaced by interp. */
-static GLuint shader(GLenum type, const char *src, const char *interp, char *err, size_t errlen)
+/* Compile src followed by src2 (NULL: nothing) with INTERP replaced by interp. */
+static GLuint shader(GLenum type, const char *src, const char *src2, const char *interp, char *err, size_t errlen)
 {
-    size_t n = strlen(src) + 64;
+    size_t n = strlen(src) + (src2 ? strlen(src2) : 0) + 64;
     char *text = malloc(n * 2), *o = text;
-    const char *p = src;
-    while (*p) { /* replace each "INTERP" */
-        if (strncmp(p, "INTERP", 6) == 0) { o += sprintf(o, "%s", interp); p += 6; }
-        else *o++ = *p++;
+    if (!text) {
+        snprintf(err, errlen, "out of memory");
+        return 0;
     }
+    for (int part = 0; part < 2; part++)
+        for (const char *p = part ? src2 : src; p && *p;) { /* replace each "INTERP" */
+            if (strncmp(p, "INTERP", 6) == 0) { o += sprintf(o, "%s", interp); p += 6; }
+            else *o++ = *p++;
+        }
     *o = '\0';
     GLuint s = glCreateShader(type);
     const GLchar *srcs[1] = {text};
@@ -67,25 +72,30 @@ static GLuint shader(GLenum type, const char *src, const char *interp, char *err
     return s;
 }
 
-static GLuint program(const char *interp, char *err, size_t errlen)
+/* Link vertex (and geometry) and fragment sources with INTERP = interp. */
+static GLuint program(const char *vsrc, const char *gsrc, const char *fsrc, const char *fsrc2, const char *interp,
+                      char *err, size_t errlen)
 {
-    GLuint vs = shader(GL_VERTEX_SHADER, glref_vertex_src, interp, err, errlen);
-    GLuint fs = vs ? shader(GL_FRAGMENT_SHADER, glref_fragment_nlerp_src, interp, err, errlen) : 0;
-    if (!fs)
-        return 0;
-    GLuint p = glCreateProgram();
-    glAttachShader(p, vs);
-    glAttachShader(p, fs);
-    glLinkProgram(p);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        snprintf(err, errlen, "GLSL: the program does not link");
-        glDeleteProgram(p);
-        return 0;
+    GLuint sh[3] = {shader(GL_VERTEX_SHADER, vsrc, NULL, interp, err, errlen), 0, 0};
+    if (sh[0] && gsrc) sh[1] = shader(GL_GEOMETRY_SHADER, gsrc, NULL, interp, err, errlen);
+    if (sh[0] && (sh[1] || !gsrc)) sh[2] = shader(GL_FRAGMENT_SHADER, fsrc, fsrc2, interp, err, errlen);
+    GLuint p = 0;
+    if (sh[2]) {
+        p = glCreateProgram();
+        for (int i = 0; i < 3; i++) if (sh[i]) glAttachShader(p, sh[i]);
+        glLinkProgram(p);
+        GLint ok;
+        glGetProgramiv(p, GL_LINK_STATUS, &ok);
+        if (!ok) {
+            char log[400];
+            glGetProgramInfoLog(p, sizeof log, NULL, log);
+            for (char *c = log; *c; c++) if (*c == '\n') *c = ' ';
+            snprintf(err, errlen, "GLSL: the program does not link: %s", log);
+            glDeleteProgram(p);
+            p = 0;
+        }
     }
+    for (int i = 0; i < 3; i++) if (sh[i]) glDeleteShader(sh[i]);
     return p;
 }
 
@@ -129,8 +139,15 @@ glref *glref_create(int w, int h, char *err, size_t errlen)
         return NULL;
     }
     t0 = now_ms();
-    g->prog[0] = program("noperspective", err, errlen);
-    g->prog[1] = g->prog[0] ? program("smooth", err, errlen) : 0;
+    g->prog[0] = program(glref_vertex_src, NULL, glref_fragment_nlerp_src, NULL, "noperspective", err, errlen);
+    g->prog[1] = g->prog[0] ? program(glref_vertex_src, NULL, glref_fragment_nlerp_src, NULL, "smooth", err, errlen) : 0;
+    char e2[300] = "";
+    if (g->prog[1]) { /* optional: the span models need GLSL 4.00 */
+        g->span_prog[0] = program(glref_vertex_span_src, glref_geometry_span_src, glref_fragment_span_src, glref_fragment_span_main_src,
+                                  "noperspective", e2, sizeof e2);
+        g->span_prog[1] = program(glref_vertex_span_src, glref_geometry_span_src, glref_fragment_span_src, glref_fragment_span_main_src,
+                                  "smooth", e2, sizeof e2);
+    }
     glFinish();
     g->t.compile_ms = now_ms() - t0;
     if (!g->prog[1]) {
@@ -141,7 +158,8 @@ glref *glref_create(int w, int h, char *err, size_t errlen)
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
-    snprintf(g->description, sizeof g->description, "%s", gl_context_describe(g->ctx));
+    snprintf(g->description, sizeof g->description, "%s%s%.180s", gl_context_describe(g->ctx),
+             g->span_prog[1] ? "" : "; span models unavailable: ", g->span_prog[1] ? "" : e2);
     return g;
 }
 
@@ -162,8 +180,10 @@ void glref_destroy(glref *g)
     if (!g)
         return;
     unload(g);
-    if (g->prog[0]) glDeleteProgram(g->prog[0]);
-    if (g->prog[1]) glDeleteProgram(g->prog[1]);
+    for (int i = 0; i < 2; i++) {
+        if (g->prog[i]) glDeleteProgram(g->prog[i]);
+        if (g->span_prog[i]) glDeleteProgram(g->span_prog[i]);
+    }
     glDeleteTextures(2, g->tex);
     glDeleteRenderbuffers(1, &g->depth);
     glDeleteFramebuffers(1, &g->fbo);
@@ -236,9 +256,11 @@ nrm_status glref_draw(glref *g, nrm_model model, int perspective, double *ms)
 {
     if (!g->scene)
         return NRM_E_ARG;
-    if (model != NRM_MODEL_NLERP)
+    if ((unsigned)model >= NRM_MODEL_COUNT)
+        return NRM_E_ARG;
+    GLuint p = model == NRM_MODEL_NLERP ? g->prog[perspective ? 1 : 0] : g->span_prog[perspective ? 1 : 0];
+    if (!p)
         return NRM_E_UNSUPPORTED;
-    GLuint p = g->prog[perspective ? 1 : 0];
     double t0 = now_ms();
     glBindFramebuffer(GL_FRAMEBUFFER, g->fbo);
     glClearColor(0, 0, 0, 0);
@@ -246,6 +268,11 @@ nrm_status glref_draw(glref *g, nrm_model model, int perspective, double *ms)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glUseProgram(p);
     set_uniforms(p, g);
+    if (model != NRM_MODEL_NLERP) {
+        glUniform1i(glGetUniformLocation(p, "u_span_model"), (GLint)model);
+        glUniform1i(glGetUniformLocation(p, "u_persp"), perspective ? 1 : 0);
+        glUniform2f(glGetUniformLocation(p, "u_size"), (float)g->w, (float)g->h);
+    }
     for (size_t i = 0; i < g->nmeshes; i++) {
         const gl_mesh *gm = &g->meshes[i];
         const nrm_material *mt = &g->scene->materials[gm->m->material];

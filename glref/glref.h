@@ -29,9 +29,9 @@ const glref_timing *glref_timings(const glref *g);
 
 /* Upload the scene's geometry, lights and camera (it must have a camera). */
 nrm_status glref_load(glref *g, const nrm_scene *s);
-/* Draw one frame of the loaded scene under model (NRM_MODEL_NLERP only, for
- * now: NRM_E_UNSUPPORTED otherwise), perspective-correct or screen-linear
- * (GL's noperspective); *ms is the time to glFinish(). */
+/* Draw one frame of the loaded scene under model, perspective-correct or
+ * screen-linear (GL's noperspective); *ms is the time to glFinish().
+ * NRM_E_UNSUPPORTED for a span model on a GL without GLSL 4.00. */
 nrm_status glref_draw(glref *g, nrm_model model, int perspective, double *ms);
 /* The last frame: 3 floats a pixel each, top row first; either may be NULL. */
 void glref_read(glref *g, float *rgb, float *normals);

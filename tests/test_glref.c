@@ -70,6 +70,47 @@ static void test_classical_matches_gl_on_every_scene(void **state)
     glref_destroy(g);
 }
 
+/* The span models' exact GL evaluation against the software methods that
+ * approximate them closely: within one level on 99.9% of covered pixels. */
+static void test_span_models_match_their_methods(void **state)
+{
+    (void)state;
+    const struct { nrm_model md; nrm_span_kind k; } pairs[] = {
+        {NRM_MODEL_SLERP, NRM_SPAN_ANGULAR}, {NRM_MODEL_DYADIC, NRM_SPAN_DICHOTOMY}, {NRM_MODEL_PARABOLA, NRM_SPAN_QUADRATIC_HORNER}};
+    const char *scenes[] = {"data/torus.gltf", "data/sphere-fine.gltf", "data/big-triangles.gltf"};
+    const int W = 320, H = 240;
+    char err[300];
+    glref *g = glref_create(W, H, err, sizeof err);
+    assert_non_null(g);
+    float *rc = malloc(3 * W * H * sizeof(float)), *rn = malloc(3 * W * H * sizeof(float));
+    for (size_t sc = 0; sc < 3; sc++) {
+        nrm_scene *s = load(scenes[sc]);
+        assert_int_equal(glref_load(g, s), NRM_OK);
+        for (size_t p = 0; p < 3; p++) {
+            assert_int_equal(glref_draw(g, pairs[p].md, 1, NULL), NRM_OK);
+            glref_read(g, rc, rn);
+            nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+            nrm_raster_options o = {{pairs[p].k, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, 2};
+            assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+            const float *c = nrm_framebuffer_color(fb), *n = nrm_framebuffer_normals(fb);
+            size_t covered = 0, off = 0;
+            for (int i = 0; i < W * H; i++) {
+                if (!(n[3 * i] || n[3 * i + 1] || n[3 * i + 2] || rn[3 * i] || rn[3 * i + 1] || rn[3 * i + 2])) continue;
+                covered++;
+                for (int ch = 0; ch < 3; ch++)
+                    if (abs((int)nrm_srgb8(c[3 * i + ch]) - (int)nrm_srgb8(rc[3 * i + ch])) > 1) { off++; break; }
+            }
+            print_message("%s, %s: %zu of %zu pixels more than 1 level off\n", scenes[sc], nrm_model_name(pairs[p].md), off, covered);
+            assert_true(covered > 0 && off * 1000 <= covered);
+            nrm_framebuffer_destroy(fb);
+        }
+        nrm_scene_destroy(s);
+    }
+    free(rc);
+    free(rn);
+    glref_destroy(g);
+}
+
 static void test_models_and_errors(void **state)
 {
     (void)state;
@@ -80,7 +121,7 @@ static void test_models_and_errors(void **state)
     assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, 1, NULL), NRM_E_ARG); /* nothing loaded */
     nrm_scene *s = load("data/cube-hard.gltf");
     assert_int_equal(glref_load(g, s), NRM_OK);
-    assert_int_equal(glref_draw(g, NRM_MODEL_SLERP, 1, NULL), NRM_E_UNSUPPORTED);
+    assert_int_equal(glref_draw(g, (nrm_model)99, 1, NULL), NRM_E_ARG);
     double ms = -1;
     assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, 1, &ms), NRM_OK);
     assert_true(ms >= 0 && glref_timings(g)->compile_ms > 0);
@@ -93,6 +134,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_classical_matches_gl_on_every_scene),
+        cmocka_unit_test(test_span_models_match_their_methods),
         cmocka_unit_test(test_models_and_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
