@@ -193,6 +193,58 @@ static void test_broken_accessors(void **state)
     remove("build/case.bin");
 }
 
+/* Node trees: transforms compose parent to child, cameras and lights take
+ * their node's transform, and a cycle is an error, not a hang. */
+static void write_nodes(const char *nodes, const char *extra)
+{
+    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const uint16_t idx[3] = {0, 1, 2};
+    FILE *b = fopen("build/nodes.bin", "wb");
+    fwrite(pos, 4, 9, b);
+    fwrite(idx, 2, 3, b);
+    fclose(b);
+    FILE *g = fopen("build/nodes.gltf", "w");
+    fprintf(g, "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"uri\":\"nodes.bin\",\"byteLength\":42}],"
+               "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":6}],"
+               "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]},"
+               "{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}],"
+               "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
+               "\"nodes\":%s,\"scenes\":[{\"nodes\":[0]}]%s}",
+            nodes, extra);
+    fclose(g);
+}
+
+static void test_node_tree_camera_lights(void **state)
+{
+    (void)state;
+    write_nodes("[{\"children\":[1,2,3],\"translation\":[10,0,0]},{\"mesh\":0,\"scale\":[2,2,2]},"
+                "{\"camera\":0,\"translation\":[0,0,5]},"
+                "{\"rotation\":[-0.7071068,0,0,0.7071068],\"extensions\":{\"KHR_lights_punctual\":{\"light\":0}}}]",
+                ",\"cameras\":[{\"type\":\"perspective\",\"perspective\":{\"yfov\":0.8,\"znear\":0.5,\"zfar\":50}}],"
+                "\"extensionsUsed\":[\"KHR_lights_punctual\"],"
+                "\"extensions\":{\"KHR_lights_punctual\":{\"lights\":[{\"type\":\"directional\",\"intensity\":2,"
+                "\"color\":[1,0.5,0.25]}]}}");
+    nrm_scene *s = load_ok("build/nodes.gltf");
+    nrm_vec3 lo, hi;
+    assert_true(nrm_scene_bounds(s, &lo, &hi));
+    assert_true(lo.x == 10 && hi.x == 12 && lo.y == 0 && hi.y == 2); /* parent's translation after child's scale */
+    assert_true(s->has_camera);
+    float inv[16];
+    nrm_mat4_invert(inv, s->camera.view);
+    nrm_vec3 eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
+    assert_le(fabs(eye.x - 10) + fabs(eye.y) + fabs(eye.z - 5), 1e-5, "camera at its node");
+    assert_true(fabsf(s->camera.yfov - 0.8f) < 1e-6f && s->camera.znear == 0.5f && s->camera.zfar == 50.0f);
+    assert_int_equal(s->light_count, 1);
+    /* -z rotated -90 deg about x points down: the light shines along -y */
+    assert_le(angle(s->lights[0].direction, nrm_v3(0, -1, 0)), 1e-6, "light direction");
+    assert_true(s->lights[0].color[0] == 2 && s->lights[0].color[1] == 1 && s->lights[0].color[2] == 0.5f);
+    nrm_scene_destroy(s);
+    write_nodes("[{\"children\":[1]},{\"children\":[0],\"mesh\":0}]", "");
+    expect_rejected("build/nodes.gltf", NULL); /* tinygltf or our walk: a cycle either way */
+    remove("build/nodes.gltf");
+    remove("build/nodes.bin");
+}
+
 /* gltf_save then gltf_load gives back the scene. */
 static void test_round_trip(void **state)
 {
@@ -226,6 +278,7 @@ int main(void)
         cmocka_unit_test(test_malformed_files_rejected),
         cmocka_unit_test(test_truncated_files),
         cmocka_unit_test(test_broken_accessors),
+        cmocka_unit_test(test_node_tree_camera_lights),
         cmocka_unit_test(test_round_trip),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
