@@ -2,22 +2,32 @@
  * against the software rasterizer and against closed forms. */
 #include <stdlib.h>
 #include <string.h>
-#include "../cli/gltf_io.h"
 #include "../glref/glref.h"
 #include "nrm/color.h"
 #include "nrm/raster.h"
-#include "testing.h"
+#include "scene_fixture.h"
 
-static nrm_scene *load(const char *path)
+
+/* Pixels either image covers, and those of them more than one 8-bit level off
+ * (the worst difference in *worst). */
+static size_t levels_off(const float *c, const float *n, const float *rc, const float *rn, int px, size_t *covered, int *worst)
 {
-    nrm_scene *s;
-    gltf_report r;
-    char err[256];
-    if (gltf_load(path, &s, &r, err, sizeof err) != NRM_OK)
-        fail_msg("%s: %s", path, err);
-    if (!s->has_camera) nrm_scene_frame_camera(s);
-    if (!s->light_count) nrm_scene_add_default_light(s);
-    return s;
+    size_t off = 0;
+    *covered = 0;
+    *worst = 0;
+    for (int i = 0; i < px; i++) {
+        int a = n[3 * i] || n[3 * i + 1] || n[3 * i + 2], b = rn[3 * i] || rn[3 * i + 1] || rn[3 * i + 2];
+        if (!a && !b) continue;
+        (*covered)++;
+        int d = 0;
+        for (int ch = 0; ch < 3; ch++) {
+            int e = abs((int)nrm_srgb8(c[3 * i + ch]) - (int)nrm_srgb8(rc[3 * i + ch]));
+            d = e > d ? e : d;
+        }
+        off += d > 1;
+        *worst = d > *worst ? d : *worst;
+    }
+    return off;
 }
 
 /* Every scene in data/: software classical within one 8-bit level of GL's
@@ -35,7 +45,7 @@ static void test_classical_matches_gl_on_every_scene(void **state)
     for (size_t k = 0; k < sizeof scenes / sizeof scenes[0]; k++) {
         char path[128];
         snprintf(path, sizeof path, "data/%s.%s", scenes[k], strcmp(scenes[k], "Box") == 0 ? "glb" : "gltf");
-        nrm_scene *s = load(path);
+        nrm_scene *s = load_scene(path);
         for (int persp = 0; persp < 2; persp++) {
             assert_int_equal(glref_load(g, s), NRM_OK);
             assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, persp, NULL), NRM_OK);
@@ -43,21 +53,9 @@ static void test_classical_matches_gl_on_every_scene(void **state)
             nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
             nrm_raster_options o = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, persp, 2};
             assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
-            const float *c = nrm_framebuffer_color(fb), *n = nrm_framebuffer_normals(fb);
-            size_t covered = 0, off = 0;
-            int worst = 0;
-            for (int i = 0; i < W * H; i++) {
-                int a = n[3 * i] || n[3 * i + 1] || n[3 * i + 2], b = rn[3 * i] || rn[3 * i + 1] || rn[3 * i + 2];
-                if (!a && !b) continue;
-                covered++;
-                int d = 0;
-                for (int ch = 0; ch < 3; ch++) {
-                    int e = abs((int)nrm_srgb8(c[3 * i + ch]) - (int)nrm_srgb8(rc[3 * i + ch]));
-                    d = e > d ? e : d;
-                }
-                off += d > 1;
-                worst = d > worst ? d : worst;
-            }
+            size_t covered;
+            int worst;
+            size_t off = levels_off(nrm_framebuffer_color(fb), nrm_framebuffer_normals(fb), rc, rn, W * H, &covered, &worst);
             print_message("%-18s %s: %zu covered, %zu more than 1 level off (worst %d)\n", scenes[k],
                           persp ? "smooth" : "noperspective", covered, off, worst);
             assert_true(covered > 0 && off * 1000 <= covered);
@@ -84,7 +82,7 @@ static void test_span_models_match_their_methods(void **state)
     assert_non_null(g);
     float *rc = malloc(3 * W * H * sizeof(float)), *rn = malloc(3 * W * H * sizeof(float));
     for (size_t sc = 0; sc < 3; sc++) {
-        nrm_scene *s = load(scenes[sc]);
+        nrm_scene *s = load_scene(scenes[sc]);
         assert_int_equal(glref_load(g, s), NRM_OK);
         for (size_t p = 0; p < 3; p++) {
             assert_int_equal(glref_draw(g, pairs[p].md, 1, NULL), NRM_OK);
@@ -92,14 +90,9 @@ static void test_span_models_match_their_methods(void **state)
             nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
             nrm_raster_options o = {{pairs[p].k, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, 2};
             assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
-            const float *c = nrm_framebuffer_color(fb), *n = nrm_framebuffer_normals(fb);
-            size_t covered = 0, off = 0;
-            for (int i = 0; i < W * H; i++) {
-                if (!(n[3 * i] || n[3 * i + 1] || n[3 * i + 2] || rn[3 * i] || rn[3 * i + 1] || rn[3 * i + 2])) continue;
-                covered++;
-                for (int ch = 0; ch < 3; ch++)
-                    if (abs((int)nrm_srgb8(c[3 * i + ch]) - (int)nrm_srgb8(rc[3 * i + ch])) > 1) { off++; break; }
-            }
+            size_t covered;
+            int worst;
+            size_t off = levels_off(nrm_framebuffer_color(fb), nrm_framebuffer_normals(fb), rc, rn, W * H, &covered, &worst);
             print_message("%s, %s: %zu of %zu pixels more than 1 level off\n", scenes[sc], nrm_model_name(pairs[p].md), off, covered);
             assert_true(covered > 0 && off * 1000 <= covered);
             nrm_framebuffer_destroy(fb);
@@ -119,7 +112,7 @@ static void test_models_and_errors(void **state)
     glref *g = glref_create(16, 16, err, sizeof err);
     assert_non_null(g);
     assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, 1, NULL), NRM_E_ARG); /* nothing loaded */
-    nrm_scene *s = load("data/cube-hard.gltf");
+    nrm_scene *s = load_scene("data/cube-hard.gltf");
     assert_int_equal(glref_load(g, s), NRM_OK);
     assert_int_equal(glref_draw(g, (nrm_model)99, 1, NULL), NRM_E_ARG);
     double ms = -1;

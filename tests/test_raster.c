@@ -5,11 +5,10 @@
 #include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
-#include "../cli/gltf_io.h"
 #include "nrm/mat4.h"
 #include "nrm/methods.h"
 #include "nrm/raster.h"
-#include "testing.h"
+#include "scene_fixture.h"
 
 /* A scene of one mesh seen by a camera at the origin looking down -z (90 deg). */
 static nrm_scene *scene_of(const float *pos, const float *nrm, size_t nv, const uint32_t *ix, size_t nt,
@@ -204,22 +203,11 @@ static void test_near_plane_clipping(void **state)
     nrm_scene_destroy(s);
 }
 
-static nrm_scene *load(const char *path)
-{
-    nrm_scene *s;
-    gltf_report r;
-    char err[256];
-    if (gltf_load(path, &s, &r, err, sizeof err) != NRM_OK)
-        fail_msg("%s: %s", path, err);
-    if (!s->has_camera) nrm_scene_frame_camera(s);
-    if (!s->light_count) nrm_scene_add_default_light(s);
-    return s;
-}
 
 static void test_thread_count_invariance(void **state)
 {
     (void)state;
-    nrm_scene *s = load("data/torus.gltf");
+    nrm_scene *s = load_scene("data/torus.gltf");
     nrm_framebuffer *fb[3];
     const int threads[3] = {1, 2, 4};
     for (int i = 0; i < 3; i++) {
@@ -248,7 +236,7 @@ static void test_every_method_every_scene(void **state)
             continue;
         char path[300];
         snprintf(path, sizeof path, "data/%s", e->d_name);
-        nrm_scene *s = load(path);
+        nrm_scene *s = load_scene(path);
         scenes++;
         for (int f = 0; f < NRM_FORMAT_COUNT; f++)
             for (size_t mi = 0; mi < nrm_method_count(); mi++) {

@@ -135,8 +135,10 @@ static void test_truncated_files(void **state)
     remove(path);
 }
 
-/* Hand-made files: a 3-vertex buffer (positions, then indices), broken one way each. */
-static void write_case(const char *json_accessors, const float pos[9], const uint16_t idx[3])
+/* Hand-made files: a 3-vertex buffer (positions, then indices) and the JSON
+ * around it, broken one way each. */
+static void write_gltf(const char *accessors, const char *nodes, const char *extra, const float pos[9],
+                       const uint16_t idx[3])
 {
     FILE *b = fopen("build/case.bin", "wb");
     fwrite(pos, 4, 9, b);
@@ -146,18 +148,26 @@ static void write_case(const char *json_accessors, const float pos[9], const uin
     fprintf(g, "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"uri\":\"case.bin\",\"byteLength\":42}],"
                "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":6}],"
                "\"accessors\":[%s],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
-               "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}",
-            json_accessors);
+               "\"nodes\":%s,\"scenes\":[{\"nodes\":[0]}]%s}",
+            accessors, nodes, extra);
     fclose(g);
+}
+
+static const char *const good_pos = "{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]}";
+static const char *const good_idx = "{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}";
+static const float tri_pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+static const uint16_t tri_idx[3] = {0, 1, 2};
+
+static void write_case(const char *accessors, const float pos[9], const uint16_t idx[3])
+{
+    write_gltf(accessors, "[{\"mesh\":0}]", "", pos, idx);
 }
 
 static void test_broken_accessors(void **state)
 {
     (void)state;
-    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    const uint16_t idx[3] = {0, 1, 2}, bad_idx[3] = {0, 1, 7};
-    const char *good_pos = "{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]}";
-    const char *good_idx = "{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}";
+    const float *pos = tri_pos;
+    const uint16_t *idx = tri_idx, bad_idx[3] = {0, 1, 7};
     char acc[512];
     snprintf(acc, sizeof acc, "%s,%s", good_pos, good_idx);
     write_case(acc, pos, idx);
@@ -197,21 +207,9 @@ static void test_broken_accessors(void **state)
  * their node's transform, and a cycle is an error, not a hang. */
 static void write_nodes(const char *nodes, const char *extra)
 {
-    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    const uint16_t idx[3] = {0, 1, 2};
-    FILE *b = fopen("build/nodes.bin", "wb");
-    fwrite(pos, 4, 9, b);
-    fwrite(idx, 2, 3, b);
-    fclose(b);
-    FILE *g = fopen("build/nodes.gltf", "w");
-    fprintf(g, "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"uri\":\"nodes.bin\",\"byteLength\":42}],"
-               "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":6}],"
-               "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]},"
-               "{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}],"
-               "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
-               "\"nodes\":%s,\"scenes\":[{\"nodes\":[0]}]%s}",
-            nodes, extra);
-    fclose(g);
+    char acc[512];
+    snprintf(acc, sizeof acc, "%s,%s", good_pos, good_idx);
+    write_gltf(acc, nodes, extra, tri_pos, tri_idx);
 }
 
 static void test_node_tree_camera_lights(void **state)
@@ -224,7 +222,7 @@ static void test_node_tree_camera_lights(void **state)
                 "\"extensionsUsed\":[\"KHR_lights_punctual\"],"
                 "\"extensions\":{\"KHR_lights_punctual\":{\"lights\":[{\"type\":\"directional\",\"intensity\":2,"
                 "\"color\":[1,0.5,0.25]}]}}");
-    nrm_scene *s = load_ok("build/nodes.gltf");
+    nrm_scene *s = load_ok("build/case.gltf");
     nrm_vec3 lo, hi;
     assert_true(nrm_scene_bounds(s, &lo, &hi));
     assert_true(lo.x == 10 && hi.x == 12 && lo.y == 0 && hi.y == 2); /* parent's translation after child's scale */
@@ -240,9 +238,9 @@ static void test_node_tree_camera_lights(void **state)
     assert_true(s->lights[0].color[0] == 2 && s->lights[0].color[1] == 1 && s->lights[0].color[2] == 0.5f);
     nrm_scene_destroy(s);
     write_nodes("[{\"children\":[1]},{\"children\":[0],\"mesh\":0}]", "");
-    expect_rejected("build/nodes.gltf", NULL); /* tinygltf or our walk: a cycle either way */
-    remove("build/nodes.gltf");
-    remove("build/nodes.bin");
+    expect_rejected("build/case.gltf", NULL); /* tinygltf or our walk: a cycle either way */
+    remove("build/case.gltf");
+    remove("build/case.bin");
 }
 
 /* gltf_save then gltf_load gives back the scene. */
