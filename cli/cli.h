@@ -14,7 +14,9 @@
 #define SHELLRENDER_CLI_H
 
 #include <stddef.h>
+#include <stdio.h>
 #include "nrm/fixed.h"
+#include "nrm/scene.h"
 #include "nrm/methods.h"
 #include "nrm/reference.h"
 
@@ -53,6 +55,15 @@ int cli_write_color(const char *cmd, const char *path, const struct nrm_framebuf
 
 /* --model nlerp|slerp|dyadic-slerp|parabola (cmd_ref.c). */
 int cli_parse_model(const char *cmd, const char *s, nrm_model *out);
+
+/* --method auto (cli_auto.c): the budget as an angle ("0.05deg", or 8-bit
+ * levels "0.5lv" converted through the scene's largest shading slope and the
+ * sRGB curve's steepest slope), the plan, and the shares it chose. */
+struct nrm_auto_plan;
+struct nrm_render_stats;
+int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad);
+int cli_auto_plan(const char *cmd, double tol_rad, struct nrm_auto_plan **out);
+void cli_auto_report(FILE *f, const struct nrm_auto_plan *p, const struct nrm_render_stats *st);
 
 /* Report a getopt failure; optind_after is getopt's optind after it returned '?'. */
 int cli_bad_option(const char *cmd, char **argv, int optind_after);

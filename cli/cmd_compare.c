@@ -14,6 +14,7 @@
 #include "cli.h"
 #include "image_compare.h"
 #include "nrm/color.h"
+#include "nrm/auto.h"
 #include "nrm/raster.h"
 #include "scene_source.h"
 
@@ -23,6 +24,7 @@
 static const char *const help =
     "usage: shellrender compare [SCENE] [--methods all|NAME,...] [--formats f32,q2.13,q16.16] [--size WxH]\n"
     "                           [--repeat N] [--threads N] [--noperspective] [--json]\n"
+    "                           [--method auto --tolerance 0.05deg|0.5lv]\n"
     "Render SCENE with every method (default all, in f32) and with OpenGL; print one\n"
     "row per method: median frame time of N frames after one warm-up (default 5),\n"
     "ratios to software classical and to GL, and errors against GL's nlerp.\n";
@@ -42,9 +44,23 @@ typedef struct errs { double max_lv, mean_lv, psnr, pct_over1, max_deg; } errs;
 typedef struct row {
     nrm_method m;
     nrm_format f;
+    int is_auto;
     double ms;
     errs own, nlerp; /* against GL's exact evaluation of the method's own model, and of nlerp */
+    double budget;   /* with --method auto: worst angle + length error against the exact software nlerp */
 } row;
+
+/* Worst angle to ref plus length error, over pixels ref covers (radians). */
+static double budget_error(const float *n, const float *ref, size_t px)
+{
+    double worst = 0;
+    for (size_t i = 0; i < px; i++) {
+        nrm_dvec3 a = {n[3 * i], n[3 * i + 1], n[3 * i + 2]}, b = {ref[3 * i], ref[3 * i + 1], ref[3 * i + 2]};
+        if (nrm_dlen(b) > 0)
+            worst = fmax(worst, nrm_dangle(a, b) + fabs(nrm_dlen(a) - 1.0));
+    }
+    return worst;
+}
 
 static void cpu_model(char *out, size_t n)
 {
@@ -98,8 +114,10 @@ int cmd_compare(int argc, char **argv)
     static const struct option opts[] = {
         {"methods", required_argument, 0, 'm'}, {"formats", required_argument, 0, 'f'}, {"size", required_argument, 0, 's'},
         {"repeat", required_argument, 0, 'r'}, {"threads", required_argument, 0, 't'}, {"noperspective", no_argument, 0, 'p'},
-        {"json", no_argument, 0, 'j'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
-    const char *methods = "all", *formats = "f32";
+        {"json", no_argument, 0, 'j'}, {"help", no_argument, 0, 'h'}, {"method", required_argument, 0, 'M'},
+        {"tolerance", required_argument, 0, 'T'}, {0, 0, 0, 0}};
+    const char *methods = "all", *formats = "f32", *tolerance = NULL;
+    int is_auto = 0;
     int w = 640, h = 480, persp = 1, json = 0, c, rc, threads = (int)sysconf(_SC_NPROCESSORS_ONLN);
     size_t repeat = 5, t;
     opterr = 0;
@@ -113,6 +131,12 @@ int cmd_compare(int argc, char **argv)
         case 't': if ((rc = cli_parse_size("compare", "--threads", optarg, 1, 256, &t))) return rc; threads = (int)t; break;
         case 'p': persp = 0; break;
         case 'j': json = 1; break;
+        case 'M':
+            if (strcmp(optarg, "auto") != 0)
+                return cli_fail(EXIT_USAGE, "compare", "bad --method '%s': compare takes --method auto (and --methods LIST)", optarg);
+            is_auto = 1;
+            break;
+        case 'T': tolerance = optarg; break;
         case 'h': fputs(help, stdout); return 0;
         default: return cli_bad_option("compare", argv, optind);
         }
@@ -122,7 +146,7 @@ int cmd_compare(int argc, char **argv)
     /* the rows: methods x formats, classical f32 first (the ratio's baseline) */
     row rows[MAX_ROWS];
     size_t nr = 0;
-    rows[nr++] = (row){{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};
+    rows[nr++] = (row){{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, 0};
     char fbuf[128], mbuf[1024];
     snprintf(fbuf, sizeof fbuf, "%s", formats);
     for (char *fs = strtok(fbuf, ","); fs; fs = strtok(NULL, ",")) {
@@ -138,7 +162,7 @@ int cmd_compare(int argc, char **argv)
             wanted = wanted || strstr(mbuf, key) != NULL;
             if (!wanted || !nrm_format_supports(f, m) || (f == NRM_FORMAT_F32 && i == 0) || nr == MAX_ROWS)
                 continue;
-            rows[nr++] = (row){m, f, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};
+            rows[nr++] = (row){m, f, 0, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, 0};
         }
     }
     if (strcmp(methods, "all") != 0) { /* every name given must exist */
@@ -149,10 +173,22 @@ int cmd_compare(int argc, char **argv)
                 return rc;
         }
     }
+    if (is_auto != (tolerance != NULL))
+        return cli_fail(EXIT_USAGE, "compare", "--method auto and --tolerance go together");
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     nrm_scene *s;
     if ((rc = scene_open("compare", optind < argc ? argv[optind] : NULL, &no, &s)))
         return rc;
+    nrm_auto_plan *plan = NULL;
+    double tol = 0;
+    if (is_auto) {
+        if ((rc = cli_auto_tolerance("compare", tolerance, s, &tol)) || (rc = cli_auto_plan("compare", tol, &plan))) {
+            nrm_scene_destroy(s);
+            return rc;
+        }
+        if (nr < MAX_ROWS)
+            rows[nr++] = (row){{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, 0};
+    }
     char err[300];
     glref *g = glref_create(w, h, err, sizeof err);
     if (!g) {
@@ -180,13 +216,22 @@ int cmd_compare(int argc, char **argv)
         if (st == NRM_OK)
             glref_read(g, rcol[md], rnrm[md]);
     }
+    float *exact = NULL; /* the software rasterizer's exact nlerp normals, for the budget */
+    nrm_render_stats auto_stats = {0};
+    if (st == NRM_OK && plan) {
+        nrm_raster_options o = {{NRM_SPAN_NLERP, NRM_ROBUST}, NRM_FORMAT_F32, persp, threads, NULL};
+        st = nrm_render(s, &o, fb, NULL);
+        exact = malloc(3 * px * sizeof *exact);
+        if (!exact) st = NRM_E_NOMEM;
+        else memcpy(exact, nrm_framebuffer_normals(fb), 3 * px * sizeof *exact);
+    }
     for (size_t r = 0; r < nr && st == NRM_OK; r++) {
-        nrm_raster_options o = {rows[r].m, rows[r].f, persp, threads};
+        nrm_raster_options o = {rows[r].m, rows[r].f, persp, threads, rows[r].is_auto ? plan : NULL};
         for (size_t k = 0; k <= repeat && st == NRM_OK; k++) {
             nrm_framebuffer_destroy(fb);
             fb = nrm_framebuffer_create(w, h); /* cleared, like GL's frame */
             double t0 = now_ms();
-            st = fb ? nrm_render(s, &o, fb, NULL) : NRM_E_NOMEM;
+            st = fb ? nrm_render(s, &o, fb, rows[r].is_auto ? &auto_stats : NULL) : NRM_E_NOMEM;
             if (k) times[k - 1] = now_ms() - t0;
         }
         if (st != NRM_OK)
@@ -196,6 +241,8 @@ int cmd_compare(int argc, char **argv)
         const float *c = nrm_framebuffer_color(fb), *n = nrm_framebuffer_normals(fb);
         errors(c, n, rcol[NRM_MODEL_NLERP], rnrm[NRM_MODEL_NLERP], px, &rows[r].nlerp);
         errors(c, n, rcol[md], rnrm[md], px, &rows[r].own);
+        if (exact)
+            rows[r].budget = budget_error(n, exact, px);
         if (isatty(2))
             fprintf(stderr, "\rcompare: %zu/%zu", r + 1, nr);
     }
@@ -216,7 +263,8 @@ int cmd_compare(int argc, char **argv)
                    gt->context_ms, gt->compile_ms, gt->upload_ms, gl_ms, repeat);
             for (size_t r = 0; r < nr; r++) {
                 printf("%s{\"method\": \"%s\", \"format\": \"%s\", \"model\": \"%s\", \"ms\": %.4f, \"ratio_classical\": %.4f, "
-                       "\"ratio_gl\": %.4f", r ? ", " : "", nrm_method_name(rows[r].m), nrm_format_name(rows[r].f),
+                       "\"ratio_gl\": %.4f", r ? ", " : "", rows[r].is_auto ? "auto" : nrm_method_name(rows[r].m),
+                       rows[r].is_auto ? tolerance : nrm_format_name(rows[r].f),
                        nrm_model_name(nrm_method_model(rows[r].m)), rows[r].ms, rows[r].ms / rows[0].ms, rows[r].ms / gl_ms);
                 const errs *e[2] = {&rows[r].own, &rows[r].nlerp};
                 const char *nm[2] = {"own", "nlerp"};
@@ -224,6 +272,8 @@ int cmd_compare(int argc, char **argv)
                     printf(", \"%s\": {\"max_levels\": %g, \"mean_levels\": %.5f, \"psnr\": %.3f, \"percent_over_1_level\": %.5f, "
                            "\"max_normal_deg\": %.6g}", nm[k], e[k]->max_lv, e[k]->mean_lv, isfinite(e[k]->psnr) ? e[k]->psnr : 999.0,
                            e[k]->pct_over1, e[k]->max_deg);
+                if (plan)
+                    printf(", \"budget_error_deg\": %.6g", rows[r].budget * 180 / M_PI);
                 printf("}");
             }
             printf("]}\n");
@@ -240,15 +290,32 @@ int cmd_compare(int argc, char **argv)
             printf("%-19s %-7s %8s %6s %6s | %-13s %5s %6s %8s | %6s %5s %6s %8s\n", "method", "format", "ms", "/clas", "/GL",
                    "model", "max", ">1lv%", "angle", "max", "PSNR", ">1lv%", "angle");
             for (size_t r = 0; r < nr; r++)
-                printf("%-19s %-7s %8.3f %6.2f %6.3f | %-13s %5g %6.3f %7.3g° | %6g %5.1f %6.3f %7.3g°\n",
-                       nrm_method_name(rows[r].m), nrm_format_name(rows[r].f), rows[r].ms, rows[r].ms / rows[0].ms,
-                       rows[r].ms / gl_ms, nrm_model_name(nrm_method_model(rows[r].m)), rows[r].own.max_lv,
+                printf("%-19s %-7s %8.3f %6.2f %6.3f | %-13s %5g %6.3f %7.3g° | %6g %5.1f %6.3f %7.3g°%s\n",
+                       rows[r].is_auto ? "auto" : nrm_method_name(rows[r].m), rows[r].is_auto ? tolerance : nrm_format_name(rows[r].f),
+                       rows[r].ms, rows[r].ms / rows[0].ms,
+                       rows[r].ms / gl_ms, rows[r].is_auto ? "(per span)" : nrm_model_name(nrm_method_model(rows[r].m)), rows[r].own.max_lv,
                        rows[r].own.pct_over1, rows[r].own.max_deg, rows[r].nlerp.max_lv, rows[r].nlerp.psnr,
-                       rows[r].nlerp.pct_over1, rows[r].nlerp.max_deg);
+                       rows[r].nlerp.pct_over1, rows[r].nlerp.max_deg,
+                       !plan ? "" : rows[r].budget <= tol ? "  within budget" : "  over budget");
+            if (plan) {
+                size_t fastest = nr;
+                for (size_t r = 0; r + 1 < nr; r++)
+                    if (rows[r].budget <= tol && (fastest == nr || rows[r].ms < rows[fastest].ms))
+                        fastest = r;
+                printf("budget %s = %.3g deg: auto's worst error %.3g deg\n", tolerance, tol * 180 / M_PI,
+                       rows[nr - 1].budget * 180 / M_PI);
+                cli_auto_report(stdout, plan, &auto_stats);
+                if (fastest < nr)
+                    printf("fastest single method within the budget everywhere: %s/%s, %.3f ms; auto takes %.2f times its time\n",
+                           nrm_method_name(rows[fastest].m), nrm_format_name(rows[fastest].f), rows[fastest].ms,
+                           rows[nr - 1].ms / rows[fastest].ms);
+            }
         }
         rc = 0;
     }
     nrm_framebuffer_destroy(fb);
+    free(exact);
+    nrm_auto_plan_destroy(plan);
     for (int k = 0; k < NRM_MODEL_COUNT; k++) {
         free(rcol[k]);
         free(rnrm[k]);

@@ -19,9 +19,12 @@ static const char *const help =
     "usage: shellrender render [SCENE] [-o FILE.png|FILE.exr] [--method NAME] [--format f32|q2.13|q16.16]\n"
     "                          [--size WxH] [--threads N] [--normals-out FILE.exr] [--noperspective]\n"
     "                          [--normals keep|flat|smooth[=DEG]] [--weight uniform|area|angle|max]\n"
+    "       shellrender render ... --method auto --tolerance 0.05deg|0.5lv\n"
     "Draw SCENE (default: the built-in sphere) with the software rasterizer, the\n"
     "normals of every span from --method (default classical).  Defaults: -o\n"
-    "render.png, --size 640x480, one thread per core, perspective-correct.\n";
+    "render.png, --size 640x480, one thread per core, perspective-correct.\n"
+    "--method auto picks, per span, the cheapest method and format whose error\n"
+    "bound (angle to nlerp plus length error) meets the tolerance.\n";
 
 int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h)
 {
@@ -73,9 +76,10 @@ int cmd_render(int argc, char **argv)
         {"size", required_argument, 0, 's'}, {"threads", required_argument, 0, 't'},
         {"normals-out", required_argument, 0, 'N'}, {"noperspective", no_argument, 0, 'p'},
         {"normals", required_argument, 0, 'n'}, {"weight", required_argument, 0, 'w'}, {"help", no_argument, 0, 'h'},
-        {0, 0, 0, 0}};
-    const char *out = "render.png", *normals_out = NULL;
-    nrm_raster_options ro = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, (int)sysconf(_SC_NPROCESSORS_ONLN)};
+        {"tolerance", required_argument, 0, 'T'}, {0, 0, 0, 0}};
+    const char *out = "render.png", *normals_out = NULL, *tolerance = NULL;
+    int is_auto = 0;
+    nrm_raster_options ro = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, (int)sysconf(_SC_NPROCESSORS_ONLN), NULL};
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     int w = 640, h = 480, c, rc;
     size_t threads;
@@ -84,7 +88,11 @@ int cmd_render(int argc, char **argv)
     while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
         switch (c) {
         case 'o': out = optarg; break;
-        case 'm': if ((rc = cli_parse_method("render", optarg, &ro.method))) return rc; break;
+        case 'm':
+            is_auto = strcmp(optarg, "auto") == 0;
+            if (!is_auto && (rc = cli_parse_method("render", optarg, &ro.method))) return rc;
+            break;
+        case 'T': tolerance = optarg; break;
         case 'F': if ((rc = cli_parse_format("render", optarg, &ro.format))) return rc; break;
         case 's': if ((rc = cli_parse_image_size("render", optarg, &w, &h))) return rc; break;
         case 't': if ((rc = cli_parse_size("render", "--threads", optarg, 1, 256, &threads))) return rc; ro.threads = (int)threads; break;
@@ -102,7 +110,9 @@ int cmd_render(int argc, char **argv)
         return cli_fail(EXIT_USAGE, "render", "bad -o '%s': the name must end in .png or .exr", out);
     if (normals_out && !ends_with(normals_out, ".exr"))
         return cli_fail(EXIT_USAGE, "render", "bad --normals-out '%s': the name must end in .exr", normals_out);
-    if (!nrm_format_supports(ro.format, ro.method))
+    if (is_auto != (tolerance != NULL))
+        return cli_fail(EXIT_USAGE, "render", "--method auto and --tolerance go together");
+    if (!is_auto && !nrm_format_supports(ro.format, ro.method))
         return cli_fail(EXIT_USAGE, "render", "%s does not run in %s (see 'shellrender methods')",
                         nrm_method_name(ro.method), nrm_format_name(ro.format));
     if (ro.threads < 1)
@@ -110,9 +120,17 @@ int cmd_render(int argc, char **argv)
     nrm_scene *s;
     if ((rc = scene_open("render", optind < argc ? argv[optind] : NULL, &no, &s)))
         return rc;
+    nrm_auto_plan *plan = NULL;
+    double tol = 0;
+    if (is_auto && ((rc = cli_auto_tolerance("render", tolerance, s, &tol)) || (rc = cli_auto_plan("render", tol, &plan)))) {
+        nrm_scene_destroy(s);
+        return rc;
+    }
+    ro.plan = plan;
     nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
     if (!fb) {
         nrm_scene_destroy(s);
+        nrm_auto_plan_destroy(plan);
         return cli_fail(EXIT_INTERNAL, "render", "out of memory for a %dx%d framebuffer", w, h);
     }
     struct timespec t0, t1;
@@ -134,6 +152,9 @@ int cmd_render(int argc, char **argv)
     if (!rc)
         printf("%dx%d, %zu triangles drawn, %zu pixels shaded, %.2f ms (%s, %s, %d threads) -> %s\n", w, h,
                st.triangles_drawn, st.pixels_shaded, (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) / 1e6,
-               nrm_method_name(ro.method), nrm_format_name(ro.format), ro.threads, out);
+               plan ? "auto" : nrm_method_name(ro.method), plan ? tolerance : nrm_format_name(ro.format), ro.threads, out);
+    if (!rc && plan)
+        cli_auto_report(stdout, plan, &st);
+    nrm_auto_plan_destroy(plan);
     return rc;
 }

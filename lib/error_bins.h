@@ -6,6 +6,7 @@
 #define NRM_ERROR_BINS_H
 
 #include <stddef.h>
+#include "nrm/reference.h"
 
 static const double nrm_psi_edges_deg_[] = {
     0, 0.5, 2, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90,
@@ -29,6 +30,13 @@ static inline size_t nrm_m_bin_(size_t M)
         k++;
     return k;
 }
+
+/* The bound over a whole cell: the table's values and the largest exact
+ * model gap over the cell (psi up to the cell's upper edge, any M in it).
+ * For choosing a method per span (auto_plan.c). */
+struct nrm_span_error;
+nrm_status nrm_error_model_cell_(nrm_method m, size_t pb, size_t mb, struct nrm_span_error *bound);
+double nrm_error_cell_gap_(nrm_model md, size_t pb, size_t mb);
 
 /* error_table.c: [method][psi bin][M bin] = {length, angle_model (radians)}. */
 extern const float nrm_error_table_[][NRM_PSI_BINS][NRM_M_BINS][2];

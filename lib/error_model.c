@@ -64,3 +64,27 @@ nrm_status nrm_error_model(nrm_method m, double psi, size_t M, nrm_span_error *b
     bound->angle_nlerp = fmin(M_PI, cell[1] + nrm_model_gap(nrm_method_model(m), psi, M));
     return NRM_OK;
 }
+
+double nrm_error_cell_gap_(nrm_model md, size_t pb, size_t mb)
+{
+    double psi = nrm_psi_edges_deg_[pb + 1] * (M_PI / 180.0);
+    double k = (double)mb; /* M in (2^mb, 2^(mb+1)]: dyadic offsets <= depth / (2 (M-1)) <= k / 2^(k+1) */
+    switch (md) {
+    case NRM_MODEL_NLERP: return 0.0;
+    case NRM_MODEL_DYADIC: return slerp_gap(psi) + psi * (mb == 0 ? 0.0 : k / ldexp(1.0, (int)mb + 1));
+    case NRM_MODEL_PARABOLA: return slerp_gap(psi) + 1.01 * parabola_offset(psi, 1025) + 1e-9;
+    default: return slerp_gap(psi);
+    }
+}
+
+nrm_status nrm_error_model_cell_(nrm_method m, size_t pb, size_t mb, nrm_span_error *bound)
+{
+    int idx = nrm_method_index(m);
+    if (idx < 0 || (size_t)idx >= nrm_error_table_methods_ || pb >= NRM_PSI_BINS || mb >= NRM_M_BINS)
+        return NRM_E_ARG;
+    const float *cell = nrm_error_table_[idx][pb][mb];
+    bound->length = cell[0];
+    bound->angle_model = cell[1];
+    bound->angle_nlerp = fmin(M_PI, cell[1] + nrm_error_cell_gap_(nrm_method_model(m), pb, mb));
+    return NRM_OK;
+}

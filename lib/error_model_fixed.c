@@ -1,9 +1,10 @@
 /* error_model_fixed.c - nrm_fx_error_bound(): see nrm/fixed_error_model.h. */
 #include <math.h>
+#include <threads.h>
 #include "fixed_tables.h"
 #include "nrm/fixed_error_model.h"
 
-double nrm_fx_dichotomy_level_error(nrm_format f, nrm_span_kind kind)
+static double level_error(nrm_format f, nrm_span_kind kind)
 {
     static const long long c13[3][3] = {NRM_FX13_CHEB1, NRM_FX13_CHEB2, NRM_FX13_PAPER2};
     static const long long c16[3][3] = {NRM_FX16_CHEB1, NRM_FX16_CHEB2, NRM_FX16_PAPER2};
@@ -19,6 +20,25 @@ double nrm_fx_dichotomy_level_error(nrm_format f, nrm_span_kind kind)
         worst = fmax(worst, fabs(r * sqrt(2.0 + zf) - 1.0));
     }
     return worst;
+}
+
+/* Exhaustive over the format's z values, so computed once: [q2.13, q16.16][cheb1, cheb2, paper]. */
+static double level_errors[2][3];
+static once_flag level_errors_once = ONCE_FLAG_INIT;
+
+static void compute_level_errors(void)
+{
+    for (int f = 0; f < 2; f++)
+        for (int k = 0; k < 3; k++)
+            level_errors[f][k] = level_error(f ? NRM_FORMAT_Q16_16 : NRM_FORMAT_Q2_13, (nrm_span_kind)(NRM_SPAN_DICHOTOMY_CHEB1 + k));
+}
+
+double nrm_fx_dichotomy_level_error(nrm_format f, nrm_span_kind kind)
+{
+    if (kind < NRM_SPAN_DICHOTOMY_CHEB1 || kind > NRM_SPAN_DICHOTOMY_PAPER || nrm_format_frac_bits(f) == 0)
+        return 0.0;
+    call_once(&level_errors_once, compute_level_errors);
+    return level_errors[f == NRM_FORMAT_Q16_16][kind - NRM_SPAN_DICHOTOMY_CHEB1];
 }
 
 static int depth(size_t M)

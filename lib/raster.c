@@ -16,7 +16,7 @@ void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
 nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, nrm_render_stats *stats)
 {
     if (!s || !o || !fb || !s->has_camera || o->threads < 1 || o->threads > MAX_THREADS ||
-        !nrm_format_supports(o->format, o->method))
+        (!o->plan && !nrm_format_supports(o->format, o->method)))
         return NRM_E_ARG;
     float inv[16];
     if (!nrm_mat4_invert(inv, s->camera.view))
@@ -26,7 +26,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     nrm_status st = nrm_raster_setup_(s, fb->w, fb->h, &tris, &n);
     if (st != NRM_OK)
         return st;
-    nrm_render_stats out = {0, 0};
+    nrm_render_stats out = {0};
     for (size_t i = 0; i < n; i++) /* triangles with a pixel row on screen */
         out.triangles_drawn += nrm_tri_first_row_(&tris[i]) <= nrm_tri_last_row_(&tris[i]) &&
                                nrm_tri_last_row_(&tris[i]) >= 0 && nrm_tri_first_row_(&tris[i]) < fb->h;
@@ -35,7 +35,8 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     thrd_t th[MAX_THREADS];
     nrm_vec3 eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
     for (int i = 0; i < nt; i++)
-        bands[i] = (nrm_band_){s, o, fb, tris, n, (int)((long)fb->h * i / nt), (int)((long)fb->h * (i + 1) / nt), eye, 0, NRM_OK};
+        bands[i] = (nrm_band_){s, o, fb, tris, n, (int)((long)fb->h * i / nt), (int)((long)fb->h * (i + 1) / nt), eye, 0,
+                               {0}, {0}, NRM_OK};
     int started = 0;
     for (; started < nt - 1; started++) /* the last band runs on this thread */
         if (thrd_create(&th[started], nrm_raster_band_, &bands[started]) != thrd_success)
@@ -47,6 +48,10 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     free(tris);
     for (int i = 0; i < nt; i++) {
         out.pixels_shaded += bands[i].shaded;
+        for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {
+            out.auto_spans[c] += bands[i].auto_spans[c];
+            out.auto_pixels[c] += bands[i].auto_pixels[c];
+        }
         if (bands[i].status != NRM_OK)
             st = bands[i].status;
     }

@@ -45,6 +45,7 @@ typedef struct nrm_band_ {
     int row0, row1;
     nrm_vec3 eye;
     size_t shaded;
+    size_t auto_spans[NRM_AUTO_MAX_CANDIDATES], auto_pixels[NRM_AUTO_MAX_CANDIDATES];
     nrm_status status;
 } nrm_band_;
 

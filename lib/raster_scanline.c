@@ -107,7 +107,23 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, int row, float *nx,
     barycentric(t, 256.0 * x0 + 128, (double)yc, la);
     barycentric(t, 256.0 * x1 + 128, (double)yc, lb);
     for (int i = 0; i < 3; i++) wp[i] = b->opt->perspective ? v[i].inv_w : 1.0;
-    nrm_status st = span_normals(b->opt, mix3(t, la, wp, 0), mix3(t, lb, wp, 0), M, nx, ny, nz, raw);
+    nrm_vec3 ea = mix3(t, la, wp, 0), eb = mix3(t, lb, wp, 0);
+    nrm_raster_options o = *b->opt;
+    if (o.plan) { /* the cheapest candidate whose bound meets the budget at this span's angle and length */
+        nrm_vec3 ua = nrm_normalize_robust(ea), ub = nrm_normalize_robust(eb);
+        nrm_vec3 d = nrm_v3_sub(ub, ua), s = nrm_v3_add(ub, ua);
+        double psi = 2.0 * atan2(sqrt(nrm_v3_dot(d, d)), sqrt(nrm_v3_dot(s, s))); /* Kahan */
+        /* as span_normals() scales them: are both within 1e-4 of unit length? */
+        float la = sqrtf(nrm_v3_dot(ea, ea)), lb = sqrtf(nrm_v3_dot(eb, eb)), k = la + lb > 0 ? 2.0f / (la + lb) : 1.0f;
+        int unit = fabsf(la * k - 1.0f) <= 1e-4f && fabsf(lb * k - 1.0f) <= 1e-4f;
+        size_t c = nrm_auto_pick(o.plan, psi, M, unit, la > 0 && lb > 0 ? (double)lb / la : 1.0);
+        const nrm_auto_candidate *cand = nrm_auto_plan_candidate(o.plan, c);
+        o.method = cand->method;
+        o.format = cand->format;
+        b->auto_spans[c]++;
+        b->auto_pixels[c] += M;
+    }
+    nrm_status st = span_normals(&o, ea, eb, M, nx, ny, nz, raw);
     if (st != NRM_OK)
         return st;
     /* depth is screen-linear; position perspective-correct, for shading */

@@ -181,6 +181,24 @@ static void test_render_command(void **state)
     assert_int_equal(system("ls build/no-such-dir 2>/dev/null | grep -q ."), 256);
 }
 
+/* --method auto on render and compare: the shares it chose, and its budget kept. */
+static void test_auto_commands(void **state)
+{
+    (void)state;
+    assert_int_equal(run("render torus --method auto --tolerance 0.1deg -o build/auto.png --size 96x72"), 0);
+    assert_non_null(strstr(out, "\nauto: "));
+    assert_non_null(strstr(out, "% of spans"));
+    assert_int_equal(run("compare torus --method auto --tolerance 0.5lv --size 64x48 --repeat 1 --methods classical,newton"), 0);
+    assert_non_null(strstr(out, "\nauto "));
+    assert_non_null(strstr(out, "fastest single method within the budget"));
+    const char *row = strstr(out, "\nauto "), *eol = row ? strchr(row + 1, '\n') : NULL;
+    assert_true(row && eol && strncmp(eol - 13, "within budget", 13) == 0);
+    const char *bad[] = {"render --method auto -o build/x.png", "render --tolerance 1deg -o build/x.png",
+                         "render --method auto --tolerance 1 -o build/x.png", "render --method auto --tolerance -1deg -o build/x.png"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        assert_int_equal(run(bad[i]), 64);
+}
+
 static void test_table_runs(void **state)
 {
     (void)state;
@@ -203,6 +221,7 @@ int main(void)
         cmocka_unit_test(test_surface_example),
         cmocka_unit_test(test_scene_command),
         cmocka_unit_test(test_render_command),
+        cmocka_unit_test(test_auto_commands),
         cmocka_unit_test(test_table_runs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

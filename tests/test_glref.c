@@ -51,7 +51,7 @@ static void test_classical_matches_gl_on_every_scene(void **state)
             assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, persp, NULL), NRM_OK);
             glref_read(g, rc, rn);
             nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
-            nrm_raster_options o = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, persp, 2};
+            nrm_raster_options o = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, persp, 2, NULL};
             assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
             size_t covered;
             int worst;
@@ -88,7 +88,7 @@ static void test_span_models_match_their_methods(void **state)
             assert_int_equal(glref_draw(g, pairs[p].md, 1, NULL), NRM_OK);
             glref_read(g, rc, rn);
             nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
-            nrm_raster_options o = {{pairs[p].k, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, 2};
+            nrm_raster_options o = {{pairs[p].k, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, 2, NULL};
             assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
             size_t covered;
             int worst;

@@ -27,6 +27,7 @@
 #define NRM_RASTER_H
 
 #include <stddef.h>
+#include "nrm/auto.h"
 #include "nrm/fixed.h"
 #include "nrm/scene.h"
 #include "nrm/span.h"
@@ -54,11 +55,14 @@ typedef struct nrm_raster_options {
     nrm_format format;  /* f32 or a fixed format the method runs in */
     int perspective;    /* 1: perspective-correct (GL smooth); 0: screen-linear */
     int threads;        /* >= 1 */
+    const nrm_auto_plan *plan; /* non-NULL: choose method and format per span (nrm/auto.h) instead */
 } nrm_raster_options;
 
 typedef struct nrm_render_stats {
     size_t triangles_drawn; /* after clipping, with at least one row of pixels */
     size_t pixels_shaded;   /* pixels that passed the depth test */
+    /* with a plan: spans and pixels (in spans) per candidate of nrm_auto_candidates() */
+    size_t auto_spans[NRM_AUTO_MAX_CANDIDATES], auto_pixels[NRM_AUTO_MAX_CANDIDATES];
 } nrm_render_stats;
 
 /* Draw s into fb.  NRM_E_ARG for a scene without a camera, bad options or a

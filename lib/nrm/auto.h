@@ -1,0 +1,47 @@
+/* nrm/auto.h - choose per span the cheapest method and format whose error
+ * bound (nrm/error_model.h, nrm/fixed_error_model.h) meets a budget.
+ *
+ * The budget is an angle in radians that bounds, per pixel, the angle to
+ * Phong's nlerp normal plus the length error |(|N| - 1)| (a length error of e
+ * moves N.L as much as a rotation by e).  A plan holds, for each cell of the
+ * error model's table (psi, M), the cheapest candidate whose bound over the
+ * whole cell meets the budget, by costs measured on this machine
+ * (nrm_auto_measure_costs).  Where no candidate meets it the plan takes the
+ * one with the smallest bound, and says so (nrm_auto_plan_unmet). */
+#ifndef NRM_AUTO_H
+#define NRM_AUTO_H
+
+#include <stddef.h>
+#include "nrm/fixed.h"
+#include "nrm/span.h"
+
+#define NRM_AUTO_MAX_CANDIDATES 64
+#define NRM_AUTO_COST_SPANS 6 /* spans of 4, 16, 64, 256, 1024, 4096 pixels */
+
+typedef struct nrm_auto_candidate { nrm_method method; nrm_format format; } nrm_auto_candidate;
+
+/* Every (method, format) the library runs, in registry order, f32 first. */
+size_t nrm_auto_candidates(nrm_auto_candidate *out, size_t cap);
+
+/* ns per pixel of candidate i on spans of 4^(k+1) pixels: measured here by
+ * timing spans at 30 deg (medians of 3 rounds; about 0.1 s in all). */
+typedef struct nrm_auto_costs { size_t n; double ns[NRM_AUTO_MAX_CANDIDATES][NRM_AUTO_COST_SPANS]; } nrm_auto_costs;
+nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs);
+
+typedef struct nrm_auto_plan nrm_auto_plan;
+/* A plan for budget tol_rad > 0; NULL when out of memory or tol_rad <= 0. */
+nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad);
+void nrm_auto_plan_destroy(nrm_auto_plan *p);
+/* The candidate (index into nrm_auto_candidates()) for a span of M pixels
+ * whose endpoints are psi radians apart (M <= 16384: the rasterizer's spans
+ * are shorter).  unit_endpoints = 0 when the nlerp endpoints are not unit
+ * (perspective's N/w): then newton and taylor, whose bounds assume unit
+ * endpoints, are not chosen.  length_ratio = |Nb| / |Na| of the endpoints as
+ * nlerp sees them: the further from 1, the further Phong's lerp is from the
+ * slerp-type models, which a non-nlerp pick must then still fit. */
+size_t nrm_auto_pick(const nrm_auto_plan *p, double psi, size_t M, int unit_endpoints, double length_ratio);
+const nrm_auto_candidate *nrm_auto_plan_candidate(const nrm_auto_plan *p, size_t i);
+/* The number of cells where no candidate met the budget. */
+size_t nrm_auto_plan_unmet(const nrm_auto_plan *p);
+
+#endif

@@ -1,0 +1,105 @@
+/* test_auto.c - `--method auto`: on every scene in data/, at budgets from
+ * 0.001 to 1 deg, every pixel's normal stays within the budget of Phong's
+ * (angle to the exact nlerp normal plus length error), and looser budgets
+ * pick cheaper methods. */
+#include <dirent.h>
+#include <stdlib.h>
+#include <string.h>
+#include "nrm/auto.h"
+#include "nrm/raster.h"
+#include "nrm/error_model.h"
+#include "nrm/methods.h"
+#include "scene_fixture.h"
+
+static nrm_auto_costs costs;
+
+static int setup(void **state)
+{
+    (void)state;
+    return nrm_auto_measure_costs(&costs) == NRM_OK ? 0 : -1;
+}
+
+static double worst_error(const float *n, const float *ref, size_t px)
+{
+    double worst = 0;
+    for (size_t i = 0; i < px; i++) {
+        nrm_dvec3 a = {n[3 * i], n[3 * i + 1], n[3 * i + 2]}, b = {ref[3 * i], ref[3 * i + 1], ref[3 * i + 2]};
+        if (nrm_dlen(b) == 0)
+            continue;
+        worst = fmax(worst, nrm_dangle(a, b) + fabs(nrm_dlen(a) - 1.0));
+    }
+    return worst;
+}
+
+static void test_budget_holds_on_every_scene(void **state)
+{
+    (void)state;
+    const double tols_deg[] = {0.001, 0.01, 0.1, 1.0};
+    const int W = 200, H = 150;
+    DIR *d = opendir("data");
+    assert_non_null(d);
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        size_t len = strlen(e->d_name);
+        if (!(len > 5 && strcmp(e->d_name + len - 5, ".gltf") == 0) && !(len > 4 && strcmp(e->d_name + len - 4, ".glb") == 0))
+            continue;
+        char path[300];
+        snprintf(path, sizeof path, "data/%s", e->d_name);
+        nrm_scene *s = load_scene(path);
+        for (int persp = 0; persp < 2; persp++) {
+            nrm_framebuffer *ref = nrm_framebuffer_create(W, H);
+            nrm_raster_options ro = {{NRM_SPAN_NLERP, NRM_ROBUST}, NRM_FORMAT_F32, persp, 2, NULL};
+            assert_int_equal(nrm_render(s, &ro, ref, NULL), NRM_OK);
+            for (size_t k = 0; k < sizeof tols_deg / sizeof tols_deg[0]; k++) {
+                double tol = tols_deg[k] * M_PI / 180;
+                nrm_auto_plan *p = nrm_auto_plan_create(&costs, tol);
+                nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+                nrm_raster_options o = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, persp, 2, p};
+                assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+                double got = worst_error(nrm_framebuffer_normals(fb), nrm_framebuffer_normals(ref), (size_t)W * H);
+                if (!(got <= tol))
+                    fail_msg("%s (%s) at %g deg: worst error %.3g deg", path, persp ? "smooth" : "noperspective",
+                             tols_deg[k], got * 180 / M_PI);
+                nrm_framebuffer_destroy(fb);
+                nrm_auto_plan_destroy(p);
+            }
+            nrm_framebuffer_destroy(ref);
+        }
+        nrm_scene_destroy(s);
+    }
+    closedir(d);
+}
+
+/* A loose budget never costs more than a tight one, and what a budget picks
+ * meets it by the error model. */
+static void test_choices_follow_the_budget(void **state)
+{
+    (void)state;
+    nrm_auto_plan *loose = nrm_auto_plan_create(&costs, 1.0 * M_PI / 180), *tight = nrm_auto_plan_create(&costs, 1e-5);
+    const double psis[] = {0.001, 0.01, 0.1, 0.5};
+    const size_t ms[] = {3, 8, 64, 1000};
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            size_t il = nrm_auto_pick(loose, psis[i], ms[j], 1, 1.0), it = nrm_auto_pick(tight, psis[i], ms[j], 1, 1.0);
+            int k = j; /* cost samples at 4, 16, 64, 256, 1024 pixels */
+            assert_true(costs.ns[il][k] <= costs.ns[it][k]);
+            const nrm_auto_candidate *ct = nrm_auto_plan_candidate(tight, it);
+            nrm_span_error b;
+            if (ct->format == NRM_FORMAT_F32) {
+                assert_int_equal(nrm_error_model(ct->method, psis[i], ms[j], &b), NRM_OK);
+                assert_le(b.angle_nlerp + b.length, 1e-5, nrm_method_name(ct->method));
+            }
+        }
+    assert_null(nrm_auto_plan_create(&costs, 0));
+    nrm_auto_plan_destroy(loose);
+    nrm_auto_plan_destroy(tight);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_budget_holds_on_every_scene),
+        cmocka_unit_test(test_choices_follow_the_budget),
+    };
+    return cmocka_run_group_tests(tests, setup, NULL);
+}
