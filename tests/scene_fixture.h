@@ -3,6 +3,8 @@
 #ifndef NRM_TESTS_SCENE_FIXTURE_H
 #define NRM_TESTS_SCENE_FIXTURE_H
 
+#include <dirent.h>
+#include <string.h>
 #include "../cli/gltf_io.h"
 #include "testing.h"
 
@@ -16,6 +18,20 @@ static inline nrm_scene *load_scene(const char *path)
     if (!s->has_camera) nrm_scene_frame_camera(s);
     if (!s->light_count) nrm_scene_add_default_light(s);
     return s;
+}
+
+/* The next scene file of data/ (.gltf or .glb) as a path in path[300]; 0 at the end. */
+static inline int next_data_scene(DIR *d, char path[300])
+{
+    struct dirent *e;
+    while ((e = readdir(d)) != NULL) {
+        size_t n = strlen(e->d_name);
+        if ((n > 5 && strcmp(e->d_name + n - 5, ".gltf") == 0) || (n > 4 && strcmp(e->d_name + n - 4, ".glb") == 0)) {
+            snprintf(path, 300, "data/%s", e->d_name);
+            return 1;
+        }
+    }
+    return 0;
 }
 
 #endif

@@ -38,13 +38,8 @@ static void test_budget_holds_on_every_scene(void **state)
     const int W = 200, H = 150;
     DIR *d = opendir("data");
     assert_non_null(d);
-    struct dirent *e;
-    while ((e = readdir(d)) != NULL) {
-        size_t len = strlen(e->d_name);
-        if (!(len > 5 && strcmp(e->d_name + len - 5, ".gltf") == 0) && !(len > 4 && strcmp(e->d_name + len - 4, ".glb") == 0))
-            continue;
-        char path[300];
-        snprintf(path, sizeof path, "data/%s", e->d_name);
+    char path[300];
+    while (next_data_scene(d, path)) {
         nrm_scene *s = load_scene(path);
         for (int persp = 0; persp < 2; persp++) {
             nrm_framebuffer *ref = nrm_framebuffer_create(W, H);

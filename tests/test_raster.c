@@ -228,14 +228,9 @@ static void test_every_method_every_scene(void **state)
     (void)state;
     DIR *d = opendir("data");
     assert_non_null(d);
-    struct dirent *e;
     int scenes = 0;
-    while ((e = readdir(d)) != NULL) {
-        size_t n = strlen(e->d_name);
-        if (!(n > 5 && strcmp(e->d_name + n - 5, ".gltf") == 0) && !(n > 4 && strcmp(e->d_name + n - 4, ".glb") == 0))
-            continue;
-        char path[300];
-        snprintf(path, sizeof path, "data/%s", e->d_name);
+    char path[300];
+    while (next_data_scene(d, path)) {
         nrm_scene *s = load_scene(path);
         scenes++;
         for (int f = 0; f < NRM_FORMAT_COUNT; f++)
