@@ -41,7 +41,7 @@ HEADERS := $(wildcard lib/nrm/*.h) $(wildcard lib/*.h) $(wildcard cli/*.h) $(wil
 SIMD_FLAGS_normalize_avx2 := -mavx2 -mfma
 SIMD_FLAGS_normalize_avx512 := -mavx512f
 
-.PHONY: all deps check bench install uninstall clean calibrate derive demo data
+.PHONY: all deps check bench install uninstall clean calibrate derive demo data fuzz
 all: lib/libnormal.a shellrender
 
 deps:
@@ -77,11 +77,36 @@ build/rel/tests/%: build/rel/tests/%.o build/rel/tools/minimax.o $(CLI_PARTS:%=b
 build/san/tests/%: build/san/tests/%.o build/san/tools/minimax.o $(CLI_PARTS:%=build/san/%) build/san/libnormal.a
 	$(CC) $(CFLAGS) $(SAN) -o $@ $^ -lcmocka $(CLI_LIBS)
 
-check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%)
+# --- fuzzing: libFuzzer harnesses (clang) in tests/fuzz/, replayed with gcc ---
+FUZZ_NAMES := gltf image expr
+FUZZ_SECONDS ?= 60
+FUZZ_CC ?= clang
+FUZZ_CXX ?= clang++
+FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
+build/fuzz/%.o: %.c $(HEADERS) | deps
+	@mkdir -p $(dir $@)
+	$(FUZZ_CC) $(STD) $(FP) -O1 -g -Ilib -I/usr/include/OpenEXR $(FUZZ_SAN) -fsanitize=fuzzer-no-link $(SIMD_FLAGS_$(notdir $*)) -c $< -o $@
+build/fuzz/%.o: %.cpp $(HEADERS) | deps
+	@mkdir -p $(dir $@)
+	$(FUZZ_CXX) -std=c++17 $(FP) -O1 -g -Ilib $(FUZZ_SAN) -fsanitize=fuzzer-no-link -c $< -o $@
+build/fuzz/fuzz_%: build/fuzz/tests/fuzz/fuzz_%.o $(CLI_PARTS:%=build/fuzz/%) $(LIB_SRC:%.c=build/fuzz/%.o)
+	$(FUZZ_CXX) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(CLI_LIBS)
+build/san/tests/fuzz/replay_%: build/san/tests/fuzz/fuzz_%.o build/san/tests/fuzz/replay.o $(CLI_PARTS:%=build/san/%) build/san/libnormal.a
+	$(CC) $(CFLAGS) $(SAN) -o $@ $^ $(CLI_LIBS)
+fuzz: $(FUZZ_NAMES:%=build/fuzz/fuzz_%)
+	@for n in $(FUZZ_NAMES); do mkdir -p build/fuzz/corpus-$$n build/fuzz/crashes; cp -n tests/fuzz/corpus/$$n/* build/fuzz/corpus-$$n/ 2>/dev/null; \
+	    echo "fuzz $$n for $(FUZZ_SECONDS) s"; \
+	    build/fuzz/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -rss_limit_mb=4096 -timeout=10 \
+	        -artifact_prefix=build/fuzz/crashes/$$n- build/fuzz/corpus-$$n 2>&1 | grep -E '^#[0-9]+.*DONE|ERROR|SUMMARY|Test unit written' ; done
+
+check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@LSAN_OPTIONS=suppressions=tests/lsan.supp SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
 	    sh tests/run-tests.sh build/san $(TEST_NAMES)
 	@sh tests/test_install.sh
+	@for n in $(FUZZ_NAMES); do LSAN_OPTIONS=suppressions=tests/lsan.supp build/san/tests/fuzz/replay_$$n tests/fuzz/corpus/$$n \
+	    tests/fuzz/regressions/$$n >/dev/null || { echo "fuzz replay $$n: 0 passed, 1 failed"; exit 1; }; done; \
+	    echo "fuzz replay: $(words $(FUZZ_NAMES)) passed, 0 failed"
 	@sh tests/check_fixed_purity.sh
 	@./shellrender bench --spans 8 --rounds 1 >/dev/null && echo "bench smoke: 1 passed, 0 failed"
 

@@ -5,6 +5,12 @@
 #include <string.h>
 #include "image_io.h"
 
+/* OpenEXR prints every error on stderr by default; the caller reports one line. */
+static void exr_quiet(exr_const_context_t ctxt, exr_result_t code, const char *msg)
+{
+    (void)ctxt; (void)code; (void)msg;
+}
+
 static int exr_fail(exr_result_t r, const char *what, char *err, size_t errlen)
 {
     snprintf(err, errlen, "OpenEXR: %s: %s", what, exr_get_default_error_message(r));
@@ -15,6 +21,7 @@ int image_write_exr(const char *path, const void *ptr, char *err, size_t errlen)
 {
     const image_rgbf *im = ptr;
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = exr_quiet; /* our own one-line message instead of the library's */
     exr_context_t ctx;
     exr_result_t r = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
     if (r != EXR_ERR_SUCCESS)

@@ -7,6 +7,12 @@
 #include <string.h>
 #include "image_io.h"
 
+/* OpenEXR prints every error on stderr by default; the caller reports one line. */
+static void exr_quiet(exr_const_context_t ctxt, exr_result_t code, const char *msg)
+{
+    (void)ctxt; (void)code; (void)msg;
+}
+
 static int read_png(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen)
 {
     png_image im;
@@ -43,6 +49,7 @@ static int read_png(const char *path, int *w, int *h, float **rgb, char *err, si
 static int read_exr(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen)
 {
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = exr_quiet; /* our own one-line message instead of the library's */
     exr_context_t ctx;
     exr_result_t r = exr_start_read(&ctx, path, &init);
     if (r) {

@@ -105,6 +105,9 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, 
                 c->p = nrm_mat4_point(m->model, nrm_v3(p[0], p[1], p[2]));
             }
             int nv = clip(poly, 3);
+            for (int k = 0; k < nv; k++) /* w = 0 (the eye itself) or overflow: nothing to draw */
+                if (!(poly[k].c[3] > 1e-30) || !isfinite(poly[k].c[0]) || !isfinite(poly[k].c[1]) || !isfinite(poly[k].c[2]))
+                    nv = 0;
             for (int k = 1; k + 1 < nv; k++) { /* fan */
                 nrm_rtri_ *tr = &tris[n];
                 tr->v[0] = to_window(&poly[0], w, h);

@@ -92,6 +92,12 @@ static void test_bad_input_one_line_and_exit_code(void **state)
     }
     assert_int_equal(run("span --method angular --from 0,0,0 --to 0,1,0 --pixels 4"), 65);
     assert_non_null(strstr(err, "--from"));
+    FILE *f = fopen("build/bad.exr", "wb"); /* an EXR magic number, then garbage: one line, from us */
+    fputs("v/1\001garbage-garbage", f);
+    fclose(f);
+    assert_int_equal(run("diff build/bad.exr build/bad.exr"), 4);
+    assert_int_equal(count_lines(err), 1);
+    remove("build/bad.exr");
 }
 
 /* Fixed formats: exact decimal of the raw result, and their ranges enforced. */
