@@ -285,17 +285,17 @@ int cmd_compare(int argc, char **argv)
                    glref_describe(g), gt->context_ms, gt->compile_ms, gt->upload_ms, gl_ms, repeat);
             printf("errors in 8-bit levels over pixels either covers, normal angle where both do; against GL's exact\n"
                    "evaluation of the method's own model, and of nlerp\n");
-            printf("%-19s %-7s %8s %6s %6s | %-13s %5s %6s %8s | %-6s %5s %6s %8s\n", "", "", "", "", "", "own model",
-                   "", "", "", "nlerp", "", "", "");
-            printf("%-19s %-7s %8s %6s %6s | %-13s %5s %6s %8s | %6s %5s %6s %8s\n", "method", "format", "ms", "/clas", "/GL",
-                   "model", "max", ">1lv%", "angle", "max", "PSNR", ">1lv%", "angle");
+            printf("%-19s %-7s %8s %6s %6s | %-13s %4s %6s %5s %6s %8s | %-4s %6s %5s %6s %8s\n", "", "", "", "", "",
+                   "own model", "", "", "", "", "", "nlerp", "", "", "", "");
+            printf("%-19s %-7s %8s %6s %6s | %-13s %4s %6s %5s %6s %8s | %4s %6s %5s %6s %8s\n", "method", "format", "ms",
+                   "/clas", "/GL", "model", "max", "mean", "PSNR", ">1lv%", "angle", "max", "mean", "PSNR", ">1lv%", "angle");
             for (size_t r = 0; r < nr; r++)
-                printf("%-19s %-7s %8.3f %6.2f %6.3f | %-13s %5g %6.3f %7.3g° | %6g %5.1f %6.3f %7.3g°%s\n",
+                printf("%-19s %-7s %8.3f %6.2f %6.3f | %-13s %4g %6.4f %5.1f %6.3f %7.3g° | %4g %6.4f %5.1f %6.3f %7.3g°%s\n",
                        rows[r].is_auto ? "auto" : nrm_method_name(rows[r].m), rows[r].is_auto ? tolerance : nrm_format_name(rows[r].f),
-                       rows[r].ms, rows[r].ms / rows[0].ms,
-                       rows[r].ms / gl_ms, rows[r].is_auto ? "(per span)" : nrm_model_name(nrm_method_model(rows[r].m)), rows[r].own.max_lv,
-                       rows[r].own.pct_over1, rows[r].own.max_deg, rows[r].nlerp.max_lv, rows[r].nlerp.psnr,
-                       rows[r].nlerp.pct_over1, rows[r].nlerp.max_deg,
+                       rows[r].ms, rows[r].ms / rows[0].ms, rows[r].ms / gl_ms,
+                       rows[r].is_auto ? "(per span)" : nrm_model_name(nrm_method_model(rows[r].m)), rows[r].own.max_lv,
+                       rows[r].own.mean_lv, rows[r].own.psnr, rows[r].own.pct_over1, rows[r].own.max_deg, rows[r].nlerp.max_lv,
+                       rows[r].nlerp.mean_lv, rows[r].nlerp.psnr, rows[r].nlerp.pct_over1, rows[r].nlerp.max_deg,
                        !plan ? "" : rows[r].budget <= tol ? "  within budget" : "  over budget");
             if (plan) {
                 size_t fastest = nr;
