@@ -4,6 +4,7 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <unistd.h>
+#include "fuzz_file.h"
 #include "../../cli/gltf_io.h"
 #include "nrm/mesh_normals.h"
 #include "nrm/raster.h"
@@ -11,12 +12,8 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char path[64];
-    snprintf(path, sizeof path, "/tmp/fuzz-gltf-%ld.gltf", (long)getpid());
-    FILE *f = fopen(path, "wb");
-    if (!f)
+    if (!fuzz_file("gltf", "gltf", data, size, path))
         return 0;
-    fwrite(data, 1, size, f);
-    fclose(f);
     nrm_scene *s;
     gltf_report rep;
     char err[256];

@@ -4,17 +4,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
+#include "fuzz_file.h"
 #include "../../cli/image_io.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char path[64];
-    snprintf(path, sizeof path, "/tmp/fuzz-image-%ld.img", (long)getpid());
-    FILE *f = fopen(path, "wb");
-    if (!f)
+    if (!fuzz_file("image", "img", data, size, path))
         return 0;
-    fwrite(data, 1, size, f);
-    fclose(f);
     int w, h;
     float *rgb;
     char err[256];
