@@ -137,8 +137,8 @@ static void test_truncated_files(void **state)
 
 /* Hand-made files: a 3-vertex buffer (positions, then indices) and the JSON
  * around it, broken one way each. */
-static void write_gltf(const char *accessors, const char *nodes, const char *extra, const float pos[9],
-                       const uint16_t idx[3])
+static void write_gltf_prim(const char *accessors, const char *primitive, const char *nodes, const char *extra,
+                            const float pos[9], const uint16_t idx[3])
 {
     FILE *b = fopen("build/case.bin", "wb");
     fwrite(pos, 4, 9, b);
@@ -147,10 +147,15 @@ static void write_gltf(const char *accessors, const char *nodes, const char *ext
     FILE *g = fopen("build/case.gltf", "w");
     fprintf(g, "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"uri\":\"case.bin\",\"byteLength\":42}],"
                "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":6}],"
-               "\"accessors\":[%s],\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
+               "\"accessors\":[%s],\"meshes\":[{\"primitives\":[%s]}],"
                "\"nodes\":%s,\"scenes\":[{\"nodes\":[0]}]%s}",
-            accessors, nodes, extra);
+            accessors, primitive, nodes, extra);
     fclose(g);
+}
+
+static void write_gltf(const char *accessors, const char *nodes, const char *extra, const float pos[9], const uint16_t idx[3])
+{
+    write_gltf_prim(accessors, "{\"attributes\":{\"POSITION\":0},\"indices\":1}", nodes, extra, pos, idx);
 }
 
 static const char *const good_pos = "{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]}";
@@ -173,6 +178,14 @@ static void test_broken_accessors(void **state)
     write_case(acc, pos, idx);
     nrm_scene *s = load_ok("build/case.gltf");
     assert_int_equal(s->meshes[0].triangle_count, 1);
+    nrm_scene_destroy(s);
+    /* non-indexed triangles, and a points primitive beside them (skipped, counted) */
+    write_gltf_prim(acc, "{\"attributes\":{\"POSITION\":0}},{\"attributes\":{\"POSITION\":0},\"mode\":0}",
+                    "[{\"mesh\":0}]", "", pos, idx);
+    gltf_report rep;
+    char err[256];
+    assert_int_equal(gltf_load("build/case.gltf", &s, &rep, err, sizeof err), NRM_OK);
+    assert_true(s->meshes[0].triangle_count == 1 && rep.primitives_skipped == 1 && rep.normals_generated == 1);
     nrm_scene_destroy(s);
     /* indices out of range */
     write_case(acc, pos, bad_idx);
