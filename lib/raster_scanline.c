@@ -32,7 +32,13 @@ static nrm_status span_normals(const nrm_raster_options *o, nrm_vec3 ea, nrm_vec
             st = nrm_span((nrm_method){NRM_SPAN_NLERP, NRM_ROBUST}, ea, eb, M, x, y, z);
         return st;
     }
-    /* near unit already; the headroom of q2.13 holds the lerp */
+    /* near unit already (the headroom of q2.13 holds nlerp's lerp); the other
+     * methods normalize their endpoints anyway: quantize them unit, so that a
+     * short N/w keeps its bits */
+    if (o->method.span != NRM_SPAN_NLERP) {
+        ea = nrm_normalize_robust(ea);
+        eb = nrm_normalize_robust(eb);
+    }
     double one = (double)(1 << nrm_format_frac_bits(o->format)), k = one;
     nrm_fx3 qa = {(int32_t)lrint(ea.x * k), (int32_t)lrint(ea.y * k), (int32_t)lrint(ea.z * k)};
     nrm_fx3 qb = {(int32_t)lrint(eb.x * k), (int32_t)lrint(eb.y * k), (int32_t)lrint(eb.z * k)};
