@@ -5,7 +5,7 @@ set -eu
 dest=$(mktemp -d)
 trap 'rm -rf "$dest"' EXIT
 prefix=/opt/libnormal
-make -s install DESTDIR="$dest" PREFIX="$prefix" >/dev/null
+MAKEFLAGS= make -s install DESTDIR="$dest" PREFIX="$prefix" >/dev/null
 export PKG_CONFIG_SYSROOT_DIR="$dest" PKG_CONFIG_PATH="$dest$prefix/lib/pkgconfig"
 cc -std=c11 -Wall -Wextra -Wpedantic -Werror tests/embed_example.c $(pkg-config --cflags --libs libnormal) -o "$dest/example"
 got=$("$dest/example")
