@@ -39,8 +39,6 @@ int cli_parse_format(const char *cmd, const char *s, nrm_format *out);
 int cli_quantize(const char *cmd, const char *what, nrm_format f, nrm_vec3 v, nrm_fx3 *out);
 /* A value of format f in decimal: %.9g for f32, exact for fixed formats. */
 void cli_print_value(nrm_format f, double v);
-/* The endpoints as format f holds them (rounded to its grid). */
-nrm_vec3 cli_quantized_endpoint(nrm_format f, nrm_vec3 v);
 /* A span of unit endpoints in any format, outputs as float; scratch holds 3M int32. */
 nrm_status cli_span_any(nrm_format f, nrm_method m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z,
                         int32_t *scratch);
@@ -64,6 +62,9 @@ struct nrm_render_stats;
 int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad);
 int cli_auto_plan(const char *cmd, double tol_rad, struct nrm_auto_plan **out);
 void cli_auto_report(FILE *f, const struct nrm_auto_plan *p, const struct nrm_render_stats *st);
+
+/* s ends with suffix (file extensions). */
+int cli_ends_with(const char *s, const char *suffix);
 
 /* Report a getopt failure; optind_after is getopt's optind after it returned '?'. */
 int cli_bad_option(const char *cmd, char **argv, int optind_after);

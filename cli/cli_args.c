@@ -116,3 +116,9 @@ char **cli_protect_negative_numbers(int argc, char **argv)
     out[n] = NULL;
     return out;
 }
+
+int cli_ends_with(const char *s, const char *suffix)
+{
+    size_t a = strlen(s), b = strlen(suffix);
+    return a >= b && strcmp(s + a - b, suffix) == 0;
+}

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
+#include "nrm/fixed_convert.h"
 
 int cli_parse_format(const char *cmd, const char *s, nrm_format *out)
 {
@@ -48,27 +49,13 @@ nrm_status cli_span_any(nrm_format f, nrm_method m, nrm_vec3 a, nrm_vec3 b, size
 {
     if (f == NRM_FORMAT_F32)
         return nrm_span(m, a, b, M, x, y, z);
-    double one = ldexp(1.0, nrm_format_frac_bits(f));
-    nrm_fx3 qa = {(int32_t)lrint(a.x * one), (int32_t)lrint(a.y * one), (int32_t)lrint(a.z * one)};
-    nrm_fx3 qb = {(int32_t)lrint(b.x * one), (int32_t)lrint(b.y * one), (int32_t)lrint(b.z * one)};
     int32_t *rx = scratch, *ry = scratch + M, *rz = scratch + 2 * M;
-    nrm_status st = nrm_fx_span(f, m, qa, qb, M, rx, ry, rz);
-    if (st != NRM_OK)
-        return st;
-    for (size_t i = 0; i < M; i++) {
-        x[i] = (float)(rx[i] / one);
-        y[i] = (float)(ry[i] / one);
-        z[i] = (float)(rz[i] / one);
+    nrm_status st = nrm_fx_span(f, m, nrm_fx_from_vec3(f, a), nrm_fx_from_vec3(f, b), M, rx, ry, rz);
+    for (size_t i = 0; i < M && st == NRM_OK; i++) {
+        nrm_vec3 v = nrm_fx_to_vec3(f, (nrm_fx3){rx[i], ry[i], rz[i]});
+        x[i] = v.x; y[i] = v.y; z[i] = v.z;
     }
-    return NRM_OK;
-}
-
-nrm_vec3 cli_quantized_endpoint(nrm_format f, nrm_vec3 v)
-{
-    if (f == NRM_FORMAT_F32)
-        return v;
-    double one = ldexp(1.0, nrm_format_frac_bits(f));
-    return nrm_v3((float)(lrint(v.x * one) / one), (float)(lrint(v.y * one) / one), (float)(lrint(v.z * one) / one));
+    return st;
 }
 
 void cli_print_formats(nrm_method m)

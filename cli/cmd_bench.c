@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <time.h>
 #include "cli.h"
+#include "nrm/fixed_convert.h"
 #include "nrm/reference.h"
 
 #define MAX_SPANS 8
@@ -42,9 +43,8 @@ static void make_pairs(pairs *p)
     for (int i = 0; i < PAIRS; i++) {
         nrm_ref_pair(M_PI / 6, &rng, &p->a[i], &p->b[i]);
         for (int f = 1; f < NRM_FORMAT_COUNT; f++) {
-            float one = (float)(1 << nrm_format_frac_bits((nrm_format)f));
-            p->qa[f][i] = (nrm_fx3){(int32_t)(p->a[i].x * one), (int32_t)(p->a[i].y * one), (int32_t)(p->a[i].z * one)};
-            p->qb[f][i] = (nrm_fx3){(int32_t)(p->b[i].x * one), (int32_t)(p->b[i].y * one), (int32_t)(p->b[i].z * one)};
+            p->qa[f][i] = nrm_fx_from_vec3((nrm_format)f, p->a[i]);
+            p->qb[f][i] = nrm_fx_from_vec3((nrm_format)f, p->b[i]);
         }
     }
 }

@@ -53,8 +53,7 @@ int cmd_ref(int argc, char **argv)
     }
     if (argc - optind > 1)
         return cli_fail(EXIT_USAGE, "ref", "takes at most one scene (try --help)");
-    size_t len = strlen(out);
-    if (len < 4 || (strcmp(out + len - 4, ".png") && strcmp(out + len - 4, ".exr")))
+    if (!cli_ends_with(out, ".png") && !cli_ends_with(out, ".exr"))
         return cli_fail(EXIT_USAGE, "ref", "bad -o '%s': the name must end in .png or .exr", out);
     nrm_scene *s;
     if ((rc = scene_open("ref", optind < argc ? argv[optind] : NULL, &no, &s)))

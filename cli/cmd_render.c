@@ -43,16 +43,10 @@ int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h)
     return 0;
 }
 
-static int ends_with(const char *s, const char *suf)
-{
-    size_t a = strlen(s), b = strlen(suf);
-    return a >= b && strcmp(s + a - b, suf) == 0;
-}
-
 int cli_write_color(const char *cmd, const char *path, const nrm_framebuffer *fb)
 {
     int w = nrm_framebuffer_width(fb), h = nrm_framebuffer_height(fb);
-    if (ends_with(path, ".exr")) {
+    if (cli_ends_with(path, ".exr")) {
         image_rgbf im = {w, h, nrm_framebuffer_color(fb)};
         return output_commit(cmd, path, image_write_exr, &im);
     }
@@ -106,9 +100,9 @@ int cmd_render(int argc, char **argv)
     }
     if (argc - optind > 1)
         return cli_fail(EXIT_USAGE, "render", "takes at most one scene (try --help)");
-    if (!ends_with(out, ".png") && !ends_with(out, ".exr"))
+    if (!cli_ends_with(out, ".png") && !cli_ends_with(out, ".exr"))
         return cli_fail(EXIT_USAGE, "render", "bad -o '%s': the name must end in .png or .exr", out);
-    if (normals_out && !ends_with(normals_out, ".exr"))
+    if (normals_out && !cli_ends_with(normals_out, ".exr"))
         return cli_fail(EXIT_USAGE, "render", "bad --normals-out '%s': the name must end in .exr", normals_out);
     if (is_auto != (tolerance != NULL))
         return cli_fail(EXIT_USAGE, "render", "--method auto and --tolerance go together");

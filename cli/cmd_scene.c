@@ -26,11 +26,11 @@ static int list(void)
         return cli_fail(66, "scene", "%s: cannot list the scene directory", dir);
     struct dirent *e;
     while ((e = readdir(d)) != NULL) {
-        size_t n = strlen(e->d_name);
-        if (n > 5 && strcmp(e->d_name + n - 5, ".gltf") == 0)
-            printf("%.*s\n", (int)(n - 5), e->d_name);
-        else if (n > 4 && strcmp(e->d_name + n - 4, ".glb") == 0)
-            printf("%.*s\n", (int)(n - 4), e->d_name);
+        int n = (int)strlen(e->d_name);
+        if (cli_ends_with(e->d_name, ".gltf"))
+            printf("%.*s\n", n - 5, e->d_name);
+        else if (cli_ends_with(e->d_name, ".glb"))
+            printf("%.*s\n", n - 4, e->d_name);
     }
     closedir(d);
     return 0;

@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include "cli.h"
+#include "nrm/fixed_convert.h"
 #include "nrm/reference.h"
 
 #define MAX_LIST 16
@@ -77,7 +78,7 @@ int cmd_table(int argc, char **argv)
                     nrm_ref_pair(angles[a] * M_PI / 180, &rng, &va, &vb);
                     if (cli_span_any(fmt, m, va, vb, M, buf, buf + M, buf + 2 * M, scratch) != NRM_OK)
                         return cli_fail(EXIT_INTERNAL, "table", "%s failed", nrm_method_name(m));
-                    nrm_span_measure_output(m, cli_quantized_endpoint(fmt, va), cli_quantized_endpoint(fmt, vb), M, buf,
+                    nrm_span_measure_output(m, nrm_fx_round_vec3(fmt, va), nrm_fx_round_vec3(fmt, vb), M, buf,
                                             buf + M, buf + 2 * M, &e);
                     w.length = fmax(w.length, e.length);
                     w.angle_model = fmax(w.angle_model, e.angle_model);

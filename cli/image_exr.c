@@ -1,7 +1,9 @@
-/* image_exr.c - OpenEXR through its C API: one scanline part, float R, G, B
- * (the file lists channels sorted by name: B, G, R), ZIP compression. */
+/* image_exr.c - OpenEXR in and out through its C API.  Written: one scanline
+ * part, float R, G, B (the file lists channels sorted by name: B, G, R), ZIP
+ * compression.  Read: the R, G and B channels of a scanline part, as float. */
 #include <openexr.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "image_io.h"
 
@@ -63,4 +65,81 @@ int image_write_exr(const char *path, const void *ptr, char *err, size_t errlen)
     if (!rc && r)
         rc = exr_fail(r, "finish", err, errlen);
     return rc;
+}
+
+int image_read_exr(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen)
+{
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = exr_quiet; /* our own one-line message instead of the library's */
+    exr_context_t ctx;
+    exr_result_t r = exr_start_read(&ctx, path, &init);
+    if (r) {
+        snprintf(err, errlen, "not a readable EXR: %s", exr_get_default_error_message(r));
+        return 1;
+    }
+    exr_attr_box2i_t dw;
+    exr_storage_t storage;
+    int32_t lines = 0, rc = 0;
+    float *out = NULL;
+    if ((r = exr_get_storage(ctx, 0, &storage)) || storage != EXR_STORAGE_SCANLINE || (r = exr_get_data_window(ctx, 0, &dw)) ||
+        (r = exr_get_scanlines_per_chunk(ctx, 0, &lines))) {
+        snprintf(err, errlen, "not a scanline EXR image%s%s", r ? ": " : "", r ? exr_get_default_error_message(r) : "");
+        rc = 1;
+    }
+    long ww = rc ? 0 : (long)dw.max.x - dw.min.x + 1, hh = rc ? 0 : (long)dw.max.y - dw.min.y + 1;
+    if (!rc && (ww < 1 || hh < 1 || ww > IMAGE_MAX_SIZE || hh > IMAGE_MAX_SIZE)) {
+        snprintf(err, errlen, "its data window %ldx%ld is empty or larger than %d a side", ww, hh, IMAGE_MAX_SIZE);
+        rc = 1;
+    }
+    if (!rc && !(out = calloc(3 * (size_t)ww * (size_t)hh, sizeof *out))) {
+        snprintf(err, errlen, "out of memory");
+        rc = 1;
+    }
+    exr_decode_pipeline_t dec;
+    int have = 0, found = 0;
+    for (int y = dw.min.y; !rc && y <= dw.max.y; y += lines) {
+        exr_chunk_info_t ci;
+        if ((r = exr_read_scanline_chunk_info(ctx, 0, y, &ci)) ||
+            (r = have ? exr_decoding_update(ctx, 0, &ci, &dec) : exr_decoding_initialize(ctx, 0, &ci, &dec))) {
+            snprintf(err, errlen, "a damaged chunk: %s", exr_get_default_error_message(r));
+            rc = 1;
+            break;
+        }
+        have = 1;
+        found = 0;
+        for (int c = 0; c < dec.channel_count; c++) {
+            const char *nm = dec.channels[c].channel_name;
+            int k = strcmp(nm, "R") == 0 ? 0 : strcmp(nm, "G") == 0 ? 1 : strcmp(nm, "B") == 0 ? 2 : -1;
+            if (k < 0 || dec.channels[c].x_samples != 1 || dec.channels[c].y_samples != 1) {
+                dec.channels[c].decode_to_ptr = NULL; /* skip other channels */
+                continue;
+            }
+            found |= 1 << k;
+            dec.channels[c].decode_to_ptr = (uint8_t *)(out + 3 * (size_t)(ci.start_y - dw.min.y) * (size_t)ww + k);
+            dec.channels[c].user_pixel_stride = 3 * sizeof(float);
+            dec.channels[c].user_line_stride = 3 * (int32_t)sizeof(float) * (int32_t)ww;
+            dec.channels[c].user_data_type = EXR_PIXEL_FLOAT;
+            dec.channels[c].user_bytes_per_element = sizeof(float);
+        }
+        if (found != 7) {
+            snprintf(err, errlen, "it has no R, G and B channels");
+            rc = 1;
+            break;
+        }
+        if ((y == dw.min.y && (r = exr_decoding_choose_default_routines(ctx, 0, &dec))) || (r = exr_decoding_run(ctx, 0, &dec))) {
+            snprintf(err, errlen, "cannot decode: %s", exr_get_default_error_message(r));
+            rc = 1;
+        }
+    }
+    if (have)
+        exr_decoding_destroy(ctx, &dec);
+    exr_finish(&ctx);
+    if (rc) {
+        free(out);
+        return 1;
+    }
+    *w = (int)ww;
+    *h = (int)hh;
+    *rgb = out;
+    return 0;
 }

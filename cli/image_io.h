@@ -20,6 +20,9 @@ int image_write_png(const char *path, const void *image_rgb8_ptr, char *err, siz
  * allocation.  0, or non-zero with a one-line message in err. */
 #define IMAGE_MAX_SIZE 16384
 int image_read(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen);
+/* The same for one format (image_read() picks by the file's magic number). */
+int image_read_png(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen);
+int image_read_exr(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen);
 int image_write_exr(const char *path, const void *image_rgbf_ptr, char *err, size_t errlen);
 
 #endif

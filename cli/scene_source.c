@@ -51,12 +51,6 @@ const char *scene_data_dir(void)
     return dir;
 }
 
-static int has_suffix(const char *s, const char *suf)
-{
-    size_t a = strlen(s), b = strlen(suf);
-    return a >= b && strcmp(s + a - b, suf) == 0;
-}
-
 int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_scene **out)
 {
     nrm_scene *s = NULL;
@@ -67,7 +61,7 @@ int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_sc
             return cli_fail(EXIT_INTERNAL, cmd, "out of memory building the default scene");
     } else {
         char path[PATH_MAX + 16];
-        if (strchr(name, '/') || has_suffix(name, ".gltf") || has_suffix(name, ".glb"))
+        if (strchr(name, '/') || cli_ends_with(name, ".gltf") || cli_ends_with(name, ".glb"))
             snprintf(path, sizeof path, "%s", name);
         else if (strlen(name) > 64 ||
                  strspn(name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") != strlen(name))

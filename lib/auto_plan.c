@@ -5,6 +5,7 @@
 #include "error_bins.h"
 #include "nrm/auto.h"
 #include "nrm/error_model.h"
+#include "nrm/fixed_convert.h"
 #include "nrm/fixed_error_model.h"
 #include "nrm/methods.h"
 #include "nrm/normalize.h"
@@ -48,7 +49,7 @@ nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs)
         return NRM_E_NOMEM;
     }
     nrm_vec3 a = nrm_v3(0.8f, 0.6f, 0.0f), b = nrm_v3(0.5f, 0.75f, 0.4330127f); /* 30 deg apart */
-    nrm_fx3 qa13 = {6554, 4915, 0}, qb13 = {4096, 6144, 3547}, qa16 = {52429, 39322, 0}, qb16 = {32768, 49152, 28378};
+
     costs->n = n;
     for (size_t i = 0; i < n; i++)
         for (int k = 0; k < NRM_AUTO_COST_SPANS; k++) {
@@ -59,10 +60,9 @@ nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs)
                 for (size_t r = 0; r < reps; r++) {
                     if (c[i].format == NRM_FORMAT_F32)
                         nrm_span(c[i].method, a, b, M, buf, buf + M, buf + 2 * M);
-                    else if (c[i].format == NRM_FORMAT_Q2_13)
-                        nrm_fx_span(c[i].format, c[i].method, qa13, qb13, M, raw, raw + M, raw + 2 * M);
                     else
-                        nrm_fx_span(c[i].format, c[i].method, qa16, qb16, M, raw, raw + M, raw + 2 * M);
+                        nrm_fx_span(c[i].format, c[i].method, nrm_fx_from_vec3(c[i].format, a),
+                                    nrm_fx_from_vec3(c[i].format, b), M, raw, raw + M, raw + 2 * M);
                 }
                 best = fmin(best, (now_ns() - t0) / (double)(reps * M));
             }
@@ -79,7 +79,7 @@ static double cell_bound(const nrm_auto_candidate *c, size_t pb, size_t mb, cons
 {
     if (c->format == NRM_FORMAT_F32) {
         nrm_span_error e;
-        if (nrm_error_model_cell_(c->method, pb, mb, &e) != NRM_OK)
+        if (nrm_error_table_cell_(c->method, pb, mb, &e) != NRM_OK)
             return INFINITY;
         e.angle_nlerp = e.angle_model + gap[nrm_method_model(c->method)];
         /* the table saw lerps of unit endpoints, d near 1; the rasterizer's span

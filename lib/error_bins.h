@@ -31,11 +31,12 @@ static inline size_t nrm_m_bin_(size_t M)
     return k;
 }
 
-/* The bound over a whole cell: the table's values and the largest exact
- * model gap over the cell (psi up to the cell's upper edge, any M in it).
- * For choosing a method per span (auto_plan.c). */
+/* For choosing a method per span (auto_plan.c): a cell's tabulated length
+ * error and angle to the method's own model (angle_nlerp is left alone), and
+ * the largest exact model gap over the cell (psi up to the cell's upper edge,
+ * any M in it). */
 struct nrm_span_error;
-nrm_status nrm_error_model_cell_(nrm_method m, size_t pb, size_t mb, struct nrm_span_error *bound);
+nrm_status nrm_error_table_cell_(nrm_method m, size_t pb, size_t mb, struct nrm_span_error *bound);
 double nrm_error_cell_gap_(nrm_model md, size_t pb, size_t mb);
 
 /* error_table.c: [method][psi bin][M bin] = {length, angle_model (radians)}. */

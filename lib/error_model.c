@@ -51,18 +51,27 @@ double nrm_model_gap(nrm_model md, double psi, size_t M)
     }
 }
 
-nrm_status nrm_error_model(nrm_method m, double psi, size_t M, nrm_span_error *bound)
+nrm_status nrm_error_table_cell_(nrm_method m, size_t pb, size_t mb, nrm_span_error *bound)
 {
     int idx = nrm_method_index(m);
-    if (idx < 0 || (size_t)idx >= nrm_error_table_methods_ || !(psi >= 0.0 && psi <= M_PI) || M == 0 || !bound)
+    if (idx < 0 || (size_t)idx >= nrm_error_table_methods_ || pb >= NRM_PSI_BINS || mb >= NRM_M_BINS || !bound)
         return NRM_E_ARG;
-    if (M > NRM_ERROR_MODEL_MAX_M)
-        return NRM_E_RANGE;
-    const float *cell = nrm_error_table_[idx][nrm_psi_bin_(psi * (180.0 / M_PI))][nrm_m_bin_(M)];
+    const float *cell = nrm_error_table_[idx][pb][mb];
     bound->length = cell[0];
     bound->angle_model = cell[1];
-    bound->angle_nlerp = fmin(M_PI, cell[1] + nrm_model_gap(nrm_method_model(m), psi, M));
     return NRM_OK;
+}
+
+nrm_status nrm_error_model(nrm_method m, double psi, size_t M, nrm_span_error *bound)
+{
+    if (!(psi >= 0.0 && psi <= M_PI) || M == 0)
+        return NRM_E_ARG;
+    if (M > NRM_ERROR_MODEL_MAX_M)
+        return nrm_method_index(m) < 0 ? NRM_E_ARG : NRM_E_RANGE;
+    nrm_status st = nrm_error_table_cell_(m, nrm_psi_bin_(psi * (180.0 / M_PI)), nrm_m_bin_(M), bound);
+    if (st == NRM_OK)
+        bound->angle_nlerp = fmin(M_PI, bound->angle_model + nrm_model_gap(nrm_method_model(m), psi, M));
+    return st;
 }
 
 double nrm_error_cell_gap_(nrm_model md, size_t pb, size_t mb)
@@ -75,16 +84,4 @@ double nrm_error_cell_gap_(nrm_model md, size_t pb, size_t mb)
     case NRM_MODEL_PARABOLA: return slerp_gap(psi) + 1.01 * parabola_offset(psi, 1025) + 1e-9;
     default: return slerp_gap(psi);
     }
-}
-
-nrm_status nrm_error_model_cell_(nrm_method m, size_t pb, size_t mb, nrm_span_error *bound)
-{
-    int idx = nrm_method_index(m);
-    if (idx < 0 || (size_t)idx >= nrm_error_table_methods_ || pb >= NRM_PSI_BINS || mb >= NRM_M_BINS)
-        return NRM_E_ARG;
-    const float *cell = nrm_error_table_[idx][pb][mb];
-    bound->length = cell[0];
-    bound->angle_model = cell[1];
-    bound->angle_nlerp = fmin(M_PI, cell[1] + nrm_error_cell_gap_(nrm_method_model(m), pb, mb));
-    return NRM_OK;
 }

@@ -15,16 +15,14 @@
         V_T d = V_ADD(V_ADD(V_MUL(vx, vx), V_MUL(vy, vy)), V_MUL(vz, vz));           \
         unsigned ok = V_OK_MASK(d);                                                  \
         V_T r = SCALE_EXPR;                                                          \
+        float ox[V_W], oy[V_W], oz[V_W]; /* the inputs, for lanes out of the domain */ \
         if (ok != V_FULL) {                                                          \
-            float ox[V_W], oy[V_W], oz[V_W];                                         \
             V_STORE(ox, vx); V_STORE(oy, vy); V_STORE(oz, vz);                       \
-            V_STORE(x, V_MUL(vx, r)); V_STORE(y, V_MUL(vy, r)); V_STORE(z, V_MUL(vz, r)); \
-            for (unsigned j = 0; j < V_W; j++)                                       \
-                if (!(ok >> j & 1u))                                                 \
-                    nrm_fix_lane_(x, y, z, j, ox[j], oy[j], oz[j]);                  \
-            return;                                                                  \
         }                                                                            \
         V_STORE(x, V_MUL(vx, r)); V_STORE(y, V_MUL(vy, r)); V_STORE(z, V_MUL(vz, r)); \
+        for (unsigned j = 0; ok != V_FULL && j < V_W; j++)                           \
+            if (!(ok >> j & 1u))                                                     \
+                nrm_fix_lane_(x, y, z, j, ox[j], oy[j], oz[j]);                      \
     }
 
 static inline V_T v_rsqrt_newton_(V_T d)

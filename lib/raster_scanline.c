@@ -3,6 +3,7 @@
  * Blinn-Phong shading. */
 #include <math.h>
 #include <stdlib.h>
+#include "nrm/fixed_convert.h"
 #include "nrm/normalize.h"
 #include "raster_internal.h"
 
@@ -39,16 +40,13 @@ static nrm_status span_normals(const nrm_raster_options *o, nrm_vec3 ea, nrm_vec
         ea = nrm_normalize_robust(ea);
         eb = nrm_normalize_robust(eb);
     }
-    double one = (double)(1 << nrm_format_frac_bits(o->format)), k = one;
-    nrm_fx3 qa = {(int32_t)lrint(ea.x * k), (int32_t)lrint(ea.y * k), (int32_t)lrint(ea.z * k)};
-    nrm_fx3 qb = {(int32_t)lrint(eb.x * k), (int32_t)lrint(eb.y * k), (int32_t)lrint(eb.z * k)};
+    nrm_fx3 qa = nrm_fx_from_vec3(o->format, ea), qb = nrm_fx_from_vec3(o->format, eb);
     nrm_status st = nrm_fx_span(o->format, o->method, qa, qb, M, raw, raw + M, raw + 2 * M);
     if (st == NRM_E_ARG)
         st = nrm_fx_span(o->format, (nrm_method){NRM_SPAN_NLERP, NRM_CLASSICAL}, qa, qb, M, raw, raw + M, raw + 2 * M);
     for (size_t i = 0; i < M && st == NRM_OK; i++) {
-        x[i] = (float)(raw[i] / one);
-        y[i] = (float)(raw[M + i] / one);
-        z[i] = (float)(raw[2 * M + i] / one);
+        nrm_vec3 v = nrm_fx_to_vec3(o->format, (nrm_fx3){raw[i], raw[M + i], raw[2 * M + i]});
+        x[i] = v.x; y[i] = v.y; z[i] = v.z;
     }
     return st;
 }

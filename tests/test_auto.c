@@ -65,27 +65,49 @@ static void test_budget_holds_on_every_scene(void **state)
     closedir(d);
 }
 
-/* A loose budget never costs more than a tight one, and what a budget picks
- * meets it by the error model. */
+/* The choice itself, on costs made up so that the answer is known: every
+ * candidate costs less than the one before it, so a plan must take the last
+ * candidate whose bound meets the budget.  A loose budget then picks
+ * approximate methods that a tight one must refuse, and every pick meets its
+ * budget by the error model. */
 static void test_choices_follow_the_budget(void **state)
 {
     (void)state;
-    nrm_auto_plan *loose = nrm_auto_plan_create(&costs, 1.0 * M_PI / 180), *tight = nrm_auto_plan_create(&costs, 1e-5);
+    nrm_auto_costs fake = {0};
+    nrm_auto_candidate cand[NRM_AUTO_MAX_CANDIDATES];
+    fake.n = nrm_auto_candidates(cand, NRM_AUTO_MAX_CANDIDATES);
+    for (size_t i = 0; i < fake.n; i++)
+        for (int k = 0; k < NRM_AUTO_COST_SPANS; k++)
+            fake.ns[i][k] = (double)(fake.n - i);
+    const double tight_tol = 1e-5, loose_tol = 1.0 * M_PI / 180;
+    nrm_auto_plan *loose = nrm_auto_plan_create(&fake, loose_tol), *tight = nrm_auto_plan_create(&fake, tight_tol);
     const double psis[] = {0.001, 0.01, 0.1, 0.5};
     const size_t ms[] = {3, 8, 64, 1000};
+    int loose_only = 0;
     for (int i = 0; i < 4; i++)
         for (int j = 0; j < 4; j++) {
             size_t il = nrm_auto_pick(loose, psis[i], ms[j], 1, 1.0), it = nrm_auto_pick(tight, psis[i], ms[j], 1, 1.0);
-            int k = j; /* cost samples at 4, 16, 64, 256, 1024 pixels */
-            assert_true(costs.ns[il][k] <= costs.ns[it][k]);
-            const nrm_auto_candidate *ct = nrm_auto_plan_candidate(tight, it);
-            nrm_span_error b;
-            if (ct->format == NRM_FORMAT_F32) {
-                assert_int_equal(nrm_error_model(ct->method, psis[i], ms[j], &b), NRM_OK);
-                assert_le(b.angle_nlerp + b.length, 1e-5, nrm_method_name(ct->method));
+            assert_true(il >= it); /* the looser budget takes a cheaper candidate, or the same */
+            /* with these costs a tight plan refuses every candidate after its pick: one after it is
+             * an approximation only the loose budget allows */
+            loose_only |= il > it;
+            const nrm_auto_candidate *c[2] = {nrm_auto_plan_candidate(tight, it), nrm_auto_plan_candidate(loose, il)};
+            const double tol[2] = {tight_tol, loose_tol};
+            for (int k = 0; k < 2; k++) {
+                nrm_span_error b;
+                if (c[k]->format != NRM_FORMAT_F32)
+                    continue;
+                assert_int_equal(nrm_error_model(c[k]->method, psis[i], ms[j], &b), NRM_OK);
+                assert_le(b.angle_nlerp + b.length, tol[k], nrm_method_name(c[k]->method));
             }
         }
-    assert_null(nrm_auto_plan_create(&costs, 0));
+    assert_true(loose_only);
+    /* unit endpoints or not: newton and taylor only with them */
+    for (int i = 0; i < 4; i++) {
+        const nrm_auto_candidate *c = nrm_auto_plan_candidate(loose, nrm_auto_pick(loose, psis[i], 64, 0, 1.0));
+        assert_false(c->method.span == NRM_SPAN_NLERP && (c->method.norm == NRM_NEWTON || c->method.norm == NRM_TAYLOR));
+    }
+    assert_null(nrm_auto_plan_create(&fake, 0));
     nrm_auto_plan_destroy(loose);
     nrm_auto_plan_destroy(tight);
 }
