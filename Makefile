@@ -41,7 +41,7 @@ HEADERS := $(wildcard lib/nrm/*.h) $(wildcard lib/*.h) $(wildcard cli/*.h) $(wil
 SIMD_FLAGS_normalize_avx2 := -mavx2 -mfma
 SIMD_FLAGS_normalize_avx512 := -mavx512f
 
-.PHONY: all deps check bench install uninstall clean calibrate derive demo data fuzz
+.PHONY: all deps check verify bench install uninstall clean calibrate derive demo data fuzz
 all: lib/libnormal.a shellrender
 
 deps:
@@ -109,6 +109,13 @@ check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:
 	    echo "fuzz replay: $(words $(FUZZ_NAMES)) passed, 0 failed"
 	@sh tests/check_fixed_purity.sh
 	@./shellrender bench --spans 8 --rounds 1 >/dev/null && echo "bench smoke: 1 passed, 0 failed"
+
+# --- verify: every 1/sqrt kernel on every positive normal float (minutes) ---
+VERIFY_ARGS ?=
+build/rel/tools/verify_rsqrt: build/rel/tools/verify_rsqrt.o lib/libnormal.a
+	$(CC) $(CFLAGS) -o $@ $^ -lm
+verify: build/rel/tools/verify_rsqrt
+	$< $(VERIFY_ARGS)
 
 # --- generated sources, rebuilt on request only (their output is committed) ---
 build/rel/tools/derive_dichotomy_coeffs: build/rel/tools/derive_dichotomy_coeffs.o build/rel/tools/minimax.o

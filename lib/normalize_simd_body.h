@@ -34,6 +34,16 @@ static inline V_T v_rsqrt_newton_(V_T d)
 V_BLOCK_(block_classical_, V_DIV(V_SET1(1.0f), V_SQRT(d)))
 V_BLOCK_(block_rsqrt_, v_rsqrt_newton_(d))
 
+/* 1/sqrt(d) alone, for `make verify` and nrm_rsqrt_soa_on(). */
+#define V_RSQRT_BLOCK_(NAME, SCALE_EXPR)                                             \
+    static void NAME(const float *dp, float *out)                                    \
+    {                                                                                \
+        V_T d = V_LOAD(dp);                                                          \
+        V_STORE(out, SCALE_EXPR);                                                    \
+    }
+V_RSQRT_BLOCK_(rsqrt_only_classical_, V_DIV(V_SET1(1.0f), V_SQRT(d)))
+V_RSQRT_BLOCK_(rsqrt_only_rsqrt_, v_rsqrt_newton_(d))
+
 static void run_blocks_(void (*block)(float *, float *, float *), float *x, float *y, float *z, size_t n)
 {
     size_t i = 0;
@@ -59,4 +69,24 @@ int V_ENTRY(nrm_normalizer m, float *x, float *y, float *z, size_t n)
     case NRM_RSQRT: run_blocks_(block_rsqrt_, x, y, z, n); return 1;
     default: return 0;
     }
+}
+
+int V_RSQRT_ENTRY(nrm_normalizer m, const float *d, float *out, size_t n)
+{
+    void (*block)(const float *, float *) = m == NRM_CLASSICAL ? rsqrt_only_classical_
+                                          : m == NRM_RSQRT   ? rsqrt_only_rsqrt_ : NULL;
+    if (!block)
+        return 0;
+    size_t i = 0;
+    for (; i + V_W <= n; i += V_W)
+        block(d + i, out + i);
+    if (i < n) {
+        float td[V_W], tr[V_W];
+        for (size_t j = 0; j < V_W; j++)
+            td[j] = i + j < n ? d[i + j] : 1.0f;
+        block(td, tr);
+        for (size_t j = 0; i + j < n; j++)
+            out[i + j] = tr[j];
+    }
+    return 1;
 }

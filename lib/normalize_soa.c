@@ -45,3 +45,24 @@ nrm_status nrm_normalize_soa(nrm_normalizer m, float *x, float *y, float *z, siz
 {
     return nrm_normalize_soa_on(nrm_simd_best(), m, x, y, z, n);
 }
+
+nrm_status nrm_rsqrt_soa_on(nrm_simd p, nrm_normalizer m, const float *d, float *out, size_t n)
+{
+    if ((m != NRM_CLASSICAL && m != NRM_RSQRT && m != NRM_FASTINV && m != NRM_FASTINV_WM) ||
+        (unsigned)p >= NRM_SIMD_COUNT || (n > 0 && (!d || !out)))
+        return NRM_E_ARG;
+    if (!nrm_simd_supported(p))
+        return NRM_E_UNSUPPORTED;
+    switch (p) {
+    case NRM_SIMD_SSE2: if (nrm_rsqrt_soa_sse2_(m, d, out, n)) return NRM_OK; break;
+    case NRM_SIMD_AVX2: if (nrm_rsqrt_soa_avx2_(m, d, out, n)) return NRM_OK; break;
+    case NRM_SIMD_AVX512: if (nrm_rsqrt_soa_avx512_(m, d, out, n)) return NRM_OK; break;
+    default: break;
+    }
+    for (size_t i = 0; i < n; i++)
+        out[i] = m == NRM_CLASSICAL ? 1.0f / sqrtf(d[i])
+               : m == NRM_RSQRT     ? nrm_rsqrt_portable_(d[i])
+               : m == NRM_FASTINV   ? nrm_rsqrt_fastinv_(d[i])
+                                    : nrm_rsqrt_fastinv_wm_(d[i]);
+    return NRM_OK;
+}

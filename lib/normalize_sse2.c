@@ -17,8 +17,11 @@
 #define V_OK_MASK(d) ((unsigned)_mm_movemask_ps(_mm_and_ps(_mm_cmpge_ps(d, _mm_set1_ps(FLT_MIN)), \
                                                              _mm_cmple_ps(d, _mm_set1_ps(FLT_MAX)))))
 #define V_ENTRY nrm_normalize_soa_sse2_
+#define V_RSQRT_ENTRY nrm_rsqrt_soa_sse2_
 #include "normalize_simd_body.h"
 #else
 int nrm_normalize_soa_sse2_(nrm_normalizer m, float *x, float *y, float *z, size_t n)
 { (void)m; (void)x; (void)y; (void)z; (void)n; return 0; }
+int nrm_rsqrt_soa_sse2_(nrm_normalizer m, const float *d, float *out, size_t n)
+{ (void)m; (void)d; (void)out; (void)n; return 0; }
 #endif

@@ -11,6 +11,10 @@ void nrm_normalize_soa_portable_(nrm_normalizer m, float *x, float *y, float *z,
 int nrm_normalize_soa_sse2_(nrm_normalizer m, float *x, float *y, float *z, size_t n);
 int nrm_normalize_soa_avx2_(nrm_normalizer m, float *x, float *y, float *z, size_t n);
 int nrm_normalize_soa_avx512_(nrm_normalizer m, float *x, float *y, float *z, size_t n);
+/* 1/sqrt(d) as the classical and rsqrt kernels compute it, lane by lane, no domain fix-up. */
+int nrm_rsqrt_soa_sse2_(nrm_normalizer m, const float *d, float *out, size_t n);
+int nrm_rsqrt_soa_avx2_(nrm_normalizer m, const float *d, float *out, size_t n);
+int nrm_rsqrt_soa_avx512_(nrm_normalizer m, const float *d, float *out, size_t n);
 
 /* Lanes a vector kernel flagged as outside the domain get the scalar rule. */
 static inline void nrm_fix_lane_(float *x, float *y, float *z, size_t i, float ox, float oy, float oz)

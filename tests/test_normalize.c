@@ -8,10 +8,17 @@ static const nrm_normalizer all[] = {NRM_CLASSICAL, NRM_CLASSICAL_3DIV, NRM_ROBU
                                      NRM_TAYLOR, NRM_FASTINV, NRM_FASTINV_WM, NRM_RSQRT};
 #define NALL (sizeof all / sizeof all[0])
 
-/* Exact unit vector of v, in double (v finite, non-zero). */
+/* Exact unit vector of v, in double (v non-zero, no NaN).  With an infinite
+ * component, OpenCL's rule: each Inf becomes +-1, each finite one +-0. */
 static void exact_unit(nrm_vec3 v, double out[3])
 {
-    double x = v.x, y = v.y, z = v.z, l = sqrt(x * x + y * y + z * z);
+    double x = v.x, y = v.y, z = v.z;
+    if (isinf(x) || isinf(y) || isinf(z)) {
+        x = isinf(x) ? copysign(1, x) : copysign(0, x);
+        y = isinf(y) ? copysign(1, y) : copysign(0, y);
+        z = isinf(z) ? copysign(1, z) : copysign(0, z);
+    }
+    double l = sqrt(x * x + y * y + z * z);
     out[0] = x / l; out[1] = y / l; out[2] = z / l;
 }
 
@@ -32,7 +39,8 @@ static void test_robust_tricky_values(void **state)
 {
     (void)state;
     const float tv[] = {0x1p63f, -0x1p63f, 0x1p-63f, -0x1p-63f, 0x1p64f, FLT_MAX / 2, FLT_MAX, -FLT_MAX,
-                        FLT_MIN, -FLT_MIN, 0x1p-149f, -0x1p-149f, 0x1p-140f, 1.0f, -3.0f, 0.0f, -0.0f};
+                        FLT_MIN, -FLT_MIN, 0x1p-149f, -0x1p-149f, 0x1p-140f, 1.0f, -3.0f, 0.0f, -0.0f,
+                        INFINITY, -INFINITY};
     size_t n = sizeof tv / sizeof tv[0];
     for (size_t i = 0; i < n; i++)
         for (size_t j = 0; j < n; j++)
@@ -48,7 +56,7 @@ static void test_robust_random_bit_patterns(void **state)
 {
     (void)state;
     uint64_t rng = 42;
-    for (int n = 0; n < (1 << 18); n++) {
+    for (int n = 0; n < (1 << 20); n++) {
         uint32_t b[3];
         for (int i = 0; i < 3; i++)
             b[i] = (uint32_t)(nrm_rand01(&rng) * 4294967296.0);

@@ -96,6 +96,19 @@ static inline nrm_vec3 nrm_normalize_taylor(nrm_vec3 v)
     return nrm_v3_scale(v, 1.0f - 0.5f * e + 0.375f * e * e);
 }
 
+/* The 1/sqrt(d) kernels of fastinv and fastinv-wm, for d in [FLT_MIN, FLT_MAX]
+ * (`make verify` checks them on every such float). */
+static inline float nrm_rsqrt_fastinv_(float d)
+{
+    float y = nrm_bits_float_(0x5f3759dfu - (nrm_float_bits_(d) >> 1));
+    return y * (1.5f - 0.5f * d * y * y);
+}
+static inline float nrm_rsqrt_fastinv_wm_(float d)
+{
+    float y = nrm_bits_float_(0x5f1ffff9u - (nrm_float_bits_(d) >> 1));
+    return 0.703952253f * y * (2.38924456f - d * y * y);
+}
+
 /* fastinv: integer estimate 0x5f3759df - (bits(d) >> 1), then one Newton step
  * (Quake III; Lomont 2003).  Relative error <= NRM_FASTINV_REL_ERR. */
 static inline nrm_vec3 nrm_normalize_fastinv(nrm_vec3 v)
@@ -103,9 +116,7 @@ static inline nrm_vec3 nrm_normalize_fastinv(nrm_vec3 v)
     float d = nrm_v3_dot(v, v);
     if (!nrm_d_in_range_(d))
         return nrm_normalize_robust(v);
-    float y = nrm_bits_float_(0x5f3759dfu - (nrm_float_bits_(d) >> 1));
-    y = y * (1.5f - 0.5f * d * y * y);
-    return nrm_v3_scale(v, y);
+    return nrm_v3_scale(v, nrm_rsqrt_fastinv_(d));
 }
 
 /* fastinv-wm: Walczyk, Moroz & Cieslinski 2019 (Computation 7(3):41), InvSqrt1: magic 0x5f1ffff9
@@ -115,9 +126,7 @@ static inline nrm_vec3 nrm_normalize_fastinv_wm(nrm_vec3 v)
     float d = nrm_v3_dot(v, v);
     if (!nrm_d_in_range_(d))
         return nrm_normalize_robust(v);
-    float y = nrm_bits_float_(0x5f1ffff9u - (nrm_float_bits_(d) >> 1));
-    y = 0.703952253f * y * (2.38924456f - d * y * y);
-    return nrm_v3_scale(v, y);
+    return nrm_v3_scale(v, nrm_rsqrt_fastinv_wm_(d));
 }
 
 /* Portable twin of the SIMD rsqrt estimate: the 0x5f3759df estimate and three

@@ -37,4 +37,15 @@ nrm_status nrm_normalize_soa(nrm_normalizer m, float *x, float *y, float *z, siz
 /* The same on path p: NRM_E_UNSUPPORTED if this CPU lacks p. */
 nrm_status nrm_normalize_soa_on(nrm_simd p, nrm_normalizer m, float *x, float *y, float *z, size_t n);
 
+/* The 1/sqrt(d) kernel of method m on path p alone: out[i] = the scale that
+ * m's normalizer applies to a vector with N.N = d[i].  Defined for the
+ * methods with a 1/sqrt kernel: NRM_CLASSICAL and NRM_RSQRT (portable, SSE2,
+ * AVX2, AVX-512), NRM_FASTINV and NRM_FASTINV_WM (portable); others are
+ * NRM_E_ARG.  Valid for d in [FLT_MIN, FLT_MAX], the domain on which the
+ * normalizers use the kernel; outside it, out[i] is what the kernel's
+ * arithmetic gives (for zero, NaN and Inf: Inf, NaN or 0 as IEEE rules give
+ * for classical, unspecified for the others), as the normalizers never use it there.
+ * `make verify` checks every kernel on every float of the domain. */
+nrm_status nrm_rsqrt_soa_on(nrm_simd p, nrm_normalizer m, const float *d, float *out, size_t n);
+
 #endif
