@@ -78,7 +78,7 @@ build/san/tests/%: build/san/tests/%.o build/san/tools/minimax.o $(CLI_PARTS:%=b
 	$(CC) $(CFLAGS) $(SAN) -o $@ $^ -lcmocka $(CLI_LIBS)
 
 # --- fuzzing: libFuzzer harnesses (clang) in tests/fuzz/, replayed with gcc ---
-FUZZ_NAMES := gltf image expr
+FUZZ_NAMES := gltf image expr args
 FUZZ_SECONDS ?= 60
 FUZZ_CC ?= clang
 FUZZ_CXX ?= clang++
@@ -96,7 +96,7 @@ build/san/tests/fuzz/replay_%: build/san/tests/fuzz/fuzz_%.o build/san/tests/fuz
 fuzz: $(FUZZ_NAMES:%=build/fuzz/fuzz_%)
 	@for n in $(FUZZ_NAMES); do mkdir -p build/fuzz/corpus-$$n build/fuzz/crashes; cp -n tests/fuzz/corpus/$$n/* build/fuzz/corpus-$$n/ 2>/dev/null; \
 	    echo "fuzz $$n for $(FUZZ_SECONDS) s"; \
-	    build/fuzz/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -rss_limit_mb=4096 -timeout=10 \
+	    build/fuzz/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -rss_limit_mb=4096 -timeout=10 -close_fd_mask=3 \
 	        -artifact_prefix=build/fuzz/crashes/$$n- build/fuzz/corpus-$$n 2>&1 | grep -E '^#[0-9]+.*DONE|ERROR|SUMMARY|Test unit written' ; done
 
 check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)

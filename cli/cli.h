@@ -72,6 +72,16 @@ int cli_bad_option(const char *cmd, char **argv, int optind_after);
  * follow a "--", so that getopt does not read them as options.  NULL if out of memory. */
 char **cli_protect_negative_numbers(int argc, char **argv);
 
+/* The whole command line, argv[0] the program (commands.c). */
+int cli_main(int argc, char **argv);
+/* Set by the argument fuzzer (tests/fuzz/fuzz_args.c): each subcommand then
+ * returns 0 once its arguments are parsed and checked, before it opens a
+ * file, renders, measures or writes anything.  `surface`, whose arguments
+ * are its whole work, runs in full. */
+extern int cli_args_only;
+/* Start getopt afresh on a new argument vector (opterr off: cli_bad_option reports). */
+void cli_getopt_reset(void);
+
 /* Subcommands: argv[0] is the subcommand's name. */
 int cmd_methods(int argc, char **argv);
 int cmd_normalize(int argc, char **argv);

@@ -73,8 +73,7 @@ int cmd_bench(int argc, char **argv)
     double spans[MAX_SPANS] = {8, 64, 512, 4096};
     size_t ns = 4, rounds = 11;
     int csv = 0, c, rc;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
         case 's': if ((rc = cli_parse_list("bench", "--spans", optarg, 2, 65536, spans, MAX_SPANS, &ns))) return rc; break;
@@ -89,6 +88,8 @@ int cmd_bench(int argc, char **argv)
     }
     if (optind != argc)
         return cli_fail(EXIT_USAGE, "bench", "takes no positional arguments (try --help)");
+    if (cli_args_only)
+        return 0;
     row rows[MAX_ROWS];
     size_t nr = 0;
     for (int f = 0; f < NRM_FORMAT_COUNT; f++)

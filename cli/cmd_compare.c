@@ -120,8 +120,7 @@ int cmd_compare(int argc, char **argv)
     int is_auto = 0;
     int w = 640, h = 480, persp = 1, json = 0, c, rc, threads = (int)sysconf(_SC_NPROCESSORS_ONLN);
     size_t repeat = 5, t;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
         case 'm': methods = optarg; break;
@@ -175,6 +174,8 @@ int cmd_compare(int argc, char **argv)
     }
     if (is_auto != (tolerance != NULL))
         return cli_fail(EXIT_USAGE, "compare", "--method auto and --tolerance go together");
+    if (cli_args_only)
+        return 0;
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     nrm_scene *s;
     if ((rc = scene_open("compare", optind < argc ? argv[optind] : NULL, &no, &s)))

@@ -30,8 +30,7 @@ int cmd_diff(int argc, char **argv)
     const char *heat_out = NULL;
     int json = 0, c, rc;
     size_t nv;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
         switch (c) {
         case 'w': if ((rc = cli_parse_list("diff", "--warn", optarg, 0, 1e30, &v, 1, &nv))) return rc; warn = v; break;
@@ -45,6 +44,8 @@ int cmd_diff(int argc, char **argv)
     }
     if (argc - optind != 2)
         return cli_fail(EXIT_USAGE, "diff", "needs two images A and B (try --help)");
+    if (cli_args_only)
+        return 0;
     const char *pa = argv[optind], *pb = argv[optind + 1];
     int wa, ha, wb, hb;
     float *a = NULL, *b = NULL;

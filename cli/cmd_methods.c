@@ -15,8 +15,7 @@ int cmd_methods(int argc, char **argv)
 {
     static const struct option opts[] = {{"csv", no_argument, 0, 'c'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     int csv = 0, c;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         if (c == 'c') csv = 1;
         else if (c == 'h') { fputs(help, stdout); return 0; }
@@ -24,6 +23,8 @@ int cmd_methods(int argc, char **argv)
     }
     if (optind != argc)
         return cli_fail(EXIT_USAGE, "methods", "takes no arguments (try --help)");
+    if (cli_args_only)
+        return 0;
     if (csv)
         puts("name,model,formats,source,cost,error,bound_angle_nlerp_deg_45_64,bound_length_45_64");
     for (size_t i = 0; i < nrm_method_count(); i++) {

@@ -24,8 +24,7 @@ static int run(int argc, char **argv)
     nrm_method m = {NRM_SPAN_NLERP, NRM_CLASSICAL};
     nrm_simd path = nrm_simd_best();
     int c, rc;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
         case 'm':
@@ -56,6 +55,8 @@ static int run(int argc, char **argv)
     if (!nrm_format_supports(fmt, m))
         return cli_fail(EXIT_USAGE, "normalize", "%s does not run in %s (see 'shellrender methods')",
                         nrm_method_name(m), nrm_format_name(fmt));
+    if (cli_args_only)
+        return 0;
     double r[3];
     if (fmt == NRM_FORMAT_F32) {
         nrm_normalize_soa_on(path, m.norm, &v.x, &v.y, &v.z, 1);

@@ -36,8 +36,7 @@ int cmd_ref(int argc, char **argv)
     nrm_model model = NRM_MODEL_NLERP;
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     int w = 640, h = 480, persp = 1, c, rc;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
         switch (c) {
         case 'o': out = optarg; break;
@@ -55,6 +54,8 @@ int cmd_ref(int argc, char **argv)
         return cli_fail(EXIT_USAGE, "ref", "takes at most one scene (try --help)");
     if (!cli_ends_with(out, ".png") && !cli_ends_with(out, ".exr"))
         return cli_fail(EXIT_USAGE, "ref", "bad -o '%s': the name must end in .png or .exr", out);
+    if (cli_args_only)
+        return 0;
     nrm_scene *s;
     if ((rc = scene_open("ref", optind < argc ? argv[optind] : NULL, &no, &s)))
         return rc;

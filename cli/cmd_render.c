@@ -77,8 +77,7 @@ int cmd_render(int argc, char **argv)
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     int w = 640, h = 480, c, rc;
     size_t threads;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
         switch (c) {
         case 'o': out = optarg; break;
@@ -111,6 +110,8 @@ int cmd_render(int argc, char **argv)
                         nrm_method_name(ro.method), nrm_format_name(ro.format));
     if (ro.threads < 1)
         ro.threads = 1;
+    if (cli_args_only)
+        return 0;
     nrm_scene *s;
     if ((rc = scene_open("render", optind < argc ? argv[optind] : NULL, &no, &s)))
         return rc;

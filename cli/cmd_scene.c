@@ -42,8 +42,7 @@ int cmd_scene(int argc, char **argv)
                                          {"list", no_argument, 0, 'l'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     int c, rc;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
         case 'n': if ((rc = scene_parse_normals("scene", optarg, &no))) return rc; break;
@@ -55,6 +54,8 @@ int cmd_scene(int argc, char **argv)
     }
     if (argc - optind > 1)
         return cli_fail(EXIT_USAGE, "scene", "takes at most one scene (try --help)");
+    if (cli_args_only)
+        return 0;
     nrm_scene *s;
     if ((rc = scene_open("scene", optind < argc ? argv[optind] : NULL, &no, &s)))
         return rc;

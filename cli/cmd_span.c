@@ -25,8 +25,7 @@ int cmd_span(int argc, char **argv)
     nrm_vec3 a, b;
     size_t M = 0;
     int have = 0, csv = 0, c, rc;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
         case 'm': if ((rc = cli_parse_method("span", optarg, &m))) return rc; have |= 1; break;
@@ -50,6 +49,8 @@ int cmd_span(int argc, char **argv)
     if (!nrm_format_supports(fmt, m))
         return cli_fail(EXIT_USAGE, "span", "%s does not run in %s (see 'shellrender methods')", nrm_method_name(m),
                         nrm_format_name(fmt));
+    if (cli_args_only)
+        return 0;
     float *buf = malloc(3 * M * sizeof *buf);
     int32_t *scratch = malloc(3 * M * sizeof *scratch);
     if (!buf || !scratch) {

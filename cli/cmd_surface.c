@@ -24,8 +24,7 @@ int cmd_surface(int argc, char **argv)
                                          {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     const char *text[3] = {NULL, NULL, NULL}, *at = NULL;
     int c;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
         case 'x': case 'y': case 'z': text[c - 'x'] = optarg; break;

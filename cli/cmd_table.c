@@ -37,8 +37,7 @@ int cmd_table(int argc, char **argv)
     size_t na = 5, np = 2, pairs = 16;
     nrm_format fmt = NRM_FORMAT_F32;
     int csv = 0, c, rc;
-    opterr = 0;
-    optind = 1;
+    cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
         case 'a': if ((rc = cli_parse_list("table", "--angles", optarg, 0, 180, angles, MAX_LIST, &na))) return rc; break;
@@ -52,6 +51,8 @@ int cmd_table(int argc, char **argv)
     }
     if (optind != argc)
         return cli_fail(EXIT_USAGE, "table", "takes no positional arguments (try --help)");
+    if (cli_args_only)
+        return 0;
     size_t nm = nrm_method_count(), maxm = 1;
     for (size_t p = 0; p < np; p++)
         maxm = (size_t)pix[p] > maxm ? (size_t)pix[p] : maxm;

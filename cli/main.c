@@ -1,47 +1,7 @@
-/* main.c - shellrender: dispatch to one subcommand per file. */
-#include <stdio.h>
-#include <string.h>
+/* main.c - shellrender: the subcommands are in commands.c, one per cmd_*.c. */
 #include "cli.h"
-
-static const struct {
-    const char *name;
-    int (*run)(int, char **);
-    const char *summary;
-} commands[] = {
-    {"methods", cmd_methods, "list every method: source, cost, error"},
-    {"normalize", cmd_normalize, "normalize one vector: --method NAME [--format F] X,Y,Z"},
-    {"span", cmd_span, "interpolate a span: --method NAME --from X,Y,Z --to X,Y,Z --pixels M [--format F] [--csv]"},
-    {"table", cmd_table, "measure every method's worst error: [--angles LIST] [--pixels LIST] [--format F] [--csv]"},
-    {"render", cmd_render, "draw a scene with the software rasterizer: [SCENE] [-o FILE] [--method NAME] [--size WxH]"},
-    {"ref", cmd_ref, "draw a scene with the OpenGL reference: [SCENE] [-o FILE] [--size WxH]"},
-    {"diff", cmd_diff, "compare two PNG or EXR images: A B [--warn T] [--fail T] [-o DIFF.png] [--json]"},
-    {"compare", cmd_compare, "every method beside OpenGL: [SCENE] [--methods LIST] [--size WxH] [--repeat N] [--json]"},
-    {"scene", cmd_scene, "load and describe a scene: [SCENE] [--normals MODE] [--weight W] [--list]"},
-    {"surface", cmd_surface, "point and true normal of V(s,t): --x EXPR --y EXPR --z EXPR --at S,T"},
-    {"bench", cmd_bench, "time every method and format: [--spans LIST] [--rounds N] [--csv]"},
-};
-
-static void usage(FILE *f)
-{
-    fprintf(f, "usage: shellrender COMMAND [OPTIONS]\n\ncommands:\n");
-    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
-    fprintf(f, "\n'shellrender COMMAND --help' describes one command.\n");
-}
 
 int main(int argc, char **argv)
 {
-    if (argc < 2) {
-        usage(stderr);
-        return EXIT_USAGE;
-    }
-    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
-        usage(stdout);
-        return 0;
-    }
-    for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-        if (strcmp(argv[1], commands[i].name) == 0)
-            return commands[i].run(argc - 1, argv + 1);
-    fprintf(stderr, "shellrender: unknown command '%s' (try 'shellrender --help')\n", argv[1]);
-    return EXIT_USAGE;
+    return cli_main(argc, argv);
 }
