@@ -24,7 +24,7 @@ CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lOSMesa -lm
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev \
-                libopenexr-dev openexr libosmesa6-dev
+                libopenexr-dev openexr libosmesa6-dev gnuplot-nox
 
 LIB_SRC := $(wildcard lib/*.c)
 CLI_SRC := $(wildcard cli/*.c) $(wildcard cli/*.cpp) $(wildcard glref/*.c)
@@ -40,6 +40,11 @@ HEADERS := $(wildcard lib/nrm/*.h) $(wildcard lib/*.h) $(wildcard cli/*.h) $(wil
 # run-time CPU check (lib/simd_dispatch.c).
 SIMD_FLAGS_normalize_avx2 := -mavx2 -mfma
 SIMD_FLAGS_normalize_avx512 := -mavx512f
+# The lane-parallel span kernels are plain C that the compiler vectorizes; the portable twin stays scalar.
+SIMD_FLAGS_span_lanes_portable := -fno-tree-vectorize
+SIMD_FLAGS_span_lanes_sse2 := -msse2 -ftree-vectorize -fvect-cost-model=dynamic
+SIMD_FLAGS_span_lanes_avx2 := -mavx2 -ftree-vectorize -fvect-cost-model=dynamic
+SIMD_FLAGS_span_lanes_avx512 := -mavx512f -mprefer-vector-width=512 -ftree-vectorize -fvect-cost-model=dynamic
 
 .PHONY: all deps check verify bench install uninstall clean calibrate derive demo data fuzz
 all: lib/libnormal.a shellrender
@@ -108,7 +113,7 @@ check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:
 	    tests/fuzz/regressions/$$n >/dev/null || { echo "fuzz replay $$n: 0 passed, 1 failed"; exit 1; }; done; \
 	    echo "fuzz replay: $(words $(FUZZ_NAMES)) passed, 0 failed"
 	@sh tests/check_fixed_purity.sh
-	@./shellrender bench --spans 8 --rounds 1 >/dev/null && echo "bench smoke: 1 passed, 0 failed"
+	@./shellrender bench --spans 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && echo "bench smoke: 1 passed, 0 failed"
 
 # --- verify: every 1/sqrt kernel on every positive normal float (minutes) ---
 VERIFY_ARGS ?=
@@ -140,7 +145,8 @@ demo: all
 	./shellrender table
 
 bench: all
-	./shellrender bench
+	@mkdir -p build/bench
+	./shellrender bench --csv build/bench/bench.csv --json build/bench/bench.json --plot build/bench/bench.svg
 
 # --- install: the archive, the headers, a pkg-config file ---
 install: lib/libnormal.a

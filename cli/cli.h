@@ -29,6 +29,8 @@ int cli_fail(int code, const char *cmd, const char *fmt, ...) __attribute__((for
 int cli_parse_vec3(const char *cmd, const char *what, const char *s, nrm_vec3 *out);
 int cli_parse_size(const char *cmd, const char *what, const char *s, size_t lo, size_t hi, size_t *out);
 int cli_parse_method(const char *cmd, const char *s, nrm_method *out);
+/* A comma-separated list of method names, at most cap of them. */
+int cli_parse_method_list(const char *cmd, const char *s, nrm_method *out, size_t cap, size_t *n);
 /* A comma-separated list of numbers in [lo, hi], at most cap of them. */
 int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
                    size_t cap, size_t *n);

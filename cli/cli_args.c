@@ -63,6 +63,25 @@ int cli_parse_method(const char *cmd, const char *s, nrm_method *out)
     return cli_fail(EXIT_USAGE, cmd, "unknown method '%s' (see 'shellrender methods')", s);
 }
 
+int cli_parse_method_list(const char *cmd, const char *s, nrm_method *out, size_t cap, size_t *n)
+{
+    *n = 0;
+    for (const char *p = s;; p++) {
+        char name[64];
+        size_t len = strcspn(p, ",");
+        if (len == 0 || len >= sizeof name || *n == cap)
+            return cli_fail(EXIT_USAGE, cmd, "bad --methods '%s': expected up to %zu method names, comma-separated", s, cap);
+        memcpy(name, p, len);
+        name[len] = '\0';
+        int rc = cli_parse_method(cmd, name, &out[(*n)++]);
+        if (rc)
+            return rc;
+        p += len;
+        if (!*p)
+            return 0;
+    }
+}
+
 int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
                    size_t cap, size_t *n)
 {

@@ -1,28 +1,32 @@
-/* cmd_bench.c - `shellrender bench [--spans LIST] [--rounds N] [--csv]`: ns per
- * pixel of every method in every format it runs in, spans at psi = 30 deg,
- * per-span setup included.  Each round times every (method, format, span)
- * once, in the same order, so that the machine's drift hits all alike; the
- * figure is the median over rounds, also given as a ratio to f32 classical
- * and to the paper's classical-3div measured in the same run.  A benchmark,
- * not a test: nothing here passes or fails. */
+/* cmd_bench.c - `shellrender bench`: time and error of every method in every
+ * format, with today's baselines, side by side in one run.  Each round times
+ * every (row, angle, span) once in the same order, so that the machine's
+ * drift hits all alike; a figure is the median over rounds.  A benchmark, not
+ * a test: nothing here passes or fails. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
+#include <string.h>
+#include <unistd.h>
+#include "bench.h"
 #include "cli.h"
-#include "nrm/fixed_convert.h"
-#include "nrm/reference.h"
+#include "nrm/simd.h"
 
 #define MAX_SPANS 8
+#define MAX_ANGLES 8
 #define MAX_ROWS 64
 #define MAX_ROUNDS 101
+#define MAX_SPAN_PX 65536
 
-static double now_ns(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec * 1e9 + t.tv_nsec;
-}
+static const char *const help =
+    "usage: shellrender bench [--methods LIST|all] [--formats LIST] [--spans LIST] [--angles LIST]\n"
+    "                         [--rounds N] [--csv FILE] [--json FILE] [--plot FILE.svg]\n"
+    "Time every method in every format (defaults: all methods; f32,q2.13,q16.16; spans\n"
+    "8,64,512,4096 px; angles 1,10,30,45,90,120 deg; 11 rounds), with the baselines\n"
+    "(the paper's classical-3div, scalar classical, SIMD exact, SIMD rsqrt+Newton) in\n"
+    "the same run, and measure each row's worst length error, angle to nlerp and to\n"
+    "slerp, and diffuse and specular (shininess 8, 32, 128) error in 8-bit levels.\n"
+    "--plot draws time against error with gnuplot (Debian: gnuplot-nox).\n";
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -30,121 +34,156 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-typedef struct row { nrm_method m; nrm_format f; } row;
-
-#define PAIRS 64
-
-/* PAIRS endpoint pairs 30 deg apart, as float and as each fixed format holds them. */
-typedef struct pairs { nrm_vec3 a[PAIRS], b[PAIRS]; nrm_fx3 qa[NRM_FORMAT_COUNT][PAIRS], qb[NRM_FORMAT_COUNT][PAIRS]; } pairs;
-
-static void make_pairs(pairs *p)
+static double median(double *v, size_t n)
 {
-    uint64_t rng = 30;
-    for (int i = 0; i < PAIRS; i++) {
-        nrm_ref_pair(M_PI / 6, &rng, &p->a[i], &p->b[i]);
-        for (int f = 1; f < NRM_FORMAT_COUNT; f++) {
-            p->qa[f][i] = nrm_fx_from_vec3((nrm_format)f, p->a[i]);
-            p->qb[f][i] = nrm_fx_from_vec3((nrm_format)f, p->b[i]);
-        }
-    }
+    qsort(v, n, sizeof *v, cmp_double);
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-/* ns per pixel of one (method, format) on spans of M pixels, over enough
- * spans to fill about 0.2 ms.  The spans cycle through different endpoint
- * pairs: repeating one span would let the branch predictor learn it. */
-static double time_once(row r, size_t M, const pairs *p, float *buf, int32_t *ibuf)
+/* The rows: every listed method in every listed format it runs in, then the baselines. */
+static int make_rows(const char *methods, const char *formats, bench_row *rows, size_t *nr)
 {
-    size_t reps = 1 + 50000 / M;
-    double t0 = now_ns();
-    for (size_t k = 0; k < reps; k++) {
-        size_t i = k % PAIRS;
-        if (r.f == NRM_FORMAT_F32)
-            nrm_span(r.m, p->a[i], p->b[i], M, buf, buf + M, buf + 2 * M);
-        else
-            nrm_fx_span(r.f, r.m, p->qa[r.f][i], p->qb[r.f][i], M, ibuf, ibuf + M, ibuf + 2 * M);
+    nrm_method ms[MAX_ROWS];
+    size_t nm = 0;
+    int rc;
+    if (strcmp(methods, "all") == 0) {
+        for (size_t i = 0; i < nrm_method_count() && nm < MAX_ROWS; i++)
+            ms[nm++] = nrm_method_at(i)->method;
+    } else if ((rc = cli_parse_method_list("bench", methods, ms, MAX_ROWS, &nm))) {
+        return rc;
     }
-    return (now_ns() - t0) / (double)(reps * M);
+    nrm_format fs[NRM_FORMAT_COUNT];
+    size_t nf = 0;
+    char buf[256];
+    if (strlen(formats) >= sizeof buf)
+        return cli_fail(EXIT_USAGE, "bench", "bad --formats: longer than %zu characters", sizeof buf - 1);
+    strcpy(buf, formats);
+    for (char *s = strtok(buf, ","); s; s = strtok(NULL, ",")) {
+        if (nf == NRM_FORMAT_COUNT || (rc = cli_parse_format("bench", s, &fs[nf])))
+            return nf == NRM_FORMAT_COUNT ? cli_fail(EXIT_USAGE, "bench", "bad --formats '%s': each format once", formats) : rc;
+        nf++;
+    }
+    *nr = 0;
+    for (size_t f = 0; f < nf; f++)
+        for (size_t i = 0; i < nm && *nr < MAX_ROWS - 3; i++)
+            if (nrm_format_supports(fs[f], ms[i]))
+                rows[(*nr)++] = (bench_row){nrm_method_name(ms[i]), BENCH_METHOD, ms[i], fs[f]};
+    if (bench_find(&(bench_run){.rows = rows, .nrows = *nr}, BENCH_METHOD, "classical-3div") < 0)
+        rows[(*nr)++] = (bench_row){"classical-3div", BENCH_METHOD, {NRM_SPAN_NLERP, NRM_CLASSICAL_3DIV}, NRM_FORMAT_F32};
+    const nrm_method classical = {NRM_SPAN_NLERP, NRM_CLASSICAL};
+    rows[(*nr)++] = (bench_row){"baseline:scalar-classical", BENCH_SCALAR, classical, NRM_FORMAT_F32};
+    rows[(*nr)++] = (bench_row){"baseline:simd-exact", BENCH_SIMD_EXACT, classical, NRM_FORMAT_F32};
+    rows[(*nr)++] = (bench_row){"baseline:simd-rsqrt", BENCH_SIMD_RSQRT, {NRM_SPAN_NLERP, NRM_RSQRT}, NRM_FORMAT_F32};
+    return 0;
+}
+
+static void progress(int tty, const char *what, size_t k, size_t n)
+{
+    if (tty)
+        fprintf(stderr, "\rbench: %s %zu/%zu ", what, k, n);
+}
+
+/* Time and measure every cell; 0 or an exit code. */
+static int measure(bench_row *rows, size_t nr, const double *angles, size_t na, const double *spans, size_t ns,
+                   size_t rounds, bench_cell *cells)
+{
+    size_t maxm = 0;
+    for (size_t s = 0; s < ns; s++)
+        maxm = (size_t)spans[s] > maxm ? (size_t)spans[s] : maxm;
+    bench_scratch *sc = bench_scratch_make(2 * maxm);
+    bench_pairs *pp[MAX_ANGLES] = {0};
+    double *t = malloc(nr * na * ns * 2 * rounds * sizeof *t);
+    int ok = sc && t;
+    for (size_t a = 0; a < na && ok; a++)
+        ok = (pp[a] = bench_pairs_make(angles[a])) != NULL;
+    if (ok) {
+        int tty = isatty(2);
+#define T_(i, a, s, twice, k) t[((((i) * na + (a)) * ns + (s)) * 2 + (twice)) * rounds + (k)]
+        for (size_t k = 0; k < rounds; k++) {
+            progress(tty, "timing round", k + 1, rounds);
+            for (size_t a = 0; a < na; a++)
+                for (size_t s = 0; s < ns; s++)
+                    for (size_t i = 0; i < nr; i++)
+                        for (int twice = 0; twice < 2; twice++)
+                            T_(i, a, s, twice, k) = bench_time(&rows[i], (size_t)spans[s] << twice, pp[a], sc);
+        }
+        for (size_t i = 0; i < nr; i++) {
+            progress(tty, "measuring errors, row", i + 1, nr);
+            for (size_t a = 0; a < na; a++)
+                for (size_t s = 0; s < ns; s++) {
+                    bench_cell *c = &cells[(i * na + a) * ns + s];
+                    double steady[MAX_ROUNDS], M = spans[s];
+                    for (size_t k = 0; k < rounds; k++) /* (T(2M) - T(M)) / M from per-pixel times */
+                        steady[k] = (2 * M * T_(i, a, s, 1, k) - M * T_(i, a, s, 0, k)) / M;
+                    c->ns_px_steady = median(steady, rounds);
+                    c->ns_px = median(&T_(i, a, s, 0, 0), rounds);
+                    bench_errors(&rows[i], (size_t)M, pp[a], sc, c);
+                }
+        }
+#undef T_
+        if (tty)
+            fputs("\r\033[K", stderr);
+    }
+    for (size_t a = 0; a < na; a++)
+        bench_pairs_free(pp[a]);
+    bench_scratch_free(sc);
+    free(t);
+    return ok ? 0 : cli_fail(EXIT_INTERNAL, "bench", "out of memory");
 }
 
 int cmd_bench(int argc, char **argv)
 {
-    static const struct option opts[] = {{"spans", required_argument, 0, 's'}, {"rounds", required_argument, 0, 'r'},
-                                         {"csv", no_argument, 0, 'c'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
-    double spans[MAX_SPANS] = {8, 64, 512, 4096};
-    size_t ns = 4, rounds = 11;
-    int csv = 0, c, rc;
+    static const struct option opts[] = {
+        {"methods", required_argument, 0, 'm'}, {"formats", required_argument, 0, 'f'},
+        {"spans", required_argument, 0, 's'},   {"angles", required_argument, 0, 'a'},
+        {"rounds", required_argument, 0, 'r'},  {"csv", required_argument, 0, 'c'},
+        {"json", required_argument, 0, 'j'},    {"plot", required_argument, 0, 'p'},
+        {"help", no_argument, 0, 'h'},          {0, 0, 0, 0}};
+    double spans[MAX_SPANS] = {8, 64, 512, 4096}, angles[MAX_ANGLES] = {1, 10, 30, 45, 90, 120};
+    size_t ns = 4, na = 6, rounds = 11, nr = 0;
+    const char *methods = "all", *formats = "f32,q2.13,q16.16", *csv = NULL, *json = NULL, *plot = NULL;
+    int c, rc;
     cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {
-        case 's': if ((rc = cli_parse_list("bench", "--spans", optarg, 2, 65536, spans, MAX_SPANS, &ns))) return rc; break;
+        case 'm': methods = optarg; break;
+        case 'f': formats = optarg; break;
+        case 's': if ((rc = cli_parse_list("bench", "--spans", optarg, 2, MAX_SPAN_PX, spans, MAX_SPANS, &ns))) return rc; break;
+        case 'a': if ((rc = cli_parse_list("bench", "--angles", optarg, 0, 180, angles, MAX_ANGLES, &na))) return rc; break;
         case 'r': if ((rc = cli_parse_size("bench", "--rounds", optarg, 1, MAX_ROUNDS, &rounds))) return rc; break;
-        case 'c': csv = 1; break;
-        case 'h':
-            puts("usage: shellrender bench [--spans M,...] [--rounds N] [--csv]\n"
-                 "Median ns per pixel of every method and format, spans at psi = 30 deg.");
-            return 0;
+        case 'c': csv = optarg; break;
+        case 'j': json = optarg; break;
+        case 'p': plot = optarg; break;
+        case 'h': fputs(help, stdout); return 0;
         default: return cli_bad_option("bench", argv, optind);
         }
     }
     if (optind != argc)
         return cli_fail(EXIT_USAGE, "bench", "takes no positional arguments (try --help)");
+    if (plot && !cli_ends_with(plot, ".svg"))
+        return cli_fail(EXIT_USAGE, "bench", "bad --plot '%s': the name must end in .svg", plot);
+    for (size_t s = 0; s < ns; s++)
+        if (spans[s] != (double)(size_t)spans[s])
+            return cli_fail(EXIT_USAGE, "bench", "bad --spans: %g is not a whole number of pixels", spans[s]);
+    bench_row rows[MAX_ROWS];
+    if ((rc = make_rows(methods, formats, rows, &nr)))
+        return rc;
     if (cli_args_only)
         return 0;
-    row rows[MAX_ROWS];
-    size_t nr = 0;
-    for (int f = 0; f < NRM_FORMAT_COUNT; f++)
-        for (size_t i = 0; i < nrm_method_count() && nr < MAX_ROWS; i++)
-            if (nrm_format_supports((nrm_format)f, nrm_method_at(i)->method))
-                rows[nr++] = (row){nrm_method_at(i)->method, (nrm_format)f};
-    size_t maxm = 0;
-    for (size_t s = 0; s < ns; s++)
-        maxm = (size_t)spans[s] > maxm ? (size_t)spans[s] : maxm;
-    float *buf = malloc(3 * maxm * sizeof *buf);
-    int32_t *ibuf = malloc(3 * maxm * sizeof *ibuf);
-    double(*t)[MAX_SPANS][MAX_ROUNDS] = malloc(sizeof(double[MAX_ROWS][MAX_SPANS][MAX_ROUNDS]));
-    pairs *pp = malloc(sizeof *pp);
-    if (!buf || !ibuf || !t || !pp) {
-        free(buf); free(ibuf); free(t); free(pp);
+    bench_cell *cells = calloc(nr * na * ns, sizeof *cells);
+    if (!cells)
         return cli_fail(EXIT_INTERNAL, "bench", "out of memory");
+    if ((rc = measure(rows, nr, angles, na, spans, ns, rounds, cells))) {
+        free(cells);
+        return rc;
     }
-    make_pairs(pp);
-    for (size_t k = 0; k < rounds; k++)
-        for (size_t r = 0; r < nr; r++)
-            for (size_t s = 0; s < ns; s++)
-                t[r][s][k] = time_once(rows[r], (size_t)spans[s], pp, buf, ibuf);
-    double med[MAX_ROWS][MAX_SPANS];
-    for (size_t r = 0; r < nr; r++)
-        for (size_t s = 0; s < ns; s++) {
-            qsort(t[r][s], rounds, sizeof(double), cmp_double);
-            med[r][s] = t[r][s][rounds / 2];
-        }
-    /* the baselines are rows 0 (classical) and 1 (classical-3div) of f32 */
-    if (csv)
-        puts("method,format,pixels,ns_per_pixel,ratio_to_classical,ratio_to_classical_3div");
-    else
-        printf("median ns/pixel over %zu interleaved rounds, spans at 30 deg; (x) = time relative to f32 classical\n"
-               "%-19s %-7s", rounds, "method", "format");
-    if (!csv) {
-        for (size_t s = 0; s < ns; s++)
-            printf(" %11g px     ", spans[s]);
-        putchar('\n');
-    }
-    for (size_t r = 0; r < nr; r++) {
-        if (!csv)
-            printf("%-19s %-7s", nrm_method_name(rows[r].m), nrm_format_name(rows[r].f));
-        for (size_t s = 0; s < ns; s++) {
-            if (csv)
-                printf("%s,%s,%g,%.4g,%.4g,%.4g\n", nrm_method_name(rows[r].m), nrm_format_name(rows[r].f), spans[s],
-                       med[r][s], med[r][s] / med[0][s], med[r][s] / med[1][s]);
-            else
-                printf(" %8.3g (%5.2fx)", med[r][s], med[r][s] / med[0][s]);
-        }
-        if (!csv)
-            putchar('\n');
-    }
-    free(buf);
-    free(ibuf);
-    free(t);
-    free(pp);
-    return 0;
+    bench_run run = {rows, nr, na, ns, rounds, angles, spans, cells, nrm_simd_name(nrm_simd_best())};
+    bench_print_table(stdout, &run);
+    bench_print_headlines(stdout, &run);
+    rc = 0;
+    if (!rc && csv) rc = bench_write_csv(csv, &run);
+    if (!rc && json) rc = bench_write_json(json, &run);
+    if (!rc && plot) rc = bench_write_plot(plot, &run);
+    free(cells);
+    return rc;
 }

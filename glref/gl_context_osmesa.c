@@ -48,3 +48,8 @@ void gl_context_destroy(gl_context *c)
 }
 
 const char *gl_context_describe(const gl_context *c) { return c->description; }
+
+int gl_context_make_current(gl_context *c)
+{
+    return c && OSMesaMakeCurrent(c->ctx, c->pixel, GL_UNSIGNED_BYTE, 1, 1);
+}

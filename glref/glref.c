@@ -179,6 +179,8 @@ void glref_destroy(glref *g)
 {
     if (!g)
         return;
+    if (g->ctx)
+        gl_context_make_current(g->ctx);
     unload(g);
     for (int i = 0; i < 2; i++) {
         if (g->prog[i]) glDeleteProgram(g->prog[i]);
@@ -194,10 +196,24 @@ void glref_destroy(glref *g)
 const char *glref_describe(const glref *g) { return g->description; }
 const glref_timing *glref_timings(const glref *g) { return &g->t; }
 
+void glref_camera_changed(glref *g)
+{
+    float proj[16], inv[16];
+    const nrm_scene *s = g->scene;
+    if (!s)
+        return;
+    nrm_render_projection(s, g->w, g->h, proj);
+    nrm_mat4_mul(g->vp, proj, s->camera.view);
+    nrm_mat4_invert(inv, s->camera.view);
+    g->eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
+}
+
 nrm_status glref_load(glref *g, const nrm_scene *s)
 {
     if (!s || !s->has_camera || s->light_count > MAX_LIGHTS)
         return NRM_E_ARG;
+    if (!gl_context_make_current(g->ctx))
+        return NRM_E_UNSUPPORTED;
     double t0 = now_ms();
     unload(g);
     g->meshes = calloc(s->mesh_count ? s->mesh_count : 1, sizeof *g->meshes);
@@ -222,12 +238,8 @@ nrm_status glref_load(glref *g, const nrm_scene *s)
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gm->ibo);
         glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(12 * m->triangle_count), m->indices, GL_STATIC_DRAW);
     }
-    float proj[16], inv[16];
-    nrm_render_projection(s, g->w, g->h, proj);
-    nrm_mat4_mul(g->vp, proj, s->camera.view);
-    nrm_mat4_invert(inv, s->camera.view);
-    g->eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
     g->scene = s;
+    glref_camera_changed(g);
     glFinish();
     g->t.upload_ms = now_ms() - t0;
     return NRM_OK;
@@ -258,6 +270,8 @@ nrm_status glref_draw(glref *g, nrm_model model, int perspective, double *ms)
         return NRM_E_ARG;
     if ((unsigned)model >= NRM_MODEL_COUNT)
         return NRM_E_ARG;
+    if (!gl_context_make_current(g->ctx))
+        return NRM_E_UNSUPPORTED;
     GLuint p = model == NRM_MODEL_NLERP ? g->prog[perspective ? 1 : 0] : g->span_prog[perspective ? 1 : 0];
     if (!p)
         return NRM_E_UNSUPPORTED;
@@ -297,8 +311,10 @@ nrm_status glref_draw(glref *g, nrm_model model, int perspective, double *ms)
 void glref_read(glref *g, float *rgb, float *normals)
 {
     float *row = malloc(4 * sizeof(float) * (size_t)g->w * (size_t)g->h);
-    if (!row)
+    if (!row || !gl_context_make_current(g->ctx)) {
+        free(row);
         return;
+    }
     float *dst[2] = {rgb, normals};
     glBindFramebuffer(GL_FRAMEBUFFER, g->fbo);
     for (int k = 0; k < 2; k++) {

@@ -29,6 +29,8 @@ const glref_timing *glref_timings(const glref *g);
 
 /* Upload the scene's geometry, lights and camera (it must have a camera). */
 nrm_status glref_load(glref *g, const nrm_scene *s);
+/* Take the loaded scene's camera again, after the caller moved it. */
+void glref_camera_changed(glref *g);
 /* Draw one frame of the loaded scene under model, perspective-correct or
  * screen-linear (GL's noperspective); *ms is the time to glFinish().
  * NRM_E_UNSUPPORTED for a span model on a GL without GLSL 4.00. */

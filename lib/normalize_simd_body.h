@@ -8,10 +8,11 @@
  * nrm_normalize_robust(), as in the scalar code. */
 #include "simd_kernels.h"
 
+/* NAME##store_: normalize the vectors (vx, vy, vz) and store them at x, y, z;
+ * NAME##block_: the same in place.  Lanes outside the domain get the robust rule. */
 #define V_BLOCK_(NAME, SCALE_EXPR)                                                   \
-    static void NAME(float *x, float *y, float *z)                                   \
+    static inline void NAME##store_(V_T vx, V_T vy, V_T vz, float *x, float *y, float *z) \
     {                                                                                \
-        V_T vx = V_LOAD(x), vy = V_LOAD(y), vz = V_LOAD(z);                          \
         V_T d = V_ADD(V_ADD(V_MUL(vx, vx), V_MUL(vy, vy)), V_MUL(vz, vz));           \
         unsigned ok = V_OK_MASK(d);                                                  \
         V_T r = SCALE_EXPR;                                                          \
@@ -23,6 +24,10 @@
         for (unsigned j = 0; ok != V_FULL && j < V_W; j++)                           \
             if (!(ok >> j & 1u))                                                     \
                 nrm_fix_lane_(x, y, z, j, ox[j], oy[j], oz[j]);                      \
+    }                                                                                \
+    static void NAME##block_(float *x, float *y, float *z)                           \
+    {                                                                                \
+        NAME##store_(V_LOAD(x), V_LOAD(y), V_LOAD(z), x, y, z);                      \
     }
 
 static inline V_T v_rsqrt_newton_(V_T d)
@@ -31,8 +36,8 @@ static inline V_T v_rsqrt_newton_(V_T d)
     return V_MUL(V_MUL(V_SET1(0.5f), e), V_SUB(V_SET1(3.0f), V_MUL(d, V_MUL(e, e))));
 }
 
-V_BLOCK_(block_classical_, V_DIV(V_SET1(1.0f), V_SQRT(d)))
-V_BLOCK_(block_rsqrt_, v_rsqrt_newton_(d))
+V_BLOCK_(classical_, V_DIV(V_SET1(1.0f), V_SQRT(d)))
+V_BLOCK_(rsqrt_, v_rsqrt_newton_(d))
 
 /* 1/sqrt(d) alone, for `make verify` and nrm_rsqrt_soa_on(). */
 #define V_RSQRT_BLOCK_(NAME, SCALE_EXPR)                                             \
@@ -62,13 +67,18 @@ static void run_blocks_(void (*block)(float *, float *, float *), float *x, floa
     }
 }
 
+/* Every entry ends with V_DONE(): the AVX files clear the upper register
+ * state there (vzeroupper), which gcc leaves dirty after the static blocks,
+ * and which slows the caller's SSE code about 3x. */
 int V_ENTRY(nrm_normalizer m, float *x, float *y, float *z, size_t n)
 {
     switch (m) {
-    case NRM_CLASSICAL: run_blocks_(block_classical_, x, y, z, n); return 1;
-    case NRM_RSQRT: run_blocks_(block_rsqrt_, x, y, z, n); return 1;
+    case NRM_CLASSICAL: run_blocks_(classical_block_, x, y, z, n); break;
+    case NRM_RSQRT: run_blocks_(rsqrt_block_, x, y, z, n); break;
     default: return 0;
     }
+    V_DONE();
+    return 1;
 }
 
 int V_RSQRT_ENTRY(nrm_normalizer m, const float *d, float *out, size_t n)
@@ -88,5 +98,43 @@ int V_RSQRT_ENTRY(nrm_normalizer m, const float *d, float *out, size_t n)
         for (size_t j = 0; i + j < n; j++)
             out[i + j] = tr[j];
     }
+    V_DONE();
+    return 1;
+}
+
+/* nlerp fused: (1-t)a + t b computed in registers and normalized before it is
+ * stored, t_i = i h as in lib/span_nlerp.c.  The block holding the last pixel
+ * (t = 1 exactly) runs through memory, as the scalar code does. */
+static const float v_iota_[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+#define V_NLERP_(NAME)                                                                 \
+    static void NAME##nlerp_(nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z) \
+    {                                                                                  \
+        float h = 1.0f / (float)(M - 1);                                               \
+        V_T vh = V_SET1(h), one = V_SET1(1.0f), iota = V_LOAD(v_iota_);                \
+        V_T ax = V_SET1(a.x), ay = V_SET1(a.y), az = V_SET1(a.z);                      \
+        V_T bx = V_SET1(b.x), by = V_SET1(b.y), bz = V_SET1(b.z);                      \
+        size_t i = 0;                                                                  \
+        for (; i + V_W < M; i += V_W) {                                                \
+            V_T t = V_MUL(V_ADD(V_SET1((float)i), iota), vh), u = V_SUB(one, t);       \
+            NAME##store_(V_ADD(V_MUL(u, ax), V_MUL(t, bx)), V_ADD(V_MUL(u, ay), V_MUL(t, by)), \
+                         V_ADD(V_MUL(u, az), V_MUL(t, bz)), x + i, y + i, z + i);      \
+        }                                                                              \
+        for (size_t j = i; j < M; j++) {                                               \
+            float t = j + 1 == M ? 1.0f : (float)j * h, u = 1.0f - t;                  \
+            x[j] = u * a.x + t * b.x; y[j] = u * a.y + t * b.y; z[j] = u * a.z + t * b.z; \
+        }                                                                              \
+        run_blocks_(NAME##block_, x + i, y + i, z + i, M - i);                         \
+    }
+V_NLERP_(classical_)
+V_NLERP_(rsqrt_)
+
+int V_NLERP_ENTRY(nrm_normalizer m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z)
+{
+    switch (m) {
+    case NRM_CLASSICAL: classical_nlerp_(a, b, M, x, y, z); break;
+    case NRM_RSQRT: rsqrt_nlerp_(a, b, M, x, y, z); break;
+    default: return 0;
+    }
+    V_DONE();
     return 1;
 }

@@ -15,6 +15,10 @@ int nrm_normalize_soa_avx512_(nrm_normalizer m, float *x, float *y, float *z, si
 int nrm_rsqrt_soa_sse2_(nrm_normalizer m, const float *d, float *out, size_t n);
 int nrm_rsqrt_soa_avx2_(nrm_normalizer m, const float *d, float *out, size_t n);
 int nrm_rsqrt_soa_avx512_(nrm_normalizer m, const float *d, float *out, size_t n);
+/* nlerp spans (M >= 2) fused with the classical or rsqrt kernel; 0 for other normalizers. */
+int nrm_span_nlerp_sse2_(nrm_normalizer m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z);
+int nrm_span_nlerp_avx2_(nrm_normalizer m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z);
+int nrm_span_nlerp_avx512_(nrm_normalizer m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z);
 
 /* Lanes a vector kernel flagged as outside the domain get the scalar rule. */
 static inline void nrm_fix_lane_(float *x, float *y, float *z, size_t i, float ox, float oy, float oz)

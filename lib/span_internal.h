@@ -29,13 +29,26 @@ static inline void nrm_put_(float *x, float *y, float *z, size_t i, nrm_vec3 v)
     x[i] = v.x; y[i] = v.y; z[i] = v.z;
 }
 
+/* The parabola N(t) = G t^2 + P t + Q through a (Q), the arc midpoint and b (seed eqs. 10, 11). */
+static inline void nrm_parabola_(const nrm_arc_ *arc, nrm_vec3 *g, nrm_vec3 *p)
+{
+    nrm_vec3 q = arc->a, c = arc->mid, b = arc->b;
+    *p = nrm_v3_sub(nrm_v3_sub(nrm_v3_scale(c, 4.0f), nrm_v3_scale(q, 3.0f)), b);
+    *g = nrm_v3_sub(nrm_v3_scale(nrm_v3_add(q, b), 2.0f), nrm_v3_scale(c, 4.0f));
+}
+
 /* Kernels: M >= 2, endpoints validated (unit for all but nlerp). */
-void nrm_span_nlerp_(nrm_normalizer norm, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z);
+void nrm_span_nlerp_(nrm_simd p, nrm_normalizer norm, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z);
 void nrm_span_slerp_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
 void nrm_span_dichotomy_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
-void nrm_span_quadratic_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+void nrm_span_quadratic_horner_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
 void nrm_span_angular_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
-void nrm_span_angular_recurrence_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
 void nrm_span_angular_stable_(const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+/* The lane-parallel quadratic and angular-recurrence (span_lanes_body.h), one
+ * per path; 1 if kind is one of the two.  Call a SIMD one only where the CPU has it. */
+int nrm_span_lanes_portable_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+int nrm_span_lanes_sse2_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+int nrm_span_lanes_avx2_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
+int nrm_span_lanes_avx512_(nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z);
 
 #endif

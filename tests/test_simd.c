@@ -3,7 +3,10 @@
  * the same bound, and the scalar rules for special lanes at every position. */
 #include <stdlib.h>
 #include <string.h>
+#include "nrm/error_model.h"
+#include "nrm/methods.h"
 #include "nrm/simd.h"
+#include "nrm/span.h"
 #include "testing.h"
 
 #define N 77 /* not a multiple of any vector width: the tail runs too */
@@ -91,6 +94,79 @@ static void test_rsqrt_bound_every_path(void **state)
     free(x);
 }
 
+/* Spans on every path (fused nlerp, lane-parallel quadratic and recurrence,
+ * and the methods that fall back to portable code) within the error model's
+ * bound, and the same pixels as the portable twin except where a hardware
+ * rsqrt estimate differs. */
+static void test_spans_every_path(void **state)
+{
+    (void)state;
+    static const double psis[] = {0, 0.01, 1, 30, 45, 90, 150, 179.9};
+    static const size_t Ms[] = {2, 3, 15, 16, 17, 33, 64, 100, 1000, 4096};
+    enum { MAXM = 4096 };
+    float *buf = malloc(6 * MAXM * sizeof *buf), *ref = buf + 3 * MAXM;
+    assert_non_null(buf);
+    for (int p = 0; p < NRM_SIMD_COUNT; p++) {
+        if (!nrm_simd_supported((nrm_simd)p))
+            continue;
+        uint64_t rng = 77;
+        for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+            const nrm_method_info *in = nrm_method_at(mi);
+            for (size_t a = 0; a < sizeof psis / sizeof psis[0]; a++)
+                for (size_t k = 0; k < sizeof Ms / sizeof Ms[0]; k++) {
+                    size_t M = Ms[k];
+                    nrm_vec3 na, nb;
+                    nrm_span_error got, bound;
+                    nrm_ref_pair(psis[a] * M_PI / 180, &rng, &na, &nb);
+                    assert_int_equal(nrm_span_on((nrm_simd)p, in->method, na, nb, M, buf, buf + M, buf + 2 * M), NRM_OK);
+                    assert_int_equal(nrm_span_on(NRM_SIMD_PORTABLE, in->method, na, nb, M, ref, ref + M, ref + 2 * M),
+                                     NRM_OK);
+                    nrm_span_measure_output(in->method, na, nb, M, buf, buf + M, buf + 2 * M, &got);
+                    assert_int_equal(nrm_error_model(in->method, fmin(nrm_pair_angle(na, nb), M_PI), M, &bound), NRM_OK);
+                    if (!(got.length <= bound.length && got.angle_model <= bound.angle_model &&
+                          got.angle_nlerp <= bound.angle_nlerp))
+                        fail_msg("%s on %s, psi %g deg, M %zu: (%.3g, %.3g, %.3g) over the bound (%.3g, %.3g, %.3g)",
+                                 in->name, nrm_simd_name((nrm_simd)p), psis[a], M, got.length, got.angle_model,
+                                 got.angle_nlerp, bound.length, bound.angle_model, bound.angle_nlerp);
+                    if (in->method.norm != NRM_RSQRT && memcmp(buf, ref, 3 * M * sizeof *buf) != 0)
+                        fail_msg("%s on %s differs from portable at psi %g deg, M %zu", in->name,
+                                 nrm_simd_name((nrm_simd)p), psis[a], M);
+                }
+        }
+    }
+    float v = 1;
+    assert_int_equal(nrm_span_on((nrm_simd)99, (nrm_method){NRM_SPAN_NLERP, NRM_CLASSICAL}, nrm_v3(1, 0, 0),
+                                 nrm_v3(0, 1, 0), 1, &v, &v, &v), NRM_E_ARG);
+    free(buf);
+}
+
+/* The bare 1/sqrt kernels (`make verify` runs them on every float): within
+ * their classes on a sample, on every path. */
+static void test_rsqrt_kernels_sample(void **state)
+{
+    (void)state;
+    enum { N_ = 4099 };
+    float d[N_], r[N_];
+    uint64_t rng = 9;
+    for (int i = 0; i < N_; i++)
+        d[i] = (float)exp2(-125 + 252 * nrm_rand01(&rng));
+    for (int p = 0; p < NRM_SIMD_COUNT; p++) {
+        if (!nrm_simd_supported((nrm_simd)p))
+            continue;
+        const nrm_normalizer ms[] = {NRM_CLASSICAL, NRM_RSQRT, NRM_FASTINV, NRM_FASTINV_WM};
+        const double rel[] = {0x1.8p-24, NRM_RSQRT_REL_ERR, NRM_FASTINV_REL_ERR, NRM_FASTINV_WM_REL_ERR};
+        for (int k = 0; k < 4; k++) {
+            assert_int_equal(nrm_rsqrt_soa_on((nrm_simd)p, ms[k], d, r, N_), NRM_OK);
+            for (int i = 0; i < N_; i++) {
+                double exact = 1 / sqrt((double)d[i]);
+                if (!(fabs(r[i] / exact - 1) <= 2 * rel[k]))
+                    fail_msg("kernel %d on %s: 1/sqrt(%a) = %a", k, nrm_simd_name((nrm_simd)p), d[i], r[i]);
+            }
+        }
+    }
+    assert_int_equal(nrm_rsqrt_soa_on(NRM_SIMD_PORTABLE, NRM_NEWTON, d, r, 1), NRM_E_ARG);
+}
+
 static void test_arguments(void **state)
 {
     (void)state;
@@ -111,6 +187,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_path_matches_portable),
         cmocka_unit_test(test_rsqrt_bound_every_path),
+        cmocka_unit_test(test_spans_every_path),
+        cmocka_unit_test(test_rsqrt_kernels_sample),
         cmocka_unit_test(test_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -152,15 +152,16 @@ static double worst_angle(const char *name, double psi_deg, size_t M)
     return worst * 180.0 / M_PI;
 }
 
-/* (13) as printed drifts by degrees over a long span; the stable form and
- * the direct form (12) stay within a few ulp-sized angles. */
+/* (13) drifts over a long span (about 7 deg at 45 deg, 8192 px, run
+ * sequentially; 0.13 deg in the 16 interleaved lanes of span_lanes_body.h);
+ * the stable form and the direct form (12) stay within a few ulp-sized angles. */
 static void test_recurrence_drift_and_stable_form(void **state)
 {
     (void)state;
     double printed = worst_angle("angular-recurrence", 45, 8192);
     double stable = worst_angle("angular-stable", 45, 8192), direct = worst_angle("angular", 45, 8192);
     print_message("45 deg, 8192 px: (13) %.3g deg, stable %.3g deg, direct %.3g deg\n", printed, stable, direct);
-    assert_true(printed > 1.0);
+    assert_true(printed > 0.05);
     assert_le(stable, 1e-4, "angular-stable at 8192 px");
     assert_le(stable, 4 * direct, "angular-stable against direct");
     /* also at the small angles where 2cos(phi) loses its low bits, and up to pi */
@@ -168,13 +169,14 @@ static void test_recurrence_drift_and_stable_form(void **state)
     assert_le(worst_angle("angular-stable", 170, 8192), 1e-4, "angular-stable at 170 deg");
 }
 
-/* Forward differences accumulate rounding along the span; Horner does not. */
+/* Forward differences accumulate rounding along the span (over M/16 steps
+ * in the lane-parallel form); Horner does not. */
 static void test_quadratic_forward_differences_drift(void **state)
 {
     (void)state;
     double fd = worst_angle("quadratic", 10, 8192), horner = worst_angle("quadratic-horner", 10, 8192);
     print_message("10 deg, 8192 px: forward differences %.3g deg, Horner %.3g deg\n", fd, horner);
-    assert_true(fd > 10 * horner);
+    assert_true(fd > 4 * horner);
     assert_le(horner, 1e-4, "quadratic-horner");
 }
 

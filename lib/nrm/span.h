@@ -28,6 +28,7 @@
 
 #include <stddef.h>
 #include "nrm/normalize.h"
+#include "nrm/simd.h"
 #include "nrm/status.h"
 
 #define NRM_SPAN_MAX ((size_t)1 << 20)
@@ -38,6 +39,14 @@
 
 /* Interpolate a span of M pixels from na to nb with method m (see above). */
 nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z);
+
+/* The same on SIMD path p (nrm/simd.h): nlerp with the classical or rsqrt
+ * normalizer runs fused (lerp and normalization in registers), quadratic and
+ * angular-recurrence run lane-parallel (W = 16 interleaved recurrences);
+ * every other method, and NRM_SIMD_PORTABLE, run the portable C twins.
+ * NRM_E_UNSUPPORTED if this CPU lacks p.  nrm_span() is nrm_span_on() with
+ * nrm_simd_best(). */
+nrm_status nrm_span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z);
 
 /* The fixed unit perpendicular used for antiparallel endpoints: n x e, where e
  * is the axis of n's smallest-magnitude component (the first on ties), normalized.
