@@ -20,11 +20,12 @@ CFLAGS ?= -O2 -g
 ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) -Ilib -I/usr/include/OpenEXR
 # The one C++ translation unit: the tinygltf loader behind cli/gltf_io.h.
 ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CFLAGS) -Ilib
-CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lOSMesa -lm
+CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lOSMesa -lglfw -lm
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev \
-                libopenexr-dev openexr libosmesa6-dev gnuplot-nox
+                libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
+                libglfw3-dev libglx-mesa0 xvfb
 
 LIB_SRC := $(wildcard lib/*.c)
 CLI_SRC := $(wildcard cli/*.c) $(wildcard cli/*.cpp) $(wildcard glref/*.c)
@@ -106,7 +107,7 @@ fuzz: $(FUZZ_NAMES:%=build/fuzz/fuzz_%)
 
 check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
-	@LSAN_OPTIONS=suppressions=tests/lsan.supp SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
+	@LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
 	    sh tests/run-tests.sh build/san $(TEST_NAMES)
 	@sh tests/test_install.sh
 	@for n in $(FUZZ_NAMES); do LSAN_OPTIONS=suppressions=tests/lsan.supp build/san/tests/fuzz/replay_$$n tests/fuzz/corpus/$$n \

@@ -7,7 +7,7 @@
  *   64 usage: unknown subcommand or option, malformed or out-of-range argument
  *   65 bad input data: a malformed scene file, or input the library rejects
  *   66 an input file that cannot be opened
- *   69 no OpenGL context could be made
+ *   69 no OpenGL context could be made, no display for `view`, no gnuplot for `bench --plot`
  *   70 internal error (out of memory)
  *   73 an output file that cannot be written */
 #ifndef SHELLRENDER_CLI_H
@@ -96,5 +96,6 @@ int cmd_render(int argc, char **argv);
 int cmd_ref(int argc, char **argv);
 int cmd_diff(int argc, char **argv);
 int cmd_compare(int argc, char **argv);
+int cmd_view(int argc, char **argv);
 
 #endif

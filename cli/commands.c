@@ -27,7 +27,8 @@ static const struct {
     {"compare", cmd_compare, "every method beside OpenGL: [SCENE] [--methods LIST] [--size WxH] [--repeat N] [--json]"},
     {"scene", cmd_scene, "load and describe a scene: [SCENE] [--normals MODE] [--weight W] [--list]"},
     {"surface", cmd_surface, "point and true normal of V(s,t): --x EXPR --y EXPR --z EXPR --at S,T"},
-    {"bench", cmd_bench, "time every method and format: [--spans LIST] [--rounds N] [--csv]"},
+    {"view", cmd_view, "an interactive window, software beside OpenGL: [SCENE] [--method NAME|auto] [--size WxH]"},
+    {"bench", cmd_bench, "time and error of every method and format: [--methods LIST] [--spans LIST] [--angles LIST] [--csv FILE] [--plot FILE.svg]"},
 };
 
 static void usage(FILE *f)

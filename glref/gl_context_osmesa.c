@@ -53,3 +53,8 @@ int gl_context_make_current(gl_context *c)
 {
     return c && OSMesaMakeCurrent(c->ctx, c->pixel, GL_UNSIGNED_BYTE, 1, 1);
 }
+
+void gl_context_release(void)
+{
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+}

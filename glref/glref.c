@@ -196,6 +196,12 @@ void glref_destroy(glref *g)
 const char *glref_describe(const glref *g) { return g->description; }
 const glref_timing *glref_timings(const glref *g) { return &g->t; }
 
+void glref_release(glref *g)
+{
+    (void)g;
+    gl_context_release();
+}
+
 void glref_camera_changed(glref *g)
 {
     float proj[16], inv[16];

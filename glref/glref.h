@@ -29,6 +29,9 @@ const glref_timing *glref_timings(const glref *g);
 
 /* Upload the scene's geometry, lights and camera (it must have a camera). */
 nrm_status glref_load(glref *g, const nrm_scene *s);
+/* Release the reference's context (each call above makes it current again),
+ * before another GL context is made current on this thread. */
+void glref_release(glref *g);
 /* Take the loaded scene's camera again, after the caller moved it. */
 void glref_camera_changed(glref *g);
 /* Draw one frame of the loaded scene under model, perspective-correct or

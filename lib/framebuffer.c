@@ -12,16 +12,24 @@ nrm_framebuffer *nrm_framebuffer_create(int w, int h)
         return NULL;
     fb->w = w;
     fb->h = h;
-    fb->color = calloc(3 * n, sizeof(float));
-    fb->normals = calloc(3 * n, sizeof(float));
+    fb->color = malloc(3 * n * sizeof(float));
+    fb->normals = malloc(3 * n * sizeof(float));
     fb->depth = malloc(n * sizeof(float));
     if (!fb->color || !fb->normals || !fb->depth) {
         nrm_framebuffer_destroy(fb);
         return NULL;
     }
+    nrm_framebuffer_clear(fb);
+    return fb;
+}
+
+void nrm_framebuffer_clear(nrm_framebuffer *fb)
+{
+    size_t n = (size_t)fb->w * (size_t)fb->h;
+    for (size_t i = 0; i < 3 * n; i++)
+        fb->color[i] = fb->normals[i] = 0.0f;
     for (size_t i = 0; i < n; i++)
         fb->depth[i] = 1.0f;
-    return fb;
 }
 
 void nrm_framebuffer_destroy(nrm_framebuffer *fb)

@@ -40,6 +40,9 @@ typedef struct nrm_framebuffer nrm_framebuffer;
  * out of memory.  1 <= w, h <= NRM_RASTER_MAX_SIZE (else NULL). */
 nrm_framebuffer *nrm_framebuffer_create(int w, int h);
 void nrm_framebuffer_destroy(nrm_framebuffer *fb);
+/* Back to black, depth 1 and zero normals.  nrm_render() draws over what the
+ * framebuffer holds (depth test LESS against it): clear it between frames. */
+void nrm_framebuffer_clear(nrm_framebuffer *fb);
 int nrm_framebuffer_width(const nrm_framebuffer *fb);
 int nrm_framebuffer_height(const nrm_framebuffer *fb);
 /* Row-major, top row first: 3 floats a pixel (linear RGB; unit normals, zero
