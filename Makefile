@@ -91,7 +91,7 @@ FUZZ_CXX ?= clang++
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
 build/fuzz/%.o: %.c $(HEADERS) | deps
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(STD) $(FP) -O1 -g -Ilib -I/usr/include/OpenEXR $(FUZZ_SAN) -fsanitize=fuzzer-no-link $(SIMD_FLAGS_$(notdir $*)) -c $< -o $@
+	$(FUZZ_CC) $(STD) $(FP) -O1 -g -Ilib -I/usr/include/OpenEXR $(FUZZ_SAN) -fsanitize=fuzzer-no-link $(filter-out -fvect-cost-model=%,$(SIMD_FLAGS_$(notdir $*))) -c $< -o $@
 build/fuzz/%.o: %.cpp $(HEADERS) | deps
 	@mkdir -p $(dir $@)
 	$(FUZZ_CXX) -std=c++17 $(FP) -O1 -g -Ilib $(FUZZ_SAN) -fsanitize=fuzzer-no-link -c $< -o $@

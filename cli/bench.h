@@ -36,8 +36,8 @@ typedef struct bench_cell {
     double length;       /* worst | |N| - 1 | */
     double angle_nlerp;  /* worst angle to exact nlerp, degrees */
     double angle_slerp;  /* worst angle to exact slerp, degrees */
-    double diffuse_lv;   /* worst |N.L - N*.L| in 8-bit levels (linear), N* exact nlerp */
-    double specular_lv[BENCH_SHININESS_COUNT]; /* the same for (N.L)^s */
+    double diffuse_lv;   /* worst |N.L - N*.L| in 8-bit levels (linear, each clamped to [0, 1]), N* exact nlerp */
+    double specular_lv[BENCH_SHININESS_COUNT]; /* the same for (N.L)^s, s = 8, 32, 128 */
 } bench_cell;
 
 /* The endpoint pairs of one angle, in float and in each fixed format. */
@@ -62,6 +62,7 @@ typedef struct bench_run {
     const double *angles, *spans;
     const bench_cell *cells; /* [row][angle][span] */
     const char *simd;        /* the best SIMD path's name */
+    int plot_png;            /* the plot as PNG rather than SVG */
 } bench_run;
 
 static inline const bench_cell *bench_at(const bench_run *r, size_t row, size_t a, size_t s)
@@ -76,7 +77,8 @@ void bench_print_table(FILE *f, const bench_run *r);
 void bench_print_headlines(FILE *f, const bench_run *r);
 int bench_write_csv(const char *path, const bench_run *r);
 int bench_write_json(const char *path, const bench_run *r);
-/* Time per pixel against worst shading error, one point per row, the Pareto front marked: gnuplot on the CSV. */
+/* Time per pixel against worst shading error, one point per row, the Pareto
+ * front marked: gnuplot, SVG or PNG (r->plot_png). */
 int bench_write_plot(const char *path, const bench_run *r);
 
 #endif

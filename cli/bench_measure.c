@@ -165,7 +165,8 @@ void bench_errors(const bench_row *r, size_t M, const bench_pairs *p, bench_scra
             c->angle_nlerp = fmax(c->angle_nlerp, nrm_dangle(n, e) * 180 / M_PI);
             c->angle_slerp = fmax(c->angle_slerp, nrm_dangle(n, sl) * 180 / M_PI);
             for (int k = 0; k < LIGHTS; k++) {
-                double cn = fmax(0, dot(n, p->light[i][k])), ce = fmax(0, dot(e, p->light[i][k]));
+                /* each term clamped to [0, 1], as a frame's 8-bit colour is */
+                double cn = fmin(1, fmax(0, dot(n, p->light[i][k]))), ce = fmin(1, fmax(0, dot(e, p->light[i][k])));
                 double pn[BENCH_SHININESS_COUNT], pe[BENCH_SHININESS_COUNT];
                 c->diffuse_lv = fmax(c->diffuse_lv, 255 * fabs(cn - ce));
                 powers(cn, pn);

@@ -173,14 +173,28 @@ void bench_print_headlines(FILE *f, const bench_run *r)
     }
 }
 
+static FILE *open_report(const char *tmp, char *err, size_t errlen)
+{
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+        snprintf(err, errlen, "cannot create it");
+    return f;
+}
+
+static int close_report(FILE *f, char *err, size_t errlen)
+{
+    int bad = ferror(f) | fclose(f);
+    if (bad)
+        snprintf(err, errlen, "write error");
+    return bad;
+}
+
 static int write_csv(const char *tmp, const void *ctx, char *err, size_t errlen)
 {
     const bench_run *r = ctx;
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        snprintf(err, errlen, "cannot create it");
+    FILE *f = open_report(tmp, err, errlen);
+    if (!f)
         return 1;
-    }
     int b[4];
     baselines(r, b);
     fprintf(f, "method,format,kind,psi_deg,pixels,ns_per_pixel,ns_per_pixel_steady,ratio_paper_3div,ratio_scalar,"
@@ -202,10 +216,7 @@ static int write_csv(const char *tmp, const void *ctx, char *err, size_t errlen)
                 fprintf(f, ",%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g\n", c->length, c->angle_nlerp, c->angle_slerp,
                         c->diffuse_lv, c->specular_lv[0], c->specular_lv[1], c->specular_lv[2]);
             }
-    int bad = ferror(f) | fclose(f);
-    if (bad)
-        snprintf(err, errlen, "write error");
-    return bad;
+    return close_report(f, err, errlen);
 }
 
 int bench_write_csv(const char *path, const bench_run *r)
@@ -216,11 +227,9 @@ int bench_write_csv(const char *path, const bench_run *r)
 static int write_json(const char *tmp, const void *ctx, char *err, size_t errlen)
 {
     const bench_run *r = ctx;
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        snprintf(err, errlen, "cannot create it");
+    FILE *f = open_report(tmp, err, errlen);
+    if (!f)
         return 1;
-    }
     fprintf(f, "{\"simd\": \"%s\", \"rounds\": %zu, \"cells\": [\n", r->simd, r->rounds);
     for (size_t i = 0; i < r->nrows; i++)
         for (size_t a = 0; a < r->nangles; a++)
@@ -236,10 +245,7 @@ static int write_json(const char *tmp, const void *ctx, char *err, size_t errlen
                         c->diffuse_lv, c->specular_lv[0], c->specular_lv[1], c->specular_lv[2], last ? "" : ",");
             }
     fprintf(f, "]}\n");
-    int bad = ferror(f) | fclose(f);
-    if (bad)
-        snprintf(err, errlen, "write error");
-    return bad;
+    return close_report(f, err, errlen);
 }
 
 int bench_write_json(const char *path, const bench_run *r)
@@ -268,7 +274,8 @@ static int write_plot(const char *tmp, const void *ctx, char *err, size_t errlen
         t[i] = row_time(r, i, 0);
         e[i] = fmax(shading_lv(&w), 1e-3); /* the log axis' floor */
     }
-    fprintf(g, "set terminal svg size 1000,640 dynamic font 'sans,12'\nset output '%s'\n", tmp);
+    fprintf(g, "set terminal %s\nset output '%s'\n",
+            r->plot_png ? "pngcairo size 1000,640 font 'sans,10'" : "svg size 1000,640 dynamic font 'sans,12'", tmp);
     fprintf(g, "set logscale xy\nset grid\nset key top right\nset xlabel 'ns per pixel at %g px (%s, median of %zu rounds)'\n"
                "set ylabel 'worst shading error, 8-bit levels (diffuse, specular 8/32/128; psi <= %g deg, M >= %g)'\n"
                "set title 'libnormal: time against error, one point per method and format'\n",

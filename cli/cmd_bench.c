@@ -20,7 +20,7 @@
 
 static const char *const help =
     "usage: shellrender bench [--methods LIST|all] [--formats LIST] [--spans LIST] [--angles LIST]\n"
-    "                         [--rounds N] [--csv FILE] [--json FILE] [--plot FILE.svg]\n"
+    "                         [--rounds N] [--csv FILE] [--json FILE] [--plot FILE.svg|FILE.png]\n"
     "Time every method in every format (defaults: all methods; f32,q2.13,q16.16; spans\n"
     "8,64,512,4096 px; angles 1,10,30,45,90,120 deg; 11 rounds), with the baselines\n"
     "(the paper's classical-3div, scalar classical, SIMD exact, SIMD rsqrt+Newton) in\n"
@@ -65,9 +65,13 @@ static int make_rows(const char *methods, const char *formats, bench_row *rows, 
     }
     *nr = 0;
     for (size_t f = 0; f < nf; f++)
-        for (size_t i = 0; i < nm && *nr < MAX_ROWS - 3; i++)
-            if (nrm_format_supports(fs[f], ms[i]))
+        for (size_t i = 0; i < nm && *nr < MAX_ROWS - 4; i++) { /* 4 left: classical-3div and the 3 baselines */
+            int seen = 0;
+            for (size_t j = 0; j < i; j++)
+                seen |= ms[j].span == ms[i].span && ms[j].norm == ms[i].norm;
+            if (!seen && nrm_format_supports(fs[f], ms[i]))
                 rows[(*nr)++] = (bench_row){nrm_method_name(ms[i]), BENCH_METHOD, ms[i], fs[f]};
+        }
     if (bench_find(&(bench_run){.rows = rows, .nrows = *nr}, BENCH_METHOD, "classical-3div") < 0)
         rows[(*nr)++] = (bench_row){"classical-3div", BENCH_METHOD, {NRM_SPAN_NLERP, NRM_CLASSICAL_3DIV}, NRM_FORMAT_F32};
     const nrm_method classical = {NRM_SPAN_NLERP, NRM_CLASSICAL};
@@ -160,8 +164,8 @@ int cmd_bench(int argc, char **argv)
     }
     if (optind != argc)
         return cli_fail(EXIT_USAGE, "bench", "takes no positional arguments (try --help)");
-    if (plot && !cli_ends_with(plot, ".svg"))
-        return cli_fail(EXIT_USAGE, "bench", "bad --plot '%s': the name must end in .svg", plot);
+    if (plot && !cli_ends_with(plot, ".svg") && !cli_ends_with(plot, ".png"))
+        return cli_fail(EXIT_USAGE, "bench", "bad --plot '%s': the name must end in .svg or .png", plot);
     for (size_t s = 0; s < ns; s++)
         if (spans[s] != (double)(size_t)spans[s])
             return cli_fail(EXIT_USAGE, "bench", "bad --spans: %g is not a whole number of pixels", spans[s]);
@@ -177,7 +181,8 @@ int cmd_bench(int argc, char **argv)
         free(cells);
         return rc;
     }
-    bench_run run = {rows, nr, na, ns, rounds, angles, spans, cells, nrm_simd_name(nrm_simd_best())};
+    bench_run run = {rows, nr, na, ns, rounds, angles, spans, cells, nrm_simd_name(nrm_simd_best()),
+                     plot && cli_ends_with(plot, ".png")};
     bench_print_table(stdout, &run);
     bench_print_headlines(stdout, &run);
     rc = 0;

@@ -114,11 +114,16 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, int row, float *nx,
     nrm_vec3 ea = mix3(t, la, wp, 0), eb = mix3(t, lb, wp, 0);
     nrm_raster_options o = *b->opt;
     if (o.plan) { /* the cheapest candidate whose bound meets the budget at this span's angle and length */
-        nrm_vec3 ua = nrm_normalize_robust(ea), ub = nrm_normalize_robust(eb);
-        nrm_vec3 d = nrm_v3_sub(ub, ua), s = nrm_v3_add(ub, ua);
-        double psi = 2.0 * atan2(sqrt(nrm_v3_dot(d, d)), sqrt(nrm_v3_dot(s, s))); /* Kahan */
         /* as span_normals() scales them: are both within 1e-4 of unit length? */
         float la = sqrtf(nrm_v3_dot(ea, ea)), lb = sqrtf(nrm_v3_dot(eb, eb)), k = la + lb > 0 ? 2.0f / (la + lb) : 1.0f;
+        /* psi from the chord of the unit endpoints, 2 asin(|ua - ub| / 2): accurate
+         * at small angles, and cheap; the margin covers float rounding (<= 3e-7 rad) */
+        double psi = M_PI;
+        if (la > 0 && lb > 0) {
+            nrm_vec3 d = nrm_v3_sub(nrm_v3_scale(ea, 1.0f / la), nrm_v3_scale(eb, 1.0f / lb));
+            float half = 0.5f * sqrtf(nrm_v3_dot(d, d));
+            psi = half < 1.0f ? fmin(M_PI, 2.0 * asinf(half) * (1 + 1e-6) + 1e-6) : M_PI;
+        }
         int unit = fabsf(la * k - 1.0f) <= 1e-4f && fabsf(lb * k - 1.0f) <= 1e-4f;
         size_t c = nrm_auto_pick(o.plan, psi, M, unit, la > 0 && lb > 0 ? (double)lb / la : 1.0);
         const nrm_auto_candidate *cand = nrm_auto_plan_candidate(o.plan, c);

@@ -216,6 +216,37 @@ static void test_table_runs(void **state)
     assert_null(strstr(out, "\nrsqrt,"));
 }
 
+/* bench: a short run writes its CSV and JSON (one row per method, format,
+ * angle and span, the baselines included); bad options write nothing. */
+static void test_bench_outputs(void **state)
+{
+    (void)state;
+    unlink("build/test_bench.csv");
+    unlink("build/test_bench.json");
+    assert_int_equal(run("bench --methods classical,quadratic --formats f32,q16.16 --spans 8,16 --angles 10,45 --rounds 1 "
+                         "--csv build/test_bench.csv --json build/test_bench.json"), 0);
+    assert_non_null(strstr(out, "headlines"));
+    FILE *f = fopen("build/test_bench.csv", "r");
+    assert_non_null(f);
+    char line[1024];
+    int rows = 0, quadratic_fixed = 0;
+    while (fgets(line, sizeof line, f)) {
+        rows++;
+        quadratic_fixed += strncmp(line, "quadratic,q16.16,method,", 24) == 0;
+    }
+    fclose(f);
+    /* header + (2 methods x 2 formats + classical-3div + 3 baselines) x 2 angles x 2 spans */
+    assert_int_equal(rows, 1 + 8 * 2 * 2);
+    assert_int_equal(quadratic_fixed, 4);
+    assert_int_equal(access("build/test_bench.json", F_OK), 0);
+    assert_int_equal(run("bench --plot build/test_bench.jpg"), 64);
+    assert_int_equal(run("bench --methods classical,nope"), 64);
+    assert_int_equal(run("bench --formats f32,q9.9"), 64);
+    assert_int_equal(run("bench --spans 1"), 64);
+    assert_int_equal(run("bench --angles 200"), 64);
+    assert_int_equal(count_lines(err), 1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -229,6 +260,7 @@ int main(void)
         cmocka_unit_test(test_render_command),
         cmocka_unit_test(test_auto_commands),
         cmocka_unit_test(test_table_runs),
+        cmocka_unit_test(test_bench_outputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
