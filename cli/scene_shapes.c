@@ -9,7 +9,7 @@
 #include "scene_shapes.h"
 #include "surface_expr.h"
 
-const char *const shape_scene_names[] = {"sphere-coarse", "sphere-fine", "torus", "paper-surface", "cube-hard",
+const char *const shape_scene_names[] = {"sphere-coarse", "sphere-fine", "sphere-16k", "torus", "paper-surface", "cube-hard",
                                          "big-triangles", "near-parallel", "near-antiparallel", NULL};
 
 /* A growing triangle mesh under construction. */
@@ -115,6 +115,7 @@ static int build(const char *name, builder *b, nrm_material *mat, int *crease)
     *crease = 0;
     if (strcmp(name, "sphere-coarse") == 0) grid(b, 8, 4, sphere_fn, NULL);
     else if (strcmp(name, "sphere-fine") == 0) grid(b, 96, 48, sphere_fn, NULL);
+    else if (strcmp(name, "sphere-16k") == 0) grid(b, 128, 64, sphere_fn, NULL); /* the whole-frame benchmark's sphere */
     else if (strcmp(name, "torus") == 0) grid(b, 64, 32, torus_fn, NULL);
     else if (strcmp(name, "paper-surface") == 0) {
         static const char *const ex[3] = {"2*s", "t^2", "4+2*s*t"};
