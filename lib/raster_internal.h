@@ -21,6 +21,7 @@ typedef struct nrm_rvert_ {
 
 typedef struct nrm_rtri_ {
     nrm_rvert_ v[3]; /* sorted top to bottom */
+    double inv_area2; /* 1 / (twice the signed area), for the barycentric weights */
     int left_short;  /* the two short edges are on the left */
     const nrm_material *mat;
 } nrm_rtri_;

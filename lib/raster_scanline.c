@@ -79,8 +79,7 @@ static void barycentric(const nrm_rtri_ *t, double px, double py, double l[3])
     double e0 = (double)(v[1].x - px) * (double)(v[2].y - py) - (double)(v[2].x - px) * (double)(v[1].y - py);
     double e1 = (double)(v[2].x - px) * (double)(v[0].y - py) - (double)(v[0].x - px) * (double)(v[2].y - py);
     double e2 = (double)(v[0].x - px) * (double)(v[1].y - py) - (double)(v[1].x - px) * (double)(v[0].y - py);
-    double sum = e0 + e1 + e2;
-    l[0] = e0 / sum; l[1] = e1 / sum; l[2] = e2 / sum;
+    l[0] = e0 * t->inv_area2; l[1] = e1 * t->inv_area2; l[2] = e2 * t->inv_area2;
 }
 
 static nrm_vec3 mix3(const nrm_rtri_ *t, const double l[3], const double w[3], int attr)
@@ -110,6 +109,15 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, int row, float *nx,
     double la[3], lb[3], w1[3] = {1, 1, 1}, wp[3];
     barycentric(t, 256.0 * x0 + 128, (double)yc, la);
     barycentric(t, 256.0 * x1 + 128, (double)yc, lb);
+    /* depth is screen-linear: a span hidden behind what is drawn needs no normals */
+    double za = la[0] * v[0].z + la[1] * v[1].z + la[2] * v[2].z, zb = lb[0] * v[0].z + lb[1] * v[1].z + lb[2] * v[2].z;
+    size_t row_off = (size_t)row * (size_t)W;
+    double inv_m1 = M > 1 ? 1.0 / (double)(M - 1) : 0.0;
+    int visible = 0;
+    for (size_t i = 0; i < M && !visible; i++)
+        visible = (float)(za + (zb - za) * ((double)i * inv_m1)) < b->fb->depth[row_off + (size_t)x0 + i];
+    if (!visible)
+        return NRM_OK;
     for (int i = 0; i < 3; i++) wp[i] = b->opt->perspective ? v[i].inv_w : 1.0;
     nrm_vec3 ea = mix3(t, la, wp, 0), eb = mix3(t, lb, wp, 0);
     nrm_raster_options o = *b->opt;
@@ -135,23 +143,21 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, int row, float *nx,
     nrm_status st = span_normals(&o, ea, eb, M, nx, ny, nz, raw);
     if (st != NRM_OK)
         return st;
-    /* depth is screen-linear; position perspective-correct, for shading */
-    double za = la[0] * v[0].z + la[1] * v[1].z + la[2] * v[2].z, zb = lb[0] * v[0].z + lb[1] * v[1].z + lb[2] * v[2].z;
+    /* position perspective-correct, for shading */
     double wa = la[0] * v[0].inv_w + la[1] * v[1].inv_w + la[2] * v[2].inv_w;
     double wb = lb[0] * v[0].inv_w + lb[1] * v[1].inv_w + lb[2] * v[2].inv_w;
     double iw[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w};
     nrm_vec3 pa = mix3(t, la, b->opt->perspective ? iw : w1, 1), pb = mix3(t, lb, b->opt->perspective ? iw : w1, 1);
     if (!b->opt->perspective) wa = wb = 1.0;
-    size_t row_off = (size_t)row * (size_t)W;
     for (size_t i = 0; i < M; i++) {
-        double f = M > 1 ? (double)i / (double)(M - 1) : 0.0;
+        double f = (double)i * inv_m1;
         float z = (float)(za + (zb - za) * f);
         size_t px = row_off + (size_t)x0 + i;
         if (!(z < b->fb->depth[px]))
             continue;
-        double ww = wa + (wb - wa) * f;
-        nrm_vec3 p = nrm_v3((float)((pa.x + (pb.x - pa.x) * f) / ww), (float)((pa.y + (pb.y - pa.y) * f) / ww),
-                            (float)((pa.z + (pb.z - pa.z) * f) / ww));
+        double inv_ww = 1.0 / (wa + (wb - wa) * f);
+        nrm_vec3 p = nrm_v3((float)((pa.x + (pb.x - pa.x) * f) * inv_ww), (float)((pa.y + (pb.y - pa.y) * f) * inv_ww),
+                            (float)((pa.z + (pb.z - pa.z) * f) * inv_ww));
         nrm_vec3 n = nrm_v3(nx[i], ny[i], nz[i]);
         b->fb->depth[px] = z;
         shade(b->scene, t->mat, b->eye, p, n, b->fb->color + 3 * px);
