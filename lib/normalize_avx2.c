@@ -18,6 +18,8 @@
 #define V_OK_MASK(d) ((unsigned)_mm256_movemask_ps(_mm256_and_ps( \
         _mm256_cmp_ps(d, _mm256_set1_ps(FLT_MIN), _CMP_GE_OQ), _mm256_cmp_ps(d, _mm256_set1_ps(FLT_MAX), _CMP_LE_OQ))))
 #define V_DONE() _mm256_zeroupper()
+#define V_FMA _mm256_fmadd_ps  /* a*b + c, one rounding */
+#define V_FNMA _mm256_fnmadd_ps /* c - a*b, one rounding */
 #define V_ENTRY nrm_normalize_soa_avx2_
 #define V_RSQRT_ENTRY nrm_rsqrt_soa_avx2_
 #define V_NLERP_ENTRY nrm_span_nlerp_avx2_

@@ -18,6 +18,8 @@
 #define V_OK_MASK(d) ((unsigned)(_mm512_cmp_ps_mask(d, _mm512_set1_ps(FLT_MIN), _CMP_GE_OQ) & \
                                  _mm512_cmp_ps_mask(d, _mm512_set1_ps(FLT_MAX), _CMP_LE_OQ)))
 #define V_DONE() _mm256_zeroupper()
+#define V_FMA _mm512_fmadd_ps  /* a*b + c, one rounding */
+#define V_FNMA _mm512_fnmadd_ps /* c - a*b, one rounding */
 #define V_ENTRY nrm_normalize_soa_avx512_
 #define V_RSQRT_ENTRY nrm_rsqrt_soa_avx512_
 #define V_NLERP_ENTRY nrm_span_nlerp_avx512_

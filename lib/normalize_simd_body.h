@@ -126,7 +126,45 @@ static const float v_iota_[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 
         run_blocks_(NAME##block_, x + i, y + i, z + i, M - i);                         \
     }
 V_NLERP_(classical_)
+#ifndef V_FMA
 V_NLERP_(rsqrt_)
+#else
+/* rsqrt's fused span where the path has FMA (AVX2+FMA, AVX-512): the lerp's
+ * last add, N.N and the Newton step y = (e/2)(3 - (d e) e) by fused
+ * multiply-adds: 23 vector operations a block instead of 32.  Its rounding differs from the portable twin's, within the same bound
+ * (NRM_RSQRT_REL_ERR; tests/test_simd.c); the block holding t = 1 runs
+ * through memory as above. */
+static void rsqrt_nlerp_(nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z)
+{
+    float h = 1.0f / (float)(M - 1);
+    V_T vh = V_SET1(h), half = V_SET1(0.5f), three = V_SET1(3.0f), iota = V_LOAD(v_iota_);
+    V_T ax = V_SET1(a.x), ay = V_SET1(a.y), az = V_SET1(a.z);
+    V_T bx = V_SET1(b.x), by = V_SET1(b.y), bz = V_SET1(b.z), one = V_SET1(1.0f);
+    size_t i = 0;
+    for (; i + V_W < M; i += V_W) {
+        V_T t = V_MUL(V_ADD(V_SET1((float)i), iota), vh), u = V_SUB(one, t); /* t = i h as the scalar code rounds it */
+        /* (1-t)a + t b with the last add fused: the form that stays accurate when b is near -a */
+        V_T vx = V_FMA(t, bx, V_MUL(u, ax)), vy = V_FMA(t, by, V_MUL(u, ay)), vz = V_FMA(t, bz, V_MUL(u, az));
+        V_T d = V_FMA(vx, vx, V_FMA(vy, vy, V_MUL(vz, vz)));
+        unsigned ok = V_OK_MASK(d);
+        V_T e = V_RSQRT_EST(d);
+        V_T r = V_MUL(V_MUL(half, e), V_FNMA(V_MUL(d, e), e, three));
+        V_STORE(x + i, V_MUL(vx, r)); V_STORE(y + i, V_MUL(vy, r)); V_STORE(z + i, V_MUL(vz, r));
+        if (ok != V_FULL) { /* lanes outside the domain: the robust rule on the lerp itself */
+            float ox[V_W], oy[V_W], oz[V_W];
+            V_STORE(ox, vx); V_STORE(oy, vy); V_STORE(oz, vz);
+            for (unsigned j = 0; j < V_W; j++)
+                if (!(ok >> j & 1u))
+                    nrm_fix_lane_(x + i, y + i, z + i, j, ox[j], oy[j], oz[j]);
+        }
+    }
+    for (size_t j = i; j < M; j++) {
+        float tj = j + 1 == M ? 1.0f : (float)j * h, u = 1.0f - tj;
+        x[j] = u * a.x + tj * b.x; y[j] = u * a.y + tj * b.y; z[j] = u * a.z + tj * b.z;
+    }
+    run_blocks_(rsqrt_block_, x + i, y + i, z + i, M - i);
+}
+#endif
 
 int V_NLERP_ENTRY(nrm_normalizer m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z)
 {
