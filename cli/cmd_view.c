@@ -144,7 +144,10 @@ static int frame_reference(view_state *v)
 {
     size_t n = (size_t)v->w * (size_t)v->h;
     choice classical = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0};
-    int rc = frame_software(v, &classical, &v->classical_ms);
+    double cold;
+    int rc = frame_software(v, &classical, &cold); /* the first frame warms caches and threads */
+    if (!rc)
+        rc = frame_software(v, &classical, &v->classical_ms);
     if (rc || !v->g)
         return rc;
     double ms;

@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include "../cli/image_io.h"
@@ -13,28 +14,39 @@
 static pid_t xvfb_pid;
 static int display = -1;
 
-/* Xvfb on a free display: it writes the number it took to -displayfd. */
+/* Xvfb on a display number no server holds (no lock file), then wait (up
+ * to 10 s) until its socket is there to connect to. */
 static int start_xvfb(void **state)
 {
     (void)state;
-    int fd[2];
-    if (pipe(fd) != 0)
-        return -1;
+    char lock[64], sock[64], name[16];
+    int n = 100 + (int)(getpid() % 400);
+    for (int k = 0; k < 50; k++, n++) {
+        snprintf(lock, sizeof lock, "/tmp/.X%d-lock", n);
+        snprintf(sock, sizeof sock, "/tmp/.X11-unix/X%d", n);
+        if (access(lock, F_OK) != 0 && access(sock, F_OK) != 0)
+            break;
+    }
+    snprintf(name, sizeof name, ":%d", n);
     xvfb_pid = fork();
     if (xvfb_pid == 0) {
-        close(fd[0]);
-        char fdarg[16];
-        snprintf(fdarg, sizeof fdarg, "%d", fd[1]);
-        freopen("/dev/null", "w", stderr);
-        execlp("Xvfb", "Xvfb", "-displayfd", fdarg, "-screen", "0", "800x600x24", "-nolisten", "tcp", (char *)NULL);
+        if (!freopen("build/test_view_xvfb.log", "w", stderr))
+            _exit(126);
+        execlp("Xvfb", "Xvfb", name, "-screen", "0", "800x600x24", "-nolisten", "tcp", "-noreset", (char *)NULL);
         _exit(127);
     }
-    close(fd[1]);
-    char buf[16] = "";
-    ssize_t n = read(fd[0], buf, sizeof buf - 1);
-    close(fd[0]);
-    if (n > 0)
-        display = atoi(buf);
+    for (int k = 0; k < 100 && xvfb_pid > 0; k++) {
+        if (access(sock, F_OK) == 0) {
+            display = n;
+            usleep(200000); /* the socket exists a moment before the server accepts */
+            break;
+        }
+        if (waitpid(xvfb_pid, NULL, WNOHANG) == xvfb_pid) { /* it exited: no Xvfb */
+            xvfb_pid = 0;
+            break;
+        }
+        usleep(100000);
+    }
     return 0;
 }
 
@@ -90,7 +102,17 @@ static void test_screenshot_matches_render(void **state)
         char args[512];
         snprintf(args, sizeof args, "view sphere-coarse --method %s --size 200x150 --frames 3 --screenshot build/test_view.png",
                  methods[i]);
-        assert_int_equal(run(env, args), 0);
+        int rc = run(env, args);
+        for (int retry = 0; rc == 69 && retry < 3; retry++) { /* a loaded Xvfb may refuse a first connection */
+            sleep(1);
+            rc = run(env, args);
+        }
+        if (rc != 0) {
+            char e[512] = "";
+            FILE *f = fopen("build/test_view.err", "r");
+            if (f) { if (!fgets(e, sizeof e, f)) e[0] = 0; fclose(f); }
+            fail_msg("view %s under Xvfb :%d: exit %d: %s", methods[i], display, rc, e);
+        }
         snprintf(args, sizeof args, "render sphere-coarse --method %s --size 200x150 -o build/test_view_render.png",
                  methods[i]);
         assert_int_equal(run("", args), 0);
