@@ -113,10 +113,10 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, int row, float *nx,
     double za = la[0] * v[0].z + la[1] * v[1].z + la[2] * v[2].z, zb = lb[0] * v[0].z + lb[1] * v[1].z + lb[2] * v[2].z;
     size_t row_off = (size_t)row * (size_t)W;
     double inv_m1 = M > 1 ? 1.0 / (double)(M - 1) : 0.0;
-    int visible = 0;
-    for (size_t i = 0; i < M && !visible; i++)
-        visible = (float)(za + (zb - za) * ((double)i * inv_m1)) < b->fb->depth[row_off + (size_t)x0 + i];
-    if (!visible)
+    size_t first = 0; /* the first pixel in front of what is drawn; the pixel loop starts there */
+    while (first < M && !((float)(za + (zb - za) * ((double)first * inv_m1)) < b->fb->depth[row_off + (size_t)x0 + first]))
+        first++;
+    if (first == M)
         return NRM_OK;
     for (int i = 0; i < 3; i++) wp[i] = b->opt->perspective ? v[i].inv_w : 1.0;
     nrm_vec3 ea = mix3(t, la, wp, 0), eb = mix3(t, lb, wp, 0);
@@ -149,7 +149,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, int row, float *nx,
     double iw[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w};
     nrm_vec3 pa = mix3(t, la, b->opt->perspective ? iw : w1, 1), pb = mix3(t, lb, b->opt->perspective ? iw : w1, 1);
     if (!b->opt->perspective) wa = wb = 1.0;
-    for (size_t i = 0; i < M; i++) {
+    for (size_t i = first; i < M; i++) {
         double f = (double)i * inv_m1;
         float z = (float)(za + (zb - za) * f);
         size_t px = row_off + (size_t)x0 + i;

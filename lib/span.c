@@ -26,20 +26,28 @@ static int lanes_on(nrm_simd p, nrm_span_kind kind, const nrm_arc_ *arc, size_t 
     }
 }
 
+static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z);
+
 nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
 {
-    return nrm_span_on(nrm_simd_best(), m, na, nb, M, x, y, z);
+    return span_on(nrm_simd_best(), m, na, nb, M, x, y, z); /* the best path needs no CPU check */
 }
 
 nrm_status nrm_span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
 {
-    if ((unsigned)m.span >= NRM_SPAN_KIND_COUNT || (unsigned)m.norm >= NRM_NORMALIZER_COUNT ||
-        (unsigned)p >= NRM_SIMD_COUNT)
-        return NRM_E_ARG;
-    if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !finite3(na) || !finite3(nb))
+    if ((unsigned)p >= NRM_SIMD_COUNT)
         return NRM_E_ARG;
     if (!nrm_simd_supported(p))
         return NRM_E_UNSUPPORTED;
+    return span_on(p, m, na, nb, M, x, y, z);
+}
+
+static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
+{
+    if ((unsigned)m.span >= NRM_SPAN_KIND_COUNT || (unsigned)m.norm >= NRM_NORMALIZER_COUNT)
+        return NRM_E_ARG;
+    if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !finite3(na) || !finite3(nb))
+        return NRM_E_ARG;
     if (m.span == NRM_SPAN_NLERP) {
         if (M == 1) {
             nrm_put_(x, y, z, 0, nrm_normalize(m.norm, na));
