@@ -80,5 +80,7 @@ int bench_write_json(const char *path, const bench_run *r);
 /* Time per pixel against worst shading error, one point per row, the Pareto
  * front marked: gnuplot, SVG or PNG (r->plot_png). */
 int bench_write_plot(const char *path, const bench_run *r);
+/* Non-zero when gnuplot is on the PATH (checked before a long run). */
+int bench_plot_available(void);
 
 #endif

@@ -4,13 +4,13 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include "bench.h"
 #include "cli.h"
 #include "output_file.h"
 
 #define HEAD_PSI_MAX 45.0 /* the headline's operating range: psi <= 45 deg, spans of 64 px or more */
 #define HEAD_M_MIN 64.0
-#define EXIT_UNAVAILABLE 69
 
 int bench_find(const bench_run *r, bench_kind kind, const char *name)
 {
@@ -311,8 +311,13 @@ static int write_plot(const char *tmp, const void *ctx, char *err, size_t errlen
     free(e);
     int rc = pclose(g);
     if (rc != 0)
-        snprintf(err, errlen, "gnuplot failed (exit %d); Debian's gnuplot-nox provides it", rc);
+        snprintf(err, errlen, "gnuplot failed (exit %d)", WIFEXITED(rc) ? WEXITSTATUS(rc) : -1);
     return rc != 0;
+}
+
+int bench_plot_available(void)
+{
+    return system("command -v gnuplot >/dev/null 2>&1") == 0;
 }
 
 int bench_write_plot(const char *path, const bench_run *r)

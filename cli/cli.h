@@ -20,7 +20,7 @@
 #include "nrm/methods.h"
 #include "nrm/reference.h"
 
-enum { EXIT_USAGE = 64, EXIT_DATA = 65, EXIT_INTERNAL = 70 };
+enum { EXIT_USAGE = 64, EXIT_DATA = 65, EXIT_UNAVAILABLE = 69, EXIT_INTERNAL = 70 };
 
 /* Print "shellrender CMD: message" as one line on stderr; return code. */
 int cli_fail(int code, const char *cmd, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
@@ -29,8 +29,11 @@ int cli_fail(int code, const char *cmd, const char *fmt, ...) __attribute__((for
 int cli_parse_vec3(const char *cmd, const char *what, const char *s, nrm_vec3 *out);
 int cli_parse_size(const char *cmd, const char *what, const char *s, size_t lo, size_t hi, size_t *out);
 int cli_parse_method(const char *cmd, const char *s, nrm_method *out);
-/* A comma-separated list of method names, at most cap of them. */
-int cli_parse_method_list(const char *cmd, const char *s, nrm_method *out, size_t cap, size_t *n);
+/* --methods: "all", or comma-separated names; wanted[i] (nrm_method_count()
+ * entries) is 1 for each registry entry named.  0, or the exit code after the error. */
+int cli_parse_method_set(const char *cmd, const char *s, unsigned char *wanted);
+/* --formats: comma-separated format names, each once: out (NRM_FORMAT_COUNT entries) and *n. */
+int cli_parse_format_list(const char *cmd, const char *s, nrm_format *out, size_t *n);
 /* A comma-separated list of numbers in [lo, hi], at most cap of them. */
 int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
                    size_t cap, size_t *n);

@@ -63,23 +63,63 @@ int cli_parse_method(const char *cmd, const char *s, nrm_method *out)
     return cli_fail(EXIT_USAGE, cmd, "unknown method '%s' (see 'shellrender methods')", s);
 }
 
-int cli_parse_method_list(const char *cmd, const char *s, nrm_method *out, size_t cap, size_t *n)
+/* Each comma-separated item of s through parse(cmd, item, ctx); 0 or its exit code. */
+static int each_item(const char *cmd, const char *what, const char *s, int (*parse)(const char *, const char *, void *),
+                     void *ctx)
 {
-    *n = 0;
     for (const char *p = s;; p++) {
-        char name[64];
+        char item[64];
         size_t len = strcspn(p, ",");
-        if (len == 0 || len >= sizeof name || *n == cap)
-            return cli_fail(EXIT_USAGE, cmd, "bad --methods '%s': expected up to %zu method names, comma-separated", s, cap);
-        memcpy(name, p, len);
-        name[len] = '\0';
-        int rc = cli_parse_method(cmd, name, &out[(*n)++]);
+        if (len == 0 || len >= sizeof item)
+            return cli_fail(EXIT_USAGE, cmd, "bad %s '%s': expected names, comma-separated", what, s);
+        memcpy(item, p, len);
+        item[len] = '\0';
+        int rc = parse(cmd, item, ctx);
         if (rc)
             return rc;
         p += len;
         if (!*p)
             return 0;
     }
+}
+
+static int want_method(const char *cmd, const char *name, void *ctx)
+{
+    nrm_method m;
+    int rc = cli_parse_method(cmd, name, &m);
+    if (!rc)
+        ((unsigned char *)ctx)[nrm_method_index(m)] = 1;
+    return rc;
+}
+
+int cli_parse_method_set(const char *cmd, const char *s, unsigned char *wanted)
+{
+    int all = strcmp(s, "all") == 0;
+    for (size_t i = 0; i < nrm_method_count(); i++)
+        wanted[i] = (unsigned char)all;
+    return all ? 0 : each_item(cmd, "--methods", s, want_method, wanted);
+}
+
+typedef struct format_list { nrm_format *out; size_t *n; const char *text; } format_list;
+
+static int add_format(const char *cmd, const char *name, void *ctx)
+{
+    format_list *l = ctx;
+    nrm_format f;
+    int rc = cli_parse_format(cmd, name, &f);
+    for (size_t i = 0; !rc && i < *l->n; i++)
+        if (l->out[i] == f)
+            rc = cli_fail(EXIT_USAGE, cmd, "bad --formats '%s': each format once", l->text);
+    if (!rc)
+        l->out[(*l->n)++] = f;
+    return rc;
+}
+
+int cli_parse_format_list(const char *cmd, const char *s, nrm_format *out, size_t *n)
+{
+    *n = 0;
+    format_list l = {out, n, s};
+    return each_item(cmd, "--formats", s, add_format, &l);
 }
 
 int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,

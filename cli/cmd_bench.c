@@ -43,34 +43,18 @@ static double median(double *v, size_t n)
 /* The rows: every listed method in every listed format it runs in, then the baselines. */
 static int make_rows(const char *methods, const char *formats, bench_row *rows, size_t *nr)
 {
-    nrm_method ms[MAX_ROWS];
-    size_t nm = 0;
-    int rc;
-    if (strcmp(methods, "all") == 0) {
-        for (size_t i = 0; i < nrm_method_count() && nm < MAX_ROWS; i++)
-            ms[nm++] = nrm_method_at(i)->method;
-    } else if ((rc = cli_parse_method_list("bench", methods, ms, MAX_ROWS, &nm))) {
-        return rc;
-    }
+    unsigned char wanted[MAX_ROWS];
     nrm_format fs[NRM_FORMAT_COUNT];
-    size_t nf = 0;
-    char buf[256];
-    if (strlen(formats) >= sizeof buf)
-        return cli_fail(EXIT_USAGE, "bench", "bad --formats: longer than %zu characters", sizeof buf - 1);
-    strcpy(buf, formats);
-    for (char *s = strtok(buf, ","); s; s = strtok(NULL, ",")) {
-        if (nf == NRM_FORMAT_COUNT || (rc = cli_parse_format("bench", s, &fs[nf])))
-            return nf == NRM_FORMAT_COUNT ? cli_fail(EXIT_USAGE, "bench", "bad --formats '%s': each format once", formats) : rc;
-        nf++;
-    }
+    size_t nf;
+    int rc;
+    if ((rc = cli_parse_method_set("bench", methods, wanted)) || (rc = cli_parse_format_list("bench", formats, fs, &nf)))
+        return rc;
     *nr = 0;
     for (size_t f = 0; f < nf; f++)
-        for (size_t i = 0; i < nm && *nr < MAX_ROWS - 4; i++) { /* 4 left: classical-3div and the 3 baselines */
-            int seen = 0;
-            for (size_t j = 0; j < i; j++)
-                seen |= ms[j].span == ms[i].span && ms[j].norm == ms[i].norm;
-            if (!seen && nrm_format_supports(fs[f], ms[i]))
-                rows[(*nr)++] = (bench_row){nrm_method_name(ms[i]), BENCH_METHOD, ms[i], fs[f]};
+        for (size_t i = 0; i < nrm_method_count() && *nr < MAX_ROWS - 4; i++) { /* 4 left: classical-3div, 3 baselines */
+            nrm_method m = nrm_method_at(i)->method;
+            if (wanted[i] && nrm_format_supports(fs[f], m))
+                rows[(*nr)++] = (bench_row){nrm_method_at(i)->name, BENCH_METHOD, m, fs[f]};
         }
     if (bench_find(&(bench_run){.rows = rows, .nrows = *nr}, BENCH_METHOD, "classical-3div") < 0)
         rows[(*nr)++] = (bench_row){"classical-3div", BENCH_METHOD, {NRM_SPAN_NLERP, NRM_CLASSICAL_3DIV}, NRM_FORMAT_F32};
@@ -174,6 +158,9 @@ int cmd_bench(int argc, char **argv)
         return rc;
     if (cli_args_only)
         return 0;
+    if (plot && !bench_plot_available())
+        return cli_fail(EXIT_UNAVAILABLE, "bench", "--plot '%s' needs gnuplot (Debian: gnuplot-nox), which is not on the PATH",
+                        plot);
     bench_cell *cells = calloc(nr * na * ns, sizeof *cells);
     if (!cells)
         return cli_fail(EXIT_INTERNAL, "bench", "out of memory");

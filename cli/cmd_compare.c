@@ -146,32 +146,17 @@ int cmd_compare(int argc, char **argv)
     row rows[MAX_ROWS];
     size_t nr = 0;
     rows[nr++] = (row){{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, 0};
-    char fbuf[128], mbuf[1024];
-    snprintf(fbuf, sizeof fbuf, "%s", formats);
-    for (char *fs = strtok(fbuf, ","); fs; fs = strtok(NULL, ",")) {
-        nrm_format f;
-        if ((rc = cli_parse_format("compare", fs, &f)))
-            return rc;
-        for (size_t i = 0; i < nrm_method_count(); i++) {
+    unsigned char wanted[MAX_ROWS];
+    nrm_format fs[NRM_FORMAT_COUNT];
+    size_t nf;
+    if ((rc = cli_parse_method_set("compare", methods, wanted)) || (rc = cli_parse_format_list("compare", formats, fs, &nf)))
+        return rc;
+    for (size_t f = 0; f < nf; f++)
+        for (size_t i = 0; i < nrm_method_count() && nr < MAX_ROWS; i++) {
             nrm_method m = nrm_method_at(i)->method;
-            int wanted = strcmp(methods, "all") == 0;
-            snprintf(mbuf, sizeof mbuf, ",%s,", methods);
-            char key[64];
-            snprintf(key, sizeof key, ",%s,", nrm_method_at(i)->name);
-            wanted = wanted || strstr(mbuf, key) != NULL;
-            if (!wanted || !nrm_format_supports(f, m) || (f == NRM_FORMAT_F32 && i == 0) || nr == MAX_ROWS)
-                continue;
-            rows[nr++] = (row){m, f, 0, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, 0};
+            if (wanted[i] && nrm_format_supports(fs[f], m) && !(fs[f] == NRM_FORMAT_F32 && i == 0))
+                rows[nr++] = (row){m, fs[f], 0, 0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, 0};
         }
-    }
-    if (strcmp(methods, "all") != 0) { /* every name given must exist */
-        snprintf(mbuf, sizeof mbuf, "%s", methods);
-        for (char *ms = strtok(mbuf, ","); ms; ms = strtok(NULL, ",")) {
-            nrm_method m;
-            if ((rc = cli_parse_method("compare", ms, &m)))
-                return rc;
-        }
-    }
     if (is_auto != (tolerance != NULL))
         return cli_fail(EXIT_USAGE, "compare", "--method auto and --tolerance go together");
     if (cli_args_only)
@@ -194,7 +179,7 @@ int cmd_compare(int argc, char **argv)
     glref *g = glref_create(w, h, err, sizeof err);
     if (!g) {
         nrm_scene_destroy(s);
-        return cli_fail(69, "compare", "%s", err);
+        return cli_fail(EXIT_UNAVAILABLE, "compare", "%s", err);
     }
     size_t px = (size_t)w * (size_t)h;
     float *rcol[NRM_MODEL_COUNT] = {0}, *rnrm[NRM_MODEL_COUNT] = {0};

@@ -77,7 +77,7 @@ int cmd_ref(int argc, char **argv)
         if (!rc)
             printf("%dx%d, %.2f ms (%s, %s) -> %s\n", w, h, ms, nrm_model_name(model), glref_describe(g), out);
     } else {
-        rc = cli_fail(g ? EXIT_INTERNAL : 69, "ref", "%s", g ? nrm_strerror(st) : err);
+        rc = cli_fail(g ? EXIT_INTERNAL : EXIT_UNAVAILABLE, "ref", "%s", g ? nrm_strerror(st) : err);
     }
     free(nb);
     nrm_framebuffer_destroy(fb);

@@ -28,7 +28,6 @@
 #include "view_window.h"
 #include "../glref/glref.h"
 
-#define EXIT_UNAVAILABLE 69
 #define MAX_FRAMES 100000
 
 static const char *const help =

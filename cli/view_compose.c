@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nrm/reference.h"
 #include "view_compose.h"
 
 static int drawn(const float *n) { return n[0] != 0 || n[1] != 0 || n[2] != 0; }
@@ -14,18 +15,10 @@ static double level_diff(const uint8_t *a, const uint8_t *b)
     return d;
 }
 
-/* Angle between two non-zero normals, degrees (atan2 form: accurate near 0). */
+/* Angle between two non-zero normals, degrees (nrm_dangle: accurate near 0). */
 static double angle_deg(const float *u, const float *v)
 {
-    double lu = sqrt((double)u[0] * u[0] + (double)u[1] * u[1] + (double)u[2] * u[2]);
-    double lv = sqrt((double)v[0] * v[0] + (double)v[1] * v[1] + (double)v[2] * v[2]);
-    double d[3], s[3];
-    for (int k = 0; k < 3; k++) {
-        d[k] = u[k] / lu - v[k] / lv;
-        s[k] = u[k] / lu + v[k] / lv;
-    }
-    return 2 * atan2(sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2])) *
-           180 / M_PI;
+    return nrm_dangle((nrm_dvec3){u[0], u[1], u[2]}, (nrm_dvec3){v[0], v[1], v[2]}) * 180 / M_PI;
 }
 
 static double pixel_error(const view_frame *f, size_t i, view_heat heat)

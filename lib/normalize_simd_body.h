@@ -7,6 +7,7 @@
  * Newton step y(3 - d y^2)/2.  Lanes with d outside [FLT_MIN, FLT_MAX] get
  * nrm_normalize_robust(), as in the scalar code. */
 #include "simd_kernels.h"
+#include "span_internal.h"
 
 /* NAME##store_: normalize the vectors (vx, vy, vz) and store them at x, y, z;
  * NAME##block_: the same in place.  Lanes outside the domain get the robust rule. */
@@ -119,10 +120,7 @@ static const float v_iota_[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 
             NAME##store_(V_ADD(V_MUL(u, ax), V_MUL(t, bx)), V_ADD(V_MUL(u, ay), V_MUL(t, by)), \
                          V_ADD(V_MUL(u, az), V_MUL(t, bz)), x + i, y + i, z + i);      \
         }                                                                              \
-        for (size_t j = i; j < M; j++) {                                               \
-            float t = j + 1 == M ? 1.0f : (float)j * h, u = 1.0f - t;                  \
-            x[j] = u * a.x + t * b.x; y[j] = u * a.y + t * b.y; z[j] = u * a.z + t * b.z; \
-        }                                                                              \
+        nrm_lerp_range_(a, b, M, i, x, y, z);                                          \
         run_blocks_(NAME##block_, x + i, y + i, z + i, M - i);                         \
     }
 V_NLERP_(classical_)
@@ -158,10 +156,7 @@ static void rsqrt_nlerp_(nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, f
                     nrm_fix_lane_(x + i, y + i, z + i, j, ox[j], oy[j], oz[j]);
         }
     }
-    for (size_t j = i; j < M; j++) {
-        float tj = j + 1 == M ? 1.0f : (float)j * h, u = 1.0f - tj;
-        x[j] = u * a.x + tj * b.x; y[j] = u * a.y + tj * b.y; z[j] = u * a.z + tj * b.z;
-    }
+    nrm_lerp_range_(a, b, M, i, x, y, z);
     run_blocks_(rsqrt_block_, x + i, y + i, z + i, M - i);
 }
 #endif

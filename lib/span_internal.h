@@ -24,6 +24,18 @@ static inline float nrm_span_t_(size_t i, size_t M, float h)
     return i + 1 == M ? 1.0f : (float)i * h;
 }
 
+/* Pixels [from, M) of Phong's lerp (1-t)a + t b, exact at both ends (M >= 2). */
+static inline void nrm_lerp_range_(nrm_vec3 a, nrm_vec3 b, size_t M, size_t from, float *x, float *y, float *z)
+{
+    float h = 1.0f / (float)(M - 1);
+    for (size_t i = from; i < M; i++) {
+        float t = nrm_span_t_(i, M, h), u = 1.0f - t;
+        x[i] = u * a.x + t * b.x;
+        y[i] = u * a.y + t * b.y;
+        z[i] = u * a.z + t * b.z;
+    }
+}
+
 static inline void nrm_put_(float *x, float *y, float *z, size_t i, nrm_vec3 v)
 {
     x[i] = v.x; y[i] = v.y; z[i] = v.z;

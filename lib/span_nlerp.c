@@ -6,12 +6,6 @@
 
 void nrm_span_nlerp_(nrm_simd p, nrm_normalizer norm, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z)
 {
-    float h = 1.0f / (float)(M - 1);
-    for (size_t i = 0; i < M; i++) {
-        float t = nrm_span_t_(i, M, h), u = 1.0f - t;
-        x[i] = u * a.x + t * b.x;
-        y[i] = u * a.y + t * b.y;
-        z[i] = u * a.z + t * b.z;
-    }
+    nrm_lerp_range_(a, b, M, 0, x, y, z);
     nrm_normalize_soa_on(p, norm, x, y, z, M);
 }

@@ -1,6 +1,7 @@
 /* test_cli.c - shellrender's methods, normalize and span commands, run as a
  * user would run them ($SHELLRENDER, default ./shellrender): formats, exit
  * codes, and one-line errors that name the input. */
+#include <math.h>
 #include <png.h>
 #include <stdlib.h>
 #include <string.h>
@@ -230,16 +231,39 @@ static void test_bench_outputs(void **state)
     assert_non_null(f);
     char line[1024];
     int rows = 0, quadratic_fixed = 0;
+    double classical45 = -1, quadratic45 = -1; /* worst angle to nlerp at 45 deg, 16 px */
     while (fgets(line, sizeof line, f)) {
         rows++;
         quadratic_fixed += strncmp(line, "quadratic,q16.16,method,", 24) == 0;
+        char name[32], fmt[16], kind[16];
+        double psi, px, ns, v[12];
+        if (sscanf(line, "%31[^,],%15[^,],%15[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", name, fmt, kind, &psi, &px, &ns,
+                   &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6]) == 13) {
+            assert_true(ns > 0); /* a time, and finite ratios to every baseline */
+            assert_true(isfinite(v[1]) && isfinite(v[2]) && isfinite(v[3]) && isfinite(v[4]));
+            if (psi == 45 && px == 16 && strcmp(fmt, "f32") == 0) {
+                if (strcmp(name, "classical") == 0) classical45 = v[6];
+                if (strcmp(name, "quadratic") == 0) quadratic45 = v[6];
+            }
+        }
     }
     fclose(f);
+    /* measured in the run: nlerp itself is within rounding of nlerp, the parabola is not */
+    assert_true(classical45 >= 0 && classical45 < 1e-3);
+    assert_true(quadratic45 > 0.05);
     /* header + (2 methods x 2 formats + classical-3div + 3 baselines) x 2 angles x 2 spans */
     assert_int_equal(rows, 1 + 8 * 2 * 2);
     assert_int_equal(quadratic_fixed, 4);
     assert_int_equal(access("build/test_bench.json", F_OK), 0);
     assert_int_equal(run("bench --plot build/test_bench.jpg"), 64);
+    char *path = strdup(getenv("PATH") ? getenv("PATH") : "/usr/bin:/bin");
+    setenv("PATH", "/nonexistent", 1); /* no gnuplot: refused before the run, nothing written */
+    unlink("build/test_bench_nogp.svg");
+    assert_int_equal(run("bench --plot build/test_bench_nogp.svg"), 69);
+    setenv("PATH", path, 1);
+    free(path);
+    assert_non_null(strstr(err, "gnuplot"));
+    assert_int_equal(access("build/test_bench_nogp.svg", F_OK), -1);
     assert_int_equal(run("bench --methods classical,nope"), 64);
     assert_int_equal(run("bench --formats f32,q9.9"), 64);
     assert_int_equal(run("bench --spans 1"), 64);

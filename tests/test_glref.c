@@ -30,39 +30,48 @@ static size_t levels_off(const float *c, const float *n, const float *rc, const 
     return off;
 }
 
+/* Software method m against GL's model md on scene s: more than 99.9% of
+ * the pixels either covers within one 8-bit level (rc, rn: w x h scratch). */
+static void assert_matches_gl(glref *g, const nrm_scene *s, const char *name, nrm_span_kind m, nrm_model md,
+                              int persp, int w, int h, float *rc, float *rn)
+{
+    assert_int_equal(glref_draw(g, md, persp, NULL), NRM_OK);
+    glref_read(g, rc, rn);
+    nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
+    nrm_raster_options o = {{m, NRM_CLASSICAL}, NRM_FORMAT_F32, persp, 2, NULL};
+    assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+    size_t covered;
+    int worst;
+    size_t off = levels_off(nrm_framebuffer_color(fb), nrm_framebuffer_normals(fb), rc, rn, w * h, &covered, &worst);
+    print_message("%-28s %-13s %s: %zu covered, %zu more than 1 level off (worst %d)\n", name, nrm_model_name(md),
+                  persp ? "smooth" : "noperspective", covered, off, worst);
+    assert_true(covered > 0 && off * 1000 <= covered);
+    nrm_framebuffer_destroy(fb);
+}
+
 /* Every scene in data/: software classical within one 8-bit level of GL's
  * nlerp on at least 99.9% of the pixels either covers. */
 static void test_classical_matches_gl_on_every_scene(void **state)
 {
     (void)state;
-    const char *scenes[] = {"sphere-coarse", "sphere-fine", "torus", "paper-surface", "cube-hard", "big-triangles",
-                            "near-parallel", "near-antiparallel", "Box", "BoxVertexColors", "RiggedSimple"};
     const int W = 320, H = 240;
-    char err[300];
+    char err[300], path[300];
     glref *g = glref_create(W, H, err, sizeof err);
     if (!g) fail_msg("no GL: %s", err);
     float *rc = malloc(3 * W * H * sizeof(float)), *rn = malloc(3 * W * H * sizeof(float));
-    for (size_t k = 0; k < sizeof scenes / sizeof scenes[0]; k++) {
-        char path[128];
-        snprintf(path, sizeof path, "data/%s.%s", scenes[k], strcmp(scenes[k], "Box") == 0 ? "glb" : "gltf");
+    DIR *d = opendir("data");
+    assert_non_null(d);
+    int scenes = 0;
+    while (next_data_scene(d, path)) {
         nrm_scene *s = load_scene(path);
-        for (int persp = 0; persp < 2; persp++) {
-            assert_int_equal(glref_load(g, s), NRM_OK);
-            assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, persp, NULL), NRM_OK);
-            glref_read(g, rc, rn);
-            nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
-            nrm_raster_options o = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, persp, 2, NULL};
-            assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
-            size_t covered;
-            int worst;
-            size_t off = levels_off(nrm_framebuffer_color(fb), nrm_framebuffer_normals(fb), rc, rn, W * H, &covered, &worst);
-            print_message("%-18s %s: %zu covered, %zu more than 1 level off (worst %d)\n", scenes[k],
-                          persp ? "smooth" : "noperspective", covered, off, worst);
-            assert_true(covered > 0 && off * 1000 <= covered);
-            nrm_framebuffer_destroy(fb);
-        }
+        assert_int_equal(glref_load(g, s), NRM_OK);
+        for (int persp = 0; persp < 2; persp++)
+            assert_matches_gl(g, s, path, NRM_SPAN_NLERP, NRM_MODEL_NLERP, persp, W, H, rc, rn);
         nrm_scene_destroy(s);
+        scenes++;
     }
+    closedir(d);
+    assert_true(scenes >= 12);
     free(rc);
     free(rn);
     glref_destroy(g);
@@ -84,19 +93,8 @@ static void test_span_models_match_their_methods(void **state)
     for (size_t sc = 0; sc < 3; sc++) {
         nrm_scene *s = load_scene(scenes[sc]);
         assert_int_equal(glref_load(g, s), NRM_OK);
-        for (size_t p = 0; p < 3; p++) {
-            assert_int_equal(glref_draw(g, pairs[p].md, 1, NULL), NRM_OK);
-            glref_read(g, rc, rn);
-            nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
-            nrm_raster_options o = {{pairs[p].k, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, 2, NULL};
-            assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
-            size_t covered;
-            int worst;
-            size_t off = levels_off(nrm_framebuffer_color(fb), nrm_framebuffer_normals(fb), rc, rn, W * H, &covered, &worst);
-            print_message("%s, %s: %zu of %zu pixels more than 1 level off\n", scenes[sc], nrm_model_name(pairs[p].md), off, covered);
-            assert_true(covered > 0 && off * 1000 <= covered);
-            nrm_framebuffer_destroy(fb);
-        }
+        for (size_t p = 0; p < 3; p++)
+            assert_matches_gl(g, s, scenes[sc], pairs[p].k, pairs[p].md, 1, W, H, rc, rn);
         nrm_scene_destroy(s);
     }
     free(rc);

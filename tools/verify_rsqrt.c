@@ -110,13 +110,16 @@ static int run(void *arg)
 int main(int argc, char **argv)
 {
     long threads = sysconf(_SC_NPROCESSORS_ONLN), stride = 1;
+    int bad = argc % 2 == 0; /* options come in pairs */
     for (int i = 1; i + 1 < argc; i += 2) {
         if (strcmp(argv[i], "--threads") == 0)
             threads = strtol(argv[i + 1], NULL, 10);
         else if (strcmp(argv[i], "--stride") == 0)
             stride = strtol(argv[i + 1], NULL, 10);
+        else
+            bad = 1;
     }
-    if (threads < 1 || threads > 256 || stride < 1 || stride > 1 << 20) {
+    if (bad || threads < 1 || threads > 256 || stride < 1 || stride > 1 << 20) {
         fprintf(stderr, "verify_rsqrt: usage: verify_rsqrt [--threads 1..256] [--stride 1..1048576]\n");
         return 64;
     }
