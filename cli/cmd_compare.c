@@ -26,8 +26,9 @@ static const char *const help =
     "                           [--repeat N] [--threads N] [--noperspective] [--json]\n"
     "                           [--method auto --tolerance 0.05deg|0.5lv]\n"
     "Render SCENE with every method (default all, in f32) and with OpenGL; print one\n"
-    "row per method: median frame time of N frames after one warm-up (default 5),\n"
-    "ratios to software classical and to GL, and errors against GL's nlerp.\n";
+    "row per method: median frame time of N frames (default 5; the rows' frames\n"
+    "interleaved, after one untimed frame each), ratios to software classical and\n"
+    "to GL, and errors against GL's nlerp.\n";
 
 static double now_ms(void)
 {
@@ -184,7 +185,7 @@ int cmd_compare(int argc, char **argv)
     size_t px = (size_t)w * (size_t)h;
     float *rcol[NRM_MODEL_COUNT] = {0}, *rnrm[NRM_MODEL_COUNT] = {0};
     nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
-    double times[MAX_REPEAT], gl_ms = 0;
+    double gl_times[MAX_REPEAT], gl_ms = 0;
     nrm_status st = fb ? glref_load(g, s) : NRM_E_NOMEM;
     /* the references: every model a row needs, nlerp timed (frame 0 warms up) */
     for (size_t r = 0; r <= nr && st == NRM_OK; r++) {
@@ -196,9 +197,9 @@ int cmd_compare(int argc, char **argv)
         if (!rcol[md] || !rnrm[md]) { st = NRM_E_NOMEM; break; }
         size_t frames = md == NRM_MODEL_NLERP ? repeat + 1 : 1;
         for (size_t k = 0; k < frames && st == NRM_OK; k++)
-            st = glref_draw(g, md, persp, k ? &times[k - 1] : &gl_ms);
+            st = glref_draw(g, md, persp, k ? &gl_times[k - 1] : &gl_ms);
         if (st == NRM_OK && md == NRM_MODEL_NLERP)
-            gl_ms = median(times, repeat);
+            gl_ms = median(gl_times, repeat);
         if (st == NRM_OK)
             glref_read(g, rcol[md], rnrm[md]);
     }
@@ -211,27 +212,36 @@ int cmd_compare(int argc, char **argv)
         if (!exact) st = NRM_E_NOMEM;
         else memcpy(exact, nrm_framebuffer_normals(fb), 3 * px * sizeof *exact);
     }
+    /* one untimed frame a row, for its errors (frames are deterministic) */
     for (size_t r = 0; r < nr && st == NRM_OK; r++) {
         nrm_raster_options o = {rows[r].m, rows[r].f, persp, threads, rows[r].is_auto ? plan : NULL};
-        for (size_t k = 0; k <= repeat && st == NRM_OK; k++) {
-            nrm_framebuffer_destroy(fb);
-            fb = nrm_framebuffer_create(w, h); /* cleared, like GL's frame */
-            double t0 = now_ms();
-            st = fb ? nrm_render(s, &o, fb, rows[r].is_auto ? &auto_stats : NULL) : NRM_E_NOMEM;
-            if (k) times[k - 1] = now_ms() - t0;
-        }
+        nrm_framebuffer_clear(fb);
+        st = nrm_render(s, &o, fb, rows[r].is_auto ? &auto_stats : NULL);
         if (st != NRM_OK)
             break;
-        rows[r].ms = median(times, repeat);
         nrm_model md = nrm_method_model(rows[r].m);
         const float *c = nrm_framebuffer_color(fb), *n = nrm_framebuffer_normals(fb);
         errors(c, n, rcol[NRM_MODEL_NLERP], rnrm[NRM_MODEL_NLERP], px, &rows[r].nlerp);
         errors(c, n, rcol[md], rnrm[md], px, &rows[r].own);
         if (exact)
             rows[r].budget = budget_error(n, exact, px);
-        if (isatty(2))
-            fprintf(stderr, "\rcompare: %zu/%zu", r + 1, nr);
     }
+    /* the timed frames in interleaved rounds, every row once a round, so that
+     * the machine's drift falls on every row alike; medians */
+    static double times[MAX_ROWS][MAX_REPEAT];
+    for (size_t k = 0; k < repeat && st == NRM_OK; k++) {
+        for (size_t r = 0; r < nr && st == NRM_OK; r++) {
+            nrm_raster_options o = {rows[r].m, rows[r].f, persp, threads, rows[r].is_auto ? plan : NULL};
+            nrm_framebuffer_clear(fb); /* as GL's frame starts cleared; outside the timing */
+            double t0 = now_ms();
+            st = nrm_render(s, &o, fb, NULL);
+            times[r][k] = now_ms() - t0;
+        }
+        if (isatty(2))
+            fprintf(stderr, "\rcompare: round %zu/%zu", k + 1, repeat);
+    }
+    for (size_t r = 0; r < nr && st == NRM_OK; r++)
+        rows[r].ms = median(times[r], repeat);
     if (isatty(2))
         fputc('\n', stderr);
     if (st != NRM_OK) {

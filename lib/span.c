@@ -30,7 +30,12 @@ static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, si
 
 nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
 {
-    return span_on(nrm_simd_best(), m, na, nb, M, x, y, z); /* the best path needs no CPU check */
+    /* the best path needs no CPU check; an nlerp span shorter than one AVX2
+     * block runs the portable loop, whose results match (classical bit for
+     * bit, the rest within the same bounds): there the vector setup and
+     * padded tail cost more than they save (make bench: 2-4 px, 1.5-2x) */
+    int short_nlerp = m.span == NRM_SPAN_NLERP && M < NRM_SPAN_SIMD_MIN_;
+    return span_on(short_nlerp ? NRM_SIMD_PORTABLE : nrm_simd_best(), m, na, nb, M, x, y, z);
 }
 
 nrm_status nrm_span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)

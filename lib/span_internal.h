@@ -2,6 +2,8 @@
 #ifndef NRM_SPAN_INTERNAL_H
 #define NRM_SPAN_INTERNAL_H
 
+#define NRM_SPAN_SIMD_MIN_ 8 /* pixels: nrm_span() runs shorter nlerp spans portably */
+
 #include "nrm/span.h"
 
 /* The plane and angle of a pair of unit endpoints, set up once per span. */
