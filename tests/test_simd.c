@@ -134,6 +134,21 @@ static void test_spans_every_path(void **state)
                 }
         }
     }
+    /* nrm_span() itself: short nlerp spans run portably, longer ones on the
+     * best path; either way the same pixels as the portable twin (but rsqrt) */
+    static const size_t shortMs[] = {2, 3, 5, 7, 8, 9, 16};
+    uint64_t rng = 78;
+    for (size_t mi = 0; mi < nrm_method_count(); mi++)
+        for (size_t k = 0; k < sizeof shortMs / sizeof shortMs[0]; k++) {
+            const nrm_method_info *in = nrm_method_at(mi);
+            size_t M = shortMs[k];
+            nrm_vec3 na, nb;
+            nrm_ref_pair(20 * M_PI / 180, &rng, &na, &nb);
+            assert_int_equal(nrm_span(in->method, na, nb, M, buf, buf + M, buf + 2 * M), NRM_OK);
+            assert_int_equal(nrm_span_on(NRM_SIMD_PORTABLE, in->method, na, nb, M, ref, ref + M, ref + 2 * M), NRM_OK);
+            if (in->method.norm != NRM_RSQRT && memcmp(buf, ref, 3 * M * sizeof *buf) != 0)
+                fail_msg("nrm_span %s differs from portable at M %zu", in->name, M);
+        }
     float v = 1;
     assert_int_equal(nrm_span_on((nrm_simd)99, (nrm_method){NRM_SPAN_NLERP, NRM_CLASSICAL}, nrm_v3(1, 0, 0),
                                  nrm_v3(0, 1, 0), 1, &v, &v, &v), NRM_E_ARG);
