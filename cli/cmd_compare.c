@@ -213,10 +213,12 @@ int cmd_compare(int argc, char **argv)
         else memcpy(exact, nrm_framebuffer_normals(fb), 3 * px * sizeof *exact);
     }
     /* one untimed frame a row, for its errors (frames are deterministic) */
+    nrm_raster_options opt[MAX_ROWS];
+    for (size_t r = 0; r < nr; r++)
+        opt[r] = (nrm_raster_options){rows[r].m, rows[r].f, persp, threads, rows[r].is_auto ? plan : NULL};
     for (size_t r = 0; r < nr && st == NRM_OK; r++) {
-        nrm_raster_options o = {rows[r].m, rows[r].f, persp, threads, rows[r].is_auto ? plan : NULL};
         nrm_framebuffer_clear(fb);
-        st = nrm_render(s, &o, fb, rows[r].is_auto ? &auto_stats : NULL);
+        st = nrm_render(s, &opt[r], fb, rows[r].is_auto ? &auto_stats : NULL);
         if (st != NRM_OK)
             break;
         nrm_model md = nrm_method_model(rows[r].m);
@@ -231,10 +233,9 @@ int cmd_compare(int argc, char **argv)
     static double times[MAX_ROWS][MAX_REPEAT];
     for (size_t k = 0; k < repeat && st == NRM_OK; k++) {
         for (size_t r = 0; r < nr && st == NRM_OK; r++) {
-            nrm_raster_options o = {rows[r].m, rows[r].f, persp, threads, rows[r].is_auto ? plan : NULL};
             nrm_framebuffer_clear(fb); /* as GL's frame starts cleared; outside the timing */
             double t0 = now_ms();
-            st = nrm_render(s, &o, fb, NULL);
+            st = nrm_render(s, &opt[r], fb, NULL);
             times[r][k] = now_ms() - t0;
         }
         if (isatty(2))

@@ -94,6 +94,21 @@ static void test_rsqrt_bound_every_path(void **state)
     free(x);
 }
 
+/* The span in buf (x, y, z planes) of method `in` on na -> nb is within the
+ * error model's bound at the pair's angle. */
+static void assert_within_model(const nrm_method_info *in, nrm_vec3 na, nrm_vec3 nb, size_t M, const float *buf,
+                                const char *where)
+{
+    nrm_span_error got, bound;
+    double psi = fmin(nrm_pair_angle(na, nb), M_PI);
+    nrm_span_measure_output(in->method, na, nb, M, buf, buf + M, buf + 2 * M, &got);
+    assert_int_equal(nrm_error_model(in->method, psi, M, &bound), NRM_OK);
+    if (!(got.length <= bound.length && got.angle_model <= bound.angle_model && got.angle_nlerp <= bound.angle_nlerp))
+        fail_msg("%s on %s, psi %g deg, M %zu: (%.3g, %.3g, %.3g) over the bound (%.3g, %.3g, %.3g)", in->name, where,
+                 psi * 180 / M_PI, M, got.length, got.angle_model, got.angle_nlerp, bound.length, bound.angle_model,
+                 bound.angle_nlerp);
+}
+
 /* Spans on every path (fused nlerp, lane-parallel quadratic and recurrence,
  * and the methods that fall back to portable code) within the error model's
  * bound, and the same pixels as the portable twin except where a hardware
@@ -116,26 +131,20 @@ static void test_spans_every_path(void **state)
                 for (size_t k = 0; k < sizeof Ms / sizeof Ms[0]; k++) {
                     size_t M = Ms[k];
                     nrm_vec3 na, nb;
-                    nrm_span_error got, bound;
                     nrm_ref_pair(psis[a] * M_PI / 180, &rng, &na, &nb);
                     assert_int_equal(nrm_span_on((nrm_simd)p, in->method, na, nb, M, buf, buf + M, buf + 2 * M), NRM_OK);
                     assert_int_equal(nrm_span_on(NRM_SIMD_PORTABLE, in->method, na, nb, M, ref, ref + M, ref + 2 * M),
                                      NRM_OK);
-                    nrm_span_measure_output(in->method, na, nb, M, buf, buf + M, buf + 2 * M, &got);
-                    assert_int_equal(nrm_error_model(in->method, fmin(nrm_pair_angle(na, nb), M_PI), M, &bound), NRM_OK);
-                    if (!(got.length <= bound.length && got.angle_model <= bound.angle_model &&
-                          got.angle_nlerp <= bound.angle_nlerp))
-                        fail_msg("%s on %s, psi %g deg, M %zu: (%.3g, %.3g, %.3g) over the bound (%.3g, %.3g, %.3g)",
-                                 in->name, nrm_simd_name((nrm_simd)p), psis[a], M, got.length, got.angle_model,
-                                 got.angle_nlerp, bound.length, bound.angle_model, bound.angle_nlerp);
+                    assert_within_model(in, na, nb, M, buf, nrm_simd_name((nrm_simd)p));
                     if (in->method.norm != NRM_RSQRT && memcmp(buf, ref, 3 * M * sizeof *buf) != 0)
                         fail_msg("%s on %s differs from portable at psi %g deg, M %zu", in->name,
                                  nrm_simd_name((nrm_simd)p), psis[a], M);
                 }
         }
     }
-    /* nrm_span() itself: short nlerp spans run portably, longer ones on the
-     * best path; either way the same pixels as the portable twin (but rsqrt) */
+    /* nrm_span() itself: nlerp spans under 8 pixels (NRM_SPAN_SIMD_MIN_) run
+     * the portable loop, so there even rsqrt gives the portable twin's pixels;
+     * from 8 on the best path, the same pixels but for rsqrt; all within the bound */
     static const size_t shortMs[] = {2, 3, 5, 7, 8, 9, 16};
     uint64_t rng = 78;
     for (size_t mi = 0; mi < nrm_method_count(); mi++)
@@ -146,7 +155,9 @@ static void test_spans_every_path(void **state)
             nrm_ref_pair(20 * M_PI / 180, &rng, &na, &nb);
             assert_int_equal(nrm_span(in->method, na, nb, M, buf, buf + M, buf + 2 * M), NRM_OK);
             assert_int_equal(nrm_span_on(NRM_SIMD_PORTABLE, in->method, na, nb, M, ref, ref + M, ref + 2 * M), NRM_OK);
-            if (in->method.norm != NRM_RSQRT && memcmp(buf, ref, 3 * M * sizeof *buf) != 0)
+            assert_within_model(in, na, nb, M, buf, "nrm_span");
+            int exact = in->method.norm != NRM_RSQRT || (in->method.span == NRM_SPAN_NLERP && M < 8);
+            if (exact && memcmp(buf, ref, 3 * M * sizeof *buf) != 0)
                 fail_msg("nrm_span %s differs from portable at M %zu", in->name, M);
         }
     float v = 1;
