@@ -1,6 +1,7 @@
 # libnormal and shellrender.  `make` builds, `make check` tests (also under
 # ASan+UBSan), `make bench` benchmarks, `make install PREFIX=... DESTDIR=...`.
-# Missing Debian packages are installed first (tools/install-deps.sh).
+# Only `make deps` installs Debian packages (tools/install-deps.sh); the
+# README's two set-up commands, `make demo` and `make check`, run it first.
 
 PREFIX ?= /usr/local
 DESTDIR ?=
@@ -17,28 +18,31 @@ STD := -std=c11 -D_DEFAULT_SOURCE
 # No FMA contraction and no fast-math: the numerics are what this project measures.
 FP := -ffp-contract=off
 CFLAGS ?= -O2 -g
-ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) -Ilib -I/usr/include/OpenEXR
-# The one C++ translation unit: the tinygltf loader behind cli/gltf_io.h.
-ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CFLAGS) -Ilib
+INCLUDES := -Ilib -Icli -Iglref -I/usr/include/OpenEXR
+# -MMD -MP: each object's header dependencies, read back below.
+ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) $(CPPFLAGS) $(INCLUDES) -MMD -MP
+# The one C++ translation unit: the tinygltf loader behind cli/io/gltf_io.h.
+ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CXXFLAGS) $(CFLAGS) $(CPPFLAGS) $(INCLUDES) -MMD -MP
 CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lOSMesa -lglfw -lm
+# Programs link the archives, so each takes only the modules it calls, and
+# --as-needed drops the shared libraries it does not call.
+LINK_LIBS := -Wl,--as-needed $(CLI_LIBS)
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev \
                 libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
                 libglfw3-dev libglx-mesa0 xvfb
 
-LIB_SRC := $(wildcard lib/*.c)
-CLI_SRC := $(wildcard cli/*.c) $(wildcard cli/*.cpp) $(wildcard glref/*.c)
+LIB_SRC := $(sort $(shell find lib -name '*.c'))
+CLI_SRC := $(sort $(shell find cli glref -name '*.c' -o -name '*.cpp'))
 CLI_OBJ = $(patsubst %.cpp,%.o,$(CLI_SRC:%.c=%.o))
-# what tests and tools link from cli/: everything but main()
+# what tests and tools link from cli/ (as build/*/libcli.a): everything but main()
 CLI_PARTS = $(filter-out cli/main.o,$(CLI_OBJ))
 TEST_SRC := $(wildcard tests/test_*.c)
 TEST_NAMES := $(patsubst tests/%.c,%,$(TEST_SRC))
-TOOL_SRC := tools/minimax.c
-HEADERS := $(wildcard lib/nrm/*.h) $(wildcard lib/*.h) $(wildcard cli/*.h) $(wildcard tools/*.h) $(wildcard glref/*.h)
 
 # SIMD kernels are built for their instruction sets and only run after the
-# run-time CPU check (lib/simd_dispatch.c).
+# run-time CPU check (lib/normalize/simd/simd_dispatch.c).
 SIMD_FLAGS_normalize_avx2 := -mavx2 -mfma
 SIMD_FLAGS_normalize_avx512 := -mavx512f
 # The lane-parallel span kernels are plain C that the compiler vectorizes; the portable twin stays scalar.
@@ -47,41 +51,48 @@ SIMD_FLAGS_span_lanes_sse2 := -msse2 -ftree-vectorize -fvect-cost-model=dynamic
 SIMD_FLAGS_span_lanes_avx2 := -mavx2 -ftree-vectorize -fvect-cost-model=dynamic
 SIMD_FLAGS_span_lanes_avx512 := -mavx512f -mprefer-vector-width=512 -ftree-vectorize -fvect-cost-model=dynamic
 
-.PHONY: all deps check verify bench install uninstall clean calibrate derive demo data fuzz
+.PHONY: all deps check test verify bench install uninstall clean calibrate derive demo data fuzz
 all: lib/libnormal.a shellrender
 
 deps:
 	@sh tools/install-deps.sh $(DEB_PACKAGES)
 
 # --- objects: build/rel for the release, build/san for the sanitized twin ---
-build/rel/%.o: %.c $(HEADERS) | deps
+build/rel/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(SIMD_FLAGS_$(notdir $*)) -c $< -o $@
-build/san/%.o: %.c $(HEADERS) | deps
+build/san/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(SAN) $(SIMD_FLAGS_$(notdir $*)) -c $< -o $@
-build/rel/%.o: %.cpp $(HEADERS) | deps
+build/rel/%.o: %.cpp
 	@mkdir -p $(dir $@)
 	$(CXX) $(ALL_CXXFLAGS) -c $< -o $@
-build/san/%.o: %.cpp $(HEADERS) | deps
+build/san/%.o: %.cpp
 	@mkdir -p $(dir $@)
 	$(CXX) $(ALL_CXXFLAGS) $(SAN) -c $< -o $@
+-include $(shell find build -name '*.d' 2>/dev/null)
 
 lib/libnormal.a: $(LIB_SRC:%.c=build/rel/%.o)
 	rm -f $@ && ar rcs $@ $^
 build/san/libnormal.a: $(LIB_SRC:%.c=build/san/%.o)
 	rm -f $@ && ar rcs $@ $^
+build/rel/libcli.a: $(CLI_PARTS:%=build/rel/%)
+	rm -f $@ && ar rcs $@ $^
+build/san/libcli.a: $(CLI_PARTS:%=build/san/%)
+	rm -f $@ && ar rcs $@ $^
+build/%/libtools.a: build/%/tools/minimax.o
+	rm -f $@ && ar rcs $@ $^
 
-shellrender: $(CLI_OBJ:%=build/rel/%) lib/libnormal.a
-	$(CC) $(CFLAGS) -o $@ $^ $(CLI_LIBS)
-build/san/shellrender: $(CLI_OBJ:%=build/san/%) build/san/libnormal.a
-	$(CC) $(CFLAGS) $(SAN) -o $@ $^ $(CLI_LIBS)
+shellrender: build/rel/cli/main.o build/rel/libcli.a lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
+build/san/shellrender: build/san/cli/main.o build/san/libcli.a build/san/libnormal.a
+	$(CC) $(CFLAGS) $(SAN) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 
-# --- tests: every tests/test_*.c, linked with tools/minimax.c, both builds ---
-build/rel/tests/%: build/rel/tests/%.o build/rel/tools/minimax.o $(CLI_PARTS:%=build/rel/%) lib/libnormal.a
-	$(CC) $(CFLAGS) -o $@ $^ -lcmocka $(CLI_LIBS)
-build/san/tests/%: build/san/tests/%.o build/san/tools/minimax.o $(CLI_PARTS:%=build/san/%) build/san/libnormal.a
-	$(CC) $(CFLAGS) $(SAN) -o $@ $^ -lcmocka $(CLI_LIBS)
+# --- tests: every tests/test_*.c, both builds, each with what it calls ---
+build/rel/tests/%: build/rel/tests/%.o build/rel/libtools.a build/rel/libcli.a lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LINK_LIBS)
+build/san/tests/%: build/san/tests/%.o build/san/libtools.a build/san/libcli.a build/san/libnormal.a
+	$(CC) $(CFLAGS) $(SAN) $(LDFLAGS) -o $@ $^ -lcmocka $(LINK_LIBS)
 
 # --- fuzzing: libFuzzer harnesses (clang) in tests/fuzz/, replayed with gcc ---
 FUZZ_NAMES := gltf image expr args
@@ -89,23 +100,26 @@ FUZZ_SECONDS ?= 60
 FUZZ_CC ?= clang
 FUZZ_CXX ?= clang++
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
-build/fuzz/%.o: %.c $(HEADERS) | deps
+build/fuzz/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(FUZZ_CC) $(STD) $(FP) -O1 -g -Ilib -I/usr/include/OpenEXR $(FUZZ_SAN) -fsanitize=fuzzer-no-link $(filter-out -fvect-cost-model=%,$(SIMD_FLAGS_$(notdir $*))) -c $< -o $@
-build/fuzz/%.o: %.cpp $(HEADERS) | deps
+	$(FUZZ_CC) $(STD) $(FP) -O1 -g $(CPPFLAGS) $(INCLUDES) -MMD -MP $(FUZZ_SAN) -fsanitize=fuzzer-no-link $(filter-out -fvect-cost-model=%,$(SIMD_FLAGS_$(notdir $*))) -c $< -o $@
+build/fuzz/%.o: %.cpp
 	@mkdir -p $(dir $@)
-	$(FUZZ_CXX) -std=c++17 $(FP) -O1 -g -Ilib $(FUZZ_SAN) -fsanitize=fuzzer-no-link -c $< -o $@
+	$(FUZZ_CXX) -std=c++17 $(FP) -O1 -g $(CPPFLAGS) $(INCLUDES) -MMD -MP $(FUZZ_SAN) -fsanitize=fuzzer-no-link -c $< -o $@
 build/fuzz/fuzz_%: build/fuzz/tests/fuzz/fuzz_%.o $(CLI_PARTS:%=build/fuzz/%) $(LIB_SRC:%.c=build/fuzz/%.o)
-	$(FUZZ_CXX) $(FUZZ_SAN) -fsanitize=fuzzer -o $@ $^ $(CLI_LIBS)
-build/san/tests/fuzz/replay_%: build/san/tests/fuzz/fuzz_%.o build/san/tests/fuzz/replay.o $(CLI_PARTS:%=build/san/%) build/san/libnormal.a
-	$(CC) $(CFLAGS) $(SAN) -o $@ $^ $(CLI_LIBS)
+	$(FUZZ_CXX) $(FUZZ_SAN) -fsanitize=fuzzer $(LDFLAGS) -o $@ $^ $(CLI_LIBS)
+build/san/tests/fuzz/replay_%: build/san/tests/fuzz/fuzz_%.o build/san/tests/fuzz/replay.o build/san/libcli.a build/san/libnormal.a
+	$(CC) $(CFLAGS) $(SAN) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 fuzz: $(FUZZ_NAMES:%=build/fuzz/fuzz_%)
 	@for n in $(FUZZ_NAMES); do mkdir -p build/fuzz/corpus-$$n build/fuzz/crashes; cp -n tests/fuzz/corpus/$$n/* build/fuzz/corpus-$$n/ 2>/dev/null; \
 	    echo "fuzz $$n for $(FUZZ_SECONDS) s"; \
 	    build/fuzz/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -rss_limit_mb=4096 -timeout=10 -close_fd_mask=3 \
 	        -artifact_prefix=build/fuzz/crashes/$$n- build/fuzz/corpus-$$n 2>&1 | grep -E '^#[0-9]+.*DONE|ERROR|SUMMARY|Test unit written' ; done
 
-check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
+# The README's set-up command: the packages first, then every test.
+check: deps
+	@$(MAKE) --no-print-directory test
+test: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
 	    sh tests/run-tests.sh build/san $(TEST_NAMES)
@@ -119,29 +133,31 @@ check: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:
 # --- verify: every 1/sqrt kernel on every positive normal float (minutes) ---
 VERIFY_ARGS ?=
 build/rel/tools/verify_rsqrt: build/rel/tools/verify_rsqrt.o lib/libnormal.a
-	$(CC) $(CFLAGS) -o $@ $^ -lm
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 verify: build/rel/tools/verify_rsqrt
 	$< $(VERIFY_ARGS)
 
 # --- generated sources, rebuilt on request only (their output is committed) ---
 build/rel/tools/derive_dichotomy_coeffs: build/rel/tools/derive_dichotomy_coeffs.o build/rel/tools/minimax.o
-	$(CC) $(CFLAGS) -o $@ $^ -lm
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 build/rel/tools/derive_fixed_tables: build/rel/tools/derive_fixed_tables.o
-	$(CC) $(CFLAGS) -o $@ $^ -lm
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 derive: build/rel/tools/derive_dichotomy_coeffs build/rel/tools/derive_fixed_tables
 	build/rel/tools/derive_dichotomy_coeffs > lib/dichotomy_coeffs.h.tmp && mv lib/dichotomy_coeffs.h.tmp lib/dichotomy_coeffs.h
 	build/rel/tools/derive_fixed_tables > lib/fixed_tables.h.tmp && mv lib/fixed_tables.h.tmp lib/fixed_tables.h
 build/rel/tools/calibrate_error_model: build/rel/tools/calibrate_error_model.o lib/libnormal.a
-	$(CC) $(CFLAGS) -o $@ $^ -lm
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 calibrate: build/rel/tools/calibrate_error_model
 	$< > lib/error_table.c.tmp && mv lib/error_table.c.tmp lib/error_table.c
 
-build/rel/tools/make_scenes: build/rel/tools/make_scenes.o $(CLI_PARTS:%=build/rel/%) lib/libnormal.a
-	$(CC) $(CFLAGS) -o $@ $^ $(CLI_LIBS)
+build/rel/tools/make_scenes: build/rel/tools/make_scenes.o build/rel/libcli.a lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 data: build/rel/tools/make_scenes
 	$< data
 
-demo: all
+# The README's other set-up command: the packages, the build, a render of the default scene.
+demo: deps
+	@$(MAKE) --no-print-directory all
 	./shellrender render -o render.png
 	./shellrender table
 

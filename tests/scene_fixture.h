@@ -5,7 +5,7 @@
 
 #include <dirent.h>
 #include <string.h>
-#include "../cli/gltf_io.h"
+#include "io/gltf_io.h"
 #include "testing.h"
 
 static inline nrm_scene *load_scene(const char *path)

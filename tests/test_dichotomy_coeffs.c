@@ -1,7 +1,7 @@
 /* test_dichotomy_coeffs.c - the committed Chebyshev/minimax coefficients are
  * the ones the Remez exchange derives, they equioscillate, and the paper's
  * printed ones miss its claimed bounds on the same domain. */
-#include "../lib/dichotomy_coeffs.h"
+#include "span/dichotomy_coeffs.h"
 #include "../tools/minimax.h"
 #include "testing.h"
 

@@ -2,7 +2,7 @@
  * known differences: every reported figure checked, and every exit code. */
 #include <stdlib.h>
 #include <string.h>
-#include "../cli/image_io.h"
+#include "io/image_io.h"
 #include "testing.h"
 
 static char out[8192];

@@ -3,7 +3,7 @@
  * oracles, against the float methods, and at the extremes of each format. */
 #include <stdlib.h>
 #include <string.h>
-#include "../lib/fixed_internal.h"
+#include "fixed/fixed_internal.h"
 #include "nrm/error_model.h"
 #include "nrm/fixed_error_model.h"
 #include "nrm/methods.h"

@@ -2,7 +2,7 @@
  * against the software rasterizer and against closed forms. */
 #include <stdlib.h>
 #include <string.h>
-#include "../glref/glref.h"
+#include "glref.h"
 #include "nrm/color.h"
 #include "nrm/raster.h"
 #include "scene_fixture.h"

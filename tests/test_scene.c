@@ -3,8 +3,8 @@
  * hand-made broken ones rejected cleanly, and save/load round trips. */
 #include <stdlib.h>
 #include <string.h>
-#include "../cli/gltf_io.h"
-#include "../cli/scene_shapes.h"
+#include "io/gltf_io.h"
+#include "input/scene_shapes.h"
 #include "nrm/mat4.h"
 #include "nrm/mesh_normals.h"
 #include "testing.h"

@@ -2,7 +2,7 @@
  * against closed forms worked out by hand. */
 #include <stdlib.h>
 #include <string.h>
-#include "../cli/surface_expr.h"
+#include "input/surface_expr.h"
 #include "testing.h"
 
 static dual2 ev(const char *text, double s, double t)

@@ -8,7 +8,7 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
-#include "../cli/image_io.h"
+#include "io/image_io.h"
 #include "testing.h"
 
 static pid_t xvfb_pid;

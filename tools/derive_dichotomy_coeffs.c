@@ -1,7 +1,7 @@
-/* derive_dichotomy_coeffs.c - prints lib/dichotomy_coeffs.h: the degree-1 and
+/* derive_dichotomy_coeffs.c - prints lib/span/dichotomy_coeffs.h: the degree-1 and
  * degree-2 minimax (relative error) polynomials for 1/sqrt(2+z) on
  * [sqrt 2, 2], and the real error of the paper's printed coefficients there.
- * Run: make tools/derive_dichotomy_coeffs && tools/derive_dichotomy_coeffs > lib/dichotomy_coeffs.h */
+ * Run: make tools/derive_dichotomy_coeffs && tools/derive_dichotomy_coeffs > lib/span/dichotomy_coeffs.h */
 #include <math.h>
 #include <stdio.h>
 #include "minimax.h"

@@ -1,10 +1,10 @@
-/* derive_fixed_tables.c - prints lib/fixed_tables.h: the integer constants of
+/* derive_fixed_tables.c - prints lib/fixed/fixed_tables.h: the integer constants of
  * the fixed-point core (CORDIC angles and gain, pi, the dichotomy polynomials
  * quantized to each format), computed here in double so that the core itself
  * needs no floating point.  Run: make derive */
 #include <math.h>
 #include <stdio.h>
-#include "../lib/dichotomy_coeffs.h"
+#include "span/dichotomy_coeffs.h"
 
 #define CORDIC_N 30
 

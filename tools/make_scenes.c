@@ -1,8 +1,8 @@
 /* make_scenes.c - writes data/NAME.gltf for every procedural scene
- * (cli/scene_shapes.c) through tinygltf.  Run: make data */
+ * (cli/input/scene_shapes.c) through tinygltf.  Run: make data */
 #include <stdio.h>
-#include "../cli/gltf_io.h"
-#include "../cli/scene_shapes.h"
+#include "io/gltf_io.h"
+#include "input/scene_shapes.h"
 
 int main(int argc, char **argv)
 {

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include "../../cli/cli.h"
+#include "cli.h"
 
 #define MAX_ARGS 64
 

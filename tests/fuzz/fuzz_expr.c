@@ -3,7 +3,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
-#include "../../cli/surface_expr.h"
+#include "input/surface_expr.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

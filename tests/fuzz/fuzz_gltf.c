@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <unistd.h>
 #include "fuzz_file.h"
-#include "../../cli/gltf_io.h"
+#include "io/gltf_io.h"
 #include "nrm/mesh_normals.h"
 #include "nrm/raster.h"
 

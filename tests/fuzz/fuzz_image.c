@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 #include "fuzz_file.h"
-#include "../../cli/image_io.h"
+#include "io/image_io.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -1,0 +1,103 @@
+/* cmd_diff.c - `shellrender diff A B [--warn T] [--fail T] [--failpercent P]
+ * [-o DIFF.png] [--json]`, after OpenImageIO's idiff.  Exit codes: 0 PASS,
+ * 1 WARNING, 2 FAILURE, 3 the sizes differ, 4 a file is unreadable, 64 usage. */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include "cli.h"
+#include "compare/image_compare.h"
+#include "io/image_io.h"
+#include "io/output_file.h"
+
+static const char *const help =
+    "usage: shellrender diff A B [--warn T] [--fail T] [--failpercent P] [-o DIFF.png] [--json]\n"
+    "Compare two PNG or EXR images channel by channel (8-bit values as v/255).\n"
+    "A pixel warns when a channel differs by more than --warn (default 0.5/255:\n"
+    "any 8-bit difference) and fails above --fail (default 1/255: more than one\n"
+    "level); the result fails when more than --failpercent (default 0) percent of\n"
+    "the pixels fail.  -o writes a heatmap: black 0, blue, red, yellow, white at\n"
+    "8 levels (8/255) and above.\n";
+
+static const char chan[3] = {'R', 'G', 'B'};
+
+int cmd_diff(int argc, char **argv)
+{
+    static const struct option opts[] = {{"warn", required_argument, 0, 'w'}, {"fail", required_argument, 0, 'f'},
+                                         {"failpercent", required_argument, 0, 'p'}, {"json", no_argument, 0, 'j'},
+                                         {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+    double warn = 0.5 / 255, fail = 1.0 / 255, failpct = 0, v;
+    const char *heat_out = NULL;
+    int json = 0, c, rc;
+    size_t nv;
+    cli_getopt_reset();
+    while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
+        switch (c) {
+        case 'w': if ((rc = cli_parse_list("diff", "--warn", optarg, 0, 1e30, &v, 1, &nv))) return rc; warn = v; break;
+        case 'f': if ((rc = cli_parse_list("diff", "--fail", optarg, 0, 1e30, &v, 1, &nv))) return rc; fail = v; break;
+        case 'p': if ((rc = cli_parse_list("diff", "--failpercent", optarg, 0, 100, &v, 1, &nv))) return rc; failpct = v; break;
+        case 'o': heat_out = optarg; break;
+        case 'j': json = 1; break;
+        case 'h': fputs(help, stdout); return 0;
+        default: return cli_bad_option("diff", argv, optind);
+        }
+    }
+    if (argc - optind != 2)
+        return cli_fail(EXIT_USAGE, "diff", "needs two images A and B (try --help)");
+    if (cli_args_only)
+        return 0;
+    const char *pa = argv[optind], *pb = argv[optind + 1];
+    int wa, ha, wb, hb;
+    float *a = NULL, *b = NULL;
+    char err[256];
+    if (image_read(pa, &wa, &ha, &a, err, sizeof err))
+        return cli_fail(4, "diff", "%s: %s", pa, err);
+    if (image_read(pb, &wb, &hb, &b, err, sizeof err)) {
+        free(a);
+        return cli_fail(4, "diff", "%s: %s", pb, err);
+    }
+    if (wa != wb || ha != hb) {
+        free(a); free(b);
+        return cli_fail(3, "diff", "%s is %dx%d but %s is %dx%d", pa, wa, ha, pb, wb, hb);
+    }
+    size_t n = (size_t)wa * (size_t)ha;
+    float *heat = heat_out ? malloc(n * sizeof *heat) : NULL;
+    image_diff_stats s;
+    image_diff(a, b, wa, ha, NULL, warn, fail, &s, heat);
+    double pw = 100.0 * s.over_warn / (double)n, pf = 100.0 * s.over_fail / (double)n;
+    int result = pf > failpct ? 2 : s.over_warn > 0 ? 1 : 0;
+    const char *verdict[3] = {"PASS", "WARNING", "FAILURE"};
+    rc = 0;
+    if (heat_out) {
+        unsigned char *rgb = heat ? malloc(3 * n) : NULL;
+        if (!rgb) {
+            rc = cli_fail(EXIT_INTERNAL, "diff", "out of memory for the heatmap");
+        } else {
+            image_heatmap(heat, n, 8.0 / 255, rgb);
+            image_rgb8 im = {wa, ha, rgb};
+            rc = output_commit("diff", heat_out, image_write_png, &im);
+            free(rgb);
+        }
+    }
+    if (!rc) {
+        if (json) {
+            printf("{\"a\": \"%s\", \"b\": \"%s\", \"width\": %d, \"height\": %d, \"mean_error\": %.6g, \"rms_error\": %.6g, "
+                   "\"peak_snr\": %.6g, \"max_error\": %.6g, \"max_at\": [%d, %d, \"%c\"], \"max_a\": [%.6g, %.6g, %.6g], "
+                   "\"max_b\": [%.6g, %.6g, %.6g], \"warn\": %.6g, \"fail\": %.6g, \"pixels_over_warn\": %zu, "
+                   "\"percent_over_warn\": %.6g, \"pixels_over_fail\": %zu, \"percent_over_fail\": %.6g, \"result\": \"%s\"}\n",
+                   pa, pb, wa, ha, s.mean, s.rms, isfinite(s.psnr) ? s.psnr : 1e308, s.max, s.max_x, s.max_y, chan[s.max_c],
+                   s.max_a[0], s.max_a[1], s.max_a[2], s.max_b[0], s.max_b[1], s.max_b[2], warn, fail, s.over_warn, pw,
+                   s.over_fail, pf, verdict[result]);
+        } else {
+            printf("Comparing \"%s\" and \"%s\"\n", pa, pb);
+            printf("  Mean error = %.6g\n  RMS error = %.6g\n  Peak SNR = %.6g\n", s.mean, s.rms, s.psnr);
+            printf("  Max error  = %.6g @ (%d, %d, %c)  values are %.6g, %.6g, %.6g vs %.6g, %.6g, %.6g\n", s.max, s.max_x,
+                   s.max_y, chan[s.max_c], s.max_a[0], s.max_a[1], s.max_a[2], s.max_b[0], s.max_b[1], s.max_b[2]);
+            printf("  %zu pixels (%.4g%%) over %.6g\n  %zu pixels (%.4g%%) over %.6g\n%s\n", s.over_warn, pw, warn,
+                   s.over_fail, pf, fail, verdict[result]);
+        }
+        rc = result;
+    }
+    free(a); free(b); free(heat);
+    return rc;
+}

@@ -1,0 +1,155 @@
+/* cmd_render.c - `shellrender render [SCENE] [-o FILE] [--method NAME] [--format F]
+ * [--size WxH] [--threads N] [--normals-out FILE.exr] [--noperspective]
+ * [--normals MODE] [--weight W]`: the software rasterizer to PNG (8-bit
+ * sRGB) or EXR (float linear RGB), chosen by the extension. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+#include "cli.h"
+#include "io/image_io.h"
+#include "nrm/color.h"
+#include "nrm/raster.h"
+#include "io/output_file.h"
+#include "input/scene_source.h"
+
+static const char *const help =
+    "usage: shellrender render [SCENE] [-o FILE.png|FILE.exr] [--method NAME] [--format f32|q2.13|q16.16]\n"
+    "                          [--size WxH] [--threads N] [--normals-out FILE.exr] [--noperspective]\n"
+    "                          [--normals keep|flat|smooth[=DEG]] [--weight uniform|area|angle|max]\n"
+    "       shellrender render ... --method auto --tolerance 0.05deg|0.5lv\n"
+    "Draw SCENE (default: the built-in sphere) with the software rasterizer, the\n"
+    "normals of every span from --method (default classical).  Defaults: -o\n"
+    "render.png, --size 640x480, one thread per core, perspective-correct.\n"
+    "--method auto picks, per span, the cheapest method and format whose error\n"
+    "bound (angle to nlerp plus length error) meets the tolerance.\n";
+
+int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h)
+{
+    char *e;
+    long a = strtol(s, &e, 10), b = 0;
+    int ok = e != s && *e == 'x';
+    if (ok) {
+        const char *p = e + 1;
+        b = strtol(p, &e, 10);
+        ok = e != p && !*e;
+    }
+    if (!ok || a < 1 || b < 1 || a > NRM_RASTER_MAX_SIZE || b > NRM_RASTER_MAX_SIZE)
+        return cli_fail(EXIT_USAGE, cmd, "bad --size '%s': expected WxH, each from 1 to %d", s, NRM_RASTER_MAX_SIZE);
+    *w = (int)a;
+    *h = (int)b;
+    return 0;
+}
+
+int cli_write_color(const char *cmd, const char *path, const nrm_framebuffer *fb)
+{
+    int w = nrm_framebuffer_width(fb), h = nrm_framebuffer_height(fb);
+    if (cli_ends_with(path, ".exr")) {
+        image_rgbf im = {w, h, nrm_framebuffer_color(fb)};
+        return output_commit(cmd, path, image_write_exr, &im);
+    }
+    size_t n = (size_t)w * (size_t)h;
+    uint8_t *rgb = malloc(3 * n);
+    if (!rgb)
+        return cli_fail(EXIT_INTERNAL, cmd, "out of memory for the %dx%d image", w, h);
+    const float *c = nrm_framebuffer_color(fb);
+    for (size_t i = 0; i < 3 * n; i++)
+        rgb[i] = nrm_srgb8(c[i]);
+    image_rgb8 im = {w, h, rgb};
+    int rc = output_commit(cmd, path, image_write_png, &im);
+    free(rgb);
+    return rc;
+}
+
+int cmd_render(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"output", required_argument, 0, 'o'}, {"method", required_argument, 0, 'm'}, {"format", required_argument, 0, 'F'},
+        {"size", required_argument, 0, 's'}, {"threads", required_argument, 0, 't'},
+        {"normals-out", required_argument, 0, 'N'}, {"noperspective", no_argument, 0, 'p'},
+        {"normals", required_argument, 0, 'n'}, {"weight", required_argument, 0, 'w'}, {"help", no_argument, 0, 'h'},
+        {"tolerance", required_argument, 0, 'T'}, {0, 0, 0, 0}};
+    const char *out = "render.png", *normals_out = NULL, *tolerance = NULL;
+    int is_auto = 0;
+    nrm_raster_options ro = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, (int)sysconf(_SC_NPROCESSORS_ONLN), NULL};
+    normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
+    int w = 640, h = 480, c, rc;
+    size_t threads;
+    cli_getopt_reset();
+    while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
+        switch (c) {
+        case 'o': out = optarg; break;
+        case 'm':
+            is_auto = strcmp(optarg, "auto") == 0;
+            if (!is_auto && (rc = cli_parse_method("render", optarg, &ro.method))) return rc;
+            break;
+        case 'T': tolerance = optarg; break;
+        case 'F': if ((rc = cli_parse_format("render", optarg, &ro.format))) return rc; break;
+        case 's': if ((rc = cli_parse_image_size("render", optarg, &w, &h))) return rc; break;
+        case 't': if ((rc = cli_parse_size("render", "--threads", optarg, 1, 256, &threads))) return rc; ro.threads = (int)threads; break;
+        case 'N': normals_out = optarg; break;
+        case 'p': ro.perspective = 0; break;
+        case 'n': if ((rc = scene_parse_normals("render", optarg, &no))) return rc; break;
+        case 'w': if ((rc = scene_parse_weight("render", optarg, &no))) return rc; break;
+        case 'h': fputs(help, stdout); return 0;
+        default: return cli_bad_option("render", argv, optind);
+        }
+    }
+    if (argc - optind > 1)
+        return cli_fail(EXIT_USAGE, "render", "takes at most one scene (try --help)");
+    if (!cli_ends_with(out, ".png") && !cli_ends_with(out, ".exr"))
+        return cli_fail(EXIT_USAGE, "render", "bad -o '%s': the name must end in .png or .exr", out);
+    if (normals_out && !cli_ends_with(normals_out, ".exr"))
+        return cli_fail(EXIT_USAGE, "render", "bad --normals-out '%s': the name must end in .exr", normals_out);
+    if (is_auto != (tolerance != NULL))
+        return cli_fail(EXIT_USAGE, "render", "--method auto and --tolerance go together");
+    if (!is_auto && !nrm_format_supports(ro.format, ro.method))
+        return cli_fail(EXIT_USAGE, "render", "%s does not run in %s (see 'shellrender methods')",
+                        nrm_method_name(ro.method), nrm_format_name(ro.format));
+    if (ro.threads < 1)
+        ro.threads = 1;
+    if (cli_args_only)
+        return 0;
+    nrm_scene *s;
+    if ((rc = scene_open("render", optind < argc ? argv[optind] : NULL, &no, &s)))
+        return rc;
+    nrm_auto_plan *plan = NULL;
+    double tol = 0;
+    if (is_auto && ((rc = cli_auto_tolerance("render", tolerance, s, &tol)) || (rc = cli_auto_plan("render", tol, &plan)))) {
+        nrm_scene_destroy(s);
+        return rc;
+    }
+    ro.plan = plan;
+    nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
+    if (!fb) {
+        nrm_scene_destroy(s);
+        nrm_auto_plan_destroy(plan);
+        return cli_fail(EXIT_INTERNAL, "render", "out of memory for a %dx%d framebuffer", w, h);
+    }
+    struct timespec t0, t1;
+    nrm_render_stats st;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    nrm_status r = nrm_render(s, &ro, fb, &st);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    nrm_scene_destroy(s);
+    if (r != NRM_OK) {
+        nrm_framebuffer_destroy(fb);
+        return cli_fail(r == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, "render", "%s", nrm_strerror(r));
+    }
+    rc = cli_write_color("render", out, fb);
+    if (!rc && normals_out) {
+        image_rgbf im = {w, h, nrm_framebuffer_normals(fb)};
+        rc = output_commit("render", normals_out, image_write_exr, &im);
+    }
+    nrm_framebuffer_destroy(fb);
+    if (!rc)
+        printf("%dx%d, %zu triangles drawn, %zu pixels shaded, %.2f ms (%s, %s, %d threads) -> %s\n", w, h,
+               st.triangles_drawn, st.pixels_shaded, (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) / 1e6,
+               plan ? "auto" : nrm_method_name(ro.method), plan ? tolerance : nrm_format_name(ro.format), ro.threads, out);
+    if (!rc && plan)
+        cli_auto_report(stdout, plan, &st);
+    nrm_auto_plan_destroy(plan);
+    return rc;
+}

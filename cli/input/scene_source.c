@@ -1,0 +1,106 @@
+/* scene_source.c - open a command's scene (see scene_source.h). */
+#include <errno.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "cli.h"
+#include "io/gltf_io.h"
+#include "input/scene_shapes.h"
+#include "input/scene_source.h"
+
+int scene_parse_normals(const char *cmd, const char *s, normals_opt *out)
+{
+    char *end;
+    if (strcmp(s, "keep") == 0) { out->mode = NORMALS_KEEP; return 0; }
+    if (strcmp(s, "flat") == 0) { out->mode = NORMALS_FLAT; return 0; }
+    if (strcmp(s, "smooth") == 0) { out->mode = NORMALS_SMOOTH; out->crease_deg = 180; return 0; }
+    if (strncmp(s, "smooth=", 7) == 0) {
+        double a = strtod(s + 7, &end);
+        if (end != s + 7 && !*end && a >= 0 && a <= 180) { out->mode = NORMALS_SMOOTH; out->crease_deg = a; return 0; }
+    }
+    return cli_fail(EXIT_USAGE, cmd, "bad --normals '%s': expected keep, flat, smooth or smooth=DEG (0 to 180)", s);
+}
+
+int scene_parse_weight(const char *cmd, const char *s, normals_opt *out)
+{
+    static const char *const names[] = {"uniform", "area", "angle", "max"};
+    for (int i = 0; i < 4; i++)
+        if (strcmp(s, names[i]) == 0) { out->weight = (nrm_normal_weight)i; return 0; }
+    return cli_fail(EXIT_USAGE, cmd, "bad --weight '%s': expected uniform, area, angle or max", s);
+}
+
+const char *scene_data_dir(void)
+{
+    static char dir[PATH_MAX + 32];
+    const char *env = getenv("SHELLRENDER_DATA");
+    if (env && *env)
+        return env;
+    char exe[PATH_MAX - 64];
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n <= 0)
+        return "data";
+    exe[n] = '\0';
+    char *slash = strrchr(exe, '/');
+    if (slash) *slash = '\0';
+    snprintf(dir, sizeof dir, "%s/data", exe);
+    if (access(dir, R_OK) == 0)
+        return dir;
+    snprintf(dir, sizeof dir, "%s/../share/shellrender/data", exe);
+    return dir;
+}
+
+int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_scene **out)
+{
+    nrm_scene *s = NULL;
+    const char *shown = name ? name : SHAPE_DEFAULT_SCENE " (built in)";
+    if (!name) {
+        s = shape_scene(SHAPE_DEFAULT_SCENE);
+        if (!s)
+            return cli_fail(EXIT_INTERNAL, cmd, "out of memory building the default scene");
+    } else {
+        char path[PATH_MAX + 16];
+        if (strchr(name, '/') || cli_ends_with(name, ".gltf") || cli_ends_with(name, ".glb"))
+            snprintf(path, sizeof path, "%s", name);
+        else if (strlen(name) > 64 ||
+                 strspn(name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") != strlen(name))
+            return cli_fail(EXIT_USAGE, cmd, "bad scene name '%s' (a name from 'shellrender scene --list', or a path)", name);
+        else {
+            snprintf(path, sizeof path, "%s/%s.gltf", scene_data_dir(), name);
+            if (access(path, R_OK) != 0)
+                snprintf(path, sizeof path, "%s/%s.glb", scene_data_dir(), name);
+        }
+        if (access(path, R_OK) != 0)
+            return cli_fail(66, cmd, "%s: %s", path, strerror(errno));
+        gltf_report rep;
+        char err[256];
+        nrm_status st = gltf_load(path, &s, &rep, err, sizeof err);
+        if (st != NRM_OK)
+            return cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, cmd, "%s: %s", path, err);
+        if (rep.primitives_skipped)
+            fprintf(stderr, "shellrender %s: %s: skipped %zu primitives that are not triangles\n", cmd, name, rep.primitives_skipped);
+        if (rep.normals_generated && opt->mode == NORMALS_KEEP)
+            fprintf(stderr, "shellrender %s: %s: %zu primitives have no normals; using flat normals\n", cmd, name,
+                    rep.normals_generated);
+    }
+    nrm_status st = NRM_OK;
+    for (size_t i = 0; i < s->mesh_count && st == NRM_OK; i++)
+        st = opt->mode == NORMALS_FLAT ? nrm_mesh_flat_normals(&s->meshes[i])
+           : opt->mode == NORMALS_SMOOTH ? nrm_mesh_smooth_normals(&s->meshes[i], opt->weight, opt->crease_deg * M_PI / 180)
+           : NRM_OK;
+    if (st == NRM_OK && !s->has_camera) {
+        fprintf(stderr, "shellrender %s: %s has no camera; framing its bounds\n", cmd, shown);
+        st = nrm_scene_frame_camera(s);
+    }
+    if (st == NRM_OK && s->light_count == 0) {
+        fprintf(stderr, "shellrender %s: %s has no lights; adding one over the camera's shoulder\n", cmd, shown);
+        st = nrm_scene_add_default_light(s);
+    }
+    if (st != NRM_OK) {
+        nrm_scene_destroy(s);
+        return cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, cmd, "%s: %s", shown, nrm_strerror(st));
+    }
+    *out = s;
+    return 0;
+}

@@ -1,0 +1,502 @@
+// gltf_io.cpp - glTF through tinygltf behind gltf_io.h's C interface.
+// The project's one C++ translation unit (the Makefile links -ltinygltf).
+#include <tiny_gltf.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+extern "C" {
+#include "io/gltf_io.h"
+#include "nrm/mat4.h"
+#include "nrm/mesh_normals.h"
+#include "nrm/normalize.h"
+}
+
+namespace {
+
+struct failure {
+    nrm_status status;
+    std::string message;
+};
+
+[[noreturn]] void fail(const std::string &msg, nrm_status st = NRM_E_ARG) { throw failure{st, msg}; }
+
+// Images are not used: skip decoding them.
+bool skip_image(tinygltf::Image *, const int, std::string *, std::string *, int, int, const unsigned char *, int,
+                void *)
+{
+    return true;
+}
+
+const unsigned char *accessor_data(const tinygltf::Model &m, int index, int type, const std::vector<int> &components,
+                                   size_t *count, size_t *stride, int *component)
+{
+    if (index < 0 || (size_t)index >= m.accessors.size())
+        fail("accessor " + std::to_string(index) + " does not exist");
+    const tinygltf::Accessor &a = m.accessors[index];
+    std::string name = "accessor " + std::to_string(index);
+    if (a.sparse.isSparse)
+        fail(name + " is sparse, which is not supported");
+    if (a.type != type)
+        fail(name + " has the wrong type for its attribute");
+    bool ok = false;
+    for (int c : components) ok = ok || a.componentType == c;
+    if (!ok || a.normalized)
+        fail(name + " has the wrong component type for its attribute");
+    if (a.bufferView < 0 || (size_t)a.bufferView >= m.bufferViews.size())
+        fail(name + " has no valid buffer view");
+    const tinygltf::BufferView &bv = m.bufferViews[a.bufferView];
+    if (bv.buffer < 0 || (size_t)bv.buffer >= m.buffers.size())
+        fail(name + " refers to a missing buffer");
+    const tinygltf::Buffer &b = m.buffers[bv.buffer];
+    size_t elem = (size_t)tinygltf::GetComponentSizeInBytes(a.componentType) * (size_t)tinygltf::GetNumComponentsInType(type);
+    size_t st = bv.byteStride ? bv.byteStride : elem;
+    if (st < elem)
+        fail(name + " has a stride smaller than its element");
+    if (a.count == 0 || a.count > NRM_SCENE_MAX_VERTICES * 3)
+        fail(name + " has " + std::to_string(a.count) + " elements", a.count ? NRM_E_RANGE : NRM_E_ARG);
+    // every byte read must lie in the view, and the view in the buffer
+    if (bv.byteOffset > b.data.size() || bv.byteLength > b.data.size() - bv.byteOffset)
+        fail("buffer view " + std::to_string(a.bufferView) + " runs past its buffer");
+    if (a.byteOffset > bv.byteLength || bv.byteLength - a.byteOffset < elem ||
+        (a.count - 1) > (bv.byteLength - a.byteOffset - elem) / st)
+        fail(name + " runs past its buffer view");
+    *count = a.count;
+    *stride = st;
+    *component = a.componentType;
+    return b.data.data() + bv.byteOffset + a.byteOffset;
+}
+
+std::vector<float> read_vec3(const tinygltf::Model &m, int index, const char *what)
+{
+    size_t count, stride;
+    int comp;
+    const unsigned char *p = accessor_data(m, index, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, &count, &stride, &comp);
+    std::vector<float> out(3 * count);
+    for (size_t i = 0; i < count; i++) {
+        std::memcpy(&out[3 * i], p + i * stride, 12);
+        for (int k = 0; k < 3; k++)
+            if (!std::isfinite(out[3 * i + k]))
+                fail(std::string(what) + " " + std::to_string(i) + " of accessor " + std::to_string(index) + " is not finite");
+    }
+    return out;
+}
+
+std::vector<uint32_t> read_indices(const tinygltf::Model &m, int index, size_t vertex_count)
+{
+    size_t count, stride;
+    int comp;
+    const unsigned char *p = accessor_data(m, index, TINYGLTF_TYPE_SCALAR,
+                                           {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
+                                           &count, &stride, &comp);
+    std::vector<uint32_t> out(count);
+    for (size_t i = 0; i < count; i++) {
+        const unsigned char *e = p + i * stride;
+        uint32_t v;
+        if (comp == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) v = e[0];
+        else if (comp == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) { uint16_t s; std::memcpy(&s, e, 2); v = s; }
+        else std::memcpy(&v, e, 4);
+        if (v >= vertex_count)
+            fail("index " + std::to_string(i) + " of accessor " + std::to_string(index) + " is " + std::to_string(v) +
+                 ", past the " + std::to_string(vertex_count) + " vertices");
+        out[i] = v;
+    }
+    return out;
+}
+
+nrm_material map_material(const tinygltf::Model &m, int index)
+{
+    nrm_material out = {{0.04f, 0.04f, 0.04f}, {0.8f, 0.8f, 0.8f}, {0.2f, 0.2f, 0.2f}, 32.0f};
+    if (index < 0)
+        return out;
+    if ((size_t)index >= m.materials.size())
+        fail("material " + std::to_string(index) + " does not exist");
+    const tinygltf::Material &mat = m.materials[index];
+    if (mat.extras.Has("phong")) {
+        const tinygltf::Value &ph = mat.extras.Get("phong");
+        auto rgb = [&](const char *key, float *dst) {
+            const tinygltf::Value &v = ph.Get(key);
+            if (!v.IsArray() || v.ArrayLen() != 3) fail(std::string("material extras.phong.") + key + " is not an RGB triple");
+            for (int k = 0; k < 3; k++) {
+                if (!v.Get(k).IsNumber()) fail(std::string("material extras.phong.") + key + " is not numeric");
+                dst[k] = (float)v.Get(k).GetNumberAsDouble();
+            }
+        };
+        rgb("ambient", out.ambient);
+        rgb("diffuse", out.diffuse);
+        rgb("specular", out.specular);
+        const tinygltf::Value &sh = ph.Get("shininess");
+        if (!sh.IsNumber()) fail("material extras.phong.shininess is not a number");
+        out.shininess = (float)sh.GetNumberAsDouble();
+        return out;
+    }
+    const tinygltf::PbrMetallicRoughness &p = mat.pbrMetallicRoughness;
+    double metal = p.metallicFactor, rough = p.roughnessFactor;
+    for (int k = 0; k < 3; k++) {
+        double base = p.baseColorFactor.size() == 4 ? p.baseColorFactor[k] : 1.0;
+        out.diffuse[k] = (float)(base * (1 - metal));
+        out.specular[k] = (float)(0.04 * (1 - metal) + base * metal);
+        out.ambient[k] = (float)(0.05 * base);
+    }
+    double alpha = rough * rough;
+    out.shininess = alpha > 0 ? (float)std::fmin(1024.0, std::fmax(1.0, 2.0 / (alpha * alpha) - 2.0)) : 1024.0f;
+    return out;
+}
+
+void local_matrix(const tinygltf::Node &n, float out[16])
+{
+    if (n.matrix.size() == 16) {
+        for (int i = 0; i < 16; i++) out[i] = (float)n.matrix[i];
+        return;
+    }
+    float t[3] = {0, 0, 0}, q[4] = {0, 0, 0, 1}, s[3] = {1, 1, 1};
+    for (size_t i = 0; i < 3 && n.translation.size() == 3; i++) t[i] = (float)n.translation[i];
+    for (size_t i = 0; i < 4 && n.rotation.size() == 4; i++) q[i] = (float)n.rotation[i];
+    for (size_t i = 0; i < 3 && n.scale.size() == 3; i++) s[i] = (float)n.scale[i];
+    nrm_mat4_trs(out, t, q, s);
+}
+
+struct loader {
+    const tinygltf::Model &m;
+    nrm_scene *s;
+    gltf_report *rep;
+    std::vector<char> on_path;
+    std::vector<nrm_light> point_lights; // attenuated once the bounds are known
+
+    void mesh(const tinygltf::Mesh &mesh, const float world[16])
+    {
+        for (const tinygltf::Primitive &p : mesh.primitives) {
+            if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES) {
+                rep->primitives_skipped++;
+                continue;
+            }
+            auto pos_it = p.attributes.find("POSITION");
+            if (pos_it == p.attributes.end())
+                fail("a primitive of mesh '" + mesh.name + "' has no POSITION");
+            std::vector<float> pos = read_vec3(m, pos_it->second, "position");
+            size_t vc = pos.size() / 3;
+            std::vector<uint32_t> idx;
+            if (p.indices >= 0)
+                idx = read_indices(m, p.indices, vc);
+            else
+                for (size_t i = 0; i < vc; i++) idx.push_back((uint32_t)i);
+            if (idx.size() % 3 != 0 || idx.empty())
+                fail("a triangle primitive of mesh '" + mesh.name + "' has " + std::to_string(idx.size()) +
+                     " indices, not a multiple of 3");
+            std::vector<float> nrm;
+            auto n_it = p.attributes.find("NORMAL");
+            if (n_it != p.attributes.end()) {
+                nrm = read_vec3(m, n_it->second, "normal");
+                if (nrm.size() != pos.size())
+                    fail("mesh '" + mesh.name + "' has " + std::to_string(nrm.size() / 3) + " normals for " +
+                         std::to_string(vc) + " positions");
+            }
+            nrm_material mat = map_material(m, p.material);
+            if (nrm_scene_add_material(s, &mat) != NRM_OK)
+                fail("out of memory", NRM_E_NOMEM);
+            nrm_status st = nrm_scene_add_mesh(s, pos.data(), nrm.empty() ? nullptr : nrm.data(), vc, idx.data(),
+                                               idx.size() / 3, world, (uint32_t)(s->material_count - 1));
+            if (st != NRM_OK)
+                fail("mesh '" + mesh.name + "' was rejected: " + nrm_strerror(st), st);
+            nrm_mesh *added = &s->meshes[s->mesh_count - 1];
+            if (nrm.empty()) {
+                rep->normals_generated++;
+                if (nrm_mesh_flat_normals(added) != NRM_OK)
+                    fail("out of memory", NRM_E_NOMEM);
+            } else {
+                for (size_t i = 0; i < vc; i++) { // the file's normals, made unit
+                    nrm_vec3 v = nrm_normalize_robust(nrm_v3(added->normals[3 * i], added->normals[3 * i + 1], added->normals[3 * i + 2]));
+                    added->normals[3 * i] = v.x; added->normals[3 * i + 1] = v.y; added->normals[3 * i + 2] = v.z;
+                }
+            }
+        }
+    }
+
+    void node(int index, const float parent[16], int depth)
+    {
+        if (index < 0 || (size_t)index >= m.nodes.size())
+            fail("node " + std::to_string(index) + " does not exist");
+        if (on_path[index])
+            fail("node " + std::to_string(index) + " is its own ancestor (a cycle)");
+        if (depth > 64)
+            fail("the node tree is deeper than 64", NRM_E_RANGE);
+        on_path[index] = 1;
+        const tinygltf::Node &n = m.nodes[index];
+        float local[16], world[16];
+        local_matrix(n, local);
+        nrm_mat4_mul(world, parent, local);
+        if (n.mesh >= 0) {
+            if ((size_t)n.mesh >= m.meshes.size())
+                fail("node " + std::to_string(index) + " refers to a missing mesh");
+            mesh(m.meshes[n.mesh], world);
+        }
+        if (n.camera >= 0 && !s->has_camera) {
+            if ((size_t)n.camera >= m.cameras.size())
+                fail("node " + std::to_string(index) + " refers to a missing camera");
+            const tinygltf::Camera &c = m.cameras[n.camera];
+            if (c.type == "perspective" && c.perspective.yfov > 0 && c.perspective.znear > 0 &&
+                nrm_mat4_invert(s->camera.view, world)) {
+                s->camera.yfov = (float)c.perspective.yfov;
+                s->camera.znear = (float)c.perspective.znear;
+                s->camera.zfar = (float)c.perspective.zfar; // 0: infinite, set from the bounds later
+                s->has_camera = 1;
+                rep->camera_from_file = 1;
+            }
+        }
+        auto ext = n.extensions.find("KHR_lights_punctual");
+        if (ext != n.extensions.end() && ext->second.Has("light")) {
+            int li = ext->second.Get("light").GetNumberAsInt();
+            if (li < 0 || (size_t)li >= m.lights.size())
+                fail("node " + std::to_string(index) + " refers to a missing light");
+            const tinygltf::Light &L = m.lights[li];
+            nrm_light l;
+            l.type = L.type == "directional" ? NRM_LIGHT_DIRECTIONAL : NRM_LIGHT_POINT;
+            for (int k = 0; k < 3; k++)
+                l.color[k] = (float)((L.color.size() == 3 ? L.color[k] : 1.0) * L.intensity);
+            l.position = nrm_mat4_point(world, nrm_v3(0, 0, 0));
+            l.direction = nrm_normalize_robust(nrm_mat4_dir(world, nrm_v3(0, 0, -1)));
+            if (l.type == NRM_LIGHT_POINT) point_lights.push_back(l);
+            else if (nrm_scene_add_light(s, &l) != NRM_OK) fail("out of memory", NRM_E_NOMEM);
+            rep->lights_from_file++;
+        }
+        for (int child : n.children)
+            node(child, world, depth + 1);
+        on_path[index] = 0;
+    }
+};
+
+} // namespace
+
+extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *report, char *err, size_t errlen)
+{
+    *out = nullptr;
+    *report = gltf_report{};
+    nrm_scene *s = nrm_scene_create();
+    if (!s) {
+        std::snprintf(err, errlen, "out of memory");
+        return NRM_E_NOMEM;
+    }
+    try {
+        tinygltf::TinyGLTF io;
+        io.SetImageLoader(skip_image, nullptr);
+        tinygltf::Model m;
+        std::string e, w;
+        FILE *f = std::fopen(path, "rb");
+        if (!f)
+            fail(std::string("cannot open: ") + std::strerror(errno));
+        char magic[4] = {0, 0, 0, 0};
+        size_t got = std::fread(magic, 1, 4, f);
+        std::fclose(f);
+        bool binary = got == 4 && std::memcmp(magic, "glTF", 4) == 0;
+        bool ok = binary ? io.LoadBinaryFromFile(&m, &e, &w, path) : io.LoadASCIIFromFile(&m, &e, &w, path);
+        if (!ok) {
+            for (char &c : e) if (c == '\n') c = ' ';
+            fail("not a valid glTF file: " + (e.empty() ? std::string("parse error") : e));
+        }
+        loader L{m, s, report, std::vector<char>(m.nodes.size(), 0), {}};
+        float id[16];
+        nrm_mat4_identity(id);
+        if (!m.scenes.empty()) {
+            int si = m.defaultScene >= 0 && (size_t)m.defaultScene < m.scenes.size() ? m.defaultScene : 0;
+            for (int n : m.scenes[si].nodes) L.node(n, id, 0);
+        } else { // no scene: every root node
+            std::vector<char> child(m.nodes.size(), 0);
+            for (const auto &n : m.nodes)
+                for (int c : n.children) if (c >= 0 && (size_t)c < child.size()) child[c] = 1;
+            for (size_t i = 0; i < m.nodes.size(); i++) if (!child[i]) L.node((int)i, id, 0);
+        }
+        if (s->mesh_count == 0)
+            fail("the file has no triangles to draw");
+        nrm_vec3 lo, hi;
+        nrm_scene_bounds(s, &lo, &hi);
+        nrm_vec3 c = nrm_v3_scale(nrm_v3_add(lo, hi), 0.5f);
+        for (nrm_light l : L.point_lights) {
+            nrm_vec3 d = nrm_v3_sub(c, l.position);
+            float d2 = std::fmax(nrm_v3_dot(d, d), 1e-6f);
+            for (int k = 0; k < 3; k++) l.color[k] /= d2;
+            if (nrm_scene_add_light(s, &l) != NRM_OK) fail("out of memory", NRM_E_NOMEM);
+        }
+        if (s->has_camera && !(s->camera.zfar > s->camera.znear)) { // infinite: bound the scene
+            nrm_vec3 ext = nrm_v3_sub(hi, lo);
+            nrm_vec3 eye = nrm_v3(0, 0, 0);
+            float inv[16];
+            if (nrm_mat4_invert(inv, s->camera.view)) eye = nrm_mat4_point(inv, eye);
+            nrm_vec3 de = nrm_v3_sub(c, eye);
+            s->camera.zfar = std::sqrt(nrm_v3_dot(de, de)) + std::sqrt(nrm_v3_dot(ext, ext));
+        }
+    } catch (const failure &f) {
+        std::snprintf(err, errlen, "%s", f.message.c_str());
+        nrm_scene_destroy(s);
+        return f.status;
+    } catch (const std::bad_alloc &) {
+        std::snprintf(err, errlen, "out of memory");
+        nrm_scene_destroy(s);
+        return NRM_E_NOMEM;
+    } catch (const std::exception &x) {
+        std::snprintf(err, errlen, "not a valid glTF file: %s", x.what());
+        nrm_scene_destroy(s);
+        return NRM_E_ARG;
+    }
+    *out = s;
+    return NRM_OK;
+}
+
+namespace {
+
+// Append raw bytes to the buffer and add a view over them.
+int add_view(tinygltf::Model &m, const void *data, size_t bytes, int target)
+{
+    std::vector<unsigned char> &b = m.buffers[0].data;
+    while (b.size() % 4) b.push_back(0);
+    tinygltf::BufferView v;
+    v.buffer = 0;
+    v.byteOffset = b.size();
+    v.byteLength = bytes;
+    v.target = target;
+    const unsigned char *p = static_cast<const unsigned char *>(data);
+    b.insert(b.end(), p, p + bytes);
+    m.bufferViews.push_back(v);
+    return (int)m.bufferViews.size() - 1;
+}
+
+int add_accessor(tinygltf::Model &m, int view, int comp, int type, size_t count)
+{
+    tinygltf::Accessor a;
+    a.bufferView = view;
+    a.componentType = comp;
+    a.type = type;
+    a.count = count;
+    m.accessors.push_back(a);
+    return (int)m.accessors.size() - 1;
+}
+
+tinygltf::Value rgb_value(const float *c)
+{
+    return tinygltf::Value(tinygltf::Value::Array{tinygltf::Value((double)c[0]), tinygltf::Value((double)c[1]),
+                                                  tinygltf::Value((double)c[2])});
+}
+
+std::vector<double> matrix_of(const float m[16])
+{
+    return std::vector<double>(m, m + 16);
+}
+
+} // namespace
+
+extern "C" nrm_status gltf_save(const char *path, const nrm_scene *s, char *err, size_t errlen)
+{
+    try {
+        tinygltf::Model m;
+        m.asset.version = "2.0";
+        m.asset.generator = "shellrender (libnormal)";
+        m.buffers.resize(1);
+        m.scenes.resize(1);
+        m.defaultScene = 0;
+        for (size_t i = 0; i < s->material_count; i++) {
+            const nrm_material &mt = s->materials[i];
+            tinygltf::Material out;
+            out.pbrMetallicRoughness.baseColorFactor = {mt.diffuse[0], mt.diffuse[1], mt.diffuse[2], 1.0};
+            out.pbrMetallicRoughness.metallicFactor = 0.0;
+            double alpha = std::sqrt(2.0 / (mt.shininess + 2.0)); // inverse of the loader's mapping
+            out.pbrMetallicRoughness.roughnessFactor = std::sqrt(alpha);
+            tinygltf::Value::Object ph;
+            ph["ambient"] = rgb_value(mt.ambient);
+            ph["diffuse"] = rgb_value(mt.diffuse);
+            ph["specular"] = rgb_value(mt.specular);
+            ph["shininess"] = tinygltf::Value((double)mt.shininess);
+            tinygltf::Value::Object ex;
+            ex["phong"] = tinygltf::Value(ph);
+            out.extras = tinygltf::Value(ex);
+            m.materials.push_back(out);
+        }
+        for (size_t i = 0; i < s->mesh_count; i++) {
+            const nrm_mesh &me = s->meshes[i];
+            tinygltf::Primitive p;
+            p.mode = TINYGLTF_MODE_TRIANGLES;
+            p.material = (int)me.material;
+            int pv = add_view(m, me.positions, 12 * me.vertex_count, TINYGLTF_TARGET_ARRAY_BUFFER);
+            int pa = add_accessor(m, pv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, me.vertex_count);
+            std::vector<double> lo(3, INFINITY), hi(3, -INFINITY);
+            for (size_t v = 0; v < me.vertex_count; v++)
+                for (int k = 0; k < 3; k++) {
+                    lo[k] = std::fmin(lo[k], me.positions[3 * v + k]);
+                    hi[k] = std::fmax(hi[k], me.positions[3 * v + k]);
+                }
+            m.accessors[pa].minValues = lo;
+            m.accessors[pa].maxValues = hi;
+            p.attributes["POSITION"] = pa;
+            int nv = add_view(m, me.normals, 12 * me.vertex_count, TINYGLTF_TARGET_ARRAY_BUFFER);
+            p.attributes["NORMAL"] = add_accessor(m, nv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, me.vertex_count);
+            int iv = add_view(m, me.indices, 12 * me.triangle_count, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+            p.indices = add_accessor(m, iv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 3 * me.triangle_count);
+            tinygltf::Mesh mesh;
+            mesh.primitives.push_back(p);
+            m.meshes.push_back(mesh);
+            tinygltf::Node n;
+            n.mesh = (int)m.meshes.size() - 1;
+            n.matrix = matrix_of(me.model);
+            m.nodes.push_back(n);
+            m.scenes[0].nodes.push_back((int)m.nodes.size() - 1);
+        }
+        if (s->has_camera) {
+            tinygltf::Camera c;
+            c.type = "perspective";
+            c.perspective.yfov = s->camera.yfov;
+            c.perspective.znear = s->camera.znear;
+            c.perspective.zfar = s->camera.zfar;
+            m.cameras.push_back(c);
+            float world[16];
+            nrm_mat4_invert(world, s->camera.view);
+            tinygltf::Node n;
+            n.camera = 0;
+            n.matrix = matrix_of(world);
+            m.nodes.push_back(n);
+            m.scenes[0].nodes.push_back((int)m.nodes.size() - 1);
+        }
+        nrm_vec3 lo, hi;
+        nrm_scene_bounds(s, &lo, &hi);
+        nrm_vec3 centre = nrm_v3_scale(nrm_v3_add(lo, hi), 0.5f);
+        for (size_t i = 0; i < s->light_count; i++) {
+            const nrm_light &l = s->lights[i];
+            tinygltf::Light L;
+            double peak = std::fmax(l.color[0], std::fmax(l.color[1], l.color[2]));
+            L.color = {peak > 0 ? l.color[0] / peak : 1, peak > 0 ? l.color[1] / peak : 1, peak > 0 ? l.color[2] / peak : 1};
+            L.type = l.type == NRM_LIGHT_DIRECTIONAL ? "directional" : "point";
+            tinygltf::Node n;
+            if (l.type == NRM_LIGHT_POINT) {
+                nrm_vec3 d = nrm_v3_sub(centre, l.position);
+                L.intensity = peak * nrm_v3_dot(d, d); // the loader divides by it again
+                n.translation = {l.position.x, l.position.y, l.position.z};
+            } else {
+                L.intensity = peak;
+                // the rotation that takes -z to the light's direction
+                nrm_vec3 z = nrm_v3(0, 0, -1), d = l.direction, a = nrm_v3_cross(z, d);
+                double c = nrm_v3_dot(z, d), w = 1.0 + c;
+                double q[4] = {a.x, a.y, a.z, w};
+                if (w < 1e-6) q[0] = 0, q[1] = 1, q[2] = 0, q[3] = 0; // opposite: half a turn about y
+                double ql = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+                n.rotation = {q[0] / ql, q[1] / ql, q[2] / ql, q[3] / ql};
+            }
+            m.lights.push_back(L);
+            tinygltf::Value::Object ext;
+            ext["light"] = tinygltf::Value((int)i);
+            n.extensions["KHR_lights_punctual"] = tinygltf::Value(ext);
+            m.nodes.push_back(n);
+            m.scenes[0].nodes.push_back((int)m.nodes.size() - 1);
+        }
+        tinygltf::TinyGLTF io;
+        if (!io.WriteGltfSceneToFile(&m, path, true, true, true, false))
+            fail("cannot write");
+    } catch (const failure &f) {
+        std::snprintf(err, errlen, "%s", f.message.c_str());
+        return f.status;
+    } catch (const std::exception &x) {
+        std::snprintf(err, errlen, "%s", x.what());
+        return NRM_E_NOMEM;
+    }
+    return NRM_OK;
+}

@@ -1,0 +1,107 @@
+/* fixed_core.c - integer square root, rounding, exact normalization and
+ * CORDIC for the fixed-point core.  No floating point. */
+#include "fixed/fixed_internal.h"
+#include "fixed/fixed_tables.h"
+
+uint32_t nrm_fx_isqrt64_(uint64_t n)
+{
+    uint64_t res = 0, bit = (uint64_t)1 << 62;
+    while (bit > n)
+        bit >>= 2;
+    while (bit) { /* branch-free: the digit is data-dependent and unpredictable */
+        uint64_t take = (uint64_t)0 - (uint64_t)(n >= res + bit);
+        n -= (res + bit) & take;
+        res = (res >> 1) + (bit & take);
+        bit >>= 2;
+    }
+    return (uint32_t)res;
+}
+
+int64_t nrm_fx_round_shift_(int64_t v, int sh)
+{
+    if (sh <= 0)
+        return v * ((int64_t)1 << -sh);
+    int64_t half = (int64_t)1 << (sh - 1);
+    return v >= 0 ? (v + half) >> sh : -((-v + half) >> sh);
+}
+
+int32_t nrm_fx_saturate_(nrm_format f, int64_t v)
+{
+    int64_t lo = nrm_format_raw_min(f), hi = nrm_format_raw_max(f);
+    return (int32_t)(v < lo ? lo : v > hi ? hi : v);
+}
+
+static uint64_t mag(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
+
+nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
+{
+    nrm_fq3_ r = {0, 0, 0};
+    /* bring every component below 2^31 so that N.N fits uint64 */
+    uint64_t m = mag(x) | mag(y) | mag(z);
+    if (m == 0)
+        return r;
+    int pre = 0;
+    while ((m >> pre) >= ((uint64_t)1 << 31))
+        pre++;
+    x = nrm_fx_round_shift_(x, pre);
+    y = nrm_fx_round_shift_(y, pre);
+    z = nrm_fx_round_shift_(z, pre);
+    uint64_t d = (uint64_t)(x * x) + (uint64_t)(y * y) + (uint64_t)(z * z);
+    /* d * 4^sh in [2^60, 2^62): l = sqrt(d) 2^sh in [2^30, 2^31) */
+    int sh = 0;
+    while (d < ((uint64_t)1 << 60)) { d <<= 2; sh++; }
+    while (d >= ((uint64_t)1 << 62)) { d >>= 2; sh--; }
+    uint64_t l = nrm_fx_isqrt64_(d);
+    int64_t R = (int64_t)((((uint64_t)1 << 61) + l / 2) / l); /* 2^61 / l, in (2^30, 2^31] */
+    /* c / |N| = c R 2^sh / 2^61; |c| R < 2^62 */
+    int shift = 61 - frac - sh;
+    r.x = nrm_fx_round_shift_(x * R, shift);
+    r.y = nrm_fx_round_shift_(y * R, shift);
+    r.z = nrm_fx_round_shift_(z * R, shift);
+    return r;
+}
+
+nrm_fq3_ nrm_fx_perpendicular_(nrm_fq3_ n)
+{
+    uint64_t ax = mag(n.x), ay = mag(n.y), az = mag(n.z);
+    /* n x e for the axis e of the smallest component */
+    if (ax <= ay && ax <= az) return nrm_fx_unit_(0, n.z, -n.y, 30);
+    if (ay <= az) return nrm_fx_unit_(-n.z, 0, n.x, 30);
+    return nrm_fx_unit_(n.y, -n.x, 0, 30);
+}
+
+int64_t nrm_fx_dot30_(nrm_fq3_ a, nrm_fq3_ b)
+{
+    return nrm_fx_round_shift_(a.x * b.x + a.y * b.y + a.z * b.z, 30);
+}
+
+void nrm_fx_sincos_(int32_t angle, int64_t *c, int64_t *s)
+{
+    int flip = 0;
+    if (angle > NRM_FX_HALF_PI_Q29) { angle = NRM_FX_PI_Q29 - angle; flip = 1; }
+    else if (angle < -NRM_FX_HALF_PI_Q29) { angle = -NRM_FX_PI_Q29 - angle; flip = 1; }
+    int64_t x = NRM_FX_CORDIC_K_Q30, y = 0, zz = angle;
+    for (int i = 0; i < NRM_FX_CORDIC_N; i++) {
+        /* rotate by -sign(zz) atan(2^-i), branch-free: sg = -1 when zz < 0 */
+        int64_t sg = -(int64_t)(zz < 0), dx = y >> i, dy = x >> i, da = nrm_fx_atan_q29_[i];
+        x -= (dx ^ sg) - sg;
+        y += (dy ^ sg) - sg;
+        zz -= (da ^ sg) - sg;
+    }
+    *c = flip ? -x : x;
+    *s = y;
+}
+
+int32_t nrm_fx_atan2_(int64_t y, int64_t x)
+{
+    if (x == 0 && y == 0)
+        return 0;
+    int64_t zz = 0;
+    for (int i = 0; i < NRM_FX_CORDIC_N; i++) {
+        int64_t sg = -(int64_t)(y <= 0), dx = y >> i, dy = x >> i, da = nrm_fx_atan_q29_[i];
+        x += (dx ^ sg) - sg;
+        y -= (dy ^ sg) - sg;
+        zz += (da ^ sg) - sg;
+    }
+    return (int32_t)zz;
+}

@@ -1,0 +1,46 @@
+/* fixed_normalize.c - the fixed-point normalizers.
+ * classical/robust: exact (nrm_fx_unit_).  newton: seed eq. (4) corrected,
+ * N(3 - d)/2.  taylor: seed eq. (5), N(1 - e/2 + 3e^2/8), e = d - 1.  Both in
+ * the format's own precision, for d = N.N < 3; exact beyond. */
+#include "fixed/fixed_internal.h"
+
+/* Apply one fixed normalizer; v is in the format (checked by the caller). */
+nrm_fx3 nrm_fx_normalize_checked_(nrm_format f, nrm_normalizer m, nrm_fx3 v)
+{
+    int F = nrm_format_frac_bits(f);
+    int64_t x = v.x, y = v.y, z = v.z;
+    uint64_t d = (uint64_t)(x * x) + (uint64_t)(y * y) + (uint64_t)(z * z); /* 2F fraction bits */
+    uint64_t three = (uint64_t)3 << (2 * F);
+    nrm_fx3 r;
+    if ((m == NRM_NEWTON || m == NRM_TAYLOR) && d > 0 && d < three) {
+        int64_t s; /* the scale, 2F fraction bits */
+        if (m == NRM_NEWTON) {
+            s = nrm_fx_round_shift_((int64_t)(three - d), 1);
+        } else {
+            int64_t e = nrm_fx_round_shift_((int64_t)d - ((int64_t)1 << (2 * F)), F); /* F bits */
+            int64_t p = ((int64_t)1 << F) - nrm_fx_round_shift_(e, 1) + nrm_fx_round_shift_(3 * e * e, F + 3);
+            s = p * ((int64_t)1 << F);
+        }
+        r.x = nrm_fx_saturate_(f, nrm_fx_round_shift_(x * s, 2 * F));
+        r.y = nrm_fx_saturate_(f, nrm_fx_round_shift_(y * s, 2 * F));
+        r.z = nrm_fx_saturate_(f, nrm_fx_round_shift_(z * s, 2 * F));
+        return r;
+    }
+    nrm_fq3_ u = nrm_fx_unit_(x, y, z, F);
+    r.x = nrm_fx_saturate_(f, u.x);
+    r.y = nrm_fx_saturate_(f, u.y);
+    r.z = nrm_fx_saturate_(f, u.z);
+    return r;
+}
+
+nrm_status nrm_fx_normalize(nrm_format f, nrm_normalizer m, nrm_fx3 v, nrm_fx3 *out)
+{
+    if (f == NRM_FORMAT_F32 || (unsigned)f >= NRM_FORMAT_COUNT || !out)
+        return NRM_E_ARG;
+    if (!nrm_format_supports(f, (nrm_method){NRM_SPAN_NLERP, m}))
+        return NRM_E_UNSUPPORTED;
+    if (!nrm_fx_in_format_(f, v))
+        return NRM_E_RANGE;
+    *out = nrm_fx_normalize_checked_(f, m, v);
+    return NRM_OK;
+}

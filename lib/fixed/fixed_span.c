@@ -1,0 +1,93 @@
+/* fixed_span.c - nrm_fx_span(): checks, the per-span arc setup and nlerp. */
+#include "fixed/fixed_span_internal.h"
+
+static nrm_fq3_ sub(nrm_fq3_ a, nrm_fq3_ b) { nrm_fq3_ r = {a.x - b.x, a.y - b.y, a.z - b.z}; return r; }
+static nrm_fq3_ add(nrm_fq3_ a, nrm_fq3_ b) { nrm_fq3_ r = {a.x + b.x, a.y + b.y, a.z + b.z}; return r; }
+static int64_t len30(nrm_fq3_ v) /* |v| for |v| <= 2, Q30 */
+{
+    return nrm_fx_isqrt64_((uint64_t)(v.x * v.x) + (uint64_t)(v.y * v.y) + (uint64_t)(v.z * v.z));
+}
+
+/* As nrm_arc_setup_(): psi = 2 atan2(|b-a|, |b+a|) (Kahan), k from the
+ * difference or the sum, whichever does not cancel. */
+static void arc_setup(nrm_fq3_ a, nrm_fq3_ b, nrm_fx_arc_ *arc)
+{
+    nrm_fq3_ d = sub(b, a), s = add(b, a);
+    int64_t dl = len30(d), sl = len30(s);
+    arc->a = a;
+    arc->b = b;
+    arc->psi = 2 * nrm_fx_atan2_(dl, sl);
+    arc->sum_len = sl;
+    nrm_fq3_ w = nrm_fx_dot30_(a, b) >= 0 ? d : s;
+    int64_t aw = nrm_fx_dot30_(a, w);
+    nrm_fq3_ p = {w.x - nrm_fx_round_shift_(a.x * aw, 30), w.y - nrm_fx_round_shift_(a.y * aw, 30),
+                  w.z - nrm_fx_round_shift_(a.z * aw, 30)};
+    /* below 2^-26 the plane is lost in rounding: psi ~ 0 (k unused) or a = -b */
+    int64_t pm = (p.x < 0 ? -p.x : p.x) | (p.y < 0 ? -p.y : p.y) | (p.z < 0 ? -p.z : p.z);
+    arc->k = pm >= 16 ? nrm_fx_unit_(p.x, p.y, p.z, 30) : nrm_fx_perpendicular_(a);
+    arc->mid = sl > 0 ? nrm_fx_unit_(s.x, s.y, s.z, 30) : arc->k;
+}
+
+/* nlerp: the lerp in Q30 for the exact normalizer (a small lerp near
+ * antiparallel endpoints keeps its direction), in the format for newton and
+ * taylor, whose formulas are the format's own arithmetic. */
+static void nlerp(nrm_format f, nrm_normalizer m, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
+{
+    int exact = m == NRM_CLASSICAL || m == NRM_ROBUST, F = o->F;
+    nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+    const int64_t ea[3] = {a.x, a.y, a.z}, eb[3] = {b.x, b.y, b.z};
+    int32_t *out[3] = {o->x, o->y, o->z};
+    for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+        int64_t l[3]; /* exact: F + 30 - 16 bits (|l| < 2^48 for q16.16); else F bits */
+        for (int j = 0; j < 3; j++)
+            l[j] = exact ? ea[j] * ((int64_t)1 << 14) + nrm_fx_round_shift_((eb[j] - ea[j]) * t.t, 16)
+                         : ea[j] + nrm_fx_round_shift_((eb[j] - ea[j]) * t.t, 30);
+        if (exact) {
+            nrm_fq3_ u = nrm_fx_unit_(l[0], l[1], l[2], F);
+            o->x[i] = nrm_fx_saturate_(f, u.x); o->y[i] = nrm_fx_saturate_(f, u.y); o->z[i] = nrm_fx_saturate_(f, u.z);
+        } else {
+            nrm_fx3 r = nrm_fx_normalize_checked_(f, m, (nrm_fx3){(int32_t)l[0], (int32_t)l[1], (int32_t)l[2]});
+            out[0][i] = r.x; out[1][i] = r.y; out[2][i] = r.z;
+        }
+    }
+}
+
+nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_t M, int32_t *x, int32_t *y,
+                       int32_t *z)
+{
+    if (f == NRM_FORMAT_F32 || (unsigned)f >= NRM_FORMAT_COUNT || M == 0 || M > ((size_t)1 << 20) || !x || !y || !z)
+        return NRM_E_ARG;
+    if (!nrm_format_supports(f, m))
+        return NRM_E_UNSUPPORTED;
+    if (!nrm_fx_in_format_(f, na) || !nrm_fx_in_format_(f, nb))
+        return NRM_E_RANGE;
+    nrm_fx_out_ o = {f, nrm_format_frac_bits(f), x, y, z};
+    if (m.span == NRM_SPAN_NLERP) {
+        if (M == 1) {
+            nrm_fx3 r = nrm_fx_normalize_checked_(f, m.norm, na);
+            *x = r.x; *y = r.y; *z = r.z;
+        } else {
+            nlerp(f, m.norm, na, nb, M, &o);
+        }
+        return NRM_OK;
+    }
+    int za = na.x == 0 && na.y == 0 && na.z == 0, zb = nb.x == 0 && nb.y == 0 && nb.z == 0;
+    if (za || zb)
+        return NRM_E_ARG;
+    nrm_fq3_ a = nrm_fx_unit_(na.x, na.y, na.z, 30), b = nrm_fx_unit_(nb.x, nb.y, nb.z, 30);
+    if (M == 1) {
+        nrm_fx_put30_(&o, 0, a);
+        return NRM_OK;
+    }
+    nrm_fx_arc_ arc;
+    arc_setup(a, b, &arc);
+    switch (m.span) {
+    case NRM_SPAN_QUADRATIC:
+    case NRM_SPAN_QUADRATIC_HORNER: nrm_fx_span_quadratic_(m.span, &arc, M, &o); break;
+    case NRM_SPAN_ANGULAR: nrm_fx_span_angular_(&arc, M, &o); break;
+    case NRM_SPAN_ANGULAR_RECURRENCE: nrm_fx_span_angular_recurrence_(&arc, M, &o); break;
+    case NRM_SPAN_ANGULAR_STABLE: nrm_fx_span_angular_stable_(&arc, M, &o); break;
+    default: nrm_fx_span_dichotomy_(m.span, &arc, M, &o); break;
+    }
+    return NRM_OK;
+}

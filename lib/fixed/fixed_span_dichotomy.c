@@ -1,0 +1,61 @@
+/* fixed_span_dichotomy.c - seed eq. (7) in the format's own precision: every
+ * bisection (N(lo) + N(hi)) r_L is rounded to F bits, with the headroom of
+ * q2.13 holding the sum of two unit vectors.  r_L = 1/sqrt(2 + z_L) exactly
+ * (digit-by-digit sqrt) or by the minimax polynomials quantized to F bits
+ * (lib/fixed_tables.h); z_{L+1} = (2 + z_L) r_L.  As span_dichotomy.c. */
+#include "fixed/fixed_span_internal.h"
+#include "fixed/fixed_tables.h"
+
+#define MAX_DEPTH 24
+
+static int64_t reciprocal(nrm_span_kind kind, int F, int64_t z)
+{
+    static const int64_t c13[3][3] = {NRM_FX13_CHEB1, NRM_FX13_CHEB2, NRM_FX13_PAPER2};
+    static const int64_t c16[3][3] = {NRM_FX16_CHEB1, NRM_FX16_CHEB2, NRM_FX16_PAPER2};
+    int64_t zmin = F == 13 ? NRM_FX13_ZMIN : NRM_FX16_ZMIN;
+    if (kind == NRM_SPAN_DICHOTOMY || z < zmin) {
+        /* 1/sqrt(v), v = 2 + z: sqrt in Q30 from v in Q30, reciprocal in F bits */
+        uint64_t v30 = (uint64_t)(((int64_t)2 << F) + z) << (30 - F);
+        uint64_t s30 = nrm_fx_isqrt64_(v30 << 30);
+        return (int64_t)((((uint64_t)1 << (30 + F)) + s30 / 2) / s30);
+    }
+    int p = kind == NRM_SPAN_DICHOTOMY_CHEB1 ? 0 : kind == NRM_SPAN_DICHOTOMY_CHEB2 ? 1 : 2;
+    const int64_t *c = F == 13 ? c13[p] : c16[p];
+    return c[0] + nrm_fx_round_shift_((c[1] + nrm_fx_round_shift_(c[2] * z, F)) * z, F);
+}
+
+static void bisect(const nrm_fx_out_ *o, size_t lo, size_t hi, const int64_t *r, int depth)
+{
+    while (hi - lo >= 2) {
+        size_t mid = lo + (hi - lo) / 2;
+        int64_t rr = r[depth];
+        o->x[mid] = nrm_fx_saturate_(o->f, nrm_fx_round_shift_(((int64_t)o->x[lo] + o->x[hi]) * rr, o->F));
+        o->y[mid] = nrm_fx_saturate_(o->f, nrm_fx_round_shift_(((int64_t)o->y[lo] + o->y[hi]) * rr, o->F));
+        o->z[mid] = nrm_fx_saturate_(o->f, nrm_fx_round_shift_(((int64_t)o->z[lo] + o->z[hi]) * rr, o->F));
+        bisect(o, lo, mid, r, depth + 1);
+        lo = mid;
+        depth++;
+    }
+}
+
+void nrm_fx_span_dichotomy_(nrm_span_kind kind, const nrm_fx_arc_ *arc, size_t M, const nrm_fx_out_ *o)
+{
+    int F = o->F;
+    int64_t r[MAX_DEPTH + 1];
+    int64_t zl = nrm_fx_round_shift_(arc->sum_len, 30 - F); /* z_1 = |a+b|, F bits */
+    int depth = 1; /* levels below the first that M - 1 intervals need */
+    while (depth < MAX_DEPTH && ((size_t)1 << depth) < M - 1)
+        depth++;
+    for (int L = 1; L <= depth; L++) {
+        r[L] = reciprocal(kind, F, zl);
+        zl = nrm_fx_round_shift_((((int64_t)2 << F) + zl) * r[L], F);
+    }
+    nrm_fx_put30_(o, 0, arc->a);
+    nrm_fx_put30_(o, M - 1, arc->b);
+    if (M < 3)
+        return;
+    size_t mid = (M - 1) / 2;
+    nrm_fx_put30_(o, mid, arc->mid);
+    bisect(o, 0, mid, r, 1);
+    bisect(o, mid, M - 1, r, 1);
+}

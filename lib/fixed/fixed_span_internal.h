@@ -1,0 +1,43 @@
+/* fixed_span_internal.h - internal: what the fixed-point span kernels share. */
+#ifndef NRM_FIXED_SPAN_INTERNAL_H
+#define NRM_FIXED_SPAN_INTERNAL_H
+
+#include "fixed/fixed_internal.h"
+
+/* The pair's plane and angle, Q30 unit vectors (as nrm_arc_ in span_internal.h). */
+typedef struct nrm_fx_arc_ {
+    nrm_fq3_ a, b, k, mid;
+    int32_t psi;     /* Q3.29 radians, [0, pi] */
+    int64_t sum_len; /* |a + b|, Q30 */
+} nrm_fx_arc_;
+
+typedef struct nrm_fx_out_ {
+    nrm_format f;
+    int F;
+    int32_t *x, *y, *z;
+} nrm_fx_out_;
+
+/* Pixel i = v (Q30), rounded to the format and saturated. */
+static inline void nrm_fx_put30_(const nrm_fx_out_ *o, size_t i, nrm_fq3_ v)
+{
+    o->x[i] = nrm_fx_saturate_(o->f, nrm_fx_round_shift_(v.x, 30 - o->F));
+    o->y[i] = nrm_fx_saturate_(o->f, nrm_fx_round_shift_(v.y, 30 - o->F));
+    o->z[i] = nrm_fx_saturate_(o->f, nrm_fx_round_shift_(v.z, 30 - o->F));
+}
+
+/* (a * ca + k * sk) >> 30 for Q30 vectors and coefficients. */
+static inline nrm_fq3_ nrm_fx_comb30_(nrm_fq3_ a, int64_t ca, nrm_fq3_ k, int64_t sk)
+{
+    nrm_fq3_ r = {nrm_fx_round_shift_(a.x * ca + k.x * sk, 30), nrm_fx_round_shift_(a.y * ca + k.y * sk, 30),
+                  nrm_fx_round_shift_(a.z * ca + k.z * sk, 30)};
+    return r;
+}
+
+nrm_fx3 nrm_fx_normalize_checked_(nrm_format f, nrm_normalizer m, nrm_fx3 v);
+void nrm_fx_span_dichotomy_(nrm_span_kind kind, const nrm_fx_arc_ *arc, size_t M, const nrm_fx_out_ *o);
+void nrm_fx_span_quadratic_(nrm_span_kind kind, const nrm_fx_arc_ *arc, size_t M, const nrm_fx_out_ *o);
+void nrm_fx_span_angular_(const nrm_fx_arc_ *arc, size_t M, const nrm_fx_out_ *o);
+void nrm_fx_span_angular_recurrence_(const nrm_fx_arc_ *arc, size_t M, const nrm_fx_out_ *o);
+void nrm_fx_span_angular_stable_(const nrm_fx_arc_ *arc, size_t M, const nrm_fx_out_ *o);
+
+#endif

@@ -1,0 +1,164 @@
+/* raster_setup.c - vertex stage: model-view-projection, clipping against the
+ * near and far planes and a guard band (Sutherland & Hodgman 1974, in clip
+ * space, where attributes interpolate linearly), viewport transform and
+ * snapping to 1/256 pixel. */
+#include <math.h>
+#include <stdlib.h>
+#include "nrm/mat4.h"
+#include "nrm/normalize.h"
+#include "raster/raster_internal.h"
+
+#define GUARD 4.0 /* the guard band, in screen sizes */
+#define MAXV 9    /* 3 vertices + one per clip plane */
+
+typedef struct cvert { double c[4]; nrm_vec3 n, p; } cvert;
+
+static double plane_dist(const cvert *v, int plane)
+{
+    const double *c = v->c;
+    switch (plane) {
+    case 0: return c[2] + c[3];          /* near: z >= -w */
+    case 1: return c[3] - c[2];          /* far: z <= w */
+    case 2: return c[0] + GUARD * c[3];
+    case 3: return GUARD * c[3] - c[0];
+    case 4: return c[1] + GUARD * c[3];
+    default: return GUARD * c[3] - c[1];
+    }
+}
+
+static cvert lerp(const cvert *a, const cvert *b, double t)
+{
+    cvert r;
+    for (int k = 0; k < 4; k++) r.c[k] = a->c[k] + t * (b->c[k] - a->c[k]);
+    float tf = (float)t;
+    r.n = nrm_v3_add(a->n, nrm_v3_scale(nrm_v3_sub(b->n, a->n), tf));
+    r.p = nrm_v3_add(a->p, nrm_v3_scale(nrm_v3_sub(b->p, a->p), tf));
+    return r;
+}
+
+static int clip(cvert *poly, int n)
+{
+    cvert tmp[MAXV];
+    for (int plane = 0; plane < 6 && n > 0; plane++) {
+        int m = 0;
+        for (int i = 0; i < n; i++) {
+            const cvert *a = &poly[i], *b = &poly[(i + 1) % n];
+            double da = plane_dist(a, plane), db = plane_dist(b, plane);
+            if (da >= 0) tmp[m++] = *a;
+            if ((da >= 0) != (db >= 0) && m < MAXV) tmp[m++] = lerp(a, b, da / (da - db));
+        }
+        for (int i = 0; i < m; i++) poly[i] = tmp[i];
+        n = m;
+    }
+    return n;
+}
+
+static nrm_rvert_ to_window(const cvert *v, int w, int h)
+{
+    nrm_rvert_ r;
+    double iw = 1.0 / v->c[3];
+    r.x = llround((v->c[0] * iw + 1.0) * 0.5 * w * 256.0);
+    r.y = llround((1.0 - v->c[1] * iw) * 0.5 * h * 256.0);
+    r.z = (v->c[2] * iw + 1.0) * 0.5;
+    r.inv_w = iw;
+    r.n = v->n;
+    r.p = v->p;
+    return r;
+}
+
+static void sort3(nrm_rvert_ *v)
+{
+    nrm_rvert_ t;
+    if (v[1].y < v[0].y) { t = v[0]; v[0] = v[1]; v[1] = t; }
+    if (v[2].y < v[1].y) { t = v[1]; v[1] = v[2]; v[2] = t; }
+    if (v[1].y < v[0].y) { t = v[0]; v[0] = v[1]; v[1] = t; }
+}
+
+/* Planes v is outside of, one bit each (Cohen & Sutherland's outcodes). */
+static unsigned outcode(const cvert *v)
+{
+    unsigned oc = 0;
+    for (int plane = 0; plane < 6; plane++)
+        oc |= (unsigned)(plane_dist(v, plane) < 0) << plane;
+    return oc;
+}
+
+/* Vertex i of mesh m through mvp and the normal matrix: computed once per
+ * vertex, shared by every triangle that uses it. */
+static cvert transform(const nrm_mesh *m, uint32_t vi, const float mvp[16], const float nm[9])
+{
+    const float *p = m->positions + 3 * vi, *q = m->normals + 3 * vi;
+    cvert c;
+    for (int r = 0; r < 4; r++)
+        c.c[r] = (double)mvp[r] * p[0] + (double)mvp[4 + r] * p[1] + (double)mvp[8 + r] * p[2] + mvp[12 + r];
+    c.n = nrm_normalize_robust(nrm_v3(nm[0] * q[0] + nm[3] * q[1] + nm[6] * q[2], nm[1] * q[0] + nm[4] * q[1] + nm[7] * q[2],
+                                      nm[2] * q[0] + nm[5] * q[1] + nm[8] * q[2]));
+    c.p = nrm_mat4_point(m->model, nrm_v3(p[0], p[1], p[2]));
+    return c;
+}
+
+/* w = 0 (the eye itself) or overflow: nothing to draw. */
+static int drawable(const cvert *v)
+{
+    return v->c[3] > 1e-30 && isfinite(v->c[0]) && isfinite(v->c[1]) && isfinite(v->c[2]);
+}
+
+nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, size_t *count)
+{
+    float proj[16], vp[16];
+    nrm_render_projection(s, w, h, proj);
+    nrm_mat4_mul(vp, proj, s->camera.view);
+    size_t cap = 0, n = 0, maxv = 0;
+    for (size_t i = 0; i < s->mesh_count; i++) {
+        cap += 7 * s->meshes[i].triangle_count; /* a clipped triangle fans into at most 7 */
+        maxv = s->meshes[i].vertex_count > maxv ? s->meshes[i].vertex_count : maxv;
+    }
+    nrm_rtri_ *tris = malloc((cap ? cap : 1) * sizeof *tris);
+    cvert *cv = malloc((maxv ? maxv : 1) * sizeof *cv);
+    unsigned *oc = malloc((maxv ? maxv : 1) * sizeof *oc);
+    if (!tris || !cv || !oc) {
+        free(tris); free(cv); free(oc);
+        return NRM_E_NOMEM;
+    }
+    for (size_t mi = 0; mi < s->mesh_count; mi++) {
+        const nrm_mesh *m = &s->meshes[mi];
+        float mvp[16], nm[9];
+        nrm_mat4_mul(mvp, vp, m->model);
+        if (!nrm_mat4_normal_matrix(nm, m->model))
+            continue; /* a singular transform draws nothing */
+        for (uint32_t vi = 0; vi < m->vertex_count; vi++) {
+            cv[vi] = transform(m, vi, mvp, nm);
+            oc[vi] = outcode(&cv[vi]);
+        }
+        for (size_t t = 0; t < m->triangle_count; t++) {
+            const uint32_t *ix = m->indices + 3 * t;
+            if (oc[ix[0]] & oc[ix[1]] & oc[ix[2]])
+                continue; /* wholly outside one plane */
+            cvert poly[MAXV] = {cv[ix[0]], cv[ix[1]], cv[ix[2]]};
+            int nv = oc[ix[0]] | oc[ix[1]] | oc[ix[2]] ? clip(poly, 3) : 3;
+            for (int k = 0; k < nv; k++)
+                if (!drawable(&poly[k]))
+                    nv = 0;
+            for (int k = 1; k + 1 < nv; k++) { /* fan */
+                nrm_rtri_ *tr = &tris[n];
+                tr->v[0] = to_window(&poly[0], w, h);
+                tr->v[1] = to_window(&poly[k], w, h);
+                tr->v[2] = to_window(&poly[k + 1], w, h);
+                sort3(tr->v);
+                const nrm_rvert_ *v = tr->v;
+                int64_t orient = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+                if (orient == 0)
+                    continue; /* no area */
+                tr->left_short = orient < 0;
+                tr->inv_area2 = 1.0 / (double)orient; /* the barycentric edge functions sum to orient */
+                tr->mat = &s->materials[m->material];
+                n++;
+            }
+        }
+    }
+    free(cv);
+    free(oc);
+    *out = tris;
+    *count = n;
+    return NRM_OK;
+}

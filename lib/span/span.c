@@ -1,0 +1,87 @@
+/* span.c - nrm_span(): argument checks, endpoint preparation, kernel choice. */
+#include "normalize/simd/simd_kernels.h"
+#include "span/span_internal.h"
+
+static int finite3(nrm_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
+static int zero3(nrm_vec3 v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
+
+/* The path's fused nlerp kernel; 0 if it has none for this normalizer. */
+static int nlerp_on(nrm_simd p, nrm_normalizer norm, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z)
+{
+    switch (p) {
+    case NRM_SIMD_SSE2: return nrm_span_nlerp_sse2_(norm, a, b, M, x, y, z);
+    case NRM_SIMD_AVX2: return nrm_span_nlerp_avx2_(norm, a, b, M, x, y, z);
+    case NRM_SIMD_AVX512: return nrm_span_nlerp_avx512_(norm, a, b, M, x, y, z);
+    default: return 0;
+    }
+}
+
+static int lanes_on(nrm_simd p, nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z)
+{
+    switch (p) {
+    case NRM_SIMD_SSE2: return nrm_span_lanes_sse2_(kind, arc, M, x, y, z);
+    case NRM_SIMD_AVX2: return nrm_span_lanes_avx2_(kind, arc, M, x, y, z);
+    case NRM_SIMD_AVX512: return nrm_span_lanes_avx512_(kind, arc, M, x, y, z);
+    default: return nrm_span_lanes_portable_(kind, arc, M, x, y, z);
+    }
+}
+
+static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z);
+
+nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
+{
+    /* the best path needs no CPU check; an nlerp span shorter than one AVX2
+     * block runs the portable loop, whose results match (classical bit for
+     * bit, the rest within the same bounds): there the vector setup and
+     * padded tail cost more than they save (make bench: 2-4 px, 1.5-2x) */
+    int short_nlerp = m.span == NRM_SPAN_NLERP && M < NRM_SPAN_SIMD_MIN_;
+    return span_on(short_nlerp ? NRM_SIMD_PORTABLE : nrm_simd_best(), m, na, nb, M, x, y, z);
+}
+
+nrm_status nrm_span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
+{
+    if ((unsigned)p >= NRM_SIMD_COUNT)
+        return NRM_E_ARG;
+    if (!nrm_simd_supported(p))
+        return NRM_E_UNSUPPORTED;
+    return span_on(p, m, na, nb, M, x, y, z);
+}
+
+static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
+{
+    if ((unsigned)m.span >= NRM_SPAN_KIND_COUNT || (unsigned)m.norm >= NRM_NORMALIZER_COUNT)
+        return NRM_E_ARG;
+    if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !finite3(na) || !finite3(nb))
+        return NRM_E_ARG;
+    if (m.span == NRM_SPAN_NLERP) {
+        if (M == 1) {
+            nrm_put_(x, y, z, 0, nrm_normalize(m.norm, na));
+            return NRM_OK;
+        }
+        if (!nlerp_on(p, m.norm, na, nb, M, x, y, z))
+            nrm_span_nlerp_(p, m.norm, na, nb, M, x, y, z);
+        return NRM_OK;
+    }
+    if (zero3(na) || zero3(nb))
+        return NRM_E_ARG;
+    nrm_vec3 a = nrm_normalize_robust(na), b = nrm_normalize_robust(nb);
+    if (M == 1) {
+        nrm_put_(x, y, z, 0, a);
+        return NRM_OK;
+    }
+    nrm_arc_ arc;
+    nrm_arc_setup_(a, b, &arc);
+    switch (m.span) {
+    case NRM_SPAN_SLERP: nrm_span_slerp_(&arc, M, x, y, z); break;
+    case NRM_SPAN_DICHOTOMY:
+    case NRM_SPAN_DICHOTOMY_CHEB1:
+    case NRM_SPAN_DICHOTOMY_CHEB2:
+    case NRM_SPAN_DICHOTOMY_PAPER: nrm_span_dichotomy_(m.span, &arc, M, x, y, z); break;
+    case NRM_SPAN_QUADRATIC:
+    case NRM_SPAN_ANGULAR_RECURRENCE: lanes_on(p, m.span, &arc, M, x, y, z); break;
+    case NRM_SPAN_QUADRATIC_HORNER: nrm_span_quadratic_horner_(&arc, M, x, y, z); break;
+    case NRM_SPAN_ANGULAR: nrm_span_angular_(&arc, M, x, y, z); break;
+    default: nrm_span_angular_stable_(&arc, M, x, y, z); break;
+    }
+    return NRM_OK;
+}
