@@ -16,6 +16,7 @@
 #include <stddef.h>
 #include <stdio.h>
 #include "nrm/fixed.h"
+#include "nrm/kernel.h"
 #include "nrm/scene.h"
 #include "nrm/methods.h"
 #include "nrm/reference.h"
@@ -44,9 +45,6 @@ int cli_parse_format(const char *cmd, const char *s, nrm_format *out);
 int cli_quantize(const char *cmd, const char *what, nrm_format f, nrm_vec3 v, nrm_fx3 *out);
 /* A value of format f in decimal: %.9g for f32, exact for fixed formats. */
 void cli_print_value(nrm_format f, double v);
-/* A span of unit endpoints in any format, outputs as float; scratch holds 3M int32. */
-nrm_status cli_span_any(nrm_format f, nrm_method m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z,
-                        int32_t *scratch);
 /* "f32|q2.13|q16.16": the formats method m runs in. */
 void cli_print_formats(nrm_method m);
 

@@ -43,13 +43,13 @@ static void test_budget_holds_on_every_scene(void **state)
         nrm_scene *s = load_scene(path);
         for (int persp = 0; persp < 2; persp++) {
             nrm_framebuffer *ref = nrm_framebuffer_create(W, H);
-            nrm_raster_options ro = {{NRM_SPAN_NLERP, NRM_ROBUST}, NRM_FORMAT_F32, persp, 2, NULL};
+            nrm_raster_options ro = {{{NRM_SPAN_NLERP, NRM_ROBUST}, NRM_FORMAT_F32}, persp, 2, NULL};
             assert_int_equal(nrm_render(s, &ro, ref, NULL), NRM_OK);
             for (size_t k = 0; k < sizeof tols_deg / sizeof tols_deg[0]; k++) {
                 double tol = tols_deg[k] * M_PI / 180;
                 nrm_auto_plan *p = nrm_auto_plan_create(&costs, tol);
                 nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
-                nrm_raster_options o = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, persp, 2, p};
+                nrm_raster_options o = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, persp, 2, p};
                 assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
                 double got = worst_error(nrm_framebuffer_normals(fb), nrm_framebuffer_normals(ref), (size_t)W * H);
                 if (!(got <= tol))
@@ -74,7 +74,7 @@ static void test_choices_follow_the_budget(void **state)
 {
     (void)state;
     nrm_auto_costs fake = {0};
-    nrm_auto_candidate cand[NRM_AUTO_MAX_CANDIDATES];
+    nrm_kernel cand[NRM_AUTO_MAX_CANDIDATES];
     fake.n = nrm_auto_candidates(cand, NRM_AUTO_MAX_CANDIDATES);
     for (size_t i = 0; i < fake.n; i++)
         for (int k = 0; k < NRM_AUTO_COST_SPANS; k++)
@@ -91,7 +91,7 @@ static void test_choices_follow_the_budget(void **state)
             /* with these costs a tight plan refuses every candidate after its pick: one after it is
              * an approximation only the loose budget allows */
             loose_only |= il > it;
-            const nrm_auto_candidate *c[2] = {nrm_auto_plan_candidate(tight, it), nrm_auto_plan_candidate(loose, il)};
+            const nrm_kernel *c[2] = {nrm_auto_plan_candidate(tight, it), nrm_auto_plan_candidate(loose, il)};
             const double tol[2] = {tight_tol, loose_tol};
             for (int k = 0; k < 2; k++) {
                 nrm_span_error b;
@@ -104,7 +104,7 @@ static void test_choices_follow_the_budget(void **state)
     assert_true(loose_only);
     /* unit endpoints or not: newton and taylor only with them */
     for (int i = 0; i < 4; i++) {
-        const nrm_auto_candidate *c = nrm_auto_plan_candidate(loose, nrm_auto_pick(loose, psis[i], 64, 0, 1.0));
+        const nrm_kernel *c = nrm_auto_plan_candidate(loose, nrm_auto_pick(loose, psis[i], 64, 0, 1.0));
         assert_false(c->method.span == NRM_SPAN_NLERP && (c->method.norm == NRM_NEWTON || c->method.norm == NRM_TAYLOR));
     }
     assert_null(nrm_auto_plan_create(&fake, 0));

@@ -29,7 +29,7 @@ static nrm_scene *scene_of(const float *pos, const float *nrm, size_t nv, const 
     return s;
 }
 
-static const nrm_raster_options classical = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, 1, NULL};
+static const nrm_raster_options classical = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, 1, NULL};
 
 /* The oracle: pixel centres strictly inside the eye-space polygon (z < 0)
  * projected with the same camera, by the sign of every edge, in double. */
@@ -211,7 +211,7 @@ static void test_thread_count_invariance(void **state)
     nrm_framebuffer *fb[3];
     const int threads[3] = {1, 2, 4};
     for (int i = 0; i < 3; i++) {
-        nrm_raster_options o = {{NRM_SPAN_ANGULAR_STABLE, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, threads[i], NULL};
+        nrm_raster_options o = {{{NRM_SPAN_ANGULAR_STABLE, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, threads[i], NULL};
         fb[i] = nrm_framebuffer_create(203, 151);
         assert_int_equal(nrm_render(s, &o, fb[i], NULL), NRM_OK);
     }
@@ -235,8 +235,8 @@ static void test_every_method_every_scene(void **state)
         scenes++;
         for (int f = 0; f < NRM_FORMAT_COUNT; f++)
             for (size_t mi = 0; mi < nrm_method_count(); mi++) {
-                nrm_raster_options o = {nrm_method_at(mi)->method, (nrm_format)f, 1, 2, NULL};
-                if (!nrm_format_supports(o.format, o.method))
+                nrm_raster_options o = {{nrm_method_at(mi)->method, (nrm_format)f}, 1, 2, NULL};
+                if (!nrm_format_supports(o.kernel.format, o.kernel.method))
                     continue;
                 nrm_framebuffer *fb = nrm_framebuffer_create(96, 72);
                 nrm_render_stats st;
@@ -244,7 +244,7 @@ static void test_every_method_every_scene(void **state)
                 const float *nb = nrm_framebuffer_normals(fb);
                 for (int i = 0; i < 3 * 96 * 72; i++)
                     if (!isfinite(nb[i]))
-                        fail_msg("%s with %s in %s: a non-finite normal", path, nrm_method_at(mi)->name, nrm_format_name(o.format));
+                        fail_msg("%s with %s in %s: a non-finite normal", path, nrm_method_at(mi)->name, nrm_format_name(o.kernel.format));
                 if (st.pixels_shaded == 0)
                     fail_msg("%s: nothing drawn", path);
                 nrm_framebuffer_destroy(fb);

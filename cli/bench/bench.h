@@ -5,14 +5,14 @@
 
 #include <stddef.h>
 #include <stdio.h>
-#include "nrm/fixed.h"
+#include "nrm/kernel.h"
 #include "nrm/methods.h"
 
 /* Rows that are not a method on its best path: today's baselines over a
  * buffer of lerped normals.  The paper's literal classical (sqrt + 3
  * divides) is the row of the method classical-3div itself. */
 typedef enum bench_kind {
-    BENCH_METHOD,      /* the method m in format f, nrm_span() / nrm_fx_span() */
+    BENCH_METHOD,      /* the kernel k: nrm_span() or nrm_fx_span() on quantized endpoints */
     BENCH_SCALAR,      /* classical, scalar: 1 sqrt, 1 divide, 3 multiplies a pixel */
     BENCH_SIMD_EXACT,  /* classical on the best SIMD path (nrm_normalize_soa) */
     BENCH_SIMD_RSQRT,  /* rsqrt estimate + 1 Newton step on the best SIMD path */
@@ -22,8 +22,7 @@ typedef enum bench_kind {
 typedef struct bench_row {
     const char *name; /* method name, or the baseline's label */
     bench_kind kind;
-    nrm_method m;
-    nrm_format f;
+    nrm_kernel k;     /* the method and format it runs (BENCH_METHOD); the baselines' method */
 } bench_row;
 
 #define BENCH_SHININESS_COUNT 3

@@ -3,12 +3,13 @@
  * (nrm/reference.h) and in shading levels. */
 #include <math.h>
 #include <stdlib.h>
-#include <time.h>
 #include "bench/bench.h"
 #include "cli.h"
+#include "nrm/kernel.h"
 #include "nrm/fixed_convert.h"
 #include "nrm/reference.h"
 #include "nrm/simd.h"
+#include "timing.h"
 
 const int bench_shininess[BENCH_SHININESS_COUNT] = {8, 32, 128};
 
@@ -106,28 +107,23 @@ static void run(const bench_row *r, size_t i, size_t M, const bench_pairs *p, be
     case BENCH_SCALAR: lerp_then_normalize(NRM_SIMD_PORTABLE, NRM_CLASSICAL, p->a[i], p->b[i], M, x, y, z); break;
     case BENCH_SIMD_EXACT: lerp_then_normalize(nrm_simd_best(), NRM_CLASSICAL, p->a[i], p->b[i], M, x, y, z); break;
     case BENCH_SIMD_RSQRT: lerp_then_normalize(nrm_simd_best(), NRM_RSQRT, p->a[i], p->b[i], M, x, y, z); break;
-    default:
-        if (r->f == NRM_FORMAT_F32)
-            nrm_span(r->m, p->a[i], p->b[i], M, x, y, z);
+    case BENCH_METHOD:
+    case BENCH_KIND_COUNT:
+        if (r->k.format == NRM_FORMAT_F32)
+            nrm_span(r->k.method, p->a[i], p->b[i], M, x, y, z);
         else
-            nrm_fx_span(r->f, r->m, p->qa[r->f][i], p->qb[r->f][i], M, s->i, s->i + M, s->i + 2 * M);
+            nrm_fx_span(r->k.format, r->k.method, p->qa[r->k.format][i], p->qb[r->k.format][i], M, s->i, s->i + M, s->i + 2 * M);
     }
 }
 
-static double now_ns(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec * 1e9 + t.tv_nsec;
-}
 
 double bench_time(const bench_row *r, size_t M, const bench_pairs *p, bench_scratch *s)
 {
     size_t reps = 1 + TIMED_PIXELS / M;
-    double t0 = now_ns();
+    double t0 = cli_now_ns();
     for (size_t k = 0; k < reps; k++)
         run(r, k % PAIRS, M, p, s);
-    return (now_ns() - t0) / (double)(reps * M);
+    return (cli_now_ns() - t0) / (double)(reps * M);
 }
 
 static double dot(nrm_dvec3 u, nrm_dvec3 v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
@@ -153,11 +149,11 @@ void bench_errors(const bench_row *r, size_t M, const bench_pairs *p, bench_scra
         c->specular_lv[k] = 0;
     for (size_t i = 0; i < ERR_PAIRS; i++) {
         if (r->kind == BENCH_METHOD)
-            cli_span_any(r->f, r->m, p->a[i], p->b[i], M, x, y, z, s->i);
+            nrm_span_any(r->k, p->a[i], p->b[i], M, x, y, z, s->i);
         else
             run(r, i, M, p, s);
         /* the exact models from the endpoints as the format holds them */
-        nrm_vec3 a = nrm_fx_round_vec3(r->f, p->a[i]), b = nrm_fx_round_vec3(r->f, p->b[i]);
+        nrm_vec3 a = nrm_fx_round_vec3(r->k.format, p->a[i]), b = nrm_fx_round_vec3(r->k.format, p->b[i]);
         for (size_t j = 0; j < M; j++) {
             nrm_dvec3 n = {x[j], y[j], z[j]};
             nrm_dvec3 e = nrm_ref_pixel(NRM_MODEL_NLERP, a, b, j, M), sl = nrm_ref_pixel(NRM_MODEL_SLERP, a, b, j, M);

@@ -16,7 +16,7 @@ int bench_find(const bench_run *r, bench_kind kind, const char *name)
 {
     for (size_t i = 0; i < r->nrows; i++)
         if (r->rows[i].kind == kind &&
-            (kind != BENCH_METHOD || (r->rows[i].f == NRM_FORMAT_F32 && strcmp(r->rows[i].name, name) == 0)))
+            (kind != BENCH_METHOD || (r->rows[i].k.format == NRM_FORMAT_F32 && strcmp(r->rows[i].name, name) == 0)))
             return (int)i;
     return -1;
 }
@@ -64,7 +64,7 @@ static double shading_lv(const bench_cell *w)
 
 static const char *row_format(const bench_row *row)
 {
-    return row->kind == BENCH_METHOD ? nrm_format_name(row->f) : "f32";
+    return row->kind == BENCH_METHOD ? nrm_format_name(row->k.format) : "f32";
 }
 
 /* The four baselines' rows: paper literal, scalar, SIMD exact, SIMD rsqrt (-1 where absent). */
@@ -282,7 +282,7 @@ static int write_plot(const char *tmp, const void *ctx, char *err, size_t errlen
             r->spans[r->nspans - 1], r->simd, r->rounds, HEAD_PSI_MAX, HEAD_M_MIN);
     fprintf(g, "$all << EOD\n");
     for (size_t i = 0; i < r->nrows; i++) {
-        int series = r->rows[i].kind != BENCH_METHOD ? 3 : (int)r->rows[i].f;
+        int series = r->rows[i].kind != BENCH_METHOD ? 3 : (int)r->rows[i].k.format;
         fprintf(g, "%.6g %.6g %d\n", t[i], e[i], series);
     }
     fprintf(g, "EOD\n$front << EOD\n");

@@ -11,6 +11,7 @@
 #include "bench/bench.h"
 #include "cli.h"
 #include "nrm/simd.h"
+#include "timing.h"
 
 #define MAX_SPANS 8
 #define MAX_ANGLES 8
@@ -28,18 +29,6 @@ static const char *const help =
     "slerp, and diffuse and specular (shininess 8, 32, 128) error in 8-bit levels.\n"
     "--plot draws time against error with gnuplot (Debian: gnuplot-nox).\n";
 
-static int cmp_double(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-static double median(double *v, size_t n)
-{
-    qsort(v, n, sizeof *v, cmp_double);
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 /* The rows: every listed method in every listed format it runs in, then the baselines. */
 static int make_rows(const char *methods, const char *formats, bench_row *rows, size_t *nr)
 {
@@ -54,14 +43,14 @@ static int make_rows(const char *methods, const char *formats, bench_row *rows, 
         for (size_t i = 0; i < nrm_method_count() && *nr < MAX_ROWS - 4; i++) { /* 4 left: classical-3div, 3 baselines */
             nrm_method m = nrm_method_at(i)->method;
             if (wanted[i] && nrm_format_supports(fs[f], m))
-                rows[(*nr)++] = (bench_row){nrm_method_at(i)->name, BENCH_METHOD, m, fs[f]};
+                rows[(*nr)++] = (bench_row){nrm_method_at(i)->name, BENCH_METHOD, {m, fs[f]}};
         }
     if (bench_find(&(bench_run){.rows = rows, .nrows = *nr}, BENCH_METHOD, "classical-3div") < 0)
-        rows[(*nr)++] = (bench_row){"classical-3div", BENCH_METHOD, {NRM_SPAN_NLERP, NRM_CLASSICAL_3DIV}, NRM_FORMAT_F32};
+        rows[(*nr)++] = (bench_row){"classical-3div", BENCH_METHOD, {{NRM_SPAN_NLERP, NRM_CLASSICAL_3DIV}, NRM_FORMAT_F32}};
     const nrm_method classical = {NRM_SPAN_NLERP, NRM_CLASSICAL};
-    rows[(*nr)++] = (bench_row){"baseline:scalar-classical", BENCH_SCALAR, classical, NRM_FORMAT_F32};
-    rows[(*nr)++] = (bench_row){"baseline:simd-exact", BENCH_SIMD_EXACT, classical, NRM_FORMAT_F32};
-    rows[(*nr)++] = (bench_row){"baseline:simd-rsqrt", BENCH_SIMD_RSQRT, {NRM_SPAN_NLERP, NRM_RSQRT}, NRM_FORMAT_F32};
+    rows[(*nr)++] = (bench_row){"baseline:scalar-classical", BENCH_SCALAR, {classical, NRM_FORMAT_F32}};
+    rows[(*nr)++] = (bench_row){"baseline:simd-exact", BENCH_SIMD_EXACT, {classical, NRM_FORMAT_F32}};
+    rows[(*nr)++] = (bench_row){"baseline:simd-rsqrt", BENCH_SIMD_RSQRT, {{NRM_SPAN_NLERP, NRM_RSQRT}, NRM_FORMAT_F32}};
     return 0;
 }
 
@@ -103,8 +92,8 @@ static int measure(bench_row *rows, size_t nr, const double *angles, size_t na, 
                     double steady[MAX_ROUNDS], M = spans[s];
                     for (size_t k = 0; k < rounds; k++) /* (T(2M) - T(M)) / M from per-pixel times */
                         steady[k] = (2 * M * T_(i, a, s, 1, k) - M * T_(i, a, s, 0, k)) / M;
-                    c->ns_px_steady = median(steady, rounds);
-                    c->ns_px = median(&T_(i, a, s, 0, 0), rounds);
+                    c->ns_px_steady = cli_median(steady, rounds);
+                    c->ns_px = cli_median(&T_(i, a, s, 0, 0), rounds);
                     bench_errors(&rows[i], (size_t)M, pp[a], sc, c);
                 }
         }

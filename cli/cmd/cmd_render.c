@@ -5,15 +5,14 @@
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <string.h>
-#include <time.h>
-#include <unistd.h>
 #include "cli.h"
 #include "io/image_io.h"
 #include "nrm/color.h"
 #include "nrm/raster.h"
 #include "io/output_file.h"
 #include "input/scene_source.h"
+#include "opts/render_request.h"
+#include "timing.h"
 
 static const char *const help =
     "usage: shellrender render [SCENE] [-o FILE.png|FILE.exr] [--method NAME] [--format f32|q2.13|q16.16]\n"
@@ -66,31 +65,24 @@ int cli_write_color(const char *cmd, const char *path, const nrm_framebuffer *fb
 int cmd_render(int argc, char **argv)
 {
     static const struct option opts[] = {
-        {"output", required_argument, 0, 'o'}, {"method", required_argument, 0, 'm'}, {"format", required_argument, 0, 'F'},
-        {"size", required_argument, 0, 's'}, {"threads", required_argument, 0, 't'},
-        {"normals-out", required_argument, 0, 'N'}, {"noperspective", no_argument, 0, 'p'},
+        {"output", required_argument, 0, 'o'}, REQ_OPTION_METHOD, REQ_OPTION_FORMAT, REQ_OPTION_SIZE, REQ_OPTION_THREADS,
+        {"normals-out", required_argument, 0, 'N'}, REQ_OPTION_NOPERSPECTIVE,
         {"normals", required_argument, 0, 'n'}, {"weight", required_argument, 0, 'w'}, {"help", no_argument, 0, 'h'},
-        {"tolerance", required_argument, 0, 'T'}, {0, 0, 0, 0}};
-    const char *out = "render.png", *normals_out = NULL, *tolerance = NULL;
-    int is_auto = 0;
-    nrm_raster_options ro = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, (int)sysconf(_SC_NPROCESSORS_ONLN), NULL};
+        REQ_OPTION_TOLERANCE, {0, 0, 0, 0}};
+    const char *out = "render.png", *normals_out = NULL;
+    render_request req;
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
-    int w = 640, h = 480, c, rc;
-    size_t threads;
+    int c, rc;
+    render_request_init(&req);
     cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
+        if ((rc = render_request_option("render", &req, c, optarg)) >= 0) {
+            if (rc) return rc;
+            continue;
+        }
         switch (c) {
         case 'o': out = optarg; break;
-        case 'm':
-            is_auto = strcmp(optarg, "auto") == 0;
-            if (!is_auto && (rc = cli_parse_method("render", optarg, &ro.method))) return rc;
-            break;
-        case 'T': tolerance = optarg; break;
-        case 'F': if ((rc = cli_parse_format("render", optarg, &ro.format))) return rc; break;
-        case 's': if ((rc = cli_parse_image_size("render", optarg, &w, &h))) return rc; break;
-        case 't': if ((rc = cli_parse_size("render", "--threads", optarg, 1, 256, &threads))) return rc; ro.threads = (int)threads; break;
         case 'N': normals_out = optarg; break;
-        case 'p': ro.perspective = 0; break;
         case 'n': if ((rc = scene_parse_normals("render", optarg, &no))) return rc; break;
         case 'w': if ((rc = scene_parse_weight("render", optarg, &no))) return rc; break;
         case 'h': fputs(help, stdout); return 0;
@@ -103,36 +95,31 @@ int cmd_render(int argc, char **argv)
         return cli_fail(EXIT_USAGE, "render", "bad -o '%s': the name must end in .png or .exr", out);
     if (normals_out && !cli_ends_with(normals_out, ".exr"))
         return cli_fail(EXIT_USAGE, "render", "bad --normals-out '%s': the name must end in .exr", normals_out);
-    if (is_auto != (tolerance != NULL))
-        return cli_fail(EXIT_USAGE, "render", "--method auto and --tolerance go together");
-    if (!is_auto && !nrm_format_supports(ro.format, ro.method))
-        return cli_fail(EXIT_USAGE, "render", "%s does not run in %s (see 'shellrender methods')",
-                        nrm_method_name(ro.method), nrm_format_name(ro.format));
-    if (ro.threads < 1)
-        ro.threads = 1;
+    if ((rc = render_request_check("render", &req)))
+        return rc;
     if (cli_args_only)
         return 0;
     nrm_scene *s;
     if ((rc = scene_open("render", optind < argc ? argv[optind] : NULL, &no, &s)))
         return rc;
-    nrm_auto_plan *plan = NULL;
-    double tol = 0;
-    if (is_auto && ((rc = cli_auto_tolerance("render", tolerance, s, &tol)) || (rc = cli_auto_plan("render", tol, &plan)))) {
+    nrm_raster_options ro;
+    nrm_auto_plan *plan;
+    double tol;
+    if ((rc = render_request_options("render", &req, s, &ro, &plan, &tol))) {
         nrm_scene_destroy(s);
         return rc;
     }
-    ro.plan = plan;
+    int w = req.w, h = req.h;
     nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
     if (!fb) {
         nrm_scene_destroy(s);
         nrm_auto_plan_destroy(plan);
         return cli_fail(EXIT_INTERNAL, "render", "out of memory for a %dx%d framebuffer", w, h);
     }
-    struct timespec t0, t1;
     nrm_render_stats st;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    double t0 = cli_now_ms();
     nrm_status r = nrm_render(s, &ro, fb, &st);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
+    double ms = cli_now_ms() - t0;
     nrm_scene_destroy(s);
     if (r != NRM_OK) {
         nrm_framebuffer_destroy(fb);
@@ -146,8 +133,9 @@ int cmd_render(int argc, char **argv)
     nrm_framebuffer_destroy(fb);
     if (!rc)
         printf("%dx%d, %zu triangles drawn, %zu pixels shaded, %.2f ms (%s, %s, %d threads) -> %s\n", w, h,
-               st.triangles_drawn, st.pixels_shaded, (t1.tv_sec - t0.tv_sec) * 1e3 + (t1.tv_nsec - t0.tv_nsec) / 1e6,
-               plan ? "auto" : nrm_method_name(ro.method), plan ? tolerance : nrm_format_name(ro.format), ro.threads, out);
+               st.triangles_drawn, st.pixels_shaded, ms,
+               plan ? "auto" : nrm_method_name(ro.kernel.method), plan ? req.tolerance : nrm_format_name(ro.kernel.format),
+               ro.threads, out);
     if (!rc && plan)
         cli_auto_report(stdout, plan, &st);
     nrm_auto_plan_destroy(plan);

@@ -59,7 +59,7 @@ int cmd_span(int argc, char **argv)
         return cli_fail(EXIT_INTERNAL, "span", "out of memory for %zu pixels", M);
     }
     float *x = buf, *y = buf + M, *z = buf + 2 * M;
-    nrm_status st = cli_span_any(fmt, m, a, b, M, x, y, z, scratch);
+    nrm_status st = nrm_span_any((nrm_kernel){m, fmt}, a, b, M, x, y, z, scratch);
     free(scratch);
     if (st != NRM_OK) {
         free(buf);

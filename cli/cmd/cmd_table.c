@@ -77,7 +77,7 @@ int cmd_table(int argc, char **argv)
                     nrm_vec3 va, vb;
                     nrm_span_error e;
                     nrm_ref_pair(angles[a] * M_PI / 180, &rng, &va, &vb);
-                    if (cli_span_any(fmt, m, va, vb, M, buf, buf + M, buf + 2 * M, scratch) != NRM_OK)
+                    if (nrm_span_any((nrm_kernel){m, fmt}, va, vb, M, buf, buf + M, buf + 2 * M, scratch) != NRM_OK)
                         return cli_fail(EXIT_INTERNAL, "table", "%s failed", nrm_method_name(m));
                     nrm_span_measure_output(m, nrm_fx_round_vec3(fmt, va), nrm_fx_round_vec3(fmt, vb), M, buf,
                                             buf + M, buf + 2 * M, &e);

@@ -14,7 +14,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 #include "cli.h"
 #include "io/image_io.h"
@@ -27,6 +26,8 @@
 #include "view/view_compose.h"
 #include "view/view_window.h"
 #include "glref.h"
+#include "opts/render_request.h"
+#include "timing.h"
 
 #define MAX_FRAMES 100000
 
@@ -42,7 +43,7 @@ static const char *const help =
     "Needs a display (X11; Xvfb will do); without one, use 'shellrender render'.\n";
 
 /* One entry of the method cycle: a method in a format, or auto. */
-typedef struct choice { nrm_method m; nrm_format f; int is_auto; } choice;
+typedef struct choice { nrm_kernel k; int is_auto; } choice;
 
 typedef struct camera_state {
     float view0[16];        /* the scene's camera, as `render` uses it */
@@ -68,13 +69,6 @@ typedef struct view_state {
     int have_ref;
     camera_state cam;
 } view_state;
-
-static double now_ms(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
-}
 
 static void camera_init(camera_state *c, const nrm_scene *s)
 {
@@ -119,14 +113,13 @@ static void camera_apply(const camera_state *c, nrm_scene *s)
 static int frame_software(view_state *v, const choice *ch, double *ms)
 {
     nrm_raster_options ro = v->ro;
-    ro.method = ch->m;
-    ro.format = ch->f;
+    ro.kernel = ch->k;
     ro.plan = ch->is_auto ? v->plan : NULL;
     nrm_render_stats st;
     nrm_framebuffer_clear(v->fb);
-    double t0 = now_ms();
+    double t0 = cli_now_ms();
     nrm_status r = nrm_render(v->s, &ro, v->fb, &st);
-    *ms = now_ms() - t0;
+    *ms = cli_now_ms() - t0;
     if (r != NRM_OK)
         return cli_fail(r == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, "view", "%s", nrm_strerror(r));
     return 0;
@@ -142,7 +135,7 @@ static void to_srgb8(const float *c, size_t n, uint8_t *out)
 static int frame_reference(view_state *v)
 {
     size_t n = (size_t)v->w * (size_t)v->h;
-    choice classical = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0};
+    choice classical = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 0};
     double cold;
     int rc = frame_software(v, &classical, &cold); /* the first frame warms caches and threads */
     if (!rc)
@@ -169,7 +162,7 @@ static void choice_name(const view_state *v, const choice *c, char *buf, size_t 
     if (c->is_auto)
         snprintf(buf, len, "auto %s", v->tolerance);
     else
-        snprintf(buf, len, "%s %s", nrm_method_name(c->m), nrm_format_name(c->f));
+        snprintf(buf, len, "%s %s", nrm_method_name(c->k.method), nrm_format_name(c->k.format));
 }
 
 static int frame(view_state *v, view_window *win, int camera_moved)
@@ -225,7 +218,7 @@ static int key(view_state *v, view_window *win, int k, int *shots)
     case GLFW_KEY_F: /* the next entry with the same method in another format */
         for (size_t j = 1; j < n; j++) {
             const choice *c = &v->choices[(v->cur + j) % n], *me = &v->choices[v->cur];
-            if (!c->is_auto && !me->is_auto && c->m.span == me->m.span && c->m.norm == me->m.norm) {
+            if (!c->is_auto && !me->is_auto && c->k.method.span == me->k.method.span && c->k.method.norm == me->k.method.norm) {
                 v->cur = (v->cur + j) % n;
                 return 1;
             }
@@ -256,9 +249,10 @@ static int make_choices(view_state *v, const choice *first)
     v->choices[v->nchoices++] = *first;
     for (size_t i = 0; i < nrm_method_count(); i++)
         for (int f = 0; f < NRM_FORMAT_COUNT; f++) {
-            choice c = {nrm_method_at(i)->method, (nrm_format)f, 0};
-            if (nrm_format_supports(c.f, c.m) && (first->is_auto || c.f != first->f || c.m.span != first->m.span ||
-                                                  c.m.norm != first->m.norm))
+            choice c = {{nrm_method_at(i)->method, (nrm_format)f}, 0};
+            if (nrm_format_supports(c.k.format, c.k.method) &&
+                (first->is_auto || c.k.format != first->k.format || c.k.method.span != first->k.method.span ||
+                 c.k.method.norm != first->k.method.norm))
                 v->choices[v->nchoices++] = c;
         }
     return 0;
@@ -312,31 +306,24 @@ static int run(view_state *v, size_t frames, const char *screenshot)
 int cmd_view(int argc, char **argv)
 {
     static const struct option opts[] = {
-        {"method", required_argument, 0, 'm'}, {"format", required_argument, 0, 'F'},
-        {"size", required_argument, 0, 's'},   {"tolerance", required_argument, 0, 'T'},
-        {"threads", required_argument, 0, 't'}, {"frames", required_argument, 0, 'n'},
+        REQ_OPTION_METHOD, REQ_OPTION_FORMAT, REQ_OPTION_SIZE, REQ_OPTION_TOLERANCE, REQ_OPTION_THREADS,
+        {"frames", required_argument, 0, 'n'},
         {"screenshot", required_argument, 0, 'o'}, {"reference", no_argument, 0, 'r'},
         {"split", no_argument, 0, 'S'},        {"heatmap", required_argument, 0, 'H'},
         {"help", no_argument, 0, 'h'},         {0, 0, 0, 0}};
     view_state v = {0};
-    choice first = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 0};
-    size_t frames = 0, threads;
+    render_request req;
+    size_t frames = 0;
     const char *screenshot = NULL;
     int c, rc;
-    v.w = 640;
-    v.h = 480;
-    v.ro = (nrm_raster_options){{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32, 1, (int)sysconf(_SC_NPROCESSORS_ONLN), NULL};
+    render_request_init(&req);
     cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        if ((rc = render_request_option("view", &req, c, optarg)) >= 0) {
+            if (rc) return rc;
+            continue;
+        }
         switch (c) {
-        case 'm':
-            first.is_auto = strcmp(optarg, "auto") == 0;
-            if (!first.is_auto && (rc = cli_parse_method("view", optarg, &first.m))) return rc;
-            break;
-        case 'F': if ((rc = cli_parse_format("view", optarg, &first.f))) return rc; break;
-        case 's': if ((rc = cli_parse_image_size("view", optarg, &v.w, &v.h))) return rc; break;
-        case 'T': v.tolerance = optarg; break;
-        case 't': if ((rc = cli_parse_size("view", "--threads", optarg, 1, 256, &threads))) return rc; v.ro.threads = (int)threads; break;
         case 'n': if ((rc = cli_parse_size("view", "--frames", optarg, 1, MAX_FRAMES, &frames))) return rc; break;
         case 'o': screenshot = optarg; break;
         case 'r': v.show_ref = 1; break;
@@ -352,11 +339,8 @@ int cmd_view(int argc, char **argv)
     }
     if (argc - optind > 1)
         return cli_fail(EXIT_USAGE, "view", "takes at most one scene (try --help)");
-    if (first.is_auto != (v.tolerance != NULL))
-        return cli_fail(EXIT_USAGE, "view", "--method auto and --tolerance go together");
-    if (!first.is_auto && !nrm_format_supports(first.f, first.m))
-        return cli_fail(EXIT_USAGE, "view", "%s does not run in %s (see 'shellrender methods')", nrm_method_name(first.m),
-                        nrm_format_name(first.f));
+    if ((rc = render_request_check("view", &req)))
+        return rc;
     if (screenshot && !cli_ends_with(screenshot, ".png"))
         return cli_fail(EXIT_USAGE, "view", "bad --screenshot '%s': the name must end in .png", screenshot);
     if ((screenshot != NULL) != (frames > 0))
@@ -367,11 +351,14 @@ int cmd_view(int argc, char **argv)
     v.scene_name = optind < argc ? argv[optind] : "default";
     if ((rc = scene_open("view", optind < argc ? argv[optind] : NULL, &no, &v.s)))
         return rc;
-    double tol = 0;
+    double tol;
+    v.w = req.w;
+    v.h = req.h;
+    v.tolerance = req.tolerance;
     size_t n = (size_t)v.w * (size_t)v.h;
-    if (first.is_auto &&
-        ((rc = cli_auto_tolerance("view", v.tolerance, v.s, &tol)) || (rc = cli_auto_plan("view", tol, &v.plan))))
+    if ((rc = render_request_options("view", &req, v.s, &v.ro, &v.plan, &tol)))
         goto done;
+    choice first = {req.kernel, req.is_auto};
     if ((rc = make_choices(&v, &first)))
         goto done;
     v.fb = nrm_framebuffer_create(v.w, v.h);

@@ -63,7 +63,7 @@ void cli_auto_report(FILE *f, const nrm_auto_plan *p, const nrm_render_stats *st
     fprintf(f, "auto: %zu spans, %zu span pixels;", spans, px);
     for (size_t i = 0; i < NRM_AUTO_MAX_CANDIDATES; i++)
         if (st->auto_spans[i]) {
-            const nrm_auto_candidate *c = nrm_auto_plan_candidate(p, i);
+            const nrm_kernel *c = nrm_auto_plan_candidate(p, i);
             fprintf(f, " %s/%s %.1f%% of spans, %.1f%% of pixels;", nrm_method_name(c->method), nrm_format_name(c->format),
                     100.0 * st->auto_spans[i] / (double)spans, 100.0 * st->auto_pixels[i] / (double)px);
         }

@@ -44,20 +44,6 @@ void cli_print_value(nrm_format f, double v)
     fputs(strcmp(buf, "-0") == 0 ? "0" : buf, stdout);
 }
 
-nrm_status cli_span_any(nrm_format f, nrm_method m, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y, float *z,
-                        int32_t *scratch)
-{
-    if (f == NRM_FORMAT_F32)
-        return nrm_span(m, a, b, M, x, y, z);
-    int32_t *rx = scratch, *ry = scratch + M, *rz = scratch + 2 * M;
-    nrm_status st = nrm_fx_span(f, m, nrm_fx_from_vec3(f, a), nrm_fx_from_vec3(f, b), M, rx, ry, rz);
-    for (size_t i = 0; i < M && st == NRM_OK; i++) {
-        nrm_vec3 v = nrm_fx_to_vec3(f, (nrm_fx3){rx[i], ry[i], rz[i]});
-        x[i] = v.x; y[i] = v.y; z[i] = v.z;
-    }
-    return st;
-}
-
 void cli_print_formats(nrm_method m)
 {
     const char *sep = "";

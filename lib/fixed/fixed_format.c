@@ -1,4 +1,5 @@
-/* fixed_format.c - the number formats: names, ranges, which methods run in each. */
+/* fixed_format.c - the number formats: names, ranges, and which methods the
+ * fixed-point core has kernels for (the registry states the same, by row). */
 #include <stdint.h>
 #include "nrm/fixed.h"
 
@@ -24,19 +25,24 @@ nrm_status nrm_format_parse(const char *name, nrm_format *out)
 int32_t nrm_format_raw_min(nrm_format f) { return f == NRM_FORMAT_Q2_13 ? INT16_MIN : INT32_MIN; }
 int32_t nrm_format_raw_max(nrm_format f) { return f == NRM_FORMAT_Q2_13 ? INT16_MAX : INT32_MAX; }
 
-static int fixed_normalizer(nrm_normalizer n)
+static int has_normalizer(nrm_normalizer n)
 {
-    return n == NRM_CLASSICAL || n == NRM_ROBUST || n == NRM_NEWTON || n == NRM_TAYLOR;
+    switch (n) {
+    case NRM_CLASSICAL: case NRM_ROBUST: case NRM_NEWTON: case NRM_TAYLOR: return 1;
+    case NRM_CLASSICAL_3DIV: case NRM_FASTINV: case NRM_FASTINV_WM: case NRM_RSQRT: case NRM_NORMALIZER_COUNT: break;
+    }
+    return 0;
 }
 
-int nrm_format_supports(nrm_format f, nrm_method m)
+int nrm_fx_has_kernel_(nrm_method m)
 {
-    if ((unsigned)f >= NRM_FORMAT_COUNT || (unsigned)m.span >= NRM_SPAN_KIND_COUNT ||
-        (unsigned)m.norm >= NRM_NORMALIZER_COUNT)
-        return 0;
-    if (f == NRM_FORMAT_F32)
-        return 1;
-    if (m.span == NRM_SPAN_NLERP)
-        return fixed_normalizer(m.norm);
-    return m.span != NRM_SPAN_SLERP;
+    switch (m.span) {
+    case NRM_SPAN_NLERP: return has_normalizer(m.norm);
+    case NRM_SPAN_DICHOTOMY: case NRM_SPAN_DICHOTOMY_CHEB1: case NRM_SPAN_DICHOTOMY_CHEB2:
+    case NRM_SPAN_DICHOTOMY_PAPER: case NRM_SPAN_QUADRATIC: case NRM_SPAN_QUADRATIC_HORNER:
+    case NRM_SPAN_ANGULAR: case NRM_SPAN_ANGULAR_RECURRENCE: case NRM_SPAN_ANGULAR_STABLE:
+        return (unsigned)m.norm < NRM_NORMALIZER_COUNT;
+    case NRM_SPAN_SLERP: case NRM_SPAN_KIND_COUNT: break;
+    }
+    return 0;
 }

@@ -25,6 +25,10 @@ void nrm_fx_sincos_(int32_t angle, int64_t *c, int64_t *s);
 /* CORDIC vectoring: atan2(y, x) for x, y >= 0 (Q30, <= 4), as a Q3.29 angle. */
 int32_t nrm_fx_atan2_(int64_t y, int64_t x);
 /* Every raw component of v lies in format f's range. */
+/* Non-zero when the fixed-point core has a kernel for m (by exhaustive switch;
+ * tests/test_methods.c holds it to the registry's formats). */
+int nrm_fx_has_kernel_(nrm_method m);
+
 static inline int nrm_fx_in_format_(nrm_format f, nrm_fx3 v)
 {
     int32_t lo = nrm_format_raw_min(f), hi = nrm_format_raw_max(f);

@@ -37,7 +37,7 @@ nrm_status nrm_fx_normalize(nrm_format f, nrm_normalizer m, nrm_fx3 v, nrm_fx3 *
 {
     if (f == NRM_FORMAT_F32 || (unsigned)f >= NRM_FORMAT_COUNT || !out)
         return NRM_E_ARG;
-    if (!nrm_format_supports(f, (nrm_method){NRM_SPAN_NLERP, m}))
+    if (!nrm_fx_has_kernel_((nrm_method){NRM_SPAN_NLERP, m}))
         return NRM_E_UNSUPPORTED;
     if (!nrm_fx_in_format_(f, v))
         return NRM_E_RANGE;

@@ -57,7 +57,7 @@ nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_
 {
     if (f == NRM_FORMAT_F32 || (unsigned)f >= NRM_FORMAT_COUNT || M == 0 || M > ((size_t)1 << 20) || !x || !y || !z)
         return NRM_E_ARG;
-    if (!nrm_format_supports(f, m))
+    if (!nrm_fx_has_kernel_(m))
         return NRM_E_UNSUPPORTED;
     if (!nrm_fx_in_format_(f, na) || !nrm_fx_in_format_(f, nb))
         return NRM_E_RANGE;
@@ -87,7 +87,13 @@ nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_
     case NRM_SPAN_ANGULAR: nrm_fx_span_angular_(&arc, M, &o); break;
     case NRM_SPAN_ANGULAR_RECURRENCE: nrm_fx_span_angular_recurrence_(&arc, M, &o); break;
     case NRM_SPAN_ANGULAR_STABLE: nrm_fx_span_angular_stable_(&arc, M, &o); break;
-    default: nrm_fx_span_dichotomy_(m.span, &arc, M, &o); break;
+    case NRM_SPAN_DICHOTOMY:
+    case NRM_SPAN_DICHOTOMY_CHEB1:
+    case NRM_SPAN_DICHOTOMY_CHEB2:
+    case NRM_SPAN_DICHOTOMY_PAPER: nrm_fx_span_dichotomy_(m.span, &arc, M, &o); break;
+    case NRM_SPAN_NLERP: /* handled above */
+    case NRM_SPAN_SLERP: /* no fixed kernel: refused by nrm_fx_has_kernel_() */
+    case NRM_SPAN_KIND_COUNT: break;
     }
     return NRM_OK;
 }

@@ -11,7 +11,7 @@
 #include "nrm/normalize.h"
 
 struct nrm_auto_plan {
-    nrm_auto_candidate cand[NRM_AUTO_MAX_CANDIDATES];
+    nrm_kernel cand[NRM_AUTO_MAX_CANDIDATES];
     size_t ncand;
     /* [endpoints unit][any candidate, nlerp only]: see nrm_auto_pick() */
     unsigned char pick[2][2][NRM_PSI_BINS][NRM_M_BINS];
@@ -20,13 +20,13 @@ struct nrm_auto_plan {
     size_t unmet;
 };
 
-size_t nrm_auto_candidates(nrm_auto_candidate *out, size_t cap)
+size_t nrm_auto_candidates(nrm_kernel *out, size_t cap)
 {
     size_t n = 0;
     for (int f = 0; f < NRM_FORMAT_COUNT; f++)
         for (size_t i = 0; i < nrm_method_count() && n < cap; i++)
             if (nrm_format_supports((nrm_format)f, nrm_method_at(i)->method))
-                out[n++] = (nrm_auto_candidate){nrm_method_at(i)->method, (nrm_format)f};
+                out[n++] = (nrm_kernel){nrm_method_at(i)->method, (nrm_format)f};
     return n;
 }
 
@@ -39,7 +39,7 @@ static double now_ns(void)
 
 nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs)
 {
-    nrm_auto_candidate c[NRM_AUTO_MAX_CANDIDATES];
+    nrm_kernel c[NRM_AUTO_MAX_CANDIDATES];
     size_t n = nrm_auto_candidates(c, NRM_AUTO_MAX_CANDIDATES);
     enum { MAXM = 4096 };
     float *buf = malloc(3 * MAXM * sizeof *buf);
@@ -57,13 +57,8 @@ nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs)
             double best = INFINITY;
             for (int round = 0; round < 3; round++) { /* the fastest of 3: the least disturbed */
                 double t0 = now_ns();
-                for (size_t r = 0; r < reps; r++) {
-                    if (c[i].format == NRM_FORMAT_F32)
-                        nrm_span(c[i].method, a, b, M, buf, buf + M, buf + 2 * M);
-                    else
-                        nrm_fx_span(c[i].format, c[i].method, nrm_fx_from_vec3(c[i].format, a),
-                                    nrm_fx_from_vec3(c[i].format, b), M, raw, raw + M, raw + 2 * M);
-                }
+                for (size_t r = 0; r < reps; r++)
+                    nrm_span_any(c[i], a, b, M, buf, buf + M, buf + 2 * M, raw);
                 best = fmin(best, (now_ns() - t0) / (double)(reps * M));
             }
             costs->ns[i][k] = best;
@@ -75,7 +70,7 @@ nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs)
 
 /* A candidate's bound over a cell: angle to nlerp plus length error, radians.
  * gap[model] holds the cell's exact model gaps, computed once a cell. */
-static double cell_bound(const nrm_auto_candidate *c, size_t pb, size_t mb, const double *gap)
+static double cell_bound(const nrm_kernel *c, size_t pb, size_t mb, const double *gap)
 {
     if (c->format == NRM_FORMAT_F32) {
         nrm_span_error e;
@@ -106,7 +101,7 @@ static double cell_bound(const nrm_auto_candidate *c, size_t pb, size_t mb, cons
 }
 
 /* newton and taylor assume near-unit lerps: their bounds hold for unit endpoints only */
-static int near_unit_only(const nrm_auto_candidate *c)
+static int near_unit_only(const nrm_kernel *c)
 {
     return c->method.span == NRM_SPAN_NLERP && (c->method.norm == NRM_NEWTON || c->method.norm == NRM_TAYLOR);
 }
@@ -181,5 +176,5 @@ size_t nrm_auto_pick(const nrm_auto_plan *p, double psi, size_t M, int unit_endp
     return p->bound[u][pb][mb] + extra <= p->tol ? c : p->pick[u][1][pb][mb];
 }
 
-const nrm_auto_candidate *nrm_auto_plan_candidate(const nrm_auto_plan *p, size_t i) { return i < p->ncand ? &p->cand[i] : NULL; }
+const nrm_kernel *nrm_auto_plan_candidate(const nrm_auto_plan *p, size_t i) { return i < p->ncand ? &p->cand[i] : NULL; }
 size_t nrm_auto_plan_unmet(const nrm_auto_plan *p) { return p->unmet; }

@@ -1,5 +1,5 @@
 /* error_bins.h - internal: the cells of the tabulated error model, shared by
- * lib/error_model.c and tools/calibrate_error_model.c.
+ * lib/model/error_model.c and tools/calibrate_error_model.c.
  * psi cells are [edge[j], edge[j+1]] in degrees, finer toward 180 where
  * slerp's direct form breaks down; M cells are (2^(k-1), 2^k]. */
 #ifndef NRM_ERROR_BINS_H
@@ -39,8 +39,15 @@ struct nrm_span_error;
 nrm_status nrm_error_table_cell_(nrm_method m, size_t pb, size_t mb, struct nrm_span_error *bound);
 double nrm_error_cell_gap_(nrm_model md, size_t pb, size_t mb);
 
-/* error_table.c: [method][psi bin][M bin] = {length, angle_model (radians)}. */
-extern const float nrm_error_table_[][NRM_PSI_BINS][NRM_M_BINS][2];
-extern const size_t nrm_error_table_methods_;
+/* error_table.c: a row a method, keyed by its registry name:
+ * cell[psi bin][M bin] = {length, angle_model (radians)}. */
+typedef struct nrm_error_table_row_ {
+    const char *method;
+    float cell[NRM_PSI_BINS][NRM_M_BINS][2];
+} nrm_error_table_row_;
+extern const nrm_error_table_row_ nrm_error_table_[];
+extern const size_t nrm_error_table_rows_;
+/* The row named name; NULL if there is none. */
+const nrm_error_table_row_ *nrm_error_table_row_of_(const char *name);
 
 #endif

@@ -1,4 +1,5 @@
 /* error_model.c - nrm_error_model(): table lookup plus exact model gaps. */
+#include <string.h>
 #include "model/error_bins.h"
 #include "nrm/error_model.h"
 #include "nrm/methods.h"
@@ -47,16 +48,27 @@ double nrm_model_gap(nrm_model md, double psi, size_t M)
     case NRM_MODEL_NLERP: return 0.0;
     case NRM_MODEL_DYADIC: return slerp_gap(psi) + psi * dyadic_offset(M);
     case NRM_MODEL_PARABOLA: return slerp_gap(psi) + parabola_offset(psi, M);
-    default: return slerp_gap(psi);
+    case NRM_MODEL_SLERP:
+    case NRM_MODEL_COUNT:
+        break;
     }
+    return slerp_gap(psi); /* slerp, and any unknown model */
+}
+
+const nrm_error_table_row_ *nrm_error_table_row_of_(const char *name)
+{
+    for (size_t i = 0; name && i < nrm_error_table_rows_; i++)
+        if (strcmp(nrm_error_table_[i].method, name) == 0)
+            return &nrm_error_table_[i];
+    return NULL;
 }
 
 nrm_status nrm_error_table_cell_(nrm_method m, size_t pb, size_t mb, nrm_span_error *bound)
 {
-    int idx = nrm_method_index(m);
-    if (idx < 0 || (size_t)idx >= nrm_error_table_methods_ || pb >= NRM_PSI_BINS || mb >= NRM_M_BINS || !bound)
+    const nrm_error_table_row_ *row = nrm_error_table_row_of_(nrm_method_name(m));
+    if (!row || pb >= NRM_PSI_BINS || mb >= NRM_M_BINS || !bound)
         return NRM_E_ARG;
-    const float *cell = nrm_error_table_[idx][pb][mb];
+    const float *cell = row->cell[pb][mb];
     bound->length = cell[0];
     bound->angle_model = cell[1];
     return NRM_OK;
@@ -82,6 +94,9 @@ double nrm_error_cell_gap_(nrm_model md, size_t pb, size_t mb)
     case NRM_MODEL_NLERP: return 0.0;
     case NRM_MODEL_DYADIC: return slerp_gap(psi) + psi * (mb == 0 ? 0.0 : k / ldexp(1.0, (int)mb + 1));
     case NRM_MODEL_PARABOLA: return slerp_gap(psi) + 1.01 * parabola_offset(psi, 1025) + 1e-9;
-    default: return slerp_gap(psi);
+    case NRM_MODEL_SLERP:
+    case NRM_MODEL_COUNT:
+        break;
     }
+    return slerp_gap(psi); /* slerp, and any unknown model */
 }

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <threads.h>
 #include "fixed/fixed_tables.h"
+#include "model/fixed_bounds.h"
 #include "nrm/fixed_error_model.h"
 
 static double level_error(nrm_format f, nrm_span_kind kind)
@@ -49,27 +50,51 @@ static int depth(size_t M)
     return d;
 }
 
+double nrm_fx_bound_rounded_(nrm_format f, nrm_method m, double psi, size_t M)
+{
+    (void)f; (void)m; (void)psi; (void)M;
+    return 0.51;
+}
+
+double nrm_fx_bound_near_unit_(nrm_format f, nrm_method m, double psi, size_t M)
+{
+    (void)M;
+    double one = ldexp(1.0, nrm_format_frac_bits(f));
+    double d = cos(psi / 2) * cos(psi / 2), e = d - 1;
+    double len = m.norm == NRM_NEWTON ? sqrt(d) * (3 - d) / 2 : sqrt(d) * (1 - e / 2 + 3 * e * e / 8);
+    return 2.0 + fabs(len - 1.0) * one; /* the lerp, e (taylor) and the formula each round */
+}
+
+double nrm_fx_bound_re_anchored_(nrm_format f, nrm_method m, double psi, size_t M)
+{
+    (void)f; (void)m; (void)psi; (void)M;
+    return 1.0;
+}
+
+double nrm_fx_bound_forward_differences_(nrm_format f, nrm_method m, double psi, size_t M)
+{
+    (void)f; (void)m; (void)psi;
+    return 0.51 + (double)M * (double)M / 4294967296.0;
+}
+
+double nrm_fx_bound_recurrence_(nrm_format f, nrm_method m, double psi, size_t M)
+{
+    (void)m; (void)psi; /* until it saturates at the format's edge */
+    return fmin(0.5 + (double)M * (double)M / 2, ldexp(1.0, nrm_format_frac_bits(f)) + nrm_format_raw_max(f));
+}
+
+double nrm_fx_bound_dichotomy_(nrm_format f, nrm_method m, double psi, size_t M)
+{
+    (void)psi;
+    int L = depth(M);
+    double one = ldexp(1.0, nrm_format_frac_bits(f));
+    return 0.5 + 0.5 * L + (pow(1.0 + nrm_fx_dichotomy_level_error(f, m.span), L) - 1.0) * one;
+}
+
 double nrm_fx_error_bound(nrm_format f, nrm_method m, double psi, size_t M)
 {
-    if (f == NRM_FORMAT_F32 || !nrm_format_supports(f, m) || M == 0)
+    const nrm_method_info *r = nrm_method_info_of(m);
+    if (f == NRM_FORMAT_F32 || !nrm_format_supports(f, m) || M == 0 || !r || !r->fixed_bound)
         return -1.0;
-    double one = ldexp(1.0, nrm_format_frac_bits(f)), M2 = (double)M * (double)M;
-    int L = depth(M);
-    switch (m.span) {
-    case NRM_SPAN_NLERP: {
-        if (m.norm != NRM_NEWTON && m.norm != NRM_TAYLOR)
-            return 0.51;
-        double d = cos(psi / 2) * cos(psi / 2), e = d - 1;
-        double len = m.norm == NRM_NEWTON ? sqrt(d) * (3 - d) / 2 : sqrt(d) * (1 - e / 2 + 3 * e * e / 8);
-        return 2.0 + fabs(len - 1.0) * one; /* the lerp, e (taylor) and the formula each round */
-    }
-    case NRM_SPAN_ANGULAR:
-    case NRM_SPAN_QUADRATIC_HORNER: return 0.51;
-    case NRM_SPAN_ANGULAR_STABLE: return 1.0;
-    case NRM_SPAN_QUADRATIC: return 0.51 + M2 / 4294967296.0;
-    case NRM_SPAN_ANGULAR_RECURRENCE: /* until it saturates at the format's edge */
-        return fmin(0.5 + M2 / 2, one + nrm_format_raw_max(f));
-    default:
-        return 0.5 + 0.5 * L + (pow(1.0 + nrm_fx_dichotomy_level_error(f, m.span), L) - 1.0) * one;
-    }
+    return r->fixed_bound(f, m, psi, M);
 }

@@ -20,17 +20,6 @@ double nrm_dangle(nrm_dvec3 u, nrm_dvec3 v)
     return 2.0 * atan2(nrm_dlen(dsub(u, v)), nrm_dlen(dadd(u, v)));
 }
 
-nrm_model nrm_method_model(nrm_method m)
-{
-    switch (m.span) {
-    case NRM_SPAN_NLERP: return NRM_MODEL_NLERP;
-    case NRM_SPAN_DICHOTOMY: case NRM_SPAN_DICHOTOMY_CHEB1:
-    case NRM_SPAN_DICHOTOMY_CHEB2: case NRM_SPAN_DICHOTOMY_PAPER: return NRM_MODEL_DYADIC;
-    case NRM_SPAN_QUADRATIC: case NRM_SPAN_QUADRATIC_HORNER: return NRM_MODEL_PARABOLA;
-    default: return NRM_MODEL_SLERP;
-    }
-}
-
 const char *nrm_model_name(nrm_model md)
 {
     static const char *const names[NRM_MODEL_COUNT] = {"nlerp", "slerp", "dyadic-slerp", "parabola"};
@@ -98,9 +87,11 @@ static nrm_dvec3 ref_eval(const ref_pair *r, nrm_model md, size_t i, size_t M)
         double la = 2.0 * (t - 0.5) * (t - 1.0), lc = -4.0 * t * (t - 1.0), lb = 2.0 * t * (t - 0.5);
         return dadd(dadd(dscale(r->a, la), dscale(r->c, lc)), dscale(ref_slerp(r, 1.0), lb));
     }
-    default:
-        return ref_slerp(r, t);
+    case NRM_MODEL_SLERP:
+    case NRM_MODEL_COUNT:
+        break;
     }
+    return ref_slerp(r, t); /* slerp, and any unknown model */
 }
 
 nrm_dvec3 nrm_ref_pixel(nrm_model md, nrm_vec3 na, nrm_vec3 nb, size_t i, size_t M)

@@ -14,7 +14,8 @@ void nrm_normalize_soa_portable_(nrm_normalizer m, float *x, float *y, float *z,
     case NRM_FASTINV: NRM_LOOP_(nrm_normalize_fastinv);
     case NRM_FASTINV_WM: NRM_LOOP_(nrm_normalize_fastinv_wm);
     case NRM_RSQRT: NRM_LOOP_(nrm_normalize_rsqrt);
-    default: NRM_LOOP_(nrm_normalize_robust);
+    case NRM_ROBUST:
+    case NRM_NORMALIZER_COUNT: NRM_LOOP_(nrm_normalize_robust);
     }
 #undef NRM_LOOP_
 }

@@ -12,19 +12,17 @@
 #define NRM_AUTO_H
 
 #include <stddef.h>
-#include "nrm/fixed.h"
-#include "nrm/span.h"
+#include "nrm/kernel.h"
 
 #define NRM_AUTO_MAX_CANDIDATES 64
 #define NRM_AUTO_COST_SPANS 6 /* spans of 4, 16, 64, 256, 1024, 4096 pixels */
 
-typedef struct nrm_auto_candidate { nrm_method method; nrm_format format; } nrm_auto_candidate;
-
 /* Every (method, format) the library runs, in registry order, f32 first. */
-size_t nrm_auto_candidates(nrm_auto_candidate *out, size_t cap);
+size_t nrm_auto_candidates(nrm_kernel *out, size_t cap);
 
 /* ns per pixel of candidate i on spans of 4^(k+1) pixels: measured here by
- * timing spans at 30 deg (medians of 3 rounds; about 0.1 s in all). */
+ * timing spans at 30 deg (the fastest of 3 rounds, the least disturbed; about
+ * 0.1 s in all), through nrm_span_any() as the rasterizer runs them. */
 typedef struct nrm_auto_costs { size_t n; double ns[NRM_AUTO_MAX_CANDIDATES][NRM_AUTO_COST_SPANS]; } nrm_auto_costs;
 nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs);
 
@@ -40,7 +38,7 @@ void nrm_auto_plan_destroy(nrm_auto_plan *p);
  * nlerp sees them: the further from 1, the further Phong's lerp is from the
  * slerp-type models, which a non-nlerp pick must then still fit. */
 size_t nrm_auto_pick(const nrm_auto_plan *p, double psi, size_t M, int unit_endpoints, double length_ratio);
-const nrm_auto_candidate *nrm_auto_plan_candidate(const nrm_auto_plan *p, size_t i);
+const nrm_kernel *nrm_auto_plan_candidate(const nrm_auto_plan *p, size_t i);
 /* The number of cells where no candidate met the budget. */
 size_t nrm_auto_plan_unmet(const nrm_auto_plan *p);
 

@@ -42,8 +42,7 @@ nrm_status nrm_format_parse(const char *name, nrm_format *out);
 /* Raw range of a fixed format: [raw_min, raw_max]. */
 int32_t nrm_format_raw_min(nrm_format f);
 int32_t nrm_format_raw_max(nrm_format f);
-/* Non-zero when method m runs in format f. */
-int nrm_format_supports(nrm_format f, nrm_method m);
+/* Which methods run in which format: nrm_format_supports() in nrm/methods.h. */
 
 /* Normalize v (raw, format f) with normalizer m into *out (raw, format f).
  * Zero gives zero.  classical and robust: within 0.5 LSB + 2^-16 LSB of

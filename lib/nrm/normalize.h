@@ -161,8 +161,10 @@ static inline nrm_vec3 nrm_normalize(nrm_normalizer m, nrm_vec3 v)
     case NRM_FASTINV: return nrm_normalize_fastinv(v);
     case NRM_FASTINV_WM: return nrm_normalize_fastinv_wm(v);
     case NRM_RSQRT: return nrm_normalize_rsqrt(v);
-    default: return nrm_normalize_robust(v);
+    case NRM_ROBUST:
+    case NRM_NORMALIZER_COUNT: break;
     }
+    return nrm_normalize_robust(v);
 }
 
 #endif

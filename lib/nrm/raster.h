@@ -29,6 +29,7 @@
 #include <stddef.h>
 #include "nrm/auto.h"
 #include "nrm/fixed.h"
+#include "nrm/kernel.h"
 #include "nrm/scene.h"
 #include "nrm/span.h"
 
@@ -54,12 +55,18 @@ const float *nrm_framebuffer_depth(const nrm_framebuffer *fb);
 float *nrm_framebuffer_color_mut_(nrm_framebuffer *fb);
 
 typedef struct nrm_raster_options {
-    nrm_method method;  /* the span method for the normals */
-    nrm_format format;  /* f32 or a fixed format the method runs in */
+    nrm_kernel kernel;  /* the span method for the normals, in f32 or a fixed format it runs in */
     int perspective;    /* 1: perspective-correct (GL smooth); 0: screen-linear */
     int threads;        /* >= 1 */
-    const nrm_auto_plan *plan; /* non-NULL: choose method and format per span (nrm/auto.h) instead */
+    const nrm_auto_plan *plan; /* non-NULL: choose the kernel per span (nrm/auto.h) instead */
 } nrm_raster_options;
+
+/* classical nlerp in f32, perspective-correct, one thread, no plan. */
+static inline nrm_raster_options nrm_raster_defaults(void)
+{
+    nrm_raster_options o = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, 1, NULL};
+    return o;
+}
 
 typedef struct nrm_render_stats {
     size_t triangles_drawn; /* after clipping, with at least one row of pixels */

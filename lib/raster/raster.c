@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <threads.h>
 #include "nrm/mat4.h"
+#include "nrm/methods.h"
 #include "raster/raster_internal.h"
 
 #define MAX_THREADS 256
@@ -16,7 +17,7 @@ void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
 nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, nrm_render_stats *stats)
 {
     if (!s || !o || !fb || !s->has_camera || o->threads < 1 || o->threads > MAX_THREADS ||
-        (!o->plan && !nrm_format_supports(o->format, o->method)))
+        (!o->plan && !nrm_format_supports(o->kernel.format, o->kernel.method)))
         return NRM_E_ARG;
     float inv[16];
     if (!nrm_mat4_invert(inv, s->camera.view))

@@ -50,7 +50,13 @@ typedef struct nrm_band_ {
     nrm_status status;
 } nrm_band_;
 
-/* Draw every triangle's rows inside the band, in order (thrd_start_t). */
+/* Draw every triangle's rows inside the band, in order (thrd_start_t; raster_band.c). */
 int nrm_raster_band_(void *band);
+
+/* The span stage (raster_span.c): the normals of an M-pixel span whose
+ * endpoint normals are ea, eb (N/w under perspective), from the options'
+ * kernel or the plan's pick, into x, y, z; raw holds 3M int32_t. */
+nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size_t M, float *x, float *y, float *z,
+                                    int32_t *raw);
 
 #endif

@@ -1,4 +1,4 @@
-/* convert_fixed.c - float <-> fixed-format conversion (nrm/fixed_convert.h). */
+/* fixed_convert.c - float <-> fixed-format conversion (nrm/fixed_convert.h). */
 #include <math.h>
 #include "nrm/fixed_convert.h"
 

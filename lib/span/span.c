@@ -81,7 +81,9 @@ static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, si
     case NRM_SPAN_ANGULAR_RECURRENCE: lanes_on(p, m.span, &arc, M, x, y, z); break;
     case NRM_SPAN_QUADRATIC_HORNER: nrm_span_quadratic_horner_(&arc, M, x, y, z); break;
     case NRM_SPAN_ANGULAR: nrm_span_angular_(&arc, M, x, y, z); break;
-    default: nrm_span_angular_stable_(&arc, M, x, y, z); break;
+    case NRM_SPAN_ANGULAR_STABLE: nrm_span_angular_stable_(&arc, M, x, y, z); break;
+    case NRM_SPAN_NLERP: /* handled above */
+    case NRM_SPAN_KIND_COUNT: break; /* refused above */
     }
     return NRM_OK;
 }

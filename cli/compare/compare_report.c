@@ -1,0 +1,104 @@
+/* compare_report.c - compare's results as a text table or as JSON. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "cli.h"
+#include "compare/compare.h"
+
+static void cpu_model(char *out, size_t n)
+{
+    snprintf(out, n, "unknown CPU");
+    FILE *f = fopen("/proc/cpuinfo", "r");
+    char line[256];
+    while (f && fgets(line, sizeof line, f))
+        if (strncmp(line, "model name", 10) == 0) {
+            char *p = strchr(line, ':');
+            if (p) { snprintf(out, n, "%s", p + 2); out[strcspn(out, "\n")] = '\0'; }
+            break;
+        }
+    if (f) fclose(f);
+}
+
+static const char *row_method(const compare_row *r) { return r->is_auto ? "auto" : nrm_method_name(r->k.method); }
+static const char *row_format(const compare_run *run, const compare_row *r)
+{
+    return r->is_auto ? run->tolerance : nrm_format_name(r->k.format);
+}
+
+void compare_report_json(const compare_run *run, const glref *g)
+{
+    char cpu[128];
+    cpu_model(cpu, sizeof cpu);
+    const char *lp = getenv("LP_NUM_THREADS");
+    const glref_timing *gt = glref_timings(g);
+    const compare_row *rows = run->rows;
+    printf("{\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"perspective\": %d, \"cpu\": \"%s\", \"threads\": %d, "
+           "\"llvmpipe_threads\": \"%s\", \"gl\": \"%s\", \"gl_context_ms\": %.3f, \"gl_compile_ms\": %.3f, "
+           "\"gl_upload_ms\": %.3f, \"gl_frame_ms\": %.4f, \"repeat\": %zu, \"rows\": [",
+           run->scene ? run->scene : "default", run->w, run->h, run->perspective, cpu, run->threads, lp ? lp : "default",
+           glref_describe(g), gt->context_ms, gt->compile_ms, gt->upload_ms, run->gl_ms, run->repeat);
+    for (size_t r = 0; r < run->nrows; r++) {
+        printf("%s{\"method\": \"%s\", \"format\": \"%s\", \"model\": \"%s\", \"ms\": %.4f, \"ratio_classical\": %.4f, "
+               "\"ratio_gl\": %.4f", r ? ", " : "", row_method(&rows[r]), row_format(run, &rows[r]),
+               nrm_model_name(nrm_method_model(rows[r].k.method)), rows[r].ms, rows[r].ms / rows[0].ms,
+               rows[r].ms / run->gl_ms);
+        const compare_errs *e[2] = {&rows[r].own, &rows[r].nlerp};
+        const char *nm[2] = {"own", "nlerp"};
+        for (int k = 0; k < 2; k++)
+            printf(", \"%s\": {\"max_levels\": %g, \"mean_levels\": %.5f, \"psnr\": %.3f, \"percent_over_1_level\": %.5f, "
+                   "\"max_normal_deg\": %.6g}", nm[k], e[k]->max_lv, e[k]->mean_lv, isfinite(e[k]->psnr) ? e[k]->psnr : 999.0,
+                   e[k]->pct_over1, e[k]->max_deg);
+        if (run->plan)
+            printf(", \"budget_error_deg\": %.6g", rows[r].budget * 180 / M_PI);
+        printf("}");
+    }
+    printf("]}\n");
+}
+
+/* Under auto: its worst error, its shares, and the fastest single method within the budget. */
+static void report_auto(const compare_run *run)
+{
+    const compare_row *rows = run->rows;
+    size_t nr = run->nrows, fastest = nr;
+    for (size_t r = 0; r + 1 < nr; r++)
+        if (rows[r].budget <= run->tol && (fastest == nr || rows[r].ms < rows[fastest].ms))
+            fastest = r;
+    printf("budget %s = %.3g deg: auto's worst error %.3g deg\n", run->tolerance, run->tol * 180 / M_PI,
+           rows[nr - 1].budget * 180 / M_PI);
+    cli_auto_report(stdout, run->plan, &run->auto_stats);
+    if (fastest < nr)
+        printf("fastest single method within the budget everywhere: %s/%s, %.3f ms; auto takes %.2f times its time\n",
+               nrm_method_name(rows[fastest].k.method), nrm_format_name(rows[fastest].k.format), rows[fastest].ms,
+               rows[nr - 1].ms / rows[fastest].ms);
+}
+
+void compare_report_text(const compare_run *run, const glref *g)
+{
+    char cpu[128];
+    cpu_model(cpu, sizeof cpu);
+    const char *lp = getenv("LP_NUM_THREADS");
+    const glref_timing *gt = glref_timings(g);
+    const compare_row *rows = run->rows;
+    printf("scene %s, %dx%d, %s; %s; software threads %d; llvmpipe threads %s\n",
+           run->scene ? run->scene : "default (sphere-fine)", run->w, run->h,
+           run->perspective ? "perspective" : "noperspective", cpu, run->threads, lp ? lp : "default (one per core)");
+    printf("GL: %s; context %.1f ms, shaders %.1f ms, upload %.1f ms, frame %.3f ms (median of %zu after a warm-up)\n",
+           glref_describe(g), gt->context_ms, gt->compile_ms, gt->upload_ms, run->gl_ms, run->repeat);
+    printf("errors in 8-bit levels over pixels either covers, normal angle where both do; against GL's exact\n"
+           "evaluation of the method's own model, and of nlerp\n");
+    printf("%-19s %-7s %8s %6s %6s | %-13s %4s %6s %5s %6s %8s | %-4s %6s %5s %6s %8s\n", "", "", "", "", "",
+           "own model", "", "", "", "", "", "nlerp", "", "", "", "");
+    printf("%-19s %-7s %8s %6s %6s | %-13s %4s %6s %5s %6s %8s | %4s %6s %5s %6s %8s\n", "method", "format", "ms",
+           "/clas", "/GL", "model", "max", "mean", "PSNR", ">1lv%", "angle", "max", "mean", "PSNR", ">1lv%", "angle");
+    for (size_t r = 0; r < run->nrows; r++) {
+        const compare_row *w = &rows[r];
+        printf("%-19s %-7s %8.3f %6.2f %6.3f | %-13s %4g %6.4f %5.1f %6.3f %7.3g° | %4g %6.4f %5.1f %6.3f %7.3g°%s\n",
+               row_method(w), row_format(run, w), w->ms, w->ms / rows[0].ms, w->ms / run->gl_ms,
+               w->is_auto ? "(per span)" : nrm_model_name(nrm_method_model(w->k.method)), w->own.max_lv, w->own.mean_lv,
+               w->own.psnr, w->own.pct_over1, w->own.max_deg, w->nlerp.max_lv, w->nlerp.mean_lv, w->nlerp.psnr,
+               w->nlerp.pct_over1, w->nlerp.max_deg, !run->plan ? "" : w->budget <= run->tol ? "  within budget" : "  over budget");
+    }
+    if (run->plan)
+        report_auto(run);
+}
