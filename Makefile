@@ -143,12 +143,12 @@ build/rel/tools/derive_dichotomy_coeffs: build/rel/tools/derive_dichotomy_coeffs
 build/rel/tools/derive_fixed_tables: build/rel/tools/derive_fixed_tables.o
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 derive: build/rel/tools/derive_dichotomy_coeffs build/rel/tools/derive_fixed_tables
-	build/rel/tools/derive_dichotomy_coeffs > lib/dichotomy_coeffs.h.tmp && mv lib/dichotomy_coeffs.h.tmp lib/dichotomy_coeffs.h
-	build/rel/tools/derive_fixed_tables > lib/fixed_tables.h.tmp && mv lib/fixed_tables.h.tmp lib/fixed_tables.h
+	build/rel/tools/derive_dichotomy_coeffs > lib/span/dichotomy_coeffs.h.tmp && mv lib/span/dichotomy_coeffs.h.tmp lib/span/dichotomy_coeffs.h
+	build/rel/tools/derive_fixed_tables > lib/fixed/fixed_tables.h.tmp && mv lib/fixed/fixed_tables.h.tmp lib/fixed/fixed_tables.h
 build/rel/tools/calibrate_error_model: build/rel/tools/calibrate_error_model.o lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 calibrate: build/rel/tools/calibrate_error_model
-	$< > lib/error_table.c.tmp && mv lib/error_table.c.tmp lib/error_table.c
+	$< > lib/model/error_table.c.tmp && mv lib/model/error_table.c.tmp lib/model/error_table.c
 
 build/rel/tools/make_scenes: build/rel/tools/make_scenes.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)

@@ -39,7 +39,7 @@ int cli_parse_format_list(const char *cmd, const char *s, nrm_format *out, size_
 int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
                    size_t cap, size_t *n);
 
-/* Formats (cli_format.c). */
+/* Formats (opts/cli_format.c). */
 int cli_parse_format(const char *cmd, const char *s, nrm_format *out);
 /* Decimal vector to raw format f, rounded; out-of-range components are a usage error. */
 int cli_quantize(const char *cmd, const char *what, nrm_format f, nrm_vec3 v, nrm_fx3 *out);
@@ -48,9 +48,9 @@ void cli_print_value(nrm_format f, double v);
 /* "f32|q2.13|q16.16": the formats method m runs in. */
 void cli_print_formats(nrm_method m);
 
-/* --size WxH, each from 1 to NRM_RASTER_MAX_SIZE (cmd_render.c). */
+/* --size WxH, each from 1 to NRM_RASTER_MAX_SIZE (cli_args.c). */
 int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h);
-/* A colour framebuffer to path: 8-bit sRGB PNG or float EXR by extension, via a temporary file. */
+/* A colour framebuffer to path: 8-bit sRGB PNG or float EXR by extension, via a temporary file (io/color_output.c). */
 struct nrm_framebuffer;
 int cli_write_color(const char *cmd, const char *path, const struct nrm_framebuffer *fb);
 

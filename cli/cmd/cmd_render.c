@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include "cli.h"
 #include "io/image_io.h"
-#include "nrm/color.h"
 #include "nrm/raster.h"
 #include "io/output_file.h"
 #include "input/scene_source.h"
@@ -24,43 +23,6 @@ static const char *const help =
     "render.png, --size 640x480, one thread per core, perspective-correct.\n"
     "--method auto picks, per span, the cheapest method and format whose error\n"
     "bound (angle to nlerp plus length error) meets the tolerance.\n";
-
-int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h)
-{
-    char *e;
-    long a = strtol(s, &e, 10), b = 0;
-    int ok = e != s && *e == 'x';
-    if (ok) {
-        const char *p = e + 1;
-        b = strtol(p, &e, 10);
-        ok = e != p && !*e;
-    }
-    if (!ok || a < 1 || b < 1 || a > NRM_RASTER_MAX_SIZE || b > NRM_RASTER_MAX_SIZE)
-        return cli_fail(EXIT_USAGE, cmd, "bad --size '%s': expected WxH, each from 1 to %d", s, NRM_RASTER_MAX_SIZE);
-    *w = (int)a;
-    *h = (int)b;
-    return 0;
-}
-
-int cli_write_color(const char *cmd, const char *path, const nrm_framebuffer *fb)
-{
-    int w = nrm_framebuffer_width(fb), h = nrm_framebuffer_height(fb);
-    if (cli_ends_with(path, ".exr")) {
-        image_rgbf im = {w, h, nrm_framebuffer_color(fb)};
-        return output_commit(cmd, path, image_write_exr, &im);
-    }
-    size_t n = (size_t)w * (size_t)h;
-    uint8_t *rgb = malloc(3 * n);
-    if (!rgb)
-        return cli_fail(EXIT_INTERNAL, cmd, "out of memory for the %dx%d image", w, h);
-    const float *c = nrm_framebuffer_color(fb);
-    for (size_t i = 0; i < 3 * n; i++)
-        rgb[i] = nrm_srgb8(c[i]);
-    image_rgb8 im = {w, h, rgb};
-    int rc = output_commit(cmd, path, image_write_png, &im);
-    free(rgb);
-    return rc;
-}
 
 int cmd_render(int argc, char **argv)
 {

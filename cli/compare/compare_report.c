@@ -20,6 +20,20 @@ static void cpu_model(char *out, size_t n)
     if (f) fclose(f);
 }
 
+/* What every report names besides the rows: the CPU, llvmpipe's threads and GL's timings. */
+typedef struct report_env {
+    char cpu[128];
+    const char *lp;
+    const glref_timing *gt;
+} report_env;
+
+static void report_env_read(report_env *e, const glref *g)
+{
+    cpu_model(e->cpu, sizeof e->cpu);
+    e->lp = getenv("LP_NUM_THREADS");
+    e->gt = glref_timings(g);
+}
+
 static const char *row_method(const compare_row *r) { return r->is_auto ? "auto" : nrm_method_name(r->k.method); }
 static const char *row_format(const compare_run *run, const compare_row *r)
 {
@@ -28,27 +42,25 @@ static const char *row_format(const compare_run *run, const compare_row *r)
 
 void compare_report_json(const compare_run *run, const glref *g)
 {
-    char cpu[128];
-    cpu_model(cpu, sizeof cpu);
-    const char *lp = getenv("LP_NUM_THREADS");
-    const glref_timing *gt = glref_timings(g);
+    report_env e;
+    report_env_read(&e, g);
     const compare_row *rows = run->rows;
     printf("{\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"perspective\": %d, \"cpu\": \"%s\", \"threads\": %d, "
            "\"llvmpipe_threads\": \"%s\", \"gl\": \"%s\", \"gl_context_ms\": %.3f, \"gl_compile_ms\": %.3f, "
            "\"gl_upload_ms\": %.3f, \"gl_frame_ms\": %.4f, \"repeat\": %zu, \"rows\": [",
-           run->scene ? run->scene : "default", run->w, run->h, run->perspective, cpu, run->threads, lp ? lp : "default",
-           glref_describe(g), gt->context_ms, gt->compile_ms, gt->upload_ms, run->gl_ms, run->repeat);
+           run->scene ? run->scene : "default", run->w, run->h, run->perspective, e.cpu, run->threads, e.lp ? e.lp : "default",
+           glref_describe(g), e.gt->context_ms, e.gt->compile_ms, e.gt->upload_ms, run->gl_ms, run->repeat);
     for (size_t r = 0; r < run->nrows; r++) {
         printf("%s{\"method\": \"%s\", \"format\": \"%s\", \"model\": \"%s\", \"ms\": %.4f, \"ratio_classical\": %.4f, "
                "\"ratio_gl\": %.4f", r ? ", " : "", row_method(&rows[r]), row_format(run, &rows[r]),
                nrm_model_name(nrm_method_model(rows[r].k.method)), rows[r].ms, rows[r].ms / rows[0].ms,
                rows[r].ms / run->gl_ms);
-        const compare_errs *e[2] = {&rows[r].own, &rows[r].nlerp};
+        const compare_errs *er[2] = {&rows[r].own, &rows[r].nlerp};
         const char *nm[2] = {"own", "nlerp"};
         for (int k = 0; k < 2; k++)
             printf(", \"%s\": {\"max_levels\": %g, \"mean_levels\": %.5f, \"psnr\": %.3f, \"percent_over_1_level\": %.5f, "
-                   "\"max_normal_deg\": %.6g}", nm[k], e[k]->max_lv, e[k]->mean_lv, isfinite(e[k]->psnr) ? e[k]->psnr : 999.0,
-                   e[k]->pct_over1, e[k]->max_deg);
+                   "\"max_normal_deg\": %.6g}", nm[k], er[k]->max_lv, er[k]->mean_lv, isfinite(er[k]->psnr) ? er[k]->psnr : 999.0,
+                   er[k]->pct_over1, er[k]->max_deg);
         if (run->plan)
             printf(", \"budget_error_deg\": %.6g", rows[r].budget * 180 / M_PI);
         printf("}");
@@ -75,16 +87,14 @@ static void report_auto(const compare_run *run)
 
 void compare_report_text(const compare_run *run, const glref *g)
 {
-    char cpu[128];
-    cpu_model(cpu, sizeof cpu);
-    const char *lp = getenv("LP_NUM_THREADS");
-    const glref_timing *gt = glref_timings(g);
+    report_env e;
+    report_env_read(&e, g);
     const compare_row *rows = run->rows;
     printf("scene %s, %dx%d, %s; %s; software threads %d; llvmpipe threads %s\n",
            run->scene ? run->scene : "default (sphere-fine)", run->w, run->h,
-           run->perspective ? "perspective" : "noperspective", cpu, run->threads, lp ? lp : "default (one per core)");
+           run->perspective ? "perspective" : "noperspective", e.cpu, run->threads, e.lp ? e.lp : "default (one per core)");
     printf("GL: %s; context %.1f ms, shaders %.1f ms, upload %.1f ms, frame %.3f ms (median of %zu after a warm-up)\n",
-           glref_describe(g), gt->context_ms, gt->compile_ms, gt->upload_ms, run->gl_ms, run->repeat);
+           glref_describe(g), e.gt->context_ms, e.gt->compile_ms, e.gt->upload_ms, run->gl_ms, run->repeat);
     printf("errors in 8-bit levels over pixels either covers, normal angle where both do; against GL's exact\n"
            "evaluation of the method's own model, and of nlerp\n");
     printf("%-19s %-7s %8s %6s %6s | %-13s %4s %6s %5s %6s %8s | %-4s %6s %5s %6s %8s\n", "", "", "", "", "",

@@ -387,6 +387,119 @@ std::vector<double> matrix_of(const float m[16])
 
 } // namespace
 
+static void save_materials(tinygltf::Model &m, const nrm_scene *s)
+{
+    for (size_t i = 0; i < s->material_count; i++) {
+        const nrm_material &mt = s->materials[i];
+        tinygltf::Material out;
+        out.pbrMetallicRoughness.baseColorFactor = {mt.diffuse[0], mt.diffuse[1], mt.diffuse[2], 1.0};
+        out.pbrMetallicRoughness.metallicFactor = 0.0;
+        double alpha = std::sqrt(2.0 / (mt.shininess + 2.0)); // inverse of the loader's mapping
+        out.pbrMetallicRoughness.roughnessFactor = std::sqrt(alpha);
+        tinygltf::Value::Object ph;
+        ph["ambient"] = rgb_value(mt.ambient);
+        ph["diffuse"] = rgb_value(mt.diffuse);
+        ph["specular"] = rgb_value(mt.specular);
+        ph["shininess"] = tinygltf::Value((double)mt.shininess);
+        tinygltf::Value::Object ex;
+        ex["phong"] = tinygltf::Value(ph);
+        out.extras = tinygltf::Value(ex);
+        m.materials.push_back(out);
+    }
+}
+
+// A node of scene 0.
+static void add_scene_node(tinygltf::Model &m, const tinygltf::Node &n)
+{
+    m.nodes.push_back(n);
+    m.scenes[0].nodes.push_back((int)m.nodes.size() - 1);
+}
+
+static void save_meshes(tinygltf::Model &m, const nrm_scene *s)
+{
+    for (size_t i = 0; i < s->mesh_count; i++) {
+        const nrm_mesh &me = s->meshes[i];
+        tinygltf::Primitive p;
+        p.mode = TINYGLTF_MODE_TRIANGLES;
+        p.material = (int)me.material;
+        int pv = add_view(m, me.positions, 12 * me.vertex_count, TINYGLTF_TARGET_ARRAY_BUFFER);
+        int pa = add_accessor(m, pv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, me.vertex_count);
+        std::vector<double> lo(3, INFINITY), hi(3, -INFINITY);
+        for (size_t v = 0; v < me.vertex_count; v++)
+            for (int k = 0; k < 3; k++) {
+                lo[k] = std::fmin(lo[k], me.positions[3 * v + k]);
+                hi[k] = std::fmax(hi[k], me.positions[3 * v + k]);
+            }
+        m.accessors[pa].minValues = lo;
+        m.accessors[pa].maxValues = hi;
+        p.attributes["POSITION"] = pa;
+        int nv = add_view(m, me.normals, 12 * me.vertex_count, TINYGLTF_TARGET_ARRAY_BUFFER);
+        p.attributes["NORMAL"] = add_accessor(m, nv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, me.vertex_count);
+        int iv = add_view(m, me.indices, 12 * me.triangle_count, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+        p.indices = add_accessor(m, iv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 3 * me.triangle_count);
+        tinygltf::Mesh mesh;
+        mesh.primitives.push_back(p);
+        m.meshes.push_back(mesh);
+        tinygltf::Node n;
+        n.mesh = (int)m.meshes.size() - 1;
+        n.matrix = matrix_of(me.model);
+        add_scene_node(m, n);
+    }
+}
+
+static void save_camera(tinygltf::Model &m, const nrm_scene *s)
+{
+    if (!s->has_camera)
+        return;
+    tinygltf::Camera c;
+    c.type = "perspective";
+    c.perspective.yfov = s->camera.yfov;
+    c.perspective.znear = s->camera.znear;
+    c.perspective.zfar = s->camera.zfar;
+    m.cameras.push_back(c);
+    float world[16];
+    nrm_mat4_invert(world, s->camera.view);
+    tinygltf::Node n;
+    n.camera = 0;
+    n.matrix = matrix_of(world);
+    add_scene_node(m, n);
+}
+
+// KHR_lights_punctual, with the intensities the loader maps back to the scene's colours.
+static void save_lights(tinygltf::Model &m, const nrm_scene *s)
+{
+    nrm_vec3 lo, hi;
+    nrm_scene_bounds(s, &lo, &hi);
+    nrm_vec3 centre = nrm_v3_scale(nrm_v3_add(lo, hi), 0.5f);
+    for (size_t i = 0; i < s->light_count; i++) {
+        const nrm_light &l = s->lights[i];
+        tinygltf::Light L;
+        double peak = std::fmax(l.color[0], std::fmax(l.color[1], l.color[2]));
+        L.color = {peak > 0 ? l.color[0] / peak : 1, peak > 0 ? l.color[1] / peak : 1, peak > 0 ? l.color[2] / peak : 1};
+        L.type = l.type == NRM_LIGHT_DIRECTIONAL ? "directional" : "point";
+        tinygltf::Node n;
+        if (l.type == NRM_LIGHT_POINT) {
+            nrm_vec3 d = nrm_v3_sub(centre, l.position);
+            L.intensity = peak * nrm_v3_dot(d, d); // the loader divides by it again
+            n.translation = {l.position.x, l.position.y, l.position.z};
+        } else {
+            L.intensity = peak;
+            // the rotation that takes -z to the light's direction
+            nrm_vec3 z = nrm_v3(0, 0, -1), d = l.direction, a = nrm_v3_cross(z, d);
+            double c = nrm_v3_dot(z, d), w = 1.0 + c;
+            double q[4] = {a.x, a.y, a.z, w};
+            if (w < 1e-6) q[0] = 0, q[1] = 1, q[2] = 0, q[3] = 0; // opposite: half a turn about y
+            double ql = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+            n.rotation = {q[0] / ql, q[1] / ql, q[2] / ql, q[3] / ql};
+        }
+        m.lights.push_back(L);
+        tinygltf::Value::Object ext;
+        ext["light"] = tinygltf::Value((int)i);
+        n.extensions["KHR_lights_punctual"] = tinygltf::Value(ext);
+        add_scene_node(m, n);
+    }
+}
+
 extern "C" nrm_status gltf_save(const char *path, const nrm_scene *s, char *err, size_t errlen)
 {
     try {
@@ -396,98 +509,10 @@ extern "C" nrm_status gltf_save(const char *path, const nrm_scene *s, char *err,
         m.buffers.resize(1);
         m.scenes.resize(1);
         m.defaultScene = 0;
-        for (size_t i = 0; i < s->material_count; i++) {
-            const nrm_material &mt = s->materials[i];
-            tinygltf::Material out;
-            out.pbrMetallicRoughness.baseColorFactor = {mt.diffuse[0], mt.diffuse[1], mt.diffuse[2], 1.0};
-            out.pbrMetallicRoughness.metallicFactor = 0.0;
-            double alpha = std::sqrt(2.0 / (mt.shininess + 2.0)); // inverse of the loader's mapping
-            out.pbrMetallicRoughness.roughnessFactor = std::sqrt(alpha);
-            tinygltf::Value::Object ph;
-            ph["ambient"] = rgb_value(mt.ambient);
-            ph["diffuse"] = rgb_value(mt.diffuse);
-            ph["specular"] = rgb_value(mt.specular);
-            ph["shininess"] = tinygltf::Value((double)mt.shininess);
-            tinygltf::Value::Object ex;
-            ex["phong"] = tinygltf::Value(ph);
-            out.extras = tinygltf::Value(ex);
-            m.materials.push_back(out);
-        }
-        for (size_t i = 0; i < s->mesh_count; i++) {
-            const nrm_mesh &me = s->meshes[i];
-            tinygltf::Primitive p;
-            p.mode = TINYGLTF_MODE_TRIANGLES;
-            p.material = (int)me.material;
-            int pv = add_view(m, me.positions, 12 * me.vertex_count, TINYGLTF_TARGET_ARRAY_BUFFER);
-            int pa = add_accessor(m, pv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, me.vertex_count);
-            std::vector<double> lo(3, INFINITY), hi(3, -INFINITY);
-            for (size_t v = 0; v < me.vertex_count; v++)
-                for (int k = 0; k < 3; k++) {
-                    lo[k] = std::fmin(lo[k], me.positions[3 * v + k]);
-                    hi[k] = std::fmax(hi[k], me.positions[3 * v + k]);
-                }
-            m.accessors[pa].minValues = lo;
-            m.accessors[pa].maxValues = hi;
-            p.attributes["POSITION"] = pa;
-            int nv = add_view(m, me.normals, 12 * me.vertex_count, TINYGLTF_TARGET_ARRAY_BUFFER);
-            p.attributes["NORMAL"] = add_accessor(m, nv, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, me.vertex_count);
-            int iv = add_view(m, me.indices, 12 * me.triangle_count, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-            p.indices = add_accessor(m, iv, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, 3 * me.triangle_count);
-            tinygltf::Mesh mesh;
-            mesh.primitives.push_back(p);
-            m.meshes.push_back(mesh);
-            tinygltf::Node n;
-            n.mesh = (int)m.meshes.size() - 1;
-            n.matrix = matrix_of(me.model);
-            m.nodes.push_back(n);
-            m.scenes[0].nodes.push_back((int)m.nodes.size() - 1);
-        }
-        if (s->has_camera) {
-            tinygltf::Camera c;
-            c.type = "perspective";
-            c.perspective.yfov = s->camera.yfov;
-            c.perspective.znear = s->camera.znear;
-            c.perspective.zfar = s->camera.zfar;
-            m.cameras.push_back(c);
-            float world[16];
-            nrm_mat4_invert(world, s->camera.view);
-            tinygltf::Node n;
-            n.camera = 0;
-            n.matrix = matrix_of(world);
-            m.nodes.push_back(n);
-            m.scenes[0].nodes.push_back((int)m.nodes.size() - 1);
-        }
-        nrm_vec3 lo, hi;
-        nrm_scene_bounds(s, &lo, &hi);
-        nrm_vec3 centre = nrm_v3_scale(nrm_v3_add(lo, hi), 0.5f);
-        for (size_t i = 0; i < s->light_count; i++) {
-            const nrm_light &l = s->lights[i];
-            tinygltf::Light L;
-            double peak = std::fmax(l.color[0], std::fmax(l.color[1], l.color[2]));
-            L.color = {peak > 0 ? l.color[0] / peak : 1, peak > 0 ? l.color[1] / peak : 1, peak > 0 ? l.color[2] / peak : 1};
-            L.type = l.type == NRM_LIGHT_DIRECTIONAL ? "directional" : "point";
-            tinygltf::Node n;
-            if (l.type == NRM_LIGHT_POINT) {
-                nrm_vec3 d = nrm_v3_sub(centre, l.position);
-                L.intensity = peak * nrm_v3_dot(d, d); // the loader divides by it again
-                n.translation = {l.position.x, l.position.y, l.position.z};
-            } else {
-                L.intensity = peak;
-                // the rotation that takes -z to the light's direction
-                nrm_vec3 z = nrm_v3(0, 0, -1), d = l.direction, a = nrm_v3_cross(z, d);
-                double c = nrm_v3_dot(z, d), w = 1.0 + c;
-                double q[4] = {a.x, a.y, a.z, w};
-                if (w < 1e-6) q[0] = 0, q[1] = 1, q[2] = 0, q[3] = 0; // opposite: half a turn about y
-                double ql = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-                n.rotation = {q[0] / ql, q[1] / ql, q[2] / ql, q[3] / ql};
-            }
-            m.lights.push_back(L);
-            tinygltf::Value::Object ext;
-            ext["light"] = tinygltf::Value((int)i);
-            n.extensions["KHR_lights_punctual"] = tinygltf::Value(ext);
-            m.nodes.push_back(n);
-            m.scenes[0].nodes.push_back((int)m.nodes.size() - 1);
-        }
+        save_materials(m, s);
+        save_meshes(m, s);
+        save_camera(m, s);
+        save_lights(m, s);
         tinygltf::TinyGLTF io;
         if (!io.WriteGltfSceneToFile(&m, path, true, true, true, false))
             fail("cannot write");

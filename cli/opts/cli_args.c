@@ -7,6 +7,7 @@
 #include <string.h>
 #include <ctype.h>
 #include "cli.h"
+#include "nrm/raster.h"
 
 int cli_fail(int code, const char *cmd, const char *fmt, ...)
 {
@@ -180,4 +181,21 @@ int cli_ends_with(const char *s, const char *suffix)
 {
     size_t a = strlen(s), b = strlen(suffix);
     return a >= b && strcmp(s + a - b, suffix) == 0;
+}
+
+int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h)
+{
+    char *e;
+    long a = strtol(s, &e, 10), b = 0;
+    int ok = e != s && *e == 'x';
+    if (ok) {
+        const char *p = e + 1;
+        b = strtol(p, &e, 10);
+        ok = e != p && !*e;
+    }
+    if (!ok || a < 1 || b < 1 || a > NRM_RASTER_MAX_SIZE || b > NRM_RASTER_MAX_SIZE)
+        return cli_fail(EXIT_USAGE, cmd, "bad --size '%s': expected WxH, each from 1 to %d", s, NRM_RASTER_MAX_SIZE);
+    *w = (int)a;
+    *h = (int)b;
+    return 0;
 }

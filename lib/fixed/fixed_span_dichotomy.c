@@ -2,7 +2,7 @@
  * bisection (N(lo) + N(hi)) r_L is rounded to F bits, with the headroom of
  * q2.13 holding the sum of two unit vectors.  r_L = 1/sqrt(2 + z_L) exactly
  * (digit-by-digit sqrt) or by the minimax polynomials quantized to F bits
- * (lib/fixed_tables.h); z_{L+1} = (2 + z_L) r_L.  As span_dichotomy.c. */
+ * (lib/fixed/fixed_tables.h); z_{L+1} = (2 + z_L) r_L.  As span_dichotomy.c. */
 #include "fixed/fixed_span_internal.h"
 #include "fixed/fixed_tables.h"
 

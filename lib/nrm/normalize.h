@@ -24,7 +24,7 @@
 #include "nrm/vec3.h"
 
 /* Relative length-error bounds |(|out| - 1)| over each method's domain,
- * excluding near-unit methods whose error depends on d (see nrm_error_model.h). */
+ * excluding near-unit methods whose error depends on d (see nrm/error_model.h). */
 #define NRM_FASTINV_REL_ERR    1.76e-3  /* Lomont 2003: 1.75e-3 */
 #define NRM_FASTINV_WM_REL_ERR 6.6e-4   /* Walczyk, Moroz & Cieslinski 2019, InvSqrt1: 6.502e-4 */
 #define NRM_RSQRT_REL_ERR      6.0e-7   /* 1.5*2^-12 estimate squared by Newton, plus rounding */

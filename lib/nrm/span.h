@@ -34,7 +34,7 @@
 #define NRM_SPAN_MAX ((size_t)1 << 20)
 
 /* Pixels between exact re-anchorings in angular-stable: with the offset form
- * (lib/span_angular_stable.c) 256 keeps the error at angular's up to M = 16384. */
+ * (lib/span/span_angular_stable.c) 256 keeps the error at angular's up to M = 16384. */
 #define NRM_ANGULAR_ANCHOR 256
 
 /* Interpolate a span of M pixels from na to nb with method m (see above). */

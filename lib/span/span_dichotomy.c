@@ -6,7 +6,7 @@
  * 1/sqrt(2 + z_L), z_L = 2cos(psi/2^L), from z_{L+1} = sqrt(2 + z_L) (seed 7):
  * per pixel one vector add and one scale.  Depth 0 uses the arc midpoint
  * (a+b)/|a+b| directly, since 2 + 2cos(psi) cancels as psi -> pi.
- * Variants approximate 1/sqrt(2+z) by lib/dichotomy_coeffs.h's polynomials
+ * Variants approximate 1/sqrt(2+z) by lib/span/dichotomy_coeffs.h's polynomials
  * on z >= NRM_CHEB_ZMIN, and z_{L+1} = (2 + z_L) r_L needs no sqrt. */
 #include "span/dichotomy_coeffs.h"
 #include "span/span_internal.h"

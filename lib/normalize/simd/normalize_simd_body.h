@@ -104,7 +104,7 @@ int V_RSQRT_ENTRY(nrm_normalizer m, const float *d, float *out, size_t n)
 }
 
 /* nlerp fused: (1-t)a + t b computed in registers and normalized before it is
- * stored, t_i = i h as in lib/span_nlerp.c.  The block holding the last pixel
+ * stored, t_i = i h as in lib/span/span_nlerp.c.  The block holding the last pixel
  * (t = 1 exactly) runs through memory, as the scalar code does. */
 static const float v_iota_[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
 #define V_NLERP_(NAME)                                                                 \
