@@ -50,6 +50,9 @@ SIMD_FLAGS_span_lanes_portable := -fno-tree-vectorize
 SIMD_FLAGS_span_lanes_sse2 := -msse2 -ftree-vectorize -fvect-cost-model=dynamic
 SIMD_FLAGS_span_lanes_avx2 := -mavx2 -ftree-vectorize -fvect-cost-model=dynamic
 SIMD_FLAGS_span_lanes_avx512 := -mavx512f -mprefer-vector-width=512 -ftree-vectorize -fvect-cost-model=dynamic
+# The shading kernels: one body, each ISA's intrinsics, no FMA (every path rounds alike).
+SIMD_FLAGS_shade_avx2 := -mavx2
+SIMD_FLAGS_shade_avx512 := -mavx512f
 
 .PHONY: all deps check test verify bench install uninstall clean calibrate derive demo data fuzz
 all: lib/libnormal.a shellrender

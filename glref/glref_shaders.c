@@ -1,5 +1,5 @@
 /* glref_shaders.c - the reference's GLSL.  INTERP is replaced by "smooth" or
- * "noperspective".  The shading equals lib/raster/raster_shade.h. */
+ * "noperspective".  The shading equals lib/raster/shade/shade_body.h (nrm/raster.h states it). */
 #include "glref_internal.h"
 
 const char *const glref_vertex_src =

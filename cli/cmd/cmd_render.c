@@ -72,7 +72,10 @@ int cmd_render(int argc, char **argv)
         return rc;
     }
     int w = req.w, h = req.h;
-    nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
+    /* only what the outputs need: 8-bit colour for PNG, float for EXR, normals for --normals-out */
+    unsigned flags = (cli_ends_with(out, ".exr") ? NRM_FB_COLOR_FLOAT : NRM_FB_COLOR_SRGB8) |
+                     (normals_out ? NRM_FB_NORMALS : 0u);
+    nrm_framebuffer *fb = nrm_framebuffer_create_with(w, h, flags);
     if (!fb) {
         nrm_scene_destroy(s);
         nrm_auto_plan_destroy(plan);

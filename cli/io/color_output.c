@@ -15,6 +15,10 @@ int cli_write_color(const char *cmd, const char *path, const nrm_framebuffer *fb
         image_rgbf im = {w, h, nrm_framebuffer_color(fb)};
         return output_commit(cmd, path, image_write_exr, &im);
     }
+    if (nrm_framebuffer_srgb8(fb)) { /* encoded as it was drawn */
+        image_rgb8 im = {w, h, nrm_framebuffer_srgb8(fb)};
+        return output_commit(cmd, path, image_write_png, &im);
+    }
     size_t n = (size_t)w * (size_t)h;
     uint8_t *rgb = malloc(3 * n);
     if (!rgb)

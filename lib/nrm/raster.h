@@ -27,6 +27,7 @@
 #define NRM_RASTER_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include "nrm/auto.h"
 #include "nrm/fixed.h"
 #include "nrm/kernel.h"
@@ -37,8 +38,18 @@
 
 typedef struct nrm_framebuffer nrm_framebuffer;
 
-/* A w x h framebuffer cleared to black, depth 1 and zero normals; NULL when
- * out of memory.  1 <= w, h <= NRM_RASTER_MAX_SIZE (else NULL). */
+/* What a framebuffer stores besides depth (a float a pixel, always). */
+enum {
+    NRM_FB_COLOR_FLOAT = 1, /* linear RGB, 3 floats a pixel (for EXR, and for measuring) */
+    NRM_FB_COLOR_SRGB8 = 2, /* sRGB, 3 bytes a pixel, encoded as nrm_srgb8() does (for PNG) */
+    NRM_FB_NORMALS = 4      /* the unit normals the pixels were shaded with, 3 floats a pixel */
+};
+
+/* A w x h framebuffer with the buffers in flags (NRM_FB_*, at least one
+ * colour), cleared to black, depth 1 and zero normals; NULL when out of
+ * memory, for bad flags, or unless 1 <= w, h <= NRM_RASTER_MAX_SIZE. */
+nrm_framebuffer *nrm_framebuffer_create_with(int w, int h, unsigned flags);
+/* The same with float colour and normals: what measuring needs. */
 nrm_framebuffer *nrm_framebuffer_create(int w, int h);
 void nrm_framebuffer_destroy(nrm_framebuffer *fb);
 /* Back to black, depth 1 and zero normals.  nrm_render() draws over what the
@@ -47,8 +58,10 @@ void nrm_framebuffer_clear(nrm_framebuffer *fb);
 int nrm_framebuffer_width(const nrm_framebuffer *fb);
 int nrm_framebuffer_height(const nrm_framebuffer *fb);
 /* Row-major, top row first: 3 floats a pixel (linear RGB; unit normals, zero
- * where nothing was drawn) and 1 float (window depth, 1 = far). */
+ * where nothing was drawn), 3 bytes a pixel (sRGB) and 1 float (window
+ * depth, 1 = far).  NULL for a buffer the framebuffer does not store. */
 const float *nrm_framebuffer_color(const nrm_framebuffer *fb);
+const uint8_t *nrm_framebuffer_srgb8(const nrm_framebuffer *fb);
 const float *nrm_framebuffer_normals(const nrm_framebuffer *fb);
 const float *nrm_framebuffer_depth(const nrm_framebuffer *fb);
 /* The colour buffer for writing: for images made elsewhere (the GL reference). */

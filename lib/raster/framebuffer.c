@@ -1,10 +1,13 @@
-/* framebuffer.c - colour, depth and normal buffers. */
+/* framebuffer.c - depth, and the colour and normal buffers a render asks for. */
 #include <stdlib.h>
+#include <string.h>
 #include "raster/raster_internal.h"
 
-nrm_framebuffer *nrm_framebuffer_create(int w, int h)
+nrm_framebuffer *nrm_framebuffer_create_with(int w, int h, unsigned flags)
 {
-    if (w < 1 || h < 1 || w > NRM_RASTER_MAX_SIZE || h > NRM_RASTER_MAX_SIZE)
+    if (w < 1 || h < 1 || w > NRM_RASTER_MAX_SIZE || h > NRM_RASTER_MAX_SIZE ||
+        (flags & ~(unsigned)(NRM_FB_COLOR_FLOAT | NRM_FB_COLOR_SRGB8 | NRM_FB_NORMALS)) ||
+        !(flags & (NRM_FB_COLOR_FLOAT | NRM_FB_COLOR_SRGB8)))
         return NULL;
     size_t n = (size_t)w * (size_t)h;
     nrm_framebuffer *fb = calloc(1, sizeof *fb);
@@ -12,10 +15,13 @@ nrm_framebuffer *nrm_framebuffer_create(int w, int h)
         return NULL;
     fb->w = w;
     fb->h = h;
-    fb->color = malloc(3 * n * sizeof(float));
-    fb->normals = malloc(3 * n * sizeof(float));
-    fb->depth = malloc(n * sizeof(float));
-    if (!fb->color || !fb->normals || !fb->depth) {
+    fb->flags = flags;
+    int ok = (fb->depth = malloc(n * sizeof(float))) != NULL;
+    if (flags & NRM_FB_COLOR_FLOAT) ok &= (fb->color = malloc(3 * n * sizeof(float))) != NULL;
+    if (flags & NRM_FB_COLOR_SRGB8)
+        ok &= (fb->srgb = malloc(3 * n)) != NULL && (fb->lut = malloc(sizeof *fb->lut)) != NULL && nrm_srgb_lut_init_(fb->lut);
+    if (flags & NRM_FB_NORMALS) ok &= (fb->normals = malloc(3 * n * sizeof(float))) != NULL;
+    if (!ok) {
         nrm_framebuffer_destroy(fb);
         return NULL;
     }
@@ -23,11 +29,17 @@ nrm_framebuffer *nrm_framebuffer_create(int w, int h)
     return fb;
 }
 
+nrm_framebuffer *nrm_framebuffer_create(int w, int h)
+{
+    return nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_FLOAT | NRM_FB_NORMALS);
+}
+
 void nrm_framebuffer_clear(nrm_framebuffer *fb)
 {
     size_t n = (size_t)fb->w * (size_t)fb->h;
-    for (size_t i = 0; i < 3 * n; i++)
-        fb->color[i] = fb->normals[i] = 0.0f;
+    if (fb->color) memset(fb->color, 0, 3 * n * sizeof(float)); /* all-zero bits are 0.0f */
+    if (fb->normals) memset(fb->normals, 0, 3 * n * sizeof(float));
+    if (fb->srgb) memset(fb->srgb, 0, 3 * n);
     for (size_t i = 0; i < n; i++)
         fb->depth[i] = 1.0f;
 }
@@ -38,6 +50,8 @@ void nrm_framebuffer_destroy(nrm_framebuffer *fb)
         return;
     free(fb->color);
     free(fb->normals);
+    free(fb->srgb);
+    free(fb->lut);
     free(fb->depth);
     free(fb);
 }
@@ -45,6 +59,7 @@ void nrm_framebuffer_destroy(nrm_framebuffer *fb)
 int nrm_framebuffer_width(const nrm_framebuffer *fb) { return fb->w; }
 int nrm_framebuffer_height(const nrm_framebuffer *fb) { return fb->h; }
 const float *nrm_framebuffer_color(const nrm_framebuffer *fb) { return fb->color; }
+const uint8_t *nrm_framebuffer_srgb8(const nrm_framebuffer *fb) { return fb->srgb; }
 const float *nrm_framebuffer_normals(const nrm_framebuffer *fb) { return fb->normals; }
 const float *nrm_framebuffer_depth(const nrm_framebuffer *fb) { return fb->depth; }
 float *nrm_framebuffer_color_mut_(nrm_framebuffer *fb) { return fb->color; }

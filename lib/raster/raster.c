@@ -1,17 +1,58 @@
-/* raster.c - nrm_render(): the vertex stage once, then one band of rows per
- * thread (C11 threads). */
+/* raster.c - nrm_render(): the vertex stage once, then one band a thread
+ * (C11 threads), each band every nt-th strip of STRIP_ROWS rows, so that the
+ * threads share the work evenly whatever the scene's layout. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 #include <threads.h>
 #include "nrm/mat4.h"
 #include "nrm/methods.h"
 #include "raster/raster_internal.h"
 
 #define MAX_THREADS 256
+#define STRIP_ROWS 16 /* rows a strip; the threads take the strips in turn */
 
 void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
 {
     nrm_mat4_perspective(proj, s->camera.yfov, (float)w / (float)h, s->camera.znear, s->camera.zfar);
+}
+
+/* The rows triangle t covers on a screen of h rows, clipped; 0 if none. */
+static int tri_rows(const nrm_rtri_ *t, int h, int64_t *r0, int64_t *r1)
+{
+    *r0 = nrm_tri_first_row_(t) < 0 ? 0 : nrm_tri_first_row_(t);
+    *r1 = nrm_tri_last_row_(t) > h - 1 ? h - 1 : nrm_tri_last_row_(t);
+    return *r0 <= *r1;
+}
+
+/* Each strip's triangles, in scene order (a counting sort): *bins lists them,
+ * strip s's at [(*start)[s], (*start)[s + 1]). */
+static nrm_status bin_triangles(const nrm_rtri_ *tris, size_t n, int h, int strips, size_t **start, uint32_t **bins)
+{
+    size_t *st = calloc((size_t)strips + 1, sizeof *st), total = 0;
+    int64_t r0, r1;
+    for (size_t i = 0; st && i < n; i++)
+        if (tri_rows(&tris[i], h, &r0, &r1))
+            for (int64_t s = r0 / STRIP_ROWS; s <= r1 / STRIP_ROWS; s++)
+                st[s + 1]++;
+    for (int s = 0; st && s < strips; s++)
+        st[s + 1] += st[s];
+    total = st ? st[strips] : 0;
+    uint32_t *b = malloc((total ? total : 1) * sizeof *b);
+    size_t *cur = malloc((size_t)strips * sizeof *cur);
+    if (!st || !b || !cur) {
+        free(st); free(b); free(cur);
+        return NRM_E_NOMEM;
+    }
+    memcpy(cur, st, (size_t)strips * sizeof *cur);
+    for (size_t i = 0; i < n; i++)
+        if (tri_rows(&tris[i], h, &r0, &r1))
+            for (int64_t s = r0 / STRIP_ROWS; s <= r1 / STRIP_ROWS; s++)
+                b[cur[s]++] = (uint32_t)i;
+    free(cur);
+    *start = st;
+    *bins = b;
+    return NRM_OK;
 }
 
 nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, nrm_render_stats *stats)
@@ -31,13 +72,34 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     for (size_t i = 0; i < n; i++) /* triangles with a pixel row on screen */
         out.triangles_drawn += nrm_tri_first_row_(&tris[i]) <= nrm_tri_last_row_(&tris[i]) &&
                                nrm_tri_last_row_(&tris[i]) >= 0 && nrm_tri_first_row_(&tris[i]) < fb->h;
-    int nt = o->threads < fb->h ? o->threads : fb->h;
+    int strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
+    int nt = o->threads < strips ? o->threads : strips;
+    size_t *bin_start;
+    uint32_t *bins;
+    if ((st = bin_triangles(tris, n, fb->h, strips, &bin_start, &bins)) != NRM_OK) {
+        free(tris);
+        return st;
+    }
     nrm_band_ bands[MAX_THREADS];
     thrd_t th[MAX_THREADS];
+    nrm_shade_light_ *lights = malloc((s->light_count ? s->light_count : 1) * sizeof *lights);
+    if (!lights) {
+        free(tris); free(bin_start); free(bins);
+        return NRM_E_NOMEM;
+    }
+    for (size_t i = 0; i < s->light_count; i++) {
+        const nrm_light *l = &s->lights[i];
+        int point = l->type == NRM_LIGHT_POINT;
+        nrm_vec3 v = point ? l->position : nrm_v3_scale(l->direction, -1.0f);
+        lights[i] = (nrm_shade_light_){point, {v.x, v.y, v.z}, {l->color[0], l->color[1], l->color[2]}};
+    }
     nrm_vec3 eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
-    for (int i = 0; i < nt; i++)
-        bands[i] = (nrm_band_){s, o, fb, tris, n, (int)((long)fb->h * i / nt), (int)((long)fb->h * (i + 1) / nt), eye, 0,
-                               {0}, {0}, NRM_OK};
+    for (int i = 0; i < nt; i++) {
+        bands[i] = (nrm_band_){.scene = s, .opt = o, .fb = fb, .tris = tris, .bins = bins, .bin_start = bin_start, .eye = eye, .lights = lights,
+                               .path = nrm_simd_best(), .strip_rows = STRIP_ROWS, .strips = nt, .strip0 = i,
+                               .status = NRM_OK};
+        bands[i].prm = (nrm_shade_params_){{eye.x, eye.y, eye.z}, NULL, 0, lights, s->light_count};
+    }
     int started = 0;
     for (; started < nt - 1; started++) /* the last band runs on this thread */
         if (thrd_create(&th[started], nrm_raster_band_, &bands[started]) != thrd_success)
@@ -47,6 +109,9 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     for (int i = 0; i < started; i++)
         thrd_join(th[i], NULL);
     free(tris);
+    free(lights);
+    free(bin_start);
+    free(bins);
     for (int i = 0; i < nt; i++) {
         out.pixels_shaded += bands[i].shaded;
         for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {

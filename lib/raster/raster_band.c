@@ -1,60 +1,88 @@
-/* raster_band.c - the pixel stage for one band of rows: edge walking with
- * the top-left rule, the early depth test, the span stage's normals
- * (raster_span.c), the perspective-correct position and Blinn-Phong
- * shading (raster_shade.h). */
+/* raster_band.c - the pixel stage for one band (interleaved strips of rows):
+ * edge walking with the top-left rule, the early depth test, the span
+ * stage's normals (raster_span.c), the perspective numerators, and a queue
+ * of the pixels in front, shaded in SIMD blocks (shade/shade_kernels.h). */
+#include <math.h>
 #include <stdlib.h>
 #include "raster/raster_internal.h"
-#include "raster/raster_shade.h"
+#include "span/span_internal.h"
 
-/* First pixel whose centre is at or right of edge a->b at row centre yc (1/256 units). */
-static int64_t edge_first_pixel(const nrm_rvert_ *a, const nrm_rvert_ *b, int64_t yc)
+/* An edge a->b (a above b) walked down the rows: at each row centre yc the
+ * first pixel whose centre is at or right of it, x = ceil(num / dd) with
+ * num = a.x D + (b.x - a.x)(yc - a.y) - 128 D, dd = 256 D, D = b.y - a.y > 0
+ * (1/256 units).  Exact: one division at the start, then per row the
+ * quotient and the remainder e = x dd - num in [0, dd) step by integers. */
+typedef struct edge_walk { int64_t x, e, dd, k, rem; } edge_walk;
+
+static void edge_start(edge_walk *w, const nrm_rvert_ *a, const nrm_rvert_ *b, int64_t yc)
 {
-    int64_t D = b->y - a->y, num = a->x * D + (b->x - a->x) * (yc - a->y);
-    return nrm_ceil_div_(num - 128 * D, 256 * D);
+    int64_t D = b->y - a->y, num = a->x * D + (b->x - a->x) * (yc - a->y) - 128 * D, S = 256 * (b->x - a->x);
+    w->dd = 256 * D;
+    w->x = nrm_ceil_div_(num, w->dd);
+    w->e = w->x * w->dd - num;
+    w->k = -nrm_ceil_div_(-S, w->dd); /* floor(S / dd) */
+    w->rem = S - w->k * w->dd;
 }
 
-/* Barycentric weights of pixel centre (px, py) (1/256 units) in t, in double:
- * every product of snapped coordinates is exact. */
-static void barycentric(const nrm_rtri_ *t, double px, double py, double l[3])
+static void edge_step(edge_walk *w)
+{
+    w->x += w->k;
+    w->e -= w->rem;
+    if (w->e < 0) {
+        w->x++;
+        w->e += w->dd;
+    }
+}
+
+/* The attributes a row needs, as planes over the window in 1/256-pixel
+ * units anchored at vertex 0: value = c[0] + c[1] (x - x0) + c[2] (y - y0).
+ * N/w, 1/w and P/w under perspective (GL's smooth interpolation: linear in
+ * the window), N, 1 and P without; z always.  In double: each coefficient
+ * comes from exact differences of snapped coordinates and one division. */
+enum { A_Z, A_W, A_NX, A_NY, A_NZ, A_PX, A_PY, A_PZ, A_COUNT };
+typedef struct tri_planes {
+    double x0, y0;
+    double c[A_COUNT][3];
+} tri_planes;
+
+static void make_planes(const nrm_rtri_ *t, int persp, tri_planes *pl)
 {
     const nrm_rvert_ *v = t->v;
-    double e0 = (double)(v[1].x - px) * (double)(v[2].y - py) - (double)(v[2].x - px) * (double)(v[1].y - py);
-    double e1 = (double)(v[2].x - px) * (double)(v[0].y - py) - (double)(v[0].x - px) * (double)(v[2].y - py);
-    double e2 = (double)(v[0].x - px) * (double)(v[1].y - py) - (double)(v[1].x - px) * (double)(v[0].y - py);
-    l[0] = e0 * t->inv_area2; l[1] = e1 * t->inv_area2; l[2] = e2 * t->inv_area2;
-}
-
-/* sum_i l[i] w[i] a_i of the vertex normals (attr 0) or positions (attr 1). */
-static nrm_vec3 mix3(const nrm_rtri_ *t, const double l[3], const double w[3], int attr)
-{
-    double x = 0, y = 0, z = 0;
+    double dx1 = (double)(v[1].x - v[0].x), dy1 = (double)(v[1].y - v[0].y);
+    double dx2 = (double)(v[2].x - v[0].x), dy2 = (double)(v[2].y - v[0].y);
+    double a[A_COUNT][3];
     for (int i = 0; i < 3; i++) {
-        nrm_vec3 a = attr ? t->v[i].p : t->v[i].n;
-        x += l[i] * w[i] * a.x; y += l[i] * w[i] * a.y; z += l[i] * w[i] * a.z;
+        double w = persp ? v[i].inv_w : 1.0;
+        a[A_Z][i] = v[i].z;
+        a[A_W][i] = w;
+        a[A_NX][i] = v[i].n.x * w; a[A_NY][i] = v[i].n.y * w; a[A_NZ][i] = v[i].n.z * w;
+        a[A_PX][i] = v[i].p.x * w; a[A_PY][i] = v[i].p.y * w; a[A_PZ][i] = v[i].p.z * w;
     }
-    return nrm_v3((float)x, (float)y, (float)z);
+    pl->x0 = (double)v[0].x;
+    pl->y0 = (double)v[0].y;
+    for (int k = 0; k < A_COUNT; k++) {
+        double d1 = a[k][1] - a[k][0], d2 = a[k][2] - a[k][0];
+        pl->c[k][0] = a[k][0];
+        pl->c[k][1] = (d1 * dy2 - d2 * dy1) * t->inv_area2;
+        pl->c[k][2] = (dx1 * d2 - dx2 * d1) * t->inv_area2;
+    }
 }
 
-static double mix1(const double l[3], double a, double b, double c) { return l[0] * a + l[1] * b + l[2] * c; }
-
-/* One row's span of a triangle: pixels x0 .. x0 + M - 1, and its endpoints'
- * barycentric weights at the first and last pixel centres. */
+/* One row's span of a triangle: pixels x0 .. x0 + M - 1, each attribute at
+ * the first pixel centre and its step a pixel. */
 typedef struct row_span {
     int64_t x0;
     size_t M;
-    double bary_a[3], bary_b[3];
-    double za, zb;  /* window depth at the endpoints: screen-linear */
-    double inv_m1;  /* 1 / (M - 1), the step of t across the span */
-    float *depth;   /* the depth buffer at x0 */
+    double at[A_COUNT], step[A_COUNT];
+    float *depth; /* the depth buffer at x0 */
 } row_span;
 
-/* Walk the edges to the row's covered pixels, clipped to the screen; 0 if none. */
-static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, int row, row_span *s)
+/* The row's covered pixels, from the first pixels of its short edge (xs) and
+ * long edge (xl), clipped to the screen; 0 if none. */
+static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *pl, int row, int64_t xs, int64_t xl,
+                      row_span *s)
 {
-    const nrm_rvert_ *v = t->v;
     int64_t yc = 256 * (int64_t)row + 128;
-    const nrm_rvert_ *sa = yc < v[1].y ? &v[0] : &v[1], *sb = yc < v[1].y ? &v[1] : &v[2];
-    int64_t xs = edge_first_pixel(sa, sb, yc), xl = edge_first_pixel(&v[0], &v[2], yc);
     int64_t x0 = t->left_short ? xs : xl, x1 = (t->left_short ? xl : xs) - 1; /* right edge excluded */
     int W = b->fb->w;
     if (x0 < 0) x0 = 0;
@@ -63,16 +91,25 @@ static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, int row, row_span 
         return 0;
     s->x0 = x0;
     s->M = (size_t)(x1 - x0 + 1);
-    barycentric(t, 256.0 * x0 + 128, (double)yc, s->bary_a);
-    barycentric(t, 256.0 * x1 + 128, (double)yc, s->bary_b);
-    s->za = mix1(s->bary_a, v[0].z, v[1].z, v[2].z);
-    s->zb = mix1(s->bary_b, v[0].z, v[1].z, v[2].z);
-    s->inv_m1 = s->M > 1 ? 1.0 / (double)(s->M - 1) : 0.0;
+    double dx = 256.0 * (double)x0 + 128 - pl->x0, dy = (double)yc - pl->y0;
+    for (int k = 0; k < A_COUNT; k++) {
+        s->at[k] = pl->c[k][0] + pl->c[k][1] * dx + pl->c[k][2] * dy;
+        s->step[k] = 256.0 * pl->c[k][1];
+    }
     s->depth = b->fb->depth + (size_t)row * (size_t)W + (size_t)x0;
     return 1;
 }
 
-static float span_depth(const row_span *s, size_t i) { return (float)(s->za + (s->zb - s->za) * ((double)i * s->inv_m1)); }
+/* Depth at pixel i, as the queue computes it: in float. */
+static float span_depth(const row_span *s, size_t i) { return (float)s->at[A_Z] + (float)s->step[A_Z] * (float)i; }
+
+/* An attribute triple at pixel i of the span, as float. */
+static nrm_vec3 span_vec(const row_span *s, int k, size_t i)
+{
+    double f = (double)i;
+    return nrm_v3((float)(s->at[k] + s->step[k] * f), (float)(s->at[k + 1] + s->step[k + 1] * f),
+                  (float)(s->at[k + 2] + s->step[k + 2] * f));
+}
 
 /* The first pixel in front of what is drawn (M if none): a span hidden behind
  * the depth buffer needs no normals. */
@@ -84,71 +121,173 @@ static size_t first_visible(const row_span *s)
     return i;
 }
 
-/* Depth-test, shade and store pixels first .. M-1 of span s with normals n{x,y,z}:
- * the world position perspective-correct (or screen-linear), per pixel. */
-static void shade_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size_t first, const float *nx,
-                       const float *ny, const float *nz)
+/* Shade the queue and store its colours, in the order the pixels came. */
+static void flush(nrm_band_ *b)
 {
-    const nrm_rvert_ *v = t->v;
-    int persp = b->opt->perspective;
-    double iw[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w}, w1[3] = {1, 1, 1};
-    double wa = persp ? mix1(s->bary_a, iw[0], iw[1], iw[2]) : 1.0, wb = persp ? mix1(s->bary_b, iw[0], iw[1], iw[2]) : 1.0;
-    nrm_vec3 pa = mix3(t, s->bary_a, persp ? iw : w1, 1), pb = mix3(t, s->bary_b, persp ? iw : w1, 1);
-    size_t px0 = (size_t)(s->depth - b->fb->depth);
-    for (size_t i = first; i < s->M; i++) {
-        double f = (double)i * s->inv_m1;
-        float z = (float)(s->za + (s->zb - s->za) * f);
+    nrm_shade_batch_ *q = b->queue;
+    if (q->n == 0)
+        return;
+    size_t n = q->n, padded = (n + 15) & ~(size_t)15;
+    for (size_t i = n; i < padded; i++) { /* benign padding: a unit normal, a point on the far side */
+        q->nx[i] = 0; q->ny[i] = 0; q->nz[i] = 1;
+        q->qx[i] = 0; q->qy[i] = 0; q->qz[i] = 0; q->qw[i] = 1;
+    }
+    q->n = padded;
+    nrm_shade_batch_on_(b->path, &b->prm, q);
+    nrm_framebuffer *fb = b->fb;
+    if (fb->normals)
+        for (size_t i = 0; i < n; i++) {
+            if (!q->pass[i]) continue;
+            float *no = fb->normals + 3 * (size_t)q->px[i];
+            no[0] = q->nx[i]; no[1] = q->ny[i]; no[2] = q->nz[i];
+        }
+    if (fb->color)
+        for (size_t i = 0; i < n; i++) {
+            if (!q->pass[i]) continue;
+            float *c = fb->color + 3 * (size_t)q->px[i];
+            c[0] = q->r[i]; c[1] = q->g[i]; c[2] = q->b[i];
+        }
+    if (fb->srgb)
+        for (size_t i = 0; i < n; i++) {
+            if (!q->pass[i]) continue;
+            uint8_t *c = fb->srgb + 3 * (size_t)q->px[i];
+            c[0] = nrm_srgb_lut_encode_(fb->lut, q->r[i]);
+            c[1] = nrm_srgb_lut_encode_(fb->lut, q->g[i]);
+            c[2] = nrm_srgb_lut_encode_(fb->lut, q->b[i]);
+        }
+    q->n = 0;
+}
+
+/* The queue shades one material at a time, its normals normalized by the
+ * kernel (normalize) or as the span stage gave them. */
+static void use_material(nrm_band_ *b, const nrm_material *mt, int normalize)
+{
+    if (b->prm.mat == mt && b->queue->normalize == normalize)
+        return;
+    flush(b);
+    b->queue->normalize = normalize;
+    b->prm.mat = mt;
+    b->prm.specular = mt->specular[0] != 0 || mt->specular[1] != 0 || mt->specular[2] != 0;
+}
+
+/* Depth-test pixels first .. M-1 of span s and queue those in front for
+ * shading, with their perspective numerators P/w and 1/w (P and 1
+ * screen-linearly); store their depth now.  Their normals: n{x,y,z}[i] from
+ * the span stage, or with n = NULL nlerp's lerp of ends[0], ends[1] exactly
+ * as nrm_span() computes it (span_internal.h), which the kernel normalizes. */
+static void queue_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size_t first, const float *nx,
+                       const float *ny, const float *nz, const nrm_vec3 *ends)
+{
+    const float q0[4] = {(float)s->at[A_PX], (float)s->at[A_PY], (float)s->at[A_PZ], (float)s->at[A_W]};
+    const float dq[4] = {(float)s->step[A_PX], (float)s->step[A_PY], (float)s->step[A_PZ], (float)s->step[A_W]};
+    const float z0 = (float)s->at[A_Z], dz = (float)s->step[A_Z];
+    size_t px0 = (size_t)(s->depth - b->fb->depth), M = s->M;
+    nrm_shade_batch_ *q = b->queue;
+    float h = M > 1 ? 1.0f / (float)(M - 1) : 0.0f;
+    nrm_vec3 a = ends ? ends[0] : nrm_v3(0, 0, 0), e = ends && M > 1 ? ends[1] : a;
+    use_material(b, t->mat, nx == NULL);
+    for (size_t i = first; i < M; i++) {
+        float fi = (float)i, z = z0 + dz * fi;
         if (!(z < s->depth[i]))
             continue;
-        double inv_ww = 1.0 / (wa + (wb - wa) * f);
-        nrm_vec3 p = nrm_v3((float)((pa.x + (pb.x - pa.x) * f) * inv_ww), (float)((pa.y + (pb.y - pa.y) * f) * inv_ww),
-                            (float)((pa.z + (pb.z - pa.z) * f) * inv_ww));
-        nrm_vec3 n = nrm_v3(nx[i], ny[i], nz[i]);
-        size_t px = px0 + i;
         s->depth[i] = z;
-        nrm_raster_shade_(b->scene, t->mat, b->eye, p, n, b->fb->color + 3 * px);
-        float *no = b->fb->normals + 3 * px;
-        no[0] = n.x; no[1] = n.y; no[2] = n.z;
+        size_t k = q->n++;
+        q->pass[k] = 1;
+        q->px[k] = (uint32_t)(px0 + i);
+        if (nx) {
+            q->nx[k] = nx[i]; q->ny[k] = ny[i]; q->nz[k] = nz[i];
+        } else {
+            float tt = nrm_span_t_(i, M, h), u = 1.0f - tt; /* M = 1: a */
+            q->nx[k] = u * a.x + tt * e.x; q->ny[k] = u * a.y + tt * e.y; q->nz[k] = u * a.z + tt * e.z;
+        }
+        q->qx[k] = q0[0] + dq[0] * fi; q->qy[k] = q0[1] + dq[1] * fi; q->qz[k] = q0[2] + dq[2] * fi;
+        q->qw[k] = q0[3] + dq[3] * fi;
         b->shaded++;
+        if (q->n == NRM_SHADE_BATCH)
+            flush(b);
     }
 }
 
-static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, int row, float *nx, float *ny, float *nz, int32_t *raw)
+/* nlerp classical in f32 without a plan: the kernel normalizes, fused. */
+static int fused(const nrm_band_ *b)
+{
+    const nrm_raster_options *o = b->opt;
+    return !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
+           o->kernel.method.norm == NRM_CLASSICAL;
+}
+
+static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *pl, int row, int64_t xs, int64_t xl,
+                           float *nx, float *ny, float *nz, int32_t *raw)
 {
     row_span s;
-    if (!row_extent(b, t, row, &s))
+    if (!row_extent(b, t, pl, row, xs, xl, &s))
         return NRM_OK;
     size_t first = first_visible(&s);
     if (first == s.M)
         return NRM_OK;
-    /* the span's endpoint normals: N/w for perspective (see nrm/raster.h) */
-    const nrm_rvert_ *v = t->v;
-    double wp[3] = {1, 1, 1};
-    if (b->opt->perspective)
-        for (int i = 0; i < 3; i++) wp[i] = v[i].inv_w;
-    nrm_vec3 ea = mix3(t, s.bary_a, wp, 0), eb = mix3(t, s.bary_b, wp, 0);
-    nrm_status st = nrm_raster_span_normals_(b, ea, eb, s.M, nx, ny, nz, raw);
+    /* the span's endpoint normals at its first and last pixel centres: N/w for perspective (see nrm/raster.h) */
+    nrm_vec3 ends[2] = {span_vec(&s, A_NX, 0), span_vec(&s, A_NX, s.M - 1)};
+    if (fused(b) && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
+        nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
+        queue_span(b, t, &s, first, NULL, NULL, NULL, ends);
+        return NRM_OK;
+    }
+    nrm_status st = nrm_raster_span_normals_(b, ends[0], ends[1], s.M, nx, ny, nz, raw);
     if (st == NRM_OK)
-        shade_span(b, t, &s, first, nx, ny, nz);
+        queue_span(b, t, &s, first, nx, ny, nz, NULL);
     return st;
 }
 
+/* Rows r0 .. r1 of triangle t (one strip's share). */
+static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_t r1, float *buf, int32_t *raw)
+{
+    const nrm_rvert_ *v = t->v;
+    int W = b->fb->w;
+    tri_planes pl;
+    make_planes(t, b->opt->perspective, &pl);
+    int64_t yc = 256 * r0 + 128;
+    int upper = yc < v[1].y; /* the short edge is v0->v1 above v1, v1->v2 below */
+    edge_walk el, es;
+    edge_start(&el, &v[0], &v[2], yc);
+    edge_start(&es, upper ? &v[0] : &v[1], upper ? &v[1] : &v[2], yc);
+    nrm_status st = NRM_OK;
+    for (int64_t r = r0; r <= r1 && st == NRM_OK; r++, yc += 256) {
+        if (upper && yc >= v[1].y) {
+            upper = 0;
+            edge_start(&es, &v[1], &v[2], yc);
+        }
+        st = draw_row(b, t, &pl, (int)r, es.x, el.x, buf, buf + W, buf + 2 * W, raw);
+        edge_step(&el);
+        edge_step(&es);
+    }
+    return st;
+}
+
+/* Every strip of the band, each with the triangles binned to it in scene
+ * order: a strip's depth and colour rows stay in cache while it is drawn. */
 int nrm_raster_band_(void *arg)
 {
     nrm_band_ *b = arg;
-    int W = b->fb->w;
+    int W = b->fb->w, H = b->fb->h, R = b->strip_rows;
     float *buf = malloc(3 * (size_t)W * sizeof *buf);
     int32_t *raw = malloc(3 * (size_t)W * sizeof *raw);
-    b->status = buf && raw ? NRM_OK : NRM_E_NOMEM;
-    for (size_t i = 0; i < b->ntris && b->status == NRM_OK; i++) {
-        const nrm_rtri_ *t = &b->tris[i];
-        int64_t r0 = nrm_tri_first_row_(t), r1 = nrm_tri_last_row_(t);
-        if (r0 < b->row0) r0 = b->row0;
-        if (r1 > b->row1 - 1) r1 = b->row1 - 1;
-        for (int64_t r = r0; r <= r1 && b->status == NRM_OK; r++)
-            b->status = draw_row(b, t, (int)r, buf, buf + W, buf + 2 * W, raw);
+    b->queue = malloc(sizeof *b->queue);
+    b->status = buf && raw && b->queue ? NRM_OK : NRM_E_NOMEM;
+    if (b->queue)
+        b->queue->n = 0;
+    for (int strip = b->strip0; strip * R < H && b->status == NRM_OK; strip += b->strips) {
+        int64_t top = (int64_t)strip * R, bottom = top + R - 1 < H - 1 ? top + R - 1 : H - 1;
+        for (size_t j = b->bin_start[strip]; j < b->bin_start[strip + 1] && b->status == NRM_OK; j++) {
+            const nrm_rtri_ *t = &b->tris[b->bins[j]];
+            int64_t r0 = nrm_tri_first_row_(t), r1 = nrm_tri_last_row_(t);
+            b->status = draw_rows(b, t, r0 > top ? r0 : top, r1 < bottom ? r1 : bottom, buf, raw);
+        }
     }
+    if (b->status == NRM_OK)
+        flush(b);
     free(buf);
     free(raw);
+    free(b->queue);
+    b->queue = NULL;
     return 0;
 }

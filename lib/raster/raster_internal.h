@@ -4,10 +4,15 @@
 
 #include <stdint.h>
 #include "nrm/raster.h"
+#include "raster/shade/shade_kernels.h"
+#include "raster/srgb_lut.h"
 
 struct nrm_framebuffer {
     int w, h;
-    float *color, *normals, *depth;
+    unsigned flags;       /* NRM_FB_* */
+    float *color, *normals, *depth; /* color and normals NULL when not stored */
+    uint8_t *srgb;        /* NULL when not stored */
+    nrm_srgb_lut_ *lut;   /* with srgb: its exact encoding table */
 };
 
 /* A vertex after clipping and the viewport transform. */
@@ -36,15 +41,21 @@ static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_di
 /* Transform, clip and snap every triangle of s: *out (malloc'd) and *n. */
 nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, size_t *n);
 
-/* What one thread needs to draw rows [row0, row1). */
+/* What one thread needs to draw its strips of rows. */
 typedef struct nrm_band_ {
     const nrm_scene *scene;
     const nrm_raster_options *opt;
     nrm_framebuffer *fb;
     const nrm_rtri_ *tris;
-    size_t ntris;
-    int row0, row1;
+    const uint32_t *bins;     /* triangle indices by strip, in scene order */
+    const size_t *bin_start;  /* strip s's are bins[bin_start[s] .. bin_start[s + 1]) */
     nrm_vec3 eye;
+    const nrm_shade_light_ *lights; /* the scene's, as the shading kernels take them */
+    nrm_simd path;                  /* the shading kernels' */
+    int strip_rows, strips;         /* this band draws the strips of strip_rows rows, every strips-th one */
+    int strip0;                     /* its first strip */
+    nrm_shade_batch_ *queue;        /* pixels that passed the depth test, waiting for shading */
+    nrm_shade_params_ prm;          /* the queue's material */
     size_t shaded;
     size_t auto_spans[NRM_AUTO_MAX_CANDIDATES], auto_pixels[NRM_AUTO_MAX_CANDIDATES];
     nrm_status status;
@@ -56,6 +67,12 @@ int nrm_raster_band_(void *band);
 /* The span stage (raster_span.c): the normals of an M-pixel span whose
  * endpoint normals are ea, eb (N/w under perspective), from the options'
  * kernel or the plan's pick, into x, y, z; raw holds 3M int32_t. */
+/* N/w endpoints have lengths near 1/w: one common scale 2/(la + lb), la and
+ * lb their lengths, brings them near unit length for the near-unit
+ * normalizers without changing the lerp's directions (1/w stays far from the
+ * float range's ends).  Every method, fused or not, takes its span's
+ * endpoints so scaled, so that all see the same floats. */
+void nrm_raster_span_scale_(nrm_vec3 *ea, nrm_vec3 *eb, float la, float lb);
 nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size_t M, float *x, float *y, float *z,
                                     int32_t *raw);
 

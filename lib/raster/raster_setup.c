@@ -53,12 +53,20 @@ static int clip(cvert *poly, int n)
     return n;
 }
 
+/* llround(x) for |x| < 2^52 (the guard band keeps window coordinates far
+ * inside): to nearest, halves away from zero; x - trunc(x) is exact. */
+static int64_t round_half_away(double x)
+{
+    double t = trunc(x), d = x - t;
+    return (int64_t)t + (d >= 0.5) - (d <= -0.5);
+}
+
 static nrm_rvert_ to_window(const cvert *v, int w, int h)
 {
     nrm_rvert_ r;
     double iw = 1.0 / v->c[3];
-    r.x = llround((v->c[0] * iw + 1.0) * 0.5 * w * 256.0);
-    r.y = llround((1.0 - v->c[1] * iw) * 0.5 * h * 256.0);
+    r.x = round_half_away((v->c[0] * iw + 1.0) * 0.5 * w * 256.0);
+    r.y = round_half_away((1.0 - v->c[1] * iw) * 0.5 * h * 256.0);
     r.z = (v->c[2] * iw + 1.0) * 0.5;
     r.inv_w = iw;
     r.n = v->n;
@@ -66,12 +74,23 @@ static nrm_rvert_ to_window(const cvert *v, int w, int h)
     return r;
 }
 
-static void sort3(nrm_rvert_ *v)
+/* The triangle a, b, c with its vertices sorted top to bottom (a stable
+ * sort on y), its orientation and its material; 0 if it has no area. */
+static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, const nrm_rvert_ *c,
+                    const nrm_material *mat)
 {
-    nrm_rvert_ t;
-    if (v[1].y < v[0].y) { t = v[0]; v[0] = v[1]; v[1] = t; }
-    if (v[2].y < v[1].y) { t = v[1]; v[1] = v[2]; v[2] = t; }
-    if (v[1].y < v[0].y) { t = v[0]; v[0] = v[1]; v[1] = t; }
+    const nrm_rvert_ *t;
+    if (b->y < a->y) { t = a; a = b; b = t; }
+    if (c->y < b->y) { t = b; b = c; c = t; }
+    if (b->y < a->y) { t = a; a = b; b = t; }
+    int64_t orient = (b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y);
+    if (orient == 0)
+        return 0; /* no area */
+    tr->v[0] = *a; tr->v[1] = *b; tr->v[2] = *c;
+    tr->left_short = orient < 0;
+    tr->inv_area2 = 1.0 / (double)orient; /* the barycentric edge functions sum to orient */
+    tr->mat = mat;
+    return 1;
 }
 
 /* Planes v is outside of, one bit each (Cohen & Sutherland's outcodes). */
@@ -116,8 +135,9 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, 
     nrm_rtri_ *tris = malloc((cap ? cap : 1) * sizeof *tris);
     cvert *cv = malloc((maxv ? maxv : 1) * sizeof *cv);
     unsigned *oc = malloc((maxv ? maxv : 1) * sizeof *oc);
-    if (!tris || !cv || !oc) {
-        free(tris); free(cv); free(oc);
+    nrm_rvert_ *wv = malloc((maxv ? maxv : 1) * sizeof *wv); /* window vertices, for triangles not clipped */
+    if (!tris || !cv || !oc || !wv) {
+        free(tris); free(cv); free(oc); free(wv);
         return NRM_E_NOMEM;
     }
     for (size_t mi = 0; mi < s->mesh_count; mi++) {
@@ -129,35 +149,34 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, 
         for (uint32_t vi = 0; vi < m->vertex_count; vi++) {
             cv[vi] = transform(m, vi, mvp, nm);
             oc[vi] = outcode(&cv[vi]);
+            if (!oc[vi] && drawable(&cv[vi]))
+                wv[vi] = to_window(&cv[vi], w, h);
         }
+        const nrm_material *mat = &s->materials[m->material];
         for (size_t t = 0; t < m->triangle_count; t++) {
             const uint32_t *ix = m->indices + 3 * t;
             if (oc[ix[0]] & oc[ix[1]] & oc[ix[2]])
                 continue; /* wholly outside one plane */
+            if (!(oc[ix[0]] | oc[ix[1]] | oc[ix[2]])) { /* inside every plane: the shared window vertices */
+                if (drawable(&cv[ix[0]]) && drawable(&cv[ix[1]]) && drawable(&cv[ix[2]]))
+                    n += make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat);
+                continue;
+            }
             cvert poly[MAXV] = {cv[ix[0]], cv[ix[1]], cv[ix[2]]};
-            int nv = oc[ix[0]] | oc[ix[1]] | oc[ix[2]] ? clip(poly, 3) : 3;
+            int nv = clip(poly, 3);
             for (int k = 0; k < nv; k++)
                 if (!drawable(&poly[k]))
                     nv = 0;
-            for (int k = 1; k + 1 < nv; k++) { /* fan */
-                nrm_rtri_ *tr = &tris[n];
-                tr->v[0] = to_window(&poly[0], w, h);
-                tr->v[1] = to_window(&poly[k], w, h);
-                tr->v[2] = to_window(&poly[k + 1], w, h);
-                sort3(tr->v);
-                const nrm_rvert_ *v = tr->v;
-                int64_t orient = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
-                if (orient == 0)
-                    continue; /* no area */
-                tr->left_short = orient < 0;
-                tr->inv_area2 = 1.0 / (double)orient; /* the barycentric edge functions sum to orient */
-                tr->mat = &s->materials[m->material];
-                n++;
-            }
+            nrm_rvert_ pw[MAXV];
+            for (int k = 0; k < nv; k++)
+                pw[k] = to_window(&poly[k], w, h);
+            for (int k = 1; k + 1 < nv; k++) /* fan */
+                n += make_tri(&tris[n], &pw[0], &pw[k], &pw[k + 1], mat);
         }
     }
     free(cv);
     free(oc);
+    free(wv);
     *out = tris;
     *count = n;
     return NRM_OK;

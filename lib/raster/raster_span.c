@@ -3,6 +3,7 @@
 #include <math.h>
 #include "nrm/normalize.h"
 #include "raster/raster_internal.h"
+#include "span/span_internal.h"
 
 /* The plan's pick for a span whose N/w endpoints ea, eb have lengths la, lb:
  * the cheapest candidate whose bound meets the budget at its angle and length. */
@@ -26,25 +27,32 @@ static nrm_kernel plan_pick(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, float la, fl
     return *nrm_auto_plan_candidate(plan, c);
 }
 
+void nrm_raster_span_scale_(nrm_vec3 *ea, nrm_vec3 *eb, float la, float lb)
+{
+    if (la + lb > 0.0f) {
+        float k = 2.0f / (la + lb);
+        *ea = nrm_v3_scale(*ea, k);
+        *eb = nrm_v3_scale(*eb, k);
+    }
+}
+
 nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size_t M, float *x, float *y, float *z,
                                     int32_t *raw)
 {
     float la = sqrtf(nrm_v3_dot(ea, ea)), lb = sqrtf(nrm_v3_dot(eb, eb));
     nrm_kernel k = b->opt->plan ? plan_pick(b, ea, eb, la, lb, M) : b->opt->kernel;
-    /* N/w endpoints have lengths near 1/w: one common scale brings them near
-     * unit length for the near-unit normalizers without changing the lerp's
-     * directions.  (1/w stays far from the float range's ends.) */
-    if (la + lb > 0.0f) {
-        float s = 2.0f / (la + lb);
-        ea = nrm_v3_scale(ea, s);
-        eb = nrm_v3_scale(eb, s);
-    }
+    nrm_raster_span_scale_(&ea, &eb, la, lb);
     /* fixed formats: near unit already (the headroom of q2.13 holds nlerp's
      * lerp); the other methods normalize their endpoints anyway: quantize them
      * unit, so that a short N/w keeps its bits */
     if (k.format != NRM_FORMAT_F32 && k.method.span != NRM_SPAN_NLERP) {
         ea = nrm_normalize_robust(ea);
         eb = nrm_normalize_robust(eb);
+    }
+    if (k.format == NRM_FORMAT_F32 && k.method.span == NRM_SPAN_NLERP && M < NRM_SPAN_SIMD_MIN_ &&
+        nrm_finite3_(ea) && nrm_finite3_(eb)) { /* as nrm_span() runs it, without the calls */
+        nrm_span_nlerp_short_(k.method.norm, ea, eb, M, x, y, z);
+        return NRM_OK;
     }
     nrm_status st = nrm_span_any(k, ea, eb, M, x, y, z, raw);
     if (st == NRM_E_ARG) { /* a zero endpoint (normals cancelling exactly): Phong's value */

@@ -2,7 +2,6 @@
 #include "normalize/simd/simd_kernels.h"
 #include "span/span_internal.h"
 
-static int finite3(nrm_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
 static int zero3(nrm_vec3 v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
 
 /* The path's fused nlerp kernel; 0 if it has none for this normalizer. */
@@ -34,8 +33,12 @@ nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, 
      * block runs the portable loop, whose results match (classical bit for
      * bit, the rest within the same bounds): there the vector setup and
      * padded tail cost more than they save (make bench: 2-4 px, 1.5-2x) */
-    int short_nlerp = m.span == NRM_SPAN_NLERP && M < NRM_SPAN_SIMD_MIN_;
-    return span_on(short_nlerp ? NRM_SIMD_PORTABLE : nrm_simd_best(), m, na, nb, M, x, y, z);
+    if (m.span == NRM_SPAN_NLERP && (unsigned)m.norm < NRM_NORMALIZER_COUNT && M >= 1 && M < NRM_SPAN_SIMD_MIN_ && x &&
+        y && z && nrm_finite3_(na) && nrm_finite3_(nb)) {
+        nrm_span_nlerp_short_(m.norm, na, nb, M, x, y, z);
+        return NRM_OK;
+    }
+    return span_on(nrm_simd_best(), m, na, nb, M, x, y, z);
 }
 
 nrm_status nrm_span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, float *y, float *z)
@@ -51,7 +54,7 @@ static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, si
 {
     if ((unsigned)m.span >= NRM_SPAN_KIND_COUNT || (unsigned)m.norm >= NRM_NORMALIZER_COUNT)
         return NRM_E_ARG;
-    if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !finite3(na) || !finite3(nb))
+    if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !nrm_finite3_(na) || !nrm_finite3_(nb))
         return NRM_E_ARG;
     if (m.span == NRM_SPAN_NLERP) {
         if (M == 1) {

@@ -43,6 +43,30 @@ static inline void nrm_put_(float *x, float *y, float *z, size_t i, nrm_vec3 v)
     x[i] = v.x; y[i] = v.y; z[i] = v.z;
 }
 
+static inline int nrm_finite3_(nrm_vec3 v)
+{
+    return fabsf(v.x) <= FLT_MAX && fabsf(v.y) <= FLT_MAX && fabsf(v.z) <= FLT_MAX; /* NaN compares false */
+}
+
+/* nlerp on 1 <= M < NRM_SPAN_SIMD_MIN_ pixels, finite endpoints: what
+ * nrm_span() runs there (the portable loop), inline for the rasterizer's
+ * short spans. */
+static inline void nrm_span_nlerp_short_(nrm_normalizer norm, nrm_vec3 a, nrm_vec3 b, size_t M, float *x, float *y,
+                                         float *z)
+{
+    if (M == 1) {
+        nrm_put_(x, y, z, 0, nrm_normalize(norm, a));
+        return;
+    }
+    nrm_lerp_range_(a, b, M, 0, x, y, z);
+    if (norm == NRM_CLASSICAL) /* the common case, without the switch a pixel */
+        for (size_t i = 0; i < M; i++)
+            nrm_put_(x, y, z, i, nrm_normalize_classical(nrm_v3(x[i], y[i], z[i])));
+    else
+        for (size_t i = 0; i < M; i++)
+            nrm_put_(x, y, z, i, nrm_normalize(norm, nrm_v3(x[i], y[i], z[i])));
+}
+
 /* The parabola N(t) = G t^2 + P t + Q through a (Q), the arc midpoint and b (seed eqs. 10, 11). */
 static inline void nrm_parabola_(const nrm_arc_ *arc, nrm_vec3 *g, nrm_vec3 *p)
 {

@@ -1,0 +1,44 @@
+/* shade_avx512.c - the shading kernel on AVX-512F, 16 lanes (shade_body.h);
+ * only run after nrm_simd_supported(NRM_SIMD_AVX512). */
+#include "raster/shade/shade_kernels.h"
+#if defined(__AVX512F__)
+#include <immintrin.h>
+typedef __m512 v_f;
+typedef __m512i v_i;
+typedef __mmask16 v_m;
+#define SHADE_W 16u
+static inline v_f v_set(float a) { return _mm512_set1_ps(a); }
+static inline v_f v_load(const float *p) { return _mm512_loadu_ps(p); }
+static inline void v_store(float *p, v_f a) { _mm512_storeu_ps(p, a); }
+static inline v_f v_add(v_f a, v_f b) { return _mm512_add_ps(a, b); }
+static inline v_f v_sub(v_f a, v_f b) { return _mm512_sub_ps(a, b); }
+static inline v_f v_mul(v_f a, v_f b) { return _mm512_mul_ps(a, b); }
+static inline v_f v_div(v_f a, v_f b) { return _mm512_div_ps(a, b); }
+static inline v_f v_sqrt(v_f a) { return _mm512_sqrt_ps(a); }
+static inline v_m v_lt(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OQ); }
+static inline v_m v_gt(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
+static inline v_m v_ge(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
+static inline v_m v_le(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
+static inline v_m v_and(v_m a, v_m b) { return (v_m)(a & b); }
+static inline v_m v_or(v_m a, v_m b) { return (v_m)(a | b); }
+static inline int v_all(v_m m) { return m == 0xffff; }
+static inline int v_any(v_m m) { return m != 0; }
+static inline int v_lane(v_m m, unsigned j) { return m >> j & 1; }
+static inline v_f v_sel(v_m m, v_f a, v_f b) { return _mm512_mask_blend_ps(m, b, a); }
+static inline v_i v_as_i(v_f a) { return _mm512_castps_si512(a); }
+static inline v_f v_as_f(v_i a) { return _mm512_castsi512_ps(a); }
+static inline v_i v_i_srl23(v_i a) { return _mm512_srli_epi32(a, 23); }
+static inline v_i v_i_sll23(v_i a) { return _mm512_slli_epi32(a, 23); }
+static inline v_i v_i_and(v_i a, int32_t b) { return _mm512_and_epi32(a, _mm512_set1_epi32(b)); }
+static inline v_i v_i_or(v_i a, int32_t b) { return _mm512_or_epi32(a, _mm512_set1_epi32(b)); }
+static inline v_i v_i_add(v_i a, int32_t b) { return _mm512_add_epi32(a, _mm512_set1_epi32(b)); }
+static inline v_i v_i_sub(v_i a, int32_t b) { return _mm512_sub_epi32(a, _mm512_set1_epi32(b)); }
+static inline v_f v_i2f(v_i a) { return _mm512_cvtepi32_ps(a); }
+static inline v_i v_f2i(v_f a) { return _mm512_cvttps_epi32(a); }
+#define SHADE_DONE() _mm256_zeroupper()
+#define SHADE_RETURN return 1
+#define SHADE_ENTRY int nrm_shade_avx512_(const nrm_shade_params_ *prm, nrm_shade_batch_ *b)
+#include "raster/shade/shade_body.h"
+#else
+int nrm_shade_avx512_(const nrm_shade_params_ *prm, nrm_shade_batch_ *b) { (void)prm; (void)b; return 0; }
+#endif

@@ -1,0 +1,127 @@
+/* shade_body.h - internal: the one shading body every path instantiates
+ * (shade_kernels.h).  Each including file defines the vector type v_f (W
+ * floats), v_i (W int32), v_m (a lane mask) and the v_* operations below,
+ * then SHADE_ENTRY, the kernel's name. */
+#include <float.h>
+#include "nrm/normalize.h"
+#include "raster/shade/shade_kernels.h"
+
+#define SHADE_SQRT2 1.41421356f
+#define SHADE_2_OVER_LN2 2.88539008f /* 2 / ln 2 */
+#define SHADE_LN2 0.693147181f
+
+/* x^s: see nrm_shade_pow_() in shade_kernels.h for the method and its bound. */
+static inline v_f v_pow01(v_f x, float s)
+{
+    v_m tiny = v_lt(x, v_set(FLT_MIN));
+    v_i bits = v_as_i(x);
+    v_f e = v_i2f(v_i_sub(v_i_srl23(bits), 127));
+    v_f m = v_as_f(v_i_or(v_i_and(bits, 0x007fffff), 0x3f800000)); /* [1, 2) */
+    v_m big = v_gt(m, v_set(SHADE_SQRT2));
+    m = v_sel(big, v_mul(m, v_set(0.5f)), m);
+    e = v_sel(big, v_add(e, v_set(1.0f)), e);
+    v_f f = v_sub(m, v_set(1.0f));
+    v_f u = v_div(f, v_add(v_set(2.0f), f)), u2 = v_mul(u, u);
+    v_f p = v_set(1.0f / 9);
+    p = v_add(v_mul(p, u2), v_set(1.0f / 7));
+    p = v_add(v_mul(p, u2), v_set(1.0f / 5));
+    p = v_add(v_mul(p, u2), v_set(1.0f / 3));
+    p = v_add(v_mul(p, u2), v_set(1.0f));
+    v_f l2 = v_add(e, v_mul(v_mul(u, p), v_set(SHADE_2_OVER_LN2)));
+    v_f t = v_mul(v_set(s), l2);
+    v_m under = v_lt(t, v_set(-126.0f));
+    t = v_sel(under, v_set(-126.0f), t);
+    v_i ni = v_f2i(v_sub(t, v_set(0.5f))); /* round(t), toward +inf on ties; t - 0.5 < 0 unless t > 0.5 */
+    v_f y = v_mul(v_sub(t, v_i2f(ni)), v_set(SHADE_LN2));
+    v_f q = v_set(1.0f / 5040);
+    q = v_add(v_mul(q, y), v_set(1.0f / 720));
+    q = v_add(v_mul(q, y), v_set(1.0f / 120));
+    q = v_add(v_mul(q, y), v_set(1.0f / 24));
+    q = v_add(v_mul(q, y), v_set(1.0f / 6));
+    q = v_add(v_mul(q, y), v_set(0.5f));
+    q = v_add(v_mul(q, y), v_set(1.0f));
+    q = v_add(v_mul(q, y), v_set(1.0f));
+    v_f scale = v_as_f(v_i_sll23(v_i_add(ni, 127)));
+    return v_sel(v_or(tiny, under), v_set(0.0f), v_mul(q, scale));
+}
+
+/* Normalize (x, y, z) in place by the classical rule; lanes out of its
+ * domain take nrm_normalize_robust() of their input. */
+static inline void v_normalize(v_f *x, v_f *y, v_f *z)
+{
+    v_f d = v_add(v_add(v_mul(*x, *x), v_mul(*y, *y)), v_mul(*z, *z));
+    v_m ok = v_and(v_ge(d, v_set(FLT_MIN)), v_le(d, v_set(FLT_MAX)));
+    v_f r = v_div(v_set(1.0f), v_sqrt(d));
+    v_f ox = *x, oy = *y, oz = *z;
+    *x = v_mul(ox, r); *y = v_mul(oy, r); *z = v_mul(oz, r);
+    if (!v_all(ok)) {
+        float ax[SHADE_W], ay[SHADE_W], az[SHADE_W], rx[SHADE_W], ry[SHADE_W], rz[SHADE_W];
+        v_store(ax, ox); v_store(ay, oy); v_store(az, oz);
+        v_store(rx, *x); v_store(ry, *y); v_store(rz, *z);
+        for (unsigned j = 0; j < SHADE_W; j++)
+            if (!v_lane(ok, j)) {
+                nrm_vec3 n = nrm_normalize_robust(nrm_v3(ax[j], ay[j], az[j]));
+                rx[j] = n.x; ry[j] = n.y; rz[j] = n.z;
+            }
+        *x = v_load(rx); *y = v_load(ry); *z = v_load(rz);
+    }
+}
+
+static inline v_f v_dot(v_f ax, v_f ay, v_f az, v_f bx, v_f by, v_f bz)
+{
+    return v_add(v_add(v_mul(ax, bx), v_mul(ay, by)), v_mul(az, bz));
+}
+
+/* One block of SHADE_W pixels starting at entry i. */
+static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b, size_t i)
+{
+    const nrm_material *mt = prm->mat;
+    v_f nx = v_load(b->nx + i), ny = v_load(b->ny + i), nz = v_load(b->nz + i);
+    if (b->normalize) {
+        v_normalize(&nx, &ny, &nz);
+        v_store(b->nx + i, nx); v_store(b->ny + i, ny); v_store(b->nz + i, nz);
+    }
+    v_f rw = v_div(v_set(1.0f), v_load(b->qw + i));
+    v_f px = v_mul(v_load(b->qx + i), rw), py = v_mul(v_load(b->qy + i), rw), pz = v_mul(v_load(b->qz + i), rw);
+    v_f vx = v_sub(v_set(prm->eye[0]), px), vy = v_sub(v_set(prm->eye[1]), py), vz = v_sub(v_set(prm->eye[2]), pz);
+    v_normalize(&vx, &vy, &vz);
+    v_f c[3] = {v_set(mt->ambient[0]), v_set(mt->ambient[1]), v_set(mt->ambient[2])};
+    for (size_t l = 0; l < prm->nlights; l++) {
+        const nrm_shade_light_ *L = &prm->lights[l];
+        v_f lx = v_set(L->v[0]), ly = v_set(L->v[1]), lz = v_set(L->v[2]);
+        if (L->point) {
+            lx = v_sub(lx, px); ly = v_sub(ly, py); lz = v_sub(lz, pz);
+            v_normalize(&lx, &ly, &lz);
+        }
+        v_f d = v_dot(nx, ny, nz, lx, ly, lz);
+        v_m lit = v_gt(d, v_set(0.0f));
+        if (!v_any(lit))
+            continue;
+        v_f sp = v_set(0.0f);
+        if (prm->specular) {
+            v_f hx = v_add(lx, vx), hy = v_add(ly, vy), hz = v_add(lz, vz);
+            v_normalize(&hx, &hy, &hz);
+            v_f nh = v_dot(nx, ny, nz, hx, hy, hz);
+            v_m up = v_and(lit, v_gt(nh, v_set(0.0f)));
+            if (v_any(up))
+                sp = v_sel(up, v_pow01(v_sel(up, nh, v_set(0.0f)), mt->shininess), v_set(0.0f));
+        }
+        for (int k = 0; k < 3; k++) {
+            v_f term = v_mul(v_set(L->color[k]), v_add(v_mul(v_set(mt->diffuse[k]), d), v_mul(v_set(mt->specular[k]), sp)));
+            c[k] = v_add(c[k], v_sel(lit, term, v_set(0.0f)));
+        }
+    }
+    v_store(b->r + i, c[0]);
+    v_store(b->g + i, c[1]);
+    v_store(b->b + i, c[2]);
+}
+
+#ifdef SHADE_ENTRY
+SHADE_ENTRY
+{
+    for (size_t i = 0; i < b->n; i += SHADE_W)
+        shade_block(prm, b, i);
+    SHADE_DONE();
+    SHADE_RETURN;
+}
+#endif

@@ -1,0 +1,77 @@
+/* shade_kernels.h - internal: Blinn-Phong for a batch of pixels, W at a time.
+ * The rasterizer queues every pixel that passes the depth test (its normal
+ * from the span and its perspective numerators P/w, 1/w) and shades the
+ * queue in blocks: SSE2 (4 lanes), AVX2 (8), AVX-512 (16), and the portable
+ * twin (1), all from one body (shade_body.h) with the same operations in the
+ * same order, so that every path gives the same bits.
+ *
+ * Per pixel: with b->normalize, N = normalize(N) by the classical rule
+ * (written back: nlerp classical fused, bit for bit nrm_span()'s); P =
+ * (P/w) * (1/(1/w)), one reciprocal; V = normalize(eye - P)
+ * and H = normalize(L + V) by the exact classical rule (1/sqrt(d), 3
+ * multiplies; lanes with d outside [FLT_MIN, FLT_MAX] take
+ * nrm_normalize_robust(), as nrm_normalize_classical() does); colour =
+ * ambient + sum over lights of colour (diffuse max(N.L, 0) + specular
+ * pow(N.H, s) where N.L > 0 and N.H > 0), as nrm/raster.h states.  pow is
+ * nrm_shade_pow_ below; materials without specular skip H and pow. */
+#ifndef NRM_SHADE_KERNELS_H
+#define NRM_SHADE_KERNELS_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include "nrm/scene.h"
+#include "nrm/simd.h"
+
+#define NRM_SHADE_BATCH 256 /* pixels a queue holds; a multiple of every width */
+
+typedef struct nrm_shade_light_ {
+    int point;       /* 1: v is the position; 0: v is the direction toward the light (unit) */
+    float v[3];
+    float color[3];
+} nrm_shade_light_;
+
+typedef struct nrm_shade_params_ {
+    float eye[3];
+    const nrm_material *mat;
+    int specular;    /* the material has a non-zero specular colour */
+    const nrm_shade_light_ *lights;
+    size_t nlights;
+} nrm_shade_params_;
+
+/* The queue: n pixels in, their linear RGB out.  Entries n .. up to the next
+ * multiple of the width are padding the kernels may shade and ignore. */
+typedef struct nrm_shade_batch_ {
+    size_t n;
+    int normalize;   /* 1: the normals are nlerp's lerps, to normalize by the classical rule first */
+    uint32_t px[NRM_SHADE_BATCH];
+    uint8_t pass[NRM_SHADE_BATCH]; /* 0: the pixel failed the depth test (shaded, never stored) */
+    float nx[NRM_SHADE_BATCH], ny[NRM_SHADE_BATCH], nz[NRM_SHADE_BATCH];
+    float qx[NRM_SHADE_BATCH], qy[NRM_SHADE_BATCH], qz[NRM_SHADE_BATCH], qw[NRM_SHADE_BATCH];
+    float r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
+} nrm_shade_batch_;
+
+/* Shade entries 0 .. n-1 of b on path p (the portable twin where the CPU
+ * lacks p, or p has no kernel). */
+void nrm_shade_batch_on_(nrm_simd p, const nrm_shade_params_ *prm, nrm_shade_batch_ *b);
+
+/* Each path's kernel: 0 if this build has none for it. */
+void nrm_shade_portable_(const nrm_shade_params_ *prm, nrm_shade_batch_ *b);
+int nrm_shade_sse2_(const nrm_shade_params_ *prm, nrm_shade_batch_ *b);
+int nrm_shade_avx2_(const nrm_shade_params_ *prm, nrm_shade_batch_ *b);
+int nrm_shade_avx512_(const nrm_shade_params_ *prm, nrm_shade_batch_ *b);
+
+/* x^s for x in [0, 1] (a little above 1 is fine) and 0 <= s <= 65536, as every
+ * path computes it (the portable kernel's scalar form; `make verify` checks
+ * it on every float x in [0, 1] for the scenes' shininesses):
+ *   x < FLT_MIN -> 0; else x = m 2^e with m in [sqrt(1/2), sqrt 2),
+ *   log2 x = e + (2/ln 2) atanh(u), u = (m-1)/(m+1), by the atanh series to
+ *   u^9 (|u| <= 0.1716: truncation below 2^-28 relative);
+ *   t = s log2 x; t < -126 -> 0; else 2^t = 2^n e^(r ln 2), n = round(t),
+ *   |r| <= 1/2, e^y by its Taylor series to y^7 (|y| <= 0.347: truncation
+ *   below 2^-27 relative).
+ * Error: relative <= 2^-21 (1 + |t|) where the result is at least 2^-126;
+ * absolute below 2^-126 elsewhere. */
+float nrm_shade_pow_(float x, float s);
+#define NRM_SHADE_POW_MAX_S 65536.0f
+
+#endif

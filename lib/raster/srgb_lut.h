@@ -1,0 +1,37 @@
+/* srgb_lut.h - internal: nrm_srgb8() (nrm/color.h) without its powf, exactly.
+ * Level k starts at threshold[k], the least float that nrm_srgb8() maps to k
+ * or more (found by bisection on the float order, nrm_srgb8() being
+ * monotonic: `make verify` checks it on every float in [0, 1]).  A float in
+ * [2^-13, 1) picks its bucket by its exponent and top 7 mantissa bits; no
+ * bucket holds more than one threshold (checked when the table is built), so
+ * the bucket's first level and one comparison give the level. */
+#ifndef NRM_SRGB_LUT_H
+#define NRM_SRGB_LUT_H
+
+#include <stdint.h>
+#include <string.h>
+
+#define NRM_SRGB_LUT_E0 114 /* biased exponent of 2^-13: below it every value encodes as 0 */
+#define NRM_SRGB_LUT_N ((127 - NRM_SRGB_LUT_E0) << 7)
+
+typedef struct nrm_srgb_lut_ {
+    uint8_t first[NRM_SRGB_LUT_N]; /* the level of each bucket's least float */
+    float threshold[257];          /* [k]: the least float of level k; [256] = +inf */
+} nrm_srgb_lut_;
+
+/* Fill t; 0 if a bucket would hold two thresholds (never, for this curve). */
+int nrm_srgb_lut_init_(nrm_srgb_lut_ *t);
+
+static inline uint8_t nrm_srgb_lut_encode_(const nrm_srgb_lut_ *t, float v)
+{
+    if (!(v > 0.0f)) return 0; /* NaN too */
+    if (v >= 1.0f) return 255;
+    uint32_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    uint32_t b = bits >> 16;
+    if (b < (NRM_SRGB_LUT_E0 << 7)) return 0;
+    unsigned k = t->first[b - (NRM_SRGB_LUT_E0 << 7)];
+    return (uint8_t)(k + (v >= t->threshold[k + 1]));
+}
+
+#endif
