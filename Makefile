@@ -137,8 +137,11 @@ test: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%
 VERIFY_ARGS ?=
 build/rel/tools/verify_rsqrt: build/rel/tools/verify_rsqrt.o lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
-verify: build/rel/tools/verify_rsqrt
-	$< $(VERIFY_ARGS)
+build/rel/tools/verify_shade: build/rel/tools/verify_shade.o lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+verify: build/rel/tools/verify_rsqrt build/rel/tools/verify_shade
+	build/rel/tools/verify_rsqrt $(VERIFY_ARGS)
+	build/rel/tools/verify_shade $(VERIFY_ARGS)
 
 # --- generated sources, rebuilt on request only (their output is committed) ---
 build/rel/tools/derive_dichotomy_coeffs: build/rel/tools/derive_dichotomy_coeffs.o build/rel/tools/minimax.o

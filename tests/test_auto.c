@@ -43,13 +43,13 @@ static void test_budget_holds_on_every_scene(void **state)
         nrm_scene *s = load_scene(path);
         for (int persp = 0; persp < 2; persp++) {
             nrm_framebuffer *ref = nrm_framebuffer_create(W, H);
-            nrm_raster_options ro = {{{NRM_SPAN_NLERP, NRM_ROBUST}, NRM_FORMAT_F32}, persp, 2, NULL};
+            nrm_raster_options ro = {.kernel = {{NRM_SPAN_NLERP, NRM_ROBUST}, NRM_FORMAT_F32}, .perspective = persp, .threads = 2, .plan = NULL};
             assert_int_equal(nrm_render(s, &ro, ref, NULL), NRM_OK);
             for (size_t k = 0; k < sizeof tols_deg / sizeof tols_deg[0]; k++) {
                 double tol = tols_deg[k] * M_PI / 180;
                 nrm_auto_plan *p = nrm_auto_plan_create(&costs, tol);
                 nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
-                nrm_raster_options o = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, persp, 2, p};
+                nrm_raster_options o = {.kernel = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, .perspective = persp, .threads = 2, .plan = p};
                 assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
                 double got = worst_error(nrm_framebuffer_normals(fb), nrm_framebuffer_normals(ref), (size_t)W * H);
                 if (!(got <= tol))

@@ -38,7 +38,7 @@ static void assert_matches_gl(glref *g, const nrm_scene *s, const char *name, nr
     assert_int_equal(glref_draw(g, md, persp, NULL), NRM_OK);
     glref_read(g, rc, rn);
     nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
-    nrm_raster_options o = {{{m, NRM_CLASSICAL}, NRM_FORMAT_F32}, persp, 2, NULL};
+    nrm_raster_options o = {.kernel = {{m, NRM_CLASSICAL}, NRM_FORMAT_F32}, .perspective = persp, .threads = 2, .plan = NULL};
     assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
     size_t covered;
     int worst;

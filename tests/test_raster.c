@@ -5,6 +5,8 @@
 #include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nrm/color.h"
+#include "nrm/kernel.h"
 #include "nrm/mat4.h"
 #include "nrm/methods.h"
 #include "nrm/raster.h"
@@ -29,7 +31,7 @@ static nrm_scene *scene_of(const float *pos, const float *nrm, size_t nv, const 
     return s;
 }
 
-static const nrm_raster_options classical = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, 1, NULL};
+static const nrm_raster_options classical = {.kernel = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, .perspective = 1, .threads = 1, .plan = NULL};
 
 /* The oracle: pixel centres strictly inside the eye-space polygon (z < 0)
  * projected with the same camera, by the sign of every edge, in double. */
@@ -208,19 +210,109 @@ static void test_thread_count_invariance(void **state)
 {
     (void)state;
     nrm_scene *s = load_scene("data/torus.gltf");
-    nrm_framebuffer *fb[3];
-    const int threads[3] = {1, 2, 4};
-    for (int i = 0; i < 3; i++) {
-        nrm_raster_options o = {{{NRM_SPAN_ANGULAR_STABLE, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, threads[i], NULL};
-        fb[i] = nrm_framebuffer_create(203, 151);
-        assert_int_equal(nrm_render(s, &o, fb[i], NULL), NRM_OK);
+    const nrm_span_kind kinds[2] = {NRM_SPAN_NLERP, NRM_SPAN_ANGULAR_STABLE}; /* fused in the kernel, and not */
+    const int threads[4] = {1, 2, 3, 4}, W = 203, H = 151;
+    const unsigned all = NRM_FB_COLOR_FLOAT | NRM_FB_COLOR_SRGB8 | NRM_FB_NORMALS;
+    for (int m = 0; m < 2; m++) {
+        nrm_framebuffer *fb[4];
+        for (int i = 0; i < 4; i++) {
+            nrm_raster_options o = nrm_raster_defaults();
+            o.kernel.method.span = kinds[m];
+            o.threads = threads[i];
+            fb[i] = nrm_framebuffer_create_with(W, H, all);
+            assert_int_equal(nrm_render(s, &o, fb[i], NULL), NRM_OK);
+        }
+        for (int i = 1; i < 4; i++) {
+            assert_memory_equal(nrm_framebuffer_color(fb[0]), nrm_framebuffer_color(fb[i]), 3 * W * H * sizeof(float));
+            assert_memory_equal(nrm_framebuffer_srgb8(fb[0]), nrm_framebuffer_srgb8(fb[i]), 3 * W * H);
+            assert_memory_equal(nrm_framebuffer_normals(fb[0]), nrm_framebuffer_normals(fb[i]), 3 * W * H * sizeof(float));
+            assert_memory_equal(nrm_framebuffer_depth(fb[0]), nrm_framebuffer_depth(fb[i]), W * H * sizeof(float));
+        }
+        /* the 8-bit buffer is the float one encoded by nrm_srgb8() */
+        for (int i = 0; i < 3 * W * H; i++)
+            assert_int_equal(nrm_framebuffer_srgb8(fb[0])[i], nrm_srgb8(nrm_framebuffer_color(fb[0])[i]));
+        for (int i = 0; i < 4; i++) nrm_framebuffer_destroy(fb[i]);
     }
-    for (int i = 1; i < 3; i++) {
-        assert_memory_equal(nrm_framebuffer_color(fb[0]), nrm_framebuffer_color(fb[i]), 3 * 203 * 151 * sizeof(float));
-        assert_memory_equal(nrm_framebuffer_normals(fb[0]), nrm_framebuffer_normals(fb[i]), 3 * 203 * 151 * sizeof(float));
-    }
-    for (int i = 0; i < 3; i++) nrm_framebuffer_destroy(fb[i]);
     nrm_scene_destroy(s);
+}
+
+/* Every span the pixel loop shaded (the probe's records), for the pixels only one span covers. */
+typedef struct span_rec { int row, x0; size_t M; nrm_kernel k; nrm_vec3 a, b; } span_rec;
+typedef struct span_log { span_rec *r; size_t n, cap; } span_log;
+
+static void record_span(void *ctx, int row, int x0, size_t M, nrm_kernel k, nrm_vec3 ea, nrm_vec3 eb)
+{
+    span_log *l = ctx;
+    if (l->n == l->cap) {
+        l->cap = l->cap ? 2 * l->cap : 1024;
+        l->r = realloc(l->r, l->cap * sizeof *l->r);
+        assert_non_null(l->r);
+    }
+    l->r[l->n++] = (span_rec){row, x0, M, k, ea, eb};
+}
+
+/* The pixel loop's normals are nrm_span_any()'s for the same span, bit for
+ * bit, in every method and format, fused or not: checked on every pixel that
+ * one span alone covers.  Returns how many pixels were checked. */
+static size_t check_span_normals(const nrm_scene *s, nrm_kernel k, int W, int H)
+{
+    span_log log = {0};
+    nrm_raster_options o = nrm_raster_defaults();
+    o.kernel = k;
+    o.probe = record_span;
+    o.probe_ctx = &log;
+    nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+    assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+    unsigned char *cover = calloc((size_t)W * H, 1);
+    float *buf = malloc(3 * (size_t)W * sizeof *buf);
+    int32_t *raw = malloc(3 * (size_t)W * sizeof *raw);
+    for (size_t i = 0; i < log.n; i++)
+        for (size_t j = 0; j < log.r[i].M; j++) {
+            unsigned char *c = &cover[(size_t)log.r[i].row * W + log.r[i].x0 + j];
+            *c = *c < 2 ? *c + 1 : 2;
+        }
+    const float *n = nrm_framebuffer_normals(fb);
+    size_t checked = 0;
+    for (size_t i = 0; i < log.n; i++) {
+        const span_rec *r = &log.r[i];
+        assert_int_equal(nrm_span_any(r->k, r->a, r->b, r->M, buf, buf + r->M, buf + 2 * r->M, raw), NRM_OK);
+        for (size_t j = 0; j < r->M; j++) {
+            size_t px = (size_t)r->row * W + r->x0 + j;
+            const float *got = n + 3 * px, want[3] = {buf[j], buf[r->M + j], buf[2 * r->M + j]};
+            if (cover[px] != 1 || (got[0] == 0 && got[1] == 0 && got[2] == 0))
+                continue; /* overdrawn, or behind the far plane */
+            if (memcmp(got, want, sizeof want) != 0)
+                fail_msg("%s/%s: row %d pixel %d: pixel loop (%.9g %.9g %.9g), nrm_span_any (%.9g %.9g %.9g)",
+                         nrm_method_name(r->k.method), nrm_format_name(r->k.format), r->row, r->x0 + (int)j, got[0],
+                         got[1], got[2], want[0], want[1], want[2]);
+            checked++;
+        }
+    }
+    free(cover); free(buf); free(raw); free(log.r);
+    nrm_framebuffer_destroy(fb);
+    return checked;
+}
+
+static void test_pixel_loop_normals_are_nrm_span(void **state)
+{
+    (void)state;
+    const char *scenes[] = {"data/torus.gltf", "data/sphere-coarse.gltf", "data/paper-surface.gltf", "data/cube-hard.gltf",
+                            "data/near-antiparallel.gltf"};
+    const char *methods[] = {"classical", "rsqrt", "newton", "fastinv", "quadratic", "angular-stable", "dichotomy-cheb2"};
+    size_t checked = 0;
+    for (size_t si = 0; si < sizeof scenes / sizeof scenes[0]; si++) {
+        nrm_scene *s = load_scene(scenes[si]);
+        for (size_t mi = 0; mi < sizeof methods / sizeof methods[0]; mi++)
+            for (int f = 0; f < NRM_FORMAT_COUNT; f++) {
+                nrm_kernel k = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, (nrm_format)f};
+                assert_int_equal(nrm_method_parse(methods[mi], &k.method), NRM_OK);
+                if (nrm_format_supports(k.format, k.method))
+                    checked += check_span_normals(s, k, 160, 120);
+            }
+        nrm_scene_destroy(s);
+    }
+    print_message("%zu pixels checked\n", checked);
+    assert_true(checked > 100000);
 }
 
 static void test_every_method_every_scene(void **state)
@@ -235,7 +327,7 @@ static void test_every_method_every_scene(void **state)
         scenes++;
         for (int f = 0; f < NRM_FORMAT_COUNT; f++)
             for (size_t mi = 0; mi < nrm_method_count(); mi++) {
-                nrm_raster_options o = {{nrm_method_at(mi)->method, (nrm_format)f}, 1, 2, NULL};
+                nrm_raster_options o = {.kernel = {nrm_method_at(mi)->method, (nrm_format)f}, .perspective = 1, .threads = 2, .plan = NULL};
                 if (!nrm_format_supports(o.kernel.format, o.kernel.method))
                     continue;
                 nrm_framebuffer *fb = nrm_framebuffer_create(96, 72);
@@ -274,6 +366,7 @@ int main(void)
         cmocka_unit_test(test_depth),
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_thread_count_invariance),
+        cmocka_unit_test(test_pixel_loop_normals_are_nrm_span),
         cmocka_unit_test(test_every_method_every_scene),
         cmocka_unit_test(test_sizes),
     };

@@ -173,7 +173,7 @@ void bench_print_headlines(FILE *f, const bench_run *r)
     }
 }
 
-static FILE *open_report(const char *tmp, char *err, size_t errlen)
+FILE *bench_report_open(const char *tmp, char *err, size_t errlen)
 {
     FILE *f = fopen(tmp, "w");
     if (!f)
@@ -181,7 +181,7 @@ static FILE *open_report(const char *tmp, char *err, size_t errlen)
     return f;
 }
 
-static int close_report(FILE *f, char *err, size_t errlen)
+int bench_report_close(FILE *f, char *err, size_t errlen)
 {
     int bad = ferror(f) | fclose(f);
     if (bad)
@@ -192,7 +192,7 @@ static int close_report(FILE *f, char *err, size_t errlen)
 static int write_csv(const char *tmp, const void *ctx, char *err, size_t errlen)
 {
     const bench_run *r = ctx;
-    FILE *f = open_report(tmp, err, errlen);
+    FILE *f = bench_report_open(tmp, err, errlen);
     if (!f)
         return 1;
     int b[4];
@@ -216,7 +216,7 @@ static int write_csv(const char *tmp, const void *ctx, char *err, size_t errlen)
                 fprintf(f, ",%.4g,%.4g,%.4g,%.4g,%.4g,%.4g,%.4g\n", c->length, c->angle_nlerp, c->angle_slerp,
                         c->diffuse_lv, c->specular_lv[0], c->specular_lv[1], c->specular_lv[2]);
             }
-    return close_report(f, err, errlen);
+    return bench_report_close(f, err, errlen);
 }
 
 int bench_write_csv(const char *path, const bench_run *r)
@@ -227,7 +227,7 @@ int bench_write_csv(const char *path, const bench_run *r)
 static int write_json(const char *tmp, const void *ctx, char *err, size_t errlen)
 {
     const bench_run *r = ctx;
-    FILE *f = open_report(tmp, err, errlen);
+    FILE *f = bench_report_open(tmp, err, errlen);
     if (!f)
         return 1;
     fprintf(f, "{\"simd\": \"%s\", \"rounds\": %zu, \"cells\": [\n", r->simd, r->rounds);
@@ -245,7 +245,7 @@ static int write_json(const char *tmp, const void *ctx, char *err, size_t errlen
                         c->diffuse_lv, c->specular_lv[0], c->specular_lv[1], c->specular_lv[2], last ? "" : ",");
             }
     fprintf(f, "]}\n");
-    return close_report(f, err, errlen);
+    return bench_report_close(f, err, errlen);
 }
 
 int bench_write_json(const char *path, const bench_run *r)

@@ -27,7 +27,8 @@ static const char *const help =
     "(the paper's classical-3div, scalar classical, SIMD exact, SIMD rsqrt+Newton) in\n"
     "the same run, and measure each row's worst length error, angle to nlerp and to\n"
     "slerp, and diffuse and specular (shininess 8, 32, 128) error in 8-bit levels.\n"
-    "--plot draws time against error with gnuplot (Debian: gnuplot-nox).\n";
+    "--plot draws time against error with gnuplot (Debian: gnuplot-nox).\n"
+    "'shellrender bench --frames --help' describes the whole-frame benchmark.\n";
 
 /* The rows: every listed method in every listed format it runs in, then the baselines. */
 static int make_rows(const char *methods, const char *formats, bench_row *rows, size_t *nr)
@@ -120,6 +121,9 @@ int cmd_bench(int argc, char **argv)
     size_t ns = 4, na = 6, rounds = 11, nr = 0;
     const char *methods = "all", *formats = "f32,q2.13,q16.16", *csv = NULL, *json = NULL, *plot = NULL;
     int c, rc;
+    for (int i = 1; i < argc; i++)
+        if (strcmp(argv[i], "--frames") == 0)
+            return bench_frames(argc, argv);
     cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
         switch (c) {

@@ -67,17 +67,27 @@ const float *nrm_framebuffer_depth(const nrm_framebuffer *fb);
 /* The colour buffer for writing: for images made elsewhere (the GL reference). */
 float *nrm_framebuffer_color_mut_(nrm_framebuffer *fb);
 
+/* Told of every span the pixel loop shades, from the thread that draws it:
+ * its row, first pixel, length, and the kernel and endpoints its normals
+ * come from.  Pixel x0 + i of it is shaded with pixel i of
+ * nrm_span_any(k, ea, eb, M, ...), bit for bit (tests/test_raster.c). */
+typedef void nrm_span_probe(void *ctx, int row, int x0, size_t M, nrm_kernel k, nrm_vec3 ea, nrm_vec3 eb);
+
 typedef struct nrm_raster_options {
     nrm_kernel kernel;  /* the span method for the normals, in f32 or a fixed format it runs in */
     int perspective;    /* 1: perspective-correct (GL smooth); 0: screen-linear */
     int threads;        /* >= 1 */
     const nrm_auto_plan *plan; /* non-NULL: choose the kernel per span (nrm/auto.h) instead */
+    nrm_span_probe *probe;     /* non-NULL: called for every span (slows the frame; for tests) */
+    void *probe_ctx;
+    int unnormalized;          /* 1: shade with nlerp's lerp left unnormalized (kernel classical f32, no plan):
+                                  the frame without its normalization, which benchmarks subtract */
 } nrm_raster_options;
 
-/* classical nlerp in f32, perspective-correct, one thread, no plan. */
+/* classical nlerp in f32, perspective-correct, one thread, no plan, no probe. */
 static inline nrm_raster_options nrm_raster_defaults(void)
 {
-    nrm_raster_options o = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, 1, NULL};
+    nrm_raster_options o = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, 1, NULL, NULL, NULL, 0};
     return o;
 }
 
@@ -88,8 +98,9 @@ typedef struct nrm_render_stats {
     size_t auto_spans[NRM_AUTO_MAX_CANDIDATES], auto_pixels[NRM_AUTO_MAX_CANDIDATES];
 } nrm_render_stats;
 
-/* Draw s into fb.  NRM_E_ARG for a scene without a camera, bad options or a
- * method the format lacks; NRM_E_NOMEM. */
+/* Draw s into fb.  NRM_E_ARG for a scene without a camera, bad options, a
+ * method the format lacks, or unnormalized with another kernel or a plan;
+ * NRM_E_NOMEM. */
 nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, nrm_render_stats *stats);
 
 /* The projection nrm_render() uses for a w x h target (glref uses it too). */

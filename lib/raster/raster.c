@@ -58,7 +58,9 @@ static nrm_status bin_triangles(const nrm_rtri_ *tris, size_t n, int h, int stri
 nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, nrm_render_stats *stats)
 {
     if (!s || !o || !fb || !s->has_camera || o->threads < 1 || o->threads > MAX_THREADS ||
-        (!o->plan && !nrm_format_supports(o->kernel.format, o->kernel.method)))
+        (!o->plan && !nrm_format_supports(o->kernel.format, o->kernel.method)) ||
+        (o->unnormalized && (o->plan || o->kernel.format != NRM_FORMAT_F32 || o->kernel.method.span != NRM_SPAN_NLERP ||
+                             o->kernel.method.norm != NRM_CLASSICAL)))
         return NRM_E_ARG;
     float inv[16];
     if (!nrm_mat4_invert(inv, s->camera.view))

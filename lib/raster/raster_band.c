@@ -185,7 +185,7 @@ static void queue_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size
     nrm_shade_batch_ *q = b->queue;
     float h = M > 1 ? 1.0f / (float)(M - 1) : 0.0f;
     nrm_vec3 a = ends ? ends[0] : nrm_v3(0, 0, 0), e = ends && M > 1 ? ends[1] : a;
-    use_material(b, t->mat, nx == NULL);
+    use_material(b, t->mat, nx == NULL && !b->opt->unnormalized);
     for (size_t i = first; i < M; i++) {
         float fi = (float)i, z = z0 + dz * fi;
         if (!(z < s->depth[i]))
@@ -227,8 +227,12 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *p
         return NRM_OK;
     /* the span's endpoint normals at its first and last pixel centres: N/w for perspective (see nrm/raster.h) */
     nrm_vec3 ends[2] = {span_vec(&s, A_NX, 0), span_vec(&s, A_NX, s.M - 1)};
+    b->row = row;
+    b->x0 = s.x0;
     if (fused(b) && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
         nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
+        if (b->opt->probe)
+            b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);
         queue_span(b, t, &s, first, NULL, NULL, NULL, ends);
         return NRM_OK;
     }

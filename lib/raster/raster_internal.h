@@ -56,6 +56,8 @@ typedef struct nrm_band_ {
     int strip0;                     /* its first strip */
     nrm_shade_batch_ *queue;        /* pixels that passed the depth test, waiting for shading */
     nrm_shade_params_ prm;          /* the queue's material */
+    int row;                        /* the span being drawn, for the probe */
+    int64_t x0;
     size_t shaded;
     size_t auto_spans[NRM_AUTO_MAX_CANDIDATES], auto_pixels[NRM_AUTO_MAX_CANDIDATES];
     nrm_status status;

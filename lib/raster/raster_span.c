@@ -49,6 +49,8 @@ nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size
         ea = nrm_normalize_robust(ea);
         eb = nrm_normalize_robust(eb);
     }
+    if (b->opt->probe)
+        b->opt->probe(b->opt->probe_ctx, b->row, (int)b->x0, M, k, ea, eb);
     if (k.format == NRM_FORMAT_F32 && k.method.span == NRM_SPAN_NLERP && M < NRM_SPAN_SIMD_MIN_ &&
         nrm_finite3_(ea) && nrm_finite3_(eb)) { /* as nrm_span() runs it, without the calls */
         nrm_span_nlerp_short_(k.method.norm, ea, eb, M, x, y, z);
@@ -57,6 +59,8 @@ nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size
     nrm_status st = nrm_span_any(k, ea, eb, M, x, y, z, raw);
     if (st == NRM_E_ARG) { /* a zero endpoint (normals cancelling exactly): Phong's value */
         nrm_kernel phong = {{NRM_SPAN_NLERP, k.format == NRM_FORMAT_F32 ? NRM_ROBUST : NRM_CLASSICAL}, k.format};
+        if (b->opt->probe) /* the span's normals are these after all */
+            b->opt->probe(b->opt->probe_ctx, b->row, (int)b->x0, M, phong, ea, eb);
         st = nrm_span_any(phong, ea, eb, M, x, y, z, raw);
     }
     return st;

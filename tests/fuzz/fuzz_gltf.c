@@ -25,7 +25,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (!s->light_count)
             nrm_scene_add_default_light(s);
         nrm_framebuffer *fb = nrm_framebuffer_create(8, 8);
-        nrm_raster_options o = {{{NRM_SPAN_ANGULAR_STABLE, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, 1, NULL};
+        nrm_raster_options o = {.kernel = {{NRM_SPAN_ANGULAR_STABLE, NRM_CLASSICAL}, NRM_FORMAT_F32}, .perspective = 1, .threads = 1, .plan = NULL};
         if (fb && s->has_camera)
             nrm_render(s, &o, fb, NULL);
         nrm_framebuffer_destroy(fb);

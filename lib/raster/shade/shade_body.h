@@ -13,9 +13,9 @@
 /* x^s: see nrm_shade_pow_() in shade_kernels.h for the method and its bound. */
 static inline v_f v_pow01(v_f x, float s)
 {
-    v_m tiny = v_lt(x, v_set(FLT_MIN));
-    v_i bits = v_as_i(x);
-    v_f e = v_i2f(v_i_sub(v_i_srl23(bits), 127));
+    v_m zero = v_le(x, v_set(0.0f)), sub = v_lt(x, v_set(FLT_MIN)); /* subnormals: scaled by 2^24 first */
+    v_i bits = v_as_i(v_sel(sub, v_mul(x, v_set(16777216.0f)), x));
+    v_f e = v_sub(v_i2f(v_i_sub(v_i_srl23(bits), 127)), v_sel(sub, v_set(24.0f), v_set(0.0f)));
     v_f m = v_as_f(v_i_or(v_i_and(bits, 0x007fffff), 0x3f800000)); /* [1, 2) */
     v_m big = v_gt(m, v_set(SHADE_SQRT2));
     m = v_sel(big, v_mul(m, v_set(0.5f)), m);
@@ -42,7 +42,8 @@ static inline v_f v_pow01(v_f x, float s)
     q = v_add(v_mul(q, y), v_set(1.0f));
     q = v_add(v_mul(q, y), v_set(1.0f));
     v_f scale = v_as_f(v_i_sll23(v_i_add(ni, 127)));
-    return v_sel(v_or(tiny, under), v_set(0.0f), v_mul(q, scale));
+    v_f r = v_sel(under, v_set(0.0f), v_mul(q, scale));
+    return v_sel(zero, v_set(s == 0.0f ? 1.0f : 0.0f), r); /* 0^0 = 1, as C's pow */
 }
 
 /* Normalize (x, y, z) in place by the classical rule; lanes out of its

@@ -63,7 +63,8 @@ int nrm_shade_avx512_(const nrm_shade_params_ *prm, nrm_shade_batch_ *b);
 /* x^s for x in [0, 1] (a little above 1 is fine) and 0 <= s <= 65536, as every
  * path computes it (the portable kernel's scalar form; `make verify` checks
  * it on every float x in [0, 1] for the scenes' shininesses):
- *   x < FLT_MIN -> 0; else x = m 2^e with m in [sqrt(1/2), sqrt 2),
+ *   x = 0 -> 0 (1 for s = 0); else x = m 2^e with m in [sqrt(1/2), sqrt 2)
+ *   (subnormal x scaled by 2^24 first),
  *   log2 x = e + (2/ln 2) atanh(u), u = (m-1)/(m+1), by the atanh series to
  *   u^9 (|u| <= 0.1716: truncation below 2^-28 relative);
  *   t = s log2 x; t < -126 -> 0; else 2^t = 2^n e^(r ln 2), n = round(t),

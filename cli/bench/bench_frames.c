@@ -1,0 +1,201 @@
+/* bench_frames.c - `shellrender bench --frames`: whole frames of the software
+ * rasterizer, for every scene, size and thread count asked for, every nlerp
+ * method and the fastest slerp-type one (angular-recurrence, 16 lanes), beside
+ * the same frame with its normalization left out (nlerp's lerp shaded
+ * unnormalized), which gives each method's normalization share of the frame.
+ * A frame is a clear and a render into 8-bit sRGB colour and depth, what a
+ * PNG render draws.  Rows are interleaved: every round draws every row once,
+ * after one untimed frame each; figures are medians.  A benchmark, not a test. */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include "bench/bench.h"
+#include "cli.h"
+#include "input/scene_source.h"
+#include "nrm/raster.h"
+#include "io/output_file.h"
+#include "timing.h"
+
+#define MAX_LIST 8
+#define MAX_ROWS 16
+#define MAX_ROUNDS 101
+
+static const char *const help =
+    "usage: shellrender bench --frames [--scenes LIST] [--sizes WxH,...] [--threads LIST] [--rounds N] [--csv FILE]\n"
+    "Time whole frames (clear + render to 8-bit sRGB and depth) of every nlerp method and of\n"
+    "angular-recurrence, beside the frame with the normalization left out (rows interleaved,\n"
+    "medians of N rounds, default 5).  Defaults: scenes sphere-16k,torus,big-triangles,sphere-fine;\n"
+    "sizes 640x480,1024x1024,4096x4096; threads 1,2.\n";
+
+typedef struct frame_row { const char *name; nrm_raster_options o; double ms; } frame_row;
+
+/* The rows: the unnormalized lerp first, then the methods. */
+static size_t make_rows(frame_row *rows)
+{
+    size_t n = 0;
+    rows[n] = (frame_row){"lerp (unnormalized)", nrm_raster_defaults(), 0};
+    rows[n++].o.unnormalized = 1;
+    for (size_t i = 0; i < nrm_method_count() && n < MAX_ROWS; i++) {
+        const nrm_method_info *m = nrm_method_at(i);
+        if (m->method.span == NRM_SPAN_NLERP || m->method.span == NRM_SPAN_ANGULAR_RECURRENCE) {
+            rows[n] = (frame_row){m->name, nrm_raster_defaults(), 0};
+            rows[n++].o.kernel.method = m->method;
+        }
+    }
+    return n;
+}
+
+/* One configuration: every row's median frame; the shaded pixel count. */
+static int time_rows(const nrm_scene *s, int w, int h, int threads, size_t rounds, frame_row *rows, size_t nr,
+                     size_t *shaded)
+{
+    nrm_framebuffer *fb = nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_SRGB8);
+    static double t[MAX_ROWS][MAX_ROUNDS];
+    if (!fb)
+        return cli_fail(EXIT_INTERNAL, "bench", "out of memory for a %dx%d framebuffer", w, h);
+    nrm_render_stats st = {0};
+    nrm_status r = NRM_OK;
+    for (size_t i = 0; i < nr && r == NRM_OK; i++) { /* one untimed frame a row */
+        rows[i].o.threads = threads;
+        nrm_framebuffer_clear(fb);
+        r = nrm_render(s, &rows[i].o, fb, &st);
+    }
+    *shaded = st.pixels_shaded;
+    for (size_t k = 0; k < rounds && r == NRM_OK; k++)
+        for (size_t i = 0; i < nr && r == NRM_OK; i++) {
+            double t0 = cli_now_ms();
+            nrm_framebuffer_clear(fb);
+            r = nrm_render(s, &rows[i].o, fb, NULL);
+            t[i][k] = cli_now_ms() - t0;
+        }
+    for (size_t i = 0; i < nr; i++)
+        rows[i].ms = cli_median(t[i], rounds);
+    nrm_framebuffer_destroy(fb);
+    return r == NRM_OK ? 0 : cli_fail(EXIT_DATA, "bench", "%s", nrm_strerror(r));
+}
+
+/* One measured row of one configuration, for the table and the CSV. */
+typedef struct frame_result {
+    const char *scene, *method;
+    int w, h, threads;
+    size_t shaded;
+    double ms, share; /* share: (ms - the unnormalized frame's) / ms */
+} frame_result;
+
+typedef struct frame_results { frame_result *r; size_t n, cap; } frame_results;
+
+static int keep(frame_results *all, const frame_result *r)
+{
+    if (all->n == all->cap) {
+        frame_result *g = realloc(all->r, (all->cap ? 2 * all->cap : 64) * sizeof *g);
+        if (!g) return cli_fail(EXIT_INTERNAL, "bench", "out of memory");
+        all->r = g;
+        all->cap = all->cap ? 2 * all->cap : 64;
+    }
+    all->r[all->n++] = *r;
+    return 0;
+}
+
+static double ns_px(const frame_result *r) { return 1e6 * r->ms / (double)(r->shaded ? r->shaded : 1); }
+
+static void print_result(const frame_result *r, int baseline)
+{
+    printf("%-14s %5dx%-5d %2d  %-20s %9.3f %8.2f", r->scene, r->w, r->h, r->threads, r->method, r->ms, ns_px(r));
+    if (baseline) printf("      -\n");
+    else printf(" %6.1f%%\n", 100 * r->share);
+}
+
+static int write_csv(const char *tmp, const void *ctx, char *err, size_t errlen)
+{
+    const frame_results *all = ctx;
+    FILE *f = bench_report_open(tmp, err, errlen);
+    if (!f)
+        return 1;
+    fputs("scene,width,height,threads,method,pixels_shaded,ms_per_frame,ns_per_shaded_pixel,normalization_share\n", f);
+    for (size_t i = 0; i < all->n; i++) {
+        const frame_result *r = &all->r[i];
+        fprintf(f, "%s,%d,%d,%d,%s,%zu,%.4f,%.3f,%.4f\n", r->scene, r->w, r->h, r->threads, r->method, r->shaded, r->ms,
+                ns_px(r), r->share);
+    }
+    return bench_report_close(f, err, errlen);
+}
+
+static int parse_sizes(const char *s, int *w, int *h, size_t *n)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", s);
+    *n = 0;
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        if (*n == MAX_LIST)
+            return cli_fail(EXIT_USAGE, "bench", "bad --sizes '%s': at most %d sizes", s, MAX_LIST);
+        int rc = cli_parse_image_size("bench", tok, &w[*n], &h[*n]);
+        if (rc) return rc;
+        (*n)++;
+    }
+    return *n ? 0 : cli_fail(EXIT_USAGE, "bench", "bad --sizes '%s'", s);
+}
+
+int bench_frames(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"frames", no_argument, 0, 'F'}, {"scenes", required_argument, 0, 'S'}, {"sizes", required_argument, 0, 'z'},
+        {"threads", required_argument, 0, 't'}, {"rounds", required_argument, 0, 'r'}, {"csv", required_argument, 0, 'c'},
+        {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+    const char *scenes = "sphere-16k,torus,big-triangles,sphere-fine", *csv = NULL;
+    int w[MAX_LIST], h[MAX_LIST], c, rc;
+    double thr[MAX_LIST] = {1, 2};
+    size_t nsz, nt = 2, rounds = 5;
+    if ((rc = parse_sizes("640x480,1024x1024,4096x4096", w, h, &nsz)))
+        return rc;
+    cli_getopt_reset();
+    while ((c = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        switch (c) {
+        case 'F': break;
+        case 'S': scenes = optarg; break;
+        case 'z': if ((rc = parse_sizes(optarg, w, h, &nsz))) return rc; break;
+        case 't': if ((rc = cli_parse_list("bench", "--threads", optarg, 1, 256, thr, MAX_LIST, &nt))) return rc; break;
+        case 'r': if ((rc = cli_parse_size("bench", "--rounds", optarg, 1, MAX_ROUNDS, &rounds))) return rc; break;
+        case 'c': csv = optarg; break;
+        case 'h': fputs(help, stdout); return 0;
+        default: return cli_bad_option("bench", argv, optind);
+        }
+    }
+    if (optind != argc)
+        return cli_fail(EXIT_USAGE, "bench", "takes no positional arguments (try --help)");
+    if (cli_args_only)
+        return 0;
+    printf("%-14s %-11s %2s  %-20s %9s %8s %7s\n", "scene", "size", "th", "method", "ms/frame", "ns/px", "normal.");
+    frame_row rows[MAX_ROWS];
+    size_t nr = make_rows(rows);
+    frame_results all = {0};
+    char list[512];
+    snprintf(list, sizeof list, "%s", scenes);
+    rc = 0;
+    for (char *name = strtok(list, ","); name && !rc; name = strtok(NULL, ",")) {
+        normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
+        nrm_scene *s;
+        if ((rc = scene_open("bench", name, &no, &s)))
+            break;
+        const char *scene = name; /* points into list, which outlives the results */
+        for (size_t z = 0; z < nsz && !rc; z++)
+            for (size_t k = 0; k < nt && !rc; k++) {
+                size_t shaded = 0;
+                if ((rc = time_rows(s, w[z], h[z], (int)thr[k], rounds, rows, nr, &shaded)))
+                    break;
+                for (size_t i = 0; i < nr && !rc; i++) {
+                    frame_result r = {scene, rows[i].name, w[z], h[z], (int)thr[k], shaded, rows[i].ms,
+                                      i ? (rows[i].ms - rows[0].ms) / rows[i].ms : 0};
+                    print_result(&r, i == 0);
+                    rc = keep(&all, &r);
+                }
+                fflush(stdout);
+            }
+        nrm_scene_destroy(s);
+    }
+    if (!rc && csv)
+        rc = output_commit("bench", csv, write_csv, &all);
+    free(all.r);
+    return rc;
+}

@@ -1,0 +1,139 @@
+/* test_shade.c - the pixel shading kernels: every SIMD path gives the
+ * portable twin's bits; the vector pow keeps its stated bound; the sRGB table
+ * encodes exactly as nrm_srgb8(). */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+#include "nrm/color.h"
+#include "nrm/reference.h"
+#include "raster/shade/shade_kernels.h"
+#include "raster/srgb_lut.h"
+#include "testing.h"
+
+static float rnd(uint64_t *r, float lo, float hi) { return lo + (hi - lo) * (float)nrm_rand01(r); }
+
+/* A batch with every kind of lane: unit and unnormalized normals, zero and
+ * huge vectors (out of the classical domain), pixels at the eye, lit and unlit. */
+static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
+{
+    b->n = NRM_SHADE_BATCH;
+    b->normalize = normalize;
+    for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
+        b->px[i] = (uint32_t)i;
+        b->pass[i] = 1;
+        b->nx[i] = rnd(r, -2, 2); b->ny[i] = rnd(r, -2, 2); b->nz[i] = rnd(r, -2, 2);
+        float w = rnd(r, 0.1f, 3);
+        b->qx[i] = rnd(r, -3, 3) * w; b->qy[i] = rnd(r, -3, 3) * w; b->qz[i] = rnd(r, -3, 3) * w; b->qw[i] = w;
+        switch (i % 16) {
+        case 3: b->nx[i] = b->ny[i] = b->nz[i] = 0; break;            /* zero normal */
+        case 7: b->nx[i] = 1e-30f; b->ny[i] = 0; b->nz[i] = 0; break; /* d underflows */
+        case 9: b->nx[i] = 3e19f; b->ny[i] = 3e19f; break;            /* d overflows */
+        case 12: b->qx[i] = 0; b->qy[i] = 0; b->qz[i] = 5 * w; break;  /* at the eye: V = 0 */
+        default: break;
+        }
+    }
+}
+
+static void test_every_path_matches_the_portable_twin(void **state)
+{
+    (void)state;
+    nrm_material mt = {{0.05f, 0.05f, 0.06f}, {0.6f, 0.5f, 0.4f}, {0.5f, 0.5f, 0.5f}, 37.5f};
+    nrm_shade_light_ lights[2] = {{0, {0.267f, 0.535f, 0.802f}, {1, 0.9f, 0.8f}}, {1, {2, 3, 4}, {0.3f, 0.3f, 0.4f}}};
+    static nrm_shade_batch_ want, got;
+    uint64_t r = 7;
+    for (int round = 0; round < 8; round++) {
+        nrm_shade_params_ prm = {{0, 0, 5}, &mt, round % 4 != 3, lights, (size_t)(1 + round % 2)};
+        fill(&want, &r, round % 2);
+        got = want;
+        nrm_shade_portable_(&prm, &want);
+        for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
+            if (!nrm_simd_supported((nrm_simd)p))
+                continue;
+            nrm_shade_batch_ b = got;
+            nrm_shade_batch_on_((nrm_simd)p, &prm, &b);
+            for (size_t i = 0; i < NRM_SHADE_BATCH; i++)
+                if (memcmp(&b.r[i], &want.r[i], 4) || memcmp(&b.g[i], &want.g[i], 4) || memcmp(&b.b[i], &want.b[i], 4) ||
+                    memcmp(&b.nx[i], &want.nx[i], 4) || memcmp(&b.ny[i], &want.ny[i], 4) || memcmp(&b.nz[i], &want.nz[i], 4))
+                    fail_msg("%s, round %d, lane %zu: %.9g %.9g %.9g, portable %.9g %.9g %.9g", nrm_simd_name((nrm_simd)p),
+                             round, i, b.r[i], b.g[i], b.b[i], want.r[i], want.g[i], want.b[i]);
+        }
+        for (size_t i = 0; i < NRM_SHADE_BATCH; i++)
+            assert_true(isfinite(want.r[i]) && isfinite(want.g[i]) && isfinite(want.b[i]));
+    }
+}
+
+/* The fused classical normalization is nrm_normalize_classical()'s, bit for bit. */
+static void test_fused_normalization_is_classical(void **state)
+{
+    (void)state;
+    nrm_material mt = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1};
+    nrm_shade_light_ l = {0, {0, 0, 1}, {1, 1, 1}};
+    nrm_shade_params_ prm = {{0, 0, 5}, &mt, 0, &l, 1};
+    static nrm_shade_batch_ b;
+    uint64_t r = 11;
+    fill(&b, &r, 1);
+    nrm_shade_batch_ in = b;
+    nrm_shade_batch_on_(nrm_simd_best(), &prm, &b);
+    for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
+        nrm_vec3 n = nrm_normalize_classical(nrm_v3(in.nx[i], in.ny[i], in.nz[i]));
+        assert_memory_equal(&n.x, &b.nx[i], 4);
+        assert_memory_equal(&n.y, &b.ny[i], 4);
+        assert_memory_equal(&n.z, &b.nz[i], 4);
+    }
+}
+
+/* pow within 2^-21 (1 + |t|) relative, t = s log2 x, where x^s >= 2^-126;
+ * below 2^-126 absolute; on a sweep (make verify runs every float). */
+static void test_pow_bound(void **state)
+{
+    (void)state;
+    const float s[] = {0, 1, 8, 16, 32, 37.5f, 64, 128, 1024};
+    uint64_t r = 3;
+    for (size_t k = 0; k < sizeof s / sizeof s[0]; k++)
+        for (int i = 0; i < 200000; i++) {
+            float x = i < 100 ? (float)i / 99 : i < 200 ? nextafterf(1.0f, 0.0f) - (float)(i - 100) * 1e-7f
+                                                        : (float)pow(nrm_rand01(&r), 1 + 20 * nrm_rand01(&r));
+            double want = pow(x, s[k]), got = nrm_shade_pow_(x, s[k]);
+            double t = s[k] * log2(x > 0 ? x : 1e-300);
+            double bound = want >= 0x1p-126 ? ldexp(1 + fabs(t), -21) * want : 0x1p-126;
+            if (!(fabs(got - want) <= bound))
+                fail_msg("pow(%.9g, %g) = %.9g, exact %.9g", x, s[k], got, want);
+        }
+    assert_true(nrm_shade_pow_(1.0f, 64) == 1.0f);
+    assert_true(nrm_shade_pow_(0.0f, 64) == 0.0f);
+}
+
+/* The table encodes every threshold, its predecessor, and random values as nrm_srgb8() does. */
+static void test_srgb_table_is_exact(void **state)
+{
+    (void)state;
+    static nrm_srgb_lut_ t;
+    assert_true(nrm_srgb_lut_init_(&t));
+    for (unsigned k = 1; k < 256; k++) {
+        float v = t.threshold[k], p = nextafterf(v, 0.0f);
+        assert_int_equal(nrm_srgb8(v), k);
+        assert_int_equal(nrm_srgb8(p), k - 1);
+        assert_int_equal(nrm_srgb_lut_encode_(&t, v), k);
+        assert_int_equal(nrm_srgb_lut_encode_(&t, p), k - 1);
+    }
+    uint64_t r = 5;
+    for (int i = 0; i < 1000000; i++) {
+        float v = (float)(2.2 * nrm_rand01(&r) - 0.1);
+        if (i % 3 == 0) v = (float)pow(nrm_rand01(&r), 8);
+        assert_int_equal(nrm_srgb_lut_encode_(&t, v), nrm_srgb8(v));
+    }
+    assert_int_equal(nrm_srgb_lut_encode_(&t, NAN), 0);
+    assert_int_equal(nrm_srgb_lut_encode_(&t, INFINITY), 255);
+    assert_int_equal(nrm_srgb_lut_encode_(&t, -1.0f), 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_every_path_matches_the_portable_twin),
+        cmocka_unit_test(test_fused_normalization_is_classical),
+        cmocka_unit_test(test_pow_bound),
+        cmocka_unit_test(test_srgb_table_is_exact),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
