@@ -131,7 +131,9 @@ test: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%
 	    tests/fuzz/regressions/$$n >/dev/null || { echo "fuzz replay $$n: 0 passed, 1 failed"; exit 1; }; done; \
 	    echo "fuzz replay: $(words $(FUZZ_NAMES)) passed, 0 failed"
 	@sh tests/check_fixed_purity.sh
-	@./shellrender bench --spans 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && echo "bench smoke: 1 passed, 0 failed"
+	@./shellrender bench --spans 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && \
+	    ./shellrender bench --frames --scenes sphere-coarse --sizes 64x48 --threads 1,2 --rounds 1 --csv build/frames-smoke.csv >/dev/null && \
+	    test "$$(wc -l < build/frames-smoke.csv)" -eq 21 && echo "bench smoke: 2 passed, 0 failed"
 
 # --- verify: every 1/sqrt kernel on every positive normal float (minutes) ---
 VERIFY_ARGS ?=
@@ -170,6 +172,7 @@ demo: deps
 bench: all
 	@mkdir -p build/bench
 	./shellrender bench --csv build/bench/bench.csv --json build/bench/bench.json --plot build/bench/bench.svg
+	./shellrender bench --frames --csv build/bench/frames.csv
 
 # --- install: the archive, the headers, a pkg-config file ---
 install: lib/libnormal.a
