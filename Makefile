@@ -131,6 +131,9 @@ test: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%
 	    tests/fuzz/regressions/$$n >/dev/null || { echo "fuzz replay $$n: 0 passed, 1 failed"; exit 1; }; done; \
 	    echo "fuzz replay: $(words $(FUZZ_NAMES)) passed, 0 failed"
 	@sh tests/check_fixed_purity.sh
+	@$(CXX) -std=c++17 $(WARN) $(CPPFLAGS) -Ilib tests/cxx_headers.cpp lib/libnormal.a $(LDFLAGS) -lm -o build/cxx_headers && \
+	    build/cxx_headers | grep -q "^$$(sed -n 's/.*NRM_VERSION_STRING "\(.*\)"/\1/p' lib/nrm/version.h) classical 0.600000024 0.800000012" && \
+	    echo "c++ headers: 1 passed, 0 failed"
 	@./shellrender bench --spans 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && \
 	    ./shellrender bench --frames --scenes sphere-coarse --sizes 64x48 --threads 1,2 --rounds 1 --csv build/frames-smoke.csv >/dev/null && \
 	    test "$$(wc -l < build/frames-smoke.csv)" -eq 21 && echo "bench smoke: 2 passed, 0 failed"

@@ -33,6 +33,10 @@ int cli_parse_method(const char *cmd, const char *s, nrm_method *out);
 /* --methods: "all", or comma-separated names; wanted[i] (nrm_method_count()
  * entries) is 1 for each registry entry named.  0, or the exit code after the error. */
 int cli_parse_method_set(const char *cmd, const char *s, unsigned char *wanted);
+/* With --methods naming methods (not "all"): each runs in every format of
+ * fs[0..nf-1]; 0, or the exit code after the error naming the pair. */
+int cli_check_method_formats(const char *cmd, const char *methods, const unsigned char *wanted, const nrm_format *fs,
+                             size_t nf);
 /* --formats: comma-separated format names, each once: out (NRM_FORMAT_COUNT entries) and *n. */
 int cli_parse_format_list(const char *cmd, const char *s, nrm_format *out, size_t *n);
 /* A comma-separated list of numbers in [lo, hi], at most cap of them. */
@@ -66,7 +70,7 @@ int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, do
 int cli_auto_plan(const char *cmd, double tol_rad, struct nrm_auto_plan **out);
 void cli_auto_report(FILE *f, const struct nrm_auto_plan *p, const struct nrm_render_stats *st);
 
-/* s ends with suffix (file extensions). */
+/* s ends with suffix, in any case (file extensions: ".PNG" is ".png"). */
 int cli_ends_with(const char *s, const char *suffix);
 
 /* Report a getopt failure; optind_after is getopt's optind after it returned '?'. */

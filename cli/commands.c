@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
+#include "nrm/version.h"
 
 int cli_args_only;
 
@@ -36,13 +37,28 @@ static void usage(FILE *f)
     fprintf(f, "usage: shellrender COMMAND [OPTIONS]\n\ncommands:\n");
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].summary);
-    fprintf(f, "\n'shellrender COMMAND --help' describes one command.\n");
+    fprintf(f, "\n'shellrender COMMAND --help' or 'shellrender help COMMAND' describes one command;\n"
+               "'shellrender --version' prints the version.\n");
 }
 
 int cli_main(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
+        return EXIT_USAGE;
+    }
+    if (strcmp(argv[1], "--version") == 0 || strcmp(argv[1], "version") == 0) {
+        printf("shellrender %s (libnormal %d.%d.%d)\n", NRM_VERSION_STRING, NRM_VERSION_MAJOR, NRM_VERSION_MINOR,
+               NRM_VERSION_PATCH);
+        return 0;
+    }
+    if (strcmp(argv[1], "help") == 0 && argc > 2) { /* help COMMAND: that command's --help */
+        for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+            if (strcmp(argv[2], commands[i].name) == 0) {
+                char *args[] = {argv[2], (char *)"--help", NULL};
+                return commands[i].run(2, args);
+            }
+        fprintf(stderr, "shellrender: help: unknown command '%s' (try 'shellrender --help')\n", argv[2]);
         return EXIT_USAGE;
     }
     if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {

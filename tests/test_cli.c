@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "nrm/methods.h"
+#include "nrm/version.h"
 #include "testing.h"
 
 static char out[1 << 20], err[4096];
@@ -271,6 +272,44 @@ static void test_bench_outputs(void **state)
     assert_int_equal(count_lines(err), 1);
 }
 
+/* --version, help COMMAND, extensions in any case, the thread count's grammar. */
+static void test_conventions(void **state)
+{
+    (void)state;
+    assert_int_equal(run("--version"), 0);
+    assert_true(strncmp(out, "shellrender " NRM_VERSION_STRING " (libnormal ", 20) == 0 && count_lines(out) == 1);
+    static char help[sizeof out];
+    assert_int_equal(run("render --help"), 0);
+    memcpy(help, out, sizeof out);
+    assert_int_equal(run("help render"), 0);
+    assert_string_equal(out, help);
+    assert_int_equal(run("help no-such-command"), 64);
+    assert_true(count_lines(err) == 1 && strstr(err, "no-such-command"));
+    assert_int_equal(run("render sphere-coarse --size 40x30 --threads 1 -o build/cli-upper.PNG"), 0);
+    assert_non_null(strstr(out, "(classical, f32, 1 thread) -> build/cli-upper.PNG"));
+    FILE *f = fopen("build/cli-upper.PNG", "rb");
+    unsigned char sig[8] = {0};
+    assert_non_null(f);
+    assert_int_equal(fread(sig, 1, 8, f), 8);
+    fclose(f);
+    assert_memory_equal(sig, "\x89PNG\r\n\x1a\n", 8);
+    assert_int_equal(run("render sphere-coarse --size 40x30 --threads 2 -o build/cli-upper.EXR"), 0);
+    assert_non_null(strstr(out, "2 threads)"));
+    assert_int_equal(system("exrheader build/cli-upper.EXR >/dev/null"), 0);
+    /* a named method in a format it lacks is refused, as normalize and span refuse it */
+    assert_int_equal(run("compare --formats q2.13 --methods fastinv"), 64);
+    assert_true(count_lines(err) == 1 && strstr(err, "fastinv does not run in q2.13") && out[0] == '\0');
+    assert_int_equal(run("bench --formats f32,q16.16 --methods classical,rsqrt --rounds 1"), 64);
+    assert_true(count_lines(err) == 1 && strstr(err, "rsqrt does not run in q16.16"));
+    /* an output that cannot be written fails before the run, with nothing on stdout */
+    assert_int_equal(run("bench --csv /nonexistent/x.csv --spans 8 --angles 30 --rounds 1"), 73);
+    assert_true(count_lines(err) == 1 && strstr(err, "/nonexistent/x.csv") && out[0] == '\0');
+    assert_int_equal(run("render ./data --size 40x30 -o build/never.png"), 66); /* a directory is no scene */
+    assert_true(count_lines(err) == 1 && strstr(err, "not a regular file") && access("build/never.png", F_OK) != 0);
+    assert_int_equal(run("render sphere-coarse --size 40x30 -o /nonexistent/x.png"), 73);
+    assert_true(count_lines(err) == 1 && strstr(err, "/nonexistent/x.png") && out[0] == '\0');
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -285,6 +324,7 @@ int main(void)
         cmocka_unit_test(test_auto_commands),
         cmocka_unit_test(test_table_runs),
         cmocka_unit_test(test_bench_outputs),
+        cmocka_unit_test(test_conventions),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -166,6 +166,8 @@ int bench_frames(int argc, char **argv)
         return cli_fail(EXIT_USAGE, "bench", "takes no positional arguments (try --help)");
     if (cli_args_only)
         return 0;
+    if (csv && (rc = output_check("bench", csv)))
+        return rc;
     printf("%-14s %-11s %2s  %-20s %9s %8s %7s\n", "scene", "size", "th", "method", "ms/frame", "ns/px", "normal.");
     frame_row rows[MAX_ROWS];
     size_t nr = make_rows(rows);

@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include "bench/bench.h"
 #include "cli.h"
+#include "io/output_file.h"
 #include "nrm/simd.h"
 #include "timing.h"
 
@@ -37,7 +38,8 @@ static int make_rows(const char *methods, const char *formats, bench_row *rows, 
     nrm_format fs[NRM_FORMAT_COUNT];
     size_t nf;
     int rc;
-    if ((rc = cli_parse_method_set("bench", methods, wanted)) || (rc = cli_parse_format_list("bench", formats, fs, &nf)))
+    if ((rc = cli_parse_method_set("bench", methods, wanted)) || (rc = cli_parse_format_list("bench", formats, fs, &nf)) ||
+        (rc = cli_check_method_formats("bench", methods, wanted, fs, nf)))
         return rc;
     *nr = 0;
     for (size_t f = 0; f < nf; f++)
@@ -151,6 +153,10 @@ int cmd_bench(int argc, char **argv)
         return rc;
     if (cli_args_only)
         return 0;
+    const char *outputs[3] = {csv, json, plot};
+    for (int i = 0; i < 3; i++)
+        if (outputs[i] && (rc = output_check("bench", outputs[i])))
+            return rc;
     if (plot && !bench_plot_available())
         return cli_fail(EXIT_UNAVAILABLE, "bench", "--plot '%s' needs gnuplot (Debian: gnuplot-nox), which is not on the PATH",
                         plot);

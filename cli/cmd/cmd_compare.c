@@ -30,7 +30,8 @@ static int make_rows(const char *methods, const char *formats, compare_run *run)
     int rc;
     run->nrows = 0;
     run->rows[run->nrows++] = (compare_row){.k = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}};
-    if ((rc = cli_parse_method_set("compare", methods, wanted)) || (rc = cli_parse_format_list("compare", formats, fs, &nf)))
+    if ((rc = cli_parse_method_set("compare", methods, wanted)) || (rc = cli_parse_format_list("compare", formats, fs, &nf)) ||
+        (rc = cli_check_method_formats("compare", methods, wanted, fs, nf)))
         return rc;
     for (size_t f = 0; f < nf; f++)
         for (size_t i = 0; i < nrm_method_count() && run->nrows < COMPARE_MAX_ROWS; i++) {

@@ -61,6 +61,8 @@ int cmd_render(int argc, char **argv)
         return rc;
     if (cli_args_only)
         return 0;
+    if ((rc = output_check("render", out)) || (normals_out && (rc = output_check("render", normals_out))))
+        return rc;
     nrm_scene *s;
     if ((rc = scene_open("render", optind < argc ? argv[optind] : NULL, &no, &s)))
         return rc;
@@ -97,10 +99,10 @@ int cmd_render(int argc, char **argv)
     }
     nrm_framebuffer_destroy(fb);
     if (!rc)
-        printf("%dx%d, %zu triangles drawn, %zu pixels shaded, %.2f ms (%s, %s, %d threads) -> %s\n", w, h,
+        printf("%dx%d, %zu triangles drawn, %zu pixels shaded, %.2f ms (%s, %s, %d thread%s) -> %s\n", w, h,
                st.triangles_drawn, st.pixels_shaded, ms,
                plan ? "auto" : nrm_method_name(ro.kernel.method), plan ? req.tolerance : nrm_format_name(ro.kernel.format),
-               ro.threads, out);
+               ro.threads, ro.threads == 1 ? "" : "s", out);
     if (!rc && plan)
         cli_auto_report(stdout, plan, &st);
     nrm_auto_plan_destroy(plan);

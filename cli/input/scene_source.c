@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include "cli.h"
 #include "io/gltf_io.h"
@@ -71,8 +72,11 @@ int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_sc
             if (access(path, R_OK) != 0)
                 snprintf(path, sizeof path, "%s/%s.glb", scene_data_dir(), name);
         }
+        struct stat sb;
         if (access(path, R_OK) != 0)
             return cli_fail(66, cmd, "%s: %s", path, strerror(errno));
+        if (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode))
+            return cli_fail(66, cmd, "%s: not a regular file (a scene is a .gltf or .glb file)", path);
         gltf_report rep;
         char err[256];
         nrm_status st = gltf_load(path, &s, &rep, err, sizeof err);

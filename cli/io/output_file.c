@@ -19,6 +19,24 @@ static void on_signal(int sig)
     raise(sig);
 }
 
+int output_check(const char *cmd, const char *path)
+{
+    char dir[PATH_MAX + 1];
+    if (strlen(path) > PATH_MAX)
+        return cli_fail(EXIT_USAGE, cmd, "%.64s...: the output path is too long", path);
+    snprintf(dir, sizeof dir, "%s", path);
+    char *slash = strrchr(dir, '/');
+    if (!slash)
+        snprintf(dir, sizeof dir, ".");
+    else if (slash == dir)
+        dir[1] = '\0';
+    else
+        *slash = '\0';
+    if (access(dir, W_OK | X_OK) != 0)
+        return cli_fail(73, cmd, "%s: cannot write there: %s", path, strerror(errno));
+    return 0;
+}
+
 int output_commit(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),
                   const void *ctx)
 {

@@ -6,6 +6,10 @@
 
 #include <stddef.h>
 
+/* Before a long run: 0 if path's directory exists and can be written, else
+ * the exit code (73) after a one-line error naming path. */
+int output_check(const char *cmd, const char *path);
+
 /* Write `path` through writer(tmp_path, ctx, err, errlen) (0 on success).
  * Returns 0, or an exit code after printing one line naming the file. */
 int output_commit(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <ctype.h>
 #include "cli.h"
 #include "nrm/raster.h"
@@ -101,6 +102,19 @@ int cli_parse_method_set(const char *cmd, const char *s, unsigned char *wanted)
     return all ? 0 : each_item(cmd, "--methods", s, want_method, wanted);
 }
 
+int cli_check_method_formats(const char *cmd, const char *methods, const unsigned char *wanted, const nrm_format *fs,
+                             size_t nf)
+{
+    if (strcmp(methods, "all") == 0)
+        return 0; /* all: each method in the formats it runs in */
+    for (size_t i = 0; i < nrm_method_count(); i++)
+        for (size_t f = 0; wanted[i] && f < nf; f++)
+            if (!nrm_format_supports(fs[f], nrm_method_at(i)->method))
+                return cli_fail(EXIT_USAGE, cmd, "%s does not run in %s (see 'shellrender methods'; --methods all skips such pairs)",
+                                nrm_method_at(i)->name, nrm_format_name(fs[f]));
+    return 0;
+}
+
 typedef struct format_list { nrm_format *out; size_t *n; const char *text; } format_list;
 
 static int add_format(const char *cmd, const char *name, void *ctx)
@@ -180,7 +194,7 @@ char **cli_protect_negative_numbers(int argc, char **argv)
 int cli_ends_with(const char *s, const char *suffix)
 {
     size_t a = strlen(s), b = strlen(suffix);
-    return a >= b && strcmp(s + a - b, suffix) == 0;
+    return a >= b && strcasecmp(s + a - b, suffix) == 0;
 }
 
 int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h)

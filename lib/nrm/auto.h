@@ -14,6 +14,10 @@
 #include <stddef.h>
 #include "nrm/kernel.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define NRM_AUTO_MAX_CANDIDATES 64
 #define NRM_AUTO_COST_SPANS 6 /* spans of 4, 16, 64, 256, 1024, 4096 pixels */
 
@@ -41,5 +45,9 @@ size_t nrm_auto_pick(const nrm_auto_plan *p, double psi, size_t M, int unit_endp
 const nrm_kernel *nrm_auto_plan_candidate(const nrm_auto_plan *p, size_t i);
 /* The number of cells where no candidate met the budget. */
 size_t nrm_auto_plan_unmet(const nrm_auto_plan *p);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -8,6 +8,10 @@
 #include <math.h>
 #include <stdint.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 static inline float nrm_srgb_encode(float v)
 {
     if (!(v > 0.0f)) return 0.0f;
@@ -16,5 +20,9 @@ static inline float nrm_srgb_encode(float v)
 }
 
 static inline uint8_t nrm_srgb8(float v) { return (uint8_t)(nrm_srgb_encode(v) * 255.0f + 0.5f); }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -13,6 +13,10 @@
 
 #include "nrm/reference.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Longest span the table covers. */
 #define NRM_ERROR_MODEL_MAX_M 16384
 
@@ -24,5 +28,9 @@ nrm_status nrm_error_model(nrm_method m, double psi, size_t M, nrm_span_error *b
 /* The exact-arithmetic part alone: max over the M pixels of the angle between
  * model md and nlerp (radians; an upper bound, tight as M grows). */
 double nrm_model_gap(nrm_model md, double psi, size_t M);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -29,6 +29,10 @@
 #include "nrm/method_id.h"
 #include "nrm/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum nrm_format { NRM_FORMAT_F32, NRM_FORMAT_Q2_13, NRM_FORMAT_Q16_16, NRM_FORMAT_COUNT } nrm_format;
 
 /* Raw components in a fixed format. */
@@ -55,5 +59,9 @@ nrm_status nrm_fx_normalize(nrm_format f, nrm_normalizer m, nrm_fx3 v, nrm_fx3 *
  * rules for M, zero, identical and antiparallel endpoints; raw outputs. */
 nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_t M, int32_t *x, int32_t *y,
                        int32_t *z);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

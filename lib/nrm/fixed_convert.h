@@ -9,9 +9,17 @@
 #include "nrm/fixed.h"
 #include "nrm/vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 nrm_fx3 nrm_fx_from_vec3(nrm_format f, nrm_vec3 v);
 nrm_vec3 nrm_fx_to_vec3(nrm_format f, nrm_fx3 q);
 /* v as format f holds it: nrm_fx_to_vec3(f, nrm_fx_from_vec3(f, v)); v itself for f32. */
 nrm_vec3 nrm_fx_round_vec3(nrm_format f, nrm_vec3 v);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

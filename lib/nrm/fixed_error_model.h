@@ -19,11 +19,19 @@
 #include <stddef.h>
 #include "nrm/fixed.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Per-level relative error of a dichotomy polynomial as quantized to format f
  * (exhaustive over every z of the format in its domain); 0 for exact. */
 double nrm_fx_dichotomy_level_error(nrm_format f, nrm_span_kind kind);
 
 /* The bound above, in LSBs; a negative value if m does not run in f. */
 double nrm_fx_error_bound(nrm_format f, nrm_method m, double psi, size_t M);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -5,6 +5,10 @@
 
 #include "nrm/vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 void nrm_mat4_identity(float m[16]);
 /* out = a * b (out may alias neither). */
 void nrm_mat4_mul(float out[16], const float a[16], const float b[16]);
@@ -21,5 +25,9 @@ nrm_vec3 nrm_mat4_point(const float m[16], nrm_vec3 p);
 nrm_vec3 nrm_mat4_dir(const float m[16], nrm_vec3 d);
 /* The normal matrix: inverse transpose of m's upper 3x3, column-major float[9]; 0 if singular. */
 int nrm_mat4_normal_matrix(float out[9], const float m[16]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -17,6 +17,10 @@
 
 #include "nrm/scene.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum nrm_normal_weight { NRM_WEIGHT_UNIFORM, NRM_WEIGHT_AREA, NRM_WEIGHT_ANGLE, NRM_WEIGHT_MAX } nrm_normal_weight;
 
 /* (v1 - v2) x (v2 - v3): perpendicular to the face, length twice its area. */
@@ -28,5 +32,9 @@ nrm_status nrm_mesh_flat_normals(nrm_mesh *m);
 /* Smooth normals with weighting w and crease angle crease_rad (pi: no crease).
  * Vertices at the same position are joined first, then split by normal. */
 nrm_status nrm_mesh_smooth_normals(nrm_mesh *m, nrm_normal_weight w, double crease_rad);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

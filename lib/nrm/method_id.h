@@ -3,6 +3,10 @@
 #ifndef NRM_METHOD_ID_H
 #define NRM_METHOD_ID_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum nrm_normalizer {
     NRM_CLASSICAL,      /* 1 sqrt, 1 divide, 3 multiplies; domain FLT_MIN <= d <= FLT_MAX */
     NRM_CLASSICAL_3DIV, /* the paper's literal form: 1 sqrt, 3 divides; same domain */
@@ -35,5 +39,9 @@ typedef struct nrm_method {
     nrm_span_kind span;
     nrm_normalizer norm; /* read only when span == NRM_SPAN_NLERP */
 } nrm_method;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

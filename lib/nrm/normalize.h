@@ -23,6 +23,10 @@
 #include "nrm/method_id.h"
 #include "nrm/vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Relative length-error bounds |(|out| - 1)| over each method's domain,
  * excluding near-unit methods whose error depends on d (see nrm/error_model.h). */
 #define NRM_FASTINV_REL_ERR    1.76e-3  /* Lomont 2003: 1.75e-3 */
@@ -166,5 +170,9 @@ static inline nrm_vec3 nrm_normalize(nrm_normalizer m, nrm_vec3 v)
     }
     return nrm_normalize_robust(v);
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -34,6 +34,10 @@
 #include "nrm/scene.h"
 #include "nrm/span.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define NRM_RASTER_MAX_SIZE 8192 /* width and height */
 
 typedef struct nrm_framebuffer nrm_framebuffer;
@@ -105,5 +109,9 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
 
 /* The projection nrm_render() uses for a w x h target (glref uses it too). */
 void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16]);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

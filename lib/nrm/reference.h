@@ -9,6 +9,10 @@
 #include <stdint.h>
 #include "nrm/span.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct nrm_dvec3 { double x, y, z; } nrm_dvec3;
 
 typedef enum nrm_model {
@@ -58,5 +62,9 @@ void nrm_span_measure_output(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, c
 
 /* Run method m on (na, nb, M) and measure it.  NRM_E_NOMEM, or nrm_span()'s errors. */
 nrm_status nrm_span_measure(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, nrm_span_error *out);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -12,6 +12,10 @@
 #include "nrm/status.h"
 #include "nrm/vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Limits checked before any allocation (raise them in a build if you must). */
 #define NRM_SCENE_MAX_VERTICES ((size_t)1 << 26)
 #define NRM_SCENE_MAX_TRIANGLES ((size_t)1 << 26)
@@ -80,5 +84,9 @@ size_t nrm_scene_triangle_count(const nrm_scene *s);
  * shoulder.  NRM_E_ARG for an empty scene. */
 nrm_status nrm_scene_frame_camera(nrm_scene *s);
 nrm_status nrm_scene_add_default_light(nrm_scene *s);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -13,6 +13,10 @@
 #include "nrm/normalize.h"
 #include "nrm/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum nrm_simd {
     NRM_SIMD_PORTABLE, /* plain C, the twin every SIMD kernel must match */
     NRM_SIMD_SSE2,
@@ -47,5 +51,9 @@ nrm_status nrm_normalize_soa_on(nrm_simd p, nrm_normalizer m, float *x, float *y
  * for classical, unspecified for the others), as the normalizers never use it there.
  * `make verify` checks every kernel on every float of the domain. */
 nrm_status nrm_rsqrt_soa_on(nrm_simd p, nrm_normalizer m, const float *d, float *out, size_t n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

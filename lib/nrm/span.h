@@ -31,6 +31,10 @@
 #include "nrm/simd.h"
 #include "nrm/status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define NRM_SPAN_MAX ((size_t)1 << 20)
 
 /* Pixels between exact re-anchorings in angular-stable: with the offset form
@@ -52,5 +56,9 @@ nrm_status nrm_span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_
  * is the axis of n's smallest-magnitude component (the first on ties), normalized.
  * n must be unit; the result is exactly orthogonal to within 1 ulp. */
 nrm_vec3 nrm_perpendicular(nrm_vec3 n);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

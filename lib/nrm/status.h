@@ -5,6 +5,10 @@
 #ifndef NRM_STATUS_H
 #define NRM_STATUS_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum nrm_status {
     NRM_OK = 0,
     NRM_E_ARG,          /* an argument is out of its documented range */
@@ -16,5 +20,9 @@ typedef enum nrm_status {
 
 /* Static, never-NULL description of st; unknown values give "unknown status". */
 const char *nrm_strerror(nrm_status st);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

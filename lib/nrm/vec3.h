@@ -5,6 +5,10 @@
 #ifndef NRM_VEC3_H
 #define NRM_VEC3_H
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct nrm_vec3 { float x, y, z; } nrm_vec3;
 
 static inline nrm_vec3 nrm_v3(float x, float y, float z) { nrm_vec3 v = {x, y, z}; return v; }
@@ -17,5 +21,9 @@ static inline nrm_vec3 nrm_v3_cross(nrm_vec3 a, nrm_vec3 b)
     /* seed eq. (1) */
     return nrm_v3(a.y * b.z - b.y * a.z, a.z * b.x - b.z * a.x, a.x * b.y - b.x * a.y);
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
