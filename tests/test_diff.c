@@ -1,5 +1,7 @@
 /* test_diff.c - `shellrender diff` on images made for the purpose, with
  * known differences: every reported figure checked, and every exit code. */
+#include <math.h>
+#include <png.h>
 #include <stdlib.h>
 #include <string.h>
 #include "io/image_io.h"
@@ -113,12 +115,97 @@ static void test_exr(void **state)
     assert_non_null(strstr(out, "\"max_at\": [1, 1, \"R\"]"));
 }
 
+/* A PNG through libpng's simplified API: format PNG_FORMAT_RGBA (8-bit, straight
+ * alpha) or PNG_FORMAT_LINEAR_RGB (16-bit, no alpha). */
+static void write_png_as(const char *path, int w, int h, png_uint_32 format, const void *px)
+{
+    png_image im;
+    memset(&im, 0, sizeof im);
+    im.version = PNG_IMAGE_VERSION;
+    im.width = (png_uint_32)w;
+    im.height = (png_uint_32)h;
+    im.format = format;
+    assert_true(png_image_write_to_file(&im, path, 0, px, 0, NULL));
+}
+
+/* Semi-transparent pixels are compared as stored, alpha included: an image is
+ * identical to itself whatever malloc leaves in fresh memory (MALLOC_PERTURB_),
+ * and a difference in alpha alone is found, in channel A. */
+static void test_alpha(void **state)
+{
+    (void)state;
+    unsigned char a[4 * 12], b[4 * 12];
+    for (int i = 0; i < 48; i++) a[i] = b[i] = (unsigned char)(i % 4 == 3 ? 128 : 20 * i);
+    b[4 * 5 + 3] = 255; /* pixel (1, 1): only its alpha differs */
+    write_png_as("build/diff-a50.png", 4, 3, PNG_FORMAT_RGBA, a);
+    write_png_as("build/diff-a50b.png", 4, 3, PNG_FORMAT_RGBA, b);
+    assert_int_equal(run("diff build/diff-a50.png build/diff-a50.png --json"), 0);
+    assert_true(field("max_error") == 0);
+    setenv("MALLOC_PERTURB_", "165", 1); /* fresh memory full of 0x5a: compositing onto it would show */
+    assert_int_equal(run("diff build/diff-a50.png build/diff-a50.png --json"), 0);
+    assert_true(field("max_error") == 0);
+    unsetenv("MALLOC_PERTURB_");
+    assert_int_equal(run("diff build/diff-a50.png build/diff-a50b.png --json"), 2);
+    assert_true(fabs(field("max_error") - 127.0 / 255) < 1e-6);
+    assert_non_null(strstr(out, "\"max_at\": [1, 1, \"A\"]"));
+    /* an opaque image against its semi-transparent twin differs in alpha only */
+    unsigned char rgb[36];
+    for (int i = 0; i < 12; i++) for (int c = 0; c < 3; c++) rgb[3 * i + c] = a[4 * i + c];
+    write_png("build/diff-opaque.png", 4, 3, rgb);
+    assert_int_equal(run("diff build/diff-opaque.png build/diff-a50.png --json"), 2);
+    assert_true(fabs(field("max_error") - 127.0 / 255) < 1e-6);
+}
+
+/* 16-bit PNGs are read at 16 bits: a difference of 0.1% is not rounded away. */
+static void test_sixteen_bits(void **state)
+{
+    (void)state;
+    uint16_t a[3 * 12], b[3 * 12];
+    for (int i = 0; i < 36; i++) {
+        a[i] = (uint16_t)(1000 * i + 5000);
+        b[i] = (uint16_t)(a[i] * 0.999 + 0.5);
+    }
+    write_png_as("build/diff-16a.png", 4, 3, PNG_FORMAT_LINEAR_RGB, a);
+    write_png_as("build/diff-16b.png", 4, 3, PNG_FORMAT_LINEAR_RGB, b);
+    assert_int_equal(run("diff build/diff-16a.png build/diff-16b.png --json --warn 1e-5 --fail 1"), 1);
+    double want = 0;
+    for (int i = 0; i < 36; i++) want = fmax(want, (a[i] - b[i]) / 65535.0);
+    assert_true(fabs(field("max_error") - want) < 1e-6 && want > 5e-4);
+}
+
+/* -o writes the format its extension names, and refuses any other before reading. */
+static void test_heatmap_formats(void **state)
+{
+    (void)state;
+    make_pair();
+    remove("build/diff-heat.exr");
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -o build/diff-heat.exr"), 2);
+    unsigned char magic[4] = {0};
+    FILE *f = fopen("build/diff-heat.exr", "rb");
+    assert_non_null(f);
+    assert_int_equal(fread(magic, 1, 4, f), 4);
+    fclose(f);
+    assert_memory_equal(magic, "\x76\x2f\x31\x01", 4);
+    int w, h;
+    float *heat;
+    char err[128];
+    assert_int_equal(image_read("build/diff-heat.exr", &w, &h, &heat, err, sizeof err), 0);
+    assert_true(w == 4 && h == 3 && fabs(heat[3 * (2 * 4 + 1)] - 3.0 / 255) < 1e-6);
+    free(heat);
+    remove("build/diff-heat.jpg");
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -o build/diff-heat.jpg"), 64);
+    assert_true(out[0] == '\0' && fopen("build/diff-heat.jpg", "rb") == NULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_figures),
         cmocka_unit_test(test_verdicts_and_exit_codes),
         cmocka_unit_test(test_exr),
+        cmocka_unit_test(test_alpha),
+        cmocka_unit_test(test_sixteen_bits),
+        cmocka_unit_test(test_heatmap_formats),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -11,15 +11,40 @@
 #include "io/output_file.h"
 
 static const char *const help =
-    "usage: shellrender diff A B [--warn T] [--fail T] [--failpercent P] [-o DIFF.png] [--json]\n"
-    "Compare two PNG or EXR images channel by channel (8-bit values as v/255).\n"
+    "usage: shellrender diff A B [--warn T] [--fail T] [--failpercent P] [-o DIFF.png|DIFF.exr] [--json]\n"
+    "Compare two PNG or EXR images channel by channel, as stored (8- and 16-bit PNG\n"
+    "values as v/255 and v/65535), alpha too when either image has it.\n"
     "A pixel warns when a channel differs by more than --warn (default 0.5/255:\n"
     "any 8-bit difference) and fails above --fail (default 1/255: more than one\n"
     "level); the result fails when more than --failpercent (default 0) percent of\n"
-    "the pixels fail.  -o writes a heatmap: black 0, blue, red, yellow, white at\n"
-    "8 levels (8/255) and above.\n";
+    "the pixels fail.  -o writes a heatmap: in PNG black 0, blue, red, yellow,\n"
+    "white at 8 levels (8/255) and above; in EXR each pixel's largest error.\n";
 
-static const char chan[3] = {'R', 'G', 'B'};
+static const char chan[4] = {'R', 'G', 'B', 'A'};
+
+/* The heatmap as -o's extension asks: 8-bit PNG colours, or the errors
+ * themselves in an EXR (each pixel's largest channel error, in R, G and B). */
+static int write_heat(const char *path, const float *heat, int w, int h)
+{
+    size_t n = (size_t)w * (size_t)h;
+    int exr = cli_ends_with(path, ".exr"), rc;
+    void *px = malloc(3 * n * (exr ? sizeof(float) : 1));
+    if (!px)
+        return cli_fail(EXIT_INTERNAL, "diff", "out of memory for the heatmap");
+    if (exr) {
+        float *f = px;
+        for (size_t i = 0; i < n; i++)
+            f[3 * i] = f[3 * i + 1] = f[3 * i + 2] = heat[i];
+        image_rgbf im = {w, h, f};
+        rc = output_commit("diff", path, image_write_exr, &im);
+    } else {
+        image_heatmap(heat, n, 8.0 / 255, px);
+        image_rgb8 im = {w, h, px};
+        rc = output_commit("diff", path, image_write_png, &im);
+    }
+    free(px);
+    return rc;
+}
 
 int cmd_diff(int argc, char **argv)
 {
@@ -44,15 +69,17 @@ int cmd_diff(int argc, char **argv)
     }
     if (argc - optind != 2)
         return cli_fail(EXIT_USAGE, "diff", "needs two images A and B (try --help)");
+    if (heat_out && !cli_ends_with(heat_out, ".png") && !cli_ends_with(heat_out, ".exr"))
+        return cli_fail(EXIT_USAGE, "diff", "bad -o '%s': the name must end in .png or .exr", heat_out);
     if (cli_args_only)
         return 0;
     const char *pa = argv[optind], *pb = argv[optind + 1];
-    int wa, ha, wb, hb;
+    int wa, ha, wb, hb, alpha_a, alpha_b;
     float *a = NULL, *b = NULL;
     char err[256];
-    if (image_read(pa, &wa, &ha, &a, err, sizeof err))
+    if (image_read_rgba(pa, &wa, &ha, &a, &alpha_a, err, sizeof err))
         return cli_fail(4, "diff", "%s: %s", pa, err);
-    if (image_read(pb, &wb, &hb, &b, err, sizeof err)) {
+    if (image_read_rgba(pb, &wb, &hb, &b, &alpha_b, err, sizeof err)) {
         free(a);
         return cli_fail(4, "diff", "%s: %s", pb, err);
     }
@@ -63,22 +90,14 @@ int cmd_diff(int argc, char **argv)
     size_t n = (size_t)wa * (size_t)ha;
     float *heat = heat_out ? malloc(n * sizeof *heat) : NULL;
     image_diff_stats s;
-    image_diff(a, b, wa, ha, NULL, warn, fail, &s, heat);
+    int nch = alpha_a || alpha_b ? 4 : 3; /* alpha compared when either image has it */
+    image_diff(a, b, wa, ha, nch, NULL, warn, fail, &s, heat);
     double pw = 100.0 * s.over_warn / (double)n, pf = 100.0 * s.over_fail / (double)n;
     int result = pf > failpct ? 2 : s.over_warn > 0 ? 1 : 0;
     const char *verdict[3] = {"PASS", "WARNING", "FAILURE"};
     rc = 0;
-    if (heat_out) {
-        unsigned char *rgb = heat ? malloc(3 * n) : NULL;
-        if (!rgb) {
-            rc = cli_fail(EXIT_INTERNAL, "diff", "out of memory for the heatmap");
-        } else {
-            image_heatmap(heat, n, 8.0 / 255, rgb);
-            image_rgb8 im = {wa, ha, rgb};
-            rc = output_commit("diff", heat_out, image_write_png, &im);
-            free(rgb);
-        }
-    }
+    if (heat_out)
+        rc = heat ? write_heat(heat_out, heat, wa, ha) : cli_fail(EXIT_INTERNAL, "diff", "out of memory for the heatmap");
     if (!rc) {
         if (json) {
             printf("{\"a\": \"%s\", \"b\": \"%s\", \"width\": %d, \"height\": %d, \"mean_error\": %.6g, \"rms_error\": %.6g, "
@@ -91,8 +110,10 @@ int cmd_diff(int argc, char **argv)
         } else {
             printf("Comparing \"%s\" and \"%s\"\n", pa, pb);
             printf("  Mean error = %.6g\n  RMS error = %.6g\n  Peak SNR = %.6g\n", s.mean, s.rms, s.psnr);
-            printf("  Max error  = %.6g @ (%d, %d, %c)  values are %.6g, %.6g, %.6g vs %.6g, %.6g, %.6g\n", s.max, s.max_x,
-                   s.max_y, chan[s.max_c], s.max_a[0], s.max_a[1], s.max_a[2], s.max_b[0], s.max_b[1], s.max_b[2]);
+            printf("  Max error  = %.6g @ (%d, %d, %c)  values are", s.max, s.max_x, s.max_y, chan[s.max_c]);
+            for (int k = 0; k < 2 * nch; k++)
+                printf("%s %.6g", k == nch ? " vs" : k ? "," : "", k < nch ? s.max_a[k] : s.max_b[k - nch]);
+            putchar('\n');
             printf("  %zu pixels (%.4g%%) over %.6g\n  %zu pixels (%.4g%%) over %.6g\n%s\n", s.over_warn, pw, warn,
                    s.over_fail, pf, fail, verdict[result]);
         }

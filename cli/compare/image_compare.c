@@ -2,8 +2,8 @@
 #include <math.h>
 #include "compare/image_compare.h"
 
-void image_diff(const float *a, const float *b, int w, int h, const unsigned char *mask, double warn, double fail,
-                image_diff_stats *o, float *heat)
+void image_diff(const float *a, const float *b, int w, int h, int nch, const unsigned char *mask, double warn,
+                double fail, image_diff_stats *o, float *heat)
 {
     image_diff_stats s = {0};
     double sum = 0, sum2 = 0;
@@ -11,8 +11,8 @@ void image_diff(const float *a, const float *b, int w, int h, const unsigned cha
     s.max = -1;
     for (size_t i = 0; i < n; i++) {
         double pm = 0;
-        for (int c = 0; c < 3; c++) {
-            double d = fabs((double)a[3 * i + c] - b[3 * i + c]);
+        for (int c = 0; c < nch; c++) {
+            double d = fabs((double)a[4 * i + c] - b[4 * i + c]);
             if (d != d) d = INFINITY; /* NaN on either side is the largest error */
             pm = fmax(pm, d);
             if (mask && !mask[i])
@@ -24,7 +24,7 @@ void image_diff(const float *a, const float *b, int w, int h, const unsigned cha
                 s.max_x = (int)(i % (size_t)w);
                 s.max_y = (int)(i / (size_t)w);
                 s.max_c = c;
-                for (int k = 0; k < 3; k++) { s.max_a[k] = a[3 * i + k]; s.max_b[k] = b[3 * i + k]; }
+                for (int k = 0; k < 4; k++) { s.max_a[k] = a[4 * i + k]; s.max_b[k] = b[4 * i + k]; }
             }
         }
         if (heat)
@@ -36,7 +36,7 @@ void image_diff(const float *a, const float *b, int w, int h, const unsigned cha
         s.over_warn += pm > warn * (1 + 1e-5);
         s.over_fail += pm > fail * (1 + 1e-5);
     }
-    double cnt = 3.0 * (double)(s.pixels ? s.pixels : 1);
+    double cnt = (double)nch * (double)(s.pixels ? s.pixels : 1);
     s.mean = sum / cnt;
     s.rms = sqrt(sum2 / cnt);
     s.psnr = s.rms > 0 ? 20 * log10(1.0 / s.rms) : INFINITY;

@@ -12,14 +12,15 @@
 typedef struct image_diff_stats {
     double mean, rms, psnr, max;
     int max_x, max_y, max_c;
-    float max_a[3], max_b[3];
+    float max_a[4], max_b[4];
     size_t pixels, over_warn, over_fail;
 } image_diff_stats;
 
-/* a and b: w x h, 3 floats a pixel.  mask (NULL: every pixel) limits the
- * pixels counted; heat (NULL: none) receives each pixel's largest channel error. */
-void image_diff(const float *a, const float *b, int w, int h, const unsigned char *mask, double warn, double fail,
-                image_diff_stats *out, float *heat);
+/* a and b: w x h, 4 floats a pixel (RGBA); the first nch channels (3: RGB,
+ * 4: with alpha) are compared.  mask (NULL: every pixel) limits the pixels
+ * counted; heat (NULL: none) receives each pixel's largest channel error. */
+void image_diff(const float *a, const float *b, int w, int h, int nch, const unsigned char *mask, double warn,
+                double fail, image_diff_stats *out, float *heat);
 
 /* The heatmap of heat (errors in [0, 1] units): black at 0, then blue, red,
  * yellow and white at `full` (8-bit RGB, 3 bytes a pixel). */

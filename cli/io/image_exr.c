@@ -67,7 +67,7 @@ int image_write_exr(const char *path, const void *ptr, char *err, size_t errlen)
     return rc;
 }
 
-int image_read_exr(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen)
+int image_read_exr(const char *path, int *w, int *h, float **rgba, int *alpha, char *err, size_t errlen)
 {
     exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
     init.error_handler_fn = exr_quiet; /* our own one-line message instead of the library's */
@@ -91,7 +91,7 @@ int image_read_exr(const char *path, int *w, int *h, float **rgb, char *err, siz
         snprintf(err, errlen, "its data window %ldx%ld is empty or larger than %d a side", ww, hh, IMAGE_MAX_SIZE);
         rc = 1;
     }
-    if (!rc && !(out = calloc(3 * (size_t)ww * (size_t)hh, sizeof *out))) {
+    if (!rc && !(out = calloc(4 * (size_t)ww * (size_t)hh, sizeof *out))) {
         snprintf(err, errlen, "out of memory");
         rc = 1;
     }
@@ -109,19 +109,19 @@ int image_read_exr(const char *path, int *w, int *h, float **rgb, char *err, siz
         found = 0;
         for (int c = 0; c < dec.channel_count; c++) {
             const char *nm = dec.channels[c].channel_name;
-            int k = strcmp(nm, "R") == 0 ? 0 : strcmp(nm, "G") == 0 ? 1 : strcmp(nm, "B") == 0 ? 2 : -1;
+            int k = strcmp(nm, "R") == 0 ? 0 : strcmp(nm, "G") == 0 ? 1 : strcmp(nm, "B") == 0 ? 2 : strcmp(nm, "A") == 0 ? 3 : -1;
             if (k < 0 || dec.channels[c].x_samples != 1 || dec.channels[c].y_samples != 1) {
                 dec.channels[c].decode_to_ptr = NULL; /* skip other channels */
                 continue;
             }
             found |= 1 << k;
-            dec.channels[c].decode_to_ptr = (uint8_t *)(out + 3 * (size_t)(ci.start_y - dw.min.y) * (size_t)ww + k);
-            dec.channels[c].user_pixel_stride = 3 * sizeof(float);
-            dec.channels[c].user_line_stride = 3 * (int32_t)sizeof(float) * (int32_t)ww;
+            dec.channels[c].decode_to_ptr = (uint8_t *)(out + 4 * (size_t)(ci.start_y - dw.min.y) * (size_t)ww + k);
+            dec.channels[c].user_pixel_stride = 4 * sizeof(float);
+            dec.channels[c].user_line_stride = 4 * (int32_t)sizeof(float) * (int32_t)ww;
             dec.channels[c].user_data_type = EXR_PIXEL_FLOAT;
             dec.channels[c].user_bytes_per_element = sizeof(float);
         }
-        if (found != 7) {
+        if ((found & 7) != 7) {
             snprintf(err, errlen, "it has no R, G and B channels");
             rc = 1;
             break;
@@ -138,8 +138,11 @@ int image_read_exr(const char *path, int *w, int *h, float **rgb, char *err, siz
         free(out);
         return 1;
     }
+    *alpha = (found & 8) != 0;
+    for (size_t i = 0; !*alpha && i < (size_t)ww * (size_t)hh; i++)
+        out[4 * i + 3] = 1.0f; /* no A channel: opaque */
     *w = (int)ww;
     *h = (int)hh;
-    *rgb = out;
+    *rgba = out;
     return 0;
 }

@@ -13,16 +13,20 @@ typedef struct image_rgbf { int w, h; const float *rgb; } image_rgbf;        /* 
 
 int image_write_png(const char *path, const void *image_rgb8_ptr, char *err, size_t errlen);
 
-/* Read an image as linear-or-encoded float RGB in [0, 1] for 8-bit files
- * (value / 255, as stored: no transfer function is undone) and as stored for
- * EXR (channels R, G, B, float or half); *rgb is malloc'd, 3 floats a pixel,
- * top row first.  Sizes above IMAGE_MAX_SIZE a side are refused before any
- * allocation.  0, or non-zero with a one-line message in err. */
+/* Read an image as float RGBA, at full precision and as stored: PNG of 8 or
+ * 16 bits as v/255 or v/65535 (no transfer function undone, no compositing:
+ * palettes and gray expanded, tRNS to alpha), EXR channels R, G, B and A
+ * (float or half) as they are; *rgba is malloc'd, 4 floats a pixel, top row
+ * first, alpha 1 where the file has none, and *alpha says whether it has.
+ * Sizes above IMAGE_MAX_SIZE a side are refused before any allocation of the
+ * image.  0, or non-zero with a one-line message in err. */
 #define IMAGE_MAX_SIZE 16384
+int image_read_rgba(const char *path, int *w, int *h, float **rgba, int *alpha, char *err, size_t errlen);
+/* The same as RGB, 3 floats a pixel: alpha dropped (never composited). */
 int image_read(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen);
-/* The same for one format (image_read() picks by the file's magic number). */
-int image_read_png(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen);
-int image_read_exr(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen);
+/* One format (image_read_rgba() picks by the file's magic number). */
+int image_read_png(const char *path, int *w, int *h, float **rgba, int *alpha, char *err, size_t errlen);
+int image_read_exr(const char *path, int *w, int *h, float **rgba, int *alpha, char *err, size_t errlen);
 int image_write_exr(const char *path, const void *image_rgbf_ptr, char *err, size_t errlen);
 
 #endif
