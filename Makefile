@@ -23,13 +23,13 @@ INCLUDES := -Ilib -Icli -Iglref -I/usr/include/OpenEXR
 ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) $(CPPFLAGS) $(INCLUDES) -MMD -MP
 # The one C++ translation unit: the tinygltf loader behind cli/io/gltf_io.h.
 ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CXXFLAGS) $(CFLAGS) $(CPPFLAGS) $(INCLUDES) -MMD -MP
-CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lOSMesa -lglfw -lm
+CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lOSMesa -lglfw -lcjson -lm
 # Programs link the archives, so each takes only the modules it calls, and
 # --as-needed drops the shared libraries it does not call.
 LINK_LIBS := -Wl,--as-needed $(CLI_LIBS)
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev \
+DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev libcjson-dev \
                 libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
                 libglfw3-dev libglx-mesa0 xvfb
 

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "nrm/methods.h"
+#include <cjson/cJSON.h>
 #include "nrm/version.h"
 #include "testing.h"
 
@@ -310,6 +311,31 @@ static void test_conventions(void **state)
     assert_true(count_lines(err) == 1 && strstr(err, "/nonexistent/x.png") && out[0] == '\0');
 }
 
+/* Every --json output parses (cJSON), whatever the names in it. */
+static void test_json_outputs_parse(void **state)
+{
+    (void)state;
+    assert_int_equal(run("compare sphere-coarse --methods classical,quadratic --size 40x30 --repeat 1 --json"), 0);
+    cJSON *o = cJSON_Parse(out);
+    assert_non_null(o);
+    const cJSON *rows = cJSON_GetObjectItemCaseSensitive(o, "rows");
+    assert_int_equal(cJSON_GetArraySize(rows), 2);
+    assert_string_equal(cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(rows, 0), "method")->valuestring, "classical");
+    const cJSON *psnr = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(rows, 0), "own"), "psnr");
+    assert_true(cJSON_IsNumber(psnr) || cJSON_IsNull(psnr));
+    cJSON_Delete(o);
+    assert_int_equal(run("bench --methods classical --formats f32 --spans 8 --angles 30 --rounds 1 --json build/cli-bench.json"), 0);
+    FILE *f = fopen("build/cli-bench.json", "r");
+    assert_non_null(f);
+    size_t n = fread(out, 1, sizeof out - 1, f);
+    out[n] = '\0';
+    fclose(f);
+    o = cJSON_Parse(out);
+    assert_non_null(o);
+    assert_true(cJSON_GetArraySize(cJSON_GetObjectItemCaseSensitive(o, "cells")) >= 4);
+    cJSON_Delete(o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -325,6 +351,7 @@ int main(void)
         cmocka_unit_test(test_table_runs),
         cmocka_unit_test(test_bench_outputs),
         cmocka_unit_test(test_conventions),
+        cmocka_unit_test(test_json_outputs_parse),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,6 +1,7 @@
 /* test_diff.c - `shellrender diff` on images made for the purpose, with
  * known differences: every reported figure checked, and every exit code. */
 #include <math.h>
+#include <cjson/cJSON.h>
 #include <png.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,13 +40,34 @@ static void make_pair(void)
     write_png("build/diff-b.png", 4, 3, b);
 }
 
+/* out parsed as JSON (cJSON): the number under key, which must be there. */
 static double field(const char *key)
 {
-    char k[64];
-    snprintf(k, sizeof k, "\"%s\": ", key);
-    const char *p = strstr(out, k);
-    if (!p) fail_msg("no %s in %s", key, out);
-    return atof(p + strlen(k));
+    cJSON *o = cJSON_Parse(out);
+    if (!o) fail_msg("not JSON: %s", out);
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, key);
+    if (!cJSON_IsNumber(v)) fail_msg("no number %s in %s", key, out);
+    double d = v->valuedouble;
+    cJSON_Delete(o);
+    return d;
+}
+
+/* The string under key, and max_at as "x,y,C". */
+static const char *text_field(const char *key)
+{
+    static char buf[256];
+    cJSON *o = cJSON_Parse(out);
+    if (!o) fail_msg("not JSON: %s", out);
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, key);
+    if (cJSON_IsString(v))
+        snprintf(buf, sizeof buf, "%s", v->valuestring);
+    else if (cJSON_IsArray(v) && cJSON_GetArraySize(v) == 3)
+        snprintf(buf, sizeof buf, "%d,%d,%s", cJSON_GetArrayItem(v, 0)->valueint, cJSON_GetArrayItem(v, 1)->valueint,
+                 cJSON_GetArrayItem(v, 2)->valuestring);
+    else
+        fail_msg("no %s in %s", key, out);
+    cJSON_Delete(o);
+    return buf;
 }
 
 static void test_figures(void **state)
@@ -58,9 +80,9 @@ static void test_figures(void **state)
     assert_le(fabs(field("rms_error") - rms), 1e-8, "rms");
     assert_le(fabs(field("peak_snr") - 20 * log10(1 / rms)), 1e-3, "psnr");
     assert_le(fabs(field("max_error") - 3.0 / 255), 1e-7, "max");
-    assert_non_null(strstr(out, "\"max_at\": [1, 2, \"G\"]"));
+    assert_string_equal(text_field("max_at"), "1,2,G");
     assert_true(field("pixels_over_warn") == 2 && field("pixels_over_fail") == 1);
-    assert_non_null(strstr(out, "\"result\": \"FAILURE\""));
+    assert_string_equal(text_field("result"), "FAILURE");
     int w, h;
     float *heat;
     char err[128];
@@ -112,7 +134,7 @@ static void test_exr(void **state)
     assert_int_equal(run("diff build/diff-a.exr build/diff-b.exr --json"), 0); /* 1e-4 is under the 8-bit warn level */
     assert_int_equal(run("diff build/diff-a.exr build/diff-b.exr --json --warn 1e-5"), 1);
     assert_le(fabs(field("max_error") - 1e-4), 1e-9, "EXR max");
-    assert_non_null(strstr(out, "\"max_at\": [1, 1, \"R\"]"));
+    assert_string_equal(text_field("max_at"), "1,1,R");
 }
 
 /* A PNG through libpng's simplified API: format PNG_FORMAT_RGBA (8-bit, straight
@@ -147,7 +169,7 @@ static void test_alpha(void **state)
     unsetenv("MALLOC_PERTURB_");
     assert_int_equal(run("diff build/diff-a50.png build/diff-a50b.png --json"), 2);
     assert_true(fabs(field("max_error") - 127.0 / 255) < 1e-6);
-    assert_non_null(strstr(out, "\"max_at\": [1, 1, \"A\"]"));
+    assert_string_equal(text_field("max_at"), "1,1,A");
     /* an opaque image against its semi-transparent twin differs in alpha only */
     unsigned char rgb[36];
     for (int i = 0; i < 12; i++) for (int c = 0; c < 3; c++) rgb[3 * i + c] = a[4 * i + c];
@@ -197,6 +219,21 @@ static void test_heatmap_formats(void **state)
     assert_true(out[0] == '\0' && fopen("build/diff-heat.jpg", "rb") == NULL);
 }
 
+/* Any file name makes valid JSON, and an infinite PSNR is null with its flag. */
+static void test_json_is_valid(void **state)
+{
+    (void)state;
+    make_pair();
+    assert_int_equal(system("cp build/diff-a.png 'build/we\"ird\\name.png'"), 0);
+    assert_int_equal(run("diff 'build/we\"ird\\name.png' build/diff-a.png --json"), 0);
+    assert_string_equal(text_field("a"), "build/we\"ird\\name.png");
+    cJSON *o = cJSON_Parse(out);
+    assert_non_null(o);
+    assert_true(cJSON_IsNull(cJSON_GetObjectItemCaseSensitive(o, "peak_snr")));
+    assert_string_equal(cJSON_GetObjectItemCaseSensitive(o, "peak_snr_is")->valuestring, "inf");
+    cJSON_Delete(o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -206,6 +243,7 @@ int main(void)
         cmocka_unit_test(test_alpha),
         cmocka_unit_test(test_sixteen_bits),
         cmocka_unit_test(test_heatmap_formats),
+        cmocka_unit_test(test_json_is_valid),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

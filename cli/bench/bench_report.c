@@ -6,6 +6,7 @@
 #include <string.h>
 #include <sys/wait.h>
 #include "bench/bench.h"
+#include "io/json_out.h"
 #include "cli.h"
 #include "io/output_file.h"
 
@@ -227,24 +228,44 @@ int bench_write_csv(const char *path, const bench_run *r)
 static int write_json(const char *tmp, const void *ctx, char *err, size_t errlen)
 {
     const bench_run *r = ctx;
-    FILE *f = bench_report_open(tmp, err, errlen);
-    if (!f)
-        return 1;
-    fprintf(f, "{\"simd\": \"%s\", \"rounds\": %zu, \"cells\": [\n", r->simd, r->rounds);
+    cJSON *o = cJSON_CreateObject(), *cells = cJSON_CreateArray();
+    cJSON_AddStringToObject(o, "simd", r->simd);
+    cJSON_AddNumberToObject(o, "rounds", (double)r->rounds);
     for (size_t i = 0; i < r->nrows; i++)
         for (size_t a = 0; a < r->nangles; a++)
             for (size_t s = 0; s < r->nspans; s++) {
                 const bench_cell *c = bench_at(r, i, a, s);
-                int last = i + 1 == r->nrows && a + 1 == r->nangles && s + 1 == r->nspans;
-                fprintf(f, "  {\"method\": \"%s\", \"format\": \"%s\", \"baseline\": %s, \"psi_deg\": %g, \"pixels\": %g, "
-                           "\"ns_per_pixel\": %.4g, \"ns_per_pixel_steady\": %.4g, \"length\": %.4g, "
-                           "\"angle_nlerp_deg\": %.4g, \"angle_slerp_deg\": %.4g, \"diffuse_lv\": %.4g, "
-                           "\"specular_lv\": {\"8\": %.4g, \"32\": %.4g, \"128\": %.4g}}%s\n",
-                        r->rows[i].name, row_format(&r->rows[i]), r->rows[i].kind == BENCH_METHOD ? "false" : "true",
-                        r->angles[a], r->spans[s], c->ns_px, c->ns_px_steady, c->length, c->angle_nlerp, c->angle_slerp,
-                        c->diffuse_lv, c->specular_lv[0], c->specular_lv[1], c->specular_lv[2], last ? "" : ",");
+                cJSON *w = cJSON_CreateObject(), *sp = cJSON_CreateObject();
+                cJSON_AddStringToObject(w, "method", r->rows[i].name);
+                cJSON_AddStringToObject(w, "format", row_format(&r->rows[i]));
+                cJSON_AddBoolToObject(w, "baseline", r->rows[i].kind != BENCH_METHOD);
+                json_number(w, "psi_deg", r->angles[a]);
+                json_number(w, "pixels", r->spans[s]);
+                json_number(w, "ns_per_pixel", c->ns_px);
+                json_number(w, "ns_per_pixel_steady", c->ns_px_steady);
+                json_number(w, "length", c->length);
+                json_number(w, "angle_nlerp_deg", c->angle_nlerp);
+                json_number(w, "angle_slerp_deg", c->angle_slerp);
+                json_number(w, "diffuse_lv", c->diffuse_lv);
+                for (int k = 0; k < BENCH_SHININESS_COUNT; k++) {
+                    char key[8];
+                    snprintf(key, sizeof key, "%d", bench_shininess[k]);
+                    json_number(sp, key, c->specular_lv[k]);
+                }
+                cJSON_AddItemToObject(w, "specular_lv", sp);
+                cJSON_AddItemToArray(cells, w);
             }
-    fprintf(f, "]}\n");
+    cJSON_AddItemToObject(o, "cells", cells);
+    FILE *f = bench_report_open(tmp, err, errlen);
+    if (!f) {
+        cJSON_Delete(o);
+        return 1;
+    }
+    if (json_print(f, o)) {
+        fclose(f);
+        snprintf(err, errlen, "out of memory");
+        return 1;
+    }
     return bench_report_close(f, err, errlen);
 }
 

@@ -8,6 +8,7 @@
 #include "cli.h"
 #include "compare/image_compare.h"
 #include "io/image_io.h"
+#include "io/json_out.h"
 #include "io/output_file.h"
 
 static const char *const help =
@@ -100,13 +101,34 @@ int cmd_diff(int argc, char **argv)
         rc = heat ? write_heat(heat_out, heat, wa, ha) : cli_fail(EXIT_INTERNAL, "diff", "out of memory for the heatmap");
     if (!rc) {
         if (json) {
-            printf("{\"a\": \"%s\", \"b\": \"%s\", \"width\": %d, \"height\": %d, \"mean_error\": %.6g, \"rms_error\": %.6g, "
-                   "\"peak_snr\": %.6g, \"max_error\": %.6g, \"max_at\": [%d, %d, \"%c\"], \"max_a\": [%.6g, %.6g, %.6g], "
-                   "\"max_b\": [%.6g, %.6g, %.6g], \"warn\": %.6g, \"fail\": %.6g, \"pixels_over_warn\": %zu, "
-                   "\"percent_over_warn\": %.6g, \"pixels_over_fail\": %zu, \"percent_over_fail\": %.6g, \"result\": \"%s\"}\n",
-                   pa, pb, wa, ha, s.mean, s.rms, isfinite(s.psnr) ? s.psnr : 1e308, s.max, s.max_x, s.max_y, chan[s.max_c],
-                   s.max_a[0], s.max_a[1], s.max_a[2], s.max_b[0], s.max_b[1], s.max_b[2], warn, fail, s.over_warn, pw,
-                   s.over_fail, pf, verdict[result]);
+            cJSON *o = cJSON_CreateObject(), *at = cJSON_CreateArray();
+            char ch[2] = {chan[s.max_c], '\0'};
+            cJSON_AddStringToObject(o, "a", pa);
+            cJSON_AddStringToObject(o, "b", pb);
+            cJSON_AddNumberToObject(o, "width", wa);
+            cJSON_AddNumberToObject(o, "height", ha);
+            cJSON_AddNumberToObject(o, "channels", nch);
+            json_number(o, "mean_error", s.mean);
+            json_number(o, "rms_error", s.rms);
+            json_number(o, "peak_snr", s.psnr);
+            json_number(o, "max_error", s.max);
+            cJSON_AddItemToArray(at, cJSON_CreateNumber(s.max_x));
+            cJSON_AddItemToArray(at, cJSON_CreateNumber(s.max_y));
+            cJSON_AddItemToArray(at, cJSON_CreateString(ch));
+            cJSON_AddItemToObject(o, "max_at", at);
+            float va[4], vb[4];
+            for (int k = 0; k < 4; k++) { va[k] = s.max_a[k]; vb[k] = s.max_b[k]; }
+            cJSON_AddItemToObject(o, "max_a", cJSON_CreateFloatArray(va, nch));
+            cJSON_AddItemToObject(o, "max_b", cJSON_CreateFloatArray(vb, nch));
+            json_number(o, "warn", warn);
+            json_number(o, "fail", fail);
+            cJSON_AddNumberToObject(o, "pixels_over_warn", (double)s.over_warn);
+            json_number(o, "percent_over_warn", pw);
+            cJSON_AddNumberToObject(o, "pixels_over_fail", (double)s.over_fail);
+            json_number(o, "percent_over_fail", pf);
+            cJSON_AddStringToObject(o, "result", verdict[result]);
+            if (json_print(stdout, o))
+                rc = cli_fail(EXIT_INTERNAL, "diff", "out of memory for the JSON");
         } else {
             printf("Comparing \"%s\" and \"%s\"\n", pa, pb);
             printf("  Mean error = %.6g\n  RMS error = %.6g\n  Peak SNR = %.6g\n", s.mean, s.rms, s.psnr);
@@ -117,7 +139,8 @@ int cmd_diff(int argc, char **argv)
             printf("  %zu pixels (%.4g%%) over %.6g\n  %zu pixels (%.4g%%) over %.6g\n%s\n", s.over_warn, pw, warn,
                    s.over_fail, pf, fail, verdict[result]);
         }
-        rc = result;
+        if (!rc)
+            rc = result;
     }
     free(a); free(b); free(heat);
     return rc;

@@ -5,6 +5,7 @@
 #include <string.h>
 #include "cli.h"
 #include "compare/compare.h"
+#include "io/json_out.h"
 
 static void cpu_model(char *out, size_t n)
 {
@@ -40,32 +41,52 @@ static const char *row_format(const compare_run *run, const compare_row *r)
     return r->is_auto ? run->tolerance : nrm_format_name(r->k.format);
 }
 
+static cJSON *errs_json(const compare_errs *e)
+{
+    cJSON *o = cJSON_CreateObject();
+    json_number(o, "max_levels", e->max_lv);
+    json_number(o, "mean_levels", e->mean_lv);
+    json_number(o, "psnr", e->psnr);
+    json_number(o, "percent_over_1_level", e->pct_over1);
+    json_number(o, "max_normal_deg", e->max_deg);
+    return o;
+}
+
 void compare_report_json(const compare_run *run, const glref *g)
 {
     report_env e;
     report_env_read(&e, g);
     const compare_row *rows = run->rows;
-    printf("{\"scene\": \"%s\", \"width\": %d, \"height\": %d, \"perspective\": %d, \"cpu\": \"%s\", \"threads\": %d, "
-           "\"llvmpipe_threads\": \"%s\", \"gl\": \"%s\", \"gl_context_ms\": %.3f, \"gl_compile_ms\": %.3f, "
-           "\"gl_upload_ms\": %.3f, \"gl_frame_ms\": %.4f, \"repeat\": %zu, \"rows\": [",
-           run->scene ? run->scene : "default", run->w, run->h, run->perspective, e.cpu, run->threads, e.lp ? e.lp : "default",
-           glref_describe(g), e.gt->context_ms, e.gt->compile_ms, e.gt->upload_ms, run->gl_ms, run->repeat);
+    cJSON *o = cJSON_CreateObject(), *arr = cJSON_CreateArray();
+    cJSON_AddStringToObject(o, "scene", run->scene ? run->scene : "default");
+    cJSON_AddNumberToObject(o, "width", run->w);
+    cJSON_AddNumberToObject(o, "height", run->h);
+    cJSON_AddNumberToObject(o, "perspective", run->perspective);
+    cJSON_AddStringToObject(o, "cpu", e.cpu);
+    cJSON_AddNumberToObject(o, "threads", run->threads);
+    cJSON_AddStringToObject(o, "llvmpipe_threads", e.lp ? e.lp : "default");
+    cJSON_AddStringToObject(o, "gl", glref_describe(g));
+    json_number(o, "gl_context_ms", e.gt->context_ms);
+    json_number(o, "gl_compile_ms", e.gt->compile_ms);
+    json_number(o, "gl_upload_ms", e.gt->upload_ms);
+    json_number(o, "gl_frame_ms", run->gl_ms);
+    cJSON_AddNumberToObject(o, "repeat", (double)run->repeat);
     for (size_t r = 0; r < run->nrows; r++) {
-        printf("%s{\"method\": \"%s\", \"format\": \"%s\", \"model\": \"%s\", \"ms\": %.4f, \"ratio_classical\": %.4f, "
-               "\"ratio_gl\": %.4f", r ? ", " : "", row_method(&rows[r]), row_format(run, &rows[r]),
-               nrm_model_name(nrm_method_model(rows[r].k.method)), rows[r].ms, rows[r].ms / rows[0].ms,
-               rows[r].ms / run->gl_ms);
-        const compare_errs *er[2] = {&rows[r].own, &rows[r].nlerp};
-        const char *nm[2] = {"own", "nlerp"};
-        for (int k = 0; k < 2; k++)
-            printf(", \"%s\": {\"max_levels\": %g, \"mean_levels\": %.5f, \"psnr\": %.3f, \"percent_over_1_level\": %.5f, "
-                   "\"max_normal_deg\": %.6g}", nm[k], er[k]->max_lv, er[k]->mean_lv, isfinite(er[k]->psnr) ? er[k]->psnr : 999.0,
-                   er[k]->pct_over1, er[k]->max_deg);
+        cJSON *w = cJSON_CreateObject();
+        cJSON_AddStringToObject(w, "method", row_method(&rows[r]));
+        cJSON_AddStringToObject(w, "format", row_format(run, &rows[r]));
+        cJSON_AddStringToObject(w, "model", nrm_model_name(nrm_method_model(rows[r].k.method)));
+        json_number(w, "ms", rows[r].ms);
+        json_number(w, "ratio_classical", rows[r].ms / rows[0].ms);
+        json_number(w, "ratio_gl", rows[r].ms / run->gl_ms);
+        cJSON_AddItemToObject(w, "own", errs_json(&rows[r].own));
+        cJSON_AddItemToObject(w, "nlerp", errs_json(&rows[r].nlerp));
         if (run->plan)
-            printf(", \"budget_error_deg\": %.6g", rows[r].budget * 180 / M_PI);
-        printf("}");
+            json_number(w, "budget_error_deg", rows[r].budget * 180 / M_PI);
+        cJSON_AddItemToArray(arr, w);
     }
-    printf("]}\n");
+    cJSON_AddItemToObject(o, "rows", arr);
+    json_print(stdout, o);
 }
 
 /* Under auto: its worst error, its shares, and the fastest single method within the budget. */
