@@ -54,7 +54,7 @@ SIMD_FLAGS_span_lanes_avx512 := -mavx512f -mprefer-vector-width=512 -ftree-vecto
 SIMD_FLAGS_shade_avx2 := -mavx2
 SIMD_FLAGS_shade_avx512 := -mavx512f
 
-.PHONY: all deps check test verify bench install uninstall clean calibrate derive demo data fuzz
+.PHONY: all deps check test verify bench install uninstall clean calibrate derive demo data fuzz man
 all: lib/libnormal.a shellrender
 
 deps:
@@ -131,6 +131,8 @@ test: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%
 	    tests/fuzz/regressions/$$n >/dev/null || { echo "fuzz replay $$n: 0 passed, 1 failed"; exit 1; }; done; \
 	    echo "fuzz replay: $(words $(FUZZ_NAMES)) passed, 0 failed"
 	@sh tests/check_fixed_purity.sh
+	@sh tools/make_man.sh ./shellrender | cmp -s - man/shellrender.1 && echo "man page: 1 passed, 0 failed" || \
+	    { echo "man page: man/shellrender.1 differs from the --help texts (make man)"; echo "man page: 0 passed, 1 failed"; exit 1; }
 	@$(CXX) -std=c++17 $(WARN) $(CPPFLAGS) -Ilib tests/cxx_headers.cpp lib/libnormal.a $(LDFLAGS) -lm -o build/cxx_headers && \
 	    build/cxx_headers | grep -q "^$$(sed -n 's/.*NRM_VERSION_STRING "\(.*\)"/\1/p' lib/nrm/version.h) classical 0.600000024 0.800000012" && \
 	    echo "c++ headers: 1 passed, 0 failed"
@@ -177,14 +179,35 @@ bench: all
 	./shellrender bench --csv build/bench/bench.csv --json build/bench/bench.json --plot build/bench/bench.svg
 	./shellrender bench --frames --csv build/bench/frames.csv
 
-# --- install: the archive, the headers, a pkg-config file ---
-install: lib/libnormal.a
-	install -d $(DESTDIR)$(PREFIX)/lib/pkgconfig $(DESTDIR)$(PREFIX)/include/nrm
-	install -m 644 lib/libnormal.a $(DESTDIR)$(PREFIX)/lib/
-	install -m 644 lib/nrm/*.h $(DESTDIR)$(PREFIX)/include/nrm/
-	sed -e 's|@PREFIX@|$(PREFIX)|' lib/libnormal.pc.in > $(DESTDIR)$(PREFIX)/lib/pkgconfig/libnormal.pc
+# --- install: the library, headers, pkg-config file, the CLI, its scenes and man page ---
+BINDIR := $(DESTDIR)$(PREFIX)/bin
+LIBDIR := $(DESTDIR)$(PREFIX)/lib
+INCDIR := $(DESTDIR)$(PREFIX)/include/nrm
+DATADIR := $(DESTDIR)$(PREFIX)/share/shellrender/data
+MANDIR := $(DESTDIR)$(PREFIX)/share/man/man1
+SCENES := $(wildcard data/*.gltf data/*.glb) data/SOURCES.md
+install: all
+	install -d $(BINDIR) $(LIBDIR)/pkgconfig $(INCDIR) $(DATADIR) $(MANDIR)
+	install -m 755 shellrender $(BINDIR)/
+	install -m 644 lib/libnormal.a $(LIBDIR)/
+	install -m 644 lib/nrm/*.h $(INCDIR)/
+	sed -e 's|@PREFIX@|$(PREFIX)|' lib/libnormal.pc.in > $(LIBDIR)/pkgconfig/libnormal.pc
+	install -m 644 $(SCENES) $(DATADIR)/
+	install -m 644 man/shellrender.1 $(MANDIR)/
+# Everything install put there, and our own directories (include/nrm,
+# share/shellrender); then, under a prefix of our own (not /usr or
+# /usr/local, whose directories belong to the system), each directory that
+# is now empty, the prefix included.  Never above the prefix.
 uninstall:
-	rm -rf $(DESTDIR)$(PREFIX)/include/nrm $(DESTDIR)$(PREFIX)/lib/libnormal.a $(DESTDIR)$(PREFIX)/lib/pkgconfig/libnormal.pc
+	rm -f $(BINDIR)/shellrender $(LIBDIR)/libnormal.a $(LIBDIR)/pkgconfig/libnormal.pc $(MANDIR)/shellrender.1
+	rm -rf $(INCDIR) $(DESTDIR)$(PREFIX)/share/shellrender
+	@case "$(PREFIX)" in /usr|/usr/|/usr/local|/usr/local/) ;; *) \
+	    for d in lib/pkgconfig lib include bin share/man/man1 share/man share ""; do \
+	        rmdir "$(DESTDIR)$(PREFIX)/$$d" 2>/dev/null || true; done ;; esac
+
+# the man page from the program's own help texts (make check holds the two together)
+man: shellrender
+	sh tools/make_man.sh ./shellrender > man/shellrender.1.tmp && mv man/shellrender.1.tmp man/shellrender.1
 
 clean:
 	rm -rf build lib/libnormal.a shellrender
