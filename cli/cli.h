@@ -3,7 +3,7 @@
  *
  * Exit codes (documented in README.md):
  *   0  success
- *   1-4 reserved for `diff` (warn, fail, size mismatch, unreadable image)
+ *   1, 2, 4 `diff`'s (warning, failure (different sizes too, as idiff), unreadable image)
  *   64 usage: unknown subcommand or option, malformed or out-of-range argument
  *   65 bad input data: a malformed scene file, or input the library rejects
  *   66 an input file that cannot be opened

@@ -107,7 +107,7 @@ static void test_verdicts_and_exit_codes(void **state)
     assert_int_equal(run("diff build/diff-a.png build/diff-b.png --warn 0.02 --fail 0.02"), 0);
     unsigned char c[27] = {0};
     write_png("build/diff-c.png", 3, 3, c);
-    assert_int_equal(run("diff build/diff-a.png build/diff-c.png"), 3);
+    assert_int_equal(run("diff build/diff-a.png build/diff-c.png"), 2); /* different sizes FAIL, as in idiff */
     assert_int_equal(run("diff build/diff-a.png build/no-such.png"), 4);
     assert_int_equal(run("diff build/diff-a.png tests/malformed/simpleTriangle.bin"), 4);
     assert_int_equal(run("diff build/diff-a.png"), 64);
@@ -234,6 +234,37 @@ static void test_json_is_valid(void **state)
     cJSON_Delete(o);
 }
 
+/* idiff's single-dash flags mean what ours do: thresholds, percentages,
+ * -hardfail, and -abs/-scale/-od for the output image. */
+static void test_idiff_flags(void **state)
+{
+    (void)state;
+    make_pair(); /* (1, 2) 3 levels off in G, (3, 0) 1 level in R */
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -fail 0.02"), 1);
+    assert_int_equal(run("diff -warn 0.02 -fail 0.02 build/diff-a.png build/diff-b.png"), 0);
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -failpercent 10"), 1);
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -warnpercent 20 -fail 1"), 0); /* 2 of 12 warn: 16.7% */
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -warnpercent 10 -fail 1"), 1);
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -fail 1 -hardfail 0.01"), 2); /* 3/255 > 0.01 */
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -fail 1 -hardfail 0.02"), 1);
+    remove("build/diff-abs.png");
+    assert_int_equal(run("diff build/diff-a.png build/diff-b.png -abs -scale 10 -o build/diff-abs.png"), 2);
+    int w, h;
+    float *px;
+    char err[128];
+    assert_int_equal(image_read("build/diff-abs.png", &w, &h, &px, err, sizeof err), 0);
+    assert_true(fabs(px[3 * (2 * 4 + 1) + 1] - 30.0 / 255) < 1e-6 && px[0] == 0); /* |A - B| x 10 */
+    free(px);
+    remove("build/diff-od.png");
+    assert_int_equal(run("diff build/diff-a.png build/diff-a.png -od -o build/diff-od.png"), 0);
+    assert_null(fopen("build/diff-od.png", "rb")); /* -od: only when the result is not PASS */
+    /* the error names the option that is wrong */
+    char cmd[256];
+    const char *bin = getenv("SHELLRENDER") ? getenv("SHELLRENDER") : "./shellrender";
+    snprintf(cmd, sizeof cmd, "%s diff -nosuch 1 build/diff-a.png build/diff-b.png 2>&1 | grep -q \"'-nosuch'\"", bin);
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -244,6 +275,7 @@ int main(void)
         cmocka_unit_test(test_sixteen_bits),
         cmocka_unit_test(test_heatmap_formats),
         cmocka_unit_test(test_json_is_valid),
+        cmocka_unit_test(test_idiff_flags),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

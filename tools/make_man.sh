@@ -39,7 +39,7 @@ cat <<'TAIL'
 .SH EXIT STATUS
 0 success; 1 to 4 are kept for
 .B diff
-(1 warning, 2 failure, 3 the sizes differ, 4 an unreadable image);
+(1 warning, 2 failure, images of different sizes too, 4 an unreadable image);
 64 usage (unknown command or option, malformed or out-of-range argument);
 65 bad input data; 66 an input file that cannot be opened; 69 a service that
 is not there (no OpenGL context, no display, no gnuplot); 70 internal error

@@ -155,8 +155,12 @@ int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, 
 
 int cli_bad_option(const char *cmd, char **argv, int optind_after)
 {
-    return cli_fail(EXIT_USAGE, cmd, "bad option or missing value '%s' (try 'shellrender %s --help')",
-                    argv[optind_after - 1], cmd);
+    /* getopt leaves optind on a cluster of short options it is still inside
+     * ("-warn" read as -w -a -r -n): then the culprit is argv[optind] itself */
+    const char *bad = argv[optind_after - 1];
+    if ((optind_after < 2 || bad[0] != '-') && argv[optind_after])
+        bad = argv[optind_after];
+    return cli_fail(EXIT_USAGE, cmd, "bad option or missing value '%s' (try 'shellrender %s --help')", bad, cmd);
 }
 
 static int is_moved_positional(char **argv, int i)
