@@ -206,8 +206,10 @@ static int write_csv(const char *tmp, const void *ctx, char *err, size_t errlen)
         for (size_t a = 0; a < r->nangles; a++)
             for (size_t s = 0; s < r->nspans; s++) {
                 const bench_cell *c = bench_at(r, i, a, s);
-                fprintf(f, "%s,%s,%s,%g,%g,%.4g,%.4g", r->rows[i].name, row_format(&r->rows[i]), kinds[r->rows[i].kind],
-                        r->angles[a], r->spans[s], c->ns_px, c->ns_px_steady);
+                fprintf(f, "%s,%s,%s,%g,%g,%.4g,", r->rows[i].name, row_format(&r->rows[i]), kinds[r->rows[i].kind],
+                        r->angles[a], r->spans[s], c->ns_px);
+                if (isfinite(c->ns_px_steady)) /* empty: not measured (see cmd_bench.c) */
+                    fprintf(f, "%.4g", c->ns_px_steady);
                 for (int k = 0; k < 4; k++) {
                     if (b[k] >= 0)
                         fprintf(f, ",%.4g", bench_at(r, (size_t)b[k], a, s)->ns_px / c->ns_px);
@@ -302,9 +304,12 @@ static int write_plot(const char *tmp, const void *ctx, char *err, size_t errlen
                "set title 'libnormal: time against error, one point per method and format'\n",
             r->spans[r->nspans - 1], r->simd, r->rounds, HEAD_PSI_MAX, HEAD_M_MIN);
     fprintf(g, "$all << EOD\n");
-    for (size_t i = 0; i < r->nrows; i++) {
+    int present[4] = {0};
+    for (size_t i = 0; i < r->nrows; i++) { /* every point labelled with its row */
         int series = r->rows[i].kind != BENCH_METHOD ? 3 : (int)r->rows[i].k.format;
-        fprintf(g, "%.6g %.6g %d\n", t[i], e[i], series);
+        present[series] = 1;
+        fprintf(g, "%.6g %.6g %d \"%s%s%s\"\n", t[i], e[i], series, r->rows[i].name, series == 1 || series == 2 ? " " : "",
+                series == 1 || series == 2 ? row_format(&r->rows[i]) : "");
     }
     fprintf(g, "EOD\n$front << EOD\n");
     /* the front: by time, each point with a smaller error than every faster one */
@@ -324,8 +329,16 @@ static int write_plot(const char *tmp, const void *ctx, char *err, size_t errlen
                     row_format(&r->rows[order[j]]));
         }
     fprintf(g, "EOD\n");
-    fprintf(g, "plot $all u ($3==0?$1:1/0):2 w p pt 7 ps 1.2 t 'f32', $all u ($3==1?$1:1/0):2 w p pt 5 t 'q2.13', "
-               "$all u ($3==2?$1:1/0):2 w p pt 9 t 'q16.16', $all u ($3==3?$1:1/0):2 w p pt 6 ps 2 lw 2 t 'baselines', "
+    /* a legend entry only for the series the run has */
+    static const char *const series_plot[4] = {"$all u ($3==0?$1:1/0):2 w p pt 7 ps 1.2 t 'f32'",
+                                               "$all u ($3==1?$1:1/0):2 w p pt 5 t 'q2.13'",
+                                               "$all u ($3==2?$1:1/0):2 w p pt 9 t 'q16.16'",
+                                               "$all u ($3==3?$1:1/0):2 w p pt 6 ps 2 lw 2 t 'baselines'"};
+    fprintf(g, "plot ");
+    for (int k = 0; k < 4; k++)
+        if (present[k])
+            fprintf(g, "%s, ", series_plot[k]);
+    fprintf(g, "$all u 1:2:4 w labels left offset 0.5,-0.4 font ',7' tc rgb '#555555' notitle, "
                "$front u 1:2 w l lw 2 dt 2 t 'Pareto front', $front u 1:2:3 w labels left offset 0.6,0.4 font ',9' notitle\n");
     free(order);
     free(t);

@@ -4,6 +4,7 @@
  * drift hits all alike; a figure is the median over rounds.  A benchmark, not
  * a test: nothing here passes or fails. */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,11 +93,13 @@ static int measure(bench_row *rows, size_t nr, const double *angles, size_t na, 
             for (size_t a = 0; a < na; a++)
                 for (size_t s = 0; s < ns; s++) {
                     bench_cell *c = &cells[(i * na + a) * ns + s];
-                    double steady[MAX_ROUNDS], M = spans[s];
-                    for (size_t k = 0; k < rounds; k++) /* (T(2M) - T(M)) / M from per-pixel times */
-                        steady[k] = (2 * M * T_(i, a, s, 1, k) - M * T_(i, a, s, 0, k)) / M;
-                    c->ns_px_steady = cli_median(steady, rounds);
-                    c->ns_px = cli_median(&T_(i, a, s, 0, 0), rounds);
+                    double M = spans[s];
+                    /* (T(2M) - T(M)) / M from the medians of each, per pixel: 2 t(2M) - t(M); where the
+                     * noise leaves it at or below zero the per-pixel cost is below what the run resolves,
+                     * and it is reported as not measured (NaN: an empty CSV field, null in JSON) */
+                    double t1 = cli_median(&T_(i, a, s, 0, 0), rounds), t2 = cli_median(&T_(i, a, s, 1, 0), rounds);
+                    c->ns_px_steady = 2 * t2 - t1 > 0 ? 2 * t2 - t1 : NAN;
+                    c->ns_px = t1;
                     bench_errors(&rows[i], (size_t)M, pp[a], sc, c);
                 }
         }

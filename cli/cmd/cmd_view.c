@@ -110,6 +110,8 @@ static void camera_apply(const camera_state *c, nrm_scene *s)
         memcpy(s->camera.view, c->view0, sizeof c->view0);
 }
 
+#define VIEW_TIMED_FRAMES 3 /* the title's times: medians of this many frames, after a warm-up */
+
 static int frame_software(view_state *v, const choice *ch, double *ms)
 {
     nrm_raster_options ro = v->ro;
@@ -136,10 +138,11 @@ static int frame_reference(view_state *v)
 {
     size_t n = (size_t)v->w * (size_t)v->h;
     choice classical = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 0};
-    double cold;
-    int rc = frame_software(v, &classical, &cold); /* the first frame warms caches and threads */
-    if (!rc)
-        rc = frame_software(v, &classical, &v->classical_ms);
+    double t[VIEW_TIMED_FRAMES];
+    int rc = frame_software(v, &classical, &t[0]); /* the first frame warms caches and threads */
+    for (int k = 0; k < VIEW_TIMED_FRAMES && !rc; k++)
+        rc = frame_software(v, &classical, &t[k]);
+    v->classical_ms = cli_median(t, VIEW_TIMED_FRAMES);
     if (rc || !v->g)
         return rc;
     double ms;
@@ -171,8 +174,11 @@ static int frame(view_state *v, view_window *win, int camera_moved)
     int rc;
     if (camera_moved && (rc = frame_reference(v)))
         return rc;
-    if ((rc = frame_software(v, &v->choices[v->cur], &v->ms)))
-        return rc;
+    double t[VIEW_TIMED_FRAMES];
+    for (int k = 0; k < VIEW_TIMED_FRAMES; k++) /* the last one is shown */
+        if ((rc = frame_software(v, &v->choices[v->cur], &t[k])))
+            return rc;
+    v->ms = cli_median(t, VIEW_TIMED_FRAMES);
     to_srgb8(nrm_framebuffer_color(v->fb), n, v->soft);
     view_frame f = {v->w, v->h, v->soft, v->have_ref ? v->ref : NULL, nrm_framebuffer_normals(v->fb),
                     v->have_ref ? v->ref_n : NULL};
