@@ -122,7 +122,9 @@ fuzz: $(FUZZ_NAMES:%=build/fuzz/fuzz_%)
 # The README's set-up command: the packages first, then every test.
 check: deps
 	@$(MAKE) --no-print-directory test
-test: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
+build/rel/tests/make_diff_pairs: build/rel/tests/make_diff_pairs.o
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lpng
+test: all build/san/shellrender build/rel/tests/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
 	    sh tests/run-tests.sh build/san $(TEST_NAMES)
@@ -131,6 +133,7 @@ test: all build/san/shellrender $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%
 	    tests/fuzz/regressions/$$n >/dev/null || { echo "fuzz replay $$n: 0 passed, 1 failed"; exit 1; }; done; \
 	    echo "fuzz replay: $(words $(FUZZ_NAMES)) passed, 0 failed"
 	@sh tests/check_fixed_purity.sh
+	@SHELLRENDER=./shellrender sh tests/test_idiff.sh
 	@sh tools/make_man.sh ./shellrender | cmp -s - man/shellrender.1 && echo "man page: 1 passed, 0 failed" || \
 	    { echo "man page: man/shellrender.1 differs from the --help texts (make man)"; echo "man page: 0 passed, 1 failed"; exit 1; }
 	@$(CXX) -std=c++17 $(WARN) $(CPPFLAGS) -Ilib tests/cxx_headers.cpp lib/libnormal.a $(LDFLAGS) -lm -o build/cxx_headers && \
