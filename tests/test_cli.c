@@ -237,15 +237,20 @@ static void test_bench_outputs(void **state)
     while (fgets(line, sizeof line, f)) {
         rows++;
         quadratic_fixed += strncmp(line, "quadratic,q16.16,method,", 24) == 0;
-        char name[32], fmt[16], kind[16];
-        double psi, px, ns, v[12];
-        if (sscanf(line, "%31[^,],%15[^,],%15[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", name, fmt, kind, &psi, &px, &ns,
-                   &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6]) == 13) {
+        char *fld[24], *p = line;
+        int nf = 0;
+        while (nf < 24 && (fld[nf] = strsep(&p, ",")) != NULL) /* empty fields kept */
+            nf++;
+        if (rows > 1 && nf >= 13) {
+            const char *name = fld[0], *fmt = fld[1];
+            double psi = atof(fld[3]), px = atof(fld[4]), ns = atof(fld[5]);
             assert_true(ns > 0); /* a time, and finite ratios to every baseline */
-            assert_true(isfinite(v[1]) && isfinite(v[2]) && isfinite(v[3]) && isfinite(v[4]));
+            assert_true(fld[6][0] == '\0' || atof(fld[6]) > 0); /* the setup-free time: positive, or not measured */
+            for (int k = 7; k <= 10; k++)
+                assert_true(isfinite(atof(fld[k])));
             if (psi == 45 && px == 16 && strcmp(fmt, "f32") == 0) {
-                if (strcmp(name, "classical") == 0) classical45 = v[6];
-                if (strcmp(name, "quadratic") == 0) quadratic45 = v[6];
+                if (strcmp(name, "classical") == 0) classical45 = atof(fld[12]);
+                if (strcmp(name, "quadratic") == 0) quadratic45 = atof(fld[12]);
             }
         }
     }
