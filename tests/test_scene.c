@@ -109,6 +109,10 @@ static void test_malformed_files_rejected(void **state)
     expect_rejected("tests/malformed/invalid-buffer-view-index.gltf", NULL);
     expect_rejected("tests/malformed/invalid-primitive-indices.gltf", NULL);
     expect_rejected("tests/malformed/simpleTriangle.bin", NULL);
+    /* input that controls recursion or expansion: refused before either */
+    expect_rejected("tests/malformed/deep-nesting.gltf", "nests deeper than 64");
+    expect_rejected("tests/malformed/deep-nesting.glb", "nests deeper than 64");
+    expect_rejected("tests/malformed/dag-instances.gltf", "1000000000 mesh instances");
     expect_rejected("tests/no-such-file.gltf", "cannot open");
     /* valid after all (see tests/malformed/SOURCES.md) */
     nrm_scene *s = load_ok("tests/malformed/zero-sized-bin-chunk-issue-440.glb");

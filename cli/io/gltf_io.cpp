@@ -2,6 +2,8 @@
 // The project's one C++ translation unit (the Makefile links -ltinygltf).
 #include <tiny_gltf.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -269,6 +271,121 @@ struct loader {
     }
 };
 
+// Input control over recursion: tinygltf's JSON parser recurses, so the
+// nesting is checked first, iteratively, outside strings.
+const int max_json_depth = 64;
+
+void check_nesting(const unsigned char *p, size_t n)
+{
+    int depth = 0, in_string = 0;
+    for (size_t i = 0; i < n; i++) {
+        unsigned char c = p[i];
+        if (in_string) {
+            if (c == '\\') i++;
+            else if (c == '"') in_string = 0;
+        } else if (c == '"') {
+            in_string = 1;
+        } else if (c == '{' || c == '[') {
+            if (++depth > max_json_depth)
+                fail("its JSON nests deeper than " + std::to_string(max_json_depth) + " (at byte " + std::to_string(i) + ")",
+                     NRM_E_RANGE);
+        } else if (c == '}' || c == ']') {
+            depth--;
+        }
+    }
+}
+
+// The JSON of a .gltf (all of it) or of a GLB (its first chunk).
+void check_json(const std::vector<unsigned char> &f, bool binary)
+{
+    if (!binary)
+        return check_nesting(f.data(), f.size());
+    if (f.size() < 20)
+        return; // tinygltf refuses it
+    uint32_t len = (uint32_t)f[12] | (uint32_t)f[13] << 8 | (uint32_t)f[14] << 16 | (uint32_t)f[15] << 24;
+    check_nesting(f.data() + 20, std::min<size_t>(len, f.size() - 20));
+}
+
+// Budgets on what the node graph expands to, counted before anything is
+// expanded: a node may list the same child many times, so a small DAG can
+// stand for exponentially many instances.
+const double max_instances = 65536, max_triangles = 16777216;
+
+struct graph_count {
+    const tinygltf::Model &m;
+    std::vector<double> inst, tris;
+    std::vector<char> state; // 0 unseen, 1 on the path, 2 done
+
+    double mesh_triangles(int mi) const
+    {
+        double t = 0;
+        if (mi < 0 || (size_t)mi >= m.meshes.size())
+            return 0;
+        for (const tinygltf::Primitive &p : m.meshes[mi].primitives) {
+            auto pos = p.attributes.find("POSITION");
+            int a = p.indices >= 0 ? p.indices : pos != p.attributes.end() ? pos->second : -1;
+            if (a >= 0 && (size_t)a < m.accessors.size() && (p.mode == -1 || p.mode == TINYGLTF_MODE_TRIANGLES))
+                t += (double)m.accessors[a].count / 3;
+        }
+        return t;
+    }
+
+    void visit(int n, int depth)
+    {
+        if (n < 0 || (size_t)n >= m.nodes.size() || state[n] == 2)
+            return; // a missing node is the loader's to report
+        if (state[n] == 1)
+            fail("node " + std::to_string(n) + " is its own ancestor (a cycle)");
+        if (depth > 64)
+            fail("the node tree is deeper than 64", NRM_E_RANGE);
+        state[n] = 1;
+        const tinygltf::Node &nd = m.nodes[n];
+        inst[n] = nd.mesh >= 0 ? 1 : 0;
+        tris[n] = mesh_triangles(nd.mesh);
+        for (int c : nd.children) {
+            visit(c, depth + 1);
+            if (c >= 0 && (size_t)c < m.nodes.size()) { inst[n] += inst[c]; tris[n] += tris[c]; }
+        }
+        state[n] = 2;
+    }
+};
+
+void check_budgets(const tinygltf::Model &m, const std::vector<int> &roots)
+{
+    graph_count g{m, std::vector<double>(m.nodes.size(), 0), std::vector<double>(m.nodes.size(), 0),
+                  std::vector<char>(m.nodes.size(), 0)};
+    double inst = 0, tris = 0;
+    for (int r : roots) {
+        g.visit(r, 0);
+        if (r >= 0 && (size_t)r < m.nodes.size()) { inst += g.inst[r]; tris += g.tris[r]; }
+    }
+    char msg[256];
+    if (inst > max_instances || tris > max_triangles) {
+        std::snprintf(msg, sizeof msg, "its node graph makes %.0f mesh instances and %.0f triangles (at most %.0f and %.0f)",
+                      inst, tris, max_instances, max_triangles);
+        fail(msg, NRM_E_RANGE);
+    }
+}
+
+std::vector<unsigned char> read_file(const char *path)
+{
+    FILE *f = std::fopen(path, "rb");
+    if (!f)
+        fail(std::string("cannot open: ") + std::strerror(errno));
+    std::vector<unsigned char> bytes;
+    unsigned char buf[65536];
+    size_t got;
+    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) {
+        if (bytes.size() + got > ((size_t)1 << 31)) {
+            std::fclose(f);
+            fail("larger than 2 GiB", NRM_E_RANGE);
+        }
+        bytes.insert(bytes.end(), buf, buf + got);
+    }
+    std::fclose(f);
+    return bytes;
+}
+
 } // namespace
 
 extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *report, char *err, size_t errlen)
@@ -285,14 +402,14 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
         io.SetImageLoader(skip_image, nullptr);
         tinygltf::Model m;
         std::string e, w;
-        FILE *f = std::fopen(path, "rb");
-        if (!f)
-            fail(std::string("cannot open: ") + std::strerror(errno));
-        char magic[4] = {0, 0, 0, 0};
-        size_t got = std::fread(magic, 1, 4, f);
-        std::fclose(f);
-        bool binary = got == 4 && std::memcmp(magic, "glTF", 4) == 0;
-        bool ok = binary ? io.LoadBinaryFromFile(&m, &e, &w, path) : io.LoadASCIIFromFile(&m, &e, &w, path);
+        std::vector<unsigned char> bytes = read_file(path);
+        bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+        check_json(bytes, binary);
+        std::string dir = path;
+        size_t slash = dir.find_last_of('/');
+        dir = slash == std::string::npos ? "." : dir.substr(0, slash);
+        bool ok = binary ? io.LoadBinaryFromMemory(&m, &e, &w, bytes.data(), (unsigned)bytes.size(), dir)
+                         : io.LoadASCIIFromString(&m, &e, &w, (const char *)bytes.data(), (unsigned)bytes.size(), dir);
         if (!ok) {
             for (char &c : e) if (c == '\n') c = ' ';
             fail("not a valid glTF file: " + (e.empty() ? std::string("parse error") : e));
@@ -300,15 +417,18 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
         loader L{m, s, report, std::vector<char>(m.nodes.size(), 0), {}};
         float id[16];
         nrm_mat4_identity(id);
+        std::vector<int> roots;
         if (!m.scenes.empty()) {
             int si = m.defaultScene >= 0 && (size_t)m.defaultScene < m.scenes.size() ? m.defaultScene : 0;
-            for (int n : m.scenes[si].nodes) L.node(n, id, 0);
+            roots = m.scenes[si].nodes;
         } else { // no scene: every root node
             std::vector<char> child(m.nodes.size(), 0);
             for (const auto &n : m.nodes)
                 for (int c : n.children) if (c >= 0 && (size_t)c < child.size()) child[c] = 1;
-            for (size_t i = 0; i < m.nodes.size(); i++) if (!child[i]) L.node((int)i, id, 0);
+            for (size_t i = 0; i < m.nodes.size(); i++) if (!child[i]) roots.push_back((int)i);
         }
+        check_budgets(m, roots);
+        for (int n : roots) L.node(n, id, 0);
         if (s->mesh_count == 0)
             fail("the file has no triangles to draw");
         nrm_vec3 lo, hi;
