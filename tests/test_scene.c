@@ -113,6 +113,23 @@ static void test_malformed_files_rejected(void **state)
     expect_rejected("tests/malformed/deep-nesting.gltf", "nests deeper than 64");
     expect_rejected("tests/malformed/deep-nesting.glb", "nests deeper than 64");
     expect_rejected("tests/malformed/dag-instances.gltf", "1000000000 mesh instances");
+    /* strict where the spec is, each case naming the field */
+    expect_rejected("tests/malformed/glb-version-1.glb", "version 1");
+    expect_rejected("tests/malformed/negative-byte-offset.gltf", "bufferViews[0].byteOffset");
+    expect_rejected("tests/malformed/matrix-15.gltf", "nodes[0].matrix has 15 elements");
+    expect_rejected("tests/malformed/misaligned-accessor.gltf", "not aligned");
+    expect_rejected("tests/malformed/yfov-10-rad.gltf", "yfov");
+    /* no exception text and no raw bytes from the file */
+    expect_rejected("tests/malformed/raw-bytes-in-name.gltf", "parse error");
+    {
+        nrm_scene *s;
+        gltf_report r;
+        char err[256];
+        assert_int_not_equal(gltf_load("tests/malformed/raw-bytes-in-name.gltf", &s, &r, err, sizeof err), NRM_OK);
+        for (const char *p = err; *p; p++)
+            assert_true(*p >= 0x20 && *p < 0x7f);
+        assert_null(strstr(err, "json.exception"));
+    }
     expect_rejected("tests/no-such-file.gltf", "cannot open");
     /* valid after all (see tests/malformed/SOURCES.md) */
     nrm_scene *s = load_ok("tests/malformed/zero-sized-bin-chunk-issue-440.glb");

@@ -11,6 +11,7 @@
 #include <vector>
 
 extern "C" {
+#include <cjson/cJSON.h>
 #include "io/gltf_io.h"
 #include "nrm/mat4.h"
 #include "nrm/mesh_normals.h"
@@ -63,6 +64,9 @@ const unsigned char *accessor_data(const tinygltf::Model &m, int index, int type
     // every byte read must lie in the view, and the view in the buffer
     if (bv.byteOffset > b.data.size() || bv.byteLength > b.data.size() - bv.byteOffset)
         fail("buffer view " + std::to_string(a.bufferView) + " runs past its buffer");
+    size_t comp_size = (size_t)tinygltf::GetComponentSizeInBytes(a.componentType);
+    if ((bv.byteOffset + a.byteOffset) % comp_size || st % comp_size)
+        fail(name + " is not aligned to its " + std::to_string(comp_size) + "-byte components (glTF 2.0, 3.6.2.4)");
     if (a.byteOffset > bv.byteLength || bv.byteLength - a.byteOffset < elem ||
         (a.count - 1) > (bv.byteLength - a.byteOffset - elem) / st)
         fail(name + " runs past its buffer view");
@@ -240,6 +244,9 @@ struct loader {
             if ((size_t)n.camera >= m.cameras.size())
                 fail("node " + std::to_string(index) + " refers to a missing camera");
             const tinygltf::Camera &c = m.cameras[n.camera];
+            if (c.type == "perspective" && !(c.perspective.yfov > 0 && c.perspective.yfov < 3.14159))
+                fail("camera " + std::to_string(n.camera) + " has yfov " + std::to_string(c.perspective.yfov) +
+                     " rad; a perspective camera needs 0 < yfov < pi");
             if (c.type == "perspective" && c.perspective.yfov > 0 && c.perspective.znear > 0 &&
                 nrm_mat4_invert(s->camera.view, world)) {
                 s->camera.yfov = (float)c.perspective.yfov;
@@ -295,15 +302,63 @@ void check_nesting(const unsigned char *p, size_t n)
     }
 }
 
-// The JSON of a .gltf (all of it) or of a GLB (its first chunk).
+// A message for one line of a terminal: the file's bytes outside printable
+// ASCII become '?'.
+std::string printable(const std::string &s)
+{
+    std::string out = s;
+    for (char &c : out)
+        if ((unsigned char)c < 0x20 || (unsigned char)c >= 0x7f) c = '?';
+    return out;
+}
+
+uint32_t le32(const unsigned char *p) { return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24; }
+
+// Strict where the spec is (glTF 2.0, 3.6.2 and 5.x): fields that tinygltf
+// reads leniently, checked in the JSON itself (cJSON, after the nesting scan).
+void check_fields(const char *json, size_t n)
+{
+    cJSON *root = cJSON_ParseWithLength(json, n);
+    if (!root)
+        return; // tinygltf reports what is wrong with it
+    const char *arrays[3] = {"bufferViews", "accessors", "nodes"};
+    std::string bad;
+    for (int k = 0; k < 3 && bad.empty(); k++) {
+        const cJSON *arr = cJSON_GetObjectItemCaseSensitive(root, arrays[k]);
+        int i = 0;
+        for (const cJSON *o = cJSON_IsArray(arr) ? arr->child : nullptr; o && bad.empty(); o = o->next, i++) {
+            for (const char *f : {"byteOffset", "byteStride", "byteLength", "count"}) {
+                const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, f);
+                if (v && (!cJSON_IsNumber(v) || v->valuedouble < 0 || v->valuedouble != std::floor(v->valuedouble)))
+                    bad = std::string(arrays[k]) + "[" + std::to_string(i) + "]." + f + " is not a whole number >= 0";
+            }
+            const cJSON *mx = cJSON_GetObjectItemCaseSensitive(o, "matrix");
+            if (bad.empty() && mx && (!cJSON_IsArray(mx) || cJSON_GetArraySize(mx) != 16))
+                bad = std::string(arrays[k]) + "[" + std::to_string(i) + "].matrix has " +
+                      std::to_string(cJSON_IsArray(mx) ? cJSON_GetArraySize(mx) : 0) + " elements, not 16";
+        }
+    }
+    cJSON_Delete(root);
+    if (!bad.empty())
+        fail(bad);
+}
+
+// The JSON of a .gltf (all of it) or of a GLB (its first chunk, after a
+// version-2 header).
 void check_json(const std::vector<unsigned char> &f, bool binary)
 {
-    if (!binary)
-        return check_nesting(f.data(), f.size());
-    if (f.size() < 20)
-        return; // tinygltf refuses it
-    uint32_t len = (uint32_t)f[12] | (uint32_t)f[13] << 8 | (uint32_t)f[14] << 16 | (uint32_t)f[15] << 24;
-    check_nesting(f.data() + 20, std::min<size_t>(len, f.size() - 20));
+    const unsigned char *j = f.data();
+    size_t n = f.size();
+    if (binary) {
+        if (f.size() < 20)
+            return; // tinygltf refuses it
+        if (le32(&f[4]) != 2)
+            fail("its GLB header says version " + std::to_string(le32(&f[4])) + "; glTF 2.0 is version 2");
+        j = f.data() + 20;
+        n = std::min<size_t>(le32(&f[12]), f.size() - 20);
+    }
+    check_nesting(j, n);
+    check_fields((const char *)j, n);
 }
 
 // Budgets on what the node graph expands to, counted before anything is
@@ -412,6 +467,9 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
                          : io.LoadASCIIFromString(&m, &e, &w, (const char *)bytes.data(), (unsigned)bytes.size(), dir);
         if (!ok) {
             for (char &c : e) if (c == '\n') c = ' ';
+            size_t tag = e.find("[json.exception."); /* the JSON library's exception name: not for the user */
+            if (tag != std::string::npos && e.find("] ", tag) != std::string::npos)
+                e = e.substr(0, tag) + e.substr(e.find("] ", tag) + 2);
             fail("not a valid glTF file: " + (e.empty() ? std::string("parse error") : e));
         }
         loader L{m, s, report, std::vector<char>(m.nodes.size(), 0), {}};
@@ -449,15 +507,15 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
             s->camera.zfar = std::sqrt(nrm_v3_dot(de, de)) + std::sqrt(nrm_v3_dot(ext, ext));
         }
     } catch (const failure &f) {
-        std::snprintf(err, errlen, "%s", f.message.c_str());
+        std::snprintf(err, errlen, "%s", printable(f.message).c_str());
         nrm_scene_destroy(s);
         return f.status;
     } catch (const std::bad_alloc &) {
         std::snprintf(err, errlen, "out of memory");
         nrm_scene_destroy(s);
         return NRM_E_NOMEM;
-    } catch (const std::exception &x) {
-        std::snprintf(err, errlen, "not a valid glTF file: %s", x.what());
+    } catch (const std::exception &) { /* tinygltf's own index checks: never its text */
+        std::snprintf(err, errlen, "not a valid glTF file: an index or size in it does not match its data");
         nrm_scene_destroy(s);
         return NRM_E_ARG;
     }

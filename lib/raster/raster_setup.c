@@ -127,9 +127,9 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, 
     float proj[16], vp[16];
     nrm_render_projection(s, w, h, proj);
     nrm_mat4_mul(vp, proj, s->camera.view);
-    size_t cap = 0, n = 0, maxv = 0;
-    for (size_t i = 0; i < s->mesh_count; i++) {
-        cap += 7 * s->meshes[i].triangle_count; /* a clipped triangle fans into at most 7 */
+    size_t cap = 64, n = 0, maxv = 0;
+    for (size_t i = 0; i < s->mesh_count; i++) { /* room for every triangle unclipped; clipping grows it */
+        cap += s->meshes[i].triangle_count;
         maxv = s->meshes[i].vertex_count > maxv ? s->meshes[i].vertex_count : maxv;
     }
     nrm_rtri_ *tris = malloc((cap ? cap : 1) * sizeof *tris);
@@ -155,6 +155,15 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, 
         const nrm_material *mat = &s->materials[m->material];
         for (size_t t = 0; t < m->triangle_count; t++) {
             const uint32_t *ix = m->indices + 3 * t;
+            if (n + 7 > cap) { /* a clipped triangle fans into at most 7 */
+                nrm_rtri_ *g = realloc(tris, 2 * cap * sizeof *tris);
+                if (!g) {
+                    free(tris); free(cv); free(oc); free(wv);
+                    return NRM_E_NOMEM;
+                }
+                tris = g;
+                cap *= 2;
+            }
             if (oc[ix[0]] & oc[ix[1]] & oc[ix[2]])
                 continue; /* wholly outside one plane */
             if (!(oc[ix[0]] | oc[ix[1]] | oc[ix[2]])) { /* inside every plane: the shared window vertices */
