@@ -28,6 +28,8 @@ int cli_fail(int code, const char *cmd, const char *fmt, ...) __attribute__((for
 
 /* Parsers: 0 on success, else print the error naming the input and return EXIT_USAGE. */
 int cli_parse_vec3(const char *cmd, const char *what, const char *s, nrm_vec3 *out);
+/* The same, with nan, inf, -inf, max and -max (FLT_MAX) allowed as components (normalize). */
+int cli_parse_vec3_special(const char *cmd, const char *what, const char *s, nrm_vec3 *out);
 int cli_parse_size(const char *cmd, const char *what, const char *s, size_t lo, size_t hi, size_t *out);
 int cli_parse_method(const char *cmd, const char *s, nrm_method *out);
 /* --methods: "all", or comma-separated names; wanted[i] (nrm_method_count()

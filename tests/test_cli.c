@@ -82,7 +82,7 @@ static void test_bad_input_one_line_and_exit_code(void **state)
 {
     (void)state;
     const char *bad[] = {"normalize --method classical 1,2", "normalize --method nope 1,2,3",
-                         "normalize --method slerp 1,2,3", "normalize --method classical 1,2,nan",
+                         "normalize --method slerp 1,2,3", "normalize --method classical 1,2,nanx",
                          "normalize --method classical 1,2,1e39", "span --method angular --from 1,0,0 --to 0,1,0",
                          "span --method angular --from 1,0,0 --to 0,1,0 --pixels 0",
                          "span --method angular --from 1,0,0 --to 0,1,0 --pixels 99999999999999999999",
@@ -341,6 +341,23 @@ static void test_json_outputs_parse(void **state)
     cJSON_Delete(o);
 }
 
+/* normalize takes the special inputs of README's table, as words. */
+static void test_normalize_special_inputs(void **state)
+{
+    (void)state;
+    assert_int_equal(run("normalize nan,0,0"), 0);
+    assert_string_equal(out, "nan,nan,nan\n");
+    assert_int_equal(run("normalize inf,0,0"), 0);
+    assert_string_equal(out, "1,0,0\n");
+    assert_int_equal(run("normalize -inf,1,2"), 0);
+    assert_string_equal(out, "-1,0,0\n");
+    assert_int_equal(run("normalize max,max,max"), 0);
+    assert_string_equal(out, "0.577350259,0.577350259,0.577350259\n");
+    assert_int_equal(run("normalize --method newton max,0,0"), 0);
+    assert_int_equal(run("normalize nanx,0,0"), 64);
+    assert_int_equal(run("span --method classical --from nan,0,0 --to 0,1,0 --pixels 3"), 64); /* only normalize */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -357,6 +374,7 @@ int main(void)
         cmocka_unit_test(test_bench_outputs),
         cmocka_unit_test(test_conventions),
         cmocka_unit_test(test_json_outputs_parse),
+        cmocka_unit_test(test_normalize_special_inputs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

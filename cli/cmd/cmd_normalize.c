@@ -13,7 +13,8 @@ static const char *const help =
     "                             [--simd portable|sse2|avx2|avx512] X,Y,Z\n"
     "Normalize one vector with a normalizer (default classical), in a format\n"
     "(default f32; X,Y,Z are rounded to a fixed format's grid first), on a SIMD\n"
-    "path (f32; default: the best this CPU runs).  Prints x,y,z.\n";
+    "path (f32; default: the best this CPU runs).  Prints x,y,z.  A component may\n"
+    "also be nan, inf, -inf, max or -max (FLT_MAX), to try the special inputs.\n";
 
 static int run(int argc, char **argv)
 {
@@ -50,7 +51,7 @@ static int run(int argc, char **argv)
     if (argc - optind != 1)
         return cli_fail(EXIT_USAGE, "normalize", "expected one vector X,Y,Z (try --help)");
     nrm_vec3 v;
-    if ((rc = cli_parse_vec3("normalize", "vector", argv[optind], &v)))
+    if ((rc = cli_parse_vec3_special("normalize", "vector", argv[optind], &v)))
         return rc;
     if (!nrm_format_supports(fmt, m))
         return cli_fail(EXIT_USAGE, "normalize", "%s does not run in %s (see 'shellrender methods')",

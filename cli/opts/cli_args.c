@@ -34,17 +34,46 @@ static int number(const char *s, const char **end, double *out)
     return 0;
 }
 
-int cli_parse_vec3(const char *cmd, const char *what, const char *s, nrm_vec3 *out)
+/* One of the special values, spelt out: nan, inf, -inf, max, -max (FLT_MAX). */
+static int special(const char *s, const char **end, double *out)
+{
+    static const struct { const char *name; double v; } names[] = {
+        {"nan", NAN}, {"inf", INFINITY}, {"-inf", -INFINITY}, {"+inf", INFINITY}, {"max", FLT_MAX}, {"-max", -FLT_MAX}};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        size_t n = strlen(names[i].name);
+        if (strncasecmp(s, names[i].name, n) == 0 && (s[n] == ',' || s[n] == '\0')) {
+            *out = names[i].v;
+            *end = s + n;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+static int parse_vec3(const char *cmd, const char *what, const char *s, nrm_vec3 *out, int specials)
 {
     double c[3];
     const char *p = s;
     for (int i = 0; i < 3; i++) {
-        if (number(p, &p, &c[i]) || *p != (i < 2 ? ',' : '\0') || fabs(c[i]) > FLT_MAX)
-            return cli_fail(EXIT_USAGE, cmd, "bad %s '%s': expected X,Y,Z, three finite float numbers", what, s);
+        int named = specials && special(p, &p, &c[i]) == 0;
+        int bad = !named && (number(p, &p, &c[i]) || fabs(c[i]) > FLT_MAX);
+        if (bad || *p != (i < 2 ? ',' : '\0'))
+            return cli_fail(EXIT_USAGE, cmd, "bad %s '%s': expected X,Y,Z, three %s", what, s,
+                            specials ? "float numbers (or nan, inf, -inf, max, -max)" : "finite float numbers");
         p++;
     }
     *out = nrm_v3((float)c[0], (float)c[1], (float)c[2]);
     return 0;
+}
+
+int cli_parse_vec3(const char *cmd, const char *what, const char *s, nrm_vec3 *out)
+{
+    return parse_vec3(cmd, what, s, out, 0);
+}
+
+int cli_parse_vec3_special(const char *cmd, const char *what, const char *s, nrm_vec3 *out)
+{
+    return parse_vec3(cmd, what, s, out, 1);
 }
 
 int cli_parse_size(const char *cmd, const char *what, const char *s, size_t lo, size_t hi, size_t *out)
@@ -168,7 +197,9 @@ static int is_moved_positional(char **argv, int i)
     const char *a = argv[i], *prev = argv[i - 1];
     int value_of_option = i > 1 && prev[0] == '-' && prev[1] == '-' && prev[2] && !strchr(prev, '=') &&
                           strcmp(prev, "--csv");
-    return a[0] == '-' && (isdigit((unsigned char)a[1]) || a[1] == '.') && !value_of_option;
+    int number_like = isdigit((unsigned char)a[1]) || a[1] == '.' || strncasecmp(a + 1, "inf", 3) == 0 ||
+                      strncasecmp(a + 1, "max", 3) == 0;
+    return a[0] == '-' && number_like && !value_of_option;
 }
 
 char **cli_protect_negative_numbers(int argc, char **argv)
