@@ -358,6 +358,20 @@ static void test_normalize_special_inputs(void **state)
     assert_int_equal(run("span --method classical --from nan,0,0 --to 0,1,0 --pixels 3"), 64); /* only normalize */
 }
 
+/* A KILL during the final write leaves nothing: the output is an unnamed file
+ * until it is complete (O_TMPFILE). */
+static void test_kill_leaves_nothing(void **state)
+{
+    (void)state;
+    const char *bin = getenv("SHELLRENDER") ? getenv("SHELLRENDER") : "./shellrender";
+    char cmd[1024];
+    assert_int_equal(system("rm -rf build/killed && mkdir -p build/killed"), 0);
+    snprintf(cmd, sizeof cmd,
+             "%s render sphere-16k --size 6000x6000 -o build/killed/big.png >/dev/null 2>&1 & p=$!; sleep 1.5; kill -9 $p; "
+             "wait $p 2>/dev/null; test -z \"$(ls -A build/killed | grep -v '^big.png$')\"", bin);
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -375,6 +389,7 @@ int main(void)
         cmocka_unit_test(test_conventions),
         cmocka_unit_test(test_json_outputs_parse),
         cmocka_unit_test(test_normalize_special_inputs),
+        cmocka_unit_test(test_kill_leaves_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

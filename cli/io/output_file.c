@@ -1,5 +1,7 @@
-/* output_file.c - temporary file, then rename (see output_file.h). */
+/* output_file.c - unnamed file then link, or temporary name then rename (see output_file.h). */
+#define _GNU_SOURCE /* O_TMPFILE and linkat()'s flags */
 #include <errno.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <signal.h>
 #include <stdio.h>
@@ -37,11 +39,65 @@ int output_check(const char *cmd, const char *path)
     return 0;
 }
 
+/* Where the filesystem has O_TMPFILE (Linux 3.11, most local filesystems): an
+ * unnamed file in path's directory, written through /proc/self/fd/N and
+ * linked in only when complete, so that even a KILL leaves nothing behind.
+ * 1 when done (rc set), 0 when O_TMPFILE is not to be had here. */
+static int commit_unnamed(const char *path, int (*writer)(const char *, const void *, char *, size_t), const void *ctx,
+                          char *err, size_t errlen, int *rc)
+{
+#ifdef O_TMPFILE
+    char dir[PATH_MAX + 1], proc[64];
+    snprintf(dir, sizeof dir, "%s", path);
+    char *slash = strrchr(dir, '/');
+    if (!slash) snprintf(dir, sizeof dir, ".");
+    else if (slash == dir) dir[1] = '\0';
+    else *slash = '\0';
+    int fd = open(dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+    if (fd < 0)
+        return 0;
+    snprintf(proc, sizeof proc, "/proc/self/fd/%d", fd);
+    *rc = writer(proc, ctx, err, errlen);
+    if (*rc == 0 && linkat(AT_FDCWD, proc, AT_FDCWD, path, AT_SYMLINK_FOLLOW) != 0) {
+        if (errno == EEXIST) { /* replace it: link beside it, then rename over it */
+            snprintf(pending, sizeof pending, "%s.tmp%ld", path, (long)getpid());
+            have_pending = 1;
+            unlink(pending);
+            if (linkat(AT_FDCWD, proc, AT_FDCWD, pending, AT_SYMLINK_FOLLOW) != 0 || rename(pending, path) != 0) {
+                snprintf(err, errlen, "cannot move into place: %s", strerror(errno));
+                unlink(pending);
+                *rc = 1;
+            }
+            have_pending = 0;
+        } else {
+            snprintf(err, errlen, "cannot link into place: %s", strerror(errno));
+            *rc = 1;
+        }
+    }
+    close(fd);
+    return 1;
+#else
+    (void)path; (void)writer; (void)ctx; (void)err; (void)errlen; (void)rc;
+    return 0;
+#endif
+}
+
 int output_commit(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),
                   const void *ctx)
 {
     if (strlen(path) > PATH_MAX)
         return cli_fail(EXIT_USAGE, cmd, "%.64s...: the output path is too long", path);
+    char unnamed_err[256] = "";
+    int unnamed_rc = 0;
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+    signal(SIGHUP, on_signal);
+    if (commit_unnamed(path, writer, ctx, unnamed_err, sizeof unnamed_err, &unnamed_rc)) {
+        signal(SIGINT, SIG_DFL);
+        signal(SIGTERM, SIG_DFL);
+        signal(SIGHUP, SIG_DFL);
+        return unnamed_rc ? cli_fail(73, cmd, "%s: %s", path, unnamed_err) : 0;
+    }
     snprintf(pending, sizeof pending, "%s.tmp%ld", path, (long)getpid());
     have_pending = 1;
     signal(SIGINT, on_signal);

@@ -1,6 +1,8 @@
-/* output_file.h - every output file is written to a temporary name beside
- * it and renamed into place, so that an error or an interruption (SIGINT,
- * SIGTERM, SIGHUP) leaves no partial file. */
+/* output_file.h - every output file is written as an unnamed file in its
+ * directory (O_TMPFILE) and linked into place when complete, so that an
+ * error or any interruption, SIGKILL included, leaves no partial file; where
+ * the filesystem lacks O_TMPFILE, to a temporary name beside it that is
+ * renamed into place (SIGINT, SIGTERM and SIGHUP remove it). */
 #ifndef SHELLRENDER_OUTPUT_FILE_H
 #define SHELLRENDER_OUTPUT_FILE_H
 
