@@ -40,7 +40,7 @@ int output_check(const char *cmd, const char *path)
 }
 
 /* Where the filesystem has O_TMPFILE (Linux 3.11, most local filesystems): an
- * unnamed file in path's directory, written through /proc/self/fd/N and
+ * unnamed file in path's directory, written through /proc/PID/fd/N and
  * linked in only when complete, so that even a KILL leaves nothing behind.
  * 1 when done (rc set), 0 when O_TMPFILE is not to be had here. */
 static int commit_unnamed(const char *path, int (*writer)(const char *, const void *, char *, size_t), const void *ctx,
@@ -56,7 +56,7 @@ static int commit_unnamed(const char *path, int (*writer)(const char *, const vo
     int fd = open(dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
     if (fd < 0)
         return 0;
-    snprintf(proc, sizeof proc, "/proc/self/fd/%d", fd);
+    snprintf(proc, sizeof proc, "/proc/%ld/fd/%d", (long)getpid(), fd); /* not self: gnuplot, a child, writes the plot */
     *rc = writer(proc, ctx, err, errlen);
     if (*rc == 0 && linkat(AT_FDCWD, proc, AT_FDCWD, path, AT_SYMLINK_FOLLOW) != 0) {
         if (errno == EEXIST) { /* replace it: link beside it, then rename over it */
