@@ -302,12 +302,38 @@ static void test_round_trip(void **state)
     remove("build/roundtrip.gltf");
 }
 
+/* Valid glTF that real viewers draw: strips and fans as triangle lists,
+ * quantized (normalized integer) positions and normals, sparse accessors. */
+static void test_strips_quantized_sparse(void **state)
+{
+    (void)state;
+    nrm_vec3 lo, hi;
+    nrm_scene *s = load_ok("tests/models/StripsAndFans.gltf");
+    assert_int_equal(nrm_scene_triangle_count(s), 24 + 16); /* a strip of 26 vertices, a fan of 18 */
+    nrm_scene_destroy(s);
+    s = load_ok("tests/models/BoxQuantized.gltf");
+    assert_int_equal(nrm_scene_triangle_count(s), 12);
+    assert_true(nrm_scene_bounds(s, &lo, &hi));
+    assert_true(fabsf(lo.x + 0.5f) < 1e-4f && fabsf(hi.y - 0.5f) < 1e-4f); /* int16 32767 -> 1, scaled by the node */
+    for (size_t v = 0; v < s->meshes[0].vertex_count; v++) { /* int8 normals, unit after loading */
+        const float *n = s->meshes[0].normals + 3 * v;
+        assert_true(fabsf(n[0] * n[0] + n[1] * n[1] + n[2] * n[2] - 1) < 1e-5f);
+    }
+    nrm_scene_destroy(s);
+    s = load_ok("tests/models/SimpleSparseAccessor.gltf");
+    assert_int_equal(nrm_scene_triangle_count(s), 12);
+    assert_true(nrm_scene_bounds(s, &lo, &hi));
+    assert_true(fabsf(hi.y - 4.0f) < 1e-6f); /* the sparse values lift three vertices, the highest to 4 */
+    nrm_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_scene_in_data),
         cmocka_unit_test(test_analytic_normals),
         cmocka_unit_test(test_malformed_files_rejected),
+        cmocka_unit_test(test_strips_quantized_sparse),
         cmocka_unit_test(test_truncated_files),
         cmocka_unit_test(test_broken_accessors),
         cmocka_unit_test(test_node_tree_camera_lights),

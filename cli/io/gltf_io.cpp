@@ -34,6 +34,29 @@ bool skip_image(tinygltf::Image *, const int, std::string *, std::string *, int,
     return true;
 }
 
+// count elements of elem bytes, stride apart, from byte offset of view vi:
+// every byte read inside the view and the view inside its buffer.
+const unsigned char *view_data(const tinygltf::Model &m, int vi, size_t offset, size_t elem, size_t stride, size_t count,
+                               size_t align, const std::string &name)
+{
+    if (vi < 0 || (size_t)vi >= m.bufferViews.size())
+        fail(name + " has no valid buffer view");
+    const tinygltf::BufferView &bv = m.bufferViews[vi];
+    if (bv.buffer < 0 || (size_t)bv.buffer >= m.buffers.size())
+        fail(name + " refers to a missing buffer");
+    const tinygltf::Buffer &b = m.buffers[bv.buffer];
+    size_t st = stride ? stride : bv.byteStride ? bv.byteStride : elem;
+    if (st < elem)
+        fail(name + " has a stride smaller than its element");
+    if ((bv.byteOffset + offset) % align || st % align)
+        fail(name + " is not aligned to its " + std::to_string(align) + "-byte components (glTF 2.0, 3.6.2.4)");
+    if (bv.byteOffset > b.data.size() || bv.byteLength > b.data.size() - bv.byteOffset)
+        fail("buffer view " + std::to_string(vi) + " runs past its buffer");
+    if (offset > bv.byteLength || bv.byteLength - offset < elem || (count - 1) > (bv.byteLength - offset - elem) / st)
+        fail(name + " runs past its buffer view");
+    return b.data.data() + bv.byteOffset + offset;
+}
+
 const unsigned char *accessor_data(const tinygltf::Model &m, int index, int type, const std::vector<int> &components,
                                    size_t *count, size_t *stride, int *component)
 {
@@ -41,53 +64,94 @@ const unsigned char *accessor_data(const tinygltf::Model &m, int index, int type
         fail("accessor " + std::to_string(index) + " does not exist");
     const tinygltf::Accessor &a = m.accessors[index];
     std::string name = "accessor " + std::to_string(index);
-    if (a.sparse.isSparse)
-        fail(name + " is sparse, which is not supported");
     if (a.type != type)
         fail(name + " has the wrong type for its attribute");
     bool ok = false;
     for (int c : components) ok = ok || a.componentType == c;
-    if (!ok || a.normalized)
+    if (!ok)
         fail(name + " has the wrong component type for its attribute");
-    if (a.bufferView < 0 || (size_t)a.bufferView >= m.bufferViews.size())
-        fail(name + " has no valid buffer view");
-    const tinygltf::BufferView &bv = m.bufferViews[a.bufferView];
-    if (bv.buffer < 0 || (size_t)bv.buffer >= m.buffers.size())
-        fail(name + " refers to a missing buffer");
-    const tinygltf::Buffer &b = m.buffers[bv.buffer];
-    size_t elem = (size_t)tinygltf::GetComponentSizeInBytes(a.componentType) * (size_t)tinygltf::GetNumComponentsInType(type);
-    size_t st = bv.byteStride ? bv.byteStride : elem;
-    if (st < elem)
-        fail(name + " has a stride smaller than its element");
     if (a.count == 0 || a.count > NRM_SCENE_MAX_VERTICES * 3)
         fail(name + " has " + std::to_string(a.count) + " elements", a.count ? NRM_E_RANGE : NRM_E_ARG);
-    // every byte read must lie in the view, and the view in the buffer
-    if (bv.byteOffset > b.data.size() || bv.byteLength > b.data.size() - bv.byteOffset)
-        fail("buffer view " + std::to_string(a.bufferView) + " runs past its buffer");
-    size_t comp_size = (size_t)tinygltf::GetComponentSizeInBytes(a.componentType);
-    if ((bv.byteOffset + a.byteOffset) % comp_size || st % comp_size)
-        fail(name + " is not aligned to its " + std::to_string(comp_size) + "-byte components (glTF 2.0, 3.6.2.4)");
-    if (a.byteOffset > bv.byteLength || bv.byteLength - a.byteOffset < elem ||
-        (a.count - 1) > (bv.byteLength - a.byteOffset - elem) / st)
-        fail(name + " runs past its buffer view");
+    size_t comp = (size_t)tinygltf::GetComponentSizeInBytes(a.componentType);
+    size_t elem = comp * (size_t)tinygltf::GetNumComponentsInType(type);
     *count = a.count;
-    *stride = st;
     *component = a.componentType;
-    return b.data.data() + bv.byteOffset + a.byteOffset;
+    if (a.bufferView < 0 && a.sparse.isSparse) { /* all zeros but what the sparse part sets */
+        *stride = 0;
+        return nullptr;
+    }
+    const unsigned char *p = view_data(m, a.bufferView, a.byteOffset, elem, 0, a.count, comp, name);
+    const tinygltf::BufferView &bv = m.bufferViews[a.bufferView];
+    *stride = bv.byteStride ? bv.byteStride : elem;
+    return p;
 }
 
+// One component as float: glTF's normalized integers (3.11) or the integer itself.
+float component(const unsigned char *e, int type, bool normalized)
+{
+    switch (type) {
+    case TINYGLTF_COMPONENT_TYPE_BYTE: { int8_t v; std::memcpy(&v, e, 1); return normalized ? std::fmax(v / 127.0f, -1.0f) : v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? e[0] / 255.0f : e[0];
+    case TINYGLTF_COMPONENT_TYPE_SHORT: { int16_t v; std::memcpy(&v, e, 2); return normalized ? std::fmax(v / 32767.0f, -1.0f) : v; }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: { uint16_t v; std::memcpy(&v, e, 2); return normalized ? v / 65535.0f : v; }
+    default: { float v; std::memcpy(&v, e, 4); return v; }
+    }
+}
+
+uint32_t index_value(const unsigned char *e, int comp)
+{
+    if (comp == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) return e[0];
+    if (comp == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) { uint16_t s; std::memcpy(&s, e, 2); return s; }
+    uint32_t v;
+    std::memcpy(&v, e, 4);
+    return v;
+}
+
+// A sparse accessor's substitutions (glTF 2.0, 3.6.2.3) over out (3 floats an element).
+void apply_sparse(const tinygltf::Model &m, const tinygltf::Accessor &a, const std::string &name, std::vector<float> &out)
+{
+    const auto &sp = a.sparse;
+    size_t n = (size_t)sp.count, comp = (size_t)tinygltf::GetComponentSizeInBytes(a.componentType);
+    int ic = sp.indices.componentType;
+    if (sp.count < 1 || sp.count > (int)a.count ||
+        (ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+         ic != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+        fail(name + " has a malformed sparse part");
+    size_t isz = (size_t)tinygltf::GetComponentSizeInBytes(ic);
+    const unsigned char *ix = view_data(m, sp.indices.bufferView, (size_t)sp.indices.byteOffset, isz, isz, n, isz,
+                                        name + "'s sparse indices");
+    const unsigned char *vals = view_data(m, sp.values.bufferView, (size_t)sp.values.byteOffset, 3 * comp, 3 * comp, n, comp,
+                                          name + "'s sparse values");
+    for (size_t i = 0; i < n; i++) {
+        uint32_t k = index_value(ix + i * isz, ic);
+        if (k >= a.count)
+            fail(name + "'s sparse index " + std::to_string(i) + " is " + std::to_string(k) + ", past its elements");
+        for (int c = 0; c < 3; c++)
+            out[3 * k + c] = component(vals + i * 3 * comp + c * comp, a.componentType, a.normalized);
+    }
+}
+
+// A VEC3 attribute as floats: float, or integers (KHR_mesh_quantization), with a sparse part applied.
 std::vector<float> read_vec3(const tinygltf::Model &m, int index, const char *what)
 {
     size_t count, stride;
     int comp;
-    const unsigned char *p = accessor_data(m, index, TINYGLTF_TYPE_VEC3, {TINYGLTF_COMPONENT_TYPE_FLOAT}, &count, &stride, &comp);
-    std::vector<float> out(3 * count);
-    for (size_t i = 0; i < count; i++) {
-        std::memcpy(&out[3 * i], p + i * stride, 12);
+    const unsigned char *p = accessor_data(m, index, TINYGLTF_TYPE_VEC3,
+                                           {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE,
+                                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_SHORT,
+                                            TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                                           &count, &stride, &comp);
+    const tinygltf::Accessor &a = m.accessors[index];
+    size_t cs = (size_t)tinygltf::GetComponentSizeInBytes(comp);
+    std::vector<float> out(3 * count, 0.0f);
+    for (size_t i = 0; p && i < count; i++)
         for (int k = 0; k < 3; k++)
-            if (!std::isfinite(out[3 * i + k]))
-                fail(std::string(what) + " " + std::to_string(i) + " of accessor " + std::to_string(index) + " is not finite");
-    }
+            out[3 * i + k] = component(p + i * stride + k * cs, comp, a.normalized);
+    if (a.sparse.isSparse)
+        apply_sparse(m, a, "accessor " + std::to_string(index), out);
+    for (size_t i = 0; i < 3 * count; i++)
+        if (!std::isfinite(out[i]))
+            fail(std::string(what) + " " + std::to_string(i / 3) + " of accessor " + std::to_string(index) + " is not finite");
     return out;
 }
 
@@ -99,17 +163,33 @@ std::vector<uint32_t> read_indices(const tinygltf::Model &m, int index, size_t v
                                            {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
                                             TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
                                            &count, &stride, &comp);
+    if (!p || m.accessors[index].sparse.isSparse || m.accessors[index].normalized)
+        fail("accessor " + std::to_string(index) + " holds indices: they may be neither sparse nor normalized");
     std::vector<uint32_t> out(count);
     for (size_t i = 0; i < count; i++) {
-        const unsigned char *e = p + i * stride;
-        uint32_t v;
-        if (comp == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) v = e[0];
-        else if (comp == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) { uint16_t s; std::memcpy(&s, e, 2); v = s; }
-        else std::memcpy(&v, e, 4);
+        uint32_t v = index_value(p + i * stride, comp);
         if (v >= vertex_count)
             fail("index " + std::to_string(i) + " of accessor " + std::to_string(index) + " is " + std::to_string(v) +
                  ", past the " + std::to_string(vertex_count) + " vertices");
         out[i] = v;
+    }
+    return out;
+}
+
+// A strip's or a fan's vertices as a triangle list (glTF 2.0, 3.7.2.1): strip
+// triangle i is (i, i + 1 + i % 2, i + 2 - i % 2), fan triangle i (0, i + 1, i + 2).
+std::vector<uint32_t> triangle_list(const std::vector<uint32_t> &v, int mode, const std::string &mesh)
+{
+    if (v.size() < 3)
+        fail("a triangle " + std::string(mode == TINYGLTF_MODE_TRIANGLE_STRIP ? "strip" : "fan") + " of mesh '" + mesh +
+             "' has " + std::to_string(v.size()) + " vertices, fewer than 3");
+    std::vector<uint32_t> out;
+    out.reserve(3 * (v.size() - 2));
+    for (size_t i = 0; i + 2 < v.size(); i++) {
+        size_t a = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i : 0;
+        size_t b = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i + 1 + i % 2 : i + 1;
+        size_t c = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i + 2 - i % 2 : i + 2;
+        out.push_back(v[a]); out.push_back(v[b]); out.push_back(v[c]);
     }
     return out;
 }
@@ -176,8 +256,9 @@ struct loader {
     void mesh(const tinygltf::Mesh &mesh, const float world[16])
     {
         for (const tinygltf::Primitive &p : mesh.primitives) {
-            if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES) {
-                rep->primitives_skipped++;
+            if (p.mode != -1 && p.mode != TINYGLTF_MODE_TRIANGLES && p.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+                p.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+                rep->primitives_skipped++; /* points and lines */
                 continue;
             }
             auto pos_it = p.attributes.find("POSITION");
@@ -190,6 +271,8 @@ struct loader {
                 idx = read_indices(m, p.indices, vc);
             else
                 for (size_t i = 0; i < vc; i++) idx.push_back((uint32_t)i);
+            if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP || p.mode == TINYGLTF_MODE_TRIANGLE_FAN)
+                idx = triangle_list(idx, p.mode, mesh.name);
             if (idx.size() % 3 != 0 || idx.empty())
                 fail("a triangle primitive of mesh '" + mesh.name + "' has " + std::to_string(idx.size()) +
                      " indices, not a multiple of 3");
@@ -379,8 +462,11 @@ struct graph_count {
         for (const tinygltf::Primitive &p : m.meshes[mi].primitives) {
             auto pos = p.attributes.find("POSITION");
             int a = p.indices >= 0 ? p.indices : pos != p.attributes.end() ? pos->second : -1;
-            if (a >= 0 && (size_t)a < m.accessors.size() && (p.mode == -1 || p.mode == TINYGLTF_MODE_TRIANGLES))
-                t += (double)m.accessors[a].count / 3;
+            if (a < 0 || (size_t)a >= m.accessors.size())
+                continue;
+            double n = (double)m.accessors[a].count;
+            if (p.mode == -1 || p.mode == TINYGLTF_MODE_TRIANGLES) t += n / 3;
+            else if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP || p.mode == TINYGLTF_MODE_TRIANGLE_FAN) t += std::fmax(0, n - 2);
         }
         return t;
     }
@@ -472,6 +558,10 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
                 e = e.substr(0, tag) + e.substr(e.find("] ", tag) + 2);
             fail("not a valid glTF file: " + (e.empty() ? std::string("parse error") : e));
         }
+        for (const std::string &x : m.extensionsRequired)
+            if (x == "KHR_draco_mesh_compression")
+                fail("its meshes are Draco-compressed (KHR_draco_mesh_compression), which shellrender does not decode: "
+                     "export it uncompressed (for example gltf-transform's 'cp' command) and try again");
         loader L{m, s, report, std::vector<char>(m.nodes.size(), 0), {}};
         float id[16];
         nrm_mat4_identity(id);
