@@ -314,6 +314,8 @@ static void test_conventions(void **state)
     assert_true(count_lines(err) == 1 && strstr(err, "/nonexistent/x.csv") && out[0] == '\0');
     assert_int_equal(run("render ./data --size 40x30 -o build/never.png"), 66); /* a directory is no scene */
     assert_true(count_lines(err) == 1 && strstr(err, "not a regular file") && access("build/never.png", F_OK) != 0);
+    assert_int_equal(run("render tests/malformed/huge-positions.gltf --size 40x30 -o build/never.png"), 65);
+    assert_true(strstr(err, "positions reach 3.4e+38") != NULL && access("build/never.png", F_OK) != 0);
     assert_int_equal(run("render sphere-coarse --size 40x30 -o /nonexistent/x.png"), 73);
     assert_true(count_lines(err) == 1 && strstr(err, "/nonexistent/x.png") && out[0] == '\0');
 }

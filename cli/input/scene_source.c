@@ -1,6 +1,7 @@
 /* scene_source.c - open a command's scene (see scene_source.h). */
 #include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -95,7 +96,13 @@ int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_sc
            : NRM_OK;
     if (st == NRM_OK && !s->has_camera) {
         fprintf(stderr, "shellrender %s: %s has no camera; framing its bounds\n", cmd, shown);
-        st = nrm_scene_frame_camera(s);
+        nrm_vec3 lo, hi;
+        if ((st = nrm_scene_frame_camera(s)) != NRM_OK && nrm_scene_bounds(s, &lo, &hi)) {
+            double reach = fmax(fmax(fmax(fabs(lo.x), fabs(hi.x)), fmax(fabs(lo.y), fabs(hi.y))), fmax(fabs(lo.z), fabs(hi.z)));
+            nrm_scene_destroy(s);
+            return cli_fail(EXIT_DATA, cmd, "%s: its positions reach %.3g, too far for a float camera to frame (keep them "
+                                            "within about 1e18)", shown, reach);
+        }
     }
     if (st == NRM_OK && s->light_count == 0) {
         fprintf(stderr, "shellrender %s: %s has no lights; adding one over the camera's shoulder\n", cmd, shown);

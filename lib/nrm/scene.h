@@ -81,7 +81,8 @@ size_t nrm_scene_triangle_count(const nrm_scene *s);
 /* The defaults for a scene that brings none: a camera at 45 deg field of
  * view looking at the bounding sphere from (+x, +y, +z) / 3 of the way up,
  * framing it; one white directional light from over the camera's left
- * shoulder.  NRM_E_ARG for an empty scene. */
+ * shoulder.  NRM_E_ARG for an empty scene; NRM_E_RANGE when the bounds are
+ * too large for a float camera to frame (positions beyond about 1e18). */
 nrm_status nrm_scene_frame_camera(nrm_scene *s);
 nrm_status nrm_scene_add_default_light(nrm_scene *s);
 

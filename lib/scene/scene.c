@@ -128,6 +128,9 @@ nrm_status nrm_scene_frame_camera(nrm_scene *s)
     float dist = 1.1f * r / sinf(0.5f * yfov);
     nrm_vec3 dir = nrm_normalize_robust(nrm_v3(0.45f, 0.35f, 1.0f));
     nrm_vec3 eye = nrm_v3_add(c, nrm_v3_scale(dir, dist));
+    if (!isfinite(dist) || !isfinite(eye.x) || !isfinite(eye.y) || !isfinite(eye.z) || !isfinite(c.x) || !isfinite(c.y) ||
+        !isfinite(c.z))
+        return NRM_E_RANGE; /* bounds too large for float: no camera can frame them */
     if (!nrm_mat4_look_at(s->camera.view, eye, c, nrm_v3(0, 1, 0)))
         return NRM_E_ARG;
     s->camera.yfov = yfov;
