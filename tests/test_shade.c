@@ -20,7 +20,6 @@ static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
     b->normalize = normalize;
     for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
         b->px[i] = (uint32_t)i;
-        b->pass[i] = 1;
         b->nx[i] = rnd(r, -2, 2); b->ny[i] = rnd(r, -2, 2); b->nz[i] = rnd(r, -2, 2);
         float w = rnd(r, 0.1f, 3);
         b->qx[i] = rnd(r, -3, 3) * w; b->qy[i] = rnd(r, -3, 3) * w; b->qz[i] = rnd(r, -3, 3) * w; b->qw[i] = w;

@@ -93,7 +93,7 @@ static int write_output(const diff_opts *o, const float *a, const float *b, cons
     unsigned char *px = exr ? NULL : malloc(3 * n);
     if (!f && !px)
         return cli_fail(EXIT_INTERNAL, "diff", "out of memory for %s", o->out);
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; (exr || o->abs) && i < n; i++)
         for (int c = 0; c < 3; c++) {
             double d = o->abs ? fabs((double)a[4 * i + c] - b[4 * i + c]) * o->scale : heat[i];
             if (exr) f[3 * i + c] = (float)d;

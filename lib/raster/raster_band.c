@@ -137,19 +137,16 @@ static void flush(nrm_band_ *b)
     nrm_framebuffer *fb = b->fb;
     if (fb->normals)
         for (size_t i = 0; i < n; i++) {
-            if (!q->pass[i]) continue;
             float *no = fb->normals + 3 * (size_t)q->px[i];
             no[0] = q->nx[i]; no[1] = q->ny[i]; no[2] = q->nz[i];
         }
     if (fb->color)
         for (size_t i = 0; i < n; i++) {
-            if (!q->pass[i]) continue;
             float *c = fb->color + 3 * (size_t)q->px[i];
             c[0] = q->r[i]; c[1] = q->g[i]; c[2] = q->b[i];
         }
     if (fb->srgb)
         for (size_t i = 0; i < n; i++) {
-            if (!q->pass[i]) continue;
             uint8_t *c = fb->srgb + 3 * (size_t)q->px[i];
             c[0] = nrm_srgb_lut_encode_(fb->lut, q->r[i]);
             c[1] = nrm_srgb_lut_encode_(fb->lut, q->g[i]);
@@ -192,7 +189,6 @@ static void queue_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size
             continue;
         s->depth[i] = z;
         size_t k = q->n++;
-        q->pass[k] = 1;
         q->px[k] = (uint32_t)(px0 + i);
         if (nx) {
             q->nx[k] = nx[i]; q->ny[k] = ny[i]; q->nz[k] = nz[i];

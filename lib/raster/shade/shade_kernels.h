@@ -44,7 +44,6 @@ typedef struct nrm_shade_batch_ {
     size_t n;
     int normalize;   /* 1: the normals are nlerp's lerps, to normalize by the classical rule first */
     uint32_t px[NRM_SHADE_BATCH];
-    uint8_t pass[NRM_SHADE_BATCH]; /* 0: the pixel failed the depth test (shaded, never stored) */
     float nx[NRM_SHADE_BATCH], ny[NRM_SHADE_BATCH], nz[NRM_SHADE_BATCH];
     float qx[NRM_SHADE_BATCH], qy[NRM_SHADE_BATCH], qz[NRM_SHADE_BATCH], qw[NRM_SHADE_BATCH];
     float r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
