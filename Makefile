@@ -23,7 +23,7 @@ INCLUDES := -Ilib -Icli -Iglref -I/usr/include/OpenEXR
 ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) $(CPPFLAGS) $(INCLUDES) -MMD -MP
 # The one C++ translation unit: the tinygltf loader behind cli/io/gltf_io.h.
 ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CXXFLAGS) $(CFLAGS) $(CPPFLAGS) $(INCLUDES) -MMD -MP
-CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lOSMesa -lglfw -lcjson -lm
+CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lglfw -lcjson -lm
 # Programs link the archives, so each takes only the modules it calls, and
 # --as-needed drops the shared libraries it does not call.
 LINK_LIBS := -Wl,--as-needed $(CLI_LIBS)
@@ -31,7 +31,7 @@ SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-po
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev libcjson-dev \
                 libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
-                libglfw3-dev libglx-mesa0 xvfb
+                libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb
 
 LIB_SRC := $(sort $(shell find lib -name '*.c'))
 CLI_SRC := $(sort $(shell find cli glref -name '*.c' -o -name '*.cpp'))
@@ -166,6 +166,9 @@ build/rel/tools/calibrate_error_model: build/rel/tools/calibrate_error_model.o l
 calibrate: build/rel/tools/calibrate_error_model
 	$< > lib/model/error_table.c.tmp && mv lib/model/error_table.c.tmp lib/model/error_table.c
 
+# The skeptic's GL race (tools/race_gl.sh): its own OSMesa context, linked.
+build/rel/tools/gl_race_harness: build/rel/tools/gl_race_harness.o build/rel/libcli.a lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS) -lOSMesa
 build/rel/tools/make_scenes: build/rel/tools/make_scenes.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 data: build/rel/tools/make_scenes
@@ -177,10 +180,11 @@ demo: deps
 	./shellrender render -o render.png
 	./shellrender table
 
-bench: all
+bench: all build/rel/tools/gl_race_harness
 	@mkdir -p build/bench
 	./shellrender bench --csv build/bench/bench.csv --json build/bench/bench.json --plot build/bench/bench.svg
 	./shellrender bench --frames --csv build/bench/frames.csv
+	sh tools/race_gl.sh 3
 
 # --- install: the library, headers, pkg-config file, the CLI, its scenes and man page ---
 BINDIR := $(DESTDIR)$(PREFIX)/bin

@@ -60,6 +60,11 @@ int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h);
 struct nrm_framebuffer;
 int cli_write_color(const char *cmd, const char *path, const struct nrm_framebuffer *fb);
 
+/* --gl osmesa|egl, the OpenGL reference's backend (cli_args.c); its getopt entry. */
+#include "glref.h"
+int cli_parse_gl(const char *cmd, const char *s, glref_backend *out);
+#define CLI_OPTION_GL {"gl", required_argument, 0, 'G'}
+
 /* --model nlerp|slerp|dyadic-slerp|parabola (cmd_ref.c). */
 int cli_parse_model(const char *cmd, const char *s, nrm_model *out);
 

@@ -1,9 +1,13 @@
-/* glref_shaders.c - the reference's GLSL.  INTERP is replaced by "smooth" or
- * "noperspective".  The shading equals lib/raster/shade/shade_body.h (nrm/raster.h states it). */
+/* glref_shaders.c - the reference's GLSL, in parts that glref.c joins after
+ * a "#version" line and its #defines.  INTERP is replaced by "smooth" or
+ * "noperspective".  The shading equals lib/raster/shade/shade_body.h
+ * (nrm/raster.h states it); it is written once, in glref_shading_src, and
+ * every program takes it from there: the error path with the lights as
+ * uniforms (glref_lights_uniform_src), the timed path with the scene's
+ * lights as constants (glref_program.c writes its shade()). */
 #include "glref_internal.h"
 
 const char *const glref_vertex_src =
-    "#version 330 core\n"
     "layout(location = 0) in vec3 a_pos;\n"
     "layout(location = 1) in vec3 a_nrm;\n"
     "uniform mat4 u_vp, u_model;\n"
@@ -17,34 +21,59 @@ const char *const glref_vertex_src =
     "    gl_Position = u_vp * wp;\n"
     "}\n";
 
-const char *const glref_fragment_nlerp_src =
-    "#version 330 core\n"
-    "INTERP in vec3 v_n;\n"
-    "INTERP in vec3 v_p;\n"
+/* Blinn-Phong for one light: l towards the light, v towards the eye, n the
+ * normal as the method gives it.  SPECULAR 0 drops the specular term (every
+ * material drawn has specular 0). */
+const char *const glref_shading_src =
     "uniform vec3 u_eye;\n"
+    "uniform vec3 u_ambient, u_diffuse, u_specular;\n"
+    "uniform float u_shininess;\n"
+    "vec3 light_term(vec3 n, vec3 v, vec3 l, vec3 lc) {\n"
+    "    float d = dot(n, l);\n"
+    "    if (!(d > 0.0)) return vec3(0.0);\n"
+    "#if SPECULAR\n"
+    "    vec3 h = normalize(l + v);\n"
+    "    float nh = dot(n, h);\n"
+    "    float sp = nh > 0.0 ? pow(nh, u_shininess) : 0.0;\n"
+    "    return lc * (u_diffuse * d + u_specular * sp);\n"
+    "#else\n"
+    "    return lc * (u_diffuse * d);\n"
+    "#endif\n"
+    "}\n";
+
+/* shade(n, p) with up to 8 lights as uniforms (the error path, any scene). */
+const char *const glref_lights_uniform_src =
     "uniform int u_nlights;\n"
     "uniform int u_ltype[8];\n"   /* 0 directional, 1 point */
     "uniform vec3 u_lvec[8];\n"   /* direction the light travels, or its position */
     "uniform vec3 u_lcolor[8];\n"
-    "uniform vec3 u_ambient, u_diffuse, u_specular;\n"
-    "uniform float u_shininess;\n"
+    "vec3 shade(vec3 n, vec3 p) {\n"
+    "    vec3 v = normalize(u_eye - p);\n"
+    "    vec3 c = u_ambient;\n"
+    "    for (int i = 0; i < u_nlights; i++)\n"
+    "        c += light_term(n, v, u_ltype[i] == 0 ? -u_lvec[i] : normalize(u_lvec[i] - p), u_lcolor[i]);\n"
+    "    return c;\n"
+    "}\n";
+
+/* The error path's nlerp: float colour and the normal, for measuring. */
+const char *const glref_fragment_nlerp_src =
+    "INTERP in vec3 v_n;\n"
+    "INTERP in vec3 v_p;\n"
     "layout(location = 0) out vec4 o_color;\n"
     "layout(location = 1) out vec4 o_normal;\n"
     "void main() {\n"
     "    vec3 n = normalize(v_n);\n"  /* Phong: exact per-pixel normalization */
-    "    vec3 v = normalize(u_eye - v_p);\n"
-    "    vec3 c = u_ambient;\n"
-    "    for (int i = 0; i < u_nlights; i++) {\n"
-    "        vec3 l = u_ltype[i] == 0 ? -u_lvec[i] : normalize(u_lvec[i] - v_p);\n"
-    "        float d = dot(n, l);\n"
-    "        if (!(d > 0.0)) continue;\n"
-    "        vec3 h = normalize(l + v);\n"
-    "        float nh = dot(n, h);\n"
-    "        float sp = nh > 0.0 ? pow(nh, u_shininess) : 0.0;\n"
-    "        c += u_lcolor[i] * (u_diffuse * d + u_specular * sp);\n"
-    "    }\n"
-    "    o_color = vec4(c, 1.0);\n"
+    "    o_color = vec4(shade(n, v_p), 1.0);\n"
     "    o_normal = vec4(n, 1.0);\n"
+    "}\n";
+
+/* The timed path's nlerp: colour alone, into an sRGB target. */
+const char *const glref_fragment_timed_src =
+    "INTERP in vec3 v_n;\n"
+    "INTERP in vec3 v_p;\n"
+    "layout(location = 0) out vec4 o_color;\n"
+    "void main() {\n"
+    "    o_color = vec4(shade(normalize(v_n), v_p), 1.0);\n"
     "}\n";
 
 /* The span models (slerp, dyadic slerp, parabola), evaluated exactly per
@@ -55,7 +84,6 @@ const char *const glref_fragment_nlerp_src =
  * first and last pixel centres as endpoints, and evaluates the model at its
  * place in the span.  Needs GLSL 4.00 (double). */
 const char *const glref_geometry_span_src =
-    "#version 400 core\n"
     "layout(triangles) in;\n"
     "layout(triangle_strip, max_vertices = 3) out;\n"
     "uniform vec2 u_size;\n"
@@ -83,7 +111,6 @@ const char *const glref_geometry_span_src =
     "}\n";
 
 const char *const glref_vertex_span_src =
-    "#version 400 core\n"
     "layout(location = 0) in vec3 a_pos;\n"
     "layout(location = 1) in vec3 a_nrm;\n"
     "uniform mat4 u_vp, u_model;\n"
@@ -98,7 +125,6 @@ const char *const glref_vertex_span_src =
     "}\n";
 
 const char *const glref_fragment_span_src =
-    "#version 400 core\n"
     "INTERP in vec3 v_n;\n"
     "INTERP in vec3 v_p;\n"
     "flat in vec2 g_v[3];\n"
@@ -107,13 +133,6 @@ const char *const glref_fragment_span_src =
     "uniform int u_span_model;\n"     /* 1 slerp, 2 dyadic slerp, 3 parabola (nrm_model) */
     "uniform int u_persp;\n"
     "uniform vec2 u_size;\n"
-    "uniform vec3 u_eye;\n"
-    "uniform int u_nlights;\n"
-    "uniform int u_ltype[8];\n"
-    "uniform vec3 u_lvec[8];\n"
-    "uniform vec3 u_lcolor[8];\n"
-    "uniform vec3 u_ambient, u_diffuse, u_specular;\n"
-    "uniform float u_shininess;\n"
     "layout(location = 0) out vec4 o_color;\n"
     "layout(location = 1) out vec4 o_normal;\n"
     "double cdiv(double n, double d) { return ceil(n / d); }\n"
@@ -182,17 +201,6 @@ const char *const glref_fragment_span_main_src =
     "        vec3 m = slerp(ea, eb, 0.5);\n"
     "        N = ea * (2.0 * (t - 0.5) * (t - 1.0)) + m * (-4.0 * t * (t - 1.0)) + eb * (2.0 * t * (t - 0.5));\n"
     "    } else N = slerp(ea, eb, t);\n"
-    "    vec3 vv = normalize(u_eye - v_p);\n"
-    "    vec3 col = u_ambient;\n"
-    "    for (int k = 0; k < u_nlights; k++) {\n"
-    "        vec3 l = u_ltype[k] == 0 ? -u_lvec[k] : normalize(u_lvec[k] - v_p);\n"
-    "        float d = dot(N, l);\n"
-    "        if (!(d > 0.0)) continue;\n"
-    "        vec3 h = normalize(l + vv);\n"
-    "        float nh = dot(N, h);\n"
-    "        float sp = nh > 0.0 ? pow(nh, u_shininess) : 0.0;\n"
-    "        col += u_lcolor[k] * (u_diffuse * d + u_specular * sp);\n"
-    "    }\n"
-    "    o_color = vec4(col, 1.0);\n"
+    "    o_color = vec4(shade(N, v_p), 1.0);\n"
     "    o_normal = vec4(N, 1.0);\n"
     "}\n";

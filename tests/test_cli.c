@@ -187,6 +187,14 @@ static void test_render_command(void **state)
         if ((rc != 64 && rc != 66) || count_lines(err) != 1 || access("build/bad.png", F_OK) == 0)
             fail_msg("'%s': exit %d, stderr '%s'", bad[i], rc, err);
     }
+    /* render loads no GL library (glref/ loads its backend only where a command draws with GL); ref does */
+    const char *bin = getenv("SHELLRENDER") ? getenv("SHELLRENDER") : "./shellrender";
+    char cmd[512];
+    const char *loaded = "2>&1 | grep 'file=' | grep -q -E 'libOSMesa|libLLVM|libEGL|libgallium'";
+    snprintf(cmd, sizeof cmd, "LD_DEBUG=files %s render --size 8x8 -o build/cli.png %s", bin, loaded);
+    assert_int_not_equal(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "LD_DEBUG=files %s ref --size 8x8 -o build/cli.png %s", bin, loaded);
+    assert_int_equal(system(cmd), 0);
     assert_int_equal(run("render -o build/no-such-dir/x.png --size 8x8"), 73);
     assert_non_null(strstr(err, "build/no-such-dir/x.png"));
     assert_int_equal(system("ls build/no-such-dir 2>/dev/null | grep -q ."), 256);
@@ -345,6 +353,38 @@ static void test_json_outputs_parse(void **state)
     cJSON_Delete(o);
 }
 
+/* The GL race: compare's JSON says how it timed; --threads ties llvmpipe's
+ * threads; --gl egl draws what --gl osmesa draws, with no display; a bad
+ * --gl is a usage error that writes nothing. */
+static void test_gl_backends_and_race(void **state)
+{
+    (void)state;
+    const char *backends[] = {"osmesa", "egl"};
+    for (int b = 0; b < 2; b++) {
+        char args[256];
+        snprintf(args, sizeof args, "compare sphere-coarse --methods classical --size 64x48 --repeat 2 --threads 1 --gl %s --json",
+                 backends[b]);
+        assert_int_equal(run(args), 0);
+        cJSON *o = cJSON_Parse(out);
+        assert_non_null(o);
+        assert_string_equal(cJSON_GetObjectItemCaseSensitive(o, "gl_backend")->valuestring, backends[b]);
+        assert_string_equal(cJSON_GetObjectItemCaseSensitive(o, "llvmpipe_threads")->valuestring, "1");
+        assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(o, "clear_timed")));
+        assert_true(cJSON_IsFalse(cJSON_GetObjectItemCaseSensitive(o, "readback_timed")));
+        assert_true(cJSON_IsTrue(cJSON_GetObjectItemCaseSensitive(o, "interleaved")));
+        assert_true(cJSON_GetObjectItemCaseSensitive(o, "gl_timed_vs_error_max_levels")->valuedouble <= 1);
+        assert_true(cJSON_GetObjectItemCaseSensitive(o, "gl_frame_ms")->valuedouble > 0);
+        assert_true(cJSON_GetObjectItemCaseSensitive(o, "gl_error_path_frame_ms")->valuedouble > 0);
+        cJSON_Delete(o);
+        snprintf(args, sizeof args, "ref torus --size 64x48 --gl %s -o build/cli-ref-%s.png", backends[b], backends[b]);
+        assert_int_equal(run(args), 0);
+    }
+    assert_int_equal(system("cmp -s build/cli-ref-osmesa.png build/cli-ref-egl.png"), 0);
+    remove("build/bad.png");
+    assert_int_equal(run("ref --gl glx -o build/bad.png"), 64);
+    assert_true(count_lines(err) == 1 && strstr(err, "glx") && access("build/bad.png", F_OK) != 0);
+}
+
 /* normalize takes the special inputs of README's table, as words. */
 static void test_normalize_special_inputs(void **state)
 {
@@ -398,6 +438,7 @@ int main(void)
         cmocka_unit_test(test_bench_outputs),
         cmocka_unit_test(test_conventions),
         cmocka_unit_test(test_json_outputs_parse),
+        cmocka_unit_test(test_gl_backends_and_race),
         cmocka_unit_test(test_normalize_special_inputs),
         cmocka_unit_test(test_kill_leaves_nothing),
     };

@@ -1,5 +1,7 @@
-/* test_glref.c - the OpenGL reference (OSMesa, software: no GPU needed)
- * against the software rasterizer and against closed forms. */
+/* test_glref.c - the OpenGL reference (OSMesa and EGL surfaceless on
+ * llvmpipe, software: no GPU needed) against the software rasterizer, its
+ * timed path against its error path, and its two backends against each
+ * other. */
 #include <stdlib.h>
 #include <string.h>
 #include "glref.h"
@@ -7,6 +9,8 @@
 #include "nrm/raster.h"
 #include "scene_fixture.h"
 
+static const glref_config osmesa = {GLREF_OSMESA, 0};
+static const glref_config egl = {GLREF_EGL, 0};
 
 /* Pixels either image covers, and those of them more than one 8-bit level off
  * (the worst difference in *worst). */
@@ -56,7 +60,7 @@ static void test_classical_matches_gl_on_every_scene(void **state)
     (void)state;
     const int W = 320, H = 240;
     char err[300], path[300];
-    glref *g = glref_create(W, H, err, sizeof err);
+    glref *g = glref_create(&osmesa, W, H, err, sizeof err);
     if (!g) fail_msg("no GL: %s", err);
     float *rc = malloc(3 * W * H * sizeof(float)), *rn = malloc(3 * W * H * sizeof(float));
     DIR *d = opendir("data");
@@ -87,7 +91,7 @@ static void test_span_models_match_their_methods(void **state)
     const char *scenes[] = {"data/torus.gltf", "data/sphere-fine.gltf", "data/big-triangles.gltf"};
     const int W = 320, H = 240;
     char err[300];
-    glref *g = glref_create(W, H, err, sizeof err);
+    glref *g = glref_create(&osmesa, W, H, err, sizeof err);
     assert_non_null(g);
     float *rc = malloc(3 * W * H * sizeof(float)), *rn = malloc(3 * W * H * sizeof(float));
     for (size_t sc = 0; sc < 3; sc++) {
@@ -106,8 +110,8 @@ static void test_models_and_errors(void **state)
 {
     (void)state;
     char err[300];
-    assert_null(glref_create(0, 10, err, sizeof err));
-    glref *g = glref_create(16, 16, err, sizeof err);
+    assert_null(glref_create(&osmesa, 0, 10, err, sizeof err));
+    glref *g = glref_create(&osmesa, 16, 16, err, sizeof err);
     assert_non_null(g);
     assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, 1, NULL), NRM_E_ARG); /* nothing loaded */
     nrm_scene *s = load_scene("data/cube-hard.gltf");
@@ -121,12 +125,111 @@ static void test_models_and_errors(void **state)
     glref_destroy(g);
 }
 
+/* Every scene in data/, both interpolations: the timed path's sRGB RGBA8
+ * image within 1 level of the error path's nlerp colour, encoded as
+ * nrm/color.h encodes it, at every pixel. */
+static void test_timed_path_matches_error_path(void **state)
+{
+    (void)state;
+    const int W = 320, H = 240;
+    char err[300], path[300];
+    glref *g = glref_create(&osmesa, W, H, err, sizeof err);
+    if (!g) fail_msg("no GL: %s", err);
+    float *rc = malloc(3 * W * H * sizeof(float));
+    uint8_t *img = malloc(3 * W * H);
+    assert_string_equal(glref_timed_describe(g), "");
+    DIR *d = opendir("data");
+    assert_non_null(d);
+    int scenes = 0;
+    while (next_data_scene(d, path)) {
+        nrm_scene *s = load_scene(path);
+        assert_int_equal(glref_load(g, s), NRM_OK);
+        for (int persp = 0; persp < 2; persp++) {
+            assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, persp, NULL), NRM_OK);
+            glref_read(g, rc, NULL);
+            memset(img, 0xAB, 3 * W * H);
+            assert_int_equal(glref_draw_timed(g, persp, NULL), NRM_OK);
+            glref_read_timed(g, img);
+            int worst = 0;
+            for (int i = 0; i < 3 * W * H; i++) {
+                int e = abs((int)img[i] - (int)nrm_srgb8(rc[i]));
+                worst = e > worst ? e : worst;
+            }
+            print_message("%-28s %s: timed path within %d level(s) of the error path\n", path, persp ? "smooth" : "noperspective",
+                          worst);
+            assert_true(worst <= 1);
+        }
+        assert_non_null(strstr(glref_timed_describe(g), "RGBA8 sRGB + depth 24"));
+        nrm_scene_destroy(s);
+        scenes++;
+    }
+    closedir(d);
+    assert_true(scenes >= 12);
+    free(rc);
+    free(img);
+    glref_destroy(g);
+}
+
+/* EGL's surfaceless platform gives OSMesa's images bit for bit on llvmpipe:
+ * both paths, nlerp and a span model; skipped, and said, where EGL has no
+ * surfaceless platform. */
+static void test_egl_matches_osmesa(void **state)
+{
+    (void)state;
+    const int W = 160, H = 120;
+    char err[300];
+    glref *e = glref_create(&egl, W, H, err, sizeof err);
+    if (!e) {
+        print_message("skipped: %s\n", err);
+        skip();
+    }
+    assert_non_null(strstr(glref_describe(e), "EGL surfaceless"));
+    glref *o = glref_create(&osmesa, W, H, err, sizeof err);
+    assert_non_null(o);
+    const char *scenes[] = {"data/torus.gltf", "data/cube-hard.gltf"};
+    float *c[2], *n[2];
+    uint8_t *t[2];
+    for (int k = 0; k < 2; k++) {
+        c[k] = malloc(3 * W * H * sizeof(float));
+        n[k] = malloc(3 * W * H * sizeof(float));
+        t[k] = malloc(3 * W * H);
+    }
+    for (size_t sc = 0; sc < 2; sc++) {
+        nrm_scene *s = load_scene(scenes[sc]);
+        glref *gs[2] = {o, e};
+        for (int k = 0; k < 2; k++) {
+            assert_int_equal(glref_load(gs[k], s), NRM_OK);
+            assert_int_equal(glref_draw_timed(gs[k], 1, NULL), NRM_OK);
+            glref_read_timed(gs[k], t[k]);
+        }
+        assert_memory_equal(t[0], t[1], 3 * W * H);
+        for (nrm_model md = NRM_MODEL_NLERP; md <= NRM_MODEL_SLERP; md++) {
+            for (int k = 0; k < 2; k++) {
+                assert_int_equal(glref_draw(gs[k], md, 1, NULL), NRM_OK);
+                glref_read(gs[k], c[k], n[k]);
+            }
+            assert_memory_equal(c[0], c[1], 3 * W * H * sizeof(float));
+            assert_memory_equal(n[0], n[1], 3 * W * H * sizeof(float));
+        }
+        nrm_scene_destroy(s);
+    }
+    for (int k = 0; k < 2; k++) {
+        free(c[k]);
+        free(n[k]);
+        free(t[k]);
+    }
+    glref_destroy(e);
+    glref_destroy(o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_classical_matches_gl_on_every_scene),
         cmocka_unit_test(test_span_models_match_their_methods),
         cmocka_unit_test(test_models_and_errors),
+        cmocka_unit_test(test_timed_path_matches_error_path),
+        cmocka_unit_test(test_egl_matches_osmesa),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,8 +1,9 @@
 /* cmd_compare.c - `shellrender compare [SCENE] [--methods all|LIST] [--formats LIST]
- * [--size WxH] [--repeat N] [--threads N] [--noperspective] [--json]`: every
- * method rendered by the software rasterizer beside the OpenGL reference, in
- * one run: median frame times and their ratios to software classical and to
- * GL, and the error in 8-bit levels and in normal angle against GL's nlerp.
+ * [--size WxH] [--repeat N] [--threads N] [--noperspective] [--gl osmesa|egl]
+ * [--json]`: every method rendered by the software rasterizer beside the
+ * OpenGL reference, in one run: median frame times and their ratios to
+ * software classical and to GL's timed path (glref.h), and the error in 8-bit
+ * levels and in normal angle against GL's exact evaluation (its error path).
  * The measuring is compare_measure.c's, the tables compare_report.c's. */
 #include <getopt.h>
 #include <stdio.h>
@@ -14,12 +15,16 @@
 
 static const char *const help =
     "usage: shellrender compare [SCENE] [--methods all|NAME,...] [--formats f32,q2.13,q16.16] [--size WxH]\n"
-    "                           [--repeat N] [--threads N] [--noperspective] [--json]\n"
+    "                           [--repeat N] [--threads N] [--noperspective] [--gl osmesa|egl] [--json]\n"
     "                           [--method auto --tolerance 0.05deg|0.5lv]\n"
     "Render SCENE with every method (default all, in f32) and with OpenGL; print one\n"
-    "row per method: median frame time of N frames (default 5; the rows' frames\n"
-    "interleaved, after one untimed frame each), ratios to software classical and\n"
-    "to GL, and errors against GL's nlerp.\n";
+    "row per method: median frame time of N frames (default 5), ratios to software\n"
+    "classical and to GL, and errors against GL's exact evaluation of the method's\n"
+    "model and of nlerp.  The race: every frame from its clear to its last pixel,\n"
+    "readback outside; the software into sRGB8 colour, GL into sRGB RGBA8 and a\n"
+    "24-bit depth with a shader written for the scene; GL's frames and the rows'\n"
+    "interleaved in the same rounds after one untimed frame each; llvmpipe's\n"
+    "threads (LP_NUM_THREADS) set to --threads (default one per core).\n";
 
 /* The rows: methods x formats, classical f32 first (the ratio's baseline). */
 static int make_rows(const char *methods, const char *formats, compare_run *run)
@@ -48,7 +53,7 @@ int cmd_compare(int argc, char **argv)
         {"methods", required_argument, 0, 'm'}, {"formats", required_argument, 0, 'f'}, REQ_OPTION_SIZE,
         {"repeat", required_argument, 0, 'r'}, REQ_OPTION_THREADS, REQ_OPTION_NOPERSPECTIVE,
         {"json", no_argument, 0, 'j'}, {"help", no_argument, 0, 'h'}, REQ_OPTION_METHOD,
-        REQ_OPTION_TOLERANCE, {0, 0, 0, 0}};
+        REQ_OPTION_TOLERANCE, CLI_OPTION_GL, {0, 0, 0, 0}};
     const char *methods = "all", *formats = "f32";
     int json = 0, c, rc;
     static compare_run run;
@@ -69,6 +74,7 @@ int cmd_compare(int argc, char **argv)
         case 'f': formats = optarg; break;
         case 'r': if ((rc = cli_parse_size("compare", "--repeat", optarg, 1, COMPARE_MAX_REPEAT, &run.repeat))) return rc; break;
         case 'j': json = 1; break;
+        case 'G': if ((rc = cli_parse_gl("compare", optarg, &run.gl))) return rc; break;
         case 'h': fputs(help, stdout); return 0;
         default: return cli_bad_option("compare", argv, optind);
         }
@@ -97,7 +103,8 @@ int cmd_compare(int argc, char **argv)
     if (run.plan && run.nrows < COMPARE_MAX_ROWS)
         run.rows[run.nrows++] = (compare_row){.k = ro.kernel, .is_auto = 1};
     char err[300];
-    glref *g = glref_create(run.w, run.h, err, sizeof err);
+    glref_config gc = {run.gl, run.threads}; /* llvmpipe gets the software's threads */
+    glref *g = glref_create(&gc, run.w, run.h, err, sizeof err);
     if (!g) {
         nrm_scene_destroy(s);
         nrm_auto_plan_destroy(run.plan);

@@ -1,5 +1,6 @@
 /* cmd_ref.c - `shellrender ref [SCENE] [-o FILE] [--model nlerp] [--size WxH]
- * [--normals-out FILE.exr] [--noperspective] [--normals MODE] [--weight W]`:
+ * [--normals-out FILE.exr] [--noperspective] [--normals MODE] [--weight W]
+ * [--gl osmesa|egl]`:
  * the OpenGL reference (glref/) of a scene, written like `render`. */
 #include <getopt.h>
 #include <stdio.h>
@@ -15,8 +16,10 @@
 static const char *const help =
     "usage: shellrender ref [SCENE] [-o FILE.png|FILE.exr] [--model nlerp|slerp|dyadic-slerp|parabola] [--size WxH]\n"
     "                       [--normals-out FILE.exr] [--noperspective] [--normals MODE] [--weight W]\n"
-    "Draw SCENE with OpenGL (OSMesa) under an interpolation model evaluated exactly\n"
-    "per pixel: nlerp (default: normalize() per pixel, Phong) or a span model.\n";
+    "                       [--gl osmesa|egl]\n"
+    "Draw SCENE with OpenGL (OSMesa by default, or EGL's surfaceless platform) under\n"
+    "an interpolation model evaluated exactly per pixel: nlerp (default: normalize()\n"
+    "per pixel, Phong) or a span model.\n";
 
 int cli_parse_model(const char *cmd, const char *s, nrm_model *out)
 {
@@ -31,11 +34,12 @@ int cmd_ref(int argc, char **argv)
         {"output", required_argument, 0, 'o'}, {"model", required_argument, 0, 'M'}, {"size", required_argument, 0, 's'},
         {"normals-out", required_argument, 0, 'N'}, {"noperspective", no_argument, 0, 'p'},
         {"normals", required_argument, 0, 'n'}, {"weight", required_argument, 0, 'w'}, {"help", no_argument, 0, 'h'},
-        {0, 0, 0, 0}};
+        CLI_OPTION_GL, {0, 0, 0, 0}};
     const char *out = "ref.png", *normals_out = NULL;
     nrm_model model = NRM_MODEL_NLERP;
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     int w = 640, h = 480, persp = 1, c, rc;
+    glref_config gc = {GLREF_OSMESA, 0};
     cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
         switch (c) {
@@ -44,6 +48,7 @@ int cmd_ref(int argc, char **argv)
         case 's': if ((rc = cli_parse_image_size("ref", optarg, &w, &h))) return rc; break;
         case 'N': normals_out = optarg; break;
         case 'p': persp = 0; break;
+        case 'G': if ((rc = cli_parse_gl("ref", optarg, &gc.backend))) return rc; break;
         case 'n': if ((rc = scene_parse_normals("ref", optarg, &no))) return rc; break;
         case 'w': if ((rc = scene_parse_weight("ref", optarg, &no))) return rc; break;
         case 'h': fputs(help, stdout); return 0;
@@ -60,7 +65,7 @@ int cmd_ref(int argc, char **argv)
     if ((rc = scene_open("ref", optind < argc ? argv[optind] : NULL, &no, &s)))
         return rc;
     char err[300];
-    glref *g = glref_create(w, h, err, sizeof err);
+    glref *g = glref_create(&gc, w, h, err, sizeof err);
     nrm_framebuffer *fb = g ? nrm_framebuffer_create(w, h) : NULL;
     float *nb = fb ? malloc(3 * sizeof(float) * (size_t)w * (size_t)h) : NULL;
     double ms = 0;

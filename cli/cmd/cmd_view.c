@@ -34,13 +34,15 @@
 static const char *const help =
     "usage: shellrender view [SCENE] [--method NAME|auto] [--format f32|q2.13|q16.16] [--size WxH]\n"
     "                        [--tolerance 0.05deg|0.5lv] [--threads N] [--frames N --screenshot FILE.png]\n"
-    "                        [--reference] [--split] [--heatmap levels|degrees]\n"
+    "                        [--reference] [--split] [--heatmap levels|degrees] [--gl osmesa|egl]\n"
     "Show SCENE (default: the built-in sphere) drawn by the software rasterizer in a\n"
     "window, with the same camera and size as 'shellrender render'.  Keys: M/N next/\n"
     "previous method, F format, R OpenGL reference, S split screen, H heatmap (levels,\n"
     "degrees, off), P screenshot, C reset camera, Q quit; drag to orbit, wheel to zoom.\n"
     "--frames N renders N frames, saves the last to --screenshot and exits.\n"
-    "Needs a display (X11; Xvfb will do); without one, use 'shellrender render'.\n";
+    "Needs a display (X11; Xvfb will do); without one, use 'shellrender render'.\n"
+    "The reference is OpenGL's: OSMesa (default) or EGL's surfaceless platform (--gl),\n"
+    "with llvmpipe's threads (LP_NUM_THREADS) set to --threads.\n";
 
 /* One entry of the method cycle: a method in a format, or auto. */
 typedef struct choice { nrm_kernel k; int is_auto; } choice;
@@ -60,6 +62,7 @@ typedef struct view_state {
     nrm_raster_options ro;
     nrm_framebuffer *fb;
     glref *g;
+    glref_backend gl;        /* --gl */
     int w, h, show_ref, split;
     view_heat heat;
     uint8_t *soft, *ref, *out;
@@ -272,7 +275,8 @@ static int run(view_state *v, size_t frames, const char *screenshot)
         return cli_fail(EXIT_UNAVAILABLE, "view", "%s; 'shellrender render' writes the same image to a file without one",
                         err);
     /* the reference after the window: without a display nothing else starts */
-    v->g = glref_create(v->w, v->h, err, sizeof err);
+    glref_config gc = {v->gl, v->ro.threads}; /* llvmpipe's threads as the software's */
+    v->g = glref_create(&gc, v->w, v->h, err, sizeof err);
     if (v->g && glref_load(v->g, v->s) != NRM_OK) {
         glref_destroy(v->g);
         v->g = NULL;
@@ -316,7 +320,7 @@ int cmd_view(int argc, char **argv)
         {"frames", required_argument, 0, 'n'},
         {"screenshot", required_argument, 0, 'o'}, {"reference", no_argument, 0, 'r'},
         {"split", no_argument, 0, 'S'},        {"heatmap", required_argument, 0, 'H'},
-        {"help", no_argument, 0, 'h'},         {0, 0, 0, 0}};
+        {"help", no_argument, 0, 'h'},         CLI_OPTION_GL, {0, 0, 0, 0}};
     view_state v = {0};
     render_request req;
     size_t frames = 0;
@@ -332,6 +336,7 @@ int cmd_view(int argc, char **argv)
         switch (c) {
         case 'n': if ((rc = cli_parse_size("view", "--frames", optarg, 1, MAX_FRAMES, &frames))) return rc; break;
         case 'o': screenshot = optarg; break;
+        case 'G': if ((rc = cli_parse_gl("view", optarg, &v.gl))) return rc; break;
         case 'r': v.show_ref = 1; break;
         case 'S': v.split = 1; break;
         case 'H':
@@ -379,7 +384,7 @@ int cmd_view(int argc, char **argv)
     camera_init(&v.cam, v.s);
     rc = run(&v, frames, screenshot);
 done:
-    glref_destroy(v.g); /* after the window is gone: OSMesa current again */
+    glref_destroy(v.g); /* after the window is gone: the reference's context current again */
     nrm_framebuffer_destroy(v.fb);
     free(v.soft); free(v.ref); free(v.out); free(v.ref_n); free(v.choices);
     nrm_auto_plan_destroy(v.plan);

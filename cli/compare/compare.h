@@ -32,10 +32,15 @@ typedef struct compare_run {
     const char *tolerance; /* with --method auto */
     double tol;            /* its angle, radians */
     nrm_auto_plan *plan;   /* with --method auto */
+    glref_backend gl;      /* --gl */
     compare_row rows[COMPARE_MAX_ROWS]; /* classical f32 first: the ratios' baseline */
     size_t nrows;
-    /* what was measured */
-    double gl_ms;          /* GL's median frame */
+    /* what was measured: each frame from its clear to its last pixel (glFinish()
+     * on GL), readback outside; every timed frame interleaved in the same rounds */
+    double gl_ms;          /* GL's timed path (sRGB RGBA8 + depth 24, the scene's shader): the ratios' GL */
+    double gl_error_ms;    /* GL's error path (float targets, the generic shader), for comparison */
+    double timed_max_lv;   /* the timed path's image against the error path's, in 8-bit levels */
+    double timed_pct_over1; /* and the percentage of its pixels more than 1 level off */
     nrm_render_stats auto_stats;
 } compare_run;
 

@@ -1,7 +1,11 @@
 /* compare_measure.c - compare's measurements: GL's reference images, one
  * untimed frame a row for its errors, then the timed frames in interleaved
- * rounds (every row once a round, so that the machine's drift falls on every
- * row alike) and their medians. */
+ * rounds (GL's two paths and every row once a round, so that the machine's
+ * drift falls on every row alike) and their medians.  The race is on one
+ * footing: every timed frame starts with its clear and ends with its last
+ * pixel written (glFinish() on GL), readback outside; the software draws
+ * into sRGB8 colour and its depth, as GL's timed path draws into sRGB RGBA8
+ * and a 24-bit depth; llvmpipe has the software's threads (cmd_compare.c). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,13 +21,15 @@
 typedef struct measure_ctx {
     compare_run *run;
     const nrm_scene *s;
-    nrm_framebuffer *fb;
+    nrm_framebuffer *fb;      /* float colour and normals: the errors */
+    nrm_framebuffer *fb_timed; /* sRGB8 colour: the race */
     size_t px;
     nrm_raster_options opt[COMPARE_MAX_ROWS];
     float *rcol[NRM_MODEL_COUNT], *rnrm[NRM_MODEL_COUNT];
     float *exact; /* the software rasterizer's exact nlerp normals, for auto's budget */
 } measure_ctx;
 
+static int imax_(int a, int b) { return a > b ? a : b; }
 static int covered(const float *n, size_t i) { return n[3 * i] != 0 || n[3 * i + 1] != 0 || n[3 * i + 2] != 0; }
 static nrm_dvec3 dvec(const float *n, size_t i) { return (nrm_dvec3){n[3 * i], n[3 * i + 1], n[3 * i + 2]}; }
 
@@ -69,11 +75,10 @@ static void image_errors(const float *c, const float *n, const float *rc, const 
     r->max_deg = deg;
 }
 
-/* GL's image of every model a row needs; nlerp's frames timed (the first warms up). */
+/* GL's image of every model a row needs. */
 static nrm_status draw_references(measure_ctx *c, glref *g)
 {
     compare_run *run = c->run;
-    double times[COMPARE_MAX_REPEAT], warm;
     nrm_status st = glref_load(g, c->s);
     for (size_t r = 0; r <= run->nrows && st == NRM_OK; r++) {
         nrm_model md = r == run->nrows ? NRM_MODEL_NLERP : nrm_method_model(run->rows[r].k.method);
@@ -83,11 +88,7 @@ static nrm_status draw_references(measure_ctx *c, glref *g)
         c->rnrm[md] = malloc(3 * c->px * sizeof(float));
         if (!c->rcol[md] || !c->rnrm[md])
             return NRM_E_NOMEM;
-        size_t frames = md == NRM_MODEL_NLERP ? run->repeat + 1 : 1;
-        for (size_t k = 0; k < frames && st == NRM_OK; k++)
-            st = glref_draw(g, md, run->perspective, k ? &times[k - 1] : &warm);
-        if (st == NRM_OK && md == NRM_MODEL_NLERP)
-            run->gl_ms = cli_median(times, run->repeat);
+        st = glref_draw(g, md, run->perspective, NULL);
         if (st == NRM_OK)
             glref_read(g, c->rcol[md], c->rnrm[md]);
     }
@@ -131,19 +132,58 @@ static nrm_status error_frames(measure_ctx *c)
     return NRM_OK;
 }
 
-/* The timed frames, every row once a round; each row's median. */
-static nrm_status timed_rounds(measure_ctx *c)
+/* GL's timed path, warmed up: its image against the error path's nlerp. */
+static nrm_status timed_path_check(measure_ctx *c, glref *g)
+{
+    nrm_status st = glref_draw_timed(g, c->run->perspective, NULL);
+    uint8_t *img = st == NRM_OK ? malloc(3 * c->px) : NULL;
+    if (st == NRM_OK && !img)
+        st = NRM_E_NOMEM;
+    if (st != NRM_OK)
+        return st;
+    glref_read_timed(g, img);
+    const float *ref = c->rcol[NRM_MODEL_NLERP];
+    size_t over = 0;
+    double worst = 0;
+    for (size_t i = 0; i < c->px; i++) {
+        int d = 0;
+        for (int k = 0; k < 3; k++)
+            d = imax_(d, abs((int)img[3 * i + k] - (int)nrm_srgb8(ref[3 * i + k])));
+        worst = fmax(worst, d);
+        over += d > 1;
+    }
+    c->run->timed_max_lv = worst;
+    c->run->timed_pct_over1 = 100.0 * (double)over / (double)c->px;
+    free(img);
+    return NRM_OK;
+}
+
+/* One software frame of row r as the race times it: from the clear on. */
+static nrm_status race_frame(measure_ctx *c, size_t r, double *ms)
+{
+    double t0 = cli_now_ms();
+    nrm_framebuffer_clear(c->fb_timed);
+    nrm_status st = nrm_render(c->s, &c->opt[r], c->fb_timed, NULL);
+    *ms = cli_now_ms() - t0;
+    return st;
+}
+
+/* The timed frames: GL's timed path, its error path and every row, once a
+ * round, after one untimed frame each; the medians. */
+static nrm_status timed_rounds(measure_ctx *c, glref *g)
 {
     compare_run *run = c->run;
-    static double times[COMPARE_MAX_ROWS][COMPARE_MAX_REPEAT];
-    nrm_status st = NRM_OK;
+    static double times[COMPARE_MAX_ROWS][COMPARE_MAX_REPEAT], gl_times[2][COMPARE_MAX_REPEAT];
+    double warm;
+    nrm_status st = timed_path_check(c, g);
+    for (size_t r = 0; r < run->nrows && st == NRM_OK; r++)
+        st = race_frame(c, r, &warm);
     for (size_t k = 0; k < run->repeat && st == NRM_OK; k++) {
-        for (size_t r = 0; r < run->nrows && st == NRM_OK; r++) {
-            nrm_framebuffer_clear(c->fb); /* as GL's frame starts cleared; outside the timing */
-            double t0 = cli_now_ms();
-            st = nrm_render(c->s, &c->opt[r], c->fb, NULL);
-            times[r][k] = cli_now_ms() - t0;
-        }
+        st = glref_draw_timed(g, run->perspective, &gl_times[0][k]);
+        if (st == NRM_OK)
+            st = glref_draw(g, NRM_MODEL_NLERP, run->perspective, &gl_times[1][k]);
+        for (size_t r = 0; r < run->nrows && st == NRM_OK; r++)
+            st = race_frame(c, r, &times[r][k]);
         if (isatty(2))
             fprintf(stderr, "\rcompare: round %zu/%zu", k + 1, run->repeat);
     }
@@ -151,12 +191,18 @@ static nrm_status timed_rounds(measure_ctx *c)
         fputc('\n', stderr);
     for (size_t r = 0; r < run->nrows && st == NRM_OK; r++)
         run->rows[r].ms = cli_median(times[r], run->repeat);
+    if (st == NRM_OK) {
+        run->gl_ms = cli_median(gl_times[0], run->repeat);
+        run->gl_error_ms = cli_median(gl_times[1], run->repeat);
+    }
     return st;
 }
 
 nrm_status compare_measure(compare_run *run, const nrm_scene *s, glref *g)
 {
-    measure_ctx c = {.run = run, .s = s, .fb = nrm_framebuffer_create(run->w, run->h), .px = (size_t)run->w * (size_t)run->h};
+    measure_ctx c = {.run = run, .s = s, .fb = nrm_framebuffer_create(run->w, run->h),
+                     .fb_timed = nrm_framebuffer_create_with(run->w, run->h, NRM_FB_COLOR_SRGB8),
+                     .px = (size_t)run->w * (size_t)run->h};
     for (size_t r = 0; r < run->nrows; r++) {
         c.opt[r] = nrm_raster_defaults();
         c.opt[r].kernel = run->rows[r].k;
@@ -164,14 +210,15 @@ nrm_status compare_measure(compare_run *run, const nrm_scene *s, glref *g)
         c.opt[r].threads = run->threads;
         c.opt[r].plan = run->rows[r].is_auto ? run->plan : NULL;
     }
-    nrm_status st = c.fb ? draw_references(&c, g) : NRM_E_NOMEM;
+    nrm_status st = c.fb && c.fb_timed ? draw_references(&c, g) : NRM_E_NOMEM;
     if (st == NRM_OK && run->plan)
         st = exact_normals(&c);
     if (st == NRM_OK)
         st = error_frames(&c);
     if (st == NRM_OK)
-        st = timed_rounds(&c);
+        st = timed_rounds(&c, g);
     nrm_framebuffer_destroy(c.fb);
+    nrm_framebuffer_destroy(c.fb_timed);
     free(c.exact);
     for (int k = 0; k < NRM_MODEL_COUNT; k++) {
         free(c.rcol[k]);

@@ -65,11 +65,21 @@ void compare_report_json(const compare_run *run, const glref *g)
     cJSON_AddStringToObject(o, "cpu", e.cpu);
     cJSON_AddNumberToObject(o, "threads", run->threads);
     cJSON_AddStringToObject(o, "llvmpipe_threads", e.lp ? e.lp : "default");
+    cJSON_AddStringToObject(o, "gl_backend", glref_backend_name(run->gl));
     cJSON_AddStringToObject(o, "gl", glref_describe(g));
+    cJSON_AddStringToObject(o, "gl_timed_path", glref_timed_describe(g));
+    cJSON_AddStringToObject(o, "software_target", "sRGB8 colour + float depth");
+    cJSON_AddBoolToObject(o, "clear_timed", 1);
+    cJSON_AddBoolToObject(o, "readback_timed", 0);
+    cJSON_AddBoolToObject(o, "interleaved", 1);
     json_number(o, "gl_context_ms", e.gt->context_ms);
     json_number(o, "gl_compile_ms", e.gt->compile_ms);
+    json_number(o, "gl_timed_compile_ms", e.gt->timed_compile_ms);
     json_number(o, "gl_upload_ms", e.gt->upload_ms);
     json_number(o, "gl_frame_ms", run->gl_ms);
+    json_number(o, "gl_error_path_frame_ms", run->gl_error_ms);
+    json_number(o, "gl_timed_vs_error_max_levels", run->timed_max_lv);
+    json_number(o, "gl_timed_vs_error_percent_over_1_level", run->timed_pct_over1);
     cJSON_AddNumberToObject(o, "repeat", (double)run->repeat);
     for (size_t r = 0; r < run->nrows; r++) {
         cJSON *w = cJSON_CreateObject();
@@ -111,11 +121,18 @@ void compare_report_text(const compare_run *run, const glref *g)
     report_env e;
     report_env_read(&e, g);
     const compare_row *rows = run->rows;
-    printf("scene %s, %dx%d, %s; %s; software threads %d; llvmpipe threads %s\n",
+    printf("scene %s, %dx%d, %s; %s; threads: software %d, llvmpipe %s (LP_NUM_THREADS)\n",
            run->scene ? run->scene : "default (sphere-fine)", run->w, run->h,
            run->perspective ? "perspective" : "noperspective", e.cpu, run->threads, e.lp ? e.lp : "default (one per core)");
-    printf("GL: %s; context %.1f ms, shaders %.1f ms, upload %.1f ms, frame %.3f ms (median of %zu after a warm-up)\n",
-           glref_describe(g), e.gt->context_ms, e.gt->compile_ms, e.gt->upload_ms, run->gl_ms, run->repeat);
+    printf("GL: %s; context %.1f ms, shaders %.1f + %.1f ms, upload %.1f ms\n", glref_describe(g), e.gt->context_ms,
+           e.gt->compile_ms, e.gt->timed_compile_ms, e.gt->upload_ms);
+    printf("race: medians of %zu frames, every frame from its clear to its last pixel (glFinish), readback outside,\n"
+           "GL's frames and the rows' interleaved in the same rounds after one untimed frame each\n", run->repeat);
+    printf("  GL timed path  %8.3f ms  (%s; its image against the error path's: max %g levels, %.3f%% over 1)\n",
+           run->gl_ms, glref_timed_describe(g), run->timed_max_lv, run->timed_pct_over1);
+    printf("  GL error path  %8.3f ms  (float colour and normal targets, 32-bit float depth, generic 8-light shader; not raced)\n",
+           run->gl_error_ms);
+    printf("  software       sRGB8 colour + float depth, as a PNG render\n");
     printf("errors in 8-bit levels over pixels either covers, normal angle where both do; against GL's exact\n"
            "evaluation of the method's own model, and of nlerp\n");
     printf("%-19s %-7s %8s %6s %6s | %-13s %4s %6s %5s %6s %8s | %-4s %6s %5s %6s %8s\n", "", "", "", "", "",

@@ -248,3 +248,10 @@ int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h)
     *h = (int)b;
     return 0;
 }
+
+int cli_parse_gl(const char *cmd, const char *s, glref_backend *out)
+{
+    if (glref_backend_parse(s, out))
+        return 0;
+    return cli_fail(EXIT_USAGE, cmd, "unknown --gl '%s' (osmesa or egl)", s);
+}

@@ -1,4 +1,5 @@
-/* framebuffer.c - depth, and the colour and normal buffers a render asks for. */
+/* framebuffer.c - depth, the colour and normal buffers a render asks for,
+ * and the renders' scratch (raster_internal.h). */
 #include <stdlib.h>
 #include <string.h>
 #include "raster/raster_internal.h"
@@ -53,7 +54,25 @@ void nrm_framebuffer_destroy(nrm_framebuffer *fb)
     free(fb->srgb);
     free(fb->lut);
     free(fb->depth);
+    for (int i = 0; i < NRM_SCR_COUNT_; i++)
+        free(fb->scratch[i].p);
+    for (int b = 0; b < NRM_RASTER_MAX_THREADS_; b++)
+        for (int i = 0; i < NRM_BAND_SCR_COUNT_; i++)
+            free(fb->band_scratch[b][i].p);
     free(fb);
+}
+
+void *nrm_scratch_reserve_(nrm_scratch_ *s, size_t n)
+{
+    if (n <= s->cap)
+        return s->p;
+    size_t cap = s->cap + s->cap / 2 > n ? s->cap + s->cap / 2 : n; /* grow by half at least: few reallocs */
+    void *p = realloc(s->p, cap);
+    if (!p)
+        return NULL;
+    s->p = p;
+    s->cap = cap;
+    return p;
 }
 
 int nrm_framebuffer_width(const nrm_framebuffer *fb) { return fb->w; }

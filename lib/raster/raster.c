@@ -9,7 +9,7 @@
 #include "nrm/methods.h"
 #include "raster/raster_internal.h"
 
-#define MAX_THREADS 256
+#define MAX_THREADS NRM_RASTER_MAX_THREADS_
 #define STRIP_ROWS 16 /* rows a strip; the threads take the strips in turn */
 
 void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
@@ -27,9 +27,13 @@ static int tri_rows(const nrm_rtri_ *t, int h, int64_t *r0, int64_t *r1)
 
 /* Each strip's triangles, in scene order (a counting sort): *bins lists them,
  * strip s's at [(*start)[s], (*start)[s + 1]). */
-static nrm_status bin_triangles(const nrm_rtri_ *tris, size_t n, int h, int strips, size_t **start, uint32_t **bins)
+static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size_t n, int strips, size_t **start,
+                                uint32_t **bins)
 {
-    size_t *st = calloc((size_t)strips + 1, sizeof *st), total = 0;
+    int h = fb->h;
+    size_t *st = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_BIN_START_], ((size_t)strips + 1) * sizeof *st), total = 0;
+    if (st)
+        memset(st, 0, ((size_t)strips + 1) * sizeof *st);
     int64_t r0, r1;
     for (size_t i = 0; st && i < n; i++)
         if (tri_rows(&tris[i], h, &r0, &r1))
@@ -38,18 +42,15 @@ static nrm_status bin_triangles(const nrm_rtri_ *tris, size_t n, int h, int stri
     for (int s = 0; st && s < strips; s++)
         st[s + 1] += st[s];
     total = st ? st[strips] : 0;
-    uint32_t *b = malloc((total ? total : 1) * sizeof *b);
-    size_t *cur = malloc((size_t)strips * sizeof *cur);
-    if (!st || !b || !cur) {
-        free(st); free(b); free(cur);
+    uint32_t *b = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_BINS_], (total ? total : 1) * sizeof *b);
+    size_t *cur = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_BIN_CUR_], (size_t)strips * sizeof *cur);
+    if (!st || !b || !cur)
         return NRM_E_NOMEM;
-    }
     memcpy(cur, st, (size_t)strips * sizeof *cur);
     for (size_t i = 0; i < n; i++)
         if (tri_rows(&tris[i], h, &r0, &r1))
             for (int64_t s = r0 / STRIP_ROWS; s <= r1 / STRIP_ROWS; s++)
                 b[cur[s]++] = (uint32_t)i;
-    free(cur);
     *start = st;
     *bins = b;
     return NRM_OK;
@@ -67,7 +68,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
         return NRM_E_ARG;
     nrm_rtri_ *tris;
     size_t n;
-    nrm_status st = nrm_raster_setup_(s, fb->w, fb->h, &tris, &n);
+    nrm_status st = nrm_raster_setup_(s, fb, &tris, &n);
     if (st != NRM_OK)
         return st;
     nrm_render_stats out = {0};
@@ -78,17 +79,13 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     int nt = o->threads < strips ? o->threads : strips;
     size_t *bin_start;
     uint32_t *bins;
-    if ((st = bin_triangles(tris, n, fb->h, strips, &bin_start, &bins)) != NRM_OK) {
-        free(tris);
+    if ((st = bin_triangles(fb, tris, n, strips, &bin_start, &bins)) != NRM_OK)
         return st;
-    }
     nrm_band_ bands[MAX_THREADS];
     thrd_t th[MAX_THREADS];
-    nrm_shade_light_ *lights = malloc((s->light_count ? s->light_count : 1) * sizeof *lights);
-    if (!lights) {
-        free(tris); free(bin_start); free(bins);
+    nrm_shade_light_ *lights = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_LIGHTS_], (s->light_count ? s->light_count : 1) * sizeof *lights);
+    if (!lights)
         return NRM_E_NOMEM;
-    }
     for (size_t i = 0; i < s->light_count; i++) {
         const nrm_light *l = &s->lights[i];
         int point = l->type == NRM_LIGHT_POINT;
@@ -110,10 +107,6 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
         nrm_raster_band_(&bands[i]);
     for (int i = 0; i < started; i++)
         thrd_join(th[i], NULL);
-    free(tris);
-    free(lights);
-    free(bin_start);
-    free(bins);
     for (int i = 0; i < nt; i++) {
         out.pixels_shaded += bands[i].shaded;
         for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {

@@ -269,9 +269,10 @@ int nrm_raster_band_(void *arg)
 {
     nrm_band_ *b = arg;
     int W = b->fb->w, H = b->fb->h, R = b->strip_rows;
-    float *buf = malloc(3 * (size_t)W * sizeof *buf);
-    int32_t *raw = malloc(3 * (size_t)W * sizeof *raw);
-    b->queue = malloc(sizeof *b->queue);
+    nrm_scratch_ *scr = b->fb->band_scratch[b->strip0];
+    float *buf = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_ROW_], 3 * (size_t)W * sizeof *buf);
+    int32_t *raw = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_RAW_], 3 * (size_t)W * sizeof *raw);
+    b->queue = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_QUEUE_], sizeof *b->queue);
     b->status = buf && raw && b->queue ? NRM_OK : NRM_E_NOMEM;
     if (b->queue)
         b->queue->n = 0;
@@ -285,9 +286,6 @@ int nrm_raster_band_(void *arg)
     }
     if (b->status == NRM_OK)
         flush(b);
-    free(buf);
-    free(raw);
-    free(b->queue);
     b->queue = NULL;
     return 0;
 }

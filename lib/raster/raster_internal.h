@@ -7,12 +7,31 @@
 #include "raster/shade/shade_kernels.h"
 #include "raster/srgb_lut.h"
 
+#define NRM_RASTER_MAX_THREADS_ 256
+
+/* Working memory that renders keep in their framebuffer from frame to frame,
+ * so that a frame pays neither the allocator nor the kernel's first-touch
+ * page faults again: grown when a scene needs more, freed with the
+ * framebuffer.  (Freed every frame, a large block goes back to the kernel
+ * whenever another thread's allocations, such as a GL driver's, move the
+ * allocator's thresholds; the next frame then faults it in page by page.) */
+typedef struct nrm_scratch_ { void *p; size_t cap; } nrm_scratch_;
+/* At least n bytes of s, contents kept as realloc keeps them; NULL when out
+ * of memory (s as it was). */
+void *nrm_scratch_reserve_(nrm_scratch_ *s, size_t n);
+/* The frame's blocks (nrm_render, nrm_raster_setup_), and each band's. */
+enum { NRM_SCR_TRIS_, NRM_SCR_CVERT_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_SCR_BINS_,
+       NRM_SCR_BIN_CUR_, NRM_SCR_LIGHTS_, NRM_SCR_COUNT_ };
+enum { NRM_BAND_SCR_ROW_, NRM_BAND_SCR_RAW_, NRM_BAND_SCR_QUEUE_, NRM_BAND_SCR_COUNT_ };
+
 struct nrm_framebuffer {
     int w, h;
     unsigned flags;       /* NRM_FB_* */
     float *color, *normals, *depth; /* color and normals NULL when not stored */
     uint8_t *srgb;        /* NULL when not stored */
     nrm_srgb_lut_ *lut;   /* with srgb: its exact encoding table */
+    nrm_scratch_ scratch[NRM_SCR_COUNT_];
+    nrm_scratch_ band_scratch[NRM_RASTER_MAX_THREADS_][NRM_BAND_SCR_COUNT_];
 };
 
 /* A vertex after clipping and the viewport transform. */
@@ -38,8 +57,9 @@ static inline int64_t nrm_ceil_div_(int64_t n, int64_t d) { return n >= 0 ? (n +
 static inline int64_t nrm_tri_first_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[0].y - 128, 256); }
 static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[2].y - 128, 256) - 1; }
 
-/* Transform, clip and snap every triangle of s: *out (malloc'd) and *n. */
-nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, size_t *n);
+/* Transform, clip and snap every triangle of s for fb's size: *out (in
+ * fb's scratch, valid until the next render into fb) and *n. */
+nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_rtri_ **out, size_t *n);
 
 /* What one thread needs to draw its strips of rows. */
 typedef struct nrm_band_ {

@@ -122,8 +122,10 @@ static int drawable(const cvert *v)
     return v->c[3] > 1e-30 && isfinite(v->c[0]) && isfinite(v->c[1]) && isfinite(v->c[2]);
 }
 
-nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, size_t *count)
+nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_rtri_ **out, size_t *count)
 {
+    int w = fb->w, h = fb->h;
+    nrm_scratch_ *scr = fb->scratch;
     float proj[16], vp[16];
     nrm_render_projection(s, w, h, proj);
     nrm_mat4_mul(vp, proj, s->camera.view);
@@ -132,14 +134,13 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, 
         cap += s->meshes[i].triangle_count;
         maxv = s->meshes[i].vertex_count > maxv ? s->meshes[i].vertex_count : maxv;
     }
-    nrm_rtri_ *tris = malloc((cap ? cap : 1) * sizeof *tris);
-    cvert *cv = malloc((maxv ? maxv : 1) * sizeof *cv);
-    unsigned *oc = malloc((maxv ? maxv : 1) * sizeof *oc);
-    nrm_rvert_ *wv = malloc((maxv ? maxv : 1) * sizeof *wv); /* window vertices, for triangles not clipped */
-    if (!tris || !cv || !oc || !wv) {
-        free(tris); free(cv); free(oc); free(wv);
+    nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], cap * sizeof *tris);
+    cvert *cv = nrm_scratch_reserve_(&scr[NRM_SCR_CVERT_], (maxv ? maxv : 1) * sizeof *cv);
+    unsigned *oc = nrm_scratch_reserve_(&scr[NRM_SCR_OUTCODE_], (maxv ? maxv : 1) * sizeof *oc);
+    /* window vertices, for triangles not clipped */
+    nrm_rvert_ *wv = nrm_scratch_reserve_(&scr[NRM_SCR_WVERT_], (maxv ? maxv : 1) * sizeof *wv);
+    if (!tris || !cv || !oc || !wv)
         return NRM_E_NOMEM;
-    }
     for (size_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_mesh *m = &s->meshes[mi];
         float mvp[16], nm[9];
@@ -156,11 +157,9 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, 
         for (size_t t = 0; t < m->triangle_count; t++) {
             const uint32_t *ix = m->indices + 3 * t;
             if (n + 7 > cap) { /* a clipped triangle fans into at most 7 */
-                nrm_rtri_ *g = realloc(tris, 2 * cap * sizeof *tris);
-                if (!g) {
-                    free(tris); free(cv); free(oc); free(wv);
+                nrm_rtri_ *g = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], 2 * cap * sizeof *tris);
+                if (!g)
                     return NRM_E_NOMEM;
-                }
                 tris = g;
                 cap *= 2;
             }
@@ -183,9 +182,6 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, int w, int h, nrm_rtri_ **out, 
                 n += make_tri(&tris[n], &pw[0], &pw[k], &pw[k + 1], mat);
         }
     }
-    free(cv);
-    free(oc);
-    free(wv);
     *out = tris;
     *count = n;
     return NRM_OK;
