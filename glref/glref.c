@@ -363,13 +363,12 @@ static nrm_status timed_prepare(glref *g, int perspective)
     free(lights);
     g->gl->Finish();
     g->t.timed_compile_ms = now_ms() - t0;
-    size_t dir = 0;
-    for (size_t i = 0; i < g->scene->light_count; i++)
+    size_t dir = 0, n = g->scene->light_count;
+    for (size_t i = 0; i < n; i++)
         dir += g->scene->lights[i].type == NRM_LIGHT_DIRECTIONAL;
     snprintf(g->timed_description, sizeof g->timed_description,
-             "RGBA8 sRGB + depth 24, shader for %zu directional and %zu point light%s as constants%s",
-             dir, g->scene->light_count - dir, g->scene->light_count - dir == 1 ? "" : "s",
-             need[1] ? "" : ", no specular term");
+             "RGBA8 sRGB + depth 24, the scene's %zu light%s (%zu directional, %zu point) as shader constants%s", n,
+             n == 1 ? "" : "s", dir, n - dir, need[1] ? "" : ", no specular term");
     return ok ? NRM_OK : NRM_E_UNSUPPORTED;
 }
 

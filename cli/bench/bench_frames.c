@@ -4,7 +4,10 @@
  * the same frame with its normalization left out (nlerp's lerp shaded
  * unnormalized), which gives each method's normalization share of the frame.
  * A frame is a clear and a render into 8-bit sRGB colour and depth, what a
- * PNG render draws.  Rows are interleaved: every round draws every row once,
+ * PNG render draws; under --buffers float, a render into float colour,
+ * normals and depth with the clear outside the timing (the frame that
+ * compare timed until it raced GL on one footing, which
+ * tools/race_frames.sh times older builds on).  Rows are interleaved: every round draws every row once,
  * after one untimed frame each; figures are medians.  A benchmark, not a test. */
 #include <getopt.h>
 #include <stdio.h>
@@ -23,8 +26,10 @@
 #define MAX_ROUNDS 101
 
 static const char *const help =
-    "usage: shellrender bench --frames [--scenes LIST] [--sizes WxH,...] [--threads LIST] [--rounds N] [--csv FILE]\n"
-    "Time whole frames (clear + render to 8-bit sRGB and depth) of every nlerp method and of\n"
+    "usage: shellrender bench --frames [--scenes LIST] [--sizes WxH,...] [--threads LIST] [--rounds N]\n"
+    "                                  [--buffers srgb8|float] [--csv FILE]\n"
+    "Time whole frames (clear + render to 8-bit sRGB and depth; --buffers float: render to float\n"
+    "colour, normals and depth, the clear untimed) of every nlerp method and of\n"
     "angular-recurrence, beside the frame with the normalization left out (rows interleaved,\n"
     "medians of N rounds, default 5).  Defaults: scenes sphere-16k,torus,big-triangles,sphere-fine;\n"
     "sizes 640x480,1024x1024,4096x4096; threads 1,2.\n";
@@ -48,10 +53,10 @@ static size_t make_rows(frame_row *rows)
 }
 
 /* One configuration: every row's median frame; the shaded pixel count. */
-static int time_rows(const nrm_scene *s, int w, int h, int threads, size_t rounds, frame_row *rows, size_t nr,
-                     size_t *shaded)
+static int time_rows(const nrm_scene *s, int w, int h, int threads, size_t rounds, int float_buffers, frame_row *rows,
+                     size_t nr, size_t *shaded)
 {
-    nrm_framebuffer *fb = nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_SRGB8);
+    nrm_framebuffer *fb = float_buffers ? nrm_framebuffer_create(w, h) : nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_SRGB8);
     static double t[MAX_ROWS][MAX_ROUNDS];
     if (!fb)
         return cli_fail(EXIT_INTERNAL, "bench", "out of memory for a %dx%d framebuffer", w, h);
@@ -65,8 +70,11 @@ static int time_rows(const nrm_scene *s, int w, int h, int threads, size_t round
     *shaded = st.pixels_shaded;
     for (size_t k = 0; k < rounds && r == NRM_OK; k++)
         for (size_t i = 0; i < nr && r == NRM_OK; i++) {
+            if (float_buffers)
+                nrm_framebuffer_clear(fb);
             double t0 = cli_now_ms();
-            nrm_framebuffer_clear(fb);
+            if (!float_buffers)
+                nrm_framebuffer_clear(fb);
             r = nrm_render(s, &rows[i].o, fb, NULL);
             t[i][k] = cli_now_ms() - t0;
         }
@@ -142,9 +150,9 @@ int bench_frames(int argc, char **argv)
     static const struct option opts[] = {
         {"frames", no_argument, 0, 'F'}, {"scenes", required_argument, 0, 'S'}, {"sizes", required_argument, 0, 'z'},
         {"threads", required_argument, 0, 't'}, {"rounds", required_argument, 0, 'r'}, {"csv", required_argument, 0, 'c'},
-        {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+        {"buffers", required_argument, 0, 'b'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     const char *scenes = "sphere-16k,torus,big-triangles,sphere-fine", *csv = NULL;
-    int w[MAX_LIST], h[MAX_LIST], c, rc;
+    int w[MAX_LIST], h[MAX_LIST], c, rc, float_buffers = 0;
     double thr[MAX_LIST] = {1, 2};
     size_t nsz, nt = 2, rounds = 5;
     if ((rc = parse_sizes("640x480,1024x1024,4096x4096", w, h, &nsz)))
@@ -158,6 +166,10 @@ int bench_frames(int argc, char **argv)
         case 't': if ((rc = cli_parse_list("bench", "--threads", optarg, 1, 256, thr, MAX_LIST, &nt))) return rc; break;
         case 'r': if ((rc = cli_parse_size("bench", "--rounds", optarg, 1, MAX_ROUNDS, &rounds))) return rc; break;
         case 'c': csv = optarg; break;
+        case 'b':
+            if (strcmp(optarg, "float") == 0 || strcmp(optarg, "srgb8") == 0) float_buffers = optarg[0] == 'f';
+            else return cli_fail(EXIT_USAGE, "bench", "bad --buffers '%s': expected srgb8 or float", optarg);
+            break;
         case 'h': fputs(help, stdout); return 0;
         default: return cli_bad_option("bench", argv, optind);
         }
@@ -184,7 +196,7 @@ int bench_frames(int argc, char **argv)
         for (size_t z = 0; z < nsz && !rc; z++)
             for (size_t k = 0; k < nt && !rc; k++) {
                 size_t shaded = 0;
-                if ((rc = time_rows(s, w[z], h[z], (int)thr[k], rounds, rows, nr, &shaded)))
+                if ((rc = time_rows(s, w[z], h[z], (int)thr[k], rounds, float_buffers, rows, nr, &shaded)))
                     break;
                 for (size_t i = 0; i < nr && !rc; i++) {
                     frame_result r = {scene, rows[i].name, w[z], h[z], (int)thr[k], shaded, rows[i].ms,
