@@ -31,7 +31,7 @@ SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-po
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev libcjson-dev \
                 libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
-                libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb
+                libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb clang libclang-rt-14-dev
 
 LIB_SRC := $(sort $(shell find lib -name '*.c'))
 CLI_SRC := $(sort $(shell find cli glref -name '*.c' -o -name '*.cpp'))
@@ -113,11 +113,22 @@ build/fuzz/fuzz_%: build/fuzz/tests/fuzz/fuzz_%.o $(CLI_PARTS:%=build/fuzz/%) $(
 	$(FUZZ_CXX) $(FUZZ_SAN) -fsanitize=fuzzer $(LDFLAGS) -o $@ $^ $(CLI_LIBS)
 build/san/tests/fuzz/replay_%: build/san/tests/fuzz/fuzz_%.o build/san/tests/fuzz/replay.o build/san/libcli.a build/san/libnormal.a
 	$(CC) $(CFLAGS) $(SAN) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
+# Seeds: the committed corpora; for glTF also the scenes, the test models,
+# the malformed regression files (deep nesting, DAGs, huge counts, ...) and
+# ../shared/models where it exists.  Fails if any fuzzer finds a crash.
+FUZZ_GLTF_SEEDS = $(wildcard data/*.gltf data/*.glb tests/models/*.gltf tests/malformed/*.gltf tests/malformed/*.glb \
+                    ../shared/models/*.gltf ../shared/models/*.glb)
 fuzz: $(FUZZ_NAMES:%=build/fuzz/fuzz_%)
-	@for n in $(FUZZ_NAMES); do mkdir -p build/fuzz/corpus-$$n build/fuzz/crashes; cp -n tests/fuzz/corpus/$$n/* build/fuzz/corpus-$$n/ 2>/dev/null; \
+	@rm -rf build/fuzz/crashes; mkdir -p build/fuzz/crashes
+	@for n in $(FUZZ_NAMES); do mkdir -p build/fuzz/corpus-$$n; cp -n tests/fuzz/corpus/$$n/* build/fuzz/corpus-$$n/ 2>/dev/null; done; \
+	    for f in $(FUZZ_GLTF_SEEDS); do cp -n $$f build/fuzz/corpus-gltf/ 2>/dev/null; done; true
+	@for n in $(FUZZ_NAMES); do \
 	    echo "fuzz $$n for $(FUZZ_SECONDS) s"; \
 	    build/fuzz/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -rss_limit_mb=4096 -timeout=10 -close_fd_mask=3 \
-	        -artifact_prefix=build/fuzz/crashes/$$n- build/fuzz/corpus-$$n 2>&1 | grep -E '^#[0-9]+.*DONE|ERROR|SUMMARY|Test unit written' ; done
+	        -artifact_prefix=build/fuzz/crashes/$$n- build/fuzz/corpus-$$n >build/fuzz/$$n.log 2>&1; \
+	    grep -E '^#[0-9]+.*DONE|ERROR|SUMMARY|Test unit written' build/fuzz/$$n.log; done
+	@if ls build/fuzz/crashes | grep -q .; then echo "fuzz: crashes in build/fuzz/crashes: $$(ls build/fuzz/crashes)"; exit 1; fi; \
+	    echo "fuzz: $(words $(FUZZ_NAMES)) fuzzers, $(FUZZ_SECONDS) s each, no crash"
 
 # The README's set-up command: the packages first, then every test.
 check: deps

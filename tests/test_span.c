@@ -1,6 +1,7 @@
 /* test_span.c - the span interpolators: arguments, degenerate and extreme
  * endpoint pairs, and the behaviours each method's comment promises. */
 #include <stdlib.h>
+#include "nrm/kernel.h"
 #include "nrm/methods.h"
 #include "testing.h"
 
@@ -62,16 +63,36 @@ static void check_all_finite(const char *name, size_t M)
             fail_msg("%s: pixel %zu of %zu is (%g,%g,%g)", name, i, M, X[i], Y[i], Z[i]);
 }
 
+/* Identical endpoints: Na at every pixel, exactly for every method that
+ * normalizes its endpoints (in every format it runs in: no bisection's or
+ * recurrence's rounding), within 1e-6 rad for nlerp (whose lerp rounds). */
 static void test_identical_endpoints(void **state)
 {
     (void)state;
-    nrm_vec3 a = nrm_normalize_robust(nrm_v3(0.2f, 0.9f, -0.1f));
-    for (size_t mi = 0; mi < nrm_method_count(); mi++) {
-        const nrm_method_info *in = nrm_method_at(mi);
-        assert_int_equal(nrm_span(in->method, a, a, 257, X, Y, Z), NRM_OK);
-        check_all_finite(in->name, 257);
-        for (size_t i = 0; i < 257; i++)
-            assert_le(nrm_dangle((nrm_dvec3){X[i], Y[i], Z[i]}, (nrm_dvec3){a.x, a.y, a.z}), 1e-6, in->name);
+    static int32_t raw[3 * MAXM];
+    const nrm_vec3 ins[2] = {nrm_v3(0.2f, 0.9f, -0.1f), nrm_v3(0, 0, 1)};
+    for (int v = 0; v < 2; v++) {
+        nrm_vec3 a = nrm_normalize_robust(ins[v]);
+        for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+            const nrm_method_info *in = nrm_method_at(mi);
+            for (int f = 0; f < NRM_FORMAT_COUNT; f++) {
+                nrm_kernel k = {in->method, (nrm_format)f};
+                if (!nrm_format_supports(k.format, k.method))
+                    continue;
+                size_t M = f == NRM_FORMAT_F32 ? MAXM : 257;
+                float e[3];
+                assert_int_equal(nrm_span_any(k, a, a, 1, e, e + 1, e + 2, raw), NRM_OK); /* Na in this format */
+                assert_int_equal(nrm_span_any(k, a, a, M, X, Y, Z, raw), NRM_OK);
+                check_all_finite(in->name, M);
+                for (size_t i = 0; i < M; i++) {
+                    if (in->method.span != NRM_SPAN_NLERP && (X[i] != e[0] || Y[i] != e[1] || Z[i] != e[2]))
+                        fail_msg("%s/%s: pixel %zu of %zu is (%.9g,%.9g,%.9g), not Na (%.9g,%.9g,%.9g)", in->name,
+                                 nrm_format_name(k.format), i, M, X[i], Y[i], Z[i], e[0], e[1], e[2]);
+                    assert_le(nrm_dangle((nrm_dvec3){X[i], Y[i], Z[i]}, (nrm_dvec3){a.x, a.y, a.z}),
+                              f == NRM_FORMAT_F32 ? 1e-6 : 1e-3, in->name);
+                }
+            }
+        }
     }
 }
 

@@ -446,12 +446,13 @@ void check_json(const std::vector<unsigned char> &f, bool binary)
 
 // Budgets on what the node graph expands to, counted before anything is
 // expanded: a node may list the same child many times, so a small DAG can
-// stand for exponentially many instances.
-const double max_instances = 65536, max_triangles = 16777216;
+// stand for exponentially many instances.  Node instances count too: the
+// loader visits every one, meshes or not.
+const double max_instances = 65536, max_triangles = 16777216, max_node_instances = 1048576;
 
 struct graph_count {
     const tinygltf::Model &m;
-    std::vector<double> inst, tris;
+    std::vector<double> inst, tris, nodes;
     std::vector<char> state; // 0 unseen, 1 on the path, 2 done
 
     double mesh_triangles(int mi) const
@@ -483,9 +484,10 @@ struct graph_count {
         const tinygltf::Node &nd = m.nodes[n];
         inst[n] = nd.mesh >= 0 ? 1 : 0;
         tris[n] = mesh_triangles(nd.mesh);
+        nodes[n] = 1;
         for (int c : nd.children) {
             visit(c, depth + 1);
-            if (c >= 0 && (size_t)c < m.nodes.size()) { inst[n] += inst[c]; tris[n] += tris[c]; }
+            if (c >= 0 && (size_t)c < m.nodes.size()) { inst[n] += inst[c]; tris[n] += tris[c]; nodes[n] += nodes[c]; }
         }
         state[n] = 2;
     }
@@ -493,17 +495,18 @@ struct graph_count {
 
 void check_budgets(const tinygltf::Model &m, const std::vector<int> &roots)
 {
-    graph_count g{m, std::vector<double>(m.nodes.size(), 0), std::vector<double>(m.nodes.size(), 0),
-                  std::vector<char>(m.nodes.size(), 0)};
-    double inst = 0, tris = 0;
+    std::vector<double> zero(m.nodes.size(), 0);
+    graph_count g{m, zero, zero, zero, std::vector<char>(m.nodes.size(), 0)};
+    double inst = 0, tris = 0, nodes = 0;
     for (int r : roots) {
         g.visit(r, 0);
-        if (r >= 0 && (size_t)r < m.nodes.size()) { inst += g.inst[r]; tris += g.tris[r]; }
+        if (r >= 0 && (size_t)r < m.nodes.size()) { inst += g.inst[r]; tris += g.tris[r]; nodes += g.nodes[r]; }
     }
     char msg[256];
-    if (inst > max_instances || tris > max_triangles) {
-        std::snprintf(msg, sizeof msg, "its node graph makes %.0f mesh instances and %.0f triangles (at most %.0f and %.0f)",
-                      inst, tris, max_instances, max_triangles);
+    if (nodes > max_node_instances || inst > max_instances || tris > max_triangles) {
+        std::snprintf(msg, sizeof msg,
+                      "its node graph makes %.0f node instances, %.0f mesh instances and %.0f triangles (at most %.0f, %.0f and %.0f)",
+                      nodes, inst, tris, max_node_instances, max_instances, max_triangles);
         fail(msg, NRM_E_RANGE);
     }
 }

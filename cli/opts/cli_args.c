@@ -195,11 +195,13 @@ int cli_bad_option(const char *cmd, char **argv, int optind_after)
 static int is_moved_positional(char **argv, int i)
 {
     const char *a = argv[i], *prev = argv[i - 1];
+    if (a[0] != '-') /* first: an empty argument has no a[1] */
+        return 0;
     int value_of_option = i > 1 && prev[0] == '-' && prev[1] == '-' && prev[2] && !strchr(prev, '=') &&
                           strcmp(prev, "--csv");
     int number_like = isdigit((unsigned char)a[1]) || a[1] == '.' || strncasecmp(a + 1, "inf", 3) == 0 ||
                       strncasecmp(a + 1, "max", 3) == 0;
-    return a[0] == '-' && number_like && !value_of_option;
+    return number_like && !value_of_option;
 }
 
 char **cli_protect_negative_numbers(int argc, char **argv)

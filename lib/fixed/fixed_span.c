@@ -75,8 +75,9 @@ nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_
     if (za || zb)
         return NRM_E_ARG;
     nrm_fq3_ a = nrm_fx_unit_(na.x, na.y, na.z, 30), b = nrm_fx_unit_(nb.x, nb.y, nb.z, 30);
-    if (M == 1) {
-        nrm_fx_put30_(&o, 0, a);
+    if (M == 1 || (a.x == b.x && a.y == b.y && a.z == b.z)) { /* identical: Na everywhere (nrm/span.h) */
+        for (size_t i = 0; i < M; i++)
+            nrm_fx_put30_(&o, i, a);
         return NRM_OK;
     }
     nrm_fx_arc_ arc;

@@ -10,6 +10,13 @@
  *   Inf components     -> each Inf becomes +-1, each finite one +-0, then normalized
  *                         ((Inf,-Inf,3) -> (0.7071068,-0.7071068,0)), as OpenCL's normalize();
  *   finite non-zero    -> the unit vector, each component within 1 ulp.
+ * The near-unit methods (newton, taylor) are the exception: their domain is
+ * FLT_MIN <= d < 3 (d >= 3 would flip or blow up the vector), where they take
+ * their one step from 1/sqrt(d) ~ 1 whatever d is, so their length error
+ * grows with |d - 1| (nrm/error_model.h): newton gives (1.5e-19, 1.5e-19,
+ * 1.5e-19) for (1e-19, 1e-19, 1e-19), whose d = 3e-38 is a normal float.
+ * They are for inputs near unit length; normalize others with classical,
+ * robust or rsqrt.
  *
  * The error bounds quoted are relative errors of the length, measured
  * exhaustively over the domain (tests/test_normalize.c holds them). */

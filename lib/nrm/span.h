@@ -14,12 +14,21 @@
  * Endpoints: nlerp takes any finite endpoints (so that edge-interpolated,
  * unnormalized normals give GL's smooth shading).  The other methods first
  * normalize both endpoints with nrm_normalize_robust().  Degenerate pairs:
- *   identical (psi = 0)      every pixel is Na;
+ *   identical (Na = Nb)      every pixel is Na: exactly Na normalized, in
+ *                            every format, for every method but nlerp; nlerp
+ *                            normalizes its lerp, within 1e-6 rad of Na;
  *   antiparallel (Na+Nb = 0) the plane of rotation is taken through the fixed
- *                            perpendicular nrm_perpendicular(Na); every method
- *                            gives a finite unit-length path from Na to Nb
- *                            (nlerp passes through the zero vector, which its
- *                            normalizer returns as zero at t = 1/2).
+ *                            perpendicular nrm_perpendicular(Na); every
+ *                            slerp-type method gives a finite unit-length
+ *                            path from Na to Nb.  nlerp's lerp goes through
+ *                            the zero vector (its normalizer returns it as
+ *                            zero at t = 1/2) and is short near it, |1 - 2t|:
+ *                            each normalizer keeps its own error there, which
+ *                            for the near-unit ones (newton, taylor; see
+ *                            nrm/normalize.h) is large: newton's length is
+ *                            0.6875 at t = 1/4.  In a fixed format the short
+ *                            lerp also keeps few bits, so near t = 1/2 its
+ *                            direction is a few LSB's (tens of degrees).
  * Errors: NRM_E_ARG for M = 0 or M > NRM_SPAN_MAX, NULL outputs, a non-finite
  * endpoint, or a zero endpoint for a method other than nlerp; the outputs are
  * then untouched. */

@@ -68,8 +68,9 @@ static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, si
     if (zero3(na) || zero3(nb))
         return NRM_E_ARG;
     nrm_vec3 a = nrm_normalize_robust(na), b = nrm_normalize_robust(nb);
-    if (M == 1) {
-        nrm_put_(x, y, z, 0, a);
+    if (M == 1 || (a.x == b.x && a.y == b.y && a.z == b.z)) { /* identical: Na everywhere (nrm/span.h), */
+        for (size_t i = 0; i < M; i++)                        /* not a recurrence's or a bisection's rounding */
+            nrm_put_(x, y, z, i, a);
         return NRM_OK;
     }
     nrm_arc_ arc;
