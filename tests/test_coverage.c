@@ -81,6 +81,25 @@ static int on_terminator(const nrm_scene *s, const float *n)
     return 0;
 }
 
+/* Every snapped triangle of s at fb's size, all chunks (a malloc'd copy). */
+static nrm_rtri_ *all_triangles(const nrm_scene *s, nrm_framebuffer *fb, size_t *n)
+{
+    nrm_setup_cursor_ cur;
+    nrm_raster_setup_begin_(s, fb->w, fb->h, &cur);
+    nrm_rtri_ *all = NULL;
+    *n = 0;
+    while (!nrm_raster_setup_done_(s, &cur)) {
+        nrm_rtri_ *t;
+        size_t k;
+        assert_int_equal(nrm_raster_setup_(s, fb, &cur, &t, &k), NRM_OK);
+        all = realloc(all, (*n + k + 1) * sizeof *all);
+        assert_non_null(all);
+        memcpy(all + *n, t, k * sizeof *t);
+        *n += k;
+    }
+    return all;
+}
+
 typedef struct sweep_totals { size_t covered, edge, zfight, terminator; } sweep_totals;
 
 /* One scene at one size: every mismatch explained, or the test fails. */
@@ -108,8 +127,8 @@ static void sweep_one(glref *g, const char *path, int w, int h, float *rc, float
         }
         if (a == b && lv <= 1)
             continue;
-        if (!tris) /* the scene's snapped triangles, once (the framebuffer's scratch holds them) */
-            assert_int_equal(nrm_raster_setup_(s, fb, &tris, &nt), NRM_OK);
+        if (!tris) /* the scene's snapped triangles, once */
+            tris = all_triangles(s, fb, &nt);
         int px = (int)(i % (size_t)w), py = (int)(i / (size_t)w), why = ambiguity(tris, nt, px, py);
         if (!why && a && b && on_terminator(s, n + 3 * i))
             why = 3;
@@ -120,6 +139,7 @@ static void sweep_one(glref *g, const char *path, int w, int h, float *rc, float
         print_message("%s %dx%d (%d, %d): %s, %s\n", path, w, h, px, py, a != b ? "coverage" : "colour", reasons[why]);
         *(why == 1 ? &tot->edge : why == 2 ? &tot->zfight : &tot->terminator) += 1;
     }
+    free(tris);
     nrm_framebuffer_destroy(fb);
     nrm_scene_destroy(s);
 }

@@ -10,6 +10,7 @@
 #include "nrm/mat4.h"
 #include "nrm/methods.h"
 #include "nrm/raster.h"
+#include "raster/raster_internal.h"
 #include "scene_fixture.h"
 
 /* A scene of one mesh seen by a camera at the origin looking down -z (90 deg). */
@@ -236,6 +237,38 @@ static void test_thread_count_invariance(void **state)
     nrm_scene_destroy(s);
 }
 
+/* The setup runs in chunks (raster_internal.h): the images do not depend on
+ * the chunk size (sphere-16k's 15.9k triangles in one chunk, or in chunks of
+ * 1000 and 7), and the triangles' scratch is the chunk's, not the scene's. */
+static void test_chunks_change_nothing(void **state)
+{
+    (void)state;
+    nrm_scene *s = load_scene("data/sphere-16k.gltf");
+    const size_t chunks[3] = {NRM_SETUP_CHUNK_, 1000, 7};
+    const int W = 160, H = 120;
+    nrm_framebuffer *fb[3];
+    size_t drawn[3];
+    for (int i = 0; i < 3; i++) {
+        nrm_setup_chunk_ = chunks[i];
+        nrm_raster_options o = nrm_raster_defaults();
+        o.threads = 2;
+        fb[i] = nrm_framebuffer_create(W, H);
+        nrm_render_stats st;
+        assert_int_equal(nrm_render(s, &o, fb[i], &st), NRM_OK);
+        drawn[i] = st.triangles_drawn;
+        assert_true(drawn[i] > 1000 && drawn[i] == drawn[0]);
+        assert_true(fb[i]->scratch[NRM_SCR_TRIS_].cap <= (chunks[i] + 8) * sizeof(nrm_rtri_));
+    }
+    nrm_setup_chunk_ = NRM_SETUP_CHUNK_;
+    for (int i = 1; i < 3; i++) {
+        assert_memory_equal(nrm_framebuffer_color(fb[0]), nrm_framebuffer_color(fb[i]), 3 * W * H * sizeof(float));
+        assert_memory_equal(nrm_framebuffer_normals(fb[0]), nrm_framebuffer_normals(fb[i]), 3 * W * H * sizeof(float));
+        assert_memory_equal(nrm_framebuffer_depth(fb[0]), nrm_framebuffer_depth(fb[i]), W * H * sizeof(float));
+    }
+    for (int i = 0; i < 3; i++) nrm_framebuffer_destroy(fb[i]);
+    nrm_scene_destroy(s);
+}
+
 /* Every span the pixel loop shaded (the probe's records), for the pixels only one span covers. */
 typedef struct span_rec { int row, x0; size_t M; nrm_kernel k; nrm_vec3 a, b; } span_rec;
 typedef struct span_log { span_rec *r; size_t n, cap; } span_log;
@@ -366,6 +399,7 @@ int main(void)
         cmocka_unit_test(test_depth),
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_thread_count_invariance),
+        cmocka_unit_test(test_chunks_change_nothing),
         cmocka_unit_test(test_pixel_loop_normals_are_nrm_span),
         cmocka_unit_test(test_every_method_every_scene),
         cmocka_unit_test(test_sizes),

@@ -56,43 +56,22 @@ static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size
     return NRM_OK;
 }
 
-nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, nrm_render_stats *stats)
+/* One chunk of triangles: binned, then drawn by nt bands (threads); into out. */
+static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, const nrm_rtri_ *tris,
+                             size_t n, const nrm_shade_light_ *lights, nrm_vec3 eye, nrm_render_stats *out)
 {
-    if (!s || !o || !fb || !s->has_camera || o->threads < 1 || o->threads > MAX_THREADS ||
-        (!o->plan && !nrm_format_supports(o->kernel.format, o->kernel.method)) ||
-        (o->unnormalized && (o->plan || o->kernel.format != NRM_FORMAT_F32 || o->kernel.method.span != NRM_SPAN_NLERP ||
-                             o->kernel.method.norm != NRM_CLASSICAL)))
-        return NRM_E_ARG;
-    float inv[16];
-    if (!nrm_mat4_invert(inv, s->camera.view))
-        return NRM_E_ARG;
-    nrm_rtri_ *tris;
-    size_t n;
-    nrm_status st = nrm_raster_setup_(s, fb, &tris, &n);
-    if (st != NRM_OK)
-        return st;
-    nrm_render_stats out = {0};
     for (size_t i = 0; i < n; i++) /* triangles with a pixel row on screen */
-        out.triangles_drawn += nrm_tri_first_row_(&tris[i]) <= nrm_tri_last_row_(&tris[i]) &&
-                               nrm_tri_last_row_(&tris[i]) >= 0 && nrm_tri_first_row_(&tris[i]) < fb->h;
+        out->triangles_drawn += nrm_tri_first_row_(&tris[i]) <= nrm_tri_last_row_(&tris[i]) &&
+                                nrm_tri_last_row_(&tris[i]) >= 0 && nrm_tri_first_row_(&tris[i]) < fb->h;
     int strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
     int nt = o->threads < strips ? o->threads : strips;
     size_t *bin_start;
     uint32_t *bins;
-    if ((st = bin_triangles(fb, tris, n, strips, &bin_start, &bins)) != NRM_OK)
+    nrm_status st = bin_triangles(fb, tris, n, strips, &bin_start, &bins);
+    if (st != NRM_OK)
         return st;
     nrm_band_ bands[MAX_THREADS];
     thrd_t th[MAX_THREADS];
-    nrm_shade_light_ *lights = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_LIGHTS_], (s->light_count ? s->light_count : 1) * sizeof *lights);
-    if (!lights)
-        return NRM_E_NOMEM;
-    for (size_t i = 0; i < s->light_count; i++) {
-        const nrm_light *l = &s->lights[i];
-        int point = l->type == NRM_LIGHT_POINT;
-        nrm_vec3 v = point ? l->position : nrm_v3_scale(l->direction, -1.0f);
-        lights[i] = (nrm_shade_light_){point, {v.x, v.y, v.z}, {l->color[0], l->color[1], l->color[2]}};
-    }
-    nrm_vec3 eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
     for (int i = 0; i < nt; i++) {
         bands[i] = (nrm_band_){.scene = s, .opt = o, .fb = fb, .tris = tris, .bins = bins, .bin_start = bin_start, .eye = eye, .lights = lights,
                                .path = nrm_simd_best(), .strip_rows = STRIP_ROWS, .strips = nt, .strip0 = i,
@@ -108,13 +87,47 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     for (int i = 0; i < started; i++)
         thrd_join(th[i], NULL);
     for (int i = 0; i < nt; i++) {
-        out.pixels_shaded += bands[i].shaded;
+        out->pixels_shaded += bands[i].shaded;
         for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {
-            out.auto_spans[c] += bands[i].auto_spans[c];
-            out.auto_pixels[c] += bands[i].auto_pixels[c];
+            out->auto_spans[c] += bands[i].auto_spans[c];
+            out->auto_pixels[c] += bands[i].auto_pixels[c];
         }
         if (bands[i].status != NRM_OK)
             st = bands[i].status;
+    }
+    return st;
+}
+
+nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, nrm_render_stats *stats)
+{
+    if (!s || !o || !fb || !s->has_camera || o->threads < 1 || o->threads > MAX_THREADS ||
+        (!o->plan && !nrm_format_supports(o->kernel.format, o->kernel.method)) ||
+        (o->unnormalized && (o->plan || o->kernel.format != NRM_FORMAT_F32 || o->kernel.method.span != NRM_SPAN_NLERP ||
+                             o->kernel.method.norm != NRM_CLASSICAL)))
+        return NRM_E_ARG;
+    float inv[16];
+    if (!nrm_mat4_invert(inv, s->camera.view))
+        return NRM_E_ARG;
+    nrm_shade_light_ *lights = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_LIGHTS_], (s->light_count ? s->light_count : 1) * sizeof *lights);
+    if (!lights)
+        return NRM_E_NOMEM;
+    for (size_t i = 0; i < s->light_count; i++) {
+        const nrm_light *l = &s->lights[i];
+        int point = l->type == NRM_LIGHT_POINT;
+        nrm_vec3 v = point ? l->position : nrm_v3_scale(l->direction, -1.0f);
+        lights[i] = (nrm_shade_light_){point, {v.x, v.y, v.z}, {l->color[0], l->color[1], l->color[2]}};
+    }
+    nrm_vec3 eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
+    nrm_render_stats out = {0};
+    nrm_setup_cursor_ cur;
+    nrm_raster_setup_begin_(s, fb->w, fb->h, &cur);
+    nrm_status st = NRM_OK;
+    while (st == NRM_OK && !nrm_raster_setup_done_(s, &cur)) { /* chunk by chunk, in the scene's order */
+        nrm_rtri_ *tris;
+        size_t n;
+        st = nrm_raster_setup_(s, fb, &cur, &tris, &n);
+        if (st == NRM_OK && n > 0)
+            st = draw_chunk(s, o, fb, tris, n, lights, eye, &out);
     }
     if (stats)
         *stats = out;

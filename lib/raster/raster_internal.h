@@ -20,7 +20,7 @@ typedef struct nrm_scratch_ { void *p; size_t cap; } nrm_scratch_;
  * of memory (s as it was). */
 void *nrm_scratch_reserve_(nrm_scratch_ *s, size_t n);
 /* The frame's blocks (nrm_render, nrm_raster_setup_), and each band's. */
-enum { NRM_SCR_TRIS_, NRM_SCR_CVERT_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_SCR_BINS_,
+enum { NRM_SCR_TRIS_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_SCR_BINS_,
        NRM_SCR_BIN_CUR_, NRM_SCR_LIGHTS_, NRM_SCR_COUNT_ };
 enum { NRM_BAND_SCR_ROW_, NRM_BAND_SCR_RAW_, NRM_BAND_SCR_QUEUE_, NRM_BAND_SCR_COUNT_ };
 
@@ -57,9 +57,25 @@ static inline int64_t nrm_ceil_div_(int64_t n, int64_t d) { return n >= 0 ? (n +
 static inline int64_t nrm_tri_first_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[0].y - 128, 256); }
 static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[2].y - 128, 256) - 1; }
 
-/* Transform, clip and snap every triangle of s for fb's size: *out (in
- * fb's scratch, valid until the next render into fb) and *n. */
-nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_rtri_ **out, size_t *n);
+/* The setup runs in chunks of at most NRM_SETUP_CHUNK_ triangles (plus a
+ * clipped triangle's fan), each drawn before the next is made, so that its
+ * memory is bounded whatever the scene: the vertex stage's, per vertex of
+ * the largest mesh, is 57 bytes (the window vertex and its outcode), the
+ * triangles' is the chunk's.  Chunks keep the scene's order, so images do
+ * not depend on the chunk size: nrm_setup_chunk_ (default
+ * NRM_SETUP_CHUNK_), which tests set smaller to show it. */
+#define NRM_SETUP_CHUNK_ 65536
+extern size_t nrm_setup_chunk_;
+typedef struct nrm_setup_cursor_ {
+    size_t mesh, tri;  /* the next triangle */
+    size_t ready_mesh; /* the mesh whose vertices the scratch holds transformed (SIZE_MAX: none) */
+    float vp[16];      /* projection x view */
+} nrm_setup_cursor_;
+void nrm_raster_setup_begin_(const nrm_scene *s, int w, int h, nrm_setup_cursor_ *c);
+int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c);
+/* Transform, clip and snap the next chunk of s's triangles for fb's size:
+ * *out (in fb's scratch, valid until the next chunk or render) and *n. */
+nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *n);
 
 /* What one thread needs to draw its strips of rows. */
 typedef struct nrm_band_ {

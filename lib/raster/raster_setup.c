@@ -3,6 +3,7 @@
  * space, where attributes interpolate linearly), viewport transform and
  * snapping to 1/256 pixel. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include "nrm/mat4.h"
 #include "nrm/normalize.h"
@@ -122,65 +123,100 @@ static int drawable(const cvert *v)
     return v->c[3] > 1e-30 && isfinite(v->c[0]) && isfinite(v->c[1]) && isfinite(v->c[2]);
 }
 
-nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_rtri_ **out, size_t *count)
+size_t nrm_setup_chunk_ = NRM_SETUP_CHUNK_;
+
+void nrm_raster_setup_begin_(const nrm_scene *s, int w, int h, nrm_setup_cursor_ *c)
+{
+    float proj[16];
+    nrm_render_projection(s, w, h, proj);
+    nrm_mat4_mul(c->vp, proj, s->camera.view);
+    c->mesh = 0;
+    c->tri = 0;
+    c->ready_mesh = SIZE_MAX;
+}
+
+int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c) { return c->mesh >= s->mesh_count; }
+
+#define NOT_DRAWABLE 0x40u /* beside the six outcode bits */
+
+/* Mesh m's vertices: each one's outcode (and NOT_DRAWABLE), and its window
+ * vertex where it is inside every plane; computed once, shared by every
+ * triangle that uses it. */
+static void transform_vertices(const nrm_mesh *m, const float mvp[16], const float nm[9], int w, int h, uint8_t *oc,
+                               nrm_rvert_ *wv)
+{
+    for (uint32_t vi = 0; vi < m->vertex_count; vi++) {
+        cvert cv = transform(m, vi, mvp, nm);
+        oc[vi] = (uint8_t)(outcode(&cv) | (drawable(&cv) ? 0 : NOT_DRAWABLE));
+        if (!oc[vi])
+            wv[vi] = to_window(&cv, w, h);
+    }
+}
+
+/* Triangle t of mesh m, clipped (some vertex is outside a plane): its fan into tris; how many. */
+static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, const float mvp[16], const float nm[9], int w, int h,
+                               nrm_rtri_ *tris, const nrm_material *mat)
+{
+    cvert poly[MAXV] = {transform(m, ix[0], mvp, nm), transform(m, ix[1], mvp, nm), transform(m, ix[2], mvp, nm)};
+    int nv = clip(poly, 3);
+    for (int k = 0; k < nv; k++)
+        if (!drawable(&poly[k]))
+            nv = 0;
+    nrm_rvert_ pw[MAXV];
+    for (int k = 0; k < nv; k++)
+        pw[k] = to_window(&poly[k], w, h);
+    size_t n = 0;
+    for (int k = 1; k + 1 < nv; k++) /* fan */
+        n += (size_t)make_tri(&tris[n], &pw[0], &pw[k], &pw[k + 1], mat);
+    return n;
+}
+
+nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *count)
 {
     int w = fb->w, h = fb->h;
     nrm_scratch_ *scr = fb->scratch;
-    float proj[16], vp[16];
-    nrm_render_projection(s, w, h, proj);
-    nrm_mat4_mul(vp, proj, s->camera.view);
-    size_t cap = 64, n = 0, maxv = 0;
-    for (size_t i = 0; i < s->mesh_count; i++) { /* room for every triangle unclipped; clipping grows it */
-        cap += s->meshes[i].triangle_count;
+    size_t left = 0, maxv = 0, n = 0;
+    for (size_t i = c->mesh; i < s->mesh_count; i++) {
+        left += s->meshes[i].triangle_count - (i == c->mesh ? c->tri : 0);
         maxv = s->meshes[i].vertex_count > maxv ? s->meshes[i].vertex_count : maxv;
     }
-    nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], cap * sizeof *tris);
-    cvert *cv = nrm_scratch_reserve_(&scr[NRM_SCR_CVERT_], (maxv ? maxv : 1) * sizeof *cv);
-    unsigned *oc = nrm_scratch_reserve_(&scr[NRM_SCR_OUTCODE_], (maxv ? maxv : 1) * sizeof *oc);
-    /* window vertices, for triangles not clipped */
+    if (left == 0) { /* meshes without triangles: nothing more to draw */
+        c->mesh = s->mesh_count;
+        *out = NULL;
+        *count = 0;
+        return NRM_OK;
+    }
+    size_t chunk = left < nrm_setup_chunk_ ? left : nrm_setup_chunk_ ? nrm_setup_chunk_ : 1;
+    nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], (chunk + 8) * sizeof *tris); /* + one clipped fan */
+    uint8_t *oc = nrm_scratch_reserve_(&scr[NRM_SCR_OUTCODE_], (maxv ? maxv : 1) * sizeof *oc);
     nrm_rvert_ *wv = nrm_scratch_reserve_(&scr[NRM_SCR_WVERT_], (maxv ? maxv : 1) * sizeof *wv);
-    if (!tris || !cv || !oc || !wv)
+    if (!tris || !oc || !wv)
         return NRM_E_NOMEM;
-    for (size_t mi = 0; mi < s->mesh_count; mi++) {
-        const nrm_mesh *m = &s->meshes[mi];
+    for (; c->mesh < s->mesh_count && n < chunk; c->mesh++, c->tri = 0) {
+        const nrm_mesh *m = &s->meshes[c->mesh];
         float mvp[16], nm[9];
-        nrm_mat4_mul(mvp, vp, m->model);
+        nrm_mat4_mul(mvp, c->vp, m->model);
         if (!nrm_mat4_normal_matrix(nm, m->model))
             continue; /* a singular transform draws nothing */
-        for (uint32_t vi = 0; vi < m->vertex_count; vi++) {
-            cv[vi] = transform(m, vi, mvp, nm);
-            oc[vi] = outcode(&cv[vi]);
-            if (!oc[vi] && drawable(&cv[vi]))
-                wv[vi] = to_window(&cv[vi], w, h);
+        if (c->ready_mesh != c->mesh) {
+            transform_vertices(m, mvp, nm, w, h, oc, wv);
+            c->ready_mesh = c->mesh;
         }
         const nrm_material *mat = &s->materials[m->material];
-        for (size_t t = 0; t < m->triangle_count; t++) {
-            const uint32_t *ix = m->indices + 3 * t;
-            if (n + 7 > cap) { /* a clipped triangle fans into at most 7 */
-                nrm_rtri_ *g = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], 2 * cap * sizeof *tris);
-                if (!g)
-                    return NRM_E_NOMEM;
-                tris = g;
-                cap *= 2;
-            }
-            if (oc[ix[0]] & oc[ix[1]] & oc[ix[2]])
+        for (; c->tri < m->triangle_count && n < chunk; c->tri++) {
+            const uint32_t *ix = m->indices + 3 * c->tri;
+            unsigned o0 = oc[ix[0]], o1 = oc[ix[1]], o2 = oc[ix[2]];
+            if (o0 & o1 & o2 & ~NOT_DRAWABLE)
                 continue; /* wholly outside one plane */
-            if (!(oc[ix[0]] | oc[ix[1]] | oc[ix[2]])) { /* inside every plane: the shared window vertices */
-                if (drawable(&cv[ix[0]]) && drawable(&cv[ix[1]]) && drawable(&cv[ix[2]]))
-                    n += make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat);
+            if (!((o0 | o1 | o2) & ~NOT_DRAWABLE)) { /* inside every plane: the shared window vertices */
+                if (!((o0 | o1 | o2) & NOT_DRAWABLE))
+                    n += (size_t)make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat);
                 continue;
             }
-            cvert poly[MAXV] = {cv[ix[0]], cv[ix[1]], cv[ix[2]]};
-            int nv = clip(poly, 3);
-            for (int k = 0; k < nv; k++)
-                if (!drawable(&poly[k]))
-                    nv = 0;
-            nrm_rvert_ pw[MAXV];
-            for (int k = 0; k < nv; k++)
-                pw[k] = to_window(&poly[k], w, h);
-            for (int k = 1; k + 1 < nv; k++) /* fan */
-                n += make_tri(&tris[n], &pw[0], &pw[k], &pw[k + 1], mat);
+            n += clipped_triangle(m, ix, mvp, nm, w, h, tris + n, mat);
         }
+        if (c->tri < m->triangle_count)
+            break; /* the chunk is full: this mesh goes on next time */
     }
     *out = tris;
     *count = n;
