@@ -114,6 +114,7 @@ static void test_malformed_files_rejected(void **state)
     expect_rejected("tests/malformed/deep-nesting.glb", "nests deeper than 64");
     expect_rejected("tests/malformed/dag-instances.gltf", "1000000000 mesh instances");
     expect_rejected("tests/malformed/dag-empty-nodes.gltf", "11111111 node instances");
+    expect_rejected("tests/malformed/zero-byte-length.gltf", "not a valid glTF file"); /* was a C++ exception's text */
     /* strict where the spec is, each case naming the field */
     expect_rejected("tests/malformed/glb-version-1.glb", "version 1");
     expect_rejected("tests/malformed/negative-byte-offset.gltf", "bufferViews[0].byteOffset");
