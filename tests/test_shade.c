@@ -126,6 +126,36 @@ static void test_srgb_table_is_exact(void **state)
     assert_int_equal(nrm_srgb_lut_encode_(&t, -1.0f), 0);
 }
 
+/* Every path's batch encoder gives the table's bytes: on 2^20 bit patterns
+ * spread over all of them (negatives, NaNs, infinities, subnormals, the
+ * whole of [0, 1]), at every batch length's tail. */
+static void test_srgb_batch_paths(void **state)
+{
+    (void)state;
+    static nrm_srgb_lut_ t;
+    static float v[1 << 20];
+    static uint8_t out[(1 << 20) + 1];
+    assert_true(nrm_srgb_lut_init_(&t));
+    for (uint32_t i = 0; i < (1u << 20); i++) {
+        uint32_t bits = i << 12 | (i * 2654435761u) >> 20; /* every 2^12th pattern, low bits stirred */
+        memcpy(&v[i], &bits, sizeof bits);
+    }
+    for (int p = 0; p < NRM_SIMD_COUNT; p++) {
+        if (!nrm_simd_supported((nrm_simd)p))
+            continue;
+        for (size_t n = 1; n <= 34; n++) { /* every tail length, then all 2^20 */
+            size_t len = n == 34 ? (size_t)1 << 20 : n, at = n == 34 ? 0 : (size_t)n * 30011;
+            memset(out, 0xAB, sizeof out);
+            nrm_srgb_encode_((nrm_simd)p, &t, v + at, out, len);
+            for (size_t i = 0; i < len; i++)
+                if (out[i] != nrm_srgb_lut_encode_(&t, v[at + i]))
+                    fail_msg("path %d, n %zu: value %a gives %d, the table %d", p, len, (double)v[at + i], out[i],
+                             nrm_srgb_lut_encode_(&t, v[at + i]));
+            assert_int_equal(out[len], 0xAB);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -133,6 +163,7 @@ int main(void)
         cmocka_unit_test(test_fused_normalization_is_classical),
         cmocka_unit_test(test_pow_bound),
         cmocka_unit_test(test_srgb_table_is_exact),
+        cmocka_unit_test(test_srgb_batch_paths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

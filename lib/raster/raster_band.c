@@ -2,6 +2,7 @@
  * edge walking with the top-left rule, the early depth test, the span
  * stage's normals (raster_span.c), the perspective numerators, and a queue
  * of the pixels in front, shaded in SIMD blocks (shade/shade_kernels.h). */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include "raster/raster_internal.h"
@@ -43,6 +44,8 @@ enum { A_Z, A_W, A_NX, A_NY, A_NZ, A_PX, A_PY, A_PZ, A_COUNT };
 typedef struct tri_planes {
     double x0, y0;
     double c[A_COUNT][3];
+    double step[A_COUNT]; /* each attribute's step a pixel, 256 c[k][1] */
+    int finite_normals;   /* the vertices' N/w are finite: so is every span's end (a convex combination) */
 } tri_planes;
 
 static void make_planes(const nrm_rtri_ *t, int persp, tri_planes *pl)
@@ -60,11 +63,16 @@ static void make_planes(const nrm_rtri_ *t, int persp, tri_planes *pl)
     }
     pl->x0 = (double)v[0].x;
     pl->y0 = (double)v[0].y;
+    pl->finite_normals = 1;
     for (int k = 0; k < A_COUNT; k++) {
         double d1 = a[k][1] - a[k][0], d2 = a[k][2] - a[k][0];
         pl->c[k][0] = a[k][0];
         pl->c[k][1] = (d1 * dy2 - d2 * dy1) * t->inv_area2;
         pl->c[k][2] = (dx1 * d2 - dx2 * d1) * t->inv_area2;
+        pl->step[k] = 256.0 * pl->c[k][1];
+        if (k >= A_NX && k <= A_NZ)
+            for (int i = 0; i < 3; i++)
+                pl->finite_normals &= fabs(a[k][i]) <= FLT_MAX; /* NaN compares false */
     }
 }
 
@@ -73,8 +81,9 @@ static void make_planes(const nrm_rtri_ *t, int persp, tri_planes *pl)
 typedef struct row_span {
     int64_t x0;
     size_t M;
-    double at[A_COUNT], step[A_COUNT];
-    float *depth; /* the depth buffer at x0 */
+    double at[A_COUNT];
+    const double *step; /* the triangle's (tri_planes) */
+    float *depth;       /* the depth buffer at x0 */
 } row_span;
 
 /* The row's covered pixels, from the first pixels of its short edge (xs) and
@@ -92,10 +101,9 @@ static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *
     s->x0 = x0;
     s->M = (size_t)(x1 - x0 + 1);
     double dx = 256.0 * (double)x0 + 128 - pl->x0, dy = (double)yc - pl->y0;
-    for (int k = 0; k < A_COUNT; k++) {
+    for (int k = 0; k < A_COUNT; k++)
         s->at[k] = pl->c[k][0] + pl->c[k][1] * dx + pl->c[k][2] * dy;
-        s->step[k] = 256.0 * pl->c[k][1];
-    }
+    s->step = pl->step;
     s->depth = b->fb->depth + (size_t)row * (size_t)W + (size_t)x0;
     return 1;
 }
@@ -145,13 +153,16 @@ static void flush(nrm_band_ *b)
             float *c = fb->color + 3 * (size_t)q->px[i];
             c[0] = q->r[i]; c[1] = q->g[i]; c[2] = q->b[i];
         }
-    if (fb->srgb)
+    if (fb->srgb) {
+        uint8_t e[3][NRM_SHADE_BATCH];
+        nrm_srgb_encode_(b->path, fb->lut, q->r, e[0], n);
+        nrm_srgb_encode_(b->path, fb->lut, q->g, e[1], n);
+        nrm_srgb_encode_(b->path, fb->lut, q->b, e[2], n);
         for (size_t i = 0; i < n; i++) {
             uint8_t *c = fb->srgb + 3 * (size_t)q->px[i];
-            c[0] = nrm_srgb_lut_encode_(fb->lut, q->r[i]);
-            c[1] = nrm_srgb_lut_encode_(fb->lut, q->g[i]);
-            c[2] = nrm_srgb_lut_encode_(fb->lut, q->b[i]);
+            c[0] = e[0][i]; c[1] = e[1][i]; c[2] = e[2][i];
         }
+    }
     q->n = 0;
 }
 
@@ -225,7 +236,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *p
     nrm_vec3 ends[2] = {span_vec(&s, A_NX, 0), span_vec(&s, A_NX, s.M - 1)};
     b->row = row;
     b->x0 = s.x0;
-    if (fused(b) && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
+    if (fused(b) && (pl->finite_normals || (nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])))) {
         nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);

@@ -110,7 +110,14 @@ int nrm_raster_band_(void *band);
  * normalizers without changing the lerp's directions (1/w stays far from the
  * float range's ends).  Every method, fused or not, takes its span's
  * endpoints so scaled, so that all see the same floats. */
-void nrm_raster_span_scale_(nrm_vec3 *ea, nrm_vec3 *eb, float la, float lb);
+static inline void nrm_raster_span_scale_(nrm_vec3 *ea, nrm_vec3 *eb, float la, float lb)
+{
+    if (la + lb > 0.0f) {
+        float k = 2.0f / (la + lb);
+        *ea = nrm_v3_scale(*ea, k);
+        *eb = nrm_v3_scale(*eb, k);
+    }
+}
 nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size_t M, float *x, float *y, float *z,
                                     int32_t *raw);
 

@@ -27,15 +27,6 @@ static nrm_kernel plan_pick(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, float la, fl
     return *nrm_auto_plan_candidate(plan, c);
 }
 
-void nrm_raster_span_scale_(nrm_vec3 *ea, nrm_vec3 *eb, float la, float lb)
-{
-    if (la + lb > 0.0f) {
-        float k = 2.0f / (la + lb);
-        *ea = nrm_v3_scale(*ea, k);
-        *eb = nrm_v3_scale(*eb, k);
-    }
-}
-
 nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size_t M, float *x, float *y, float *z,
                                     int32_t *raw)
 {

@@ -28,6 +28,7 @@ int nrm_srgb_lut_init_(nrm_srgb_lut_ *t)
         if (hi > lo + 1)
             return 0;
         t->first[i] = (uint8_t)lo;
+        t->first32[i] = (int32_t)lo;
     }
     return 1;
 }
