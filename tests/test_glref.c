@@ -53,32 +53,62 @@ static void assert_matches_gl(glref *g, const nrm_scene *s, const char *name, nr
     nrm_framebuffer_destroy(fb);
 }
 
-/* Every scene in data/: software classical within one 8-bit level of GL's
- * nlerp on at least 99.9% of the pixels either covers. */
-static void test_classical_matches_gl_on_every_scene(void **state)
+/* What a check of one scene needs: the reference (the scene loaded), its
+ * size, and scratch of w x h pixels. */
+typedef struct scene_check { glref *g; int w, h; float *rc, *rn; uint8_t *img; } scene_check;
+
+/* check(c, scene, path) for every scene in data/, loaded into c->g; at least 12 of them. */
+static void for_every_data_scene(scene_check *c, void (*check)(scene_check *, const nrm_scene *, const char *))
 {
-    (void)state;
-    const int W = 320, H = 240;
-    char err[300], path[300];
-    glref *g = glref_create(&osmesa, W, H, err, sizeof err);
-    if (!g) fail_msg("no GL: %s", err);
-    float *rc = malloc(3 * W * H * sizeof(float)), *rn = malloc(3 * W * H * sizeof(float));
+    char path[300];
     DIR *d = opendir("data");
     assert_non_null(d);
     int scenes = 0;
     while (next_data_scene(d, path)) {
         nrm_scene *s = load_scene(path);
-        assert_int_equal(glref_load(g, s), NRM_OK);
-        for (int persp = 0; persp < 2; persp++)
-            assert_matches_gl(g, s, path, NRM_SPAN_NLERP, NRM_MODEL_NLERP, persp, W, H, rc, rn);
+        assert_int_equal(glref_load(c->g, s), NRM_OK);
+        check(c, s, path);
         nrm_scene_destroy(s);
         scenes++;
     }
     closedir(d);
     assert_true(scenes >= 12);
-    free(rc);
-    free(rn);
-    glref_destroy(g);
+}
+
+/* A 320x240 reference with its scratch; NULL-safe to free. */
+static scene_check make_check(void)
+{
+    char err[300];
+    scene_check c = {glref_create(&osmesa, 320, 240, err, sizeof err), 320, 240, NULL, NULL, NULL};
+    if (!c.g) fail_msg("no GL: %s", err);
+    c.rc = malloc(3 * sizeof(float) * 320 * 240);
+    c.rn = malloc(3 * sizeof(float) * 320 * 240);
+    c.img = malloc(3 * 320 * 240);
+    return c;
+}
+
+static void free_check(scene_check *c)
+{
+    free(c->rc);
+    free(c->rn);
+    free(c->img);
+    glref_destroy(c->g);
+}
+
+static void classical_matches(scene_check *c, const nrm_scene *s, const char *path)
+{
+    for (int persp = 0; persp < 2; persp++)
+        assert_matches_gl(c->g, s, path, NRM_SPAN_NLERP, NRM_MODEL_NLERP, persp, c->w, c->h, c->rc, c->rn);
+}
+
+/* Every scene in data/: software classical within one 8-bit level of GL's
+ * nlerp on at least 99.9% of the pixels either covers. */
+static void test_classical_matches_gl_on_every_scene(void **state)
+{
+    (void)state;
+    scene_check c = make_check();
+    for_every_data_scene(&c, classical_matches);
+    free_check(&c);
 }
 
 /* The span models' exact GL evaluation against the software methods that
@@ -125,49 +155,38 @@ static void test_models_and_errors(void **state)
     glref_destroy(g);
 }
 
+static void timed_matches(scene_check *c, const nrm_scene *s, const char *path)
+{
+    (void)s;
+    size_t n = 3 * (size_t)c->w * (size_t)c->h;
+    for (int persp = 0; persp < 2; persp++) {
+        assert_int_equal(glref_draw(c->g, NRM_MODEL_NLERP, persp, NULL), NRM_OK);
+        glref_read(c->g, c->rc, NULL);
+        memset(c->img, 0xAB, n);
+        assert_int_equal(glref_draw_timed(c->g, persp, NULL), NRM_OK);
+        glref_read_timed(c->g, c->img);
+        int worst = 0;
+        for (size_t i = 0; i < n; i++) {
+            int e = abs((int)c->img[i] - (int)nrm_srgb8(c->rc[i]));
+            worst = e > worst ? e : worst;
+        }
+        print_message("%-28s %s: timed path within %d level(s) of the error path\n", path, persp ? "smooth" : "noperspective",
+                      worst);
+        assert_true(worst <= 1);
+    }
+    assert_non_null(strstr(glref_timed_describe(c->g), "RGBA8 sRGB + depth 24"));
+}
+
 /* Every scene in data/, both interpolations: the timed path's sRGB RGBA8
  * image within 1 level of the error path's nlerp colour, encoded as
  * nrm/color.h encodes it, at every pixel. */
 static void test_timed_path_matches_error_path(void **state)
 {
     (void)state;
-    const int W = 320, H = 240;
-    char err[300], path[300];
-    glref *g = glref_create(&osmesa, W, H, err, sizeof err);
-    if (!g) fail_msg("no GL: %s", err);
-    float *rc = malloc(3 * W * H * sizeof(float));
-    uint8_t *img = malloc(3 * W * H);
-    assert_string_equal(glref_timed_describe(g), "");
-    DIR *d = opendir("data");
-    assert_non_null(d);
-    int scenes = 0;
-    while (next_data_scene(d, path)) {
-        nrm_scene *s = load_scene(path);
-        assert_int_equal(glref_load(g, s), NRM_OK);
-        for (int persp = 0; persp < 2; persp++) {
-            assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, persp, NULL), NRM_OK);
-            glref_read(g, rc, NULL);
-            memset(img, 0xAB, 3 * W * H);
-            assert_int_equal(glref_draw_timed(g, persp, NULL), NRM_OK);
-            glref_read_timed(g, img);
-            int worst = 0;
-            for (int i = 0; i < 3 * W * H; i++) {
-                int e = abs((int)img[i] - (int)nrm_srgb8(rc[i]));
-                worst = e > worst ? e : worst;
-            }
-            print_message("%-28s %s: timed path within %d level(s) of the error path\n", path, persp ? "smooth" : "noperspective",
-                          worst);
-            assert_true(worst <= 1);
-        }
-        assert_non_null(strstr(glref_timed_describe(g), "RGBA8 sRGB + depth 24"));
-        nrm_scene_destroy(s);
-        scenes++;
-    }
-    closedir(d);
-    assert_true(scenes >= 12);
-    free(rc);
-    free(img);
-    glref_destroy(g);
+    scene_check c = make_check();
+    assert_string_equal(glref_timed_describe(c.g), "");
+    for_every_data_scene(&c, timed_matches);
+    free_check(&c);
 }
 
 /* EGL's surfaceless platform gives OSMesa's images bit for bit on llvmpipe:
