@@ -184,6 +184,9 @@ calibrate: build/rel/tools/calibrate_error_model
 # The skeptic's GL race (tools/race_gl.sh): its own OSMesa context, linked.
 build/rel/tools/gl_race_harness: build/rel/tools/gl_race_harness.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS) -lOSMesa
+# The vertex stage against GL's, by transform feedback (tools/gl_vertex_check.c).
+build/rel/tools/gl_vertex_check: build/rel/tools/gl_vertex_check.o build/rel/libcli.a lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS) -lOSMesa
 build/rel/tools/make_scenes: build/rel/tools/make_scenes.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 data: build/rel/tools/make_scenes

@@ -187,7 +187,7 @@ const char *const glref_fragment_span_main_src =
     "    int row = int(u_size.y) - 1 - int(floor(gl_FragCoord.y));\n"
     "    double yc = 256.0 * double(row) + 128.0;\n"
     "    double orient = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);\n"
-    "    double xs = yc < b.y ? first_pixel(a, b, yc) : first_pixel(b, c, yc), xl = first_pixel(a, c, yc);\n"
+    "    double xs = yc <= b.y ? first_pixel(a, b, yc) : first_pixel(b, c, yc), xl = first_pixel(a, c, yc);\n"
     "    double x0 = orient < 0.0 ? xs : xl, x1 = (orient < 0.0 ? xl : xs) - 1.0;\n"
     "    x0 = max(x0, 0.0); x1 = min(x1, double(u_size.x) - 1.0);\n"
     /* GL's fill rule may give this triangle a pixel that the edge walk gives its neighbour: clamp to the span */

@@ -5,9 +5,10 @@
  * colours within 1 level, except where the two renderers may rightly differ,
  * which each mismatch is checked to be (by brute force over the scene's
  * snapped triangles, raster_internal.h):
- * - an edge within 1/256 pixel of the pixel centre: GL's float vertex
- *   pipeline can snap a vertex one subpixel away from ours (we transform in
- *   double), which moves the edge across the centre;
+ * - an edge within 1/256 pixel of the pixel centre: the vertex stage is
+ *   GL's, bit for bit (tools/gl_vertex_check.c), and snaps as llvmpipe
+ *   does, but a few pixels this close to an edge still go the other way
+ *   (at silhouette folds and clipped edges);
  * - a z-fight: two triangles cover the centre with window depths within
  *   2^-19 (typically a crease on the silhouette, where the visible face
  *   and the folded one meet), and GL's float depth may order them the other
@@ -16,7 +17,9 @@
  *   are directional), where the shading is discontinuous (diffuse and
  *   specular start at N.L > 0) and the two normals, 1e-4 apart, fall on
  *   opposite sides.
- * The excluded pixels must stay under 1 in 10^4 of the covered ones. */
+ * The excluded pixels must stay under 1 in 10^5 of the covered ones (76 of
+ * 32.8 million when this was written; 331 before the row rule and the
+ * float vertex stage matched llvmpipe's). */
 #include <dirent.h>
 #include <math.h>
 #include <stdlib.h>
@@ -186,7 +189,7 @@ static void test_coverage_at_every_size(void **state)
     }
     print_message("%d sizes x %zu scenes: %zu covered pixels; excluded: %zu near an edge, %zu z-fights, %zu on the terminator\n",
                   NSIZES, np, tot.covered, tot.edge, tot.zfight, tot.terminator);
-    assert_true((tot.edge + tot.zfight + tot.terminator) * 10000 <= tot.covered);
+    assert_true((tot.edge + tot.zfight + tot.terminator) * 100000 <= tot.covered);
 }
 
 int main(void)

@@ -82,7 +82,7 @@ static void test_triangle_coverage(void **state)
     nrm_scene_destroy(s);
 }
 
-/* Exact ties: the top-left rule.  Two triangles sharing the diagonal of a
+/* Exact ties: the tie rule.  Two triangles sharing the diagonal of a
  * square cover every pixel of it exactly once. */
 static void test_top_left_rule_shared_edge(void **state)
 {
@@ -103,6 +103,30 @@ static void test_top_left_rule_shared_edge(void **state)
     fb = nrm_framebuffer_create(W, H);
     assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
     assert_int_equal(st.pixels_shaded, 64); /* no gap, no pixel twice */
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+}
+
+/* Horizontal edges through pixel centres, llvmpipe's rule for a GL
+ * framebuffer (rows bottom-up there): a quad from window y 2.5 to 5.5 covers
+ * rows 3, 4 and 5 (the centre row on its bottom edge, not the one on its
+ * top), every column. */
+static void test_horizontal_edge_rule(void **state)
+{
+    (void)state;
+    const int W = 8, H = 8; /* at z = -1 with 90 deg, window = 4x + 4, 4 - 4y */
+    const float pos[] = {-1, 0.375f, -1, 1, 0.375f, -1, 1, -0.375f, -1, -1, -0.375f, -1};
+    const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const uint32_t quad[] = {0, 1, 2, 0, 2, 3};
+    nrm_scene *s = scene_of(pos, nrm, 4, quad, 2, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+    nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+    nrm_render_stats st;
+    assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            if ((nrm_framebuffer_depth(fb)[y * W + x] < 1.0f) != (y >= 3 && y <= 5))
+                fail_msg("pixel (%d, %d) %s", x, y, y >= 3 && y <= 5 ? "not covered" : "covered");
+    assert_int_equal(st.pixels_shaded, 24);
     nrm_framebuffer_destroy(fb);
     nrm_scene_destroy(s);
 }
@@ -395,6 +419,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_triangle_coverage),
         cmocka_unit_test(test_top_left_rule_shared_edge),
+        cmocka_unit_test(test_horizontal_edge_rule),
         cmocka_unit_test(test_full_screen_shading_closed_form),
         cmocka_unit_test(test_depth),
         cmocka_unit_test(test_near_plane_clipping),

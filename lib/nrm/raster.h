@@ -4,11 +4,15 @@
  *   - clip space from the scene's view and a gluPerspective projection
  *     (aspect = width/height); triangles are clipped against the near and
  *     far planes and a guard band of 4x the screen (never dropped);
- *   - window coordinates snapped to 1/256 pixel, pixel centres at +0.5, rows
- *     top-down (row 0 is the top of the image);
- *   - scanline edge walking with the top-left rule: a centre on a left or
- *     top edge is inside, on a right or bottom edge outside; depth test LESS;
- *     no culling: both faces are drawn;
+ *   - clip coordinates computed in float as GL's vertex shader computes them
+ *     (vp * (model * p)); window coordinates in float, snapped to 1/256
+ *     pixel as llvmpipe snaps them; pixel centres at +0.5; rows top-down
+ *     (row 0 is the top of the image);
+ *   - scanline edge walking with llvmpipe's tie rule for a GL framebuffer
+ *     (whose rows run bottom-up): a centre on a left edge, or on a
+ *     horizontal edge with the triangle above it, is inside; on a right
+ *     edge, or a horizontal edge with the triangle below, outside; depth
+ *     test LESS; no culling: both faces are drawn;
  *   - span endpoints: the vertex normals (normal matrix, then normalized per
  *     vertex) interpolated perspective-correctly (or screen-linearly with
  *     perspective = 0, GL's noperspective) at the span's first and last pixel

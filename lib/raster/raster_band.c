@@ -1,5 +1,5 @@
 /* raster_band.c - the pixel stage for one band (interleaved strips of rows):
- * edge walking with the top-left rule, the early depth test, the span
+ * edge walking with llvmpipe's tie rule (raster_internal.h), the early depth test, the span
  * stage's normals (raster_span.c), the perspective numerators, and a queue
  * of the pixels in front, shaded in SIMD blocks (shade/shade_kernels.h). */
 #include <float.h>
@@ -257,13 +257,13 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
     tri_planes pl;
     make_planes(t, b->opt->perspective, &pl);
     int64_t yc = 256 * r0 + 128;
-    int upper = yc < v[1].y; /* the short edge is v0->v1 above v1, v1->v2 below */
+    int upper = yc <= v[1].y; /* the short edge is v0->v1 down to v1, v1->v2 below it (rows are (top, bottom]) */
     edge_walk el, es;
     edge_start(&el, &v[0], &v[2], yc);
     edge_start(&es, upper ? &v[0] : &v[1], upper ? &v[1] : &v[2], yc);
     nrm_status st = NRM_OK;
     for (int64_t r = r0; r <= r1 && st == NRM_OK; r++, yc += 256) {
-        if (upper && yc >= v[1].y) {
+        if (upper && yc > v[1].y) {
             upper = 0;
             edge_start(&es, &v[1], &v[2], yc);
         }

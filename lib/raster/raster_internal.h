@@ -53,9 +53,12 @@ typedef struct nrm_rtri_ {
 /* ceil(n / d) for d > 0, any sign of n. */
 static inline int64_t nrm_ceil_div_(int64_t n, int64_t d) { return n >= 0 ? (n + d - 1) / d : -((-n) / d); }
 
-/* The pixel rows a triangle covers (centres at 256 r + 128 in [top, bottom)). */
-static inline int64_t nrm_tri_first_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[0].y - 128, 256); }
-static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[2].y - 128, 256) - 1; }
+/* The pixel rows a triangle covers: centres at 256 r + 128 in (top, bottom].
+ * A horizontal edge through pixel centres belongs to the triangle above it,
+ * as in llvmpipe drawing into a GL framebuffer object, whose rows run
+ * bottom-up: its top-left rule's top is our bottom. */
+static inline int64_t nrm_tri_first_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[0].y - 127, 256); }
+static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_div_(t->v[2].y - 127, 256) - 1; }
 
 /* The setup runs in chunks of at most NRM_SETUP_CHUNK_ triangles (plus a
  * clipped triangle's fan), each drawn before the next is made, so that its

@@ -54,20 +54,19 @@ static int clip(cvert *poly, int n)
     return n;
 }
 
-/* llround(x) for |x| < 2^52 (the guard band keeps window coordinates far
- * inside): to nearest, halves away from zero; x - trunc(x) is exact. */
-static int64_t round_half_away(double x)
-{
-    double t = trunc(x), d = x - t;
-    return (int64_t)t + (d >= 0.5) - (d <= -0.5);
-}
-
+/* The viewport transform and the snap to 1/256 pixel as llvmpipe does them,
+ * in float, so that both snap every vertex alike: ndc = clip * (1/w), window
+ * = ndc * size/2 + size/2, then (window - 1/2) * 256 rounded to nearest
+ * (even on ties), the half being GL's pixel centre; GL's rows run bottom-up,
+ * ours top-down.  Depth and 1/w stay in double. */
 static nrm_rvert_ to_window(const cvert *v, int w, int h)
 {
     nrm_rvert_ r;
     double iw = 1.0 / v->c[3];
-    r.x = round_half_away((v->c[0] * iw + 1.0) * 0.5 * w * 256.0);
-    r.y = round_half_away((1.0 - v->c[1] * iw) * 0.5 * h * 256.0);
+    float fw = 1.0f / (float)v->c[3], hw = 0.5f * (float)w, hh = 0.5f * (float)h;
+    float xw = (float)v->c[0] * fw * hw + hw, yw = (float)v->c[1] * fw * hh + hh;
+    r.x = (int64_t)rintf((xw - 0.5f) * 256.0f) + 128;
+    r.y = 256 * (int64_t)h - 128 - (int64_t)rintf((yw - 0.5f) * 256.0f);
     r.z = (v->c[2] * iw + 1.0) * 0.5;
     r.inv_w = iw;
     r.n = v->n;
@@ -105,12 +104,19 @@ static unsigned outcode(const cvert *v)
 
 /* Vertex i of mesh m through mvp and the normal matrix: computed once per
  * vertex, shared by every triangle that uses it. */
-static cvert transform(const nrm_mesh *m, uint32_t vi, const float mvp[16], const float nm[9])
+/* Vertex vi of mesh m in clip space exactly as GL computes it from glref's
+ * vertex shader (vp * (model * p), each product a column-order sum in
+ * float, no fused multiply-add: llvmpipe's gl_Position, read back by
+ * transform feedback, equals it bit for bit), its normal and world position. */
+static cvert transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const float nm[9])
 {
-    const float *p = m->positions + 3 * vi, *q = m->normals + 3 * vi;
+    const float *p = m->positions + 3 * vi, *q = m->normals + 3 * vi, *M = m->model;
     cvert c;
+    float wp[4];
     for (int r = 0; r < 4; r++)
-        c.c[r] = (double)mvp[r] * p[0] + (double)mvp[4 + r] * p[1] + (double)mvp[8 + r] * p[2] + mvp[12 + r];
+        wp[r] = M[r] * p[0] + M[4 + r] * p[1] + M[8 + r] * p[2] + M[12 + r];
+    for (int r = 0; r < 4; r++)
+        c.c[r] = vp[r] * wp[0] + vp[4 + r] * wp[1] + vp[8 + r] * wp[2] + vp[12 + r] * wp[3];
     c.n = nrm_normalize_robust(nrm_v3(nm[0] * q[0] + nm[3] * q[1] + nm[6] * q[2], nm[1] * q[0] + nm[4] * q[1] + nm[7] * q[2],
                                       nm[2] * q[0] + nm[5] * q[1] + nm[8] * q[2]));
     c.p = nrm_mat4_point(m->model, nrm_v3(p[0], p[1], p[2]));
@@ -142,11 +148,11 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c) { ret
 /* Mesh m's vertices: each one's outcode (and NOT_DRAWABLE), and its window
  * vertex where it is inside every plane; computed once, shared by every
  * triangle that uses it. */
-static void transform_vertices(const nrm_mesh *m, const float mvp[16], const float nm[9], int w, int h, uint8_t *oc,
+static void transform_vertices(const nrm_mesh *m, const float vp[16], const float nm[9], int w, int h, uint8_t *oc,
                                nrm_rvert_ *wv)
 {
     for (uint32_t vi = 0; vi < m->vertex_count; vi++) {
-        cvert cv = transform(m, vi, mvp, nm);
+        cvert cv = transform(m, vi, vp, nm);
         oc[vi] = (uint8_t)(outcode(&cv) | (drawable(&cv) ? 0 : NOT_DRAWABLE));
         if (!oc[vi])
             wv[vi] = to_window(&cv, w, h);
@@ -154,10 +160,10 @@ static void transform_vertices(const nrm_mesh *m, const float mvp[16], const flo
 }
 
 /* Triangle t of mesh m, clipped (some vertex is outside a plane): its fan into tris; how many. */
-static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, const float mvp[16], const float nm[9], int w, int h,
+static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, const float vp[16], const float nm[9], int w, int h,
                                nrm_rtri_ *tris, const nrm_material *mat)
 {
-    cvert poly[MAXV] = {transform(m, ix[0], mvp, nm), transform(m, ix[1], mvp, nm), transform(m, ix[2], mvp, nm)};
+    cvert poly[MAXV] = {transform(m, ix[0], vp, nm), transform(m, ix[1], vp, nm), transform(m, ix[2], vp, nm)};
     int nv = clip(poly, 3);
     for (int k = 0; k < nv; k++)
         if (!drawable(&poly[k]))
@@ -194,12 +200,11 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
         return NRM_E_NOMEM;
     for (; c->mesh < s->mesh_count && n < chunk; c->mesh++, c->tri = 0) {
         const nrm_mesh *m = &s->meshes[c->mesh];
-        float mvp[16], nm[9];
-        nrm_mat4_mul(mvp, c->vp, m->model);
+        float nm[9];
         if (!nrm_mat4_normal_matrix(nm, m->model))
             continue; /* a singular transform draws nothing */
         if (c->ready_mesh != c->mesh) {
-            transform_vertices(m, mvp, nm, w, h, oc, wv);
+            transform_vertices(m, c->vp, nm, w, h, oc, wv);
             c->ready_mesh = c->mesh;
         }
         const nrm_material *mat = &s->materials[m->material];
@@ -213,7 +218,7 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
                     n += (size_t)make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat);
                 continue;
             }
-            n += clipped_triangle(m, ix, mvp, nm, w, h, tris + n, mat);
+            n += clipped_triangle(m, ix, c->vp, nm, w, h, tris + n, mat);
         }
         if (c->tri < m->triangle_count)
             break; /* the chunk is full: this mesh goes on next time */
