@@ -31,7 +31,7 @@ SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-po
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev libcjson-dev \
                 libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
-                libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb clang libclang-rt-14-dev
+                libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb clang libclang-rt-14-dev qemu-system-arm
 
 LIB_SRC := $(sort $(shell find lib -name '*.c'))
 CLI_SRC := $(sort $(shell find cli glref -name '*.c' -o -name '*.cpp'))
@@ -58,7 +58,7 @@ SIMD_FLAGS_srgb_encode_portable := -fno-tree-vectorize
 SIMD_FLAGS_srgb_encode_avx2 := -mavx2
 SIMD_FLAGS_srgb_encode_avx512 := -mavx512f
 
-.PHONY: all deps check test verify bench install uninstall clean calibrate derive demo data fuzz man
+.PHONY: all deps check test verify bench install uninstall clean calibrate derive demo data fuzz man firmware
 all: lib/libnormal.a shellrender
 
 deps:
@@ -139,7 +139,7 @@ check: deps
 	@$(MAKE) --no-print-directory test
 build/rel/tests/make_diff_pairs: build/rel/tests/make_diff_pairs.o
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lpng
-test: all build/san/shellrender build/rel/tests/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
+test: all build/m0/costs.elf build/san/shellrender build/rel/tests/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
 	    sh tests/run-tests.sh build/san $(TEST_NAMES)
@@ -157,6 +157,19 @@ test: all build/san/shellrender build/rel/tests/make_diff_pairs $(TEST_NAMES:%=b
 	@./shellrender bench --spans 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && \
 	    ./shellrender bench --frames --scenes sphere-coarse --sizes 64x48 --threads 1,2 --rounds 1 --csv build/frames-smoke.csv >/dev/null && \
 	    test "$$(wc -l < build/frames-smoke.csv)" -eq 21 && echo "bench smoke: 2 passed, 0 failed"
+	@if command -v qemu-system-arm >/dev/null 2>&1; then sh tools/target/run_m0.sh build/m0/costs.elf >/dev/null && \
+	    echo "cortex-m0 target: 1 passed, 0 failed"; else echo "cortex-m0 target: skipped (no qemu-system-arm; make deps)"; fi
+
+# --- the Cortex-M0 target: the fixed-point core and tools/target/ for qemu's micro:bit ---
+M0_CC := arm-none-eabi-gcc
+M0_FLAGS := -std=c11 -Os $(WARN) -ffreestanding -mcpu=cortex-m0 -mthumb -Ilib -Itools/target
+M0_SRC := $(wildcard lib/fixed/*.c) tools/target/m0_runtime.c tools/target/m0_costs.c
+build/m0/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(M0_CC) $(M0_FLAGS) -MMD -MP -c $< -o $@
+build/m0/costs.elf: $(M0_SRC:%.c=build/m0/%.o) tools/target/microbit.ld
+	$(M0_CC) -mcpu=cortex-m0 -mthumb -nostdlib -T tools/target/microbit.ld -o $@ $(M0_SRC:%.c=build/m0/%.o) -lgcc
+firmware: build/m0/costs.elf
 
 # --- verify: every 1/sqrt kernel on every positive normal float (minutes) ---
 VERIFY_ARGS ?=
@@ -198,11 +211,13 @@ demo: deps
 	./shellrender render -o render.png
 	./shellrender table
 
-bench: all build/rel/tools/gl_race_harness
+bench: all build/rel/tools/gl_race_harness build/m0/costs.elf
 	@mkdir -p build/bench
 	./shellrender bench --csv build/bench/bench.csv --json build/bench/bench.json --plot build/bench/bench.svg
 	./shellrender bench --frames --csv build/bench/frames.csv
 	sh tools/race_gl.sh 3
+	@if command -v qemu-system-arm >/dev/null 2>&1; then sh tools/target/run_m0.sh build/m0/costs.elf | tee build/bench/cortex-m0.txt; \
+	    else echo "cortex-m0 target: skipped (no qemu-system-arm; make deps)"; fi
 
 # --- install: the library, headers, pkg-config file, the CLI, its scenes and man page ---
 BINDIR := $(DESTDIR)$(PREFIX)/bin

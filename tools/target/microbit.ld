@@ -1,0 +1,16 @@
+/* microbit.ld - the nRF51822 of qemu's -M microbit: 256 KB flash at 0, 16 KB RAM at 0x20000000. */
+MEMORY
+{
+    FLASH (rx) : ORIGIN = 0x00000000, LENGTH = 256K
+    RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 16K
+}
+ENTRY(m0_reset)
+SECTIONS
+{
+    .text : { KEEP(*(.vectors)) *(.text*) *(.rodata*) } > FLASH
+    .data : { _data = .; *(.data*) _edata = .; } > RAM AT > FLASH
+    _data_load = LOADADDR(.data);
+    .bss (NOLOAD) : { _bss = .; *(.bss*) *(COMMON) _ebss = .; } > RAM
+    _stack_top = ORIGIN(RAM) + LENGTH(RAM);
+    /DISCARD/ : { *(.ARM.exidx*) *(.comment) }
+}
