@@ -23,8 +23,16 @@ void nrm_scene_destroy(nrm_scene *s)
     free(s);
 }
 
-/* Grow an array of n elements of size sz by one; NULL when out of memory. */
-static void *grow(void *p, size_t n, size_t sz) { return realloc(p, (n + 1) * sz); }
+/* Room for element n of an array of n elements of size sz; NULL when out of
+ * memory.  The capacity doubles at each power of two, so it follows from n
+ * alone (the next power of two at or above it) and adding N elements costs
+ * O(N) copies, not O(N^2): 10^4 instances used to take 30 s under ASan. */
+static void *grow(void *p, size_t n, size_t sz)
+{
+    if (n & (n - 1))
+        return p; /* not a power of two: the last doubling left room */
+    return realloc(p, (n ? 2 * n : 1) * sz);
+}
 
 nrm_status nrm_scene_add_mesh(nrm_scene *s, const float *positions, const float *normals, size_t vertex_count,
                               const uint32_t *indices, size_t triangle_count, const float model[16],
