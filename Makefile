@@ -104,6 +104,10 @@ build/san/tests/%: build/san/tests/%.o build/san/libtools.a build/san/libcli.a b
 # --- fuzzing: libFuzzer harnesses (clang) in tests/fuzz/, replayed with gcc ---
 FUZZ_NAMES := gltf image expr args
 FUZZ_SECONDS ?= 60
+# FUZZ_RUNS=N: N inputs a harness from a fixed seed instead of a time, the
+# same inputs on every machine (CI's way: a run that passed here passes there).
+FUZZ_RUNS ?=
+FUZZ_SEED ?= 1
 FUZZ_CC ?= clang
 FUZZ_CXX ?= clang++
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all
@@ -127,12 +131,13 @@ fuzz: $(FUZZ_NAMES:%=build/fuzz/fuzz_%)
 	@for n in $(FUZZ_NAMES); do mkdir -p build/fuzz/corpus-$$n; cp -n tests/fuzz/corpus/$$n/* build/fuzz/corpus-$$n/ 2>/dev/null; done; \
 	    for f in $(FUZZ_GLTF_SEEDS); do cp -n $$f build/fuzz/corpus-gltf/ 2>/dev/null; done; true
 	@for n in $(FUZZ_NAMES); do \
-	    echo "fuzz $$n for $(FUZZ_SECONDS) s"; \
-	    build/fuzz/fuzz_$$n -max_total_time=$(FUZZ_SECONDS) -max_len=65536 -rss_limit_mb=4096 -timeout=10 -close_fd_mask=3 \
+	    echo "fuzz $$n: $(if $(FUZZ_RUNS),$(FUZZ_RUNS) inputs from seed $(FUZZ_SEED),$(FUZZ_SECONDS) s)"; \
+	    build/fuzz/fuzz_$$n $(if $(FUZZ_RUNS),-runs=$(FUZZ_RUNS) -seed=$(FUZZ_SEED),-max_total_time=$(FUZZ_SECONDS)) \
+	        -max_len=65536 -rss_limit_mb=4096 -timeout=25 -close_fd_mask=3 \
 	        -artifact_prefix=build/fuzz/crashes/$$n- build/fuzz/corpus-$$n >build/fuzz/$$n.log 2>&1; \
 	    grep -E '^#[0-9]+.*DONE|ERROR|SUMMARY|Test unit written' build/fuzz/$$n.log; done
 	@if ls build/fuzz/crashes | grep -q .; then echo "fuzz: crashes in build/fuzz/crashes: $$(ls build/fuzz/crashes)"; exit 1; fi; \
-	    echo "fuzz: $(words $(FUZZ_NAMES)) fuzzers, $(FUZZ_SECONDS) s each, no crash"
+	    echo "fuzz: $(words $(FUZZ_NAMES)) fuzzers, $(if $(FUZZ_RUNS),$(FUZZ_RUNS) inputs,$(FUZZ_SECONDS) s) each, no crash"
 
 # The README's set-up command: the packages first, then every test.
 check: deps

@@ -11,6 +11,7 @@
 #include <vector>
 
 extern "C" {
+#include <sys/stat.h>
 #include <cjson/cJSON.h>
 #include "io/gltf_io.h"
 #include "nrm/mat4.h"
@@ -32,6 +33,50 @@ bool skip_image(tinygltf::Image *, const int, std::string *, std::string *, int,
                 void *)
 {
     return true;
+}
+
+// The files a glTF names (external buffers), read by our callbacks instead of
+// tinygltf's: regular files only (its own reader took a directory's size as
+// 2^63 - 1 and failed as "out of memory"), at most 2 GiB, the path as given
+// (no ~ or variable expansion), nothing written.
+const size_t max_external_file = (size_t)1 << 31;
+
+bool regular_file(const std::string &path, struct stat *st) { return ::stat(path.c_str(), st) == 0 && S_ISREG(st->st_mode); }
+
+bool external_exists(const std::string &path, void *)
+{
+    struct stat st;
+    return regular_file(path, &st);
+}
+
+std::string external_path(const std::string &path, void *) { return path; }
+
+bool external_read(std::vector<unsigned char> *out, std::string *err, const std::string &path, void *)
+{
+    struct stat st;
+    if (!regular_file(path, &st) || (size_t)st.st_size > max_external_file) {
+        if (err) *err += "'" + path + "' is not a regular file of at most 2 GiB";
+        return false;
+    }
+    FILE *f = std::fopen(path.c_str(), "rb");
+    if (!f) {
+        if (err) *err += "cannot open '" + path + "': " + std::strerror(errno);
+        return false;
+    }
+    out->resize((size_t)st.st_size);
+    size_t got = out->empty() ? 0 : std::fread(out->data(), 1, out->size(), f);
+    std::fclose(f);
+    if (got != out->size()) {
+        if (err) *err += "cannot read '" + path + "'";
+        return false;
+    }
+    return true;
+}
+
+bool external_write(std::string *err, const std::string &, const std::vector<unsigned char> &, void *)
+{
+    if (err) *err += "the loader writes nothing";
+    return false;
 }
 
 // count elements of elem bytes, stride apart, from byte offset of view vi:
@@ -544,6 +589,7 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
     try {
         tinygltf::TinyGLTF io;
         io.SetImageLoader(skip_image, nullptr);
+        io.SetFsCallbacks(tinygltf::FsCallbacks{external_exists, external_path, external_read, external_write, nullptr});
         tinygltf::Model m;
         std::string e, w;
         std::vector<unsigned char> bytes = read_file(path);
