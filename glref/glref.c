@@ -272,8 +272,6 @@ static void set_lights(const glref *g, GLuint p)
     }
 }
 
-static int has_specular(const nrm_material *mt) { return mt->specular[0] != 0 || mt->specular[1] != 0 || mt->specular[2] != 0; }
-
 /* Clear target t and draw every mesh, each with progs[has_specular] (both
  * the same program on the error path); *ms from the clear to glFinish(). */
 static nrm_status draw_meshes(glref *g, const gl_target *t, const glref_program *progs[2], double *ms)
@@ -291,7 +289,7 @@ static nrm_status draw_meshes(glref *g, const gl_target *t, const glref_program 
         float nm[9];
         if (!nrm_mat4_normal_matrix(nm, gm->m->model))
             continue; /* as the software rasterizer: a singular transform draws nothing */
-        const glref_program *p = progs[has_specular(mt)];
+        const glref_program *p = progs[nrm_material_has_specular(mt)];
         if (p != cur) {
             gl->UseProgram(p->id);
             gl->UniformMatrix4fv(p->vp, 1, GL_FALSE, g->vp);
@@ -351,7 +349,7 @@ static nrm_status timed_prepare(glref *g, int perspective)
         return NRM_E_NOMEM;
     int need[2] = {0, 0};
     for (size_t i = 0; i < g->nmeshes; i++)
-        need[has_specular(&g->scene->materials[g->meshes[i].m->material])] = 1;
+        need[nrm_material_has_specular(&g->scene->materials[g->meshes[i].m->material])] = 1;
     int ok = 1;
     for (int spec = 0; spec < 2 && ok; spec++) {
         const glref_program_src src = {330, spec, glref_vertex_src, NULL,

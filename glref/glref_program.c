@@ -11,9 +11,10 @@
 /* The parts, with each "INTERP" replaced by interp, after the prelude. */
 static char *join(const char *prelude, const char *const *parts, size_t nparts, const char *interp)
 {
-    size_t n = strlen(prelude) + 1;
+    size_t n = strlen(prelude) + 1, grow = strlen(interp) > 6 ? strlen(interp) - 6 : 0;
     for (size_t i = 0; i < nparts; i++)
-        n += parts[i] ? 2 * strlen(parts[i]) : 0; /* "noperspective" is 13 characters for "INTERP"'s 6 */
+        for (const char *p = parts[i]; p && *p; p++)
+            n += 1 + (strncmp(p, "INTERP", 6) == 0 ? grow : 0);
     char *text = malloc(n), *o = text;
     if (!text)
         return NULL;

@@ -166,10 +166,13 @@ static void timed_matches(scene_check *c, const nrm_scene *s, const char *path)
         assert_int_equal(glref_draw_timed(c->g, persp, NULL), NRM_OK);
         glref_read_timed(c->g, c->img);
         int worst = 0;
+        size_t lit = 0;
         for (size_t i = 0; i < n; i++) {
             int e = abs((int)c->img[i] - (int)nrm_srgb8(c->rc[i]));
             worst = e > worst ? e : worst;
+            lit += c->img[i] > 0;
         }
+        assert_true(lit > 0); /* two empty images would agree too */
         print_message("%-28s %s: timed path within %d level(s) of the error path\n", path, persp ? "smooth" : "noperspective",
                       worst);
         assert_true(worst <= 1);
@@ -222,6 +225,10 @@ static void test_egl_matches_osmesa(void **state)
             glref_read_timed(gs[k], t[k]);
         }
         assert_memory_equal(t[0], t[1], 3 * W * H);
+        size_t lit = 0;
+        for (int i = 0; i < 3 * W * H; i++)
+            lit += t[0][i] > 0;
+        assert_true(lit > 0); /* two empty images would agree too */
         for (nrm_model md = NRM_MODEL_NLERP; md <= NRM_MODEL_SLERP; md++) {
             for (int k = 0; k < 2; k++) {
                 assert_int_equal(glref_draw(gs[k], md, 1, NULL), NRM_OK);

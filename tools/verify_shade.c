@@ -5,7 +5,8 @@
  *     shininesses of the scenes in data/ (16, 32, 64) and the ends of the
  *     loader's range (1, 1024): relative 2^-21 (1 + |s log2 x|) where
  *     x^s >= 2^-126, absolute 2^-126 below;
- *   - nrm_srgb8() non-decreasing, and the exact table (srgb_lut.h) equal to it.
+ *   - nrm_srgb8() non-decreasing, and the exact table's encoding (srgb_lut.h)
+ *     equal to it on every SIMD path this CPU has, and the portable one.
  *   verify_shade [--threads N] [--stride K]
  * Exit 0 when all hold, 1 otherwise. */
 #include <math.h>
@@ -16,6 +17,7 @@
 #include <threads.h>
 #include <unistd.h>
 #include "nrm/color.h"
+#include "nrm/simd.h"
 #include "raster/shade/shade_kernels.h"
 #include "raster/srgb_lut.h"
 
@@ -33,9 +35,29 @@ typedef struct work {
 
 static float from_bits(uint32_t b) { float v; memcpy(&v, &b, sizeof v); return v; }
 
+#define BLOCK 256 /* floats encoded at a time, so that the SIMD loops run whole vectors */
+
+/* The block's levels on every path against nrm_srgb8(): failures. */
+static unsigned long srgb_block(const nrm_srgb_lut_ *lut, const float *x, const uint8_t *want, size_t n)
+{
+    unsigned long fails = 0;
+    uint8_t got[BLOCK];
+    for (int p = 0; p < NRM_SIMD_COUNT; p++) {
+        if (!nrm_simd_supported((nrm_simd)p))
+            continue;
+        nrm_srgb_encode_((nrm_simd)p, lut, x, got, n);
+        for (size_t i = 0; i < n; i++)
+            fails += got[i] != want[i];
+    }
+    return fails;
+}
+
 static int run(void *arg)
 {
     work *w = arg;
+    float xs[BLOCK];
+    uint8_t want[BLOCK];
+    size_t nb = 0;
     for (uint32_t b = w->lo; b < w->hi; b += w->stride) {
         float x = from_bits(b);
         for (size_t k = 0; k < NS; k++) {
@@ -47,9 +69,16 @@ static int run(void *arg)
             if (!(e <= 1)) w->fails++;
         }
         uint8_t s = nrm_srgb8(x);
-        if ((b > 0 && s < nrm_srgb8(from_bits(b - 1))) || nrm_srgb_lut_encode_(w->lut, x) != s)
+        if (b > 0 && s < nrm_srgb8(from_bits(b - 1)))
             w->srgb_fails++;
+        xs[nb] = x;
+        want[nb++] = s;
+        if (nb == BLOCK) {
+            w->srgb_fails += srgb_block(w->lut, xs, want, nb);
+            nb = 0;
+        }
     }
+    w->srgb_fails += srgb_block(w->lut, xs, want, nb);
     return 0;
 }
 
@@ -86,7 +115,7 @@ int main(int argc, char **argv)
     for (size_t k = 0; k < NS; k++)
         printf("pow s=%-5g: worst error %.3f of the relative bound, %.3f of 2^-126 below it, over %s float in [0, 1]\n",
                shininess[k], worst[k], worst_abs[k], stride == 1 ? "every" : "a sample of every");
-    printf("srgb8: %s\n", srgb ? "FAILS" : "non-decreasing, and the table equals nrm_srgb8() on every one");
+    printf("srgb8: %s\n", srgb ? "FAILS" : "non-decreasing, and the table's encoding equals nrm_srgb8() on every one, on every path");
     printf("verify shade: %d passed, %d failed\n", (fails == 0) + (srgb == 0), (fails != 0) + (srgb != 0));
     return fails || srgb;
 }

@@ -35,6 +35,13 @@ typedef struct nrm_material {
     float shininess;
 } nrm_material;
 
+/* Whether m has a specular term at all (a colour not all zero; NaN counts):
+ * renderers skip H and pow where it has none. */
+static inline int nrm_material_has_specular(const nrm_material *m)
+{
+    return m->specular[0] != 0 || m->specular[1] != 0 || m->specular[2] != 0;
+}
+
 typedef enum nrm_light_type { NRM_LIGHT_DIRECTIONAL, NRM_LIGHT_POINT } nrm_light_type;
 
 typedef struct nrm_light {

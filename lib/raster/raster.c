@@ -60,9 +60,9 @@ static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size
 static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, const nrm_rtri_ *tris,
                              size_t n, const nrm_shade_light_ *lights, nrm_vec3 eye, nrm_render_stats *out)
 {
+    int64_t r0, r1;
     for (size_t i = 0; i < n; i++) /* triangles with a pixel row on screen */
-        out->triangles_drawn += nrm_tri_first_row_(&tris[i]) <= nrm_tri_last_row_(&tris[i]) &&
-                                nrm_tri_last_row_(&tris[i]) >= 0 && nrm_tri_first_row_(&tris[i]) < fb->h;
+        out->triangles_drawn += (size_t)tri_rows(&tris[i], fb->h, &r0, &r1);
     int strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
     int nt = o->threads < strips ? o->threads : strips;
     size_t *bin_start;
@@ -72,8 +72,10 @@ static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nr
         return st;
     nrm_band_ bands[MAX_THREADS];
     thrd_t th[MAX_THREADS];
+    int fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
+                o->kernel.method.norm == NRM_CLASSICAL;
     for (int i = 0; i < nt; i++) {
-        bands[i] = (nrm_band_){.scene = s, .opt = o, .fb = fb, .tris = tris, .bins = bins, .bin_start = bin_start, .eye = eye, .lights = lights,
+        bands[i] = (nrm_band_){.opt = o, .fused = fused, .fb = fb, .tris = tris, .bins = bins, .bin_start = bin_start,
                                .path = nrm_simd_best(), .strip_rows = STRIP_ROWS, .strips = nt, .strip0 = i,
                                .status = NRM_OK};
         bands[i].prm = (nrm_shade_params_){{eye.x, eye.y, eye.z}, NULL, 0, lights, s->light_count};

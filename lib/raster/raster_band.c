@@ -175,7 +175,7 @@ static void use_material(nrm_band_ *b, const nrm_material *mt, int normalize)
     flush(b);
     b->queue->normalize = normalize;
     b->prm.mat = mt;
-    b->prm.specular = mt->specular[0] != 0 || mt->specular[1] != 0 || mt->specular[2] != 0;
+    b->prm.specular = nrm_material_has_specular(mt);
 }
 
 /* Depth-test pixels first .. M-1 of span s and queue those in front for
@@ -215,14 +215,6 @@ static void queue_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size
     }
 }
 
-/* nlerp classical in f32 without a plan: the kernel normalizes, fused. */
-static int fused(const nrm_band_ *b)
-{
-    const nrm_raster_options *o = b->opt;
-    return !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
-           o->kernel.method.norm == NRM_CLASSICAL;
-}
-
 static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *pl, int row, int64_t xs, int64_t xl,
                            float *nx, float *ny, float *nz, int32_t *raw)
 {
@@ -236,7 +228,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *p
     nrm_vec3 ends[2] = {span_vec(&s, A_NX, 0), span_vec(&s, A_NX, s.M - 1)};
     b->row = row;
     b->x0 = s.x0;
-    if (fused(b) && (pl->finite_normals || (nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])))) {
+    if (b->fused && (pl->finite_normals || (nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])))) {
         nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);

@@ -71,6 +71,8 @@ static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_di
 extern size_t nrm_setup_chunk_;
 typedef struct nrm_setup_cursor_ {
     size_t mesh, tri;  /* the next triangle */
+    size_t left;       /* the scene's triangles not yet set up */
+    size_t max_vertices; /* of the scene's largest mesh: the vertex stage's scratch */
     size_t ready_mesh; /* the mesh whose vertices the scratch holds transformed (SIZE_MAX: none) */
     float vp[16];      /* projection x view */
 } nrm_setup_cursor_;
@@ -82,19 +84,17 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
 
 /* What one thread needs to draw its strips of rows. */
 typedef struct nrm_band_ {
-    const nrm_scene *scene;
     const nrm_raster_options *opt;
+    int fused;                /* nlerp classical in f32 without a plan: the shading kernel normalizes */
     nrm_framebuffer *fb;
     const nrm_rtri_ *tris;
     const uint32_t *bins;     /* triangle indices by strip, in scene order */
     const size_t *bin_start;  /* strip s's are bins[bin_start[s] .. bin_start[s + 1]) */
-    nrm_vec3 eye;
-    const nrm_shade_light_ *lights; /* the scene's, as the shading kernels take them */
     nrm_simd path;                  /* the shading kernels' */
     int strip_rows, strips;         /* this band draws the strips of strip_rows rows, every strips-th one */
     int strip0;                     /* its first strip */
     nrm_shade_batch_ *queue;        /* pixels that passed the depth test, waiting for shading */
-    nrm_shade_params_ prm;          /* the queue's material */
+    nrm_shade_params_ prm;          /* the eye, the scene's lights and the queue's material */
     int row;                        /* the span being drawn, for the probe */
     int64_t x0;
     size_t shaded;
@@ -105,9 +105,6 @@ typedef struct nrm_band_ {
 /* Draw every triangle's rows inside the band, in order (thrd_start_t; raster_band.c). */
 int nrm_raster_band_(void *band);
 
-/* The span stage (raster_span.c): the normals of an M-pixel span whose
- * endpoint normals are ea, eb (N/w under perspective), from the options'
- * kernel or the plan's pick, into x, y, z; raw holds 3M int32_t. */
 /* N/w endpoints have lengths near 1/w: one common scale 2/(la + lb), la and
  * lb their lengths, brings them near unit length for the near-unit
  * normalizers without changing the lerp's directions (1/w stays far from the
@@ -121,6 +118,10 @@ static inline void nrm_raster_span_scale_(nrm_vec3 *ea, nrm_vec3 *eb, float la, 
         *eb = nrm_v3_scale(*eb, k);
     }
 }
+
+/* The span stage (raster_span.c): the normals of an M-pixel span whose
+ * endpoint normals are ea, eb (N/w under perspective), from the options'
+ * kernel or the plan's pick, into x, y, z; raw holds 3M int32_t. */
 nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size_t M, float *x, float *y, float *z,
                                     int32_t *raw);
 

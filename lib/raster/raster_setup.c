@@ -102,8 +102,6 @@ static unsigned outcode(const cvert *v)
     return oc;
 }
 
-/* Vertex i of mesh m through mvp and the normal matrix: computed once per
- * vertex, shared by every triangle that uses it. */
 /* Vertex vi of mesh m in clip space exactly as GL computes it from glref's
  * vertex shader (vp * (model * p), each product a column-order sum in
  * float, no fused multiply-add: llvmpipe's gl_Position, read back by
@@ -138,10 +136,20 @@ void nrm_raster_setup_begin_(const nrm_scene *s, int w, int h, nrm_setup_cursor_
     nrm_mat4_mul(c->vp, proj, s->camera.view);
     c->mesh = 0;
     c->tri = 0;
+    c->left = 0;
+    c->max_vertices = 0;
+    for (size_t i = 0; i < s->mesh_count; i++) {
+        c->left += s->meshes[i].triangle_count;
+        c->max_vertices = s->meshes[i].vertex_count > c->max_vertices ? s->meshes[i].vertex_count : c->max_vertices;
+    }
     c->ready_mesh = SIZE_MAX;
 }
 
-int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c) { return c->mesh >= s->mesh_count; }
+int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c)
+{
+    (void)s;
+    return c->left == 0;
+}
 
 #define NOT_DRAWABLE 0x40u /* beside the six outcode bits */
 
@@ -181,34 +189,26 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
 {
     int w = fb->w, h = fb->h;
     nrm_scratch_ *scr = fb->scratch;
-    size_t left = 0, maxv = 0, n = 0;
-    for (size_t i = c->mesh; i < s->mesh_count; i++) {
-        left += s->meshes[i].triangle_count - (i == c->mesh ? c->tri : 0);
-        maxv = s->meshes[i].vertex_count > maxv ? s->meshes[i].vertex_count : maxv;
-    }
-    if (left == 0) { /* meshes without triangles: nothing more to draw */
-        c->mesh = s->mesh_count;
-        *out = NULL;
-        *count = 0;
-        return NRM_OK;
-    }
-    size_t chunk = left < nrm_setup_chunk_ ? left : nrm_setup_chunk_ ? nrm_setup_chunk_ : 1;
+    size_t want = nrm_setup_chunk_ > 0 ? nrm_setup_chunk_ : 1, chunk = c->left < want ? c->left : want, n = 0;
+    size_t maxv = c->max_vertices > 0 ? c->max_vertices : 1;
     nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], (chunk + 8) * sizeof *tris); /* + one clipped fan */
-    uint8_t *oc = nrm_scratch_reserve_(&scr[NRM_SCR_OUTCODE_], (maxv ? maxv : 1) * sizeof *oc);
-    nrm_rvert_ *wv = nrm_scratch_reserve_(&scr[NRM_SCR_WVERT_], (maxv ? maxv : 1) * sizeof *wv);
+    uint8_t *oc = nrm_scratch_reserve_(&scr[NRM_SCR_OUTCODE_], maxv * sizeof *oc);
+    nrm_rvert_ *wv = nrm_scratch_reserve_(&scr[NRM_SCR_WVERT_], maxv * sizeof *wv);
     if (!tris || !oc || !wv)
         return NRM_E_NOMEM;
     for (; c->mesh < s->mesh_count && n < chunk; c->mesh++, c->tri = 0) {
         const nrm_mesh *m = &s->meshes[c->mesh];
         float nm[9];
-        if (!nrm_mat4_normal_matrix(nm, m->model))
-            continue; /* a singular transform draws nothing */
+        if (!nrm_mat4_normal_matrix(nm, m->model)) { /* a singular transform draws nothing */
+            c->left -= m->triangle_count - c->tri;
+            continue;
+        }
         if (c->ready_mesh != c->mesh) {
             transform_vertices(m, c->vp, nm, w, h, oc, wv);
             c->ready_mesh = c->mesh;
         }
         const nrm_material *mat = &s->materials[m->material];
-        for (; c->tri < m->triangle_count && n < chunk; c->tri++) {
+        for (; c->tri < m->triangle_count && n < chunk; c->tri++, c->left--) {
             const uint32_t *ix = m->indices + 3 * c->tri;
             unsigned o0 = oc[ix[0]], o1 = oc[ix[1]], o2 = oc[ix[2]];
             if (o0 & o1 & o2 & ~NOT_DRAWABLE)

@@ -1,5 +1,6 @@
 /* srgb_lut.c - the exact sRGB encoding table (srgb_lut.h). */
 #include <math.h>
+#include <string.h>
 #include "nrm/color.h"
 #include "raster/srgb_lut.h"
 
@@ -27,8 +28,7 @@ int nrm_srgb_lut_init_(nrm_srgb_lut_ *t)
         unsigned lo = nrm_srgb8(from_bits(b0)), hi = nrm_srgb8(from_bits(b1));
         if (hi > lo + 1)
             return 0;
-        t->first[i] = (uint8_t)lo;
-        t->first32[i] = (int32_t)lo;
+        t->first[i] = (int32_t)lo;
     }
     return 1;
 }

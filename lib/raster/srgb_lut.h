@@ -10,39 +10,33 @@
 
 #include <stddef.h>
 #include <stdint.h>
-#include <string.h>
 #include "nrm/simd.h"
 
 #define NRM_SRGB_LUT_E0 114 /* biased exponent of 2^-13: below it every value encodes as 0 */
 #define NRM_SRGB_LUT_N ((127 - NRM_SRGB_LUT_E0) << 7)
 
 typedef struct nrm_srgb_lut_ {
-    uint8_t first[NRM_SRGB_LUT_N]; /* the level of each bucket's least float */
-    int32_t first32[NRM_SRGB_LUT_N]; /* the same, as 32-bit words for vector gathers */
+    int32_t first[NRM_SRGB_LUT_N]; /* the level of each bucket's least float (32-bit words, for gathers) */
     float threshold[257];          /* [k]: the least float of level k; [256] = +inf */
 } nrm_srgb_lut_;
 
 /* Fill t; 0 if a bucket would hold two thresholds (never, for this curve). */
 int nrm_srgb_lut_init_(nrm_srgb_lut_ *t);
 
-static inline uint8_t nrm_srgb_lut_encode_(const nrm_srgb_lut_ *t, float v)
-{
-    if (!(v > 0.0f)) return 0; /* NaN too */
-    if (v >= 1.0f) return 255;
-    uint32_t bits;
-    memcpy(&bits, &v, sizeof bits);
-    uint32_t b = bits >> 16;
-    if (b < (NRM_SRGB_LUT_E0 << 7)) return 0;
-    unsigned k = t->first[b - (NRM_SRGB_LUT_E0 << 7)];
-    return (uint8_t)(k + (v >= t->threshold[k + 1]));
-}
-
-/* nrm_srgb_lut_encode_() of n values v[] into out[], exactly: a branch-free
- * loop (srgb/srgb_encode_body.h), 8 or 16 at a time with gathers on AVX2 and
+/* The levels of n values v[] into out[], exactly: a branch-free loop
+ * (srgb/srgb_encode_body.h), 8 or 16 at a time with gathers on AVX2 and
  * AVX-512; SSE2 has no gather and runs the portable loop. */
 void nrm_srgb_encode_(nrm_simd p, const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);
 void nrm_srgb_encode_portable_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);
 void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);
 void nrm_srgb_encode_avx512_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);
+
+/* One value's level, by the portable loop. */
+static inline uint8_t nrm_srgb_lut_encode_(const nrm_srgb_lut_ *t, float v)
+{
+    uint8_t level;
+    nrm_srgb_encode_portable_(t, &v, &level, 1);
+    return level;
+}
 
 #endif

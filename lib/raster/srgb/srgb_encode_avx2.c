@@ -14,7 +14,7 @@ void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out,
         __m256 x = _mm256_loadu_ps(v + i);
         __m256i bits = _mm256_castps_si256(x);
         __m256i idx = _mm256_min_epi32(_mm256_max_epi32(_mm256_sub_epi32(_mm256_srli_epi32(bits, 16), lo), zero), last);
-        __m256i k = _mm256_i32gather_epi32(t->first32, idx, 4);
+        __m256i k = _mm256_i32gather_epi32(t->first, idx, 4);
         __m256 th = _mm256_i32gather_ps(t->threshold + 1, k, 4);
         __m256i level = _mm256_sub_epi32(k, _mm256_castps_si256(_mm256_cmp_ps(x, th, _CMP_GE_OQ))); /* true is -1 */
         /* as signed words: negative bits are negative floats; the rest order as the floats */

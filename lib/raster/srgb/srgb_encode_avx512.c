@@ -14,7 +14,7 @@ void nrm_srgb_encode_avx512_(const nrm_srgb_lut_ *t, const float *v, uint8_t *ou
         __m512 x = _mm512_loadu_ps(v + i);
         __m512i bits = _mm512_castps_si512(x);
         __m512i idx = _mm512_min_epi32(_mm512_max_epi32(_mm512_sub_epi32(_mm512_srli_epi32(bits, 16), lo), zero), last);
-        __m512i k = _mm512_i32gather_epi32(idx, t->first32, 4);
+        __m512i k = _mm512_i32gather_epi32(idx, t->first, 4);
         __m512 th = _mm512_i32gather_ps(k, t->threshold + 1, 4);
         __m512i level = _mm512_mask_add_epi32(k, _mm512_cmp_ps_mask(x, th, _CMP_GE_OQ), k, one1);
         __mmask16 tiny = _mm512_cmplt_epu32_mask(bits, _mm512_set1_epi32((NRM_SRGB_LUT_E0 << 7) << 16));

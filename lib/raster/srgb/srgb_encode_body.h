@@ -1,18 +1,19 @@
 /* srgb_encode_body.h - internal: the exact sRGB encoding of srgb_lut.h as
  * one branch-free loop (the portable twin, srgb_encode_portable.c, under the
  * name SRGB_ENCODE), whose operations the AVX2 and AVX-512 files repeat with
- * gathers.  The same table lookups as nrm_srgb_lut_encode_(), so every path
- * gives its bytes. */
+ * gathers, so every path gives its bytes; nrm_srgb_lut_encode_() is this
+ * loop on one value. */
+#include <string.h>
 #include "raster/srgb_lut.h"
 
 void SRGB_ENCODE(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n)
 {
     const int32_t lo = NRM_SRGB_LUT_E0 << 7;
-    const uint32_t *u = (const uint32_t *)(const void *)v; /* the bits (float and uint32_t may alias: the same storage) */
-    const int32_t *first = t->first32;
+    const int32_t *first = t->first;
     const float *thr = t->threshold + 1;
     for (size_t i = 0; i < n; i++) {
-        uint32_t bits = u[i];
+        uint32_t bits;
+        memcpy(&bits, &v[i], sizeof bits);
         int32_t idx = (int32_t)(bits >> 16) - lo;
         idx = idx > 0 ? idx : 0;
         idx = idx < NRM_SRGB_LUT_N - 1 ? idx : NRM_SRGB_LUT_N - 1;
