@@ -74,6 +74,9 @@ int cli_parse_model(const char *cmd, const char *s, nrm_model *out);
 struct nrm_auto_plan;
 struct nrm_render_stats;
 int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad);
+/* The same with the sRGB curve's slope bounded by srgb_slope instead of 12.92
+ * (where every colour the scene can make is known to be brighter). */
+int cli_auto_tolerance_slope(const char *cmd, const char *text, const nrm_scene *s, double srgb_slope, double *tol_rad);
 int cli_auto_plan(const char *cmd, double tol_rad, struct nrm_auto_plan **out);
 void cli_auto_report(FILE *f, const struct nrm_auto_plan *p, const struct nrm_render_stats *st);
 

@@ -5,6 +5,7 @@
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include "cli.h"
 #include "io/image_io.h"
 #include "nrm/raster.h"
@@ -12,17 +13,24 @@
 #include "input/scene_source.h"
 #include "opts/render_request.h"
 #include "timing.h"
+#include "fixed/fixed_render.h"
 
 static const char *const help =
     "usage: shellrender render [SCENE] [-o FILE.png|FILE.exr] [--method NAME] [--format f32|q2.13|q16.16]\n"
     "                          [--size WxH] [--threads N] [--normals-out FILE.exr] [--noperspective]\n"
     "                          [--normals keep|flat|smooth[=DEG]] [--weight uniform|area|angle|max]\n"
     "       shellrender render ... --method auto --tolerance 0.05deg|0.5lv\n"
+    "       shellrender render ... --pipeline integer [--format q2.13|q16.16] [--costs FILE]\n"
     "Draw SCENE (default: the built-in sphere) with the software rasterizer, the\n"
     "normals of every span from --method (default classical).  Defaults: -o\n"
     "render.png, --size 640x480, one thread per core, perspective-correct.\n"
     "--method auto picks, per span, the cheapest method and format whose error\n"
-    "bound (angle to nlerp plus length error) meets the tolerance.\n";
+    "bound (angle to nlerp plus length error) meets the tolerance.\n"
+    "--pipeline integer draws with the integer pipeline of a Cortex-M0 target\n"
+    "(nrm/fixed_raster.h: the scene baked to fixed point, RGB565, strips of 8\n"
+    "rows; PNG only, one thread; --format defaults to q2.13 there).  Its\n"
+    "--method auto plans by the target's instruction counts, --costs FILE, the\n"
+    "output of tools/target/run_m0.sh --raw.\n";
 
 int cmd_render(int argc, char **argv)
 {
@@ -30,8 +38,10 @@ int cmd_render(int argc, char **argv)
         {"output", required_argument, 0, 'o'}, REQ_OPTION_METHOD, REQ_OPTION_FORMAT, REQ_OPTION_SIZE, REQ_OPTION_THREADS,
         {"normals-out", required_argument, 0, 'N'}, REQ_OPTION_NOPERSPECTIVE,
         {"normals", required_argument, 0, 'n'}, {"weight", required_argument, 0, 'w'}, {"help", no_argument, 0, 'h'},
-        REQ_OPTION_TOLERANCE, {0, 0, 0, 0}};
-    const char *out = "render.png", *normals_out = NULL;
+        REQ_OPTION_TOLERANCE, {"pipeline", required_argument, 0, 'p'}, {"costs", required_argument, 0, 'c'},
+        {0, 0, 0, 0}};
+    const char *out = "render.png", *normals_out = NULL, *costs = NULL;
+    int integer = 0;
     render_request req;
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     int c, rc;
@@ -45,6 +55,12 @@ int cmd_render(int argc, char **argv)
         switch (c) {
         case 'o': out = optarg; break;
         case 'N': normals_out = optarg; break;
+        case 'c': costs = optarg; break;
+        case 'p':
+            if (strcmp(optarg, "integer") && strcmp(optarg, "float"))
+                return cli_fail(EXIT_USAGE, "render", "bad --pipeline '%s': expected float or integer", optarg);
+            integer = strcmp(optarg, "integer") == 0;
+            break;
         case 'n': if ((rc = scene_parse_normals("render", optarg, &no))) return rc; break;
         case 'w': if ((rc = scene_parse_weight("render", optarg, &no))) return rc; break;
         case 'h': fputs(help, stdout); return 0;
@@ -57,6 +73,10 @@ int cmd_render(int argc, char **argv)
         return cli_fail(EXIT_USAGE, "render", "bad -o '%s': the name must end in .png or .exr", out);
     if (normals_out && !cli_ends_with(normals_out, ".exr"))
         return cli_fail(EXIT_USAGE, "render", "bad --normals-out '%s': the name must end in .exr", normals_out);
+    if (integer)
+        return fixed_render_main("render", &req, optind < argc ? argv[optind] : NULL, &no, out, normals_out, costs);
+    if (costs)
+        return cli_fail(EXIT_USAGE, "render", "--costs goes with --pipeline integer");
     if ((rc = render_request_check("render", &req)))
         return rc;
     if (cli_args_only)

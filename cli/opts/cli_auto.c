@@ -27,7 +27,7 @@ static double shading_slope(const nrm_scene *s)
     return worst > 0 ? worst : 1;
 }
 
-int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad)
+int cli_auto_tolerance_slope(const char *cmd, const char *text, const nrm_scene *s, double srgb_slope, double *tol_rad)
 {
     char *end;
     double v = strtod(text, &end);
@@ -36,11 +36,16 @@ int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, do
         return 0;
     }
     if (end != text && v > 0 && isfinite(v) && strcmp(end, "lv") == 0) {
-        /* levels = 255 * sRGB slope (at most 12.92, near black) * colour change */
-        *tol_rad = v / (255.0 * 12.92 * shading_slope(s));
+        /* levels = 255 * sRGB slope * colour change */
+        *tol_rad = v / (255.0 * srgb_slope * shading_slope(s));
         return 0;
     }
     return cli_fail(EXIT_USAGE, cmd, "bad --tolerance '%s': expected an angle such as 0.05deg or 8-bit levels such as 0.5lv", text);
+}
+
+int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad)
+{
+    return cli_auto_tolerance_slope(cmd, text, s, 12.92, tol_rad); /* the sRGB curve's steepest, near black */
 }
 
 int cli_auto_plan(const char *cmd, double tol_rad, nrm_auto_plan **out)

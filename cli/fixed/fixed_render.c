@@ -1,0 +1,88 @@
+/* fixed_render.c - `shellrender render --pipeline integer`. */
+#include <stdio.h>
+#include "cli.h"
+#include "fixed/fixed_frame.h"
+#include "fixed/fixed_render.h"
+#include "fixed/target_plan.h"
+#include "io/output_file.h"
+#include "nrm/methods.h"
+
+/* The kernel the options ask for: --format f32 (the default) means q2.13 here. */
+static int check_options(const char *cmd, const render_request *req, const char *out, const char *normals_out,
+                         const char *costs, nrm_fxr_kernel *k)
+{
+    nrm_format f = req->kernel.format == NRM_FORMAT_F32 ? NRM_FORMAT_Q2_13 : req->kernel.format;
+    if (!cli_ends_with(out, ".png"))
+        return cli_fail(EXIT_USAGE, cmd, "bad -o '%s': the integer pipeline writes PNG (RGB565 expanded)", out);
+    if (normals_out)
+        return cli_fail(EXIT_USAGE, cmd, "--normals-out goes with the float pipeline");
+    if (!req->perspective)
+        return cli_fail(EXIT_USAGE, cmd, "--noperspective goes with the float pipeline");
+    if (req->w > NRM_FXR_MAX_SIZE || req->h > NRM_FXR_MAX_SIZE)
+        return cli_fail(EXIT_USAGE, cmd, "bad --size %dx%d: the integer pipeline draws at most %dx%d", req->w, req->h,
+                        NRM_FXR_MAX_SIZE, NRM_FXR_MAX_SIZE);
+    if (req->is_auto != (req->tolerance != NULL))
+        return cli_fail(EXIT_USAGE, cmd, "--method auto and --tolerance go together");
+    if (req->is_auto != (costs != NULL))
+        return cli_fail(EXIT_USAGE, cmd, "--method auto with --pipeline integer needs --costs FILE (tools/target/run_m0.sh --raw)");
+    if (!req->is_auto && !nrm_format_supports(f, req->kernel.method))
+        return cli_fail(EXIT_USAGE, cmd, "%s does not run in %s", nrm_method_name(req->kernel.method), nrm_format_name(f));
+    *k = (nrm_fxr_kernel){(uint8_t)f, (uint8_t)req->kernel.method.span, (uint8_t)req->kernel.method.norm};
+    return 0;
+}
+
+/* The spans each kernel took, where a plan chose. */
+static void report_plan(const nrm_fxr_stats *st)
+{
+    printf("auto: %u spans;", st->spans);
+    for (int f = 0; f < NRM_FORMAT_COUNT; f++)
+        for (int j = 0; j < NRM_SPAN_KIND_COUNT + NRM_NORMALIZER_COUNT; j++)
+            if (st->kernel_spans[f][j]) {
+                nrm_method m = j < NRM_SPAN_KIND_COUNT ? (nrm_method){(nrm_span_kind)j, NRM_CLASSICAL}
+                                                       : (nrm_method){NRM_SPAN_NLERP, (nrm_normalizer)(j - NRM_SPAN_KIND_COUNT)};
+                printf(" %s/%s %.1f%%;", nrm_method_name(m), nrm_format_name((nrm_format)f),
+                       100.0 * st->kernel_spans[f][j] / (st->spans ? st->spans : 1));
+            }
+    putchar('\n');
+}
+
+int fixed_render_main(const char *cmd, const render_request *req, const char *scene, const normals_opt *no,
+                      const char *out, const char *normals_out, const char *costs)
+{
+    nrm_fxr_kernel k;
+    int rc = check_options(cmd, req, out, normals_out, costs, &k);
+    if (rc || cli_args_only)
+        return rc;
+    if ((rc = output_check(cmd, out)))
+        return rc;
+    nrm_scene *s;
+    if ((rc = scene_open(cmd, scene, no, &s)))
+        return rc;
+    static target_plan tp;
+    if (req->is_auto && (rc = target_plan_build(cmd, costs, req->tolerance, s, &tp))) {
+        nrm_scene_destroy(s);
+        return rc;
+    }
+    nrm_baked *b;
+    nrm_status st = nrm_bake(s, req->w, req->h, &b);
+    nrm_scene_destroy(s);
+    if (st != NRM_OK)
+        return cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, cmd, "%s: the scene does not fit the integer pipeline: %s",
+                        scene ? scene : "the built-in sphere", nrm_strerror(st));
+    fixed_frame fr;
+    st = fixed_frame_draw(b, k, req->is_auto ? &tp.plan : NULL, 0, &fr);
+    nrm_baked_destroy(b);
+    if (st != NRM_OK)
+        return cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, cmd, "%s", nrm_strerror(st));
+    rc = fixed_frame_write_png(cmd, out, &fr);
+    if (!rc) {
+        nrm_method m = {(nrm_span_kind)k.span, (nrm_normalizer)k.norm};
+        printf("%dx%d, integer pipeline, %u spans, %u pixels shaded, %u triangles not drawable (%s, %s) -> %s\n", fr.w,
+               fr.h, fr.stats.spans, fr.stats.pixels, fr.stats.triangles_undrawable,
+               req->is_auto ? "auto" : nrm_method_name(m), req->is_auto ? req->tolerance : nrm_format_name((nrm_format)k.format), out);
+        if (req->is_auto)
+            report_plan(&fr.stats);
+    }
+    fixed_frame_free(&fr);
+    return rc;
+}

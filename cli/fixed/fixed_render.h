@@ -1,0 +1,13 @@
+/* fixed_render.h - `shellrender render --pipeline integer`: bake the scene,
+ * draw it with the integer pipeline on the host, write the PNG. */
+#ifndef SHELLRENDER_FIXED_RENDER_H
+#define SHELLRENDER_FIXED_RENDER_H
+
+#include "input/scene_source.h"
+#include "opts/render_request.h"
+
+/* After render's options: the exit code. */
+int fixed_render_main(const char *cmd, const render_request *req, const char *scene, const normals_opt *no,
+                      const char *out, const char *normals_out, const char *costs);
+
+#endif

@@ -1,0 +1,97 @@
+/* target_plan.c - the integer pipeline's plan from the target's counts. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+#include "fixed/target_plan.h"
+#include "nrm/auto.h"
+#include "nrm/methods.h"
+
+static const double psi_edge_deg[TARGET_PSI_BINS + 1] = {0, 0.5, 2, 5, 10, 15, 20, 30, 45, 60, 90};
+#define PSI_MARGIN 1e-4 /* radians: the target's cos^2 psi is computed from Q15 endpoints */
+
+/* Instructions a pixel, [candidate][cost span], from run_m0.sh --raw. */
+static int read_costs(const char *cmd, const char *path, nrm_auto_costs *costs, const nrm_kernel *cand)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return cli_fail(EXIT_DATA, cmd, "cannot read --costs '%s'", path);
+    for (size_t i = 0; i < costs->n; i++)
+        for (int k = 0; k < NRM_AUTO_COST_SPANS; k++)
+            costs->ns[i][k] = INFINITY;
+    char line[256], kind[32], fmt[32], name[64];
+    double per = 0;
+    unsigned long M, ticks;
+    int spans = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (sscanf(line, "%31s %31s %63s %lu %lu", kind, fmt, name, &M, &ticks) != 5)
+            continue;
+        if (strcmp(kind, "calibrate") == 0 && ticks > 0)
+            per = 2000.0 / (double)ticks;
+        nrm_method m;
+        nrm_format fo;
+        if (strcmp(kind, "span") || nrm_method_parse(name, &m) != NRM_OK || nrm_format_parse(fmt, &fo) != NRM_OK || M == 0)
+            continue;
+        int k = M == 4 ? 0 : M == 16 ? 1 : M == 64 ? 2 : -1;
+        for (size_t i = 0; i < costs->n && k >= 0 && per > 0; i++)
+            if (cand[i].format == fo && nrm_method_index(cand[i].method) == nrm_method_index(m)) {
+                for (int j = k; j < (k == 2 ? NRM_AUTO_COST_SPANS : k + 1); j++)
+                    costs->ns[i][j] = (double)ticks * per / (double)M;
+                spans++;
+            }
+    }
+    fclose(f);
+    if (per <= 0 || spans == 0)
+        return cli_fail(EXIT_DATA, cmd, "--costs '%s' holds no calibrated span counts (run_m0.sh --raw makes them)", path);
+    return 0;
+}
+
+/* The sRGB curve's slope at linear c (IEC 61966-2-1), which falls with c. */
+static double srgb_slope(double c)
+{
+    return c <= 0.0031308 ? 12.92 : 1.055 / 2.4 * pow(c, 1 / 2.4 - 1);
+}
+
+static double darkest(const nrm_scene *s)
+{
+    double lo = INFINITY;
+    for (size_t m = 0; m < s->material_count; m++)
+        for (int k = 0; k < 3; k++)
+            lo = fmin(lo, s->materials[m].ambient[k]);
+    return lo < INFINITY ? lo : 0;
+}
+
+int target_plan_build(const char *cmd, const char *costs_path, const char *tolerance, const nrm_scene *s, target_plan *out)
+{
+    nrm_kernel cand[NRM_AUTO_MAX_CANDIDATES];
+    nrm_auto_costs costs;
+    costs.n = nrm_auto_candidates(cand, NRM_AUTO_MAX_CANDIDATES);
+    int rc = read_costs(cmd, costs_path, &costs, cand);
+    if (!rc)
+        rc = cli_auto_tolerance_slope(cmd, tolerance, s, srgb_slope(darkest(s)), &out->tol_rad);
+    if (rc)
+        return rc;
+    nrm_auto_plan *p = nrm_auto_plan_create(&costs, out->tol_rad);
+    if (!p)
+        return cli_fail(EXIT_INTERNAL, cmd, "out of memory for the method plan");
+    for (int i = 0; i < TARGET_PSI_BINS; i++) {
+        double e = i ? psi_edge_deg[i] * M_PI / 180 - PSI_MARGIN : 0, c = cos(e);
+        out->cos2_edge[i] = (uint32_t)fmin(c * c * 1073741824.0, 1073741824.0);
+    }
+    /* table t: endpoint length ratio within 1.0003 (unit), 1.055 (near), any */
+    static const double ratio[3] = {1.0003, 1.055, 1e9};
+    for (int t = 0; t < 3; t++)
+        for (int i = 0; i <= TARGET_PSI_BINS; i++)
+            for (int j = 0; j < TARGET_LENGTH_BINS; j++) {
+                double psi = i < TARGET_PSI_BINS ? psi_edge_deg[i + 1] * M_PI / 180 : M_PI;
+                size_t M = j + 1 < TARGET_LENGTH_BINS ? (size_t)2 << j : 16384;
+                const nrm_kernel *k = nrm_auto_plan_candidate(p, nrm_auto_pick(p, psi, M, t == 0, ratio[t]));
+                nrm_fxr_kernel fk = {(uint8_t)k->format, (uint8_t)k->method.span, (uint8_t)k->method.norm};
+                if (k->format == NRM_FORMAT_F32) /* where no fixed method meets the bound: the exact one */
+                    fk = (nrm_fxr_kernel){NRM_FORMAT_Q16_16, NRM_SPAN_NLERP, NRM_CLASSICAL};
+                out->cell[(t * (TARGET_PSI_BINS + 1) + i) * TARGET_LENGTH_BINS + j] = fk;
+            }
+    nrm_auto_plan_destroy(p);
+    out->plan = (nrm_fxr_plan){TARGET_PSI_BINS, TARGET_LENGTH_BINS, out->cos2_edge, out->cell};
+    return 0;
+}

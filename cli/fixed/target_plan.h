@@ -1,0 +1,27 @@
+/* target_plan.h - --method auto for the integer pipeline: a plan (nrm_fxr_plan)
+ * from the instruction counts measured on the Cortex-M0 target. */
+#ifndef SHELLRENDER_TARGET_PLAN_H
+#define SHELLRENDER_TARGET_PLAN_H
+
+#include "nrm/fixed_raster.h"
+#include "nrm/scene.h"
+
+#define TARGET_PSI_BINS 10   /* edges 0, 0.5, 2, 5, 10, 15, 20, 30, 45, 60 deg; then up to 90; then beyond */
+#define TARGET_LENGTH_BINS 9 /* M <= 2, 4, ..., 256, then longer */
+
+typedef struct target_plan {
+    nrm_fxr_plan plan; /* its pointers are into the arrays below */
+    uint32_t cos2_edge[TARGET_PSI_BINS];
+    nrm_fxr_kernel cell[3 * (TARGET_PSI_BINS + 1) * TARGET_LENGTH_BINS];
+    double tol_rad;
+} target_plan;
+
+/* costs: what tools/target/run_m0.sh --raw printed (instructions a span by
+ * method, format and length); tolerance as render's --tolerance.  The
+ * budget in levels becomes an angle through the scene's largest shading
+ * slope and the sRGB curve's slope at the darkest colour the scene can make
+ * (its smallest ambient: every colour is ambient plus terms >= 0).  Costs
+ * of 64-pixel spans stand for longer ones.  0, or the exit code after the error. */
+int target_plan_build(const char *cmd, const char *costs, const char *tolerance, const nrm_scene *s, target_plan *out);
+
+#endif

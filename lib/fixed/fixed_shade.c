@@ -1,0 +1,104 @@
+/* fixed_shade.c - Blinn-Phong in integers for the integer pipeline: ambient
+ * + sum over lights of colour (diffuse max(N.L, 0) + specular (N.H)^s), the
+ * specular only where N.L > 0, as the float shader (lib/raster/shade).  The
+ * pow comes from the material's table of x^s at NRM_FXR_POW_N + 1 points,
+ * linear between: for x in [0, 1] the interpolation error is at most
+ * h^2 / 8 max |f''| <= s (s - 1) / (8 NRM_FXR_POW_N^2), 4.8e-4 for s = 64,
+ * plus 2^-16 from the table's rounding and 2^-14 from N.H's Q13 (nrm/bake.h
+ * builds the table and test_fixed_raster measures it). */
+#include "fixed/fixed_internal.h"
+#include "fixed/fixed_shade.h"
+#include "fixed/fixed_srgb565.h"
+
+static int32_t q14_to_q13(int32_t v) { return (int32_t)nrm_fx_round_shift_(v, 1); }
+
+void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const nrm_fxr_material *mt)
+{
+    int spec = mt->pow && (mt->specular[0] | mt->specular[1] | mt->specular[2]);
+    sh->pow = spec ? mt->pow : NULL;
+    sh->n = s->light_count < NRM_FXR_MAX_LIGHTS ? s->light_count : NRM_FXR_MAX_LIGHTS;
+    for (int k = 0; k < 3; k++)
+        sh->ambient[k] = (uint32_t)mt->ambient[k] << 4;
+    for (uint32_t i = 0; i < sh->n; i++) {
+        const nrm_fxr_light *L = &s->lights[i];
+        nrm_fxr_light_term_ *t = &sh->light[i];
+        for (int k = 0; k < 3; k++) {
+            t->kd[k] = ((uint32_t)L->color[k] * mt->diffuse[k] + 2048) >> 12;
+            t->ks[k] = ((uint32_t)L->color[k] * mt->specular[k] + 2048) >> 12;
+            if (!L->point)
+                t->l[k] = q14_to_q13(L->v[k]);
+        }
+    }
+}
+
+static void unit13(int64_t x, int64_t y, int64_t z, int32_t out[3])
+{
+    nrm_fq3_ u = nrm_fx_unit_(x, y, z, 13);
+    out[0] = (int32_t)u.x; out[1] = (int32_t)u.y; out[2] = (int32_t)u.z;
+}
+
+void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t p[3])
+{
+    int32_t v[3] = {0, 0, 0};
+    if (sh->pow)
+        unit13(s->eye[0] - p[0], s->eye[1] - p[1], s->eye[2] - p[2], v);
+    for (uint32_t i = 0; i < sh->n; i++) {
+        const nrm_fxr_light *L = &s->lights[i];
+        nrm_fxr_light_term_ *t = &sh->light[i];
+        if (L->point)
+            unit13(L->v[0] - p[0], L->v[1] - p[1], L->v[2] - p[2], t->l);
+        if (sh->pow)
+            unit13(t->l[0] + v[0], t->l[1] + v[1], t->l[2] + v[2], t->h);
+    }
+}
+
+/* x^s for x = nh / 2^13 in (0, 1], Q16, from the table. */
+static uint32_t pow_lookup(const uint16_t *T, int32_t nh)
+{
+    if (nh >= 8192)
+        return T[NRM_FXR_POW_N];
+    uint32_t i = (uint32_t)nh >> 3, f = (uint32_t)nh & 7;
+    return T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 4) >> 3);
+}
+
+/* round(n srgb(c / 65536)) for n = 2^bits - 1, by binary search of the thresholds. */
+static uint32_t level(const uint16_t *t, int bits, uint32_t c)
+{
+    uint32_t pos = 0;
+    for (uint32_t step = 1u << (bits - 1); step; step >>= 1)
+        if (c >= t[pos + step - 1])
+            pos += step;
+    return pos;
+}
+
+static int32_t dot13(const int32_t a[3], int32_t nx, int32_t ny, int32_t nz)
+{
+    return a[0] * nx + a[1] * ny + a[2] * nz; /* Q26: |n| < 4, |a| <= 1 */
+}
+
+uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear)
+{
+    uint32_t c[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
+    for (uint32_t i = 0; i < sh->n; i++) {
+        const nrm_fxr_light_term_ *t = &sh->light[i];
+        int32_t d = dot13(t->l, nx, ny, nz);
+        if (d <= 0)
+            continue;
+        uint32_t nl = (uint32_t)(d + 4096) >> 13;
+        if (nl > 8192) nl = 8192;
+        uint32_t pw = 0;
+        if (sh->pow) {
+            int32_t e = dot13(t->h, nx, ny, nz);
+            if (e > 0)
+                pw = pow_lookup(sh->pow, (int32_t)(((uint32_t)e + 4096) >> 13)) >> 2; /* Q14 */
+        }
+        for (int k = 0; k < 3; k++)
+            c[k] += ((t->kd[k] * nl + 256) >> 9) + ((t->ks[k] * pw + 512) >> 10);
+    }
+    for (int k = 0; k < 3; k++) {
+        if (c[k] > 65535) c[k] = 65535;
+        if (linear) linear[k] = (uint16_t)c[k];
+    }
+    return (uint16_t)(level(nrm_fxr_srgb5_, 5, c[0]) << 11 | level(nrm_fxr_srgb6_, 6, c[1]) << 5 |
+                      level(nrm_fxr_srgb5_, 5, c[2]));
+}

@@ -1,0 +1,31 @@
+/* fixed_shade.h - internal: the integer pipeline's Blinn-Phong (nrm/fixed_raster.h). */
+#ifndef NRM_FIXED_SHADE_H
+#define NRM_FIXED_SHADE_H
+
+#include "nrm/fixed_raster.h"
+
+/* One light for one material and span: L and H unit in Q13, colour times
+ * diffuse and specular in Q12; spec = 0 when the material has none. */
+typedef struct nrm_fxr_light_term_ {
+    int32_t l[3], h[3];
+    uint32_t kd[3], ks[3];
+} nrm_fxr_light_term_;
+
+typedef struct nrm_fxr_shader_ {
+    uint32_t ambient[3]; /* Q16 */
+    const uint16_t *pow; /* NULL: no specular */
+    uint32_t n;
+    nrm_fxr_light_term_ light[NRM_FXR_MAX_LIGHTS];
+} nrm_fxr_shader_;
+
+/* The material's terms, once a triangle: colours and, for directional
+ * lights, L (and H once the span's V is known). */
+void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const nrm_fxr_material *mt);
+/* V, and each point light's L, at world point p (Q12), and H = unit(L + V):
+ * exact unit vectors (nrm_fx_unit_), once a span. */
+void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t p[3]);
+/* The pixel with unit normal n (Q13): RGB565; its linear colour (Q16, each
+ * channel clamped to 65535) into linear[0..2] when linear is not NULL. */
+uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear);
+
+#endif
