@@ -163,18 +163,50 @@ test: all build/m0/costs.elf build/san/shellrender build/rel/tests/make_diff_pai
 	    ./shellrender bench --frames --scenes sphere-coarse --sizes 64x48 --threads 1,2 --rounds 1 --csv build/frames-smoke.csv >/dev/null && \
 	    test "$$(wc -l < build/frames-smoke.csv)" -eq 21 && echo "bench smoke: 2 passed, 0 failed"
 	@if command -v qemu-system-arm >/dev/null 2>&1; then sh tools/target/run_m0.sh build/m0/costs.elf >/dev/null && \
-	    echo "cortex-m0 target: 1 passed, 0 failed"; else echo "cortex-m0 target: skipped (no qemu-system-arm; make deps)"; fi
+	    $(MAKE) --no-print-directory -s firmware >/dev/null && sh tests/test_target.sh; \
+	    else echo "cortex-m0 target: skipped (no qemu-system-arm; make deps)"; fi
 
 # --- the Cortex-M0 target: the fixed-point core and tools/target/ for qemu's micro:bit ---
 M0_CC := arm-none-eabi-gcc
 M0_FLAGS := -std=c11 -Os $(WARN) -ffreestanding -mcpu=cortex-m0 -mthumb -Ilib -Itools/target
-M0_SRC := $(wildcard lib/fixed/*.c) tools/target/m0_runtime.c tools/target/m0_costs.c
+M0_CORE := $(wildcard lib/fixed/*.c) tools/target/m0_runtime.c tools/target/m0_text.c tools/target/m0_names.c
+M0_CORE_OBJ := $(M0_CORE:%.c=build/m0/%.o)
 build/m0/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(M0_CC) $(M0_FLAGS) -MMD -MP -c $< -o $@
-build/m0/costs.elf: $(M0_SRC:%.c=build/m0/%.o) tools/target/microbit.ld
-	$(M0_CC) -mcpu=cortex-m0 -mthumb -nostdlib -T tools/target/microbit.ld -o $@ $(M0_SRC:%.c=build/m0/%.o) -lgcc
-firmware: build/m0/costs.elf
+M0_LINK = $(M0_CC) -mcpu=cortex-m0 -mthumb -nostdlib -T tools/target/microbit.ld -o $@ $(filter %.o,$^) -lgcc
+build/m0/costs.elf: $(M0_CORE_OBJ) build/m0/tools/target/m0_costs.o tools/target/microbit.ld
+	$(M0_LINK)
+build/m0/costs.txt: build/m0/costs.elf tools/target/run_m0.sh
+	sh tools/target/run_m0.sh --raw $< > $@.tmp && mv $@.tmp $@
+# The firmware draws scenes baked by shellrender at 160x128 (an ST7735's
+# screen); the auto scene's plan comes from costs.elf's counts on the target.
+# Each has a host twin: the same m0_render.c on host_runtime.c.
+M0_SCENES := sphere-coarse cube-hard
+M0_AUTO_SCENE := mixed-curvature
+build/m0/scene-%.c: data/%.gltf shellrender
+	@mkdir -p $(dir $@)
+	./shellrender bake data/$*.gltf --size 160x128 -o $@ >/dev/null
+build/m0/scene-$(M0_AUTO_SCENE).c: data/$(M0_AUTO_SCENE).gltf shellrender build/m0/costs.txt
+	@mkdir -p $(dir $@)
+	./shellrender bake data/$(M0_AUTO_SCENE).gltf --size 160x128 --costs build/m0/costs.txt --tolerance 0.5lv -o $@ >/dev/null
+build/m0/scene-%.o: build/m0/scene-%.c
+	$(M0_CC) $(M0_FLAGS) -c $< -o $@
+build/m0/render-%.elf: $(M0_CORE_OBJ) build/m0/tools/target/m0_render.o build/m0/scene-%.o tools/target/microbit.ld
+	$(M0_LINK)
+build/host/scene-%.o: build/m0/scene-%.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+build/host/render-%: build/rel/tools/target/m0_render.o build/rel/tools/target/host_runtime.o build/rel/tools/target/m0_text.o \
+                     build/rel/tools/target/m0_names.o build/host/scene-%.o lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^
+build/rel/tools/m0_frames: build/rel/tools/target/m0_frames.o build/rel/libcli.a lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
+build/rel/tools/fixed_errors: build/rel/tools/target/fixed_errors.o build/rel/libcli.a lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
+M0_RENDER := $(patsubst %,build/m0/render-%.elf,$(M0_SCENES) $(M0_AUTO_SCENE)) \
+             $(patsubst %,build/host/render-%,$(M0_SCENES) $(M0_AUTO_SCENE))
+firmware: build/m0/costs.elf $(M0_RENDER) build/rel/tools/m0_frames build/rel/tools/fixed_errors
 
 # --- verify: every 1/sqrt kernel on every positive normal float (minutes) ---
 VERIFY_ARGS ?=
@@ -221,7 +253,9 @@ bench: all build/rel/tools/gl_race_harness build/m0/costs.elf
 	./shellrender bench --csv build/bench/bench.csv --json build/bench/bench.json --plot build/bench/bench.svg
 	./shellrender bench --frames --csv build/bench/frames.csv
 	sh tools/race_gl.sh 3
-	@if command -v qemu-system-arm >/dev/null 2>&1; then sh tools/target/run_m0.sh build/m0/costs.elf | tee build/bench/cortex-m0.txt; \
+	@if command -v qemu-system-arm >/dev/null 2>&1; then sh tools/target/run_m0.sh build/m0/costs.elf | tee build/bench/cortex-m0.txt && \
+	    $(MAKE) --no-print-directory -s firmware >/dev/null && \
+	    for s in $(M0_SCENES) $(M0_AUTO_SCENE); do sh tools/target/run_render.sh $$s | tee -a build/bench/cortex-m0.txt; done; \
 	    else echo "cortex-m0 target: skipped (no qemu-system-arm; make deps)"; fi
 
 # --- install: the library, headers, pkg-config file, the CLI, its scenes and man page ---

@@ -108,6 +108,7 @@ int cmd_bench(int argc, char **argv);
 int cmd_scene(int argc, char **argv);
 int cmd_surface(int argc, char **argv);
 int cmd_render(int argc, char **argv);
+int cmd_bake(int argc, char **argv);
 int cmd_ref(int argc, char **argv);
 int cmd_diff(int argc, char **argv);
 int cmd_compare(int argc, char **argv);

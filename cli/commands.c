@@ -23,6 +23,7 @@ static const struct {
     {"span", cmd_span, "interpolate a span: --method NAME --from X,Y,Z --to X,Y,Z --pixels M [--format F] [--csv]"},
     {"table", cmd_table, "measure every method's worst error: [--angles LIST] [--pixels LIST] [--format F] [--csv]"},
     {"render", cmd_render, "draw a scene with the software rasterizer: [SCENE] [-o FILE] [--method NAME] [--size WxH]"},
+    {"bake", cmd_bake, "a scene as fixed-point C data for the Cortex-M0 target: [SCENE] -o FILE.c [--size WxH]"},
     {"ref", cmd_ref, "draw a scene with the OpenGL reference: [SCENE] [-o FILE] [--size WxH]"},
     {"diff", cmd_diff, "compare two PNG or EXR images: A B [--warn T] [--fail T] [-o DIFF.png] [--json]"},
     {"compare", cmd_compare, "every method beside OpenGL: [SCENE] [--methods LIST] [--size WxH] [--repeat N] [--json]"},

@@ -17,16 +17,17 @@ nrm_status fixed_frame_draw(const nrm_baked *b, nrm_fxr_kernel k, const nrm_fxr_
     out->h = s->height;
     out->rgb565 = malloc(n * sizeof *out->rgb565);
     out->linear = want_linear ? malloc(3 * n * sizeof *out->linear) : NULL;
+    out->normal = want_linear ? malloc(3 * n * sizeof *out->normal) : NULL;
     nrm_fxr_screen_vertex *sv = malloc((s->vertex_count + 1) * sizeof *sv);
     uint16_t *depth = malloc(strip * sizeof *depth);
     int32_t *xyz = malloc(3 * (size_t)s->width * sizeof *xyz);
     nrm_status st = NRM_E_NOMEM;
-    if (out->rgb565 && (out->linear || !want_linear) && sv && depth && xyz && (st = nrm_fxr_transform(s, sv)) == NRM_OK) {
+    if (out->rgb565 && ((out->linear && out->normal) || !want_linear) && sv && depth && xyz && (st = nrm_fxr_transform(s, sv)) == NRM_OK) {
         out->stats.triangles_undrawable = nrm_fxr_undrawable(s, sv);
         for (int y0 = 0; y0 < s->height && st == NRM_OK; y0 += FIXED_STRIP_ROWS) {
             size_t at = (size_t)y0 * (size_t)s->width;
             nrm_fxr_strip buf = {out->rgb565 + at, depth, xyz, xyz + s->width, xyz + 2 * s->width,
-                                 out->linear ? out->linear + 3 * at : NULL};
+                                 out->linear ? out->linear + 3 * at : NULL, out->normal ? out->normal + 3 * at : NULL};
             st = nrm_fxr_draw_strip(s, sv, k, plan, y0, FIXED_STRIP_ROWS, &buf, &out->stats);
         }
     }
@@ -42,8 +43,10 @@ void fixed_frame_free(fixed_frame *f)
 {
     free(f->rgb565);
     free(f->linear);
+    free(f->normal);
     f->rgb565 = NULL;
     f->linear = NULL;
+    f->normal = NULL;
 }
 
 void fixed_frame_rgb8(const fixed_frame *f, uint8_t *rgb)

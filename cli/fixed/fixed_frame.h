@@ -11,11 +11,12 @@ typedef struct fixed_frame {
     int w, h;
     uint16_t *rgb565; /* w h */
     uint16_t *linear; /* 3 w h, Q16 linear RGB before encoding; NULL unless asked for */
+    int32_t *normal;  /* 3 w h, the shading normals, Q13; with linear */
     nrm_fxr_stats stats;
 } fixed_frame;
 
-/* Draw b with kernel k (or plan's picks) into a new frame *out (linear too
- * when want_linear).  NRM_OK, NRM_E_NOMEM, or the pipeline's status. */
+/* Draw b with kernel k (or plan's picks) into a new frame *out (linear and
+ * normal too when want_linear).  NRM_OK, NRM_E_NOMEM, or the pipeline's status. */
 nrm_status fixed_frame_draw(const nrm_baked *b, nrm_fxr_kernel k, const nrm_fxr_plan *plan, int want_linear,
                             fixed_frame *out);
 void fixed_frame_free(fixed_frame *f);

@@ -8,7 +8,7 @@
 #include "nrm/methods.h"
 
 static const double psi_edge_deg[TARGET_PSI_BINS + 1] = {0, 0.5, 2, 5, 10, 15, 20, 30, 45, 60, 90};
-#define PSI_MARGIN 1e-4 /* radians: the target's cos^2 psi is computed from Q15 endpoints */
+#define D_MARGIN (1.0 / 8192) /* the target's D is computed from Q15 endpoints */
 
 /* Instructions a pixel, [candidate][cost span], from run_m0.sh --raw. */
 static int read_costs(const char *cmd, const char *path, nrm_auto_costs *costs, const nrm_kernel *cand)
@@ -74,24 +74,25 @@ int target_plan_build(const char *cmd, const char *costs_path, const char *toler
     nrm_auto_plan *p = nrm_auto_plan_create(&costs, out->tol_rad);
     if (!p)
         return cli_fail(EXIT_INTERNAL, cmd, "out of memory for the method plan");
-    for (int i = 0; i < TARGET_PSI_BINS; i++) {
-        double e = i ? psi_edge_deg[i] * M_PI / 180 - PSI_MARGIN : 0, c = cos(e);
-        out->cos2_edge[i] = (uint32_t)fmin(c * c * 1073741824.0, 1073741824.0);
+    for (int i = 0; i < TARGET_PSI_BINS; i++) { /* D <= sin^2(psi / 2) at the bin's upper edge, less the margin */
+        double h = sin(0.5 * psi_edge_deg[i + 1] * M_PI / 180);
+        out->d_upper[i] = (uint32_t)fmax(0.0, (h * h - D_MARGIN) * 1073741824.0);
     }
-    /* table t: endpoint length ratio within 1.0003 (unit), 1.055 (near), any */
+    /* table t: endpoint length ratio within 1.0003, 1.055, any; D stands for
+     * every length error, so every table treats the ends as unit */
     static const double ratio[3] = {1.0003, 1.055, 1e9};
     for (int t = 0; t < 3; t++)
         for (int i = 0; i <= TARGET_PSI_BINS; i++)
             for (int j = 0; j < TARGET_LENGTH_BINS; j++) {
                 double psi = i < TARGET_PSI_BINS ? psi_edge_deg[i + 1] * M_PI / 180 : M_PI;
                 size_t M = j + 1 < TARGET_LENGTH_BINS ? (size_t)2 << j : 16384;
-                const nrm_kernel *k = nrm_auto_plan_candidate(p, nrm_auto_pick(p, psi, M, t == 0, ratio[t]));
+                const nrm_kernel *k = nrm_auto_plan_candidate(p, nrm_auto_pick(p, psi, M, 1, ratio[t]));
                 nrm_fxr_kernel fk = {(uint8_t)k->format, (uint8_t)k->method.span, (uint8_t)k->method.norm};
                 if (k->format == NRM_FORMAT_F32) /* where no fixed method meets the bound: the exact one */
                     fk = (nrm_fxr_kernel){NRM_FORMAT_Q16_16, NRM_SPAN_NLERP, NRM_CLASSICAL};
                 out->cell[(t * (TARGET_PSI_BINS + 1) + i) * TARGET_LENGTH_BINS + j] = fk;
             }
     nrm_auto_plan_destroy(p);
-    out->plan = (nrm_fxr_plan){TARGET_PSI_BINS, TARGET_LENGTH_BINS, out->cos2_edge, out->cell};
+    out->plan = (nrm_fxr_plan){TARGET_PSI_BINS, TARGET_LENGTH_BINS, out->d_upper, out->cell};
     return 0;
 }

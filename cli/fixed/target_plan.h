@@ -11,7 +11,7 @@
 
 typedef struct target_plan {
     nrm_fxr_plan plan; /* its pointers are into the arrays below */
-    uint32_t cos2_edge[TARGET_PSI_BINS];
+    uint32_t d_upper[TARGET_PSI_BINS];
     nrm_fxr_kernel cell[3 * (TARGET_PSI_BINS + 1) * TARGET_LENGTH_BINS];
     double tol_rad;
 } target_plan;

@@ -10,7 +10,7 @@
 #include "input/surface_expr.h"
 
 const char *const shape_scene_names[] = {"sphere-coarse", "sphere-fine", "sphere-16k", "torus", "paper-surface", "cube-hard",
-                                         "big-triangles", "near-parallel", "near-antiparallel", NULL};
+                                         "big-triangles", "near-parallel", "near-antiparallel", "mixed-curvature", NULL};
 
 /* A growing triangle mesh under construction. */
 typedef struct builder { float *p, *n; uint32_t *ix; size_t nv, nt, capv, capt; int oom; } builder;
@@ -85,6 +85,23 @@ static void torus_fn(double u, double v, nrm_vec3 *p, nrm_vec3 *n, const void *c
     *p = nrm_v3((float)((R + r * cos(b)) * cos(a)), (float)(r * sin(b)), (float)(-(R + r * cos(b)) * sin(a)));
 }
 
+/* A sphere of radius r about c: ctx is {cx, cy, cz, r}. */
+static void placed_sphere_fn(double u, double v, nrm_vec3 *p, nrm_vec3 *n, const void *ctx)
+{
+    const double *c = ctx;
+    sphere_fn(u, v, p, n, NULL);
+    *p = nrm_v3((float)(c[0] + c[3] * p->x), (float)(c[1] + c[3] * p->y), (float)(c[2] + c[3] * p->z));
+}
+
+/* A gently curved floor, y = -1.3 + 0.04 (x^2 + z^2) over [-2.6, 2.6]^2. */
+static void floor_fn(double u, double v, nrm_vec3 *p, nrm_vec3 *n, const void *ctx)
+{
+    (void)ctx;
+    double x = 5.2 * u - 2.6, z = 5.2 * v - 2.6, k = 0.04;
+    *p = nrm_v3((float)x, (float)(-1.3 + k * (x * x + z * z)), (float)z);
+    *n = nrm_normalize_robust(nrm_v3((float)(-2 * k * x), 1.0f, (float)(-2 * k * z)));
+}
+
 typedef struct surface { surface_expr *e[3]; double s0, s1, t0, t1; } surface;
 
 /* The seed paper's V(s,t) = (2s, t^2, 4 + 2st); true normals dV/ds x dV/dt. */
@@ -135,6 +152,15 @@ static int build(const char *name, builder *b, nrm_material *mat, int *crease)
     } else if (strcmp(name, "big-triangles") == 0) tilted_quad(b, 40.0);   /* spans of 80 deg across the screen */
     else if (strcmp(name, "near-parallel") == 0) tilted_quad(b, 0.005);   /* 0.01 deg across */
     else if (strcmp(name, "near-antiparallel") == 0) tilted_quad(b, 89.95); /* 179.9 deg across */
+    else if (strcmp(name, "mixed-curvature") == 0) {
+        /* spans that want different methods (issue 20's auto scene): long gentle
+         * spans on the floor, short ones on a fine sphere, wide angles on a
+         * coarse one; 435 vertices, within the micro:bit firmware's 600 */
+        static const double fine[4] = {-1.1, -0.55, 0.2, 0.75}, coarse[4] = {1.15, -0.65, -0.1, 0.65};
+        grid(b, 12, 12, floor_fn, NULL);
+        grid(b, 20, 10, placed_sphere_fn, fine);
+        grid(b, 6, 4, placed_sphere_fn, coarse);
+    }
     else return 0;
     nrm_material m = {{0.05f, 0.05f, 0.05f}, {0.7f, 0.35f, 0.25f}, {0.6f, 0.6f, 0.6f}, 64.0f};
     if (strcmp(name, "torus") == 0) m = (nrm_material){{0.05f, 0.05f, 0.05f}, {0.25f, 0.45f, 0.7f}, {0.5f, 0.5f, 0.5f}, 32.0f};
@@ -162,6 +188,12 @@ nrm_scene *shape_scene(const char *name)
             s->camera.yfov = (float)(M_PI / 2);
             s->camera.znear = 0.1f;
             s->camera.zfar = 10.0f;
+        }
+        if (ok && strcmp(name, "mixed-curvature") == 0) { /* the three fill a small screen, the floor runs off it */
+            ok = nrm_mat4_look_at(s->camera.view, nrm_v3(0, 1.4f, 5.2f), nrm_v3(0, -0.7f, 0), nrm_v3(0, 1, 0));
+            s->camera.yfov = (float)(M_PI / 4);
+            s->camera.znear = 0.5f;
+            s->camera.zfar = 20.0f;
         }
         ok = ok && nrm_scene_add_default_light(s) == NRM_OK;
         if (!ok) {

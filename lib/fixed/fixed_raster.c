@@ -150,41 +150,38 @@ static void normal_at(const tri *t, const uint32_t b[3], int32_t n[3])
         n[k] = (int32_t)b[0] * t->v[0]->n[k] + (int32_t)b[1] * t->v[1]->n[k] + (int32_t)b[2] * t->v[2]->n[k];
 }
 
-static uint32_t sq15(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
+static uint32_t sq30(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
 {
     uint32_t s = 0;
     for (int k = 0; k < 3; k++) { int32_t q = n[k] >> 13; s += (uint32_t)(q * q); }
     return s;
 }
 
-static uint32_t absdiff(uint32_t a, uint32_t b) { return a > b ? a - b : b - a; }
-
-/* The plan's table for the pair: 0 unit, 1 near, 2 any (nrm_fxr_plan). */
-static int length_class(uint32_t la, uint32_t lb, uint32_t m)
+/* The pair (Q28) scaled by s (Q30), in Q15. */
+static void scaled15(const int32_t n[3], uint32_t s, int64_t out[3])
 {
-    uint32_t d = absdiff(la, lb), big = la > lb ? la : lb;
-    if (d <= (1u << 18) && absdiff(m, 1u << 30) <= (1u << 24))
-        return 0;
-    return d <= big / 10 ? 1 : 2;
+    for (int k = 0; k < 3; k++)
+        out[k] = nrm_fx_round_shift_((int64_t)n[k] * s, 43);
 }
 
-static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t a[3], const int32_t b[3], uint32_t la,
-                                uint32_t lb, uint32_t m, uint32_t M)
+static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], const int32_t nb[3], uint32_t s, uint32_t M)
 {
-    int64_t c = 0;
-    for (int k = 0; k < 3; k++) c += (int64_t)(a[k] >> 13) * (b[k] >> 13); /* Q30 */
-    uint32_t i = p->psi_bins;
-    uint64_t den = ((uint64_t)la * lb) >> 30;
-    if (c > 0 && den > 0) {
-        uint64_t q = (uint64_t)c * (uint64_t)c / den; /* cos^2 psi, Q30 */
-        i = 0;
-        while (i + 1 < p->psi_bins && q < p->cos2_edge[i + 1])
-            i++;
-    }
+    int64_t a[3], b[3];
+    scaled15(na, s, a);
+    scaled15(nb, s, b);
+    int64_t la = a[0] * a[0] + a[1] * a[1] + a[2] * a[2], lb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2]; /* Q30 */
+    int64_t dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    int64_t ea = la > NRM_FX_ONE30 ? la - NRM_FX_ONE30 : NRM_FX_ONE30 - la;
+    int64_t eb = lb > NRM_FX_ONE30 ? lb - NRM_FX_ONE30 : NRM_FX_ONE30 - lb;
+    int64_t D = (ea > eb ? ea : eb) + ((dx * dx + dy * dy + dz * dz) >> 2);
+    uint32_t i = 0;
+    while (i < p->psi_bins && D > (int64_t)p->d_upper[i])
+        i++;
     uint32_t j = 0;
     while (j + 1 < p->length_bins && M > (2u << j))
         j++;
-    uint32_t t = (uint32_t)length_class(la, lb, m);
+    int64_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
+    uint32_t t = gap <= ((int64_t)1 << 19) ? 0 : gap <= big / 10 ? 1 : 2;
     return p->cell[(t * (p->psi_bins + 1) + i) * p->length_bins + j];
 }
 
@@ -251,9 +248,9 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     normal_at(t, bb, nb);
     /* the pair's rescale toward unit length: one Newton step for 1/sqrt of the
      * mean square, s = (3 - m) / 2 (seed eq. (4) corrected); the same s for both */
-    uint32_t la = sq15(na), lb = sq15(nb), m = (uint32_t)(((uint64_t)la + lb) >> 1);
+    uint32_t m = (uint32_t)(((uint64_t)sq30(na) + sq30(nb)) >> 1);
     uint32_t s = (uint32_t)(((3ull << 30) - m) >> 1);
-    nrm_fxr_kernel kk = cx->plan ? plan_pick(cx->plan, na, nb, la, lb, m, (uint32_t)M) : cx->k;
+    nrm_fxr_kernel kk = cx->plan ? plan_pick(cx->plan, na, nb, s, (uint32_t)M) : cx->k;
     nrm_format f = (nrm_format)kk.format;
     nrm_fx3 A = {to_format(f, na[0], s), to_format(f, na[1], s), to_format(f, na[2], s)};
     nrm_fx3 B = {to_format(f, nb[0], s), to_format(f, nb[1], s), to_format(f, nb[2], s)};
@@ -277,7 +274,8 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     nrm_fxr_shader_at_(&cx->sh, cx->s, P);
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
-    int down = 16 - nrm_format_frac_bits(f) == 0 ? 3 : 0; /* q16.16 to Q13 */
+    int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
+    int up = 16 - nrm_format_frac_bits(f); /* to Q16 */
     z = zstep_start(depth_at(t, ea), depth_at(t, eb), M);
     uint32_t shaded = 0;
     for (int32_t i = 0; i < M; i++, zstep_next(&z)) {
@@ -285,13 +283,14 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
         if (z.z >= depth[x])
             continue;
         depth[x] = (uint16_t)z.z;
-        int32_t nx = X[i], ny = Y[i], nz = Z[i];
-        if (down) {
-            nx = (int32_t)nrm_fx_round_shift_(nx, down);
-            ny = (int32_t)nrm_fx_round_shift_(ny, down);
-            nz = (int32_t)nrm_fx_round_shift_(nz, down);
+        int32_t nx = X[i] * (1 << up), ny = Y[i] * (1 << up), nz = Z[i] * (1 << up);
+        while (nx > 73728 || nx < -73728 || ny > 73728 || ny < -73728 || nz > 73728 || nz < -73728) {
+            nx /= 2; ny /= 2; nz /= 2; /* a runaway normal (a method's overshoot): its direction, under 1.125 */
         }
         color[x] = nrm_fxr_shade_pixel_(&cx->sh, nx, ny, nz, lin ? lin + 3 * x : NULL);
+        if (nrm) {
+            nrm[3 * x] = nx; nrm[3 * x + 1] = ny; nrm[3 * x + 2] = nz;
+        }
         shaded++;
     }
     if (cx->st) {
@@ -347,7 +346,7 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         return NRM_E_ARG;
     if (plan) {
         uint32_t cells = 3 * (plan->psi_bins + 1) * plan->length_bins;
-        if (!plan->psi_bins || !plan->length_bins || !plan->cos2_edge || !plan->cell)
+        if (!plan->psi_bins || !plan->length_bins || !plan->d_upper || !plan->cell)
             return NRM_E_ARG;
         for (uint32_t i = 0; i < cells; i++)
             if (!supported(plan->cell[i]))
@@ -362,9 +361,10 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         buf->color[i] = NRM_FXR_BACKGROUND;
         buf->depth[i] = 0xFFFF;
     }
-    if (buf->linear)
-        for (size_t i = 0; i < 3 * n; i++)
-            buf->linear[i] = 0;
+    for (size_t i = 0; i < 3 * n; i++) {
+        if (buf->linear) buf->linear[i] = 0;
+        if (buf->normal) buf->normal[i] = 0;
+    }
     strip_ctx cx = {s, buf, plan, k, {{0, 0, 0}, NULL, 0, {{{0}, {0}, {0}, {0}}}}, st, y0};
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];

@@ -1,11 +1,14 @@
 /* fixed_shade.c - Blinn-Phong in integers for the integer pipeline: ambient
  * + sum over lights of colour (diffuse max(N.L, 0) + specular (N.H)^s), the
- * specular only where N.L > 0, as the float shader (lib/raster/shade).  The
- * pow comes from the material's table of x^s at NRM_FXR_POW_N + 1 points,
- * linear between: for x in [0, 1] the interpolation error is at most
- * h^2 / 8 max |f''| <= s (s - 1) / (8 NRM_FXR_POW_N^2), 4.8e-4 for s = 64,
- * plus 2^-16 from the table's rounding and 2^-14 from N.H's Q13 (nrm/bake.h
- * builds the table and test_fixed_raster measures it). */
+ * specular only where N.L > 0, as the float shader (lib/raster/shade).  N
+ * comes in Q16 (q2.13 normals shifted up, exactly), L and H in Q13, so N.L
+ * and N.H keep 16 bits: a normal that moves by 2^-16 moves a highlight by
+ * at most 64 s 2^-16 of its colour, not the 8 times that of a Q13 step.
+ * The pow comes from the material's table of x^s at NRM_FXR_POW_N + 1
+ * points, linear between: for x in [0, 1] the interpolation error is at
+ * most h^2 / 8 max |f''| <= s (s - 1) / (8 NRM_FXR_POW_N^2), 4.8e-4 for
+ * s = 64, plus 2^-16 from the table's rounding (nrm/bake.h builds the
+ * table; test_fixed_raster measures it as the shader reads it). */
 #include "fixed/fixed_internal.h"
 #include "fixed/fixed_shade.h"
 #include "fixed/fixed_srgb565.h"
@@ -52,13 +55,13 @@ void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32
     }
 }
 
-/* x^s for x = nh / 2^13 in (0, 1], Q16, from the table. */
-static uint32_t pow_lookup(const uint16_t *T, int32_t nh)
+/* x^s for x = nh / 2^16 in (0, 1], Q16, from the table (NRM_FXR_POW_N = 2^10). */
+static uint32_t pow_lookup(const uint16_t *T, uint32_t nh)
 {
-    if (nh >= 8192)
+    if (nh >= 65536)
         return T[NRM_FXR_POW_N];
-    uint32_t i = (uint32_t)nh >> 3, f = (uint32_t)nh & 7;
-    return T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 4) >> 3);
+    uint32_t i = nh >> 6, f = nh & 63;
+    return T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 32) >> 6);
 }
 
 /* round(n srgb(c / 65536)) for n = 2^bits - 1, by binary search of the thresholds. */
@@ -71,9 +74,9 @@ static uint32_t level(const uint16_t *t, int bits, uint32_t c)
     return pos;
 }
 
-static int32_t dot13(const int32_t a[3], int32_t nx, int32_t ny, int32_t nz)
+static int32_t dot29(const int32_t a[3], int32_t nx, int32_t ny, int32_t nz)
 {
-    return a[0] * nx + a[1] * ny + a[2] * nz; /* Q26: |n| < 4, |a| <= 1 */
+    return a[0] * nx + a[1] * ny + a[2] * nz; /* Q29: |n| < 2 (Q16), |a| <= 1 (Q13) */
 }
 
 uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear)
@@ -81,19 +84,19 @@ uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny,
     uint32_t c[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
     for (uint32_t i = 0; i < sh->n; i++) {
         const nrm_fxr_light_term_ *t = &sh->light[i];
-        int32_t d = dot13(t->l, nx, ny, nz);
+        int32_t d = dot29(t->l, nx, ny, nz);
         if (d <= 0)
             continue;
-        uint32_t nl = (uint32_t)(d + 4096) >> 13;
-        if (nl > 8192) nl = 8192;
+        uint32_t nl = ((uint32_t)d + 8192) >> 14; /* Q15 */
+        if (nl > 32768) nl = 32768;
         uint32_t pw = 0;
         if (sh->pow) {
-            int32_t e = dot13(t->h, nx, ny, nz);
+            int32_t e = dot29(t->h, nx, ny, nz);
             if (e > 0)
-                pw = pow_lookup(sh->pow, (int32_t)(((uint32_t)e + 4096) >> 13)) >> 2; /* Q14 */
+                pw = pow_lookup(sh->pow, ((uint32_t)e + 4096) >> 13) >> 2; /* Q14 */
         }
         for (int k = 0; k < 3; k++)
-            c[k] += ((t->kd[k] * nl + 256) >> 9) + ((t->ks[k] * pw + 512) >> 10);
+            c[k] += ((t->kd[k] * nl + 1024) >> 11) + ((t->ks[k] * pw + 512) >> 10);
     }
     for (int k = 0; k < 3; k++) {
         if (c[k] > 65535) c[k] = 65535;

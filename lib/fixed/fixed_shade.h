@@ -24,7 +24,7 @@ void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const
 /* V, and each point light's L, at world point p (Q12), and H = unit(L + V):
  * exact unit vectors (nrm_fx_unit_), once a span. */
 void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t p[3]);
-/* The pixel with unit normal n (Q13): RGB565; its linear colour (Q16, each
+/* The pixel with normal n (Q16, components within 1.125): RGB565; its linear colour (Q16, each
  * channel clamped to 65535) into linear[0..2] when linear is not NULL. */
 uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear);
 

@@ -36,7 +36,7 @@ nrm_status nrm_bake(const nrm_scene *s, int w, int h, nrm_baked **out);
 void nrm_baked_destroy(nrm_baked *b); /* NULL is a no-op */
 
 /* The worst error of material m's pow table against pow() in double, over
- * every Q13 input in (0, 1] as the pixel shader looks it up. */
+ * every Q16 input in (0, 1] as the pixel shader looks it up. */
 double nrm_baked_pow_error(const nrm_baked *b, uint32_t m);
 
 #ifdef __cplusplus

@@ -17,8 +17,9 @@
  *              method and format: the pixel loop's normals are its output,
  *              bit for bit;
  *   depth      16 bits, affine on screen, LESS against the strip's buffer;
- *   shading    Blinn-Phong per pixel in integers: N.L, and (N.H)^s from the
- *              material's table (NRM_FXR_POW_N intervals, linear between);
+ *   shading    Blinn-Phong per pixel in integers: N (Q16) . L, and (N.H)^s
+ *              from the material's table (NRM_FXR_POW_N intervals, linear
+ *              between);
  *              V, H and a point light's L are exact unit vectors at each
  *              span's middle pixel (not per pixel: a stated approximation,
  *              a small angle on the small screens this is for);
@@ -88,27 +89,33 @@ typedef struct nrm_fxr_screen_vertex { int16_t x, y; uint16_t z; uint16_t drawab
 /* Per span, which kernel: a plan's pick by the span's angle and length
  * (NULL plan: the fixed kernel for every span). */
 typedef struct nrm_fxr_kernel { uint8_t format, span, norm; } nrm_fxr_kernel;
-/* A plan (--method auto on the target): cells by the span's angle psi and
- * length M.  Angle bins come from cos^2 psi of the endpoints, Q30:
- * bin i < psi_bins holds psi in (edge_i, edge_{i+1}], cos^2 psi >=
- * cos2_edge[i] (descending; psi <= 90 deg); bin psi_bins holds psi > 90
- * deg.  Length bin j holds M <= 2^(j+1), the last one every longer span.
- * Three tables by the endpoints' lengths after the pair's rescale (see
- * fixed_raster.c): 0 unit (within about 1e-4), 1 near (|Nb|/|Na| within
- * 5%), 2 any.  cell[(t * (psi_bins + 1) + i) * length_bins + j]. */
+/* A plan (--method auto on the target): cells by how far the span's lerp
+ * strays from unit length and by its length M.  The span's pair (after the
+ * rescale in fixed_raster.c) gives D = max over its ends of |1 - |N|^2| +
+ * |Na - Nb|^2 / 4, which bounds |1 - |lerp|^2| along the span and is at
+ * least sin^2(psi / 2): the plan treats the span as unit endpoints psi_eff
+ * apart, sin^2(psi_eff / 2) = D.  Angle bin i < psi_bins holds D <=
+ * d_upper[i] (ascending, Q30), bin psi_bins every larger D (psi_eff over 90
+ * deg).  Length bin j holds M <= 2^(j+1), the last every longer span.
+ * Three tables by |Nb| / |Na| (the slerp-type methods' extra error, see
+ * nrm/auto.h): 0 within about 1.0003, 1 within 1.055, 2 any.
+ * cell[(t * (psi_bins + 1) + i) * length_bins + j]. */
 typedef struct nrm_fxr_plan {
     uint32_t psi_bins, length_bins;
-    const uint32_t *cos2_edge;
+    const uint32_t *d_upper;
     const nrm_fxr_kernel *cell;
 } nrm_fxr_plan;
 
 /* The caller's buffers for one strip: colour (RGB565) and depth, rows x
- * width each; span scratch x, y, z of width entries each; linear (NULL
- * unless wanted): the colour before encoding, Q16 RGB, 3 a pixel. */
+ * width each; span scratch x, y, z of width entries each; linear and
+ * normal (NULL unless wanted): each shaded pixel's colour before encoding
+ * (Q16 linear RGB) and the normal it was shaded with (Q16, the span
+ * kernel's output as shading reads it), 3 a pixel. */
 typedef struct nrm_fxr_strip {
     uint16_t *color, *depth;
     int32_t *x, *y, *z;
     uint16_t *linear;
+    int32_t *normal;
 } nrm_fxr_strip;
 
 typedef struct nrm_fxr_stats {

@@ -167,7 +167,7 @@ static nrm_status bake_camera(const nrm_scene *s, int w, int h, const double c[3
     }
     if (!(wmin < INFINITY))
         return NRM_E_RANGE;
-    double sigma = 1.0 / wmin * (1 + 1e-6); /* the nearest vertex at w just over 1 */
+    double sigma = 1.0 / wmin * (1 + 1e-3); /* the nearest vertex at w just over 1, whatever the entries round to */
     for (int r = 0; r < 4; r++)
         for (int j = 0; j < 4; j++)
             if (!q_round(m[r][j] * sigma, 65536, -2147483647.0, 2147483647.0, &b->scene.m[r][j]))
@@ -236,10 +236,10 @@ double nrm_baked_pow_error(const nrm_baked *b, uint32_t m)
         return NAN;
     const uint16_t *T = b->materials[m].pow;
     double worst = 0, s = b->shininess[m];
-    for (int x = 1; x <= 8192; x++) {
-        uint32_t i = (uint32_t)x >> 3, f = (uint32_t)x & 7;
-        double got = x >= 8192 ? T[NRM_FXR_POW_N] : T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 4) >> 3);
-        worst = fmax(worst, fabs(got / 65536.0 - pow(x / 8192.0, s)));
+    for (uint32_t x = 1; x <= 65536; x++) { /* as fixed_shade.c's pow_lookup() */
+        uint32_t i = x >> 6, f = x & 63;
+        double got = x >= 65536 ? T[NRM_FXR_POW_N] : T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 32) >> 6);
+        worst = fmax(worst, fabs(got / 65536.0 - pow(x / 65536.0, s)));
     }
     return worst;
 }

@@ -10,26 +10,11 @@
  *   normalize FORMAT METHOD INSTRUCTIONS
  * Run by tools/target/run_m0.sh. */
 #include "fixed/fixed_internal.h"
+#include "m0_names.h"
 #include "m0_runtime.h"
 #include "nrm/fixed.h"
 
-/* The names of nrm/method_id.h's identifiers, in its order. */
-static const char *const span_names[] = {"nlerp", "slerp", "dichotomy", "dichotomy-cheb1", "dichotomy-cheb2",
-                                         "dichotomy-paper", "quadratic", "quadratic-horner", "angular",
-                                         "angular-recurrence", "angular-stable"};
-static const char *const norm_names[] = {"classical", "classical-3div", "robust", "newton", "taylor", "fastinv",
-                                         "fastinv-wm", "rsqrt"};
-_Static_assert(sizeof span_names / sizeof *span_names == NRM_SPAN_KIND_COUNT, "a span kind without a name");
-_Static_assert(sizeof norm_names / sizeof *norm_names == NRM_NORMALIZER_COUNT, "a normalizer without a name");
-
 static int32_t X[64], Y[64], Z[64];
-
-/* The counter's own cost: two reads back to back. */
-static uint32_t overhead(void)
-{
-    uint32_t a = m0_timer_read(), b = m0_timer_read();
-    return b - a;
-}
 
 static nrm_fx3 raw(nrm_format f, int32_t q16x, int32_t q16y, int32_t q16z) /* from 16.16 constants */
 {
@@ -56,21 +41,12 @@ static void line(const char *a, const char *b, const char *c, int m, uint32_t n)
     m0_write(buf);
 }
 
-/* 1000 iterations of subs + bne: 2000 instructions, to show a tick is one. */
-static uint32_t calibrate(uint32_t o)
-{
-    uint32_t t0 = m0_timer_read();
-    __asm__ volatile(".syntax unified\n movs r2, #125\n lsls r2, r2, #3\n 1: subs r2, #1\n bne 1b\n .syntax divided" ::: "r2", "cc");
-    uint32_t t1 = m0_timer_read();
-    return t1 - t0 - o - 2; /* the two setup instructions */
-}
-
 int main(void)
 {
     static const int sizes[3] = {4, 16, 64};
     m0_timer_start();
-    uint32_t o = overhead();
-    line("calibrate", "-", "-", 1000, calibrate(o));
+    uint32_t o = m0_timer_overhead();
+    line("calibrate", "-", "-", 1000, m0_calibrate());
     for (int f = NRM_FORMAT_Q2_13; f <= NRM_FORMAT_Q16_16; f++) {
         nrm_format fmt = (nrm_format)f;
         nrm_fx3 a = raw(fmt, 0, 0, 65536), b = raw(fmt, 46341, 0, 46341), v = raw(fmt, 23170, 0, 55937);
@@ -79,7 +55,7 @@ int main(void)
                 nrm_method m = {(nrm_span_kind)s, (nrm_normalizer)n};
                 if (!nrm_fx_has_kernel_(m))
                     continue;
-                const char *name = s == NRM_SPAN_NLERP ? norm_names[n] : span_names[s];
+                const char *name = s == NRM_SPAN_NLERP ? m0_norm_names[n] : m0_span_names[s];
                 for (int k = 0; k < 3; k++) {
                     uint32_t t0 = m0_timer_read();
                     nrm_status st = nrm_fx_span(fmt, m, a, b, (size_t)sizes[k], X, Y, Z);

@@ -71,19 +71,17 @@ uint32_t m0_timer_read(void)
     return TIMER0(0x540);      /* CC[0] */
 }
 
-char *m0_append(char *s, const char *t)
+uint32_t m0_timer_overhead(void)
 {
-    while (*t) *s++ = *t++;
-    *s = '\0';
-    return s;
+    uint32_t a = m0_timer_read(), b = m0_timer_read();
+    return b - a;
 }
 
-char *m0_append_u32(char *s, uint32_t v)
+uint32_t m0_calibrate(void)
 {
-    char d[11];
-    int n = 0;
-    do { d[n++] = (char)('0' + v % 10); v /= 10; } while (v);
-    while (n) *s++ = d[--n];
-    *s = '\0';
-    return s;
+    uint32_t o = m0_timer_overhead(), t0 = m0_timer_read();
+    /* 1000 iterations of subs + bne, after two setup instructions */
+    __asm__ volatile(".syntax unified\n movs r2, #125\n lsls r2, r2, #3\n 1: subs r2, #1\n bne 1b\n .syntax divided" ::: "r2", "cc");
+    uint32_t t1 = m0_timer_read();
+    return t1 - t0 - o - 2;
 }

@@ -12,5 +12,6 @@ SECTIONS
     _data_load = LOADADDR(.data);
     .bss (NOLOAD) : { _bss = .; *(.bss*) *(COMMON) _ebss = .; } > RAM
     _stack_top = ORIGIN(RAM) + LENGTH(RAM);
+    ASSERT(_ebss + 2048 <= _stack_top, "the firmware leaves under 2 KB of the 16 KB of RAM for its stack")
     /DISCARD/ : { *(.ARM.exidx*) *(.comment) }
 }

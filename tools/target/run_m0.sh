@@ -1,5 +1,5 @@
 #!/bin/sh
-# run_m0.sh [ELF] - the fixed-point core's costs on an emulated Cortex-M0
+# run_m0.sh [--raw] [ELF] - the fixed-point core's costs on an emulated Cortex-M0
 # (tools/target/m0_costs.c, built by `make firmware`): runs it under
 # qemu-system-arm -M microbit -semihosting -icount shift=6,sleep=off, turns
 # TIMER0 ticks into instructions and prints, for every fixed method and
@@ -11,12 +11,16 @@
 # is 1.024 ticks.  (With S = 4 it is a quarter tick: 4 instructions a tick.)
 # The program's first line times a loop of 2000 instructions, and the
 # conversion uses it: the run fails unless it gives 2000 within 1%.
+# --raw prints the firmware's lines as they came (what bake --costs reads).
 set -eu
+raw=0
+if [ "${1:-}" = --raw ]; then raw=1; shift; fi
 elf=${1:-build/m0/costs.elf}
 command -v qemu-system-arm >/dev/null 2>&1 || { echo "run_m0: qemu-system-arm is missing (make deps)" >&2; exit 69; }
 out=$(timeout 120 qemu-system-arm -M microbit -nographic -semihosting -icount shift=6,sleep=off -kernel "$elf" 2>&1) ||
     { echo "run_m0: the firmware failed under qemu: $out" >&2; exit 70; }
 echo "$out" | grep -q '^done$' || { echo "run_m0: the firmware did not finish: $out" >&2; exit 70; }
+if [ "$raw" = 1 ]; then echo "$out"; exit 0; fi
 echo "$out" | awk '
 $1 == "calibrate" { per = 2000 / $5; if (per < 0.99 / 1.024 || per > 1.01 / 1.024) { print "run_m0: calibration gave " $5 " ticks for 2000 instructions" > "/dev/stderr"; exit 1 }
                     printf "Cortex-M0 (qemu -M microbit, -icount shift=6): 2000 instructions took %d TIMER0 ticks\n", $5

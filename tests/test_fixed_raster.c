@@ -1,0 +1,189 @@
+/* test_fixed_raster.c - the integer pipeline (nrm/fixed_raster.h) and the
+ * bake (nrm/bake.h): its tables against double, its images against the
+ * float rasterizer on every scene in data/, strips that change nothing,
+ * and bad input.  The firmware's images equal these bytes: tests/
+ * test_target.sh runs it under qemu beside its host twin. */
+#include <math.h>
+#include <stdlib.h>
+#include "fixed/fixed_frame.h"
+#include "fixed/fixed_srgb565.h"
+#include "nrm/bake.h"
+#include "nrm/color.h"
+#include "nrm/raster.h"
+#include "scene_fixture.h"
+#include "../tools/target/m0_names.c" /* the target's table, compiled here */
+#include "nrm/methods.h"
+
+#define W 160
+#define H 128
+
+static double lin(double s) { return s <= 0.04045 ? s / 12.92 : pow((s + 0.055) / 1.055, 2.4); }
+
+static void test_srgb565_thresholds(void **state)
+{
+    (void)state;
+    for (int k = 1; k <= 31; k++)
+        assert_int_equal(nrm_fxr_srgb5_[k - 1], (int)ceil(65536 * lin((k - 0.5) / 31)));
+    for (int k = 1; k <= 63; k++)
+        assert_int_equal(nrm_fxr_srgb6_[k - 1], (int)ceil(65536 * lin((k - 0.5) / 63)));
+}
+
+/* The target's method names are the registry's. */
+static void test_target_names(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < nrm_method_count(); i++)
+        assert_string_equal(m0_method_name(nrm_method_at(i)->method), nrm_method_name(nrm_method_at(i)->method));
+}
+
+static nrm_baked *bake(const char *path)
+{
+    nrm_scene *s = load_scene(path);
+    nrm_baked *b;
+    assert_int_equal(nrm_bake(s, W, H, &b), NRM_OK);
+    nrm_scene_destroy(s);
+    return b;
+}
+
+/* The pow tables' worst error as the shader reads them: h^2/8 max|f''| + 2^-16. */
+static void test_pow_table_bound(void **state)
+{
+    (void)state;
+    nrm_baked *b = bake("data/sphere-coarse.gltf");
+    double s = b->shininess[0], bound = s * (s - 1) / (8.0 * NRM_FXR_POW_N * NRM_FXR_POW_N) + 2.0 / 65536;
+    double e = nrm_baked_pow_error(b, 0);
+    assert_true(e <= bound);
+    assert_true(e > 0);
+    nrm_baked_destroy(b);
+}
+
+/* Against the float rasterizer (classical, f32) on every scene in data/, in
+ * RGB565 levels (the float's 8 bits rounded to 5 and 6).  Where both cover
+ * a pixel, more than 1 level apart on at most 0.5% of them (z-fights and
+ * crease pixels, where the two pick different faces, make the few large
+ * ones); coverage differs on at most 1% (edges: 1/16 pixel snapping here,
+ * 1/256 there).  The one exception is stated in nrm/fixed_raster.h: V and H
+ * come from each span's middle pixel, and big-triangles (one quad at 90
+ * degrees of view filling the frame) moves its highlights by up to 12
+ * levels on 14% of its pixels; it is held to 16 levels and 15%. */
+static void test_against_float(void **state)
+{
+    (void)state;
+    DIR *d = opendir("data");
+    assert_non_null(d);
+    char path[300];
+    while (next_data_scene(d, path)) {
+        nrm_scene *s = load_scene(path);
+        nrm_baked *b;
+        nrm_status st = nrm_bake(s, W, H, &b);
+        if (st == NRM_E_RANGE) { /* too big for 16-bit indices: stated, not drawn */
+            nrm_scene_destroy(s);
+            continue;
+        }
+        assert_int_equal(st, NRM_OK);
+        nrm_framebuffer *fb = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
+        nrm_raster_options o = nrm_raster_defaults();
+        assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+        fixed_frame f;
+        assert_int_equal(fixed_frame_draw(b, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_CLASSICAL}, NULL, 0, &f), NRM_OK);
+        const uint8_t *ref = nrm_framebuffer_srgb8(fb);
+        size_t both = 0, over1 = 0, differ = 0;
+        int worst = 0;
+        for (size_t i = 0; i < (size_t)W * H; i++) {
+            unsigned v = f.rgb565[i], got[3] = {v >> 11, (v >> 5) & 63, v & 31}, n[3] = {31, 63, 31};
+            int a = ref[3 * i] | ref[3 * i + 1] | ref[3 * i + 2], bgot = v != NRM_FXR_BACKGROUND;
+            if (a && bgot) {
+                int m = 0;
+                for (int k = 0; k < 3; k++) {
+                    int want = (int)((ref[3 * i + k] * n[k] + 127) / 255);
+                    m = abs(want - (int)got[k]) > m ? abs(want - (int)got[k]) : m;
+                }
+                both++;
+                over1 += m > 1;
+                worst = m > worst ? m : worst;
+            } else {
+                differ += (a != 0) != bgot;
+            }
+        }
+        int wide = strstr(path, "big-triangles") != NULL;
+        if ((wide && (worst > 16 || over1 * 100 > 15 * both)) || (!wide && over1 * 200 > both) || differ * 100 > both + 100)
+            fail_msg("%s: worst %d levels, %zu of %zu pixels over 1, coverage differs on %zu", path, worst, over1, both, differ);
+        fixed_frame_free(&f);
+        nrm_framebuffer_destroy(fb);
+        nrm_baked_destroy(b);
+        nrm_scene_destroy(s);
+    }
+    closedir(d);
+}
+
+/* Strips of any height draw the same frame. */
+static void test_strips_change_nothing(void **state)
+{
+    (void)state;
+    nrm_baked *b = bake("data/mixed-curvature.gltf");
+    const nrm_fxr_scene *s = &b->scene;
+    nrm_fxr_screen_vertex *sv = malloc(s->vertex_count * sizeof *sv);
+    uint16_t *full = malloc((size_t)W * H * 2), *img = malloc((size_t)W * H * 2), *depth = malloc((size_t)W * H * 2);
+    int32_t xyz[3 * W];
+    assert_int_equal(nrm_fxr_transform(s, sv), NRM_OK);
+    assert_int_equal(nrm_fxr_undrawable(s, sv), 0);
+    static const int heights[] = {128, 1, 3, 8};
+    for (int h = 0; h < 4; h++) {
+        for (int y0 = 0; y0 < H; y0 += heights[h]) {
+            nrm_fxr_strip buf = {img + (size_t)y0 * W, depth, xyz, xyz + W, xyz + 2 * W, NULL, NULL};
+            assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_QUADRATIC, 0}, NULL, y0,
+                                                heights[h], &buf, NULL), NRM_OK);
+        }
+        if (h == 0) memcpy(full, img, (size_t)W * H * 2);
+        else assert_memory_equal(full, img, (size_t)W * H * 2);
+    }
+    free(sv); free(full); free(img); free(depth);
+    nrm_baked_destroy(b);
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    nrm_baked *b = bake("data/sphere-coarse.gltf");
+    const nrm_fxr_scene *s = &b->scene;
+    nrm_fxr_screen_vertex sv[64];
+    uint16_t c[W], d[W];
+    int32_t xyz[3 * W];
+    nrm_fxr_strip buf = {c, d, xyz, xyz + W, xyz + 2 * W, NULL, NULL};
+    nrm_fxr_kernel ok = {NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_CLASSICAL};
+    assert_int_equal(nrm_fxr_transform(NULL, sv), NRM_E_ARG);
+    assert_int_equal(nrm_fxr_transform(s, sv), NRM_OK);
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, NULL, -1, 1, &buf, NULL), NRM_E_ARG);
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, NULL, H, 1, &buf, NULL), NRM_E_ARG);
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, NULL, 0, 0, &buf, NULL), NRM_E_ARG);
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_F32, NRM_SPAN_NLERP, NRM_CLASSICAL}, NULL, 0, 1, &buf, NULL),
+                     NRM_E_UNSUPPORTED);
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_RSQRT}, NULL, 0, 1, &buf, NULL),
+                     NRM_E_UNSUPPORTED);
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, 200, 0}, NULL, 0, 1, &buf, NULL), NRM_E_UNSUPPORTED);
+    buf.depth = NULL;
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, NULL, 0, 1, &buf, NULL), NRM_E_ARG);
+    nrm_baked_destroy(b);
+    nrm_scene *sc = load_scene("data/sphere-coarse.gltf");
+    nrm_baked *out = (nrm_baked *)1;
+    assert_int_equal(nrm_bake(sc, 0, H, &out), NRM_E_ARG);
+    assert_int_equal(nrm_bake(sc, NRM_FXR_MAX_SIZE + 1, H, &out), NRM_E_ARG);
+    nrm_light l = sc->lights[0];
+    for (int i = 0; i < NRM_FXR_MAX_LIGHTS; i++)
+        assert_int_equal(nrm_scene_add_light(sc, &l), NRM_OK);
+    assert_int_equal(nrm_bake(sc, W, H, &out), NRM_E_RANGE); /* nine lights */
+    sc->light_count = 1;
+    sc->materials[0].diffuse[0] = 16.0f; /* beyond Q12 */
+    assert_int_equal(nrm_bake(sc, W, H, &out), NRM_E_RANGE);
+    nrm_scene_destroy(sc);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_srgb565_thresholds), cmocka_unit_test(test_target_names),
+        cmocka_unit_test(test_pow_table_bound),    cmocka_unit_test(test_against_float),
+        cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_bad_input),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

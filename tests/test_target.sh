@@ -1,0 +1,34 @@
+#!/bin/sh
+# test_target.sh - the integer pipeline on the emulated Cortex-M0 (make
+# check, where qemu-system-arm is installed; `make firmware` built it).
+# For sphere-coarse, cube-hard and mixed-curvature: the firmware's frames,
+# every method and format, are the host twin's byte for byte
+# (run_render.sh), and its classical q2.13 frame is render --pipeline
+# integer's PNG byte for byte.  On mixed-curvature, --method auto at 0.5
+# levels: every pixel within 0.5 levels of the exact model, and the frame
+# takes at most 0.8 of the instructions of the cheapest single method that
+# meets the budget at every pixel (counts are deterministic under -icount).
+set -u
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "cortex-m0 target: $*"; fail=$((fail + 1)); }
+for scene in sphere-coarse cube-hard mixed-curvature; do
+    dir=build/m0/frames-$scene
+    if sh tools/target/run_render.sh "$scene" "$dir" >"$dir.table" 2>"$dir.err"; then ok; else bad "$scene: $(cat "$dir.err")"; continue; fi
+    ./shellrender render "$scene" --pipeline integer --size 160x128 -o "$dir/render.png" >/dev/null &&
+        cmp -s "$dir/render.png" "$dir/q2.13-classical.png" && ok || bad "$scene: render --pipeline integer differs from the firmware"
+done
+r=build/m0/frames-mixed-curvature/report.txt
+if [ -f "$r" ]; then
+    verdict=$(awk '
+        $2 == "auto" { auto = $4; over = $9; worst = $6 }
+        $2 != "auto" && $9 == 0 && (best == "" || $4 < best) { best = $4; name = $2 " " $3 }
+        END { if (auto == "") print "no auto frame";
+              else if (over != 0 || worst > 0.5) print "auto: " over " pixels over 0.5 levels (worst " worst ")";
+              else if (best == "") print "no single method meets 0.5 levels everywhere";
+              else if (auto > 0.8 * best) printf "auto takes %.3f of %s\n", auto / best, name;
+              else printf "ok %.3f of %s\n", auto / best, name }' "$r")
+    case $verdict in ok*) ok; echo "cortex-m0 target: auto on mixed-curvature, 0.5 lv everywhere, ${verdict#ok } instructions";; *) bad "$verdict";; esac
+fi
+echo "cortex-m0 target: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

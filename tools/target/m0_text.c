@@ -1,0 +1,30 @@
+/* m0_text.c - text for the target's semihosting lines (m0_runtime.h): no
+ * libc there.  Shared with the host twin (host_runtime.c). */
+#include "m0_runtime.h"
+
+static const char hex[] = "0123456789abcdef";
+
+char *m0_append(char *s, const char *t)
+{
+    while (*t) *s++ = *t++;
+    *s = '\0';
+    return s;
+}
+
+char *m0_append_u32(char *s, uint32_t v)
+{
+    char d[11];
+    int n = 0;
+    do { d[n++] = (char)('0' + v % 10); v /= 10; } while (v);
+    while (n) *s++ = d[--n];
+    *s = '\0';
+    return s;
+}
+
+char *m0_append_hex16(char *s, uint16_t v)
+{
+    for (int sh = 12; sh >= 0; sh -= 4)
+        *s++ = hex[(v >> sh) & 15];
+    *s = '\0';
+    return s;
+}
