@@ -200,6 +200,34 @@ static void test_render_command(void **state)
     assert_int_equal(system("ls build/no-such-dir 2>/dev/null | grep -q ."), 256);
 }
 
+/* The integer pipeline: render --pipeline integer and bake, their bad input. */
+static void test_integer_pipeline_commands(void **state)
+{
+    (void)state;
+    remove("build/cli-fx.png");
+    remove("build/cli-bake.c");
+    assert_int_equal(run("render sphere-coarse --pipeline integer -o build/cli-fx.png"), 0);
+    assert_non_null(strstr(out, "160x128, integer pipeline, "));
+    assert_non_null(strstr(out, "0 triangles not drawable (classical, q2.13)"));
+    assert_int_equal(run("bake sphere-coarse --size 96x64 -o build/cli-bake.c"), 0);
+    assert_non_null(strstr(out, "96x64, 45 vertices, 48 triangles"));
+    assert_int_equal(system("cc -std=c11 -Wall -Wextra -Wpedantic -Werror -Ilib -c build/cli-bake.c -o build/cli-bake.o"), 0);
+    const char *bad[] = {"render --pipeline integer -o build/bad.exr", "render --pipeline fast -o build/bad.png",
+                         "render --pipeline integer --size 640x480 -o build/bad.png",
+                         "render --pipeline integer --method rsqrt -o build/bad.png",
+                         "render --pipeline integer --method auto --tolerance 0.5lv -o build/bad.png",
+                         "render --costs build/x -o build/bad.png", "render --pipeline integer --method auto --tolerance 0.5lv "
+                                                                     "--costs build/no-such-costs -o build/bad.png",
+                         "bake sphere-coarse -o build/bad.txt", "bake sphere-coarse", "bake sphere-coarse --size 600x10 -o build/bad.c",
+                         "bake sphere-coarse --costs build/x -o build/bad.c", "bake no-such-scene -o build/bad.c"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        int rc = run(bad[i]);
+        if ((rc != 64 && rc != 66) || count_lines(err) != 1 || out[0] || access("build/bad.png", F_OK) == 0 ||
+            access("build/bad.c", F_OK) == 0)
+            fail_msg("'%s': exit %d, stderr '%s'", bad[i], rc, err);
+    }
+}
+
 /* --method auto on render and compare: the shares it chose, and its budget kept. */
 static void test_auto_commands(void **state)
 {
@@ -433,6 +461,7 @@ int main(void)
         cmocka_unit_test(test_surface_example),
         cmocka_unit_test(test_scene_command),
         cmocka_unit_test(test_render_command),
+        cmocka_unit_test(test_integer_pipeline_commands),
         cmocka_unit_test(test_auto_commands),
         cmocka_unit_test(test_table_runs),
         cmocka_unit_test(test_bench_outputs),

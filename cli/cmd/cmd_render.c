@@ -27,10 +27,10 @@ static const char *const help =
     "--method auto picks, per span, the cheapest method and format whose error\n"
     "bound (angle to nlerp plus length error) meets the tolerance.\n"
     "--pipeline integer draws with the integer pipeline of a Cortex-M0 target\n"
-    "(nrm/fixed_raster.h: the scene baked to fixed point, RGB565, strips of 8\n"
-    "rows; PNG only, one thread; --format defaults to q2.13 there).  Its\n"
-    "--method auto plans by the target's instruction counts, --costs FILE, the\n"
-    "output of tools/target/run_m0.sh --raw.\n";
+    "(nrm/fixed_raster.h: the scene baked to fixed point, RGB565 in strips; PNG\n"
+    "only, one thread; there --size defaults to 160x128, at most 512x512, and\n"
+    "--format to q2.13).  Its --method auto plans by the target's instruction\n"
+    "counts: --costs FILE, the output of tools/target/run_m0.sh --raw.\n";
 
 int cmd_render(int argc, char **argv)
 {
@@ -41,13 +41,14 @@ int cmd_render(int argc, char **argv)
         REQ_OPTION_TOLERANCE, {"pipeline", required_argument, 0, 'p'}, {"costs", required_argument, 0, 'c'},
         {0, 0, 0, 0}};
     const char *out = "render.png", *normals_out = NULL, *costs = NULL;
-    int integer = 0;
+    int integer = 0, size_given = 0;
     render_request req;
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     int c, rc;
     render_request_init(&req);
     cli_getopt_reset();
     while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
+        size_given |= c == REQ_SIZE;
         if ((rc = render_request_option("render", &req, c, optarg)) >= 0) {
             if (rc) return rc;
             continue;
@@ -73,6 +74,10 @@ int cmd_render(int argc, char **argv)
         return cli_fail(EXIT_USAGE, "render", "bad -o '%s': the name must end in .png or .exr", out);
     if (normals_out && !cli_ends_with(normals_out, ".exr"))
         return cli_fail(EXIT_USAGE, "render", "bad --normals-out '%s': the name must end in .exr", normals_out);
+    if (integer && !size_given) { /* the target's screen, an ST7735's */
+        req.w = 160;
+        req.h = 128;
+    }
     if (integer)
         return fixed_render_main("render", &req, optind < argc ? argv[optind] : NULL, &no, out, normals_out, costs);
     if (costs)

@@ -2,12 +2,14 @@
  * target section of make bench): for every method with a fixed-point kernel,
  * in q2.13 and q16.16, the instructions one nrm_fx_span() of M pixels takes
  * (M = 4, 16, 64; endpoints 45 degrees apart), and one nrm_fx_normalize()
- * of a vector of length 0.92 for each normalizer.  Counted by TIMER0 under
+ * of a vector of length 0.92 for each normalizer, and the exact normalizer's
+ * core two ways (rsqrt_race below).  Counted by TIMER0 under
  * qemu's -icount (m0_runtime.h), the counter's own cost taken off; one line
  * a measurement on semihosting:
  *   calibrate - - 1000 TICKS  (a loop of 2000 instructions; run_m0.sh converts by it)
  *   span FORMAT METHOD M INSTRUCTIONS
  *   normalize FORMAT METHOD INSTRUCTIONS
+ *   rsqrt WAY - 8 TICKS  (8 inputs; "difference" is the largest gap between the ways, of 2^31)
  * Run by tools/target/run_m0.sh. */
 #include "fixed/fixed_internal.h"
 #include "m0_names.h"
@@ -39,6 +41,55 @@ static void line(const char *a, const char *b, const char *c, int m, uint32_t n)
     p = m0_append_u32(p, n);
     m0_append(p, "\n");
     m0_write(buf);
+}
+
+/* The exact normalizer's core on this target, two ways (issue 20: choose the
+ * rsqrt by counted instructions): R = 2^61 / sqrt(d) for d in [2^60, 2^62).
+ * (a) what nrm_fx_unit_() does: digit-by-digit square root, then a 64-bit
+ * divide (both in software here); (b) a 48-entry table of 1/sqrt seeds (9
+ * bits) and two Newton steps y(3 - x y^2)/2 in 32x32->64 multiplies. */
+static uint32_t rsqrt_digits(uint64_t d)
+{
+    uint64_t l = nrm_fx_isqrt64_(d);
+    return (uint32_t)((((uint64_t)1 << 61) + l / 2) / l);
+}
+
+static const uint32_t rsqrt_seed[48] = {
+    2114695713, 2053387115, 1997119227, 1945237133, 1897199172, 1852552937, 1810917218, 1771968208, 1735428857, 1701060526,
+    1668656406, 1638036256, 1609042172, 1581535151, 1555392273, 1530504391, 1506774204, 1484114654, 1462447584, 1441702596,
+    1421816090, 1402730445, 1384393311, 1366757007, 1349778000, 1333416450, 1317635818, 1302402522, 1287685637, 1273456629,
+    1259689126, 1246358707, 1233442724, 1220920139, 1208771378, 1196978204, 1185523604, 1174391680, 1163567563, 1153037323,
+    1142787899, 1132807028, 1123083182, 1113605518, 1104363818, 1095348453, 1086550331, 1077960865};
+
+static uint32_t rsqrt_table_newton(uint64_t d)
+{
+    uint32_t x = (uint32_t)(d >> 30), y = rsqrt_seed[(x >> 26) - 16]; /* x: Q30 in [1, 4); y: Q31 */
+    for (int k = 0; k < 2; k++) {
+        uint32_t y2 = (uint32_t)(((uint64_t)y * y) >> 31), xy2 = (uint32_t)(((uint64_t)x * y2) >> 31);
+        y = (uint32_t)(((uint64_t)y * ((3u << 30) - xy2)) >> 31);
+    }
+    return y;
+}
+
+static void rsqrt_race(uint32_t o)
+{
+    static const uint64_t ds[8] = {(uint64_t)1 << 60, 0x1234567890abcdefULL, 0x1fffffffffffffffULL, 0x2000000000000000ULL,
+                                   0x2aaaaaaaaaaaaaaaULL, 0x3333333333333333ULL, 0x3c0ffee000000000ULL, 0x3fffffffffffffffULL};
+    uint32_t ta = 0, tb = 0, worst = 0;
+    for (int i = 0; i < 8; i++) {
+        uint32_t t0 = m0_timer_read();
+        volatile uint32_t a = rsqrt_digits(ds[i]);
+        uint32_t t1 = m0_timer_read();
+        volatile uint32_t b = rsqrt_table_newton(ds[i]);
+        uint32_t t2 = m0_timer_read();
+        ta += t1 - t0 - o;
+        tb += t2 - t1 - o;
+        uint32_t e = a > b ? a - b : b - a;
+        worst = e > worst ? e : worst;
+    }
+    line("rsqrt", "digits+divide", "-", 8, ta);
+    line("rsqrt", "table+2newton", "-", 8, tb);
+    line("rsqrt", "difference", "-", 8, worst);
 }
 
 int main(void)
@@ -75,6 +126,7 @@ int main(void)
                 }
             }
     }
+    rsqrt_race(o);
     m0_write("done\n");
     return 0;
 }

@@ -27,7 +27,9 @@ $1 == "calibrate" { per = 2000 / $5; if (per < 0.99 / 1.024 || per > 1.01 / 1.02
                     printf "%-8s %-19s %10s %10s %10s %10s %12s\n", "format", "method", "span 4", "span 16", "span 64", "normalize", "48 MHz px/s" }
 $1 == "span" { key = $2 " " $3; if (!(key in seen)) { seen[key] = 1; order[n++] = key }; ipp[key, $4] = $5 * per / $4 }
 $1 == "normalize" { norm[$2 " " $3] = $4 * per }
+$1 == "rsqrt" { rs[$2] = $2 == "difference" ? $5 : $5 * per / $4 }
 END { for (i = 0; i < n; i++) { k = order[i]; split(k, f, " ")
           printf "%-8s %-19s %10.0f %10.0f %10.0f %10s %12.0f\n", f[1], f[2], ipp[k, 4], ipp[k, 16], ipp[k, 64],
-                 (k in norm) ? sprintf("%.0f", norm[k]) : "-", 48e6 / ipp[k, 16] } }'
+                 (k in norm) ? sprintf("%.0f", norm[k]) : "-", 48e6 / ipp[k, 16] }
+      printf "the exact normalizer'"'"'s 2^61/sqrt(d): digit-by-digit + divide %.0f instructions, table + 2 Newton steps %.0f (differ by up to %d of 2^31)\n", rs["digits+divide"], rs["table+2newton"], rs["difference"] }'
 echo "(instructions a pixel; the px/s column is 48e6 / the 16-pixel figure: a model of a 48 MHz core at one instruction a cycle, no memory stalls)"
