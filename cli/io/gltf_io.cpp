@@ -386,9 +386,12 @@ struct loader {
         }
         auto ext = n.extensions.find("KHR_lights_punctual");
         if (ext != n.extensions.end() && ext->second.Has("light")) {
-            int li = ext->second.Get("light").GetNumberAsInt();
-            if (li < 0 || (size_t)li >= m.lights.size())
+            /* as a double first: GetNumberAsInt() of a real beyond int's range is undefined */
+            const tinygltf::Value &lv = ext->second.Get("light");
+            double ld = lv.IsNumber() ? lv.GetNumberAsDouble() : -1;
+            if (!(ld >= 0 && ld < (double)m.lights.size()) || ld != (double)(size_t)ld)
                 fail("node " + std::to_string(index) + " refers to a missing light");
+            size_t li = (size_t)ld;
             const tinygltf::Light &L = m.lights[li];
             nrm_light l;
             l.type = L.type == "directional" ? NRM_LIGHT_DIRECTIONAL : NRM_LIGHT_POINT;
