@@ -36,6 +36,14 @@ int main(void)
                    q(cheb[p][2], f));
     printf("#define NRM_FX13_ZMIN %lld\n#define NRM_FX16_ZMIN %lld\n", (long long)ceil(ldexp(sqrt(2.0), 13)),
            (long long)ceil(ldexp(sqrt(2.0), 16)));
+    /* seeds of 1/sqrt(x) for x in [i/64, (i+1)/64), i = 64..255 (x in [1, 4)): the mean
+     * of the interval's ends, Q16; nrm_fx_rsqrt_q31_() takes two Newton steps from it */
+    printf("/* 1/sqrt(x) seeds, Q16, for x = d / 2^60 in [i / 64, (i + 1) / 64), i = 64 + index */\n");
+    printf("static const uint16_t nrm_fx_rsqrt_seed_[192] = {");
+    for (int i = 64; i < 256; i++)
+        printf("%s%lld", i == 64 ? "" : (i - 64) % 12 ? ", " : ",\n    ",
+               q(0.5 * (1 / sqrt(i / 64.0) + 1 / sqrt((i + 1) / 64.0)), 16));
+    printf("};\n");
     printf("\n#endif\n");
     return 0;
 }

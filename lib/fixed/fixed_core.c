@@ -17,6 +17,18 @@ uint32_t nrm_fx_isqrt64_(uint64_t n)
     return (uint32_t)res;
 }
 
+uint32_t nrm_fx_rsqrt_q31_(uint64_t d)
+{
+    uint32_t x = (uint32_t)(d >> 30); /* Q30 in [1, 4) */
+    uint32_t y = (uint32_t)nrm_fx_rsqrt_seed_[(x >> 24) - 64] << 15; /* Q31, within 2^-8 */
+    for (int k = 0; k < 2; k++) { /* Newton for 1/sqrt: y (3 - x y^2) / 2 (seed eq. (4), corrected) */
+        uint32_t y2 = (uint32_t)(((uint64_t)y * y + (1u << 30)) >> 31);          /* Q31 */
+        uint32_t xy2 = (uint32_t)(((uint64_t)x * y2 + (1u << 30)) >> 31);        /* Q30, near 1 */
+        y = (uint32_t)(((uint64_t)y * ((3u << 30) - xy2) + (1u << 30)) >> 31); /* Q31 */
+    }
+    return y;
+}
+
 int64_t nrm_fx_round_shift_(int64_t v, int sh)
 {
     if (sh <= 0)
@@ -51,8 +63,7 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     int sh = 0;
     while (d < ((uint64_t)1 << 60)) { d <<= 2; sh++; }
     while (d >= ((uint64_t)1 << 62)) { d >>= 2; sh--; }
-    uint64_t l = nrm_fx_isqrt64_(d);
-    int64_t R = (int64_t)((((uint64_t)1 << 61) + l / 2) / l); /* 2^61 / l, in (2^30, 2^31] */
+    int64_t R = nrm_fx_rsqrt_q31_(d); /* 2^61 / sqrt(d), in (2^30, 2^31] */
     /* c / |N| = c R 2^sh / 2^61; |c| R < 2^62 */
     int shift = 61 - frac - sh;
     r.x = nrm_fx_round_shift_(x * R, shift);

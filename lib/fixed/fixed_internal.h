@@ -11,6 +11,11 @@ typedef struct nrm_fq3_ { int64_t x, y, z; } nrm_fq3_;
 
 /* floor(sqrt(n)), digit by digit (Crenshaw's integer square root). */
 uint32_t nrm_fx_isqrt64_(uint64_t n);
+/* 2^61 / sqrt(d) for d in [2^60, 2^62): a seed table (fixed_tables.h) and two
+ * Newton steps in 32x32 -> 64 multiplies, within about 2^-29 relative (the
+ * Cortex-M0 has no divide: this is 8 times cheaper there than a square root
+ * digit by digit and a 64-bit divide; tools/target/m0_costs.c races both). */
+uint32_t nrm_fx_rsqrt_q31_(uint64_t d);
 /* v / 2^sh rounded to nearest, half away from zero (sh >= 0). */
 int64_t nrm_fx_round_shift_(int64_t v, int sh);
 /* The value clamped to the raw range of format f. */

@@ -1,5 +1,5 @@
 /* fixed_normalize.c - the fixed-point normalizers.
- * classical/robust: exact (nrm_fx_unit_).  newton: seed eq. (4) corrected,
+ * classical/robust: exact (nrm_fx_unit_: a seed table and two Newton steps).  newton: seed eq. (4) corrected,
  * N(3 - d)/2.  taylor: seed eq. (5), N(1 - e/2 + 3e^2/8), e = d - 1.  Both in
  * the format's own precision, for d = N.N < 3; exact beyond. */
 #include "fixed/fixed_internal.h"

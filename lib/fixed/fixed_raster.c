@@ -157,31 +157,37 @@ static uint32_t sq30(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
     return s;
 }
 
-/* The pair (Q28) scaled by s (Q30), in Q15. */
-static void scaled15(const int32_t n[3], uint32_t s, int64_t out[3])
+/* The pair (Q28) scaled by s (Q30), in Q15: 32-bit products only (|n| <= 1, s < 1.5). */
+static void scaled15(const int32_t n[3], uint32_t s, int32_t out[3])
 {
+    int32_t s15 = (int32_t)(s >> 15);
     for (int k = 0; k < 3; k++)
-        out[k] = nrm_fx_round_shift_((int64_t)n[k] * s, 43);
+        out[k] = ((n[k] >> 13) * s15) >> 15;
 }
+
+static uint32_t dist1(uint32_t l) { return l > (1u << 30) ? l - (1u << 30) : (1u << 30) - l; }
 
 static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], const int32_t nb[3], uint32_t s, uint32_t M)
 {
-    int64_t a[3], b[3];
+    int32_t a[3], b[3];
     scaled15(na, s, a);
     scaled15(nb, s, b);
-    int64_t la = a[0] * a[0] + a[1] * a[1] + a[2] * a[2], lb = b[0] * b[0] + b[1] * b[1] + b[2] * b[2]; /* Q30 */
-    int64_t dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-    int64_t ea = la > NRM_FX_ONE30 ? la - NRM_FX_ONE30 : NRM_FX_ONE30 - la;
-    int64_t eb = lb > NRM_FX_ONE30 ? lb - NRM_FX_ONE30 : NRM_FX_ONE30 - lb;
-    int64_t D = (ea > eb ? ea : eb) + ((dx * dx + dy * dy + dz * dz) >> 2);
+    uint32_t la = 0, lb = 0, half = 0; /* |a|^2, |b|^2 and |a - b|^2 / 4, Q30 */
+    for (int k = 0; k < 3; k++) {
+        int32_t h = (a[k] - b[k]) / 2;
+        la += (uint32_t)(a[k] * a[k]);
+        lb += (uint32_t)(b[k] * b[k]);
+        half += (uint32_t)(h * h);
+    }
+    uint32_t ea = dist1(la), eb = dist1(lb), D = (ea > eb ? ea : eb) + half;
     uint32_t i = 0;
-    while (i < p->psi_bins && D > (int64_t)p->d_upper[i])
+    while (i < p->psi_bins && D > p->d_upper[i])
         i++;
     uint32_t j = 0;
     while (j + 1 < p->length_bins && M > (2u << j))
         j++;
-    int64_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
-    uint32_t t = gap <= ((int64_t)1 << 19) ? 0 : gap <= big / 10 ? 1 : 2;
+    uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
+    uint32_t t = gap <= (1u << 19) ? 0 : gap <= big / 10 ? 1 : 2;
     return p->cell[(t * (p->psi_bins + 1) + i) * p->length_bins + j];
 }
 

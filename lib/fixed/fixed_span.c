@@ -25,7 +25,7 @@ static void arc_setup(nrm_fq3_ a, nrm_fq3_ b, nrm_fx_arc_ *arc)
     /* below 2^-26 the plane is lost in rounding: psi ~ 0 (k unused) or a = -b */
     int64_t pm = (p.x < 0 ? -p.x : p.x) | (p.y < 0 ? -p.y : p.y) | (p.z < 0 ? -p.z : p.z);
     arc->k = pm >= 16 ? nrm_fx_unit_(p.x, p.y, p.z, 30) : nrm_fx_perpendicular_(a);
-    arc->mid = sl > 0 ? nrm_fx_unit_(s.x, s.y, s.z, 30) : arc->k;
+    arc->mid = sl >= 16 ? nrm_fx_unit_(s.x, s.y, s.z, 30) : arc->k; /* likewise a sum lost in rounding */
 }
 
 /* nlerp: the lerp in Q30 for the exact normalizer (a small lerp near

@@ -15,7 +15,8 @@
  * check builds it with -mgeneral-regs-only and for a Cortex-M0).
  *
  * Methods keep their float names.  Supported: the normalizers classical
- * (exact: digit-by-digit sqrt, one divide, three multiplies; robust is the
+ * (exact: 1/sqrt from a seed table and two Newton steps, three multiplies,
+ * no divide; robust is the
  * same), newton and taylor; the spans nlerp, dichotomy*, quadratic*, angular
  * (CORDIC per pixel), angular-recurrence (13) as printed in the format, and
  * angular-stable (Reinsch in Q30 state, re-anchored by CORDIC every 64 pixels).

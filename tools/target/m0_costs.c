@@ -45,9 +45,11 @@ static void line(const char *a, const char *b, const char *c, int m, uint32_t n)
 
 /* The exact normalizer's core on this target, two ways (issue 20: choose the
  * rsqrt by counted instructions): R = 2^61 / sqrt(d) for d in [2^60, 2^62).
- * (a) what nrm_fx_unit_() does: digit-by-digit square root, then a 64-bit
- * divide (both in software here); (b) a 48-entry table of 1/sqrt seeds (9
- * bits) and two Newton steps y(3 - x y^2)/2 in 32x32->64 multiplies. */
+ * (a) what nrm_fx_unit_() did until issue 20: a digit-by-digit square root,
+ * then a 64-bit divide (both in software here); (b) a 48-entry table of
+ * 1/sqrt seeds and two Newton steps y(3 - x y^2)/2 in 32x32->64 multiplies.
+ * (b) won; the core now uses it with a 192-entry table, within 2^-29.6
+ * (nrm_fx_rsqrt_q31_), which this race does not time. */
 static uint32_t rsqrt_digits(uint64_t d)
 {
     uint64_t l = nrm_fx_isqrt64_(d);
