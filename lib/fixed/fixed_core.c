@@ -29,20 +29,6 @@ uint32_t nrm_fx_rsqrt_q31_(uint64_t d)
     return y;
 }
 
-int64_t nrm_fx_round_shift_(int64_t v, int sh)
-{
-    if (sh <= 0)
-        return v * ((int64_t)1 << -sh);
-    int64_t half = (int64_t)1 << (sh - 1);
-    return v >= 0 ? (v + half) >> sh : -((-v + half) >> sh);
-}
-
-int32_t nrm_fx_saturate_(nrm_format f, int64_t v)
-{
-    int64_t lo = nrm_format_raw_min(f), hi = nrm_format_raw_max(f);
-    return (int32_t)(v < lo ? lo : v > hi ? hi : v);
-}
-
 static uint64_t mag(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
 
 nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)

@@ -16,10 +16,21 @@ uint32_t nrm_fx_isqrt64_(uint64_t n);
  * Cortex-M0 has no divide: this is 8 times cheaper there than a square root
  * digit by digit and a 64-bit divide; tools/target/m0_costs.c races both). */
 uint32_t nrm_fx_rsqrt_q31_(uint64_t d);
-/* v / 2^sh rounded to nearest, half away from zero (sh >= 0). */
-int64_t nrm_fx_round_shift_(int64_t v, int sh);
-/* The value clamped to the raw range of format f. */
-int32_t nrm_fx_saturate_(nrm_format f, int64_t v);
+/* v / 2^sh rounded to nearest, half away from zero (sh >= 0; sh < 0 multiplies).
+ * Inline, as the saturation below: both run per component per pixel. */
+static inline int64_t nrm_fx_round_shift_(int64_t v, int sh)
+{
+    if (sh <= 0)
+        return v * ((int64_t)1 << -sh);
+    int64_t half = (int64_t)1 << (sh - 1);
+    return v >= 0 ? (v + half) >> sh : -((-v + half) >> sh);
+}
+/* The value clamped to the raw range of format f (nrm_format_raw_min/max). */
+static inline int32_t nrm_fx_saturate_(nrm_format f, int64_t v)
+{
+    int64_t lo = f == NRM_FORMAT_Q2_13 ? INT16_MIN : INT32_MIN, hi = f == NRM_FORMAT_Q2_13 ? INT16_MAX : INT32_MAX;
+    return (int32_t)(v < lo ? lo : v > hi ? hi : v);
+}
 /* Exact normalization of (x, y, z), any common scale, |components| < 2^62,
  * into `frac` fraction bits (<= 30); zero gives zero. */
 nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac);
@@ -45,8 +56,8 @@ static inline int nrm_fx_in_format_(nrm_format f, nrm_fx3 v)
 typedef struct nrm_fx_tstep_ { int64_t t, rem, dq, dr, den; } nrm_fx_tstep_;
 static inline nrm_fx_tstep_ nrm_fx_tstep_start_(size_t M)
 {
-    int64_t den = (int64_t)M - 1;
-    nrm_fx_tstep_ s = {0, den / 2, NRM_FX_ONE30 / den, NRM_FX_ONE30 % den, den};
+    uint32_t den = (uint32_t)M - 1; /* M <= 2^20: a 32-bit divide, not a 64-bit one (none in hardware on an M0) */
+    nrm_fx_tstep_ s = {0, den / 2, (1u << 30) / den, (1u << 30) % den, den};
     return s;
 }
 static inline void nrm_fx_tstep_next_(nrm_fx_tstep_ *s)
