@@ -62,7 +62,14 @@ uint32_t nrm_fxr_undrawable(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex 
     return n;
 }
 
-static int bits32(uint32_t v) { int b = 0; while (v) { b++; v >>= 1; } return b; }
+/* The bit length of v (0 for 0), by halves: the M0 has no CLZ. */
+static int bits32(uint32_t v)
+{
+    int b = 0;
+    for (int sh = 16; sh; sh >>= 1)
+        if (v >> sh) { v >>= sh; b += sh; }
+    return b + (int)v;
+}
 
 /* One triangle, set up for a strip. */
 typedef struct tri {
@@ -213,7 +220,7 @@ static zstep zstep_start(int32_t za, int32_t zb, int32_t M)
 {
     zstep d = {za, 0, 0, 0, M > 1 ? M - 1 : 1};
     d.q = (zb - za) / d.den;
-    d.r = (zb - za) % d.den;
+    d.r = (zb - za) - d.q * d.den; /* the remainder, without a second divide */
     return d;
 }
 static void zstep_next(zstep *d)
@@ -237,7 +244,8 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     at_pixel(t, k, x1, eb);
     /* the depth test first: a span wholly behind costs no normals */
     uint16_t *depth = cx->buf->depth + (size_t)(row - cx->y0) * (size_t)cx->s->width;
-    zstep z = zstep_start(depth_at(t, ea), depth_at(t, eb), M);
+    const zstep z0 = zstep_start(depth_at(t, ea), depth_at(t, eb), M);
+    zstep z = z0;
     int any = 0;
     for (int32_t i = 0; i < M; i++, zstep_next(&z))
         any |= z.z < depth[x0 + i];
@@ -274,15 +282,15 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     uint32_t bc[3];
     weights(pc, scale_of(persp(t, ec, pc)), bc);
     int32_t P[3];
-    for (int j = 0; j < 3; j++)
-        P[j] = (int32_t)nrm_fx_round_shift_((int64_t)bc[0] * t->v[0]->p[j] + (int64_t)bc[1] * t->v[1]->p[j] +
-                                                (int64_t)bc[2] * t->v[2]->p[j], 14);
+    for (int j = 0; j < 3; j++) /* Q14 weights summing to 2^14 times |p| < 2^15: within 2^29 */
+        P[j] = (int32_t)nrm_fx_round_shift_((int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] +
+                                                (int32_t)bc[2] * t->v[2]->p[j], 14);
     nrm_fxr_shader_at_(&cx->sh, cx->s, P);
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int up = 16 - nrm_format_frac_bits(f); /* to Q16 */
-    z = zstep_start(depth_at(t, ea), depth_at(t, eb), M);
+    z = z0;
     uint32_t shaded = 0;
     for (int32_t i = 0; i < M; i++, zstep_next(&z)) {
         int32_t x = x0 + i;

@@ -11,7 +11,9 @@
  *   done
  * Only the pipeline's calls are timed, not the text.  Built for the host
  * too (host_runtime.c, no counter): the runner checks that both print the
- * same strips, byte for byte. */
+ * same strips, byte for byte.  Built with -DM0_ONE_KERNEL=F,S,N (format,
+ * span kind, normalizer numbers) it draws that kernel's frame alone and
+ * sends no strips: what tools/target/profile_m0.sh profiles. */
 #include <stddef.h>
 #include "m0_names.h"
 #include "m0_runtime.h"
@@ -45,6 +47,10 @@ static void words(const char *const *w, const uint32_t *n, int count)
 
 static void send_strip(int y0, int rows, int width)
 {
+#ifdef M0_ONE_KERNEL
+    (void)y0; (void)rows; (void)width;
+    return;
+#endif
     for (int r = 0; r < rows; r++) {
         char *p = m0_append(line, "strip ");
         p = m0_append_u32(p, (uint32_t)(y0 + r));
@@ -98,14 +104,21 @@ int main(void)
         for (int sp = 0; sp < NRM_SPAN_KIND_COUNT; sp++)
             for (int nz = 0; nz < (sp == NRM_SPAN_NLERP ? NRM_NORMALIZER_COUNT : 1); nz++) {
                 nrm_method m = {(nrm_span_kind)sp, (nrm_normalizer)nz};
+#ifdef M0_ONE_KERNEL
+                static const int one[3] = {M0_ONE_KERNEL};
+                if (f != one[0] || sp != one[1] || nz != one[2])
+                    continue;
+#endif
                 if (!nrm_fx_has_kernel_(m) || (m.span == NRM_SPAN_NLERP && m.norm == NRM_ROBUST))
                     continue; /* robust is classical in fixed point (nrm/fixed.h) */
                 nrm_fxr_kernel k = {(uint8_t)f, (uint8_t)sp, (uint8_t)nz};
                 if (!frame(nrm_format_name((nrm_format)f), m0_method_name(m), k, NULL, o))
                     return 1;
             }
+#ifndef M0_ONE_KERNEL
     if (nrm_baked_plan && !frame("auto", "auto", (nrm_fxr_kernel){0, 0, 0}, nrm_baked_plan, o))
         return 1;
+#endif
     m0_write("done\n");
     return 0;
 }
