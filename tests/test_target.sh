@@ -5,7 +5,8 @@
 # every method and format, are the host twin's byte for byte
 # (run_render.sh), and its classical q2.13 frame is render --pipeline
 # integer's PNG byte for byte.  On mixed-curvature, --method auto at 0.5
-# levels: every pixel within 0.5 levels of the exact model.  Its frame's
+# levels: every pixel within 0.5 levels of the exact model (and on five more
+# scenes, drawn by the host build).  Its frame's
 # instructions over those of the cheapest single method that meets the
 # budget at every pixel are printed, not enforced: issue 20 asks for 0.8,
 # and with the exact normalizer as fast as it now is there (a seed table
@@ -31,5 +32,11 @@ if [ -f "$r" ]; then
               else printf "ok %.3f of %s\n", auto / best, name }' "$r")
     case $verdict in ok*) ok; echo "cortex-m0 target: auto on mixed-curvature, 0.5 lv everywhere, ${verdict#ok } instructions";; *) bad "$verdict";; esac
 fi
+# auto's budget on more scenes, from the same counts (fixed_errors draws with the host build, byte for byte the target's)
+for scene in sphere-coarse cube-hard torus sphere-fine big-triangles; do
+    line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/fixed_errors "$scene" 160x128 0.5 build/m0/costs.txt 0.5lv | grep '^error auto')
+    set -- $line
+    if [ "${8:-x}" = 0 ] && awk -v w="${4:-9}" 'BEGIN { exit !(w <= 0.5) }'; then ok; else bad "$scene: auto over 0.5 levels: $line"; fi
+done
 echo "cortex-m0 target: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
