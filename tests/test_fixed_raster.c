@@ -134,8 +134,15 @@ static void test_strips_change_nothing(void **state)
             assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_QUADRATIC, 0}, NULL, y0,
                                                 heights[h], &buf, NULL), NRM_OK);
         }
-        if (h == 0) memcpy(full, img, (size_t)W * H * 2);
-        else assert_memory_equal(full, img, (size_t)W * H * 2);
+        if (h == 0) {
+            size_t lit = 0;
+            for (size_t i = 0; i < (size_t)W * H; i++)
+                lit += img[i] != NRM_FXR_BACKGROUND;
+            assert_true(lit > (size_t)W * H / 2); /* the floor and both spheres: most of the frame */
+            memcpy(full, img, (size_t)W * H * 2);
+        } else {
+            assert_memory_equal(full, img, (size_t)W * H * 2);
+        }
     }
     free(sv); free(full); free(img); free(depth);
     nrm_baked_destroy(b);
@@ -161,6 +168,9 @@ static void test_bad_input(void **state)
     assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_RSQRT}, NULL, 0, 1, &buf, NULL),
                      NRM_E_UNSUPPORTED);
     assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, 200, 0}, NULL, 0, 1, &buf, NULL), NRM_E_UNSUPPORTED);
+    nrm_fxr_scene many = *s;
+    many.light_count = NRM_FXR_MAX_LIGHTS + 1;
+    assert_int_equal(nrm_fxr_draw_strip(&many, sv, ok, NULL, 0, 1, &buf, NULL), NRM_E_RANGE);
     buf.depth = NULL;
     assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, NULL, 0, 1, &buf, NULL), NRM_E_ARG);
     nrm_baked_destroy(b);

@@ -25,9 +25,11 @@ r=build/m0/frames-mixed-curvature/report.txt
 if [ -f "$r" ]; then
     verdict=$(awk '
         $2 == "auto" { auto = $4; over = $9; worst = $6 }
+        $2 != "auto" && $9 > 0 { seen_over = 1 }
         $2 != "auto" && $9 == 0 && (best == "" || $4 < best) { best = $4; name = $2 " " $3 }
         END { if (auto == "") print "no auto frame";
               else if (over != 0 || worst > 0.5) print "auto: " over " pixels over 0.5 levels (worst " worst ")";
+              else if (!seen_over) print "no method shows an error over 0.5 levels: the measure sees nothing";
               else if (best == "") print "ok, and no single method meets 0.5 levels everywhere";
               else printf "ok %.3f of %s\n", auto / best, name }' "$r")
     case $verdict in ok*) ok; echo "cortex-m0 target: auto on mixed-curvature, 0.5 lv everywhere, ${verdict#ok } instructions";; *) bad "$verdict";; esac

@@ -75,7 +75,7 @@ static void put_plan(FILE *f, const nrm_fxr_plan *p)
     fprintf(f, "static const uint32_t plan_d_upper[%u] = {", p->psi_bins);
     for (uint32_t i = 0; i < p->psi_bins; i++)
         fprintf(f, "%s%lu", i ? ", " : "", (unsigned long)p->d_upper[i]);
-    uint32_t n = 3 * (p->psi_bins + 1) * p->length_bins;
+    uint32_t n = NRM_FXR_PLAN_RATIOS * (p->psi_bins + 1) * p->length_bins;
     fprintf(f, "};\nstatic const nrm_fxr_kernel plan_cell[%u] = {", n);
     for (uint32_t i = 0; i < n; i++)
         fprintf(f, "%s{%u, %u, %u}", sep(i, 6), p->cell[i].format, p->cell[i].span, p->cell[i].norm);

@@ -80,8 +80,8 @@ int target_plan_build(const char *cmd, const char *costs_path, const char *toler
     }
     /* table t: endpoint length ratio within 1.0003, 1.055, any; D stands for
      * every length error, so every table treats the ends as unit */
-    static const double ratio[3] = {1.0003, 1.055, 1e9};
-    for (int t = 0; t < 3; t++)
+    static const double ratio[NRM_FXR_PLAN_RATIOS] = {1.0003, 1.055, 1e9};
+    for (int t = 0; t < NRM_FXR_PLAN_RATIOS; t++)
         for (int i = 0; i <= TARGET_PSI_BINS; i++)
             for (int j = 0; j < TARGET_LENGTH_BINS; j++) {
                 double psi = i < TARGET_PSI_BINS ? psi_edge_deg[i + 1] * M_PI / 180 : M_PI;

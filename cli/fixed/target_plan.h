@@ -12,7 +12,7 @@
 typedef struct target_plan {
     nrm_fxr_plan plan; /* its pointers are into the arrays below */
     uint32_t d_upper[TARGET_PSI_BINS];
-    nrm_fxr_kernel cell[3 * (TARGET_PSI_BINS + 1) * TARGET_LENGTH_BINS];
+    nrm_fxr_kernel cell[NRM_FXR_PLAN_RATIOS * (TARGET_PSI_BINS + 1) * TARGET_LENGTH_BINS];
     double tol_rad;
 } target_plan;
 

@@ -358,8 +358,10 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         s->height < 1 || s->width > NRM_FXR_MAX_SIZE || s->height > NRM_FXR_MAX_SIZE || rows < 1 || y0 < 0 ||
         y0 >= s->height)
         return NRM_E_ARG;
+    if (s->light_count > NRM_FXR_MAX_LIGHTS)
+        return NRM_E_RANGE;
     if (plan) {
-        uint32_t cells = 3 * (plan->psi_bins + 1) * plan->length_bins;
+        uint32_t cells = NRM_FXR_PLAN_RATIOS * (plan->psi_bins + 1) * plan->length_bins;
         if (!plan->psi_bins || !plan->length_bins || !plan->d_upper || !plan->cell)
             return NRM_E_ARG;
         for (uint32_t i = 0; i < cells; i++)

@@ -19,7 +19,7 @@ void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const
 {
     int spec = mt->pow && (mt->specular[0] | mt->specular[1] | mt->specular[2]);
     sh->pow = spec ? mt->pow : NULL;
-    sh->n = s->light_count < NRM_FXR_MAX_LIGHTS ? s->light_count : NRM_FXR_MAX_LIGHTS;
+    sh->n = s->light_count; /* at most NRM_FXR_MAX_LIGHTS: nrm_fxr_draw_strip() checks */
     for (int k = 0; k < 3; k++)
         sh->ambient[k] = (uint32_t)mt->ambient[k] << 4;
     for (uint32_t i = 0; i < sh->n; i++) {
@@ -55,8 +55,7 @@ void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32
     }
 }
 
-/* x^s for x = nh / 2^16 in (0, 1], Q16, from the table (NRM_FXR_POW_N = 2^10). */
-static uint32_t pow_lookup(const uint16_t *T, uint32_t nh)
+uint32_t nrm_fxr_pow_lookup_(const uint16_t *T, uint32_t nh)
 {
     if (nh >= 65536)
         return T[NRM_FXR_POW_N];
@@ -93,7 +92,7 @@ uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny,
         if (sh->pow) {
             int32_t e = dot29(t->h, nx, ny, nz);
             if (e > 0)
-                pw = pow_lookup(sh->pow, ((uint32_t)e + 4096) >> 13) >> 2; /* Q14 */
+                pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + 4096) >> 13) >> 2; /* Q14 */
         }
         for (int k = 0; k < 3; k++)
             c[k] += ((t->kd[k] * nl + 1024) >> 11) + ((t->ks[k] * pw + 512) >> 10);

@@ -18,6 +18,10 @@ typedef struct nrm_fxr_shader_ {
     nrm_fxr_light_term_ light[NRM_FXR_MAX_LIGHTS];
 } nrm_fxr_shader_;
 
+/* x^s for x = nh / 2^16 in (0, 1], Q16, from a material's table
+ * (NRM_FXR_POW_N = 2^10 intervals, linear between). */
+uint32_t nrm_fxr_pow_lookup_(const uint16_t *T, uint32_t nh);
+
 /* The material's terms, once a triangle: colours and, for directional
  * lights, L (and H once the span's V is known). */
 void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const nrm_fxr_material *mt);

@@ -97,9 +97,10 @@ typedef struct nrm_fxr_kernel { uint8_t format, span, norm; } nrm_fxr_kernel;
  * apart, sin^2(psi_eff / 2) = D.  Angle bin i < psi_bins holds D <=
  * d_upper[i] (ascending, Q30), bin psi_bins every larger D (psi_eff over 90
  * deg).  Length bin j holds M <= 2^(j+1), the last every longer span.
- * Three tables by |Nb| / |Na| (the slerp-type methods' extra error, see
- * nrm/auto.h): 0 within about 1.0003, 1 within 1.055, 2 any.
+ * NRM_FXR_PLAN_RATIOS tables by |Nb| / |Na| (the slerp-type methods' extra
+ * error, see nrm/auto.h): 0 within about 1.0003, 1 within 1.055, 2 any.
  * cell[(t * (psi_bins + 1) + i) * length_bins + j]. */
+#define NRM_FXR_PLAN_RATIOS 3
 typedef struct nrm_fxr_plan {
     uint32_t psi_bins, length_bins;
     const uint32_t *d_upper;
@@ -138,8 +139,9 @@ uint32_t nrm_fxr_undrawable(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex 
 /* Rows [y0, y0 + rows) of the frame into buf (cleared here to the background
  * and far depth), normals from kernel k in every span, or from plan's pick
  * where plan is not NULL.  NRM_E_ARG for a bad strip or NULL buffers,
- * NRM_E_UNSUPPORTED for a kernel with no fixed-point kernel or f32.  Adds
- * to *st when st is not NULL. */
+ * NRM_E_UNSUPPORTED for a kernel with no fixed-point kernel or f32,
+ * NRM_E_RANGE for over NRM_FXR_MAX_LIGHTS lights.  Adds to *st when st is
+ * not NULL. */
 nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, nrm_fxr_kernel k,
                               const nrm_fxr_plan *plan, int y0, int rows, const nrm_fxr_strip *buf, nrm_fxr_stats *st);
 

@@ -115,8 +115,7 @@ static cvert transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const
         wp[r] = M[r] * p[0] + M[4 + r] * p[1] + M[8 + r] * p[2] + M[12 + r];
     for (int r = 0; r < 4; r++)
         c.c[r] = vp[r] * wp[0] + vp[4 + r] * wp[1] + vp[8 + r] * wp[2] + vp[12 + r] * wp[3];
-    c.n = nrm_normalize_robust(nrm_v3(nm[0] * q[0] + nm[3] * q[1] + nm[6] * q[2], nm[1] * q[0] + nm[4] * q[1] + nm[7] * q[2],
-                                      nm[2] * q[0] + nm[5] * q[1] + nm[8] * q[2]));
+    c.n = nrm_normalize_robust(nrm_mat3_apply(nm, q));
     c.p = nrm_mat4_point(m->model, nrm_v3(p[0], p[1], p[2]));
     return c;
 }

@@ -104,6 +104,12 @@ nrm_vec3 nrm_mat4_dir(const float m[16], nrm_vec3 d)
                   m[2] * d.x + m[6] * d.y + m[10] * d.z);
 }
 
+nrm_vec3 nrm_mat3_apply(const float nm[9], const float n[3])
+{
+    return nrm_v3(nm[0] * n[0] + nm[3] * n[1] + nm[6] * n[2], nm[1] * n[0] + nm[4] * n[1] + nm[7] * n[2],
+                  nm[2] * n[0] + nm[5] * n[1] + nm[8] * n[2]);
+}
+
 int nrm_mat4_normal_matrix(float out[9], const float m[16])
 {
     float inv[16];

@@ -1,6 +1,7 @@
 /* scene_bake.c - nrm_bake(): a float scene to the integer pipeline's data. */
 #include <math.h>
 #include <stdlib.h>
+#include "fixed/fixed_shade.h"
 #include "nrm/bake.h"
 #include "nrm/mat4.h"
 #include "nrm/normalize.h"
@@ -64,9 +65,7 @@ static nrm_status bake_vertices(const nrm_scene *s, const double c[3], double k,
         for (size_t v = 0; v < m->vertex_count; v++, nv++) {
             const float *p = m->positions + 3 * v, *q = m->normals + 3 * v;
             nrm_vec3 w = nrm_mat4_point(m->model, nrm_v3(p[0], p[1], p[2]));
-            nrm_vec3 n = nrm_normalize_robust(nrm_v3(nm[0] * q[0] + nm[3] * q[1] + nm[6] * q[2],
-                                                     nm[1] * q[0] + nm[4] * q[1] + nm[7] * q[2],
-                                                     nm[2] * q[0] + nm[5] * q[1] + nm[8] * q[2]));
+            nrm_vec3 n = nrm_normalize_robust(nrm_mat3_apply(nm, q)); /* as the float rasterizer's vertex stage */
             double wp[3] = {w.x, w.y, w.z}, wn[3] = {n.x, n.y, n.z};
             for (int j = 0; j < 3; j++) {
                 int32_t r;
@@ -236,10 +235,7 @@ double nrm_baked_pow_error(const nrm_baked *b, uint32_t m)
         return NAN;
     const uint16_t *T = b->materials[m].pow;
     double worst = 0, s = b->shininess[m];
-    for (uint32_t x = 1; x <= 65536; x++) { /* as fixed_shade.c's pow_lookup() */
-        uint32_t i = x >> 6, f = x & 63;
-        double got = x >= 65536 ? T[NRM_FXR_POW_N] : T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 32) >> 6);
-        worst = fmax(worst, fabs(got / 65536.0 - pow(x / 65536.0, s)));
-    }
+    for (uint32_t x = 1; x <= 65536; x++) /* as the pixel shader reads it */
+        worst = fmax(worst, fabs(nrm_fxr_pow_lookup_(T, x) / 65536.0 - pow(x / 65536.0, s)));
     return worst;
 }

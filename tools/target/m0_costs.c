@@ -25,22 +25,13 @@ static nrm_fx3 raw(nrm_format f, int32_t q16x, int32_t q16y, int32_t q16z) /* fr
     return v;
 }
 
+/* "a b c [m] n": the record lines of the header comment (m < 0: none). */
 static void line(const char *a, const char *b, const char *c, int m, uint32_t n)
 {
-    char buf[96], *p = buf;
-    p = m0_append(p, a);
-    p = m0_append(p, " ");
-    p = m0_append(p, b);
-    p = m0_append(p, " ");
-    p = m0_append(p, c);
-    if (m >= 0) {
-        p = m0_append(p, " ");
-        p = m0_append_u32(p, (uint32_t)m);
-    }
-    p = m0_append(p, " ");
-    p = m0_append_u32(p, n);
-    m0_append(p, "\n");
-    m0_write(buf);
+    const char *w[5] = {a, b, c, NULL, NULL};
+    uint32_t v[5] = {0, 0, 0, (uint32_t)m, n};
+    if (m < 0) { v[3] = n; m0_line(w, v, 4); }
+    else m0_line(w, v, 5);
 }
 
 /* The exact normalizer's core on this target, two ways (issue 20: choose the

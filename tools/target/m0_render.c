@@ -31,19 +31,8 @@ extern const char nrm_baked_name[];
 static uint16_t color[MAX_WIDTH * STRIP_ROWS], depth[MAX_WIDTH * STRIP_ROWS];
 static int32_t span_x[MAX_WIDTH], span_y[MAX_WIDTH], span_z[MAX_WIDTH];
 static nrm_fxr_screen_vertex screen[MAX_VERTICES];
-static char line[16 + 4 * MAX_WIDTH];
+static char line[16 + 4 * MAX_WIDTH]; /* a strip row */
 
-
-static void words(const char *const *w, const uint32_t *n, int count)
-{
-    char *p = line;
-    for (int i = 0; i < count; i++) {
-        if (i) p = m0_append(p, " ");
-        p = w[i] ? m0_append(p, w[i]) : m0_append_u32(p, n[i]);
-    }
-    m0_append(p, "\n");
-    m0_write(line);
-}
 
 static void send_strip(int y0, int rows, int width)
 {
@@ -67,7 +56,7 @@ static int frame(const char *fmt, const char *name, nrm_fxr_kernel k, const nrm_
 {
     const nrm_fxr_scene *s = &nrm_baked_scene;
     const char *head[3] = {"frame", fmt, name};
-    words(head, NULL, 3);
+    m0_line(head, NULL, 3);
     nrm_fxr_strip buf = {color, depth, span_x, span_y, span_z, NULL, NULL};
     nrm_fxr_stats st = {0, 0, 0, {{0}}};
     uint32_t t0 = m0_timer_read();
@@ -84,7 +73,7 @@ static int frame(const char *fmt, const char *name, nrm_fxr_kernel k, const nrm_
     }
     const char *w[7] = {"count", fmt, name, NULL, NULL, NULL, NULL};
     uint32_t n[7] = {0, 0, 0, total, tv, st.spans, st.pixels};
-    words(w, n, 7);
+    m0_line(w, n, 7);
     return 1;
 }
 
@@ -95,7 +84,7 @@ int main(void)
     uint32_t o = m0_timer_overhead();
     const char *cal[5] = {"calibrate", "-", "-", NULL, NULL};
     uint32_t cn[5] = {0, 0, 0, 1000, m0_calibrate()};
-    words(cal, cn, 5);
+    m0_line(cal, cn, 5);
     if (s->width > MAX_WIDTH || s->vertex_count > MAX_VERTICES) {
         m0_write("error: the baked scene is larger than this firmware's buffers (160 wide, 600 vertices)\n");
         return 1;

@@ -26,6 +26,9 @@ uint32_t m0_calibrate(void);
 /* s with the decimal digits of v appended (no libc on the target). */
 char *m0_append_u32(char *s, uint32_t v);
 char *m0_append(char *s, const char *t);
+/* One record line on semihosting: field i is w[i], or the number n[i] where
+ * w[i] is NULL; at most 120 characters in all. */
+void m0_line(const char *const *w, const uint32_t *n, int count);
 /* s with v as four lower-case hex digits appended. */
 char *m0_append_hex16(char *s, uint16_t v);
 

@@ -21,6 +21,17 @@ char *m0_append_u32(char *s, uint32_t v)
     return s;
 }
 
+void m0_line(const char *const *w, const uint32_t *n, int count)
+{
+    char buf[128], *p = buf;
+    for (int i = 0; i < count; i++) {
+        if (i) p = m0_append(p, " ");
+        p = w[i] ? m0_append(p, w[i]) : m0_append_u32(p, n[i]);
+    }
+    m0_append(p, "\n");
+    m0_write(buf);
+}
+
 char *m0_append_hex16(char *s, uint16_t v)
 {
     for (int sh = 12; sh >= 0; sh -= 4)

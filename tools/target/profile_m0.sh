@@ -20,9 +20,9 @@ arm-none-eabi-gcc -std=c11 -Os -ffreestanding -mcpu=cortex-m0 -mthumb -Ilib -Ito
 arm-none-eabi-gcc -mcpu=cortex-m0 -mthumb -nostdlib -T tools/target/microbit.ld -o "$tmp/p.elf" \
     build/m0/lib/fixed/*.o build/m0/tools/target/m0_runtime.o build/m0/tools/target/m0_text.o \
     build/m0/tools/target/m0_names.o "$tmp/r.o" "build/m0/scene-$scene.o" -lgcc
-q="qemu-system-arm -M microbit -nographic -semihosting -icount shift=6,sleep=off -kernel $tmp/p.elf"
-$q -d in_asm -D "$tmp/in_asm.log" >/dev/null 2>&1
-$q -d exec,nochain -D "$tmp/exec.log" >"$tmp/out.txt" 2>&1
+. tools/target/m0_qemu.sh
+m0_qemu "$tmp/p.elf" -d in_asm -D "$tmp/in_asm.log" >/dev/null 2>&1
+m0_qemu "$tmp/p.elf" -d exec,nochain -D "$tmp/exec.log" >"$tmp/out.txt" 2>&1
 grep '^count' "$tmp/out.txt"
 awk -v inasm="$tmp/in_asm.log" '
 BEGIN { while ((getline l < inasm) > 0) {

@@ -17,7 +17,8 @@ raw=0
 if [ "${1:-}" = --raw ]; then raw=1; shift; fi
 elf=${1:-build/m0/costs.elf}
 command -v qemu-system-arm >/dev/null 2>&1 || { echo "run_m0: qemu-system-arm is missing (make deps)" >&2; exit 69; }
-out=$(timeout 120 qemu-system-arm -M microbit -nographic -semihosting -icount shift=6,sleep=off -kernel "$elf" 2>&1) ||
+. tools/target/m0_qemu.sh
+out=$(m0_qemu "$elf" 2>&1) ||
     { echo "run_m0: the firmware failed under qemu: $out" >&2; exit 70; }
 echo "$out" | grep -q '^done$' || { echo "run_m0: the firmware did not finish: $out" >&2; exit 70; }
 if [ "$raw" = 1 ]; then echo "$out"; exit 0; fi

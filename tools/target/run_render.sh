@@ -17,7 +17,8 @@ dir=${2:-build/m0/frames-$scene}
 elf=build/m0/render-$scene.elf host=build/host/render-$scene
 command -v qemu-system-arm >/dev/null 2>&1 || { echo "run_render: qemu-system-arm is missing (make deps)" >&2; exit 69; }
 mkdir -p "$dir"
-timeout 600 qemu-system-arm -M microbit -nographic -semihosting -icount shift=6,sleep=off -kernel "$elf" >"$dir/target.txt" 2>&1 ||
+. tools/target/m0_qemu.sh
+m0_qemu "$elf" >"$dir/target.txt" 2>&1 ||
     { echo "run_render: the firmware failed under qemu: $(tail -3 "$dir/target.txt")" >&2; exit 70; }
 grep -q '^done$' "$dir/target.txt" || { echo "run_render: the firmware did not finish: $(tail -3 "$dir/target.txt")" >&2; exit 70; }
 "$host" >"$dir/host.txt"
