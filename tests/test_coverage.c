@@ -1,25 +1,23 @@
 /* test_coverage.c - the software rasterizer's coverage and shading against
  * GL's reference (llvmpipe, error path) at 24 sizes from 100 to 1100 pixels,
  * odd and even, on every scene in data/ and every valid model in
- * tests/models/.  Every pixel must agree: both cover it or neither, and the
- * colours within 1 level, except where the two renderers may rightly differ,
- * which each mismatch is checked to be (by brute force over the scene's
- * snapped triangles, raster_internal.h):
- * - an edge within 1/256 pixel of the pixel centre: the vertex stage is
- *   GL's, bit for bit (tools/gl_vertex_check.c), and snaps as llvmpipe
- *   does, but a few pixels this close to an edge still go the other way
- *   (at silhouette folds and clipped edges);
+ * tests/models/ (36.8 million covered pixels).  Every pixel must agree: both
+ * cover it or neither, and the colours within 1 level.  They do, because the
+ * vertex stage, the clipper, the viewport transform, the snap, the tie rule
+ * and the attributes' planes are llvmpipe's (raster_setup.c).  A mismatch is
+ * classified, by brute force over the scene's snapped triangles
+ * (raster_internal.h), as one of the cases where two renderers may rightly
+ * differ, or the test fails:
+ * - an edge within 1/256 pixel of the pixel centre;
  * - a z-fight: two triangles cover the centre with window depths within
- *   2^-19 (typically a crease on the silhouette, where the visible face
- *   and the folded one meet), and GL's float depth may order them the other
- *   way;
+ *   2^-19;
  * - the terminator: N.L within 2^-10 of 0 for a light (the scenes' lights
- *   are directional), where the shading is discontinuous (diffuse and
- *   specular start at N.L > 0) and the two normals, 1e-4 apart, fall on
- *   opposite sides.
- * The excluded pixels must stay under 1 in 10^5 of the covered ones (76 of
- * 32.8 million when this was written; 331 before the row rule and the
- * float vertex stage matched llvmpipe's). */
+ *   are directional), where the shading is discontinuous.
+ * Where the CPU has FMA, llvmpipe rounds its viewport transform once, as we
+ * do, and the test allows none of them (0 of 36.8 million when this was
+ * written; 331 before llvmpipe's rules were all followed).  Elsewhere its
+ * rounding is not ours, and they may be up to 1 in 10^5 of the covered
+ * pixels. */
 #include <dirent.h>
 #include <math.h>
 #include <stdlib.h>
@@ -147,6 +145,16 @@ static void sweep_one(glref *g, const char *path, int w, int h, float *rc, float
     nrm_scene_destroy(s);
 }
 
+/* Whether llvmpipe's llvm.fmuladd is one rounding here. */
+static int cpu_has_fma(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    return __builtin_cpu_supports("fma");
+#else
+    return 0;
+#endif
+}
+
 /* The scenes: data/ and tests/models/, as paths (at most 64). */
 static size_t scene_paths(char paths[][300])
 {
@@ -189,7 +197,11 @@ static void test_coverage_at_every_size(void **state)
     }
     print_message("%d sizes x %zu scenes: %zu covered pixels; excluded: %zu near an edge, %zu z-fights, %zu on the terminator\n",
                   NSIZES, np, tot.covered, tot.edge, tot.zfight, tot.terminator);
-    assert_true((tot.edge + tot.zfight + tot.terminator) * 100000 <= tot.covered);
+    size_t excluded = tot.edge + tot.zfight + tot.terminator;
+    if (cpu_has_fma())
+        assert_int_equal(excluded, 0);
+    else
+        assert_true(excluded * 100000 <= tot.covered);
 }
 
 int main(void)

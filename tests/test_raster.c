@@ -281,7 +281,7 @@ static void test_chunks_change_nothing(void **state)
         assert_int_equal(nrm_render(s, &o, fb[i], &st), NRM_OK);
         drawn[i] = st.triangles_drawn;
         assert_true(drawn[i] > 1000 && drawn[i] == drawn[0]);
-        assert_true(fb[i]->scratch[NRM_SCR_TRIS_].cap <= (chunks[i] + 8) * sizeof(nrm_rtri_));
+        assert_true(fb[i]->scratch[NRM_SCR_TRIS_].cap <= (chunks[i] + NRM_CLIP_MAXV_) * sizeof(nrm_rtri_));
     }
     nrm_setup_chunk_ = NRM_SETUP_CHUNK_;
     for (int i = 1; i < 3; i++) {

@@ -2,12 +2,16 @@
  * normals of every span from a libnormal method.  GL's conventions, so that
  * its images compare pixel for pixel with OpenGL's:
  *   - clip space from the scene's view and a gluPerspective projection
- *     (aspect = width/height); triangles are clipped against the near and
- *     far planes and a guard band of 4x the screen (never dropped);
+ *     (aspect = width/height); triangles are clipped against the view
+ *     frustum as Mesa's draw module clips them (no guard band, its plane
+ *     order, in float; never dropped);
  *   - clip coordinates computed in float as GL's vertex shader computes them
- *     (vp * (model * p)); window coordinates in float, snapped to 1/256
- *     pixel as llvmpipe snaps them; pixel centres at +0.5; rows top-down
- *     (row 0 is the top of the image);
+ *     (vp * (model * p)); window coordinates in float as llvmpipe's (a fused
+ *     multiply-add for a mesh's vertex, none for one made by clipping),
+ *     snapped to 1/256 pixel as llvmpipe snaps them; pixel centres at +0.5;
+ *     rows top-down (row 0 is the top of the image); coverage from the
+ *     snapped vertices, every attribute (depth included) from planes through
+ *     the vertices before the snap, as llvmpipe's setup;
  *   - scanline edge walking with llvmpipe's tie rule for a GL framebuffer
  *     (whose rows run bottom-up): a centre on a left edge, or on a
  *     horizontal edge with the triangle above it, is inside; on a right

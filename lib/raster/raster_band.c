@@ -38,8 +38,8 @@ static void edge_step(edge_walk *w)
 /* The attributes a row needs, as planes over the window in 1/256-pixel
  * units anchored at vertex 0: value = c[0] + c[1] (x - x0) + c[2] (y - y0).
  * N/w, 1/w and P/w under perspective (GL's smooth interpolation: linear in
- * the window), N, 1 and P without; z always.  In double: each coefficient
- * comes from exact differences of snapped coordinates and one division. */
+ * the window), N, 1 and P without; z always.  In double, over the
+ * vertices' positions before the snap, as llvmpipe's setup (make_tri). */
 enum { A_Z, A_W, A_NX, A_NY, A_NZ, A_PX, A_PY, A_PZ, A_COUNT };
 typedef struct tri_planes {
     double x0, y0;
@@ -51,8 +51,8 @@ typedef struct tri_planes {
 static void make_planes(const nrm_rtri_ *t, int persp, tri_planes *pl)
 {
     const nrm_rvert_ *v = t->v;
-    double dx1 = (double)(v[1].x - v[0].x), dy1 = (double)(v[1].y - v[0].y);
-    double dx2 = (double)(v[2].x - v[0].x), dy2 = (double)(v[2].y - v[0].y);
+    double dx1 = v[1].fx - v[0].fx, dy1 = v[1].fy - v[0].fy;
+    double dx2 = v[2].fx - v[0].fx, dy2 = v[2].fy - v[0].fy;
     double a[A_COUNT][3];
     for (int i = 0; i < 3; i++) {
         double w = persp ? v[i].inv_w : 1.0;
@@ -61,8 +61,8 @@ static void make_planes(const nrm_rtri_ *t, int persp, tri_planes *pl)
         a[A_NX][i] = v[i].n.x * w; a[A_NY][i] = v[i].n.y * w; a[A_NZ][i] = v[i].n.z * w;
         a[A_PX][i] = v[i].p.x * w; a[A_PY][i] = v[i].p.y * w; a[A_PZ][i] = v[i].p.z * w;
     }
-    pl->x0 = (double)v[0].x;
-    pl->y0 = (double)v[0].y;
+    pl->x0 = v[0].fx;
+    pl->y0 = v[0].fy;
     pl->finite_normals = 1;
     for (int k = 0; k < A_COUNT; k++) {
         double d1 = a[k][1] - a[k][0], d2 = a[k][2] - a[k][0];

@@ -36,7 +36,8 @@ struct nrm_framebuffer {
 
 /* A vertex after clipping and the viewport transform. */
 typedef struct nrm_rvert_ {
-    int64_t x, y;   /* window position in 1/256 pixel, y down */
+    int64_t x, y;   /* window position in 1/256 pixel, y down: coverage */
+    double fx, fy;  /* the same before the snap: the attributes' planes, as in llvmpipe */
     double z;       /* window depth in [0, 1] */
     double inv_w;   /* 1 / clip w */
     nrm_vec3 n;     /* world normal (unit at the mesh's vertices) */
@@ -45,7 +46,7 @@ typedef struct nrm_rvert_ {
 
 typedef struct nrm_rtri_ {
     nrm_rvert_ v[3]; /* sorted top to bottom */
-    double inv_area2; /* 1 / (twice the signed area), for the barycentric weights */
+    double inv_area2; /* 1 / (twice the signed area of fx, fy), for the attributes' planes */
     int left_short;  /* the two short edges are on the left */
     const nrm_material *mat;
 } nrm_rtri_;
@@ -68,6 +69,9 @@ static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_di
  * not depend on the chunk size: nrm_setup_chunk_ (default
  * NRM_SETUP_CHUNK_), which tests set smaller to show it. */
 #define NRM_SETUP_CHUNK_ 65536
+/* The most vertices a clipped triangle has (Mesa draw's bound: a plane
+ * through a vertex may add one more), and so a bound on its fan. */
+#define NRM_CLIP_MAXV_ 32
 extern size_t nrm_setup_chunk_;
 typedef struct nrm_setup_cursor_ {
     size_t mesh, tri;  /* the next triangle */

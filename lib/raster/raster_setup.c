@@ -1,7 +1,12 @@
 /* raster_setup.c - vertex stage: model-view-projection, clipping against the
- * near and far planes and a guard band (Sutherland & Hodgman 1974, in clip
- * space, where attributes interpolate linearly), viewport transform and
- * snapping to 1/256 pixel. */
+ * view frustum (Sutherland & Hodgman 1974, in clip space, where attributes
+ * interpolate linearly), viewport transform and snapping to 1/256 pixel.
+ * Every step that decides coverage is done as Mesa's draw module and
+ * llvmpipe do it, in float and in the same order, so that both snap every
+ * vertex alike (tests/test_coverage.c): the frustum has no guard band, the
+ * planes come in draw's order, and a vertex made by clipping gets its
+ * window position without a fused multiply-add (draw_pipe_clip.c's C),
+ * where a vertex of the mesh gets one (draw_llvm.c's llvm.fmuladd). */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -9,65 +14,91 @@
 #include "nrm/normalize.h"
 #include "raster/raster_internal.h"
 
-#define GUARD 4.0 /* the guard band, in screen sizes */
-#define MAXV 9    /* 3 vertices + one per clip plane */
+#define MAXV NRM_CLIP_MAXV_
 
-typedef struct cvert { double c[4]; nrm_vec3 n, p; } cvert;
+typedef struct cvert {
+    float c[4];   /* clip coordinates */
+    nrm_vec3 n, p;
+    int made;     /* made by clipping */
+} cvert;
 
-static double plane_dist(const cvert *v, int plane)
+/* The signed distance to clip plane k in draw's order (right, left, top,
+ * bottom, near, far), as draw's dot product forms it in float: -x + w, x +
+ * w, ...  Its sign is exact. */
+static float plane_dist(const cvert *v, int plane)
 {
-    const double *c = v->c;
+    const float *c = v->c;
     switch (plane) {
-    case 0: return c[2] + c[3];          /* near: z >= -w */
-    case 1: return c[3] - c[2];          /* far: z <= w */
-    case 2: return c[0] + GUARD * c[3];
-    case 3: return GUARD * c[3] - c[0];
-    case 4: return c[1] + GUARD * c[3];
-    default: return GUARD * c[3] - c[1];
+    case 0: return -c[0] + c[3];
+    case 1: return c[0] + c[3];
+    case 2: return -c[1] + c[3];
+    case 3: return c[1] + c[3];
+    case 4: return c[2] + c[3];
+    default: return -c[2] + c[3];
     }
 }
 
-static cvert lerp(const cvert *a, const cvert *b, double t)
+/* out + t (in - out), every attribute, as draw_pipe_clip.c interpolates. */
+static cvert lerp(const cvert *out, const cvert *in, float t)
 {
     cvert r;
-    for (int k = 0; k < 4; k++) r.c[k] = a->c[k] + t * (b->c[k] - a->c[k]);
-    float tf = (float)t;
-    r.n = nrm_v3_add(a->n, nrm_v3_scale(nrm_v3_sub(b->n, a->n), tf));
-    r.p = nrm_v3_add(a->p, nrm_v3_scale(nrm_v3_sub(b->p, a->p), tf));
+    for (int k = 0; k < 4; k++) r.c[k] = out->c[k] + t * (in->c[k] - out->c[k]);
+    r.n = nrm_v3_add(out->n, nrm_v3_scale(nrm_v3_sub(in->n, out->n), t));
+    r.p = nrm_v3_add(out->p, nrm_v3_scale(nrm_v3_sub(in->p, out->p), t));
+    r.made = 1;
     return r;
 }
 
-static int clip(cvert *poly, int n)
+/* The polygon clipped to the planes in mask, as draw_pipe_clip.c's
+ * do_clip_tri: its vertex count, 0 if nothing is left or a distance is not
+ * finite.  A new vertex is made wherever the two ends' distances differ in
+ * sign, a zero counting as either, and interpolated from the end outside. */
+static int clip(cvert *poly, int n, unsigned mask)
 {
     cvert tmp[MAXV];
-    for (int plane = 0; plane < 6 && n > 0; plane++) {
+    for (int plane = 0; plane < 6 && n >= 3; plane++) {
+        if (!(mask >> plane & 1u))
+            continue;
         int m = 0;
         for (int i = 0; i < n; i++) {
             const cvert *a = &poly[i], *b = &poly[(i + 1) % n];
-            double da = plane_dist(a, plane), db = plane_dist(b, plane);
-            if (da >= 0) tmp[m++] = *a;
-            if ((da >= 0) != (db >= 0) && m < MAXV) tmp[m++] = lerp(a, b, da / (da - db));
+            float da = plane_dist(a, plane), db = plane_dist(b, plane);
+            if (!isfinite(da) || !isfinite(db) || m + 2 > MAXV)
+                return 0;
+            if (!(da < 0))
+                tmp[m++] = *a;
+            if (da * db <= 0 && da - db != 0)
+                tmp[m++] = db < 0 ? lerp(b, a, db / (db - da)) : lerp(a, b, da / (da - db));
         }
         for (int i = 0; i < m; i++) poly[i] = tmp[i];
         n = m;
     }
-    return n;
+    return n >= 3 ? n : 0;
 }
 
-/* The viewport transform and the snap to 1/256 pixel as llvmpipe does them,
- * in float, so that both snap every vertex alike: ndc = clip * (1/w), window
- * = ndc * size/2 + size/2, then (window - 1/2) * 256 rounded to nearest
- * (even on ties), the half being GL's pixel centre; GL's rows run bottom-up,
- * ours top-down.  Depth and 1/w stay in double. */
+/* The viewport transform and the snap to 1/256 pixel as draw and llvmpipe
+ * do them, in float: window = clip * (1/w) * size/2 + size/2 (fused for a
+ * mesh's vertex, in llvm; two roundings for one made by clipping, in C), then
+ * (window - 1/2) * 256 rounded to nearest (even on ties), the half being
+ * GL's pixel centre; GL's rows run bottom-up, ours top-down.  Depth and 1/w
+ * are in double. */
 static nrm_rvert_ to_window(const cvert *v, int w, int h)
 {
     nrm_rvert_ r;
-    double iw = 1.0 / v->c[3];
-    float fw = 1.0f / (float)v->c[3], hw = 0.5f * (float)w, hh = 0.5f * (float)h;
-    float xw = (float)v->c[0] * fw * hw + hw, yw = (float)v->c[1] * fw * hh + hh;
+    double iw = 1.0 / (double)v->c[3];
+    float fw = 1.0f / v->c[3], hw = 0.5f * (float)w, hh = 0.5f * (float)h, xw, yw;
+    if (v->made) {
+        xw = v->c[0] * fw * hw + hw;
+        yw = v->c[1] * fw * hh + hh;
+    } else {
+        xw = fmaf(v->c[0] * fw, hw, hw);
+        yw = fmaf(v->c[1] * fw, hh, hh);
+    }
     r.x = (int64_t)rintf((xw - 0.5f) * 256.0f) + 128;
     r.y = 256 * (int64_t)h - 128 - (int64_t)rintf((yw - 0.5f) * 256.0f);
-    r.z = (v->c[2] * iw + 1.0) * 0.5;
+    r.fx = ((double)xw - 0.5) * 256.0 + 128.0;
+    r.fy = 256.0 * h - 128.0 - ((double)yw - 0.5) * 256.0;
+    r.z = ((double)v->c[2] * iw + 1.0) * 0.5;
     r.inv_w = iw;
     r.n = v->n;
     r.p = v->p;
@@ -75,7 +106,12 @@ static nrm_rvert_ to_window(const cvert *v, int w, int h)
 }
 
 /* The triangle a, b, c with its vertices sorted top to bottom (a stable
- * sort on y), its orientation and its material; 0 if it has no area. */
+ * sort on y), its orientation and its material; 0 if it has no area once
+ * snapped.  Coverage comes from the snapped positions; the attributes'
+ * planes, as llvmpipe's, from the positions before the snap, unless their
+ * area is under half the snapped one or of the other sign (a sliver, whose
+ * planes would then be steep where the snapped triangle still covers
+ * pixels): then from the snapped ones. */
 static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, const nrm_rvert_ *c,
                     const nrm_material *mat)
 {
@@ -88,7 +124,15 @@ static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, con
         return 0; /* no area */
     tr->v[0] = *a; tr->v[1] = *b; tr->v[2] = *c;
     tr->left_short = orient < 0;
-    tr->inv_area2 = 1.0 / (double)orient; /* the barycentric edge functions sum to orient */
+    double area = (b->fx - a->fx) * (c->fy - a->fy) - (c->fx - a->fx) * (b->fy - a->fy);
+    if (!(area / (double)orient >= 0.5)) {
+        for (int i = 0; i < 3; i++) {
+            tr->v[i].fx = (double)tr->v[i].x;
+            tr->v[i].fy = (double)tr->v[i].y;
+        }
+        area = (double)orient;
+    }
+    tr->inv_area2 = 1.0 / area; /* the barycentric edge functions sum to the area */
     tr->mat = mat;
     return 1;
 }
@@ -115,6 +159,7 @@ static cvert transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const
         wp[r] = M[r] * p[0] + M[4 + r] * p[1] + M[8 + r] * p[2] + M[12 + r];
     for (int r = 0; r < 4; r++)
         c.c[r] = vp[r] * wp[0] + vp[4 + r] * wp[1] + vp[8 + r] * wp[2] + vp[12 + r] * wp[3];
+    c.made = 0;
     c.n = nrm_normalize_robust(nrm_mat3_apply(nm, q));
     c.p = nrm_mat4_point(m->model, nrm_v3(p[0], p[1], p[2]));
     return c;
@@ -166,12 +211,12 @@ static void transform_vertices(const nrm_mesh *m, const float vp[16], const floa
     }
 }
 
-/* Triangle t of mesh m, clipped (some vertex is outside a plane): its fan into tris; how many. */
-static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, const float vp[16], const float nm[9], int w, int h,
-                               nrm_rtri_ *tris, const nrm_material *mat)
+/* Triangle t of mesh m clipped to the planes some vertex is outside of: its fan into tris; how many. */
+static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, unsigned planes, const float vp[16],
+                               const float nm[9], int w, int h, nrm_rtri_ *tris, const nrm_material *mat)
 {
     cvert poly[MAXV] = {transform(m, ix[0], vp, nm), transform(m, ix[1], vp, nm), transform(m, ix[2], vp, nm)};
-    int nv = clip(poly, 3);
+    int nv = clip(poly, 3, planes);
     for (int k = 0; k < nv; k++)
         if (!drawable(&poly[k]))
             nv = 0;
@@ -190,7 +235,7 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
     nrm_scratch_ *scr = fb->scratch;
     size_t want = nrm_setup_chunk_ > 0 ? nrm_setup_chunk_ : 1, chunk = c->left < want ? c->left : want, n = 0;
     size_t maxv = c->max_vertices > 0 ? c->max_vertices : 1;
-    nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], (chunk + 8) * sizeof *tris); /* + one clipped fan */
+    nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], (chunk + MAXV) * sizeof *tris); /* + one clipped fan */
     uint8_t *oc = nrm_scratch_reserve_(&scr[NRM_SCR_OUTCODE_], maxv * sizeof *oc);
     nrm_rvert_ *wv = nrm_scratch_reserve_(&scr[NRM_SCR_WVERT_], maxv * sizeof *wv);
     if (!tris || !oc || !wv)
@@ -217,7 +262,7 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
                     n += (size_t)make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat);
                 continue;
             }
-            n += clipped_triangle(m, ix, c->vp, nm, w, h, tris + n, mat);
+            n += clipped_triangle(m, ix, (o0 | o1 | o2) & ~NOT_DRAWABLE, c->vp, nm, w, h, tris + n, mat);
         }
         if (c->tri < m->triangle_count)
             break; /* the chunk is full: this mesh goes on next time */
