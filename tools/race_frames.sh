@@ -8,6 +8,9 @@
 # `compare --json` did (before commit 8b57d1b, compare timed that frame);
 # this tree as `bench --frames --buffers float`.  Prints each round's
 # medians and, per size, the median ratio new/old.
+# Both run on the same core (RACE_CPU, default the last; taskset), since the
+# cores of a shared machine need not run at one speed: on the 2-core VM the
+# README's figures come from, one ran a frame in 0.75 of the other's time.
 # Needs a built ./shellrender; builds BASE in a temporary worktree.
 set -eu
 base=${1:-28b41cb}
@@ -19,12 +22,16 @@ trap 'git worktree remove --force "$dir" >/dev/null 2>&1; rm -rf "$dir"' EXIT
 git worktree add --detach "$dir" "$base" >/dev/null 2>&1
 make -C "$dir" -s -j2 shellrender >/dev/null
 old="$dir/shellrender"
+pin=""
+if command -v taskset >/dev/null 2>&1; then
+    pin="taskset -c ${RACE_CPU:-$(($(nproc) - 1))}"
+fi
 old_ms() { # SIZE: BASE's software classical row
-    "$old" compare sphere-16k --methods classical --threads 1 --size "$1" --repeat 11 --json 2>/dev/null |
+    $pin "$old" compare sphere-16k --methods classical --threads 1 --size "$1" --repeat 11 --json 2>/dev/null |
         sed -n 's/.*"rows": *\[{[^}]*"ms": *\([0-9.e+-]*\).*/\1/p'
 }
 new_ms() { # SIZE: this tree's classical row
-    "$new" bench --frames --scenes sphere-16k --sizes "$1" --threads 1 --rounds 11 --buffers float 2>/dev/null |
+    $pin "$new" bench --frames --scenes sphere-16k --sizes "$1" --threads 1 --rounds 11 --buffers float 2>/dev/null |
         awk '$4 == "classical" { print $5 }'
 }
 for size in 640x480 1024x1024; do

@@ -28,9 +28,9 @@
  *   - Blinn-Phong: ambient + sum over lights of colour * (diffuse max(N.L, 0)
  *     + specular max(N.H, 0)^shininess when N.L > 0), with L, V and H
  *     normalized exactly; point lights are not attenuated.
- * The colour buffer holds linear RGB; nrm/color.h encodes it.  Rendering is
- * split into bands of rows, one per thread; the result is bit-identical
- * whatever the thread count. */
+ * The colour buffer holds linear RGB; nrm/color.h encodes it.  Rendering runs
+ * in strips of rows, which the threads take one at a time as they finish;
+ * the result is bit-identical whatever the thread count. */
 #ifndef NRM_RASTER_H
 #define NRM_RASTER_H
 

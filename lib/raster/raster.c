@@ -1,6 +1,9 @@
 /* raster.c - nrm_render(): the vertex stage once, then one band a thread
- * (C11 threads), each band every nt-th strip of STRIP_ROWS rows, so that the
- * threads share the work evenly whatever the scene's layout. */
+ * (C11 threads), each band taking the next strip of STRIP_ROWS rows that no
+ * band has taken, so that the threads share the work evenly whatever the
+ * scene's layout and however fast each core runs.  A strip's pixels depend
+ * on nothing but its triangles, in scene order: the image is the same
+ * whichever band draws it. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,7 +13,7 @@
 #include "raster/raster_internal.h"
 
 #define MAX_THREADS NRM_RASTER_MAX_THREADS_
-#define STRIP_ROWS 16 /* rows a strip; the threads take the strips in turn */
+#define STRIP_ROWS 16 /* rows a strip */
 
 void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
 {
@@ -72,11 +75,12 @@ static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nr
         return st;
     nrm_band_ bands[MAX_THREADS];
     thrd_t th[MAX_THREADS];
+    atomic_int next_strip = 0;
     int fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
                 o->kernel.method.norm == NRM_CLASSICAL;
     for (int i = 0; i < nt; i++) {
         bands[i] = (nrm_band_){.opt = o, .fused = fused, .fb = fb, .tris = tris, .bins = bins, .bin_start = bin_start,
-                               .path = nrm_simd_best(), .strip_rows = STRIP_ROWS, .strips = nt, .strip0 = i,
+                               .path = nrm_simd_best(), .strip_rows = STRIP_ROWS, .index = i, .next_strip = &next_strip,
                                .status = NRM_OK};
         bands[i].prm = (nrm_shade_params_){{eye.x, eye.y, eye.z}, NULL, 0, lights, s->light_count};
     }

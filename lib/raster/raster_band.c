@@ -266,20 +266,21 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
     return st;
 }
 
-/* Every strip of the band, each with the triangles binned to it in scene
- * order: a strip's depth and colour rows stay in cache while it is drawn. */
+/* The strips this band takes (the next one no band has taken, until none is
+ * left), each with the triangles binned to it in scene order: a strip's
+ * depth and colour rows stay in cache while it is drawn. */
 int nrm_raster_band_(void *arg)
 {
     nrm_band_ *b = arg;
     int W = b->fb->w, H = b->fb->h, R = b->strip_rows;
-    nrm_scratch_ *scr = b->fb->band_scratch[b->strip0];
+    nrm_scratch_ *scr = b->fb->band_scratch[b->index];
     float *buf = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_ROW_], 3 * (size_t)W * sizeof *buf);
     int32_t *raw = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_RAW_], 3 * (size_t)W * sizeof *raw);
     b->queue = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_QUEUE_], sizeof *b->queue);
     b->status = buf && raw && b->queue ? NRM_OK : NRM_E_NOMEM;
     if (b->queue)
         b->queue->n = 0;
-    for (int strip = b->strip0; strip * R < H && b->status == NRM_OK; strip += b->strips) {
+    for (int strip; b->status == NRM_OK && (strip = atomic_fetch_add(b->next_strip, 1)) * R < H;) {
         int64_t top = (int64_t)strip * R, bottom = top + R - 1 < H - 1 ? top + R - 1 : H - 1;
         for (size_t j = b->bin_start[strip]; j < b->bin_start[strip + 1] && b->status == NRM_OK; j++) {
             const nrm_rtri_ *t = &b->tris[b->bins[j]];

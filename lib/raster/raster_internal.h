@@ -2,6 +2,8 @@
 #ifndef NRM_RASTER_INTERNAL_H
 #define NRM_RASTER_INTERNAL_H
 
+#include <stdalign.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include "nrm/raster.h"
 #include "raster/shade/shade_kernels.h"
@@ -86,17 +88,20 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c);
  * *out (in fb's scratch, valid until the next chunk or render) and *n. */
 nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *n);
 
-/* What one thread needs to draw its strips of rows. */
+/* What one thread needs to draw its strips of rows.  Aligned to a cache
+ * line, so that the counters one thread writes do not share a line with
+ * what its neighbour reads (an array of bands lives on the stack). */
 typedef struct nrm_band_ {
-    const nrm_raster_options *opt;
+    alignas(64) const nrm_raster_options *opt;
     int fused;                /* nlerp classical in f32 without a plan: the shading kernel normalizes */
     nrm_framebuffer *fb;
     const nrm_rtri_ *tris;
     const uint32_t *bins;     /* triangle indices by strip, in scene order */
     const size_t *bin_start;  /* strip s's are bins[bin_start[s] .. bin_start[s + 1]) */
     nrm_simd path;                  /* the shading kernels' */
-    int strip_rows, strips;         /* this band draws the strips of strip_rows rows, every strips-th one */
-    int strip0;                     /* its first strip */
+    int strip_rows;                 /* rows a strip */
+    int index;                      /* the band's: its scratch in the framebuffer */
+    atomic_int *next_strip;         /* the next strip no band has taken, shared by the frame's bands */
     nrm_shade_batch_ *queue;        /* pixels that passed the depth test, waiting for shading */
     nrm_shade_params_ prm;          /* the eye, the scene's lights and the queue's material */
     int row;                        /* the span being drawn, for the probe */
