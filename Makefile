@@ -23,7 +23,7 @@ INCLUDES := -Ilib -Icli -Iglref -I/usr/include/OpenEXR
 ALL_CFLAGS := $(STD) $(WARN) $(FP) $(CFLAGS) $(CPPFLAGS) $(INCLUDES) -MMD -MP
 # The one C++ translation unit: the tinygltf loader behind cli/io/gltf_io.h.
 ALL_CXXFLAGS := -std=c++17 $(WARN) $(FP) $(CXXFLAGS) $(CFLAGS) $(CPPFLAGS) $(INCLUDES) -MMD -MP
-CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lglfw -lcjson -lm
+CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lcjson -lm
 # Programs link the archives, so each takes only the modules it calls, and
 # --as-needed drops the shared libraries it does not call.
 LINK_LIBS := -Wl,--as-needed $(CLI_LIBS)

@@ -2,21 +2,8 @@
 #ifndef GLREF_GL_BACKEND_H
 #define GLREF_GL_BACKEND_H
 
-#include <dlfcn.h>
 #include <stddef.h>
-#include <string.h>
-
-typedef void (*gl_proc)(void);
-
-/* dlsym() as a function pointer (POSIX guarantees the conversion; ISO C
- * has no cast for it). */
-static inline gl_proc gl_dlsym(void *lib, const char *name)
-{
-    void *p = dlsym(lib, name);
-    gl_proc f;
-    memcpy(&f, &p, sizeof f);
-    return f;
-}
+#include "gl_dlsym.h"
 
 typedef struct gl_backend_ops {
     const char *name; /* "OSMesa", "EGL surfaceless" */

@@ -1,12 +1,49 @@
 /* view_window.c - the viewer's GLFW window; see view_window.h.  A legacy
- * (GL 2.1) context: one texture and a textured quad, nothing else. */
+ * (GL 2.1) context: one texture and a textured quad, nothing else.
+ * libglfw.so.3 is loaded when the first window opens, so that no other
+ * command loads it, or the X libraries behind it. */
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 #include <GL/gl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "gl_dlsym.h"
 #include "view/view_window.h"
+
+/* The GLFW functions used, as glfw.Name. */
+#define GLFW_FUNCTIONS(X) X(Init) X(Terminate) X(SetErrorCallback) X(WindowHint) X(CreateWindow) X(DestroyWindow) \
+    X(MakeContextCurrent) X(GetProcAddress) X(SwapInterval) X(SwapBuffers) X(SetWindowUserPointer) \
+    X(GetWindowUserPointer) X(SetKeyCallback) X(SetMouseButtonCallback) X(SetCursorPosCallback) X(SetScrollCallback) \
+    X(GetCursorPos) X(SetWindowTitle) X(GetFramebufferSize) X(WaitEventsTimeout) X(PollEvents) X(WindowShouldClose)
+static struct glfw_lib {
+#define FIELD_(name) __typeof__(&glfw##name) name;
+    GLFW_FUNCTIONS(FIELD_)
+#undef FIELD_
+} glfw;
+
+/* Load libglfw.so.3 once (never unloaded); 0 with the reason in err. */
+static int load_glfw(char *err, size_t errlen)
+{
+    if (glfw.Init)
+        return 1;
+    void *h = dlopen("libglfw.so.3", RTLD_NOW | RTLD_LOCAL);
+    if (!h) {
+        snprintf(err, errlen, "GLFW is not available (%s)", dlerror());
+        return 0;
+    }
+    struct glfw_lib l;
+    int all = 1;
+#define LOAD_(name) all &= (l.name = (__typeof__(l.name))gl_dlsym(h, "glfw" #name)) != NULL;
+    GLFW_FUNCTIONS(LOAD_)
+#undef LOAD_
+    if (!all) {
+        snprintf(err, errlen, "libglfw.so.3 lacks a GLFW 3.3 function");
+        return 0;
+    }
+    glfw = l;
+    return 1;
+}
 
 /* The GL entry points used, fetched from the window's context. */
 typedef struct gl_api {
@@ -47,7 +84,7 @@ static void on_glfw_error(int code, const char *text)
 
 static int load_api(gl_api *g)
 {
-#define GET_(name) (g->name = (__typeof__(g->name))glfwGetProcAddress("gl" #name)) != NULL
+#define GET_(name) (g->name = (__typeof__(g->name))glfw.GetProcAddress("gl" #name)) != NULL
     return GET_(Viewport) && GET_(ClearColor) && GET_(Clear) && GET_(GenTextures) && GET_(DeleteTextures) &&
            GET_(BindTexture) && GET_(TexParameteri) && GET_(TexImage2D) && GET_(PixelStorei) && GET_(Enable) &&
            GET_(Begin) && GET_(End) && GET_(TexCoord2f) && GET_(Vertex2f) && GET_(ReadBuffer) && GET_(ReadPixels) &&
@@ -58,7 +95,7 @@ static int load_api(gl_api *g)
 static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
 {
     (void)scancode; (void)mods;
-    view_window *v = glfwGetWindowUserPointer(w);
+    view_window *v = glfw.GetWindowUserPointer(w);
     if (action == GLFW_PRESS && v->pending.nkeys < (int)(sizeof v->pending.keys / sizeof v->pending.keys[0]))
         v->pending.keys[v->pending.nkeys++] = key;
 }
@@ -66,16 +103,16 @@ static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
 static void on_button(GLFWwindow *w, int button, int action, int mods)
 {
     (void)mods;
-    view_window *v = glfwGetWindowUserPointer(w);
+    view_window *v = glfw.GetWindowUserPointer(w);
     if (button == GLFW_MOUSE_BUTTON_LEFT) {
         v->dragging = action == GLFW_PRESS;
-        glfwGetCursorPos(w, &v->last_x, &v->last_y);
+        glfw.GetCursorPos(w, &v->last_x, &v->last_y);
     }
 }
 
 static void on_cursor(GLFWwindow *w, double x, double y)
 {
-    view_window *v = glfwGetWindowUserPointer(w);
+    view_window *v = glfw.GetWindowUserPointer(w);
     if (v->dragging) {
         v->pending.drag_x += x - v->last_x;
         v->pending.drag_y += y - v->last_y;
@@ -87,46 +124,48 @@ static void on_cursor(GLFWwindow *w, double x, double y)
 static void on_scroll(GLFWwindow *w, double dx, double dy)
 {
     (void)dx;
-    view_window *v = glfwGetWindowUserPointer(w);
+    view_window *v = glfw.GetWindowUserPointer(w);
     v->pending.scroll += dy;
 }
 
 view_window *view_window_open(int w, int h, const char *title, char *err, size_t errlen)
 {
-    glfwSetErrorCallback(on_glfw_error);
+    if (!load_glfw(err, errlen))
+        return NULL;
+    glfw.SetErrorCallback(on_glfw_error);
     glfw_error[0] = '\0';
-    if (!glfwInit()) {
+    if (!glfw.Init()) {
         snprintf(err, errlen, "no display: %s", glfw_error[0] ? glfw_error : "GLFW could not start");
         return NULL;
     }
     view_window *v = calloc(1, sizeof *v);
     if (!v) {
-        glfwTerminate();
+        glfw.Terminate();
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
-    v->win = glfwCreateWindow(w, h, title, NULL, NULL);
+    glfw.WindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+    glfw.WindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
+    glfw.WindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
+    v->win = glfw.CreateWindow(w, h, title, NULL, NULL);
     if (!v->win) {
         snprintf(err, errlen, "no window with a GL 2.1 context: %s", glfw_error[0] ? glfw_error : "unknown reason");
         free(v);
-        glfwTerminate();
+        glfw.Terminate();
         return NULL;
     }
-    glfwMakeContextCurrent(v->win);
+    glfw.MakeContextCurrent(v->win);
     if (!load_api(&v->gl)) {
         snprintf(err, errlen, "the window's GL lacks a GL 1.1 function");
         view_window_close(v);
         return NULL;
     }
-    glfwSwapInterval(0);
-    glfwSetWindowUserPointer(v->win, v);
-    glfwSetKeyCallback(v->win, on_key);
-    glfwSetMouseButtonCallback(v->win, on_button);
-    glfwSetCursorPosCallback(v->win, on_cursor);
-    glfwSetScrollCallback(v->win, on_scroll);
+    glfw.SwapInterval(0);
+    glfw.SetWindowUserPointer(v->win, v);
+    glfw.SetKeyCallback(v->win, on_key);
+    glfw.SetMouseButtonCallback(v->win, on_button);
+    glfw.SetCursorPosCallback(v->win, on_cursor);
+    glfw.SetScrollCallback(v->win, on_scroll);
     v->gl.GenTextures(1, &v->tex);
     v->gl.BindTexture(GL_TEXTURE_2D, v->tex);
     v->gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -134,7 +173,7 @@ view_window *view_window_open(int w, int h, const char *title, char *err, size_t
     v->gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
     v->gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP);
     v->gl.Enable(GL_TEXTURE_2D);
-    glfwMakeContextCurrent(NULL);
+    glfw.MakeContextCurrent(NULL);
     return v;
 }
 
@@ -143,22 +182,22 @@ void view_window_close(view_window *v)
     if (!v)
         return;
     if (v->tex) {
-        glfwMakeContextCurrent(v->win);
+        glfw.MakeContextCurrent(v->win);
         v->gl.DeleteTextures(1, &v->tex);
-        glfwMakeContextCurrent(NULL);
+        glfw.MakeContextCurrent(NULL);
     }
-    glfwDestroyWindow(v->win);
+    glfw.DestroyWindow(v->win);
     free(v);
-    glfwTerminate();
+    glfw.Terminate();
 }
 
-void view_window_title(view_window *v, const char *title) { glfwSetWindowTitle(v->win, title); }
+void view_window_title(view_window *v, const char *title) { glfw.SetWindowTitle(v->win, title); }
 
 /* The texture on a window-filling quad, into the back buffer. */
 static void draw(view_window *v)
 {
     int fw, fh;
-    glfwGetFramebufferSize(v->win, &fw, &fh);
+    glfw.GetFramebufferSize(v->win, &fw, &fh);
     v->gl.Viewport(0, 0, fw, fh);
     v->gl.ClearColor(0, 0, 0, 1);
     v->gl.Clear(GL_COLOR_BUFFER_BIT);
@@ -175,23 +214,23 @@ static void draw(view_window *v)
 
 void view_window_show(view_window *v, const uint8_t *rgb, int w, int h)
 {
-    glfwMakeContextCurrent(v->win);
+    glfw.MakeContextCurrent(v->win);
     v->gl.BindTexture(GL_TEXTURE_2D, v->tex);
     v->gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     v->gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
     draw(v);
-    glfwSwapBuffers(v->win);
-    glfwMakeContextCurrent(NULL); /* see gl_context_release() in glref/gl_context.h */
+    glfw.SwapBuffers(v->win);
+    glfw.MakeContextCurrent(NULL); /* see gl_context_release() in glref/gl_context.h */
 }
 
 int view_window_read(view_window *v, uint8_t *out, int w, int h)
 {
     int fw, fh;
-    glfwMakeContextCurrent(v->win);
-    glfwGetFramebufferSize(v->win, &fw, &fh);
+    glfw.MakeContextCurrent(v->win);
+    glfw.GetFramebufferSize(v->win, &fw, &fh);
     uint8_t *up = fw == w && fh == h ? malloc((size_t)w * (size_t)h * 3) : NULL;
     if (!up) {
-        glfwMakeContextCurrent(NULL);
+        glfw.MakeContextCurrent(NULL);
         return 0;
     }
     draw(v); /* the last image again, read from the back buffer before any swap */
@@ -201,17 +240,17 @@ int view_window_read(view_window *v, uint8_t *out, int w, int h)
     for (int y = 0; y < h; y++) /* GL's rows are bottom-up */
         memcpy(out + (size_t)y * (size_t)w * 3, up + (size_t)(h - 1 - y) * (size_t)w * 3, (size_t)w * 3);
     free(up);
-    glfwMakeContextCurrent(NULL);
+    glfw.MakeContextCurrent(NULL);
     return 1;
 }
 
 void view_window_poll(view_window *v, int wait, view_input *in)
 {
     if (wait)
-        glfwWaitEventsTimeout(0.5);
+        glfw.WaitEventsTimeout(0.5);
     else
-        glfwPollEvents();
+        glfw.PollEvents();
     *in = v->pending;
-    in->close = glfwWindowShouldClose(v->win);
+    in->close = glfw.WindowShouldClose(v->win);
     memset(&v->pending, 0, sizeof v->pending);
 }

@@ -1,6 +1,7 @@
 /* view_window.h - the viewer's window (GLFW): one sRGB8 image drawn as a
  * texture on a window-filling quad, input events, the title, and reading the
- * shown pixels back.  Its GL functions come from glfwGetProcAddress(), so
+ * shown pixels back.  GLFW is loaded at run time, by the first
+ * view_window_open().  Its GL functions come from glfwGetProcAddress(), so
  * that they go to the window's context and never to OSMesa's, which the
  * reference renderer links under the same names. */
 #ifndef SHELLRENDER_VIEW_WINDOW_H
@@ -20,8 +21,8 @@ typedef struct view_input {
     int close;       /* the window was asked to close */
 } view_input;
 
-/* A w x h window titled title; NULL with a one-line reason in err (no display,
- * no GLX, no GL 2.1). */
+/* A w x h window titled title; NULL with a one-line reason in err (no GLFW,
+ * no display, no GLX, no GL 2.1). */
 view_window *view_window_open(int w, int h, const char *title, char *err, size_t errlen);
 void view_window_close(view_window *v);
 void view_window_title(view_window *v, const char *title);
