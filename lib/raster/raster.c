@@ -21,27 +21,30 @@ void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
 }
 
 /* The rows triangle t covers on a screen of h rows, clipped; 0 if none. */
-static int tri_rows(const nrm_rtri_ *t, int h, int64_t *r0, int64_t *r1)
+static int tri_rows(const nrm_rtri_ *t, int h, int32_t *r0, int32_t *r1)
 {
-    *r0 = nrm_tri_first_row_(t) < 0 ? 0 : nrm_tri_first_row_(t);
-    *r1 = nrm_tri_last_row_(t) > h - 1 ? h - 1 : nrm_tri_last_row_(t);
+    *r0 = t->row0 < 0 ? 0 : t->row0;
+    *r1 = t->row1 > h - 1 ? h - 1 : t->row1;
     return *r0 <= *r1;
 }
 
 /* Each strip's triangles, in scene order (a counting sort): *bins lists them,
- * strip s's at [(*start)[s], (*start)[s + 1]). */
+ * strip s's at [(*start)[s], (*start)[s + 1]); *drawn, those with a row on
+ * screen. */
 static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size_t n, int strips, size_t **start,
-                                uint32_t **bins)
+                                uint32_t **bins, size_t *drawn)
 {
     int h = fb->h;
     size_t *st = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_BIN_START_], ((size_t)strips + 1) * sizeof *st), total = 0;
     if (st)
         memset(st, 0, ((size_t)strips + 1) * sizeof *st);
-    int64_t r0, r1;
+    int32_t r0, r1;
     for (size_t i = 0; st && i < n; i++)
-        if (tri_rows(&tris[i], h, &r0, &r1))
-            for (int64_t s = r0 / STRIP_ROWS; s <= r1 / STRIP_ROWS; s++)
+        if (tri_rows(&tris[i], h, &r0, &r1)) {
+            ++*drawn;
+            for (int32_t s = r0 / STRIP_ROWS; s <= r1 / STRIP_ROWS; s++)
                 st[s + 1]++;
+        }
     for (int s = 0; st && s < strips; s++)
         st[s + 1] += st[s];
     total = st ? st[strips] : 0;
@@ -52,7 +55,7 @@ static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size
     memcpy(cur, st, (size_t)strips * sizeof *cur);
     for (size_t i = 0; i < n; i++)
         if (tri_rows(&tris[i], h, &r0, &r1))
-            for (int64_t s = r0 / STRIP_ROWS; s <= r1 / STRIP_ROWS; s++)
+            for (int32_t s = r0 / STRIP_ROWS; s <= r1 / STRIP_ROWS; s++)
                 b[cur[s]++] = (uint32_t)i;
     *start = st;
     *bins = b;
@@ -63,14 +66,11 @@ static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size
 static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, const nrm_rtri_ *tris,
                              size_t n, const nrm_shade_light_ *lights, nrm_vec3 eye, nrm_render_stats *out)
 {
-    int64_t r0, r1;
-    for (size_t i = 0; i < n; i++) /* triangles with a pixel row on screen */
-        out->triangles_drawn += (size_t)tri_rows(&tris[i], fb->h, &r0, &r1);
     int strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
     int nt = o->threads < strips ? o->threads : strips;
     size_t *bin_start;
     uint32_t *bins;
-    nrm_status st = bin_triangles(fb, tris, n, strips, &bin_start, &bins);
+    nrm_status st = bin_triangles(fb, tris, n, strips, &bin_start, &bins, &out->triangles_drawn);
     if (st != NRM_OK)
         return st;
     nrm_band_ bands[MAX_THREADS];

@@ -284,7 +284,7 @@ int nrm_raster_band_(void *arg)
         int64_t top = (int64_t)strip * R, bottom = top + R - 1 < H - 1 ? top + R - 1 : H - 1;
         for (size_t j = b->bin_start[strip]; j < b->bin_start[strip + 1] && b->status == NRM_OK; j++) {
             const nrm_rtri_ *t = &b->tris[b->bins[j]];
-            int64_t r0 = nrm_tri_first_row_(t), r1 = nrm_tri_last_row_(t);
+            int64_t r0 = t->row0, r1 = t->row1;
             b->status = draw_rows(b, t, r0 > top ? r0 : top, r1 < bottom ? r1 : bottom, buf, raw);
         }
     }

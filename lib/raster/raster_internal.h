@@ -47,6 +47,7 @@ typedef struct nrm_rvert_ {
 } nrm_rvert_;
 
 typedef struct nrm_rtri_ {
+    int32_t row0, row1; /* the pixel rows it covers, nrm_tri_first_row_() and nrm_tri_last_row_(), unclipped */
     nrm_rvert_ v[3]; /* sorted top to bottom */
     double inv_area2; /* 1 / (twice the signed area of fx, fy), for the attributes' planes */
     int left_short;  /* the two short edges are on the left */

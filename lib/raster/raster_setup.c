@@ -123,6 +123,8 @@ static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, con
     if (orient == 0)
         return 0; /* no area */
     tr->v[0] = *a; tr->v[1] = *b; tr->v[2] = *c;
+    tr->row0 = (int32_t)nrm_tri_first_row_(tr);
+    tr->row1 = (int32_t)nrm_tri_last_row_(tr);
     tr->left_short = orient < 0;
     double area = (b->fx - a->fx) * (c->fy - a->fy) - (c->fx - a->fx) * (b->fy - a->fy);
     if (!(area / (double)orient >= 0.5)) {
