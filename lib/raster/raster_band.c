@@ -36,15 +36,17 @@ static void edge_step(edge_walk *w)
 }
 
 /* The attributes a row needs, as planes over the window in 1/256-pixel
- * units anchored at vertex 0: value = c[0] + c[1] (x - x0) + c[2] (y - y0).
+ * units anchored at vertex 0: value = c0[k] + c1[k] (x - x0) + c2[k] (y - y0).
  * N/w, 1/w and P/w under perspective (GL's smooth interpolation: linear in
  * the window), N, 1 and P without; z always.  In double, over the
- * vertices' positions before the snap, as llvmpipe's setup (make_tri). */
+ * vertices' positions before the snap, as llvmpipe's setup (make_tri).
+ * Structure of arrays, so that the compiler's vectorizer takes the loops
+ * over k (the same operations on each element: the same bits). */
 enum { A_Z, A_W, A_NX, A_NY, A_NZ, A_PX, A_PY, A_PZ, A_COUNT };
 typedef struct tri_planes {
     double x0, y0;
-    double c[A_COUNT][3];
-    double step[A_COUNT]; /* each attribute's step a pixel, 256 c[k][1] */
+    double c0[A_COUNT], c1[A_COUNT], c2[A_COUNT];
+    double step[A_COUNT]; /* each attribute's step a pixel, 256 c1[k] */
     int finite_normals;   /* the vertices' N/w are finite: so is every span's end (a convex combination) */
 } tri_planes;
 
@@ -53,27 +55,28 @@ static void make_planes(const nrm_rtri_ *t, int persp, tri_planes *pl)
     const nrm_rvert_ *v = t->v;
     double dx1 = v[1].fx - v[0].fx, dy1 = v[1].fy - v[0].fy;
     double dx2 = v[2].fx - v[0].fx, dy2 = v[2].fy - v[0].fy;
-    double a[A_COUNT][3];
+    double a[3][A_COUNT];
     for (int i = 0; i < 3; i++) {
         double w = persp ? v[i].inv_w : 1.0;
-        a[A_Z][i] = v[i].z;
-        a[A_W][i] = w;
-        a[A_NX][i] = v[i].n.x * w; a[A_NY][i] = v[i].n.y * w; a[A_NZ][i] = v[i].n.z * w;
-        a[A_PX][i] = v[i].p.x * w; a[A_PY][i] = v[i].p.y * w; a[A_PZ][i] = v[i].p.z * w;
+        a[i][A_Z] = v[i].z;
+        a[i][A_W] = w;
+        a[i][A_NX] = v[i].n.x * w; a[i][A_NY] = v[i].n.y * w; a[i][A_NZ] = v[i].n.z * w;
+        a[i][A_PX] = v[i].p.x * w; a[i][A_PY] = v[i].p.y * w; a[i][A_PZ] = v[i].p.z * w;
     }
     pl->x0 = v[0].fx;
     pl->y0 = v[0].fy;
-    pl->finite_normals = 1;
     for (int k = 0; k < A_COUNT; k++) {
-        double d1 = a[k][1] - a[k][0], d2 = a[k][2] - a[k][0];
-        pl->c[k][0] = a[k][0];
-        pl->c[k][1] = (d1 * dy2 - d2 * dy1) * t->inv_area2;
-        pl->c[k][2] = (dx1 * d2 - dx2 * d1) * t->inv_area2;
-        pl->step[k] = 256.0 * pl->c[k][1];
-        if (k >= A_NX && k <= A_NZ)
-            for (int i = 0; i < 3; i++)
-                pl->finite_normals &= fabs(a[k][i]) <= FLT_MAX; /* NaN compares false */
+        double d1 = a[1][k] - a[0][k], d2 = a[2][k] - a[0][k];
+        pl->c0[k] = a[0][k];
+        pl->c1[k] = (d1 * dy2 - d2 * dy1) * t->inv_area2;
+        pl->c2[k] = (dx1 * d2 - dx2 * d1) * t->inv_area2;
+        pl->step[k] = 256.0 * pl->c1[k];
     }
+    int finite = 1;
+    for (int i = 0; i < 3; i++)
+        for (int k = A_NX; k <= A_NZ; k++)
+            finite &= fabs(a[i][k]) <= FLT_MAX; /* NaN compares false */
+    pl->finite_normals = finite;
 }
 
 /* One row's span of a triangle: pixels x0 .. x0 + M - 1, each attribute at
@@ -102,7 +105,7 @@ static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *
     s->M = (size_t)(x1 - x0 + 1);
     double dx = 256.0 * (double)x0 + 128 - pl->x0, dy = (double)yc - pl->y0;
     for (int k = 0; k < A_COUNT; k++)
-        s->at[k] = pl->c[k][0] + pl->c[k][1] * dx + pl->c[k][2] * dy;
+        s->at[k] = pl->c0[k] + pl->c1[k] * dx + pl->c2[k] * dy;
     s->step = pl->step;
     s->depth = b->fb->depth + (size_t)row * (size_t)W + (size_t)x0;
     return 1;
@@ -229,7 +232,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *p
     b->row = row;
     b->x0 = s.x0;
     if (b->fused && (pl->finite_normals || (nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])))) {
-        nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
+        /* unscaled: classical normalizes each pixel whatever its length (nrm_raster_span_scale_) */
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);
         queue_span(b, t, &s, first, NULL, NULL, NULL, ends);

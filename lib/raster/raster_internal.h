@@ -118,8 +118,11 @@ int nrm_raster_band_(void *band);
 /* N/w endpoints have lengths near 1/w: one common scale 2/(la + lb), la and
  * lb their lengths, brings them near unit length for the near-unit
  * normalizers without changing the lerp's directions (1/w stays far from the
- * float range's ends).  Every method, fused or not, takes its span's
- * endpoints so scaled, so that all see the same floats. */
+ * float range's ends).  Every method takes its span's endpoints so scaled
+ * but the fused classical (nrm_band_.fused), which divides each pixel by its
+ * own length and needs no scale: skipping it saves two square roots and a
+ * divide a span, whose latency was 8% of a 640x480 frame and 16% of a
+ * 1024x1024 one on sphere-16k (2.0 pixels a span). */
 static inline void nrm_raster_span_scale_(nrm_vec3 *ea, nrm_vec3 *eb, float la, float lb)
 {
     if (la + lb > 0.0f) {
