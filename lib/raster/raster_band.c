@@ -84,13 +84,14 @@ static void make_planes(const nrm_rtri_ *t, int persp, tri_planes *pl)
 typedef struct row_span {
     int64_t x0;
     size_t M;
-    double at[A_COUNT];
+    double dx, dy;      /* its first pixel centre from the planes' anchor */
+    double at[A_COUNT]; /* depth at once (row_extent); the rest once a pixel is in front (span_attributes) */
     const double *step; /* the triangle's (tri_planes) */
     float *depth;       /* the depth buffer at x0 */
 } row_span;
 
 /* The row's covered pixels, from the first pixels of its short edge (xs) and
- * long edge (xl), clipped to the screen; 0 if none. */
+ * long edge (xl), clipped to the screen, and their depth; 0 if none. */
 static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *pl, int row, int64_t xs, int64_t xl,
                       row_span *s)
 {
@@ -103,12 +104,20 @@ static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *
         return 0;
     s->x0 = x0;
     s->M = (size_t)(x1 - x0 + 1);
-    double dx = 256.0 * (double)x0 + 128 - pl->x0, dy = (double)yc - pl->y0;
-    for (int k = 0; k < A_COUNT; k++)
-        s->at[k] = pl->c0[k] + pl->c1[k] * dx + pl->c2[k] * dy;
+    s->dx = 256.0 * (double)x0 + 128 - pl->x0;
+    s->dy = (double)yc - pl->y0;
+    s->at[A_Z] = pl->c0[A_Z] + pl->c1[A_Z] * s->dx + pl->c2[A_Z] * s->dy;
     s->step = pl->step;
     s->depth = b->fb->depth + (size_t)row * (size_t)W + (size_t)x0;
     return 1;
+}
+
+/* The span's other attributes at its first pixel: a span hidden behind the
+ * depth buffer (half of a closed mesh's) never needs them. */
+static void span_attributes(const tri_planes *pl, row_span *s)
+{
+    for (int k = A_W; k < A_COUNT; k++)
+        s->at[k] = pl->c0[k] + pl->c1[k] * s->dx + pl->c2[k] * s->dy;
 }
 
 /* Depth at pixel i, as the queue computes it: in float. */
@@ -227,6 +236,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *p
     size_t first = first_visible(&s);
     if (first == s.M)
         return NRM_OK;
+    span_attributes(pl, &s);
     /* the span's endpoint normals at its first and last pixel centres: N/w for perspective (see nrm/raster.h) */
     nrm_vec3 ends[2] = {span_vec(&s, A_NX, 0), span_vec(&s, A_NX, s.M - 1)};
     b->row = row;
