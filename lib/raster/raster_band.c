@@ -113,10 +113,11 @@ static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *
 }
 
 /* The span's other attributes at its first pixel: a span hidden behind the
- * depth buffer (half of a closed mesh's) never needs them. */
+ * depth buffer (half of a closed mesh's) never needs them.  Depth again too
+ * (the same value), so that the loop is whole vectors. */
 static void span_attributes(const tri_planes *pl, row_span *s)
 {
-    for (int k = A_W; k < A_COUNT; k++)
+    for (int k = 0; k < A_COUNT; k++)
         s->at[k] = pl->c0[k] + pl->c1[k] * s->dx + pl->c2[k] * s->dy;
 }
 
