@@ -29,10 +29,9 @@ static void edge_step(edge_walk *w)
 {
     w->x += w->k;
     w->e -= w->rem;
-    if (w->e < 0) {
-        w->x++;
-        w->e += w->dd;
-    }
+    int64_t carry = -(int64_t)(w->e < 0); /* branch-free: the carry is as good as random */
+    w->x -= carry;
+    w->e += w->dd & carry;
 }
 
 /* The attributes a row needs, as planes over the window in 1/256-pixel
@@ -204,7 +203,7 @@ static void queue_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size
     const float z0 = (float)s->at[A_Z], dz = (float)s->step[A_Z];
     size_t px0 = (size_t)(s->depth - b->fb->depth), M = s->M;
     nrm_shade_batch_ *q = b->queue;
-    float h = M > 1 ? 1.0f / (float)(M - 1) : 0.0f;
+    float h = 1.0f / (float)(M > 1 ? M - 1 : 1); /* unused for M = 1 (nrm_span_t_) */
     nrm_vec3 a = ends ? ends[0] : nrm_v3(0, 0, 0), e = ends && M > 1 ? ends[1] : a;
     use_material(b, t->mat, nx == NULL && !b->opt->unnormalized);
     for (size_t i = first; i < M; i++) {
