@@ -22,9 +22,9 @@ uint32_t nrm_fx_rsqrt_q31_(uint64_t d)
     uint32_t x = (uint32_t)(d >> 30); /* Q30 in [1, 4) */
     uint32_t y = (uint32_t)nrm_fx_rsqrt_seed_[(x >> 24) - 64] << 15; /* Q31, within 2^-8 */
     for (int k = 0; k < 2; k++) { /* Newton for 1/sqrt: y (3 - x y^2) / 2 (seed eq. (4), corrected) */
-        uint32_t y2 = (uint32_t)(((uint64_t)y * y + (1u << 30)) >> 31);          /* Q31 */
-        uint32_t xy2 = (uint32_t)(((uint64_t)x * y2 + (1u << 30)) >> 31);        /* Q30, near 1 */
-        y = (uint32_t)(((uint64_t)y * ((3u << 30) - xy2) + (1u << 30)) >> 31); /* Q31 */
+        uint32_t y2 = (uint32_t)((nrm_fx_umul32_(y, y) + (1u << 30)) >> 31);          /* Q31 */
+        uint32_t xy2 = (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31);        /* Q30, near 1 */
+        y = (uint32_t)((nrm_fx_umul32_(y, (3u << 30) - xy2) + (1u << 30)) >> 31); /* Q31 */
     }
     return y;
 }
@@ -44,17 +44,18 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     x = nrm_fx_round_shift_(x, pre);
     y = nrm_fx_round_shift_(y, pre);
     z = nrm_fx_round_shift_(z, pre);
-    uint64_t d = (uint64_t)(x * x) + (uint64_t)(y * y) + (uint64_t)(z * z);
+    uint32_t ax = (uint32_t)mag(x), ay = (uint32_t)mag(y), az = (uint32_t)mag(z); /* <= 2^31 */
+    uint64_t d = nrm_fx_umul32_(ax, ax) + nrm_fx_umul32_(ay, ay) + nrm_fx_umul32_(az, az);
     /* d * 4^sh in [2^60, 2^62): l = sqrt(d) 2^sh in [2^30, 2^31) */
     int sh = 0;
     while (d < ((uint64_t)1 << 60)) { d <<= 2; sh++; }
     while (d >= ((uint64_t)1 << 62)) { d >>= 2; sh--; }
-    int64_t R = nrm_fx_rsqrt_q31_(d); /* 2^61 / sqrt(d), in (2^30, 2^31] */
+    uint32_t R = nrm_fx_rsqrt_q31_(d); /* 2^61 / sqrt(d), in (2^30, 2^31] */
     /* c / |N| = c R 2^sh / 2^61; |c| R < 2^62 */
     int shift = 61 - frac - sh;
-    r.x = nrm_fx_round_shift_(x * R, shift);
-    r.y = nrm_fx_round_shift_(y * R, shift);
-    r.z = nrm_fx_round_shift_(z * R, shift);
+    r.x = nrm_fx_round_shift_(nrm_fx_smul32_(x, R), shift);
+    r.y = nrm_fx_round_shift_(nrm_fx_smul32_(y, R), shift);
+    r.z = nrm_fx_round_shift_(nrm_fx_smul32_(z, R), shift);
     return r;
 }
 

@@ -16,9 +16,40 @@ uint32_t nrm_fx_isqrt64_(uint64_t n);
  * Cortex-M0 has no divide: this is 8 times cheaper there than a square root
  * digit by digit and a 64-bit divide; tools/target/m0_costs.c races both). */
 uint32_t nrm_fx_rsqrt_q31_(uint64_t d);
+/* Always inlined, even at -Os (the Cortex-M0 build), where a call costs more
+ * than these bodies and a constant shift count folds into the code. */
+#if defined(__GNUC__)
+#define NRM_FX_INLINE_ static inline __attribute__((always_inline))
+#else
+#define NRM_FX_INLINE_ static inline
+#endif
+/* a b, 32 x 32 -> 64 bits, exactly.  The Cortex-M0's multiply gives the low
+ * 32 bits only, and C's (uint64_t)a * b becomes libgcc's 64 x 64 multiply
+ * there (__aeabi_lmul): four 16 x 16 partial products are less than half its
+ * instructions.  Elsewhere the compiler's own widening multiply. */
+NRM_FX_INLINE_ uint64_t nrm_fx_umul32_(uint32_t a, uint32_t b)
+{
+#if defined(__ARM_ARCH_6M__)
+    uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
+    uint32_t ll = al * bl, lh = al * bh, hl = ah * bl, hh = ah * bh;
+    uint32_t mid = lh + hl, midc = mid < lh; /* a carry out of mid is worth 2^48 */
+    uint32_t lo = ll + (mid << 16), loc = lo < ll;
+    uint32_t hi = hh + (mid >> 16) + (midc << 16) + loc;
+    return (uint64_t)hi << 32 | lo;
+#else
+    return (uint64_t)a * b;
+#endif
+}
+/* m v for |v| <= 2^32 - 1 and |m v| < 2^63, exactly, by nrm_fx_umul32_ on
+ * the magnitudes. */
+NRM_FX_INLINE_ int64_t nrm_fx_smul32_(int64_t v, uint32_t m)
+{
+    uint64_t p = nrm_fx_umul32_((uint32_t)(v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v), m);
+    return v < 0 ? -(int64_t)p : (int64_t)p;
+}
 /* v / 2^sh rounded to nearest, half away from zero (sh >= 0; sh < 0 multiplies).
  * Inline, as the saturation below: both run per component per pixel. */
-static inline int64_t nrm_fx_round_shift_(int64_t v, int sh)
+NRM_FX_INLINE_ int64_t nrm_fx_round_shift_(int64_t v, int sh)
 {
     if (sh <= 0)
         return v * ((int64_t)1 << -sh);
@@ -26,7 +57,7 @@ static inline int64_t nrm_fx_round_shift_(int64_t v, int sh)
     return v >= 0 ? (v + half) >> sh : -((-v + half) >> sh);
 }
 /* The value clamped to the raw range of format f (nrm_format_raw_min/max). */
-static inline int32_t nrm_fx_saturate_(nrm_format f, int64_t v)
+NRM_FX_INLINE_ int32_t nrm_fx_saturate_(nrm_format f, int64_t v)
 {
     int64_t lo = f == NRM_FORMAT_Q2_13 ? INT16_MIN : INT32_MIN, hi = f == NRM_FORMAT_Q2_13 ? INT16_MAX : INT32_MAX;
     return (int32_t)(v < lo ? lo : v > hi ? hi : v);

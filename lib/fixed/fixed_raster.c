@@ -194,14 +194,14 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], cons
     while (j + 1 < p->length_bins && M > (2u << j))
         j++;
     uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
-    uint32_t t = gap <= (1u << 19) ? 0 : gap <= big / 10 ? 1 : 2;
+    uint32_t t = gap <= (1u << 19) ? 0 : (uint64_t)gap * 10 <= big ? 1 : 2; /* gap <= big / 10, without a divide */
     return p->cell[(t * (p->psi_bins + 1) + i) * p->length_bins + j];
 }
 
 /* Q28 n scaled by s (Q30) into format f's raw value. */
 static int32_t to_format(nrm_format f, int32_t n, uint32_t s)
 {
-    return nrm_fx_saturate_(f, nrm_fx_round_shift_((int64_t)n * s, 58 - nrm_format_frac_bits(f)));
+    return nrm_fx_saturate_(f, nrm_fx_round_shift_(nrm_fx_smul32_(n, s), 58 - nrm_format_frac_bits(f)));
 }
 
 typedef struct strip_ctx {

@@ -40,8 +40,8 @@ static void nlerp(nrm_format f, nrm_normalizer m, nrm_fx3 a, nrm_fx3 b, size_t M
     for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
         int64_t l[3]; /* exact: F + 30 - 16 bits (|l| < 2^48 for q16.16); else F bits */
         for (int j = 0; j < 3; j++)
-            l[j] = exact ? ea[j] * ((int64_t)1 << 14) + nrm_fx_round_shift_((eb[j] - ea[j]) * t.t, 16)
-                         : ea[j] + nrm_fx_round_shift_((eb[j] - ea[j]) * t.t, 30);
+            l[j] = exact ? ea[j] * ((int64_t)1 << 14) + nrm_fx_round_shift_(nrm_fx_smul32_(eb[j] - ea[j], (uint32_t)t.t), 16)
+                         : ea[j] + nrm_fx_round_shift_(nrm_fx_smul32_(eb[j] - ea[j], (uint32_t)t.t), 30);
         if (exact) {
             nrm_fq3_ u = nrm_fx_unit_(l[0], l[1], l[2], F);
             o->x[i] = nrm_fx_saturate_(f, u.x); o->y[i] = nrm_fx_saturate_(f, u.y); o->z[i] = nrm_fx_saturate_(f, u.z);
