@@ -29,13 +29,11 @@ uint32_t nrm_fx_rsqrt_q31_(uint64_t d)
     return y;
 }
 
-static uint64_t mag(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
-
 nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
 {
     nrm_fq3_ r = {0, 0, 0};
     /* bring every component below 2^31 so that N.N fits uint64 */
-    uint64_t m = mag(x) | mag(y) | mag(z);
+    uint64_t m = nrm_fx_mag_(x) | nrm_fx_mag_(y) | nrm_fx_mag_(z);
     if (m == 0)
         return r;
     int pre = 0;
@@ -44,8 +42,7 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     x = nrm_fx_round_shift_(x, pre);
     y = nrm_fx_round_shift_(y, pre);
     z = nrm_fx_round_shift_(z, pre);
-    uint32_t ax = (uint32_t)mag(x), ay = (uint32_t)mag(y), az = (uint32_t)mag(z); /* <= 2^31 */
-    uint64_t d = nrm_fx_umul32_(ax, ax) + nrm_fx_umul32_(ay, ay) + nrm_fx_umul32_(az, az);
+    uint64_t d = nrm_fx_norm2_(x, y, z); /* components now <= 2^31 */
     /* d * 4^sh in [2^60, 2^62): l = sqrt(d) 2^sh in [2^30, 2^31) */
     int sh = 0;
     while (d < ((uint64_t)1 << 60)) { d <<= 2; sh++; }
@@ -61,7 +58,7 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
 
 nrm_fq3_ nrm_fx_perpendicular_(nrm_fq3_ n)
 {
-    uint64_t ax = mag(n.x), ay = mag(n.y), az = mag(n.z);
+    uint64_t ax = nrm_fx_mag_(n.x), ay = nrm_fx_mag_(n.y), az = nrm_fx_mag_(n.z);
     /* n x e for the axis e of the smallest component */
     if (ax <= ay && ax <= az) return nrm_fx_unit_(0, n.z, -n.y, 30);
     if (ay <= az) return nrm_fx_unit_(-n.z, 0, n.x, 30);

@@ -40,12 +40,26 @@ NRM_FX_INLINE_ uint64_t nrm_fx_umul32_(uint32_t a, uint32_t b)
     return (uint64_t)a * b;
 #endif
 }
+/* |v|, any int64 (INT64_MIN included). */
+NRM_FX_INLINE_ uint64_t nrm_fx_mag_(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
+/* |v| for |v| <= 2^32 - 1, in 32-bit arithmetic (the low word decides). */
+NRM_FX_INLINE_ uint32_t nrm_fx_mag32_(int64_t v)
+{
+    uint32_t u = (uint32_t)v;
+    return v < 0 ? 0u - u : u;
+}
 /* m v for |v| <= 2^32 - 1 and |m v| < 2^63, exactly, by nrm_fx_umul32_ on
  * the magnitudes. */
 NRM_FX_INLINE_ int64_t nrm_fx_smul32_(int64_t v, uint32_t m)
 {
-    uint64_t p = nrm_fx_umul32_((uint32_t)(v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v), m);
+    uint64_t p = nrm_fx_umul32_(nrm_fx_mag32_(v), m);
     return v < 0 ? -(int64_t)p : (int64_t)p;
+}
+/* x^2 + y^2 + z^2 for |components| <= 2^31, exactly (below 2^64). */
+NRM_FX_INLINE_ uint64_t nrm_fx_norm2_(int64_t x, int64_t y, int64_t z)
+{
+    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z);
+    return nrm_fx_umul32_(ax, ax) + nrm_fx_umul32_(ay, ay) + nrm_fx_umul32_(az, az);
 }
 /* v / 2^sh rounded to nearest, half away from zero (sh >= 0; sh < 0 multiplies).
  * Inline, as the saturation below: both run per component per pixel. */

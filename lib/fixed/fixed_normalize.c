@@ -4,13 +4,19 @@
  * the format's own precision, for d = N.N < 3; exact beyond. */
 #include "fixed/fixed_internal.h"
 
+/* c s for a raw component c and a scale s > 0: 32 x 32 bits where s fits
+ * (q2.13's always; q16.16's reaches 1.5 2^32). */
+NRM_FX_INLINE_ int64_t scaled(int64_t c, int64_t s)
+{
+    return s <= (int64_t)UINT32_MAX ? nrm_fx_smul32_(c, (uint32_t)s) : c * s;
+}
+
 /* Apply one fixed normalizer; v is in the format (checked by the caller). */
 nrm_fx3 nrm_fx_normalize_checked_(nrm_format f, nrm_normalizer m, nrm_fx3 v)
 {
     int F = nrm_format_frac_bits(f);
     int64_t x = v.x, y = v.y, z = v.z;
-    uint32_t ax = (uint32_t)(x < 0 ? -x : x), ay = (uint32_t)(y < 0 ? -y : y), az = (uint32_t)(z < 0 ? -z : z);
-    uint64_t d = nrm_fx_umul32_(ax, ax) + nrm_fx_umul32_(ay, ay) + nrm_fx_umul32_(az, az); /* 2F fraction bits */
+    uint64_t d = nrm_fx_norm2_(x, y, z); /* 2F fraction bits */
     uint64_t three = (uint64_t)3 << (2 * F);
     nrm_fx3 r;
     if ((m == NRM_NEWTON || m == NRM_TAYLOR) && d > 0 && d < three) {
@@ -22,10 +28,9 @@ nrm_fx3 nrm_fx_normalize_checked_(nrm_format f, nrm_normalizer m, nrm_fx3 v)
             int64_t p = ((int64_t)1 << F) - nrm_fx_round_shift_(e, 1) + nrm_fx_round_shift_(3 * e * e, F + 3);
             s = p * ((int64_t)1 << F);
         }
-        int small = s <= (int64_t)UINT32_MAX; /* q2.13's always; q16.16's scale reaches 1.5 2^32 */
-        r.x = nrm_fx_saturate_(f, nrm_fx_round_shift_(small ? nrm_fx_smul32_(x, (uint32_t)s) : x * s, 2 * F));
-        r.y = nrm_fx_saturate_(f, nrm_fx_round_shift_(small ? nrm_fx_smul32_(y, (uint32_t)s) : y * s, 2 * F));
-        r.z = nrm_fx_saturate_(f, nrm_fx_round_shift_(small ? nrm_fx_smul32_(z, (uint32_t)s) : z * s, 2 * F));
+        r.x = nrm_fx_saturate_(f, nrm_fx_round_shift_(scaled(x, s), 2 * F));
+        r.y = nrm_fx_saturate_(f, nrm_fx_round_shift_(scaled(y, s), 2 * F));
+        r.z = nrm_fx_saturate_(f, nrm_fx_round_shift_(scaled(z, s), 2 * F));
         return r;
     }
     nrm_fq3_ u = nrm_fx_unit_(x, y, z, F);

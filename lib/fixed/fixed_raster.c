@@ -201,7 +201,7 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], cons
 /* Q28 n scaled by s (Q30) into format f's raw value. */
 static int32_t to_format(nrm_format f, int32_t n, uint32_t s)
 {
-    int64_t p = nrm_fx_smul32_(n, s); /* each format's shift a constant: inline, not libgcc's 64-bit shift */
+    int64_t p = nrm_fx_smul32_(n, s); /* each format's shift (nrm_format_frac_bits(): 13, 16) a constant: inline, not libgcc's 64-bit shift */
     return nrm_fx_saturate_(f, f == NRM_FORMAT_Q2_13 ? nrm_fx_round_shift_(p, 58 - 13) : nrm_fx_round_shift_(p, 58 - 16));
 }
 
