@@ -53,6 +53,9 @@ SIMD_FLAGS_span_lanes_avx512 := -mavx512f -mprefer-vector-width=512 -ftree-vecto
 # The shading kernels: one body, each ISA's intrinsics, no FMA (every path rounds alike).
 SIMD_FLAGS_shade_avx2 := -mavx2
 SIMD_FLAGS_shade_avx512 := -mavx512f
+# The queue's entry: one body, each ISA's intrinsics (the portable twin is its own loop).
+SIMD_FLAGS_queue_avx2 := -mavx2
+SIMD_FLAGS_queue_avx512 := -mavx512f
 # The sRGB encoding: intrinsics with gathers; the portable twin stays scalar.
 SIMD_FLAGS_srgb_encode_portable := -fno-tree-vectorize
 SIMD_FLAGS_srgb_encode_avx2 := -mavx2

@@ -166,7 +166,8 @@ static void test_render_command(void **state)
     remove("build/cli.png");
     assert_int_equal(run("render -o build/cli.png --size 160x120 --threads 2"), 0);
     assert_non_null(strstr(out, "160x120, "));
-    assert_non_null(strstr(out, " pixels shaded, "));
+    assert_non_null(strstr(out, " pixels shaded ("));
+    assert_non_null(strstr(out, " passed the depth test), "));
     png_image im;
     memset(&im, 0, sizeof im);
     im.version = PNG_IMAGE_VERSION;

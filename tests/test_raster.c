@@ -293,6 +293,47 @@ static void test_chunks_change_nothing(void **state)
     nrm_scene_destroy(s);
 }
 
+/* Deferred shading (raster_internal.h) changes no pixel: batches of one
+ * span (every pixel that passes is shaded, as forward shading does), of 7
+ * and of the most give the same images, with the fused kernel, a
+ * span-stage nlerp and a slerp-type method; the default shades each
+ * covered pixel once, far fewer than pass. */
+static void test_deferral_changes_nothing(void **state)
+{
+    (void)state;
+    nrm_scene *s = load_scene("data/sphere-16k.gltf");
+    const size_t limits[3] = {1, 7, NRM_DEFER_SPANS_};
+    const char *methods[3] = {"classical", "newton", "quadratic"};
+    const int W = 160, H = 120;
+    for (int m = 0; m < 3; m++) {
+        nrm_framebuffer *fb[3];
+        nrm_render_stats st[3];
+        for (int i = 0; i < 3; i++) {
+            nrm_defer_spans_ = limits[i];
+            nrm_raster_options o = nrm_raster_defaults();
+            assert_int_equal(nrm_method_parse(methods[m], &o.kernel.method), NRM_OK);
+            o.threads = 2;
+            fb[i] = nrm_framebuffer_create(W, H);
+            assert_int_equal(nrm_render(s, &o, fb[i], &st[i]), NRM_OK);
+        }
+        nrm_defer_spans_ = NRM_DEFER_SPANS_;
+        size_t covered = 0;
+        for (int p = 0; p < W * H; p++)
+            covered += nrm_framebuffer_depth(fb[0])[p] < 1.0f;
+        assert_int_equal(st[0].pixels_shaded, st[0].pixels_passed);
+        assert_int_equal(st[2].pixels_shaded, covered);
+        assert_true(st[2].pixels_passed > covered * 3 / 2); /* the far side drawn first: overdraw to save */
+        for (int i = 1; i < 3; i++) {
+            assert_int_equal(st[i].pixels_passed, st[0].pixels_passed);
+            assert_memory_equal(nrm_framebuffer_color(fb[0]), nrm_framebuffer_color(fb[i]), 3 * W * H * sizeof(float));
+            assert_memory_equal(nrm_framebuffer_normals(fb[0]), nrm_framebuffer_normals(fb[i]), 3 * W * H * sizeof(float));
+            assert_memory_equal(nrm_framebuffer_depth(fb[0]), nrm_framebuffer_depth(fb[i]), W * H * sizeof(float));
+        }
+        for (int i = 0; i < 3; i++) nrm_framebuffer_destroy(fb[i]);
+    }
+    nrm_scene_destroy(s);
+}
+
 /* Every span the pixel loop shaded (the probe's records), for the pixels only one span covers. */
 typedef struct span_rec { int row, x0; size_t M; nrm_kernel k; nrm_vec3 a, b; } span_rec;
 typedef struct span_log { span_rec *r; size_t n, cap; } span_log;
@@ -425,6 +466,7 @@ int main(void)
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_thread_count_invariance),
         cmocka_unit_test(test_chunks_change_nothing),
+        cmocka_unit_test(test_deferral_changes_nothing),
         cmocka_unit_test(test_pixel_loop_normals_are_nrm_span),
         cmocka_unit_test(test_every_method_every_scene),
         cmocka_unit_test(test_sizes),

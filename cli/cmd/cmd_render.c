@@ -124,8 +124,8 @@ int cmd_render(int argc, char **argv)
     }
     nrm_framebuffer_destroy(fb);
     if (!rc)
-        printf("%dx%d, %zu triangles drawn, %zu pixels shaded, %.2f ms (%s, %s, %d thread%s) -> %s\n", w, h,
-               st.triangles_drawn, st.pixels_shaded, ms,
+        printf("%dx%d, %zu triangles drawn, %zu pixels shaded (%zu passed the depth test), %.2f ms (%s, %s, %d thread%s) -> %s\n",
+               w, h, st.triangles_drawn, st.pixels_shaded, st.pixels_passed, ms,
                plan ? "auto" : nrm_method_name(ro.kernel.method), plan ? req.tolerance : nrm_format_name(ro.kernel.format),
                ro.threads, ro.threads == 1 ? "" : "s", out);
     if (!rc && plan)

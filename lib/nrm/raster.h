@@ -105,7 +105,9 @@ static inline nrm_raster_options nrm_raster_defaults(void)
 
 typedef struct nrm_render_stats {
     size_t triangles_drawn; /* after clipping, with at least one row of pixels */
-    size_t pixels_shaded;   /* pixels that passed the depth test */
+    size_t pixels_passed;   /* pixels that passed the depth test */
+    size_t pixels_shaded;   /* pixels shaded: those passed that no later triangle of their strip covered
+                               nearer (deferred shading), so each covered pixel at least once */
     /* with a plan: spans and pixels (in spans) per candidate of nrm_auto_candidates() */
     size_t auto_spans[NRM_AUTO_MAX_CANDIDATES], auto_pixels[NRM_AUTO_MAX_CANDIDATES];
 } nrm_render_stats;

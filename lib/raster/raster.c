@@ -78,9 +78,11 @@ static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nr
     atomic_int next_strip = 0;
     int fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
                 o->kernel.method.norm == NRM_CLASSICAL;
+    nrm_simd path = nrm_simd_best();
+    nrm_queue_fn_ queue_kernel = nrm_queue_kernel_(path);
     for (int i = 0; i < nt; i++) {
         bands[i] = (nrm_band_){.opt = o, .fused = fused, .fb = fb, .tris = tris, .bins = bins, .bin_start = bin_start,
-                               .path = nrm_simd_best(), .strip_rows = STRIP_ROWS, .index = i, .next_strip = &next_strip,
+                               .path = path, .queue_kernel = queue_kernel, .strip_rows = STRIP_ROWS, .index = i, .next_strip = &next_strip,
                                .status = NRM_OK};
         bands[i].prm = (nrm_shade_params_){{eye.x, eye.y, eye.z}, NULL, 0, lights, s->light_count};
     }
@@ -94,6 +96,7 @@ static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nr
         thrd_join(th[i], NULL);
     for (int i = 0; i < nt; i++) {
         out->pixels_shaded += bands[i].shaded;
+        out->pixels_passed += bands[i].passed;
         for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {
             out->auto_spans[c] += bands[i].auto_spans[c];
             out->auto_pixels[c] += bands[i].auto_pixels[c];

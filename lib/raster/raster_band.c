@@ -141,94 +141,49 @@ static size_t first_visible(const row_span *s)
     return i;
 }
 
-/* Shade the queue and store its colours, in the order the pixels came. */
-static void flush(nrm_band_ *b)
+/* Pass 1 for pixels first .. M-1 of span s: each in front of the depth
+ * buffer takes its depth and becomes the span's (rec).  The record keeps
+ * what pass 2 queues its pixels with: their perspective numerators P/w and
+ * 1/w (P and 1 screen-linearly) and their normals, the span stage's (in the
+ * record's pool) or, with ends, nlerp's lerp of ends[0], ends[1] exactly as
+ * nrm_span() computes it (span_internal.h), which the kernel normalizes. */
+static void defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size_t first, nrm_span_rec_ *rec,
+                       const nrm_vec3 *ends)
 {
-    nrm_shade_batch_ *q = b->queue;
-    if (q->n == 0)
-        return;
-    size_t n = q->n, padded = (n + 15) & ~(size_t)15;
-    for (size_t i = n; i < padded; i++) { /* benign padding: a unit normal, a point on the far side */
-        q->nx[i] = 0; q->ny[i] = 0; q->nz[i] = 1;
-        q->qx[i] = 0; q->qy[i] = 0; q->qz[i] = 0; q->qw[i] = 1;
+    size_t M = s->M;
+    uint32_t *owner = b->owner + (size_t)(b->row - b->strip_top) * (size_t)b->fb->w + (size_t)s->x0;
+    nrm_queue_span_ *q = &rec->q;
+    q->M = M;
+    q->owner = owner;
+    q->px0 = (uint32_t)(s->depth - b->fb->depth);
+    q->q0[0] = (float)s->at[A_PX]; q->q0[1] = (float)s->at[A_PY]; q->q0[2] = (float)s->at[A_PZ]; q->q0[3] = (float)s->at[A_W];
+    q->dq[0] = (float)s->step[A_PX]; q->dq[1] = (float)s->step[A_PY]; q->dq[2] = (float)s->step[A_PZ];
+    q->dq[3] = (float)s->step[A_W];
+    if (ends) {
+        nrm_vec3 a = ends[0], e = M > 1 ? ends[1] : a;
+        q->a[0] = a.x; q->a[1] = a.y; q->a[2] = a.z;
+        q->e[0] = e.x; q->e[1] = e.y; q->e[2] = e.z;
+        q->h = 1.0f / (float)(M > 1 ? M - 1 : 1); /* unused for M = 1 (nrm_span_t_) */
     }
-    q->n = padded;
-    nrm_shade_batch_on_(b->path, &b->prm, q);
-    nrm_framebuffer *fb = b->fb;
-    if (fb->normals)
-        for (size_t i = 0; i < n; i++) {
-            float *no = fb->normals + 3 * (size_t)q->px[i];
-            no[0] = q->nx[i]; no[1] = q->ny[i]; no[2] = q->nz[i];
-        }
-    if (fb->color)
-        for (size_t i = 0; i < n; i++) {
-            float *c = fb->color + 3 * (size_t)q->px[i];
-            c[0] = q->r[i]; c[1] = q->g[i]; c[2] = q->b[i];
-        }
-    if (fb->srgb) {
-        uint8_t e[3][NRM_SHADE_BATCH];
-        nrm_srgb_encode_(b->path, fb->lut, q->r, e[0], n);
-        nrm_srgb_encode_(b->path, fb->lut, q->g, e[1], n);
-        nrm_srgb_encode_(b->path, fb->lut, q->b, e[2], n);
-        for (size_t i = 0; i < n; i++) {
-            uint8_t *c = fb->srgb + 3 * (size_t)q->px[i];
-            c[0] = e[0][i]; c[1] = e[1][i]; c[2] = e[2][i];
-        }
-    }
-    q->n = 0;
-}
-
-/* The queue shades one material at a time, its normals normalized by the
- * kernel (normalize) or as the span stage gave them. */
-static void use_material(nrm_band_ *b, const nrm_material *mt, int normalize)
-{
-    if (b->prm.mat == mt && b->queue->normalize == normalize)
-        return;
-    flush(b);
-    b->queue->normalize = normalize;
-    b->prm.mat = mt;
-    b->prm.specular = nrm_material_has_specular(mt);
-}
-
-/* Depth-test pixels first .. M-1 of span s and queue those in front for
- * shading, with their perspective numerators P/w and 1/w (P and 1
- * screen-linearly); store their depth now.  Their normals: n{x,y,z}[i] from
- * the span stage, or with n = NULL nlerp's lerp of ends[0], ends[1] exactly
- * as nrm_span() computes it (span_internal.h), which the kernel normalizes. */
-static void queue_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size_t first, const float *nx,
-                       const float *ny, const float *nz, const nrm_vec3 *ends)
-{
-    const float q0[4] = {(float)s->at[A_PX], (float)s->at[A_PY], (float)s->at[A_PZ], (float)s->at[A_W]};
-    const float dq[4] = {(float)s->step[A_PX], (float)s->step[A_PY], (float)s->step[A_PZ], (float)s->step[A_W]};
+    rec->first = first;
+    rec->mat = t->mat;
+    rec->normalize = ends != NULL && !b->opt->unnormalized;
     const float z0 = (float)s->at[A_Z], dz = (float)s->step[A_Z];
-    size_t px0 = (size_t)(s->depth - b->fb->depth), M = s->M;
-    nrm_shade_batch_ *q = b->queue;
-    float h = 1.0f / (float)(M > 1 ? M - 1 : 1); /* unused for M = 1 (nrm_span_t_) */
-    nrm_vec3 a = ends ? ends[0] : nrm_v3(0, 0, 0), e = ends && M > 1 ? ends[1] : a;
-    use_material(b, t->mat, nx == NULL && !b->opt->unnormalized);
+    uint32_t id = q->id;
+    size_t passed = 0;
     for (size_t i = first; i < M; i++) {
-        float fi = (float)i, z = z0 + dz * fi;
-        if (!(z < s->depth[i]))
-            continue;
-        s->depth[i] = z;
-        size_t k = q->n++;
-        q->px[k] = (uint32_t)(px0 + i);
-        if (nx) {
-            q->nx[k] = nx[i]; q->ny[k] = ny[i]; q->nz[k] = nz[i];
-        } else {
-            float tt = nrm_span_t_(i, M, h), u = 1.0f - tt; /* M = 1: a */
-            q->nx[k] = u * a.x + tt * e.x; q->ny[k] = u * a.y + tt * e.y; q->nz[k] = u * a.z + tt * e.z;
+        float z = z0 + dz * (float)i;
+        if (z < s->depth[i]) {
+            s->depth[i] = z;
+            owner[i] = id;
+            passed++;
         }
-        q->qx[k] = q0[0] + dq[0] * fi; q->qy[k] = q0[1] + dq[1] * fi; q->qz[k] = q0[2] + dq[2] * fi;
-        q->qw[k] = q0[3] + dq[3] * fi;
-        b->shaded++;
-        if (q->n == NRM_SHADE_BATCH)
-            flush(b);
     }
+    b->passed += passed;
 }
 
 static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *pl, int row, int64_t xs, int64_t xl,
-                           float *nx, float *ny, float *nz, int32_t *raw)
+                           int32_t *raw)
 {
     row_span s;
     if (!row_extent(b, t, pl, row, xs, xl, &s))
@@ -245,20 +200,24 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *p
         /* unscaled: classical normalizes each pixel whatever its length (nrm_raster_span_scale_) */
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);
-        queue_span(b, t, &s, first, NULL, NULL, NULL, ends);
+        defer_span(b, t, &s, first, nrm_defer_span_(b, s.M, 0), ends);
         return NRM_OK;
     }
-    nrm_status st = nrm_raster_span_normals_(b, ends[0], ends[1], s.M, nx, ny, nz, raw);
-    if (st == NRM_OK)
-        queue_span(b, t, &s, first, nx, ny, nz, NULL);
-    return st;
+    nrm_span_rec_ *rec = nrm_defer_span_(b, s.M, 1);
+    nrm_status st = nrm_raster_span_normals_(b, ends[0], ends[1], s.M, (float *)rec->q.nx, (float *)rec->q.ny,
+                                             (float *)rec->q.nz, raw);
+    if (st != NRM_OK) {
+        b->nspans--; /* its id stays unused */
+        return st;
+    }
+    defer_span(b, t, &s, first, rec, NULL);
+    return NRM_OK;
 }
 
 /* Rows r0 .. r1 of triangle t (one strip's share). */
-static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_t r1, float *buf, int32_t *raw)
+static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_t r1, int32_t *raw)
 {
     const nrm_rvert_ *v = t->v;
-    int W = b->fb->w;
     tri_planes pl;
     make_planes(t, b->opt->perspective, &pl);
     int64_t yc = 256 * r0 + 128;
@@ -272,7 +231,7 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
             upper = 0;
             edge_start(&es, &v[1], &v[2], yc);
         }
-        st = draw_row(b, t, &pl, (int)r, es.x, el.x, buf, buf + W, buf + 2 * W, raw);
+        st = draw_row(b, t, &pl, (int)r, es.x, el.x, raw);
         edge_step(&el);
         edge_step(&es);
     }
@@ -280,29 +239,27 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
 }
 
 /* The strips this band takes (the next one no band has taken, until none is
- * left), each with the triangles binned to it in scene order: a strip's
- * depth and colour rows stay in cache while it is drawn. */
+ * left), each with the triangles binned to it in scene order, pass 2 at
+ * its end: a strip's depth and colour rows stay in cache while it is drawn. */
 int nrm_raster_band_(void *arg)
 {
     nrm_band_ *b = arg;
     int W = b->fb->w, H = b->fb->h, R = b->strip_rows;
-    nrm_scratch_ *scr = b->fb->band_scratch[b->index];
-    float *buf = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_ROW_], 3 * (size_t)W * sizeof *buf);
-    int32_t *raw = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_RAW_], 3 * (size_t)W * sizeof *raw);
-    b->queue = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_QUEUE_], sizeof *b->queue);
-    b->status = buf && raw && b->queue ? NRM_OK : NRM_E_NOMEM;
-    if (b->queue)
-        b->queue->n = 0;
+    int32_t *raw = nrm_scratch_reserve_(&b->fb->band_scratch[b->index][NRM_BAND_SCR_RAW_], 3 * (size_t)W * sizeof *raw);
+    b->status = raw ? nrm_defer_begin_(b) : NRM_E_NOMEM;
     for (int strip; b->status == NRM_OK && (strip = atomic_fetch_add(b->next_strip, 1)) * R < H;) {
         int64_t top = (int64_t)strip * R, bottom = top + R - 1 < H - 1 ? top + R - 1 : H - 1;
+        b->strip_top = (int)top;
         for (size_t j = b->bin_start[strip]; j < b->bin_start[strip + 1] && b->status == NRM_OK; j++) {
             const nrm_rtri_ *t = &b->tris[b->bins[j]];
             int64_t r0 = t->row0, r1 = t->row1;
-            b->status = draw_rows(b, t, r0 > top ? r0 : top, r1 < bottom ? r1 : bottom, buf, raw);
+            b->status = draw_rows(b, t, r0 > top ? r0 : top, r1 < bottom ? r1 : bottom, raw);
         }
+        if (b->status == NRM_OK)
+            nrm_defer_resolve_(b);
     }
     if (b->status == NRM_OK)
-        flush(b);
+        nrm_defer_flush_(b);
     b->queue = NULL;
     return 0;
 }

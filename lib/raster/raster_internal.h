@@ -6,6 +6,7 @@
 #include <stdatomic.h>
 #include <stdint.h>
 #include "nrm/raster.h"
+#include "raster/queue/queue_kernels.h"
 #include "raster/shade/shade_kernels.h"
 #include "raster/srgb_lut.h"
 
@@ -24,7 +25,8 @@ void *nrm_scratch_reserve_(nrm_scratch_ *s, size_t n);
 /* The frame's blocks (nrm_render, nrm_raster_setup_), and each band's. */
 enum { NRM_SCR_TRIS_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_SCR_BINS_,
        NRM_SCR_BIN_CUR_, NRM_SCR_LIGHTS_, NRM_SCR_COUNT_ };
-enum { NRM_BAND_SCR_ROW_, NRM_BAND_SCR_RAW_, NRM_BAND_SCR_QUEUE_, NRM_BAND_SCR_COUNT_ };
+enum { NRM_BAND_SCR_RAW_, NRM_BAND_SCR_QUEUE_, NRM_BAND_SCR_SPANS_, NRM_BAND_SCR_OWNER_, NRM_BAND_SCR_POOL_,
+       NRM_BAND_SCR_COUNT_ };
 
 struct nrm_framebuffer {
     int w, h;
@@ -89,6 +91,29 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c);
  * *out (in fb's scratch, valid until the next chunk or render) and *n. */
 nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *n);
 
+/* Deferred shading (raster_defer.c).  Pass 1 depth-tests each span and
+ * marks the pixels in front as its own (owner[] holds the last span that
+ * wrote each pixel's depth); pass 2 replays the batch's spans in order and
+ * shades only the pixels each still owns.  The strict test (z < depth)
+ * keeps the pixel's first nearest span, as drawing in order would, and a
+ * pixel's colour depends on its own inputs alone: the image is the forward
+ * renderer's, with every hidden pixel's shading left out. */
+typedef struct nrm_span_rec_ {
+    nrm_queue_span_ q;        /* M, owner, id, px0, numerators and normals: what the queue needs */
+    size_t first;             /* its first pixel in front of the depth buffer */
+    const nrm_material *mat;
+    int normalize;            /* the queue's: nlerp's lerps, to normalize in the shading kernel */
+} nrm_span_rec_;
+/* A batch: at most NRM_DEFER_SPANS_ spans, and their span-stage normals in
+ * a pool of NRM_DEFER_POOL_ROWS_ strips' pixels, before pass 2 runs.  A
+ * band's batch also ends with its strip, whose owner[] rows the next strip
+ * reuses. */
+#define NRM_DEFER_SPANS_ 4096
+#define NRM_DEFER_POOL_ROWS_ 32
+/* The batch's span limit, 1 .. NRM_DEFER_SPANS_ (default the most): tests
+ * set it to 1, which shades every pixel that passes, as forward shading. */
+extern size_t nrm_defer_spans_;
+
 /* What one thread needs to draw its strips of rows.  Aligned to a cache
  * line, so that the counters one thread writes do not share a line with
  * what its neighbour reads (an array of bands lives on the stack). */
@@ -100,6 +125,7 @@ typedef struct nrm_band_ {
     const uint32_t *bins;     /* triangle indices by strip, in scene order */
     const size_t *bin_start;  /* strip s's are bins[bin_start[s] .. bin_start[s + 1]) */
     nrm_simd path;                  /* the shading kernels' */
+    nrm_queue_fn_ queue_kernel;     /* pass 2's, for path */
     int strip_rows;                 /* rows a strip */
     int index;                      /* the band's: its scratch in the framebuffer */
     atomic_int *next_strip;         /* the next strip no band has taken, shared by the frame's bands */
@@ -107,10 +133,43 @@ typedef struct nrm_band_ {
     nrm_shade_params_ prm;          /* the eye, the scene's lights and the queue's material */
     int row;                        /* the span being drawn, for the probe */
     int64_t x0;
-    size_t shaded;
+    int strip_top;                  /* the strip being drawn: its first row */
+    uint32_t *owner;                /* strip_rows x w: the id of the span that last wrote each pixel's depth */
+    nrm_span_rec_ *spans;           /* the batch, ids base_id .. next_id - 1 */
+    size_t nspans, span_limit;
+    uint32_t base_id, next_id;
+    float *pool;                    /* the batch's span-stage normals: pool_used of pool_cap pixels, 3 floats each */
+    size_t pool_used, pool_cap;
+    size_t passed, shaded;
     size_t auto_spans[NRM_AUTO_MAX_CANDIDATES], auto_pixels[NRM_AUTO_MAX_CANDIDATES];
     nrm_status status;
 } nrm_band_;
+
+/* The band's scratch for a frame (NRM_E_NOMEM if it cannot have it), the
+ * queue empty, no span owning any pixel. */
+nrm_status nrm_defer_begin_(nrm_band_ *b);
+/* A record for pass 1's next span of M pixels, its id owner[]'s next; with
+ * pooled, q.nx, q.ny, q.nz point to room for its M normals.  Runs pass 2
+ * first when the batch is full (nrm_defer_span_full_). */
+nrm_span_rec_ *nrm_defer_span_full_(nrm_band_ *b, size_t M, int pooled);
+static inline nrm_span_rec_ *nrm_defer_span_(nrm_band_ *b, size_t M, int pooled)
+{
+    if (b->nspans == b->span_limit || b->next_id == UINT32_MAX || (pooled && b->pool_used + M > b->pool_cap))
+        return nrm_defer_span_full_(b, M, pooled);
+    nrm_span_rec_ *r = &b->spans[b->nspans++];
+    r->q.id = b->next_id++;
+    r->q.nx = r->q.ny = r->q.nz = NULL;
+    if (pooled) {
+        float *p = b->pool + 3 * b->pool_used;
+        r->q.nx = p; r->q.ny = p + M; r->q.nz = p + 2 * M;
+        b->pool_used += M;
+    }
+    return r;
+}
+/* Pass 2 for the batch: each span's owned pixels queued, in order; the batch empty. */
+void nrm_defer_resolve_(nrm_band_ *b);
+/* Shade the queue and store its colours, in the order the pixels came. */
+void nrm_defer_flush_(nrm_band_ *b);
 
 /* Draw every triangle's rows inside the band, in order (thrd_start_t; raster_band.c). */
 int nrm_raster_band_(void *band);

@@ -1,0 +1,111 @@
+/* raster_defer.c - deferred shading for one band (raster_internal.h): the
+ * batch of pass 1's spans, pass 2's replay of them into the queue, and the
+ * queue's shading in SIMD blocks (shade/shade_kernels.h) and stores. */
+#include <string.h>
+#include "raster/raster_internal.h"
+
+size_t nrm_defer_spans_ = NRM_DEFER_SPANS_;
+
+nrm_status nrm_defer_begin_(nrm_band_ *b)
+{
+    int W = b->fb->w;
+    size_t cells = (size_t)b->strip_rows * (size_t)W;
+    nrm_scratch_ *scr = b->fb->band_scratch[b->index];
+    b->queue = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_QUEUE_], sizeof *b->queue);
+    b->spans = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_SPANS_], NRM_DEFER_SPANS_ * sizeof *b->spans);
+    b->owner = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_OWNER_], cells * sizeof *b->owner);
+    b->pool_cap = NRM_DEFER_POOL_ROWS_ * (size_t)W;
+    b->pool = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_POOL_], 3 * b->pool_cap * sizeof *b->pool);
+    if (!b->queue || !b->spans || !b->owner || !b->pool)
+        return NRM_E_NOMEM;
+    b->queue->n = 0;
+    memset(b->owner, 0xff, cells * sizeof *b->owner); /* UINT32_MAX: an id never given */
+    b->nspans = 0;
+    b->span_limit = nrm_defer_spans_ < 1 ? 1 : nrm_defer_spans_ > NRM_DEFER_SPANS_ ? NRM_DEFER_SPANS_ : nrm_defer_spans_;
+    b->base_id = b->next_id = 0;
+    b->pool_used = 0;
+    return NRM_OK;
+}
+
+nrm_span_rec_ *nrm_defer_span_full_(nrm_band_ *b, size_t M, int pooled)
+{
+    if (b->nspans == b->span_limit || (pooled && b->pool_used + M > b->pool_cap))
+        nrm_defer_resolve_(b);
+    if (b->next_id == UINT32_MAX) { /* ids would repeat: every pixel back to no owner */
+        memset(b->owner, 0xff, (size_t)b->strip_rows * (size_t)b->fb->w * sizeof *b->owner);
+        b->base_id = b->next_id = 0;
+    }
+    return nrm_defer_span_(b, M, pooled);
+}
+
+/* The queue shades one material at a time, its normals normalized by the
+ * kernel (normalize) or as the span stage gave them. */
+static void use_material(nrm_band_ *b, const nrm_material *mt, int normalize)
+{
+    if (b->prm.mat == mt && b->queue->normalize == normalize)
+        return;
+    nrm_defer_flush_(b);
+    b->queue->normalize = normalize;
+    b->prm.mat = mt;
+    b->prm.specular = nrm_material_has_specular(mt);
+}
+
+void nrm_defer_resolve_(nrm_band_ *b)
+{
+    nrm_shade_batch_ *q = b->queue;
+    for (size_t j = 0; j < b->nspans; j++) {
+        const nrm_span_rec_ *r = &b->spans[j];
+        use_material(b, r->mat, r->normalize);
+        for (size_t i = r->first, M = r->q.M; i < M;) {
+            size_t room = nrm_queue_room_(q->n);
+            if (room == 0) {
+                nrm_defer_flush_(b);
+                continue;
+            }
+            size_t to = M - i <= room ? M : i + room;
+            size_t n = q->n;
+            b->queue_kernel(&r->q, i, to, q);
+            b->shaded += q->n - n;
+            i = to;
+        }
+    }
+    b->nspans = 0;
+    b->base_id = b->next_id;
+    b->pool_used = 0;
+}
+
+void nrm_defer_flush_(nrm_band_ *b)
+{
+    nrm_shade_batch_ *q = b->queue;
+    if (q->n == 0)
+        return;
+    size_t n = q->n, padded = (n + 15) & ~(size_t)15;
+    for (size_t i = n; i < padded; i++) { /* benign padding: a unit normal, a point on the far side */
+        q->nx[i] = 0; q->ny[i] = 0; q->nz[i] = 1;
+        q->qx[i] = 0; q->qy[i] = 0; q->qz[i] = 0; q->qw[i] = 1;
+    }
+    q->n = padded;
+    nrm_shade_batch_on_(b->path, &b->prm, q);
+    nrm_framebuffer *fb = b->fb;
+    if (fb->normals)
+        for (size_t i = 0; i < n; i++) {
+            float *no = fb->normals + 3 * (size_t)q->px[i];
+            no[0] = q->nx[i]; no[1] = q->ny[i]; no[2] = q->nz[i];
+        }
+    if (fb->color)
+        for (size_t i = 0; i < n; i++) {
+            float *c = fb->color + 3 * (size_t)q->px[i];
+            c[0] = q->r[i]; c[1] = q->g[i]; c[2] = q->b[i];
+        }
+    if (fb->srgb) {
+        uint8_t e[3][NRM_SHADE_BATCH];
+        nrm_srgb_encode_(b->path, fb->lut, q->r, e[0], n);
+        nrm_srgb_encode_(b->path, fb->lut, q->g, e[1], n);
+        nrm_srgb_encode_(b->path, fb->lut, q->b, e[2], n);
+        for (size_t i = 0; i < n; i++) {
+            uint8_t *c = fb->srgb + 3 * (size_t)q->px[i];
+            c[0] = e[0][i]; c[1] = e[1][i]; c[2] = e[2][i];
+        }
+    }
+    q->n = 0;
+}

@@ -1,0 +1,121 @@
+/* test_queue.c - pass 2's queue entry (raster/queue/queue_kernels.h): every
+ * SIMD path queues exactly what the portable twin queues, bit for bit, for
+ * every span length, start and end, both sources of normals and any
+ * pattern of ownership, the queue filled to its room. */
+#include <string.h>
+#include "nrm/reference.h"
+#include "raster/queue/queue_kernels.h"
+#include "testing.h"
+
+#define MAX_M 80
+
+static float rnd(uint64_t *r, float lo, float hi) { return lo + (hi - lo) * (float)nrm_rand01(r); }
+
+/* A span of M pixels, owned by it where the bit pattern says (all, none, alternate or random). */
+static void make_span(nrm_queue_span_ *s, uint32_t *owner, float *n, size_t M, int pooled, int pattern, uint64_t *r)
+{
+    s->M = M;
+    s->owner = owner;
+    s->id = 1000 + (uint32_t)M;
+    s->px0 = (uint32_t)(nrm_rand01(r) * 1e6);
+    for (int k = 0; k < 4; k++) {
+        s->q0[k] = rnd(r, -3, 3);
+        s->dq[k] = rnd(r, -0.1f, 0.1f);
+    }
+    for (int k = 0; k < 3; k++) {
+        s->a[k] = rnd(r, -1, 1);
+        s->e[k] = rnd(r, -1, 1);
+    }
+    s->h = 1.0f / (float)(M > 1 ? M - 1 : 1);
+    s->nx = pooled ? n : NULL;
+    s->ny = pooled ? n + M : NULL;
+    s->nz = pooled ? n + 2 * M : NULL;
+    for (size_t i = 0; i < 3 * M; i++)
+        n[i] = rnd(r, -2, 2);
+    for (size_t i = 0; i < M; i++) {
+        int own = pattern == 0 ? 1 : pattern == 1 ? 0 : pattern == 2 ? (int)(i & 1) : nrm_rand01(r) < 0.6;
+        owner[i] = own ? s->id : s->id - 1 - (uint32_t)(i % 3);
+    }
+}
+
+/* Entries from .. n-1 of a and b (what a call appended) are the same bits. */
+static int same_entries(const nrm_shade_batch_ *a, const nrm_shade_batch_ *b, size_t from)
+{
+    if (a->n != b->n)
+        return 0;
+    for (size_t i = from; i < a->n; i++)
+        if (a->px[i] != b->px[i] || memcmp(&a->nx[i], &b->nx[i], 4) || memcmp(&a->ny[i], &b->ny[i], 4) ||
+            memcmp(&a->nz[i], &b->nz[i], 4) || memcmp(&a->qx[i], &b->qx[i], 4) || memcmp(&a->qy[i], &b->qy[i], 4) ||
+            memcmp(&a->qz[i], &b->qz[i], 4) || memcmp(&a->qw[i], &b->qw[i], 4))
+            return 0;
+    return 1;
+}
+
+static void test_every_path_matches_the_portable_twin(void **state)
+{
+    (void)state;
+    static nrm_shade_batch_ want, got;
+    static uint32_t owner[MAX_M];
+    static float n[3 * MAX_M];
+    uint64_t r = 11;
+    size_t checked = 0, queued = 0;
+    for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
+        nrm_queue_fn_ f = nrm_queue_kernel_((nrm_simd)p);
+        for (size_t M = 1; M <= MAX_M; M++)
+            for (int pooled = 0; pooled < 2; pooled++)
+                for (int pattern = 0; pattern < 4; pattern++)
+                    for (size_t start = 0; start < 3; start++) {
+                        nrm_queue_span_ s;
+                        make_span(&s, owner, n, M, pooled, pattern, &r);
+                        size_t from = start < M ? start : 0, to = M - (M > 5 && start == 2 ? 3 : 0);
+                        size_t before = start * 110; /* entries already queued */
+                        if (to - from > nrm_queue_room_(before))
+                            to = from + nrm_queue_room_(before);
+                        want.n = got.n = before;
+                        nrm_queue_portable_(&s, from, to, &want);
+                        assert_int_equal(f(&s, from, to, &got), 1);
+                        if (!same_entries(&want, &got, before))
+                            fail_msg("%s: M %zu, pixels %zu..%zu, pooled %d, pattern %d: %zu entries, portable %zu",
+                                     nrm_simd_name((nrm_simd)p), M, from, to, pooled, pattern, got.n, want.n);
+                        checked++;
+                        queued += want.n - before;
+                    }
+    }
+    assert_true(checked > 1000 && queued > 10000); /* the spans did queue pixels */
+}
+
+/* The portable twin itself: the pixels it owns, in order, each with the lerp nrm_span() would give. */
+static void test_portable_queues_the_owned_pixels(void **state)
+{
+    (void)state;
+    static nrm_shade_batch_ q;
+    uint32_t owner[9];
+    float n[27];
+    uint64_t r = 5;
+    nrm_queue_span_ s;
+    make_span(&s, owner, n, 9, 0, 2, &r); /* pixels 1, 3, 5, 7 */
+    q.n = 0;
+    nrm_queue_portable_(&s, 0, 9, &q);
+    assert_int_equal(q.n, 4);
+    for (size_t k = 0; k < 4; k++) {
+        size_t i = 2 * k + 1;
+        float t = (float)i * s.h, u = 1.0f - t;
+        assert_int_equal(q.px[k], s.px0 + i);
+        assert_true(q.nx[k] == u * s.a[0] + t * s.e[0] && q.nz[k] == u * s.a[2] + t * s.e[2]);
+        assert_true(q.qw[k] == s.q0[3] + s.dq[3] * (float)i);
+    }
+    make_span(&s, owner, n, 1, 0, 0, &r); /* M = 1: the end a */
+    q.n = 0;
+    nrm_queue_portable_(&s, 0, 1, &q);
+    assert_int_equal(q.n, 1);
+    assert_true(q.nx[0] == s.e[0] && q.ny[0] == s.e[1] && q.nz[0] == s.e[2]); /* 0 a + 1 e */
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_every_path_matches_the_portable_twin),
+        cmocka_unit_test(test_portable_queues_the_owned_pixels),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
