@@ -396,7 +396,8 @@ static void test_pixel_loop_normals_are_nrm_span(void **state)
     (void)state;
     const char *scenes[] = {"data/torus.gltf", "data/sphere-coarse.gltf", "data/paper-surface.gltf", "data/cube-hard.gltf",
                             "data/near-antiparallel.gltf"};
-    const char *methods[] = {"classical", "rsqrt", "newton", "fastinv", "quadratic", "angular-stable", "dichotomy-cheb2"};
+    const char *methods[] = {"classical", "classical-3div", "rsqrt", "newton", "taylor", "fastinv", "fastinv-wm",
+                             "robust", "quadratic", "angular-stable", "dichotomy-cheb2"};
     size_t checked = 0;
     for (size_t si = 0; si < sizeof scenes / sizeof scenes[0]; si++) {
         nrm_scene *s = load_scene(scenes[si]);

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 #include "nrm/color.h"
+#include "nrm/methods.h"
 #include "nrm/reference.h"
 #include "raster/shade/shade_kernels.h"
 #include "raster/srgb_lut.h"
@@ -18,6 +19,7 @@ static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
 {
     b->n = NRM_SHADE_BATCH;
     b->normalize = normalize;
+    b->norm = NRM_CLASSICAL;
     for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
         b->px[i] = (uint32_t)i;
         b->nx[i] = rnd(r, -2, 2); b->ny[i] = rnd(r, -2, 2); b->nz[i] = rnd(r, -2, 2);
@@ -28,10 +30,24 @@ static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
         case 7: b->nx[i] = 1e-30f; b->ny[i] = 0; b->nz[i] = 0; break; /* d underflows */
         case 9: b->nx[i] = 3e19f; b->ny[i] = 3e19f; break;            /* d overflows */
         case 12: b->qx[i] = 0; b->qy[i] = 0; b->qz[i] = 5 * w; break;  /* at the eye: V = 0 */
+        case 5:
+        case 13: { /* near unit length, where the near-unit normalizers take their own step */
+            float k = rnd(r, 0.9f, 1.1f);
+            b->nx[i] = 0.6f * k; b->ny[i] = -0.64f * k; b->nz[i] = 0.48f * k;
+            break;
+        }
         default: break;
         }
     }
 }
+
+/* Every normalizer the kernels fuse (nrm_shade_fuses_()), in rounds. */
+static nrm_normalizer fused_of(int round)
+{
+    static const nrm_normalizer m[] = {NRM_CLASSICAL, NRM_CLASSICAL_3DIV, NRM_NEWTON, NRM_TAYLOR, NRM_FASTINV, NRM_FASTINV_WM};
+    return m[round % (int)(sizeof m / sizeof m[0])];
+}
+#define FUSED_COUNT 6
 
 static void test_every_path_matches_the_portable_twin(void **state)
 {
@@ -40,9 +56,11 @@ static void test_every_path_matches_the_portable_twin(void **state)
     nrm_shade_light_ lights[2] = {{0, {0.267f, 0.535f, 0.802f}, {1, 0.9f, 0.8f}}, {1, {2, 3, 4}, {0.3f, 0.3f, 0.4f}}};
     static nrm_shade_batch_ want, got;
     uint64_t r = 7;
-    for (int round = 0; round < 8; round++) {
+    for (int round = 0; round < 8 * FUSED_COUNT; round++) {
         nrm_shade_params_ prm = {{0, 0, 5}, &mt, round % 4 != 3, lights, (size_t)(1 + round % 2)};
         fill(&want, &r, round % 2);
+        want.norm = fused_of(round / 8);
+        assert_true(nrm_shade_fuses_(want.norm));
         got = want;
         nrm_shade_portable_(&prm, &want);
         for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
@@ -61,24 +79,32 @@ static void test_every_path_matches_the_portable_twin(void **state)
     }
 }
 
-/* The fused classical normalization is nrm_normalize_classical()'s, bit for bit. */
-static void test_fused_normalization_is_classical(void **state)
+/* The fused normalization is nrm_normalize()'s, bit for bit, for every
+ * normalizer the kernels fuse, on every path. */
+static void test_fused_normalization_is_nrm_normalize(void **state)
 {
     (void)state;
     nrm_material mt = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1};
     nrm_shade_light_ l = {0, {0, 0, 1}, {1, 1, 1}};
     nrm_shade_params_ prm = {{0, 0, 5}, &mt, 0, &l, 1};
-    static nrm_shade_batch_ b;
+    static nrm_shade_batch_ b, in;
     uint64_t r = 11;
-    fill(&b, &r, 1);
-    nrm_shade_batch_ in = b;
-    nrm_shade_batch_on_(nrm_simd_best(), &prm, &b);
-    for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
-        nrm_vec3 n = nrm_normalize_classical(nrm_v3(in.nx[i], in.ny[i], in.nz[i]));
-        assert_memory_equal(&n.x, &b.nx[i], 4);
-        assert_memory_equal(&n.y, &b.ny[i], 4);
-        assert_memory_equal(&n.z, &b.nz[i], 4);
-    }
+    for (int k = 0; k < FUSED_COUNT; k++)
+        for (int p = NRM_SIMD_PORTABLE; p < NRM_SIMD_COUNT; p++) {
+            if (!nrm_simd_supported((nrm_simd)p))
+                continue;
+            fill(&b, &r, 1);
+            b.norm = fused_of(k);
+            in = b;
+            nrm_shade_batch_on_((nrm_simd)p, &prm, &b);
+            for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
+                nrm_vec3 n = nrm_normalize(b.norm, nrm_v3(in.nx[i], in.ny[i], in.nz[i]));
+                if (memcmp(&n.x, &b.nx[i], 4) || memcmp(&n.y, &b.ny[i], 4) || memcmp(&n.z, &b.nz[i], 4))
+                    fail_msg("%s on %s, lane %zu: %.9g %.9g %.9g, nrm_normalize %.9g %.9g %.9g",
+                             nrm_method_name((nrm_method){NRM_SPAN_NLERP, b.norm}),
+                             nrm_simd_name((nrm_simd)p), i, b.nx[i], b.ny[i], b.nz[i], n.x, n.y, n.z);
+            }
+        }
 }
 
 /* pow within 2^-21 (1 + |t|) relative, t = s log2 x, where x^s >= 2^-126;
@@ -160,7 +186,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_path_matches_the_portable_twin),
-        cmocka_unit_test(test_fused_normalization_is_classical),
+        cmocka_unit_test(test_fused_normalization_is_nrm_normalize),
         cmocka_unit_test(test_pow_bound),
         cmocka_unit_test(test_srgb_table_is_exact),
         cmocka_unit_test(test_srgb_batch_paths),

@@ -77,7 +77,7 @@ static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nr
     thrd_t th[MAX_THREADS];
     atomic_int next_strip = 0;
     int fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
-                o->kernel.method.norm == NRM_CLASSICAL;
+                nrm_shade_fuses_(o->kernel.method.norm);
     nrm_simd path = nrm_simd_best();
     nrm_queue_fn_ queue_kernel = nrm_queue_kernel_(path);
     for (int i = 0; i < nt; i++) {

@@ -197,7 +197,11 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const tri_planes *p
     b->row = row;
     b->x0 = s.x0;
     if (b->fused && (pl->finite_normals || (nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])))) {
-        /* unscaled: classical normalizes each pixel whatever its length (nrm_raster_span_scale_) */
+        /* classical unscaled: it normalizes each pixel whatever its length; the
+         * others near unit length, as the span stage scales them (nrm_raster_span_scale_) */
+        if (b->opt->kernel.method.norm != NRM_CLASSICAL)
+            nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])),
+                                   sqrtf(nrm_v3_dot(ends[1], ends[1])));
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);
         defer_span(b, t, &s, first, nrm_defer_span_(b, s.M, 0), ends);

@@ -19,6 +19,7 @@ nrm_status nrm_defer_begin_(nrm_band_ *b)
     if (!b->queue || !b->spans || !b->owner || !b->pool)
         return NRM_E_NOMEM;
     b->queue->n = 0;
+    b->queue->norm = b->opt->kernel.method.norm; /* for the fused kernel (nrm_band_.fused) */
     memset(b->owner, 0xff, cells * sizeof *b->owner); /* UINT32_MAX: an id never given */
     b->nspans = 0;
     b->span_limit = nrm_defer_spans_ < 1 ? 1 : nrm_defer_spans_ > NRM_DEFER_SPANS_ ? NRM_DEFER_SPANS_ : nrm_defer_spans_;

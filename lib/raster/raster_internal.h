@@ -119,7 +119,7 @@ extern size_t nrm_defer_spans_;
  * what its neighbour reads (an array of bands lives on the stack). */
 typedef struct nrm_band_ {
     alignas(64) const nrm_raster_options *opt;
-    int fused;                /* nlerp classical in f32 without a plan: the shading kernel normalizes */
+    int fused;                /* nlerp in f32 without a plan, a normalizer nrm_shade_fuses_(): the shading kernel normalizes */
     nrm_framebuffer *fb;
     const nrm_rtri_ *tris;
     const uint32_t *bins;     /* triangle indices by strip, in scene order */

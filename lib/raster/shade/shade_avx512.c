@@ -33,6 +33,8 @@ static inline v_i v_i_and(v_i a, int32_t b) { return _mm512_and_epi32(a, _mm512_
 static inline v_i v_i_or(v_i a, int32_t b) { return _mm512_or_epi32(a, _mm512_set1_epi32(b)); }
 static inline v_i v_i_add(v_i a, int32_t b) { return _mm512_add_epi32(a, _mm512_set1_epi32(b)); }
 static inline v_i v_i_sub(v_i a, int32_t b) { return _mm512_sub_epi32(a, _mm512_set1_epi32(b)); }
+static inline v_i v_i_srl1(v_i a) { return _mm512_srli_epi32(a, 1); }
+static inline v_i v_i_rsub(int32_t c, v_i a) { return _mm512_sub_epi32(_mm512_set1_epi32(c), a); } /* c - a */
 static inline v_f v_i2f(v_i a) { return _mm512_cvtepi32_ps(a); }
 static inline v_i v_f2i(v_f a) { return _mm512_cvttps_epi32(a); }
 #define SHADE_DONE() _mm256_zeroupper()

@@ -46,31 +46,85 @@ static inline v_f v_pow01(v_f x, float s)
     return v_sel(zero, v_set(s == 0.0f ? 1.0f : 0.0f), r); /* 0^0 = 1, as C's pow */
 }
 
-/* Normalize (x, y, z) in place by the classical rule; lanes out of its
- * domain take nrm_normalize_robust() of their input. */
-static inline void v_normalize(v_f *x, v_f *y, v_f *z)
+/* Lanes where ok is false take nrm_normalize_robust() of their input (ox, oy, oz). */
+static inline void v_robust_lanes(v_m ok, v_f ox, v_f oy, v_f oz, v_f *x, v_f *y, v_f *z)
 {
-    v_f d = v_add(v_add(v_mul(*x, *x), v_mul(*y, *y)), v_mul(*z, *z));
-    v_m ok = v_and(v_ge(d, v_set(FLT_MIN)), v_le(d, v_set(FLT_MAX)));
-    v_f r = v_div(v_set(1.0f), v_sqrt(d));
-    v_f ox = *x, oy = *y, oz = *z;
-    *x = v_mul(ox, r); *y = v_mul(oy, r); *z = v_mul(oz, r);
-    if (!v_all(ok)) {
-        float ax[SHADE_W], ay[SHADE_W], az[SHADE_W], rx[SHADE_W], ry[SHADE_W], rz[SHADE_W];
-        v_store(ax, ox); v_store(ay, oy); v_store(az, oz);
-        v_store(rx, *x); v_store(ry, *y); v_store(rz, *z);
-        for (unsigned j = 0; j < SHADE_W; j++)
-            if (!v_lane(ok, j)) {
-                nrm_vec3 n = nrm_normalize_robust(nrm_v3(ax[j], ay[j], az[j]));
-                rx[j] = n.x; ry[j] = n.y; rz[j] = n.z;
-            }
-        *x = v_load(rx); *y = v_load(ry); *z = v_load(rz);
-    }
+    if (v_all(ok))
+        return;
+    float ax[SHADE_W], ay[SHADE_W], az[SHADE_W], rx[SHADE_W], ry[SHADE_W], rz[SHADE_W];
+    v_store(ax, ox); v_store(ay, oy); v_store(az, oz);
+    v_store(rx, *x); v_store(ry, *y); v_store(rz, *z);
+    for (unsigned j = 0; j < SHADE_W; j++)
+        if (!v_lane(ok, j)) {
+            nrm_vec3 n = nrm_normalize_robust(nrm_v3(ax[j], ay[j], az[j]));
+            rx[j] = n.x; ry[j] = n.y; rz[j] = n.z;
+        }
+    *x = v_load(rx); *y = v_load(ry); *z = v_load(rz);
 }
 
 static inline v_f v_dot(v_f ax, v_f ay, v_f az, v_f bx, v_f by, v_f bz)
 {
     return v_add(v_add(v_mul(ax, bx), v_mul(ay, by)), v_mul(az, bz));
+}
+
+/* Normalize (x, y, z) in place by the classical rule; lanes out of its
+ * domain take nrm_normalize_robust() of their input. */
+static inline void v_normalize(v_f *x, v_f *y, v_f *z)
+{
+    v_f d = v_dot(*x, *y, *z, *x, *y, *z);
+    v_m ok = v_and(v_ge(d, v_set(FLT_MIN)), v_le(d, v_set(FLT_MAX)));
+    v_f r = v_div(v_set(1.0f), v_sqrt(d));
+    v_f ox = *x, oy = *y, oz = *z;
+    *x = v_mul(ox, r); *y = v_mul(oy, r); *z = v_mul(oz, r);
+    v_robust_lanes(ok, ox, oy, oz, x, y, z);
+}
+
+/* Normalize (x, y, z) in place by normalizer m (one that
+ * nrm_shade_fuses_() names), lane by lane with nrm/normalize.h's operations
+ * in its order; lanes out of m's domain take nrm_normalize_robust(). */
+static inline void v_normalize_by(nrm_normalizer m, v_f *x, v_f *y, v_f *z)
+{
+    if (m == NRM_CLASSICAL) {
+        v_normalize(x, y, z);
+        return;
+    }
+    v_f ox = *x, oy = *y, oz = *z, d = v_dot(ox, oy, oz, ox, oy, oz);
+    v_m in_range = v_and(v_ge(d, v_set(FLT_MIN)), v_le(d, v_set(FLT_MAX)));
+    v_m near_unit = v_and(v_ge(d, v_set(FLT_MIN)), v_lt(d, v_set(3.0f)));
+    v_m ok = in_range;
+    v_f s = v_set(1.0f), y0 = s;
+    switch (m) {
+    case NRM_CLASSICAL_3DIV: { /* eq. (2): N / sqrt(d) */
+        v_f l = v_sqrt(d);
+        *x = v_div(ox, l); *y = v_div(oy, l); *z = v_div(oz, l);
+        v_robust_lanes(ok, ox, oy, oz, x, y, z);
+        return;
+    }
+    case NRM_NEWTON: /* (3 - d) / 2, eq. (4) corrected */
+        ok = near_unit;
+        s = v_mul(v_set(0.5f), v_sub(v_set(3.0f), d));
+        break;
+    case NRM_TAYLOR: { /* 1 - e/2 + 3e^2/8, e = d - 1, eq. (5) */
+        ok = near_unit;
+        v_f e = v_sub(d, v_set(1.0f));
+        s = v_add(v_sub(v_set(1.0f), v_mul(v_set(0.5f), e)), v_mul(v_mul(v_set(0.375f), e), e));
+        break;
+    }
+    case NRM_FASTINV: /* Lomont 2003 */
+        y0 = v_as_f(v_i_rsub(0x5f3759df, v_i_srl1(v_as_i(d))));
+        s = v_mul(y0, v_sub(v_set(1.5f), v_mul(v_mul(v_mul(v_set(0.5f), d), y0), y0)));
+        break;
+    case NRM_FASTINV_WM: /* Walczyk, Moroz & Cieslinski 2019 */
+        y0 = v_as_f(v_i_rsub(0x5f1ffff9, v_i_srl1(v_as_i(d))));
+        s = v_mul(v_mul(v_set(0.703952253f), y0), v_sub(v_set(2.38924456f), v_mul(v_mul(d, y0), y0)));
+        break;
+    case NRM_CLASSICAL: /* above */
+    case NRM_ROBUST: /* not fused: nrm_shade_fuses_() */
+    case NRM_RSQRT:
+    case NRM_NORMALIZER_COUNT: ok = v_lt(d, d); break; /* every lane robust */
+    }
+    *x = v_mul(ox, s); *y = v_mul(oy, s); *z = v_mul(oz, s);
+    v_robust_lanes(ok, ox, oy, oz, x, y, z);
 }
 
 /* One block of SHADE_W pixels starting at entry i. */
@@ -79,7 +133,7 @@ static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b
     const nrm_material *mt = prm->mat;
     v_f nx = v_load(b->nx + i), ny = v_load(b->ny + i), nz = v_load(b->nz + i);
     if (b->normalize) {
-        v_normalize(&nx, &ny, &nz);
+        v_normalize_by(b->norm, &nx, &ny, &nz);
         v_store(b->nx + i, nx); v_store(b->ny + i, ny); v_store(b->nz + i, nz);
     }
     v_f rw = v_div(v_set(1.0f), v_load(b->qw + i));

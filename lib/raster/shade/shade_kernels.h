@@ -5,8 +5,9 @@
  * twin (1), all from one body (shade_body.h) with the same operations in the
  * same order, so that every path gives the same bits.
  *
- * Per pixel: with b->normalize, N = normalize(N) by the classical rule
- * (written back: nlerp classical fused, bit for bit nrm_span()'s); P =
+ * Per pixel: with b->normalize, N = normalize(N) by normalizer b->norm
+ * (written back: nlerp fused, bit for bit nrm_span()'s; nrm_shade_fuses_()
+ * names the normalizers it takes); P =
  * (P/w) * (1/(1/w)), one reciprocal; V = normalize(eye - P)
  * and H = normalize(L + V) by the exact classical rule (1/sqrt(d), 3
  * multiplies; lanes with d outside [FLT_MIN, FLT_MAX] take
@@ -42,12 +43,22 @@ typedef struct nrm_shade_params_ {
  * multiple of the width are padding the kernels may shade and ignore. */
 typedef struct nrm_shade_batch_ {
     size_t n;
-    int normalize;   /* 1: the normals are nlerp's lerps, to normalize by the classical rule first */
+    int normalize;   /* 1: the normals are nlerp's lerps, to normalize by norm first */
+    nrm_normalizer norm;
     uint32_t px[NRM_SHADE_BATCH];
     float nx[NRM_SHADE_BATCH], ny[NRM_SHADE_BATCH], nz[NRM_SHADE_BATCH];
     float qx[NRM_SHADE_BATCH], qy[NRM_SHADE_BATCH], qz[NRM_SHADE_BATCH], qw[NRM_SHADE_BATCH];
     float r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
 } nrm_shade_batch_;
+
+/* The normalizers the kernels fuse: every one whose batch form is the
+ * same operations on every path (nrm/simd.h), so that a lane gives
+ * nrm_span()'s bits.  Not robust (double) nor rsqrt (each path's own estimate). */
+static inline int nrm_shade_fuses_(nrm_normalizer m)
+{
+    return m == NRM_CLASSICAL || m == NRM_CLASSICAL_3DIV || m == NRM_NEWTON || m == NRM_TAYLOR || m == NRM_FASTINV ||
+           m == NRM_FASTINV_WM;
+}
 
 /* Shade entries 0 .. n-1 of b on path p (the portable twin where the CPU
  * lacks p, or p has no kernel). */

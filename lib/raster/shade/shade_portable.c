@@ -33,6 +33,8 @@ static inline v_i v_i_and(v_i a, int32_t b) { return a & b; }
 static inline v_i v_i_or(v_i a, int32_t b) { return a | b; }
 static inline v_i v_i_add(v_i a, int32_t b) { return a + b; }
 static inline v_i v_i_sub(v_i a, int32_t b) { return a - b; }
+static inline v_i v_i_srl1(v_i a) { return (v_i)((uint32_t)a >> 1); }
+static inline v_i v_i_rsub(int32_t c, v_i a) { return (v_i)((uint32_t)c - (uint32_t)a); } /* c - a */
 static inline v_f v_i2f(v_i a) { return (float)a; }
 static inline v_i v_f2i(v_f a) { return (v_i)a; } /* truncation, as cvttps */
 #define SHADE_DONE() ((void)0)

@@ -32,6 +32,8 @@ static inline v_i v_i_and(v_i a, int32_t b) { return _mm_and_si128(a, _mm_set1_e
 static inline v_i v_i_or(v_i a, int32_t b) { return _mm_or_si128(a, _mm_set1_epi32(b)); }
 static inline v_i v_i_add(v_i a, int32_t b) { return _mm_add_epi32(a, _mm_set1_epi32(b)); }
 static inline v_i v_i_sub(v_i a, int32_t b) { return _mm_sub_epi32(a, _mm_set1_epi32(b)); }
+static inline v_i v_i_srl1(v_i a) { return _mm_srli_epi32(a, 1); }
+static inline v_i v_i_rsub(int32_t c, v_i a) { return _mm_sub_epi32(_mm_set1_epi32(c), a); } /* c - a */
 static inline v_f v_i2f(v_i a) { return _mm_cvtepi32_ps(a); }
 static inline v_i v_f2i(v_f a) { return _mm_cvttps_epi32(a); }
 #define SHADE_DONE() ((void)0)
