@@ -46,11 +46,10 @@ static inline v_f v_pow01(v_f x, float s)
     return v_sel(zero, v_set(s == 0.0f ? 1.0f : 0.0f), r); /* 0^0 = 1, as C's pow */
 }
 
-/* Lanes where ok is false take nrm_normalize_robust() of their input (ox, oy, oz). */
-static inline void v_robust_lanes(v_m ok, v_f ox, v_f oy, v_f oz, v_f *x, v_f *y, v_f *z)
+/* Lanes where ok is false take nrm_normalize_robust() of their input (ox,
+ * oy, oz); callers test v_all(ok) first, inline, as most blocks have none. */
+static void v_robust_lanes(v_m ok, v_f ox, v_f oy, v_f oz, v_f *x, v_f *y, v_f *z)
 {
-    if (v_all(ok))
-        return;
     float ax[SHADE_W], ay[SHADE_W], az[SHADE_W], rx[SHADE_W], ry[SHADE_W], rz[SHADE_W];
     v_store(ax, ox); v_store(ay, oy); v_store(az, oz);
     v_store(rx, *x); v_store(ry, *y); v_store(rz, *z);
@@ -76,7 +75,8 @@ static inline void v_normalize(v_f *x, v_f *y, v_f *z)
     v_f r = v_div(v_set(1.0f), v_sqrt(d));
     v_f ox = *x, oy = *y, oz = *z;
     *x = v_mul(ox, r); *y = v_mul(oy, r); *z = v_mul(oz, r);
-    v_robust_lanes(ok, ox, oy, oz, x, y, z);
+    if (!v_all(ok))
+        v_robust_lanes(ok, ox, oy, oz, x, y, z);
 }
 
 /* Normalize (x, y, z) in place by normalizer m (one that
@@ -97,7 +97,9 @@ static inline void v_normalize_by(nrm_normalizer m, v_f *x, v_f *y, v_f *z)
     case NRM_CLASSICAL_3DIV: { /* eq. (2): N / sqrt(d) */
         v_f l = v_sqrt(d);
         *x = v_div(ox, l); *y = v_div(oy, l); *z = v_div(oz, l);
-        v_robust_lanes(ok, ox, oy, oz, x, y, z);
+        if (!v_all(ok))
+        if (!v_all(ok))
+            v_robust_lanes(ok, ox, oy, oz, x, y, z);
         return;
     }
     case NRM_NEWTON: /* (3 - d) / 2, eq. (4) corrected */
@@ -124,7 +126,8 @@ static inline void v_normalize_by(nrm_normalizer m, v_f *x, v_f *y, v_f *z)
     case NRM_NORMALIZER_COUNT: ok = v_lt(d, d); break; /* every lane robust */
     }
     *x = v_mul(ox, s); *y = v_mul(oy, s); *z = v_mul(oz, s);
-    v_robust_lanes(ok, ox, oy, oz, x, y, z);
+    if (!v_all(ok))
+        v_robust_lanes(ok, ox, oy, oz, x, y, z);
 }
 
 /* One block of SHADE_W pixels starting at entry i. */
