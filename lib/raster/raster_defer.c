@@ -2,7 +2,7 @@
  * batch of pass 1's spans, pass 2's replay of them into the queue, and the
  * queue's shading in SIMD blocks (shade/shade_kernels.h) and stores. */
 #include <string.h>
-#include "raster/raster_internal.h"
+#include "raster/raster_planes.h"
 
 size_t nrm_defer_spans_ = NRM_DEFER_SPANS_;
 
@@ -51,11 +51,44 @@ static void use_material(nrm_band_ *b, const nrm_material *mt, int normalize)
     b->prm.specular = nrm_material_has_specular(mt);
 }
 
+/* Non-zero when span r still owns one of its pixels. */
+static int owns_a_pixel(const nrm_span_rec_ *r)
+{
+    int owns = 0;
+    for (size_t i = r->first; i < r->q.M; i++)
+        owns |= r->q.owner[i] == r->q.id;
+    return owns;
+}
+
+/* A fused span's numerators and ends, from its triangle's planes (made
+ * again, once for a run of its spans: the batch has a triangle's rows in turn). */
+static void complete(nrm_band_ *b, nrm_span_rec_ *r, const nrm_rtri_ **made, nrm_planes_ *pl)
+{
+    if (*made != r->tri) {
+        nrm_planes_make_(r->tri, b->opt->perspective, pl);
+        *made = r->tri;
+    }
+    double at[A_COUNT];
+    nrm_planes_at_(pl, r->dx, r->dy, at);
+    nrm_vec3 ends[2];
+    nrm_planes_fused_ends_(b, at, pl->step, r->q.M, ends);
+    if (b->opt->probe)
+        b->opt->probe(b->opt->probe_ctx, r->row, r->x0, r->q.M, b->opt->kernel, ends[0], ends[1]);
+    nrm_planes_queue_span_(&r->q, at, pl->step, ends);
+}
+
 void nrm_defer_resolve_(nrm_band_ *b)
 {
     nrm_shade_batch_ *q = b->queue;
+    const nrm_rtri_ *made = NULL;
+    nrm_planes_ pl;
     for (size_t j = 0; j < b->nspans; j++) {
-        const nrm_span_rec_ *r = &b->spans[j];
+        nrm_span_rec_ *r = &b->spans[j];
+        if (r->tri) {
+            if (!owns_a_pixel(r))
+                continue;
+            complete(b, r, &made, &pl);
+        }
         use_material(b, r->mat, r->normalize);
         for (size_t i = r->first, M = r->q.M; i < M;) {
             size_t room = nrm_queue_room_(q->n);

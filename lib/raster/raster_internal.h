@@ -103,6 +103,12 @@ typedef struct nrm_span_rec_ {
     size_t first;             /* its first pixel in front of the depth buffer */
     const nrm_material *mat;
     int normalize;            /* the queue's: nlerp's lerps, to normalize in the shading kernel */
+    /* A fused span's numerators and ends wait for pass 2, which makes them
+     * only if the span still owns a pixel (half of them do not): from tri's
+     * planes at (dx, dy), its first pixel centre; NULL when q is complete. */
+    const nrm_rtri_ *tri;
+    double dx, dy;
+    int row, x0;              /* for the probe */
 } nrm_span_rec_;
 /* A batch: at most NRM_DEFER_SPANS_ spans, and their span-stage normals in
  * a pool of NRM_DEFER_POOL_ROWS_ strips' pixels, before pass 2 runs.  A
@@ -159,6 +165,7 @@ static inline nrm_span_rec_ *nrm_defer_span_(nrm_band_ *b, size_t M, int pooled)
     nrm_span_rec_ *r = &b->spans[b->nspans++];
     r->q.id = b->next_id++;
     r->q.nx = r->q.ny = r->q.nz = NULL;
+    r->tri = NULL;
     if (pooled) {
         float *p = b->pool + 3 * b->pool_used;
         r->q.nx = p; r->q.ny = p + M; r->q.nz = p + 2 * M;

@@ -1,0 +1,33 @@
+/* raster_planes.c - a triangle's attribute planes (raster_planes.h). */
+#include <float.h>
+#include <math.h>
+#include "raster/raster_planes.h"
+
+void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+{
+    const nrm_rvert_ *v = t->v;
+    double dx1 = v[1].fx - v[0].fx, dy1 = v[1].fy - v[0].fy;
+    double dx2 = v[2].fx - v[0].fx, dy2 = v[2].fy - v[0].fy;
+    double a[3][A_COUNT];
+    for (int i = 0; i < 3; i++) {
+        double w = persp ? v[i].inv_w : 1.0;
+        a[i][A_Z] = v[i].z;
+        a[i][A_W] = w;
+        a[i][A_NX] = v[i].n.x * w; a[i][A_NY] = v[i].n.y * w; a[i][A_NZ] = v[i].n.z * w;
+        a[i][A_PX] = v[i].p.x * w; a[i][A_PY] = v[i].p.y * w; a[i][A_PZ] = v[i].p.z * w;
+    }
+    pl->x0 = v[0].fx;
+    pl->y0 = v[0].fy;
+    for (int k = 0; k < A_COUNT; k++) {
+        double d1 = a[1][k] - a[0][k], d2 = a[2][k] - a[0][k];
+        pl->c0[k] = a[0][k];
+        pl->c1[k] = (d1 * dy2 - d2 * dy1) * t->inv_area2;
+        pl->c2[k] = (dx1 * d2 - dx2 * d1) * t->inv_area2;
+        pl->step[k] = 256.0 * pl->c1[k];
+    }
+    int finite = 1;
+    for (int i = 0; i < 3; i++)
+        for (int k = A_NX; k <= A_NZ; k++)
+            finite &= fabs(a[i][k]) <= FLT_MAX; /* NaN compares false */
+    pl->finite_normals = finite;
+}

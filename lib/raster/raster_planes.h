@@ -1,0 +1,70 @@
+/* raster_planes.h - internal: a triangle's attribute planes, and a span's
+ * attributes from them, which pass 1 (raster_band.c) and pass 2
+ * (raster_defer.c) both evaluate, with the same operations. */
+#ifndef NRM_RASTER_PLANES_H
+#define NRM_RASTER_PLANES_H
+
+#include "raster/raster_internal.h"
+
+/* The attributes a row needs, as planes over the window in 1/256-pixel
+ * units anchored at vertex 0: value = c0[k] + c1[k] (x - x0) + c2[k] (y - y0).
+ * N/w, 1/w and P/w under perspective (GL's smooth interpolation: linear in
+ * the window), N, 1 and P without; z always.  In double, over the
+ * vertices' positions before the snap, as llvmpipe's setup (make_tri).
+ * Structure of arrays, so that the compiler's vectorizer takes the loops
+ * over k (the same operations on each element: the same bits). */
+enum { A_Z, A_W, A_NX, A_NY, A_NZ, A_PX, A_PY, A_PZ, A_COUNT };
+typedef struct nrm_planes_ {
+    double x0, y0;
+    double c0[A_COUNT], c1[A_COUNT], c2[A_COUNT];
+    double step[A_COUNT]; /* each attribute's step a pixel, 256 c1[k] */
+    int finite_normals;   /* the vertices' N/w are finite: so is every span's end (a convex combination) */
+} nrm_planes_;
+
+/* Triangle t's planes (persp: perspective-correct). */
+void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
+
+/* Every attribute at (dx, dy) from the planes' anchor: a span's first pixel centre. */
+static inline void nrm_planes_at_(const nrm_planes_ *pl, double dx, double dy, double at[A_COUNT])
+{
+    for (int k = 0; k < A_COUNT; k++)
+        at[k] = pl->c0[k] + pl->c1[k] * dx + pl->c2[k] * dy;
+}
+
+/* An attribute triple k .. k+2 at pixel i of a span whose first pixel has at[], as float. */
+static inline nrm_vec3 nrm_planes_vec_(const double *at, const double *step, int k, size_t i)
+{
+    double f = (double)i;
+    return nrm_v3((float)(at[k] + step[k] * f), (float)(at[k + 1] + step[k + 1] * f), (float)(at[k + 2] + step[k + 2] * f));
+}
+
+/* The queue's numerators for a span whose first pixel has at[] (P/w and 1/w
+ * and their steps) and, with ends, nlerp's lerp ends and h = 1/(M - 1). */
+static inline void nrm_planes_queue_span_(nrm_queue_span_ *q, const double *at, const double *step,
+                                          const nrm_vec3 *ends)
+{
+    size_t M = q->M;
+    q->q0[0] = (float)at[A_PX]; q->q0[1] = (float)at[A_PY]; q->q0[2] = (float)at[A_PZ]; q->q0[3] = (float)at[A_W];
+    q->dq[0] = (float)step[A_PX]; q->dq[1] = (float)step[A_PY]; q->dq[2] = (float)step[A_PZ]; q->dq[3] = (float)step[A_W];
+    if (ends) {
+        nrm_vec3 a = ends[0], e = M > 1 ? ends[1] : a;
+        q->a[0] = a.x; q->a[1] = a.y; q->a[2] = a.z;
+        q->e[0] = e.x; q->e[1] = e.y; q->e[2] = e.z;
+        q->h = 1.0f / (float)(M > 1 ? M - 1 : 1); /* unused for M = 1 (nrm_span_t_) */
+    }
+}
+
+/* A fused span's ends (nrm_band_.fused) at its first and last pixel: N/w
+ * as they come for classical, which normalizes each pixel whatever its
+ * length; near unit length for the others, as the span stage scales them
+ * (nrm_raster_span_scale_). */
+static inline void nrm_planes_fused_ends_(const nrm_band_ *b, const double *at, const double *step, size_t M,
+                                          nrm_vec3 ends[2])
+{
+    ends[0] = nrm_planes_vec_(at, step, A_NX, 0);
+    ends[1] = nrm_planes_vec_(at, step, A_NX, M - 1);
+    if (b->opt->kernel.method.norm != NRM_CLASSICAL)
+        nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
+}
+
+#endif
