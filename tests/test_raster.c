@@ -295,9 +295,9 @@ static void test_chunks_change_nothing(void **state)
 
 /* Deferred shading (raster_internal.h) changes no pixel: batches of one
  * span (every pixel that passes is shaded, as forward shading does), of 7
- * and of the most give the same images, with the fused kernel, a
- * span-stage nlerp and a slerp-type method; the default shades each
- * covered pixel once, far fewer than pass. */
+ * (with ids starting again every 50 spans) and of the most give the same
+ * images, with the fused kernel, a span-stage nlerp and a slerp-type
+ * method; the default shades each covered pixel once, far fewer than pass. */
 static void test_deferral_changes_nothing(void **state)
 {
     (void)state;
@@ -310,6 +310,7 @@ static void test_deferral_changes_nothing(void **state)
         nrm_render_stats st[3];
         for (int i = 0; i < 3; i++) {
             nrm_defer_spans_ = limits[i];
+            nrm_defer_ids_ = i == 1 ? 50 : UINT32_MAX;
             nrm_raster_options o = nrm_raster_defaults();
             assert_int_equal(nrm_method_parse(methods[m], &o.kernel.method), NRM_OK);
             o.threads = 2;
@@ -317,6 +318,7 @@ static void test_deferral_changes_nothing(void **state)
             assert_int_equal(nrm_render(s, &o, fb[i], &st[i]), NRM_OK);
         }
         nrm_defer_spans_ = NRM_DEFER_SPANS_;
+        nrm_defer_ids_ = UINT32_MAX;
         size_t covered = 0;
         for (int p = 0; p < W * H; p++)
             covered += nrm_framebuffer_depth(fb[0])[p] < 1.0f;

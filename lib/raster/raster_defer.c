@@ -5,6 +5,7 @@
 #include "raster/raster_planes.h"
 
 size_t nrm_defer_spans_ = NRM_DEFER_SPANS_;
+uint32_t nrm_defer_ids_ = UINT32_MAX;
 
 nrm_status nrm_defer_begin_(nrm_band_ *b)
 {
@@ -24,15 +25,16 @@ nrm_status nrm_defer_begin_(nrm_band_ *b)
     b->nspans = 0;
     b->span_limit = nrm_defer_spans_ < 1 ? 1 : nrm_defer_spans_ > NRM_DEFER_SPANS_ ? NRM_DEFER_SPANS_ : nrm_defer_spans_;
     b->base_id = b->next_id = 0;
+    b->id_limit = nrm_defer_ids_ > 0 ? nrm_defer_ids_ : 1;
     b->pool_used = 0;
     return NRM_OK;
 }
 
 nrm_span_rec_ *nrm_defer_span_full_(nrm_band_ *b, size_t M, int pooled)
 {
-    if (b->nspans == b->span_limit || (pooled && b->pool_used + M > b->pool_cap))
+    if (b->nspans == b->span_limit || b->next_id == b->id_limit || (pooled && b->pool_used + M > b->pool_cap))
         nrm_defer_resolve_(b);
-    if (b->next_id == UINT32_MAX) { /* ids would repeat: every pixel back to no owner */
+    if (b->next_id == b->id_limit) { /* ids would repeat: the batch resolved, every pixel back to no owner */
         memset(b->owner, 0xff, (size_t)b->strip_rows * (size_t)b->fb->w * sizeof *b->owner);
         b->base_id = b->next_id = 0;
     }

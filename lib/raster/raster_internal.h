@@ -119,6 +119,10 @@ typedef struct nrm_span_rec_ {
 /* The batch's span limit, 1 .. NRM_DEFER_SPANS_ (default the most): tests
  * set it to 1, which shades every pixel that passes, as forward shading. */
 extern size_t nrm_defer_spans_;
+/* The ids a band gives a frame before it starts them again (the owner
+ * array cleared): at most UINT32_MAX, which means no owner; tests set it
+ * small. */
+extern uint32_t nrm_defer_ids_;
 
 /* What one thread needs to draw its strips of rows.  Aligned to a cache
  * line, so that the counters one thread writes do not share a line with
@@ -143,7 +147,7 @@ typedef struct nrm_band_ {
     uint32_t *owner;                /* strip_rows x w: the id of the span that last wrote each pixel's depth */
     nrm_span_rec_ *spans;           /* the batch, ids base_id .. next_id - 1 */
     size_t nspans, span_limit;
-    uint32_t base_id, next_id;
+    uint32_t base_id, next_id, id_limit;
     float *pool;                    /* the batch's span-stage normals: pool_used of pool_cap pixels, 3 floats each */
     size_t pool_used, pool_cap;
     size_t passed, shaded;
@@ -160,7 +164,7 @@ nrm_status nrm_defer_begin_(nrm_band_ *b);
 nrm_span_rec_ *nrm_defer_span_full_(nrm_band_ *b, size_t M, int pooled);
 static inline nrm_span_rec_ *nrm_defer_span_(nrm_band_ *b, size_t M, int pooled)
 {
-    if (b->nspans == b->span_limit || b->next_id == UINT32_MAX || (pooled && b->pool_used + M > b->pool_cap))
+    if (b->nspans == b->span_limit || b->next_id == b->id_limit || (pooled && b->pool_used + M > b->pool_cap))
         return nrm_defer_span_full_(b, M, pooled);
     nrm_span_rec_ *r = &b->spans[b->nspans++];
     r->q.id = b->next_id++;
