@@ -1,10 +1,9 @@
-/* raster_band.c - the pixel stage for one band (interleaved strips of rows):
- * edge walking with llvmpipe's tie rule (raster_internal.h), the early depth test, the span
- * stage's normals (raster_span.c), the perspective numerators, and a queue
- * of the pixels in front, shaded in SIMD blocks (shade/shade_kernels.h). */
-#include <float.h>
+/* raster_band.c - pass 1 for one band (strips of rows): edge walking with
+ * llvmpipe's tie rule (raster_internal.h), the depth test, and a record of
+ * each span with a pixel in front, whose pixels pass 2 shades
+ * (raster_defer.c); the span stage's normals (raster_span.c) for the
+ * methods the shading kernel does not fuse. */
 #include <math.h>
-#include <stdlib.h>
 #include "raster/raster_planes.h"
 #include "span/span_internal.h"
 

@@ -24,7 +24,7 @@ nrm_status nrm_defer_begin_(nrm_band_ *b)
     memset(b->owner, 0xff, cells * sizeof *b->owner); /* UINT32_MAX: an id never given */
     b->nspans = 0;
     b->span_limit = nrm_defer_spans_ < 1 ? 1 : nrm_defer_spans_ > NRM_DEFER_SPANS_ ? NRM_DEFER_SPANS_ : nrm_defer_spans_;
-    b->base_id = b->next_id = 0;
+    b->next_id = 0;
     b->id_limit = nrm_defer_ids_ > 0 ? nrm_defer_ids_ : 1;
     b->pool_used = 0;
     return NRM_OK;
@@ -36,7 +36,7 @@ nrm_span_rec_ *nrm_defer_span_full_(nrm_band_ *b, size_t M, int pooled)
         nrm_defer_resolve_(b);
     if (b->next_id == b->id_limit) { /* ids would repeat: the batch resolved, every pixel back to no owner */
         memset(b->owner, 0xff, (size_t)b->strip_rows * (size_t)b->fb->w * sizeof *b->owner);
-        b->base_id = b->next_id = 0;
+        b->next_id = 0;
     }
     return nrm_defer_span_(b, M, pooled);
 }
@@ -106,7 +106,6 @@ void nrm_defer_resolve_(nrm_band_ *b)
         }
     }
     b->nspans = 0;
-    b->base_id = b->next_id;
     b->pool_used = 0;
 }
 

@@ -111,7 +111,7 @@ typedef struct nrm_span_rec_ {
     int row, x0;              /* for the probe */
 } nrm_span_rec_;
 /* A batch: at most NRM_DEFER_SPANS_ spans, and their span-stage normals in
- * a pool of NRM_DEFER_POOL_ROWS_ strips' pixels, before pass 2 runs.  A
+ * a pool of NRM_DEFER_POOL_ROWS_ rows' pixels, before pass 2 runs.  A
  * band's batch also ends with its strip, whose owner[] rows the next strip
  * reuses. */
 #define NRM_DEFER_SPANS_ 4096
@@ -139,15 +139,15 @@ typedef struct nrm_band_ {
     int strip_rows;                 /* rows a strip */
     int index;                      /* the band's: its scratch in the framebuffer */
     atomic_int *next_strip;         /* the next strip no band has taken, shared by the frame's bands */
-    nrm_shade_batch_ *queue;        /* pixels that passed the depth test, waiting for shading */
+    nrm_shade_batch_ *queue;        /* pixels pass 2 found owned, waiting for shading */
     nrm_shade_params_ prm;          /* the eye, the scene's lights and the queue's material */
     int row;                        /* the span being drawn, for the probe */
     int64_t x0;
     int strip_top;                  /* the strip being drawn: its first row */
     uint32_t *owner;                /* strip_rows x w: the id of the span that last wrote each pixel's depth */
-    nrm_span_rec_ *spans;           /* the batch, ids base_id .. next_id - 1 */
+    nrm_span_rec_ *spans;           /* the batch: nspans spans, the last with id next_id - 1 */
     size_t nspans, span_limit;
-    uint32_t base_id, next_id, id_limit;
+    uint32_t next_id, id_limit;     /* ids run 0 .. id_limit - 1, then start again */
     float *pool;                    /* the batch's span-stage normals: pool_used of pool_cap pixels, 3 floats each */
     size_t pool_used, pool_cap;
     size_t passed, shaded;

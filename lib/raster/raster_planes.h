@@ -4,6 +4,7 @@
 #ifndef NRM_RASTER_PLANES_H
 #define NRM_RASTER_PLANES_H
 
+#include <math.h>
 #include "raster/raster_internal.h"
 
 /* The attributes a row needs, as planes over the window in 1/256-pixel
