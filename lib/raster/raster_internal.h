@@ -113,8 +113,11 @@ typedef struct nrm_span_rec_ {
 /* A batch: at most NRM_DEFER_SPANS_ spans, and their span-stage normals in
  * a pool of NRM_DEFER_POOL_ROWS_ rows' pixels, before pass 2 runs.  A
  * band's batch also ends with its strip, whose owner[] rows the next strip
- * reuses. */
-#define NRM_DEFER_SPANS_ 4096
+ * reuses.  A batch that fills before its strip ends shades pixels that a
+ * later span may cover: 32768 spans (about 5 MB a band, touched as used)
+ * hold a strip of sphere-16k at 4096x4096, where 4096 filled a third of
+ * the strips early and cost 7% more instructions. */
+#define NRM_DEFER_SPANS_ 32768
 #define NRM_DEFER_POOL_ROWS_ 32
 /* The batch's span limit, 1 .. NRM_DEFER_SPANS_ (default the most): tests
  * set it to 1, which shades every pixel that passes, as forward shading. */
