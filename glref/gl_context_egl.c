@@ -4,7 +4,6 @@
  * core context made current with no surface (EGL_KHR_surfaceless_context). */
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
-#include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,11 +36,9 @@ static int load_lib(char *err, size_t errlen)
 {
     if (lib.MakeCurrent)
         return 1;
-    void *h = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
-    if (!h) {
-        snprintf(err, errlen, "EGL is not available (%s)", dlerror());
+    void *h = gl_dlopen("libEGL.so.1", "EGL", "", err, errlen);
+    if (!h)
         return 0;
-    }
     struct egl_lib l = {.GetProcAddress = (PFNEGLGETPROCADDRESSPROC)gl_dlsym(h, "eglGetProcAddress")};
     if (!l.GetProcAddress) {
         snprintf(err, errlen, "libEGL.so.1 has no eglGetProcAddress");

@@ -4,7 +4,6 @@
  * its own framebuffer objects).  GALLIUM_DRIVER=softpipe selects softpipe
  * instead of llvmpipe. */
 #include <GL/osmesa.h>
-#include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include "gl_backend.h"
@@ -22,11 +21,9 @@ static int load_lib(char *err, size_t errlen)
 {
     if (lib.GetProcAddress)
         return 1;
-    void *h = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
-    if (!h) {
-        snprintf(err, errlen, "OSMesa is not available (%s); try --gl egl", dlerror());
+    void *h = gl_dlopen("libOSMesa.so.8", "OSMesa", "; try --gl egl", err, errlen);
+    if (!h)
         return 0;
-    }
     struct osmesa_lib l = {
         (__typeof__(l.CreateContextAttribs))gl_dlsym(h, "OSMesaCreateContextAttribs"),
         (__typeof__(l.MakeCurrent))gl_dlsym(h, "OSMesaMakeCurrent"),

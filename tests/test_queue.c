@@ -9,8 +9,6 @@
 
 #define MAX_M 80
 
-static float rnd(uint64_t *r, float lo, float hi) { return lo + (hi - lo) * (float)nrm_rand01(r); }
-
 /* A span of M pixels, owned by it where the bit pattern says (all, none, alternate or random). */
 static void make_span(nrm_queue_span_ *s, uint32_t *owner, float *n, size_t M, int pooled, int pattern, uint64_t *r)
 {
@@ -19,19 +17,19 @@ static void make_span(nrm_queue_span_ *s, uint32_t *owner, float *n, size_t M, i
     s->id = 1000 + (uint32_t)M;
     s->px0 = (uint32_t)(nrm_rand01(r) * 1e6);
     for (int k = 0; k < 4; k++) {
-        s->q0[k] = rnd(r, -3, 3);
-        s->dq[k] = rnd(r, -0.1f, 0.1f);
+        s->q0[k] = rand_range(r, -3, 3);
+        s->dq[k] = rand_range(r, -0.1f, 0.1f);
     }
     for (int k = 0; k < 3; k++) {
-        s->a[k] = rnd(r, -1, 1);
-        s->e[k] = rnd(r, -1, 1);
+        s->a[k] = rand_range(r, -1, 1);
+        s->e[k] = rand_range(r, -1, 1);
     }
     s->h = 1.0f / (float)(M > 1 ? M - 1 : 1);
     s->nx = pooled ? n : NULL;
     s->ny = pooled ? n + M : NULL;
     s->nz = pooled ? n + 2 * M : NULL;
     for (size_t i = 0; i < 3 * M; i++)
-        n[i] = rnd(r, -2, 2);
+        n[i] = rand_range(r, -2, 2);
     for (size_t i = 0; i < M; i++) {
         int own = pattern == 0 ? 1 : pattern == 1 ? 0 : pattern == 2 ? (int)(i & 1) : nrm_rand01(r) < 0.6;
         owner[i] = own ? s->id : s->id - 1 - (uint32_t)(i % 3);

@@ -11,8 +11,6 @@
 #include "raster/srgb_lut.h"
 #include "testing.h"
 
-static float rnd(uint64_t *r, float lo, float hi) { return lo + (hi - lo) * (float)nrm_rand01(r); }
-
 /* A batch with every kind of lane: unit and unnormalized normals, zero and
  * huge vectors (out of the classical domain), pixels at the eye, lit and unlit. */
 static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
@@ -22,9 +20,9 @@ static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
     b->norm = NRM_CLASSICAL;
     for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
         b->px[i] = (uint32_t)i;
-        b->nx[i] = rnd(r, -2, 2); b->ny[i] = rnd(r, -2, 2); b->nz[i] = rnd(r, -2, 2);
-        float w = rnd(r, 0.1f, 3);
-        b->qx[i] = rnd(r, -3, 3) * w; b->qy[i] = rnd(r, -3, 3) * w; b->qz[i] = rnd(r, -3, 3) * w; b->qw[i] = w;
+        b->nx[i] = rand_range(r, -2, 2); b->ny[i] = rand_range(r, -2, 2); b->nz[i] = rand_range(r, -2, 2);
+        float w = rand_range(r, 0.1f, 3);
+        b->qx[i] = rand_range(r, -3, 3) * w; b->qy[i] = rand_range(r, -3, 3) * w; b->qz[i] = rand_range(r, -3, 3) * w; b->qw[i] = w;
         switch (i % 16) {
         case 3: b->nx[i] = b->ny[i] = b->nz[i] = 0; break;            /* zero normal */
         case 7: b->nx[i] = 1e-30f; b->ny[i] = 0; b->nz[i] = 0; break; /* d underflows */
@@ -32,7 +30,7 @@ static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
         case 12: b->qx[i] = 0; b->qy[i] = 0; b->qz[i] = 5 * w; break;  /* at the eye: V = 0 */
         case 5:
         case 13: { /* near unit length, where the near-unit normalizers take their own step */
-            float k = rnd(r, 0.9f, 1.1f);
+            float k = rand_range(r, 0.9f, 1.1f);
             b->nx[i] = 0.6f * k; b->ny[i] = -0.64f * k; b->nz[i] = 0.48f * k;
             break;
         }

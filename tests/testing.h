@@ -1,5 +1,5 @@
 /* testing.h - what the cmocka tests share: the cmocka includes, ulp
- * measurement, and a check that prints the values it compares. */
+ * measurement, a check that prints the values it compares, and random floats. */
 #ifndef NRM_TESTING_H
 #define NRM_TESTING_H
 
@@ -29,6 +29,9 @@ static inline double ulps_off(float got, double exact)
         double g_ = (got), b_ = (bound);                                                \
         if (!(g_ <= b_)) fail_msg("%s: %.6g exceeds %.6g", what, g_, b_);                 \
     } while (0)
+
+/* A uniform float in [lo, hi) from the fixed-seed generator r. */
+static inline float rand_range(uint64_t *r, float lo, float hi) { return lo + (hi - lo) * (float)nrm_rand01(r); }
 
 static inline int has_nan3(nrm_vec3 v) { return isnan(v.x) || isnan(v.y) || isnan(v.z); }
 static inline double len3(nrm_vec3 v) { return sqrt((double)v.x * v.x + (double)v.y * v.y + (double)v.z * v.z); }

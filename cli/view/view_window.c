@@ -27,11 +27,9 @@ static int load_glfw(char *err, size_t errlen)
 {
     if (glfw.Init)
         return 1;
-    void *h = dlopen("libglfw.so.3", RTLD_NOW | RTLD_LOCAL);
-    if (!h) {
-        snprintf(err, errlen, "GLFW is not available (%s)", dlerror());
+    void *h = gl_dlopen("libglfw.so.3", "GLFW", "", err, errlen);
+    if (!h)
         return 0;
-    }
     struct glfw_lib l;
     int all = 1;
 #define LOAD_(name) all &= (l.name = (__typeof__(l.name))gl_dlsym(h, "glfw" #name)) != NULL;

@@ -129,16 +129,14 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const nrm_planes_ *
         rec->tri = t;
         rec->dx = s.dx;
         rec->dy = s.dy;
-        rec->row = row;
-        rec->x0 = (int)s.x0;
         defer_span(b, t, &s, first, rec, NULL);
         return NRM_OK;
     }
     nrm_planes_at_(pl, s.dx, s.dy, s.at);
-    /* the span's endpoint normals at its first and last pixel centres: N/w for perspective (see nrm/raster.h) */
-    nrm_vec3 ends[2] = {nrm_planes_vec_(s.at, s.step, A_NX, 0), nrm_planes_vec_(s.at, s.step, A_NX, s.M - 1)};
+    nrm_vec3 ends[2];
+    nrm_planes_ends_(s.at, s.step, s.M, ends);
     if (b->fused && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
-        nrm_planes_fused_ends_(b, s.at, s.step, s.M, ends);
+        nrm_planes_fused_scale_(b, ends);
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);
         defer_span(b, t, &s, first, nrm_defer_span_(b, s.M, 0), ends);

@@ -73,9 +73,12 @@ static void complete(nrm_band_ *b, nrm_span_rec_ *r, const nrm_rtri_ **made, nrm
     double at[A_COUNT];
     nrm_planes_at_(pl, r->dx, r->dy, at);
     nrm_vec3 ends[2];
-    nrm_planes_fused_ends_(b, at, pl->step, r->q.M, ends);
-    if (b->opt->probe)
-        b->opt->probe(b->opt->probe_ctx, r->row, r->x0, r->q.M, b->opt->kernel, ends[0], ends[1]);
+    nrm_planes_ends_(at, pl->step, r->q.M, ends);
+    nrm_planes_fused_scale_(b, ends);
+    if (b->opt->probe) { /* pixel 0's row and column from its index */
+        uint32_t W = (uint32_t)b->fb->w;
+        b->opt->probe(b->opt->probe_ctx, (int)(r->q.px0 / W), (int)(r->q.px0 % W), r->q.M, b->opt->kernel, ends[0], ends[1]);
+    }
     nrm_planes_queue_span_(&r->q, at, pl->step, ends);
 }
 

@@ -108,7 +108,6 @@ typedef struct nrm_span_rec_ {
      * planes at (dx, dy), its first pixel centre; NULL when q is complete. */
     const nrm_rtri_ *tri;
     double dx, dy;
-    int row, x0;              /* for the probe */
 } nrm_span_rec_;
 /* A batch: at most NRM_DEFER_SPANS_ spans, and their span-stage normals in
  * a pool of NRM_DEFER_POOL_ROWS_ rows' pixels, before pass 2 runs.  A

@@ -55,15 +55,20 @@ static inline void nrm_planes_queue_span_(nrm_queue_span_ *q, const double *at, 
     }
 }
 
-/* A fused span's ends (nrm_band_.fused) at its first and last pixel: N/w
- * as they come for classical, which normalizes each pixel whatever its
- * length; near unit length for the others, as the span stage scales them
- * (nrm_raster_span_scale_). */
-static inline void nrm_planes_fused_ends_(const nrm_band_ *b, const double *at, const double *step, size_t M,
-                                          nrm_vec3 ends[2])
+/* A span's endpoint normals at its first and last pixel centres: N/w under
+ * perspective (see nrm/raster.h). */
+static inline void nrm_planes_ends_(const double *at, const double *step, size_t M, nrm_vec3 ends[2])
 {
     ends[0] = nrm_planes_vec_(at, step, A_NX, 0);
     ends[1] = nrm_planes_vec_(at, step, A_NX, M - 1);
+}
+
+/* A fused span's ends (nrm_band_.fused) as the kernel takes them: N/w as
+ * they come for classical, which normalizes each pixel whatever its length;
+ * near unit length for the others, as the span stage scales them
+ * (nrm_raster_span_scale_). */
+static inline void nrm_planes_fused_scale_(const nrm_band_ *b, nrm_vec3 ends[2])
+{
     if (b->opt->kernel.method.norm != NRM_CLASSICAL)
         nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
 }
