@@ -26,6 +26,13 @@ static void test_srgb565_thresholds(void **state)
         assert_int_equal(nrm_fxr_srgb5_[k - 1], (int)ceil(65536 * lin((k - 0.5) / 31)));
     for (int k = 1; k <= 63; k++)
         assert_int_equal(nrm_fxr_srgb6_[k - 1], (int)ceil(65536 * lin((k - 0.5) / 63)));
+    for (unsigned j = 0; j < 256; j++) { /* a cell's level: the thresholds at or below 256 j */
+        unsigned c = 256 * j, l5 = 0, l6 = 0;
+        while (l5 < 31 && c >= nrm_fxr_srgb5_[l5]) l5++;
+        while (l6 < 63 && c >= nrm_fxr_srgb6_[l6]) l6++;
+        assert_int_equal(nrm_fxr_srgb5_cell_[j], l5);
+        assert_int_equal(nrm_fxr_srgb6_cell_[j], l6);
+    }
 }
 
 /* The target's method names are the registry's. */

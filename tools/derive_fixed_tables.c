@@ -44,6 +44,13 @@ int main(void)
         printf("%s%lld", i == 64 ? "" : (i - 64) % 12 ? ", " : ",\n    ",
                q(0.5 * (1 / sqrt(i / 64.0) + 1 / sqrt((i + 1) / 64.0)), 16));
     printf("};\n");
+    /* floor(2^30 / n) for n < 512 (the largest frame side): a span's steps
+     * without a divide, the Cortex-M0 having none (nrm_fx_div_small_) */
+    printf("/* floor(2^30 / n), n = 1 .. 511 (index 0 unused) */\n");
+    printf("static const uint32_t nrm_fx_recip30_[512] = {0");
+    for (int n = 1; n < 512; n++)
+        printf("%s%u", n % 10 ? ", " : ",\n    ", (unsigned)((1u << 30) / (unsigned)n));
+    printf("};\n");
     printf("\n#endif\n");
     return 0;
 }

@@ -20,13 +20,16 @@ uint32_t nrm_fx_isqrt64_(uint64_t n)
 uint32_t nrm_fx_rsqrt_q31_(uint64_t d)
 {
     uint32_t x = (uint32_t)(d >> 30); /* Q30 in [1, 4) */
-    uint32_t y = (uint32_t)nrm_fx_rsqrt_seed_[(x >> 24) - 64] << 15; /* Q31, within 2^-8 */
-    for (int k = 0; k < 2; k++) { /* Newton for 1/sqrt: y (3 - x y^2) / 2 (seed eq. (4), corrected) */
-        uint32_t y2 = (uint32_t)((nrm_fx_umul32_(y, y) + (1u << 30)) >> 31);          /* Q31 */
-        uint32_t xy2 = (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31);        /* Q30, near 1 */
-        y = (uint32_t)((nrm_fx_umul32_(y, (3u << 30) - xy2) + (1u << 30)) >> 31); /* Q31 */
-    }
-    return y;
+    uint32_t s = nrm_fx_rsqrt_seed_[(x >> 24) - 64]; /* y = s 2^15, Q31, within 2^-8 */
+    /* Newton for 1/sqrt: y (3 - x y^2) / 2 (seed eq. (4), corrected), twice.
+     * The first step's products with y = s 2^15 are the same bits in 32-bit
+     * pieces: y^2 rounded is (s^2 + 1) / 2, and y w rounded is s w / 2^16. */
+    uint32_t y2 = (s * s + 1) >> 1;                                                  /* Q31 */
+    uint32_t w = (3u << 30) - (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* 3 - x y^2, Q30 */
+    uint32_t y = s * (w >> 16) + ((s * (w & 0xffffu) + (1u << 15)) >> 16);            /* Q31 */
+    y2 = (uint32_t)((nrm_fx_umul32_(y, y) + (1u << 30)) >> 31);
+    uint32_t xy2 = (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* Q30, near 1 */
+    return (uint32_t)((nrm_fx_umul32_(y, (3u << 30) - xy2) + (1u << 30)) >> 31);
 }
 
 nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
@@ -36,17 +39,17 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     uint64_t m = nrm_fx_mag_(x) | nrm_fx_mag_(y) | nrm_fx_mag_(z);
     if (m == 0)
         return r;
-    int pre = 0;
-    while ((m >> pre) >= ((uint64_t)1 << 31))
-        pre++;
-    x = nrm_fx_round_shift_(x, pre);
-    y = nrm_fx_round_shift_(y, pre);
-    z = nrm_fx_round_shift_(z, pre);
+    int pre = nrm_fx_bits64_(m) - 31; /* the least pre with m >> pre < 2^31 */
+    if (pre > 0) {
+        x = nrm_fx_round_shift_(x, pre);
+        y = nrm_fx_round_shift_(y, pre);
+        z = nrm_fx_round_shift_(z, pre);
+    }
     uint64_t d = nrm_fx_norm2_(x, y, z); /* components now <= 2^31 */
-    /* d * 4^sh in [2^60, 2^62): l = sqrt(d) 2^sh in [2^30, 2^31) */
-    int sh = 0;
-    while (d < ((uint64_t)1 << 60)) { d <<= 2; sh++; }
-    while (d >= ((uint64_t)1 << 62)) { d >>= 2; sh--; }
+    /* d * 4^sh in [2^60, 2^62): l = sqrt(d) 2^sh in [2^30, 2^31); the bit
+     * length after the shift is 61 or 62 */
+    int bd = nrm_fx_bits64_(d), sh = bd > 62 ? -1 : (62 - bd) >> 1;
+    d = sh >= 0 ? d << 2 * sh : d >> -2 * sh;
     uint32_t R = nrm_fx_rsqrt_q31_(d); /* 2^61 / sqrt(d), in (2^30, 2^31] */
     /* c / |N| = c R 2^sh / 2^61; |c| R < 2^62 */
     int shift = 61 - frac - sh;

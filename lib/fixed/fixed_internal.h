@@ -4,6 +4,7 @@
 #define NRM_FIXED_INTERNAL_H
 
 #include "nrm/fixed.h"
+#include "fixed/fixed_tables.h"
 
 #define NRM_FX_ONE30 ((int64_t)1 << 30)
 
@@ -39,6 +40,22 @@ NRM_FX_INLINE_ uint64_t nrm_fx_umul32_(uint32_t a, uint32_t b)
 #else
     return (uint64_t)a * b;
 #endif
+}
+/* The bit length of v (0 for 0), by halves: the M0 has no CLZ. */
+NRM_FX_INLINE_ int nrm_fx_bits32_(uint32_t v)
+{
+    int b = 0;
+    if (v >> 16) { v >>= 16; b += 16; }
+    if (v >> 8) { v >>= 8; b += 8; }
+    if (v >> 4) { v >>= 4; b += 4; }
+    if (v >> 2) { v >>= 2; b += 2; }
+    if (v >> 1) { v >>= 1; b += 1; }
+    return b + (int)v;
+}
+NRM_FX_INLINE_ int nrm_fx_bits64_(uint64_t v)
+{
+    uint32_t hi = (uint32_t)(v >> 32);
+    return hi ? 32 + nrm_fx_bits32_(hi) : nrm_fx_bits32_((uint32_t)v);
 }
 /* |v|, any int64 (INT64_MIN included). */
 NRM_FX_INLINE_ uint64_t nrm_fx_mag_(int64_t v) { return v < 0 ? (uint64_t)0 - (uint64_t)v : (uint64_t)v; }
@@ -98,18 +115,99 @@ static inline int nrm_fx_in_format_(nrm_format f, nrm_fx3 v)
 
 /* t_i = i/(M-1) in Q30, rounded, stepped exactly without a divide per
  * pixel (a DDA): t_0 = 0 and t_{M-1} = 2^30. */
-typedef struct nrm_fx_tstep_ { int64_t t, rem, dq, dr, den; } nrm_fx_tstep_;
+typedef struct nrm_fx_tstep_ { uint32_t t, rem, dq, dr, den; } nrm_fx_tstep_;
 static inline nrm_fx_tstep_ nrm_fx_tstep_start_(size_t M)
 {
     uint32_t den = (uint32_t)M - 1; /* M <= 2^20: a 32-bit divide, not a 64-bit one (none in hardware on an M0) */
-    nrm_fx_tstep_ s = {0, den / 2, (1u << 30) / den, (1u << 30) % den, den};
+    uint32_t dq = den < 512 ? nrm_fx_recip30_[den] : (1u << 30) / den; /* a span: a table, not a divide */
+    nrm_fx_tstep_ s = {0, den / 2, dq, (1u << 30) - dq * den, den};
     return s;
+}
+/* floor(n / den) for n < 2^16 and 1 <= den < 512, exactly: from n floor(2^16 / den)
+ * / 2^16, within 2 below, and up by the remainder. */
+NRM_FX_INLINE_ uint32_t nrm_fx_div_small_(uint32_t n, uint32_t den)
+{
+    uint32_t q = (n * (nrm_fx_recip30_[den] >> 14)) >> 16, r = n - q * den;
+    while (r >= den) { q++; r -= den; }
+    return q;
 }
 static inline void nrm_fx_tstep_next_(nrm_fx_tstep_ *s)
 {
     s->t += s->dq;
     s->rem += s->dr;
     if (s->rem >= s->den) { s->t++; s->rem -= s->den; }
+}
+
+/* round(a m / 2^S), half up, exactly, in 32-bit multiplies (the M0's): for
+ * a < 2^16, m >> 15 < 2^32 / a and 15 <= S <= 30.  m = mh 2^15 + ml, and
+ * floor((mh a 2^15 + ml a + h) / 2^S) = floor((mh a + floor((ml a + h) / 2^15)) / 2^(S - 15)). */
+NRM_FX_INLINE_ uint32_t nrm_fx_mul_round_(uint32_t a, uint32_t m, int S)
+{
+    uint32_t hi = a * (m >> 15), lo = a * (m & 0x7fffu) + (1u << (S - 1));
+    return (hi + (lo >> 15)) >> (S - 15);
+}
+
+/* Newton or taylor (fixed_normalize.c's formulas) on a q2.13 vector, in
+ * 32-bit arithmetic and the same bits as the 64-bit form: 0 when N.N is 0
+ * or at least 3, which the exact normalizer takes instead.  |x| <= 2^15, so
+ * N.N < 3 2^30 fits, and the scale (Q26 below 1.5 2^26, or taylor's Q13
+ * below 2^14) times a component is split by nrm_fx_mul_round_. */
+NRM_FX_INLINE_ int nrm_fx_near_unit13_(int taylor, int32_t x, int32_t y, int32_t z, nrm_fx3 *r)
+{
+    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z);
+    uint32_t d = ax * ax + ay * ay + az * az, three = 3u << 26; /* Q26 */
+    if (d == 0 || d >= three)
+        return 0;
+    uint32_t qx, qy, qz;
+    if (!taylor) {
+        uint32_t s = (three - d + 1) >> 1; /* (3 - d) / 2, Q26 */
+        qx = nrm_fx_mul_round_(ax, s, 26); qy = nrm_fx_mul_round_(ay, s, 26); qz = nrm_fx_mul_round_(az, s, 26);
+    } else {
+        int32_t e = (int32_t)nrm_fx_round_shift_((int32_t)d - (1 << 26), 13); /* Q13, in (-2^13, 2^14) */
+        uint32_t e2 = (uint32_t)(3 * e * e);                                    /* below 3 2^28 */
+        uint32_t p = (uint32_t)((1 << 13) - (int32_t)nrm_fx_round_shift_(e, 1)) + ((e2 + (1u << 15)) >> 16);
+        qx = (ax * p + 4096) >> 13; qy = (ay * p + 4096) >> 13; qz = (az * p + 4096) >> 13; /* p < 2^14 */
+    }
+    r->x = nrm_fx_saturate_(NRM_FORMAT_Q2_13, x < 0 ? -(int64_t)qx : (int64_t)qx);
+    r->y = nrm_fx_saturate_(NRM_FORMAT_Q2_13, y < 0 ? -(int64_t)qy : (int64_t)qy);
+    r->z = nrm_fx_saturate_(NRM_FORMAT_Q2_13, z < 0 ? -(int64_t)qz : (int64_t)qz);
+    return 1;
+}
+
+/* The same for a q16.16 vector with components below 2^18 (3 2^32 > N.N
+ * needs 64 bits): the scale's products by nrm_fx_umul32_.  Newton's scale
+ * is 2^32 sh + sl (sh 0 or 1, Q32), taylor's p below 2^17 (Q16). */
+NRM_FX_INLINE_ uint32_t nrm_fx_q16_scaled_(uint32_t a, int taylor, uint32_t sh, uint32_t sl)
+{
+    if (taylor)
+        return (uint32_t)((nrm_fx_umul32_(a, sl) + (1u << 15)) >> 16);
+    return (uint32_t)((nrm_fx_umul32_(a, sl) + (1u << 31)) >> 32) + (sh ? a : 0);
+}
+NRM_FX_INLINE_ int nrm_fx_near_unit16_(int taylor, int32_t x, int32_t y, int32_t z, nrm_fx3 *r)
+{
+    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z);
+    if ((ax | ay | az) >> 18)
+        return 0;
+    uint64_t d = nrm_fx_umul32_(ax, ax) + nrm_fx_umul32_(ay, ay) + nrm_fx_umul32_(az, az), three = (uint64_t)3 << 32;
+    if (d == 0 || d >= three)
+        return 0;
+    uint32_t sh = 0, sl;
+    if (!taylor) {
+        uint64_t s = (three - d + 1) >> 1; /* (3 - d) / 2, Q32 */
+        sh = (uint32_t)(s >> 32);
+        sl = (uint32_t)s;
+    } else {
+        int64_t e = nrm_fx_round_shift_((int64_t)d - ((int64_t)1 << 32), 16); /* Q16, in (-2^16, 2^17) */
+        uint32_t ae = nrm_fx_mag32_(e);
+        uint64_t e2 = 3 * nrm_fx_umul32_(ae, ae); /* below 3 2^34 */
+        sl = (uint32_t)((1 << 16) - nrm_fx_round_shift_(e, 1) + (int64_t)((e2 + (1u << 18)) >> 19));
+    }
+    uint32_t qx = nrm_fx_q16_scaled_(ax, taylor, sh, sl), qy = nrm_fx_q16_scaled_(ay, taylor, sh, sl),
+             qz = nrm_fx_q16_scaled_(az, taylor, sh, sl);
+    r->x = x < 0 ? -(int32_t)qx : (int32_t)qx; /* below 2^19 */
+    r->y = y < 0 ? -(int32_t)qy : (int32_t)qy;
+    r->z = z < 0 ? -(int32_t)qz : (int32_t)qz;
+    return 1;
 }
 
 /* (a . b) >> 30 for Q30 vectors. */

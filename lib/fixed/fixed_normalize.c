@@ -14,6 +14,12 @@ NRM_FX_INLINE_ int64_t scaled(int64_t c, int64_t s)
 /* Apply one fixed normalizer; v is in the format (checked by the caller). */
 nrm_fx3 nrm_fx_normalize_checked_(nrm_format f, nrm_normalizer m, nrm_fx3 v)
 {
+    if (m == NRM_NEWTON || m == NRM_TAYLOR) { /* the 32-bit forms where they hold: the same bits */
+        nrm_fx3 r;
+        if (f == NRM_FORMAT_Q2_13 ? nrm_fx_near_unit13_(m == NRM_TAYLOR, v.x, v.y, v.z, &r)
+                                  : nrm_fx_near_unit16_(m == NRM_TAYLOR, v.x, v.y, v.z, &r))
+            return r;
+    }
     int F = nrm_format_frac_bits(f);
     int64_t x = v.x, y = v.y, z = v.z;
     uint64_t d = nrm_fx_norm2_(x, y, z); /* 2F fraction bits */

@@ -25,6 +25,8 @@ static int32_t floor_div(int32_t n, int32_t d) /* d > 0 */
     return n >= 0 ? n / d : -((-n + d - 1) / d);
 }
 
+static int32_t floor_div16(int32_t n) { return n >= 0 ? n >> 4 : -((-n + 15) >> 4); }
+
 nrm_status nrm_fxr_transform(const nrm_fxr_scene *s, nrm_fxr_screen_vertex *sv)
 {
     if (!s || !sv || s->width < 1 || s->height < 1 || s->width > NRM_FXR_MAX_SIZE || s->height > NRM_FXR_MAX_SIZE)
@@ -62,14 +64,7 @@ uint32_t nrm_fxr_undrawable(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex 
     return n;
 }
 
-/* The bit length of v (0 for 0), by halves: the M0 has no CLZ. */
-static int bits32(uint32_t v)
-{
-    int b = 0;
-    for (int sh = 16; sh; sh >>= 1)
-        if (v >> sh) { v >>= sh; b += sh; }
-    return b + (int)v;
-}
+#define bits32 nrm_fx_bits32_
 
 /* One triangle, set up for a strip. */
 typedef struct tri {
@@ -220,11 +215,12 @@ typedef struct zstep { int32_t z, q, r, acc, den; } zstep;
 static zstep zstep_start(int32_t za, int32_t zb, int32_t M)
 {
     zstep d = {za, 0, 0, 0, M > 1 ? M - 1 : 1};
-    d.q = (zb - za) / d.den;
+    int32_t q = (int32_t)nrm_fx_div_small_(nrm_fx_mag32_(zb - za), (uint32_t)d.den); /* |zb - za| < 2^16, M <= 512 */
+    d.q = zb < za ? -q : q; /* C's division: toward zero */
     d.r = (zb - za) - d.q * d.den; /* the remainder, without a second divide */
     return d;
 }
-static void zstep_next(zstep *d)
+NRM_FX_INLINE_ void zstep_next(zstep *d)
 {
     d->z += d->q;
     d->acc += d->r;
@@ -378,24 +374,27 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         buf->color[i] = NRM_FXR_BACKGROUND;
         buf->depth[i] = 0xFFFF;
     }
-    for (size_t i = 0; i < 3 * n; i++) {
-        if (buf->linear) buf->linear[i] = 0;
-        if (buf->normal) buf->normal[i] = 0;
-    }
+    for (size_t i = 0; buf->linear && i < 3 * n; i++)
+        buf->linear[i] = 0;
+    for (size_t i = 0; buf->normal && i < 3 * n; i++)
+        buf->normal[i] = 0;
     strip_ctx cx = {s, buf, plan, k, {{0, 0, 0}, NULL, 0, {{{0}, {0}, {0}, {0}}}}, st, y0};
+    int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];
         int ready = 0;
         for (uint32_t ti = me->first; ti < me->first + me->count; ti++) {
             const uint16_t *ix = s->indices + 3 * ti;
             const nrm_fxr_screen_vertex *a = &sv[ix[0]], *b = &sv[ix[1]], *c = &sv[ix[2]];
+            if ((a->y < c0 && b->y < c0 && c->y < c0) || (a->y > c1 && b->y > c1 && c->y > c1))
+                continue; /* wholly above or below the strip: the usual case, rejected first */
             if (!(a->drawable && b->drawable && c->drawable))
                 continue;
             int32_t ymin = a->y < b->y ? a->y : b->y, ymax = a->y > b->y ? a->y : b->y;
             ymin = c->y < ymin ? c->y : ymin;
             ymax = c->y > ymax ? c->y : ymax;
             /* rows whose centres 16 row + 8 - 8 H lie in [ymin, ymax] */
-            int ylo = -floor_div(-(ymin - 8 + 8 * s->height), 16), yhi = floor_div(ymax - 8 + 8 * s->height, 16);
+            int ylo = -floor_div16(-(ymin - 8 + 8 * s->height)), yhi = floor_div16(ymax - 8 + 8 * s->height);
             if (ylo < y0) ylo = y0;
             if (yhi > y0 + rows - 1) yhi = y0 + rows - 1;
             if (ylo > yhi)

@@ -63,14 +63,14 @@ uint32_t nrm_fxr_pow_lookup_(const uint16_t *T, uint32_t nh)
     return T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 32) >> 6);
 }
 
-/* round(n srgb(c / 65536)) for n = 2^bits - 1, by binary search of the thresholds. */
-static uint32_t level(const uint16_t *t, int bits, uint32_t c)
+/* round(n srgb(c / 65536)) for c < 65536: from the level at c's cell of 256,
+ * up past the thresholds below c (at most four, one or none above c = 2^12). */
+NRM_FX_INLINE_ uint32_t level(const uint8_t *cell, const uint16_t *t, uint32_t n, uint32_t c)
 {
-    uint32_t pos = 0;
-    for (uint32_t step = 1u << (bits - 1); step; step >>= 1)
-        if (c >= t[pos + step - 1])
-            pos += step;
-    return pos;
+    uint32_t L = cell[c >> 8];
+    while (L < n && c >= t[L])
+        L++;
+    return L;
 }
 
 static int32_t dot29(const int32_t a[3], int32_t nx, int32_t ny, int32_t nz)
@@ -101,6 +101,7 @@ uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny,
         if (c[k] > 65535) c[k] = 65535;
         if (linear) linear[k] = (uint16_t)c[k];
     }
-    return (uint16_t)(level(nrm_fxr_srgb5_, 5, c[0]) << 11 | level(nrm_fxr_srgb6_, 6, c[1]) << 5 |
-                      level(nrm_fxr_srgb5_, 5, c[2]));
+    return (uint16_t)(level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, c[0]) << 11 |
+                      level(nrm_fxr_srgb6_cell_, nrm_fxr_srgb6_, 63, c[1]) << 5 |
+                      level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, c[2]));
 }

@@ -28,6 +28,41 @@ static void arc_setup(nrm_fq3_ a, nrm_fq3_ b, nrm_fx_arc_ *arc)
     arc->mid = sl >= 16 ? nrm_fx_unit_(s.x, s.y, s.z, 30) : arc->k; /* likewise a sum lost in rounding */
 }
 
+/* Ends whose lerp stays within 32-bit pieces: any q2.13 pair, q16.16 ones
+ * below 2^17 (|b - a| < 2^18, and the lerp below 2^17). */
+static int small_ends(nrm_format f, nrm_fx3 a, nrm_fx3 b)
+{
+    if (f == NRM_FORMAT_Q2_13)
+        return 1;
+    uint32_t m = nrm_fx_mag32_(a.x) | nrm_fx_mag32_(a.y) | nrm_fx_mag32_(a.z) | nrm_fx_mag32_(b.x) |
+                 nrm_fx_mag32_(b.y) | nrm_fx_mag32_(b.z);
+    return m < (1u << 17);
+}
+
+/* nlerp for newton and taylor: the lerp and the normalizer in 32-bit
+ * pieces, the same bits as nlerp() below.  q2.13's |b - a| < 2^16 takes
+ * two 32-bit products a component; q16.16's a 32 x 32 -> 64 one. */
+NRM_FX_INLINE_ void nlerp_near_unit(int q13, nrm_normalizer m, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
+{
+    nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+    const int32_t ea[3] = {a.x, a.y, a.z};
+    const int64_t d[3] = {(int64_t)b.x - a.x, (int64_t)b.y - a.y, (int64_t)b.z - a.z};
+    const uint32_t ad[3] = {(uint32_t)nrm_fx_mag_(d[0]), (uint32_t)nrm_fx_mag_(d[1]), (uint32_t)nrm_fx_mag_(d[2])};
+    int taylor = m == NRM_TAYLOR;
+    for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+        int32_t l[3];
+        for (int j = 0; j < 3; j++) {
+            int32_t q = q13 ? (int32_t)nrm_fx_mul_round_(ad[j], t.t, 30)
+                            : (int32_t)((nrm_fx_umul32_(ad[j], t.t) + (1u << 29)) >> 30);
+            l[j] = ea[j] + (d[j] < 0 ? -q : q);
+        }
+        nrm_fx3 r;
+        if (!(q13 ? nrm_fx_near_unit13_(taylor, l[0], l[1], l[2], &r) : nrm_fx_near_unit16_(taylor, l[0], l[1], l[2], &r)))
+            r = nrm_fx_normalize_checked_(o->f, m, (nrm_fx3){l[0], l[1], l[2]});
+        o->x[i] = r.x; o->y[i] = r.y; o->z[i] = r.z;
+    }
+}
+
 /* nlerp: the lerp in Q30 for the exact normalizer (a small lerp near
  * antiparallel endpoints keeps its direction), in the format for newton and
  * taylor, whose formulas are the format's own arithmetic. */
@@ -66,6 +101,11 @@ nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_
         if (M == 1) {
             nrm_fx3 r = nrm_fx_normalize_checked_(f, m.norm, na);
             *x = r.x; *y = r.y; *z = r.z;
+        } else if ((m.norm == NRM_NEWTON || m.norm == NRM_TAYLOR) && small_ends(f, na, nb)) {
+            if (f == NRM_FORMAT_Q2_13) /* one loop a format */
+                nlerp_near_unit(1, m.norm, na, nb, M, &o);
+            else
+                nlerp_near_unit(0, m.norm, na, nb, M, &o);
         } else {
             nlerp(f, m.norm, na, nb, M, &o);
         }

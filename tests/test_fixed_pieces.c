@@ -1,0 +1,185 @@
+/* test_fixed_pieces.c - the fixed-point core's 32-bit forms (fixed_internal.h,
+ * written for the Cortex-M0, which multiplies 32 x 32 -> 32 and has no
+ * divide) give the bits of the plain 64-bit forms they replace: the
+ * rounded split product, the small divide, a span's t steps, the first
+ * Newton step of the reciprocal square root, and newton's and taylor's
+ * nlerp in both formats.  Each oracle below is the 64-bit code as it was. */
+#include <stdlib.h>
+#include "fixed/fixed_internal.h"
+#include "nrm/methods.h"
+#include "testing.h"
+
+__extension__ typedef __int128 i128;
+
+static uint32_t rand32(uint64_t *r) { return (uint32_t)(nrm_rand01(r) * 4294967296.0); }
+
+static void test_mul_round(void **state)
+{
+    (void)state;
+    uint64_t r = 3;
+    for (int k = 0; k < 1 << 20; k++) {
+        uint32_t a = rand32(&r) >> 16, m = rand32(&r) >> (k & 1 ? 1 : 5); /* m >> 15 < 2^32 / a */
+        assert_int_equal(nrm_fx_mul_round_(a, m, 30), (uint32_t)(((uint64_t)a * m + (1u << 29)) >> 30));
+        assert_int_equal(nrm_fx_mul_round_(a, m >> 4, 26), (uint32_t)(((uint64_t)a * (m >> 4) + (1u << 25)) >> 26));
+    }
+    assert_int_equal(nrm_fx_mul_round_(65535, 1u << 30, 30), 65535);
+}
+
+/* Every n < 2^16 for every divisor a span can have. */
+static void test_div_small_exhaustive(void **state)
+{
+    (void)state;
+    for (uint32_t den = 1; den < 512; den++)
+        for (uint32_t n = 0; n < 1u << 16; n++)
+            if (nrm_fx_div_small_(n, den) != n / den)
+                fail_msg("nrm_fx_div_small_(%u, %u) = %u", n, den, nrm_fx_div_small_(n, den));
+}
+
+static void test_tstep(void **state)
+{
+    (void)state;
+    for (size_t M = 2; M <= 1100; M++) {
+        nrm_fx_tstep_ s = nrm_fx_tstep_start_(M);
+        uint32_t den = (uint32_t)M - 1;
+        assert_int_equal(s.dq, (1u << 30) / den);
+        assert_int_equal(s.dr, (1u << 30) % den);
+        for (size_t i = 1; i < M; i++)
+            nrm_fx_tstep_next_(&s);
+        assert_int_equal(s.t, 1u << 30); /* the DDA ends on 1 exactly */
+    }
+}
+
+/* nrm_fx_rsqrt_q31_ with both Newton steps in full 32 x 32 -> 64 products. */
+static uint32_t rsqrt_oracle(uint64_t d)
+{
+    uint32_t x = (uint32_t)(d >> 30);
+    uint32_t y = (uint32_t)nrm_fx_rsqrt_seed_[(x >> 24) - 64] << 15;
+    for (int k = 0; k < 2; k++) {
+        uint32_t y2 = (uint32_t)(((uint64_t)y * y + (1u << 30)) >> 31);
+        uint32_t xy2 = (uint32_t)(((uint64_t)x * y2 + (1u << 30)) >> 31);
+        y = (uint32_t)(((uint64_t)y * ((3u << 30) - xy2) + (1u << 30)) >> 31);
+    }
+    return y;
+}
+
+static void test_rsqrt_first_step(void **state)
+{
+    (void)state;
+    uint64_t r = 5;
+    for (int k = 0; k < 1 << 20; k++) {
+        uint64_t d = ((uint64_t)1 << 60) + ((uint64_t)rand32(&r) << 29 | rand32(&r) >> 3) % ((uint64_t)3 << 60);
+        assert_int_equal(nrm_fx_rsqrt_q31_(d), rsqrt_oracle(d));
+    }
+    for (uint64_t i = 64; i < 256; i++) { /* each seed cell's ends */
+        uint64_t d = i << 54;
+        assert_int_equal(nrm_fx_rsqrt_q31_(d), rsqrt_oracle(d));
+        assert_int_equal(nrm_fx_rsqrt_q31_(d - (i > 64)), rsqrt_oracle(d - (i > 64)));
+    }
+}
+
+/* fixed_normalize.c's newton and taylor in 64-bit arithmetic; 0 outside (0, 3). */
+static int near_unit_oracle(nrm_format f, int taylor, nrm_fx3 v, nrm_fx3 *out)
+{
+    int F = nrm_format_frac_bits(f);
+    int64_t c[3] = {v.x, v.y, v.z};
+    uint64_t d = 0;
+    for (int j = 0; j < 3; j++)
+        d += (uint64_t)(c[j] * c[j]);
+    uint64_t three = (uint64_t)3 << (2 * F);
+    if (d == 0 || d >= three)
+        return 0;
+    i128 s;
+    if (!taylor) {
+        s = nrm_fx_round_shift_((int64_t)(three - d), 1);
+    } else {
+        int64_t e = nrm_fx_round_shift_((int64_t)d - ((int64_t)1 << (2 * F)), F);
+        s = (((int64_t)1 << F) - nrm_fx_round_shift_(e, 1) + nrm_fx_round_shift_(3 * e * e, F + 3)) * ((int64_t)1 << F);
+    }
+    int32_t o[3];
+    for (int j = 0; j < 3; j++) {
+        i128 p = c[j] * s, h = (i128)1 << (2 * F - 1);
+        int64_t q = (int64_t)(p >= 0 ? (p + h) >> (2 * F) : -((-p + h) >> (2 * F)));
+        o[j] = nrm_fx_saturate_(f, q);
+    }
+    *out = (nrm_fx3){o[0], o[1], o[2]};
+    return 1;
+}
+
+static void check_near_unit(nrm_format f, int taylor, nrm_fx3 v)
+{
+    nrm_fx3 a, b;
+    int in = near_unit_oracle(f, taylor, v, &b);
+    int got = f == NRM_FORMAT_Q2_13 ? nrm_fx_near_unit13_(taylor, v.x, v.y, v.z, &a)
+                                    : nrm_fx_near_unit16_(taylor, v.x, v.y, v.z, &a);
+    if (f == NRM_FORMAT_Q2_13 || ((nrm_fx_mag32_(v.x) | nrm_fx_mag32_(v.y) | nrm_fx_mag32_(v.z)) >> 18) == 0)
+        assert_int_equal(got, in);
+    if (got && (a.x != b.x || a.y != b.y || a.z != b.z))
+        fail_msg("%s %s (%d, %d, %d): (%d, %d, %d), not (%d, %d, %d)", nrm_format_name(f), taylor ? "taylor" : "newton",
+                 v.x, v.y, v.z, a.x, a.y, a.z, b.x, b.y, b.z);
+}
+
+static void test_near_unit_forms(void **state)
+{
+    (void)state;
+    uint64_t r = 7;
+    for (int taylor = 0; taylor < 2; taylor++) {
+        for (int k = 0; k < 1 << 19; k++) {
+            int32_t lim = k & 1 ? 32768 : 16384; /* all of q2.13, and near unit */
+            nrm_fx3 v = {(int32_t)(rand32(&r) % (2u * lim)) - lim, (int32_t)(rand32(&r) % (2u * lim)) - lim,
+                         (int32_t)(rand32(&r) % (2u * lim)) - lim};
+            check_near_unit(NRM_FORMAT_Q2_13, taylor, v);
+            nrm_fx3 w = {v.x * 8 + (int32_t)(rand32(&r) & 7), v.y * 8 - (int32_t)(rand32(&r) & 7), v.z * 8};
+            check_near_unit(NRM_FORMAT_Q16_16, taylor, w); /* q16.16 up to 2^18 */
+        }
+        check_near_unit(NRM_FORMAT_Q2_13, taylor, (nrm_fx3){-32768, -32768, -32768});
+        check_near_unit(NRM_FORMAT_Q2_13, taylor, (nrm_fx3){0, 0, 0});
+        check_near_unit(NRM_FORMAT_Q16_16, taylor, (nrm_fx3){-262143, 0, 1});
+    }
+}
+
+/* A span's nlerp against the 64-bit lerp and oracle, both formats. */
+static void test_nlerp_spans(void **state)
+{
+    (void)state;
+    uint64_t r = 11;
+    int32_t x[64], y[64], z[64];
+    for (int fi = 0; fi < 2; fi++) {
+        nrm_format f = fi ? NRM_FORMAT_Q16_16 : NRM_FORMAT_Q2_13;
+        int32_t one = 1 << nrm_format_frac_bits(f);
+        for (int taylor = 0; taylor < 2; taylor++)
+            for (int k = 0; k < 4000; k++) {
+                nrm_fx3 a = {(int32_t)(rand32(&r) % (2u * one)) - one, (int32_t)(rand32(&r) % (2u * one)) - one,
+                             (int32_t)(rand32(&r) % (2u * one)) - one};
+                nrm_fx3 b = {(int32_t)(rand32(&r) % (2u * one)) - one, (int32_t)(rand32(&r) % (2u * one)) - one,
+                             (int32_t)(rand32(&r) % (2u * one)) - one};
+                size_t M = 2 + rand32(&r) % 63;
+                nrm_method m = {NRM_SPAN_NLERP, taylor ? NRM_TAYLOR : NRM_NEWTON};
+                assert_int_equal(nrm_fx_span(f, m, a, b, M, x, y, z), NRM_OK);
+                nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+                const int64_t ea[3] = {a.x, a.y, a.z}, eb[3] = {b.x, b.y, b.z};
+                for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+                    int32_t l[3];
+                    for (int j = 0; j < 3; j++)
+                        l[j] = (int32_t)(ea[j] + nrm_fx_round_shift_((eb[j] - ea[j]) * (int64_t)t.t, 30));
+                    nrm_fx3 want;
+                    if (!near_unit_oracle(f, taylor, (nrm_fx3){l[0], l[1], l[2]}, &want))
+                        continue; /* the exact normalizer's: test_fixed.c */
+                    if (x[i] != want.x || y[i] != want.y || z[i] != want.z)
+                        fail_msg("%s M %zu pixel %zu", nrm_format_name(f), M, i);
+                }
+            }
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_mul_round),
+        cmocka_unit_test(test_div_small_exhaustive),
+        cmocka_unit_test(test_tstep),
+        cmocka_unit_test(test_rsqrt_first_step),
+        cmocka_unit_test(test_near_unit_forms),
+        cmocka_unit_test(test_nlerp_spans),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
