@@ -45,7 +45,13 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
         y = nrm_fx_round_shift_(y, pre);
         z = nrm_fx_round_shift_(z, pre);
     }
-    uint64_t d = nrm_fx_norm2_(x, y, z); /* components now <= 2^31 */
+    uint64_t d;
+    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z); /* now <= 2^31 */
+    int small = m < (1u << 16); /* V and H: 32-bit squares, and 16 x 32-bit products below */
+    if (small)
+        d = (uint64_t)(ax * ax) + ay * ay + (uint64_t)(az * az);
+    else
+        d = nrm_fx_umul32_(ax, ax) + nrm_fx_umul32_(ay, ay) + nrm_fx_umul32_(az, az);
     /* d * 4^sh in [2^60, 2^62): l = sqrt(d) 2^sh in [2^30, 2^31); the bit
      * length after the shift is 61 or 62 */
     int bd = nrm_fx_bits64_(d), sh = bd > 62 ? -1 : (62 - bd) >> 1;
@@ -53,9 +59,11 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     uint32_t R = nrm_fx_rsqrt_q31_(d); /* 2^61 / sqrt(d), in (2^30, 2^31] */
     /* c / |N| = c R 2^sh / 2^61; |c| R < 2^62 */
     int shift = 61 - frac - sh;
-    r.x = nrm_fx_round_shift_(nrm_fx_smul32_(x, R), shift);
-    r.y = nrm_fx_round_shift_(nrm_fx_smul32_(y, R), shift);
-    r.z = nrm_fx_round_shift_(nrm_fx_smul32_(z, R), shift);
+    uint64_t px = small ? nrm_fx_umul16_(ax, R) : nrm_fx_umul32_(ax, R), py = small ? nrm_fx_umul16_(ay, R) : nrm_fx_umul32_(ay, R),
+             pz = small ? nrm_fx_umul16_(az, R) : nrm_fx_umul32_(az, R);
+    r.x = nrm_fx_round_shift_(x < 0 ? -(int64_t)px : (int64_t)px, shift);
+    r.y = nrm_fx_round_shift_(y < 0 ? -(int64_t)py : (int64_t)py, shift);
+    r.z = nrm_fx_round_shift_(z < 0 ? -(int64_t)pz : (int64_t)pz, shift);
     return r;
 }
 

@@ -41,6 +41,24 @@ NRM_FX_INLINE_ uint64_t nrm_fx_umul32_(uint32_t a, uint32_t b)
     return (uint64_t)a * b;
 #endif
 }
+/* s o for s < 2^16, exactly: two partial products on the M0. */
+NRM_FX_INLINE_ uint64_t nrm_fx_umul16_(uint32_t s, uint32_t o)
+{
+#if defined(__ARM_ARCH_6M__)
+    uint32_t lo = s * (o & 0xffffu), mid = s * (o >> 16), sum = lo + (mid << 16);
+    return (uint64_t)((mid >> 16) + (sum < lo)) << 32 | sum;
+#else
+    return (uint64_t)s * o;
+#endif
+}
+/* a b, by two partial products where either side is below 2^16 (a test
+ * that pays where operands vary: a near-unit q16.16 component often is). */
+NRM_FX_INLINE_ uint64_t nrm_fx_umul32_small_(uint32_t a, uint32_t b)
+{
+    if (a >> 16 == 0) return nrm_fx_umul16_(a, b);
+    if (b >> 16 == 0) return nrm_fx_umul16_(b, a);
+    return nrm_fx_umul32_(a, b);
+}
 /* The bit length of v (0 for 0), by halves: the M0 has no CLZ. */
 NRM_FX_INLINE_ int nrm_fx_bits32_(uint32_t v)
 {
@@ -180,15 +198,16 @@ NRM_FX_INLINE_ int nrm_fx_near_unit13_(int taylor, int32_t x, int32_t y, int32_t
 NRM_FX_INLINE_ uint32_t nrm_fx_q16_scaled_(uint32_t a, int taylor, uint32_t sh, uint32_t sl)
 {
     if (taylor)
-        return (uint32_t)((nrm_fx_umul32_(a, sl) + (1u << 15)) >> 16);
-    return (uint32_t)((nrm_fx_umul32_(a, sl) + (1u << 31)) >> 32) + (sh ? a : 0);
+        return (uint32_t)((nrm_fx_umul32_small_(a, sl) + (1u << 15)) >> 16);
+    return (uint32_t)((nrm_fx_umul32_small_(a, sl) + (1u << 31)) >> 32) + (sh ? a : 0);
 }
 NRM_FX_INLINE_ int nrm_fx_near_unit16_(int taylor, int32_t x, int32_t y, int32_t z, nrm_fx3 *r)
 {
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z);
     if ((ax | ay | az) >> 18)
         return 0;
-    uint64_t d = nrm_fx_umul32_(ax, ax) + nrm_fx_umul32_(ay, ay) + nrm_fx_umul32_(az, az), three = (uint64_t)3 << 32;
+    uint64_t d = nrm_fx_umul32_small_(ax, ax) + nrm_fx_umul32_small_(ay, ay) + nrm_fx_umul32_small_(az, az),
+             three = (uint64_t)3 << 32;
     if (d == 0 || d >= three)
         return 0;
     uint32_t sh = 0, sl;
@@ -199,7 +218,7 @@ NRM_FX_INLINE_ int nrm_fx_near_unit16_(int taylor, int32_t x, int32_t y, int32_t
     } else {
         int64_t e = nrm_fx_round_shift_((int64_t)d - ((int64_t)1 << 32), 16); /* Q16, in (-2^16, 2^17) */
         uint32_t ae = nrm_fx_mag32_(e);
-        uint64_t e2 = 3 * nrm_fx_umul32_(ae, ae); /* below 3 2^34 */
+        uint64_t e2 = 3 * nrm_fx_umul32_small_(ae, ae); /* below 3 2^34 */
         sl = (uint32_t)((1 << 16) - nrm_fx_round_shift_(e, 1) + (int64_t)((e2 + (1u << 18)) >> 19));
     }
     uint32_t qx = nrm_fx_q16_scaled_(ax, taylor, sh, sl), qy = nrm_fx_q16_scaled_(ay, taylor, sh, sl),

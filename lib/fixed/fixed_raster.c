@@ -169,6 +169,13 @@ static void scaled15(const int32_t n[3], uint32_t s, int32_t out[3])
 
 static uint32_t dist1(uint32_t l) { return l > (1u << 30) ? l - (1u << 30) : (1u << 30) - l; }
 
+static int supported(nrm_fxr_kernel k)
+{
+    nrm_method m = {(nrm_span_kind)k.span, (nrm_normalizer)k.norm};
+    return k.format != NRM_FORMAT_F32 && k.format < NRM_FORMAT_COUNT && k.span < NRM_SPAN_KIND_COUNT &&
+           k.norm < NRM_NORMALIZER_COUNT && nrm_fx_has_kernel_(m);
+}
+
 static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], const int32_t nb[3], uint32_t s, uint32_t M)
 {
     int32_t a[3], b[3];
@@ -189,7 +196,7 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], cons
     while (j + 1 < p->length_bins && M > (2u << j))
         j++;
     uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
-    uint32_t t = gap <= (1u << 19) ? 0 : (uint64_t)gap * 10 <= big ? 1 : 2; /* gap <= big / 10, without a divide */
+    uint32_t t = gap <= (1u << 19) ? 0 : gap <= 429496729u && gap * 10 <= big ? 1 : 2; /* gap <= big / 10: no divide, no 64 bits */
     return p->cell[(t * (p->psi_bins + 1) + i) * p->length_bins + j];
 }
 
@@ -261,7 +268,12 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
      * mean square, s = (3 - m) / 2 (seed eq. (4) corrected); the same s for both */
     uint32_t m = (uint32_t)(((uint64_t)sq30(na) + sq30(nb)) >> 1);
     uint32_t s = (uint32_t)(((3ull << 30) - m) >> 1);
-    nrm_fxr_kernel kk = cx->plan ? plan_pick(cx->plan, na, nb, s, (uint32_t)M) : cx->k;
+    nrm_fxr_kernel kk = cx->k;
+    if (cx->plan) {
+        kk = plan_pick(cx->plan, na, nb, s, (uint32_t)M);
+        if (!supported(kk)) /* a plan's cells are checked where a span picks them */
+            return NRM_E_UNSUPPORTED;
+    }
     nrm_format f = (nrm_format)kk.format;
     nrm_fx3 A = {to_format(f, na[0], s), to_format(f, na[1], s), to_format(f, na[2], s)};
     nrm_fx3 B = {to_format(f, nb[0], s), to_format(f, nb[1], s), to_format(f, nb[2], s)};
@@ -341,12 +353,6 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
     return NRM_OK;
 }
 
-static int supported(nrm_fxr_kernel k)
-{
-    nrm_method m = {(nrm_span_kind)k.span, (nrm_normalizer)k.norm};
-    return k.format != NRM_FORMAT_F32 && k.format < NRM_FORMAT_COUNT && k.span < NRM_SPAN_KIND_COUNT &&
-           k.norm < NRM_NORMALIZER_COUNT && nrm_fx_has_kernel_(m);
-}
 
 nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, nrm_fxr_kernel k,
                               const nrm_fxr_plan *plan, int y0, int rows, const nrm_fxr_strip *buf, nrm_fxr_stats *st)
@@ -358,12 +364,8 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     if (s->light_count > NRM_FXR_MAX_LIGHTS)
         return NRM_E_RANGE;
     if (plan) {
-        uint32_t cells = NRM_FXR_PLAN_RATIOS * (plan->psi_bins + 1) * plan->length_bins;
         if (!plan->psi_bins || !plan->length_bins || !plan->d_upper || !plan->cell)
             return NRM_E_ARG;
-        for (uint32_t i = 0; i < cells; i++)
-            if (!supported(plan->cell[i]))
-                return NRM_E_UNSUPPORTED;
     } else if (!supported(k)) {
         return NRM_E_UNSUPPORTED;
     }

@@ -73,35 +73,36 @@ NRM_FX_INLINE_ uint32_t level(const uint8_t *cell, const uint16_t *t, uint32_t n
     return L;
 }
 
-static int32_t dot29(const int32_t a[3], int32_t nx, int32_t ny, int32_t nz)
-{
-    return a[0] * nx + a[1] * ny + a[2] * nz; /* Q29: |n| < 2 (Q16), |a| <= 1 (Q13) */
-}
+/* Q29: |n| < 2 (Q16), |a| <= 1 (Q13) */
+#define DOT29(a, nx, ny, nz) ((a)[0] * (nx) + (a)[1] * (ny) + (a)[2] * (nz))
 
 uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear)
 {
-    uint32_t c[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
+    uint32_t r = sh->ambient[0], g = sh->ambient[1], b = sh->ambient[2];
     for (uint32_t i = 0; i < sh->n; i++) {
         const nrm_fxr_light_term_ *t = &sh->light[i];
-        int32_t d = dot29(t->l, nx, ny, nz);
+        int32_t d = DOT29(t->l, nx, ny, nz);
         if (d <= 0)
             continue;
         uint32_t nl = ((uint32_t)d + 8192) >> 14; /* Q15 */
         if (nl > 32768) nl = 32768;
-        uint32_t pw = 0;
-        if (sh->pow) {
-            int32_t e = dot29(t->h, nx, ny, nz);
-            if (e > 0)
-                pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + 4096) >> 13) >> 2; /* Q14 */
+        r += (t->kd[0] * nl + 1024) >> 11;
+        g += (t->kd[1] * nl + 1024) >> 11;
+        b += (t->kd[2] * nl + 1024) >> 11;
+        int32_t e = sh->pow ? DOT29(t->h, nx, ny, nz) : 0;
+        if (e > 0) {
+            uint32_t pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + 4096) >> 13) >> 2; /* Q14 */
+            r += (t->ks[0] * pw + 512) >> 10; /* 0 for pw = 0 */
+            g += (t->ks[1] * pw + 512) >> 10;
+            b += (t->ks[2] * pw + 512) >> 10;
         }
-        for (int k = 0; k < 3; k++)
-            c[k] += ((t->kd[k] * nl + 1024) >> 11) + ((t->ks[k] * pw + 512) >> 10);
     }
-    for (int k = 0; k < 3; k++) {
-        if (c[k] > 65535) c[k] = 65535;
-        if (linear) linear[k] = (uint16_t)c[k];
+    r = r > 65535 ? 65535 : r;
+    g = g > 65535 ? 65535 : g;
+    b = b > 65535 ? 65535 : b;
+    if (linear) {
+        linear[0] = (uint16_t)r; linear[1] = (uint16_t)g; linear[2] = (uint16_t)b;
     }
-    return (uint16_t)(level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, c[0]) << 11 |
-                      level(nrm_fxr_srgb6_cell_, nrm_fxr_srgb6_, 63, c[1]) << 5 |
-                      level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, c[2]));
+    return (uint16_t)(level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, r) << 11 |
+                      level(nrm_fxr_srgb6_cell_, nrm_fxr_srgb6_, 63, g) << 5 | level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, b));
 }

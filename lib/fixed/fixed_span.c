@@ -53,7 +53,7 @@ NRM_FX_INLINE_ void nlerp_near_unit(int q13, nrm_normalizer m, nrm_fx3 a, nrm_fx
         int32_t l[3];
         for (int j = 0; j < 3; j++) {
             int32_t q = q13 ? (int32_t)nrm_fx_mul_round_(ad[j], t.t, 30)
-                            : (int32_t)((nrm_fx_umul32_(ad[j], t.t) + (1u << 29)) >> 30);
+                            : (int32_t)((nrm_fx_umul32_small_(ad[j], t.t) + (1u << 29)) >> 30);
             l[j] = ea[j] + (d[j] < 0 ? -q : q);
         }
         nrm_fx3 r;

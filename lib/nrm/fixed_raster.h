@@ -139,7 +139,8 @@ uint32_t nrm_fxr_undrawable(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex 
 /* Rows [y0, y0 + rows) of the frame into buf (cleared here to the background
  * and far depth), normals from kernel k in every span, or from plan's pick
  * where plan is not NULL.  NRM_E_ARG for a bad strip or NULL buffers,
- * NRM_E_UNSUPPORTED for a kernel with no fixed-point kernel or f32,
+ * NRM_E_UNSUPPORTED for a kernel with no fixed-point kernel or f32 (a
+ * plan's cell: when a span picks it, the strip then partly drawn),
  * NRM_E_RANGE for over NRM_FXR_MAX_LIGHTS lights.  Adds to *st when st is
  * not NULL. */
 nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, nrm_fxr_kernel k,

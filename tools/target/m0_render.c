@@ -13,7 +13,8 @@
  * too (host_runtime.c, no counter): the runner checks that both print the
  * same strips, byte for byte.  Built with -DM0_ONE_KERNEL=F,S,N (format,
  * span kind, normalizer numbers) it draws that kernel's frame alone and
- * sends no strips: what tools/target/profile_m0.sh profiles. */
+ * sends no strips: what tools/target/profile_m0.sh profiles (with
+ * -DM0_AUTO_ONLY and no kernel's numbers, the plan's frame alone). */
 #include <stddef.h>
 #include "m0_names.h"
 #include "m0_runtime.h"
@@ -104,7 +105,7 @@ int main(void)
                 if (!frame(nrm_format_name((nrm_format)f), m0_method_name(m), k, NULL, o))
                     return 1;
             }
-#ifndef M0_ONE_KERNEL
+#if !defined(M0_ONE_KERNEL) || defined(M0_AUTO_ONLY)
     if (nrm_baked_plan && !frame("auto", "auto", (nrm_fxr_kernel){0, 0, 0}, nrm_baked_plan, o))
         return 1;
 #endif

@@ -9,13 +9,15 @@
 # `make firmware` first, and about 1 GB of /tmp for the log.
 set -eu
 scene=$1 format=$2 method=$3
-case $format in q2.13) fi=1;; q16.16) fi=2;; *) echo "profile_m0: bad format '$format'" >&2; exit 64;; esac
+case $format in q2.13) fi=1;; q16.16) fi=2;; auto) fi=auto;; *) echo "profile_m0: bad format '$format'" >&2; exit 64;; esac
+if [ "$fi" = auto ]; then one="-DM0_ONE_KERNEL=-1,-1,-1 -DM0_AUTO_ONLY"; else
 ids=$(printf '#include "nrm/methods.h"\n#include <stdio.h>\nint main(void){nrm_method m; if (nrm_method_parse("%s", &m)) return 1; printf("%%d,%%d", m.span, m.norm); return 0;}\n' "$method" |
       cc -std=c11 -Ilib -x c - -x none lib/libnormal.a -lm -o build/m0/method_ids && build/m0/method_ids) ||
     { echo "profile_m0: unknown method '$method'" >&2; exit 64; }
+one=$one; fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-arm-none-eabi-gcc -std=c11 -Os -ffreestanding -mcpu=cortex-m0 -mthumb -Ilib -Itools/target "-DM0_ONE_KERNEL=$fi,$ids" \
+arm-none-eabi-gcc -std=c11 -Os -ffreestanding -mcpu=cortex-m0 -mthumb -Ilib -Itools/target $one \
     -c tools/target/m0_render.c -o "$tmp/r.o"
 arm-none-eabi-gcc -mcpu=cortex-m0 -mthumb -nostdlib -T tools/target/microbit.ld -o "$tmp/p.elf" \
     build/m0/lib/fixed/*.o build/m0/tools/target/m0_runtime.o build/m0/tools/target/m0_text.o \
