@@ -24,6 +24,13 @@ uint32_t nrm_fx_rsqrt_q31_(uint64_t d);
 #else
 #define NRM_FX_INLINE_ static inline
 #endif
+/* Unroll the next loop of 3 (a vector's components): -Os keeps loops, and
+ * its counter costs the M0 more than these bodies. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define NRM_FX_UNROLL3_ _Pragma("GCC unroll 3")
+#else
+#define NRM_FX_UNROLL3_
+#endif
 /* a b, 32 x 32 -> 64 bits, exactly.  The Cortex-M0's multiply gives the low
  * 32 bits only, and C's (uint64_t)a * b becomes libgcc's 64 x 64 multiply
  * there (__aeabi_lmul): four 16 x 16 partial products are less than half its
@@ -149,7 +156,7 @@ NRM_FX_INLINE_ uint32_t nrm_fx_div_small_(uint32_t n, uint32_t den)
     while (r >= den) { q++; r -= den; }
     return q;
 }
-static inline void nrm_fx_tstep_next_(nrm_fx_tstep_ *s)
+NRM_FX_INLINE_ void nrm_fx_tstep_next_(nrm_fx_tstep_ *s)
 {
     s->t += s->dq;
     s->rem += s->dr;
@@ -218,7 +225,8 @@ NRM_FX_INLINE_ int nrm_fx_near_unit16_(int taylor, int32_t x, int32_t y, int32_t
     } else {
         int64_t e = nrm_fx_round_shift_((int64_t)d - ((int64_t)1 << 32), 16); /* Q16, in (-2^16, 2^17) */
         uint32_t ae = nrm_fx_mag32_(e);
-        uint64_t e2 = 3 * nrm_fx_umul32_small_(ae, ae); /* below 3 2^34 */
+        uint64_t e2 = nrm_fx_umul32_small_(ae, ae);
+        e2 += e2 << 1; /* 3 e^2, below 3 2^34: not libgcc's 64-bit multiply */
         sl = (uint32_t)((1 << 16) - nrm_fx_round_shift_(e, 1) + (int64_t)((e2 + (1u << 18)) >> 19));
     }
     uint32_t qx = nrm_fx_q16_scaled_(ax, taylor, sh, sl), qy = nrm_fx_q16_scaled_(ay, taylor, sh, sl),

@@ -117,6 +117,7 @@ static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv
 /* The edge functions at pixel x of a row whose E at x = 0 is k. */
 static void at_pixel(const tri *t, const int32_t k[3], int32_t x, uint32_t e[3])
 {
+    NRM_FX_UNROLL3_
     for (int i = 0; i < 3; i++)
         e[i] = (uint32_t)(k[i] + 16 * t->a[i] * x) >> t->esh;
 }
@@ -125,6 +126,7 @@ static void at_pixel(const tri *t, const int32_t k[3], int32_t x, uint32_t e[3])
 static uint32_t persp(const tri *t, const uint32_t e[3], uint32_t p[3])
 {
     uint32_t S = 0;
+    NRM_FX_UNROLL3_
     for (int i = 0; i < 3; i++) { p[i] = e[i] * t->wq[i]; S += p[i]; }
     return S;
 }
@@ -142,12 +144,14 @@ static wscale scale_of(uint32_t S)
 
 static void weights(const uint32_t p[3], wscale w, uint32_t b[3])
 {
+    NRM_FX_UNROLL3_
     for (int i = 0; i < 3; i++) b[i] = ((p[i] >> w.sh) * w.R) >> 16;
 }
 
 /* sum b_i N_i, Q28 (the normals are Q14). */
 static void normal_at(const tri *t, const uint32_t b[3], int32_t n[3])
 {
+    NRM_FX_UNROLL3_
     for (int k = 0; k < 3; k++)
         n[k] = (int32_t)b[0] * t->v[0]->n[k] + (int32_t)b[1] * t->v[1]->n[k] + (int32_t)b[2] * t->v[2]->n[k];
 }
@@ -155,6 +159,7 @@ static void normal_at(const tri *t, const uint32_t b[3], int32_t n[3])
 static uint32_t sq30(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
 {
     uint32_t s = 0;
+    NRM_FX_UNROLL3_
     for (int k = 0; k < 3; k++) { int32_t q = n[k] >> 13; s += (uint32_t)(q * q); }
     return s;
 }
@@ -163,6 +168,7 @@ static uint32_t sq30(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
 static void scaled15(const int32_t n[3], uint32_t s, int32_t out[3])
 {
     int32_t s15 = (int32_t)(s >> 15);
+    NRM_FX_UNROLL3_
     for (int k = 0; k < 3; k++)
         out[k] = ((n[k] >> 13) * s15) >> 15;
 }
@@ -182,6 +188,7 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], cons
     scaled15(na, s, a);
     scaled15(nb, s, b);
     uint32_t la = 0, lb = 0, half = 0; /* |a|^2, |b|^2 and |a - b|^2 / 4, Q30 */
+    NRM_FX_UNROLL3_
     for (int k = 0; k < 3; k++) {
         int32_t h = (a[k] - b[k]) / 2;
         la += (uint32_t)(a[k] * a[k]);
@@ -251,8 +258,8 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     const zstep z0 = zstep_start(depth_at(t, ea), depth_at(t, eb), M);
     zstep z = z0;
     int any = 0;
-    for (int32_t i = 0; i < M; i++, zstep_next(&z))
-        any |= z.z < depth[x0 + i];
+    for (int32_t i = 0; i < M && !any; i++, zstep_next(&z))
+        any = z.z < depth[x0 + i];
     if (!any)
         return NRM_OK;
     /* endpoint normals: both scaled by the larger sum, so N/w lerps on screen */
@@ -271,8 +278,11 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     nrm_fxr_kernel kk = cx->k;
     if (cx->plan) {
         kk = plan_pick(cx->plan, na, nb, s, (uint32_t)M);
-        if (!supported(kk)) /* a plan's cells are checked where a span picks them */
-            return NRM_E_UNSUPPORTED;
+        if (kk.format != cx->k.format || kk.span != cx->k.span || kk.norm != cx->k.norm) {
+            if (!supported(kk)) /* a plan's cells are checked where a span picks them */
+                return NRM_E_UNSUPPORTED;
+            cx->k = kk; /* the last cell checked */
+        }
     }
     nrm_format f = (nrm_format)kk.format;
     nrm_fx3 A = {to_format(f, na[0], s), to_format(f, na[1], s), to_format(f, na[2], s)};
@@ -291,6 +301,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     uint32_t bc[3];
     weights(pc, scale_of(persp(t, ec, pc)), bc);
     int32_t P[3];
+    NRM_FX_UNROLL3_
     for (int j = 0; j < 3; j++) /* Q14 weights summing to 2^14 times |p| < 2^15: within 2^29 */
         P[j] = (int32_t)nrm_fx_round_shift_((int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] +
                                                 (int32_t)bc[2] * t->v[2]->p[j], 14);
@@ -307,7 +318,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
             continue;
         depth[x] = (uint16_t)z.z;
         int32_t nx = X[i] * (1 << up), ny = Y[i] * (1 << up), nz = Z[i] * (1 << up);
-        while (nx > 73728 || nx < -73728 || ny > 73728 || ny < -73728 || nz > 73728 || nz < -73728) {
+        while ((uint32_t)nx + 73728u > 147456u || (uint32_t)ny + 73728u > 147456u || (uint32_t)nz + 73728u > 147456u) {
             nx /= 2; ny /= 2; nz /= 2; /* a runaway normal (a method's overshoot): its direction, under 1.125 */
         }
         color[x] = nrm_fxr_shade_pixel_(&cx->sh, nx, ny, nz, lin ? lin + 3 * x : NULL);
@@ -381,6 +392,8 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     for (size_t i = 0; buf->normal && i < 3 * n; i++)
         buf->normal[i] = 0;
     strip_ctx cx = {s, buf, plan, k, {{0, 0, 0}, NULL, 0, {{{0}, {0}, {0}, {0}}}}, st, y0};
+    if (plan)
+        cx.k = (nrm_fxr_kernel){255, 255, 255}; /* no cell checked yet */
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];

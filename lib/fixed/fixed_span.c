@@ -46,20 +46,43 @@ NRM_FX_INLINE_ void nlerp_near_unit(int q13, nrm_normalizer m, nrm_fx3 a, nrm_fx
 {
     nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
     const int32_t ea[3] = {a.x, a.y, a.z};
-    const int64_t d[3] = {(int64_t)b.x - a.x, (int64_t)b.y - a.y, (int64_t)b.z - a.z};
-    const uint32_t ad[3] = {(uint32_t)nrm_fx_mag_(d[0]), (uint32_t)nrm_fx_mag_(d[1]), (uint32_t)nrm_fx_mag_(d[2])};
+    const int neg[3] = {b.x < a.x, b.y < a.y, b.z < a.z};
+    const uint32_t ad[3] = {(uint32_t)nrm_fx_mag_((int64_t)b.x - a.x), (uint32_t)nrm_fx_mag_((int64_t)b.y - a.y),
+                            (uint32_t)nrm_fx_mag_((int64_t)b.z - a.z)};
     int taylor = m == NRM_TAYLOR;
     for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
         int32_t l[3];
-        for (int j = 0; j < 3; j++) {
+        NRM_FX_UNROLL3_
+        for (int j = 0; j < 3; j++) { /* round(|b - a| t / 2^30) */
             int32_t q = q13 ? (int32_t)nrm_fx_mul_round_(ad[j], t.t, 30)
                             : (int32_t)((nrm_fx_umul32_small_(ad[j], t.t) + (1u << 29)) >> 30);
-            l[j] = ea[j] + (d[j] < 0 ? -q : q);
+            l[j] = ea[j] + (neg[j] ? -q : q);
         }
         nrm_fx3 r;
         if (!(q13 ? nrm_fx_near_unit13_(taylor, l[0], l[1], l[2], &r) : nrm_fx_near_unit16_(taylor, l[0], l[1], l[2], &r)))
             r = nrm_fx_normalize_checked_(o->f, m, (nrm_fx3){l[0], l[1], l[2]});
         o->x[i] = r.x; o->y[i] = r.y; o->z[i] = r.z;
+    }
+}
+
+/* nlerp for the exact normalizer with small ends (small_ends()): its Q30
+ * lerp by the same steps, the same bits as nlerp() below. */
+static void nlerp_exact_small(nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
+{
+    const int64_t ea[3] = {(int64_t)a.x * (1 << 14), (int64_t)a.y * (1 << 14), (int64_t)a.z * (1 << 14)};
+    const int neg[3] = {b.x < a.x, b.y < a.y, b.z < a.z};
+    const uint32_t ad[3] = {(uint32_t)nrm_fx_mag_((int64_t)b.x - a.x), (uint32_t)nrm_fx_mag_((int64_t)b.y - a.y),
+                            (uint32_t)nrm_fx_mag_((int64_t)b.z - a.z)};
+    nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+    for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+        int64_t l[3];
+        NRM_FX_UNROLL3_
+        for (int j = 0; j < 3; j++) {
+            int64_t q = (int64_t)((nrm_fx_umul32_small_(ad[j], t.t) + (1u << 15)) >> 16); /* round(|b - a| t / 2^16) */
+            l[j] = ea[j] + (neg[j] ? -q : q);
+        }
+        nrm_fq3_ u = nrm_fx_unit_(l[0], l[1], l[2], o->F);
+        o->x[i] = nrm_fx_saturate_(o->f, u.x); o->y[i] = nrm_fx_saturate_(o->f, u.y); o->z[i] = nrm_fx_saturate_(o->f, u.z);
     }
 }
 
@@ -74,6 +97,7 @@ static void nlerp(nrm_format f, nrm_normalizer m, nrm_fx3 a, nrm_fx3 b, size_t M
     int32_t *out[3] = {o->x, o->y, o->z};
     for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
         int64_t l[3]; /* exact: F + 30 - 16 bits (|l| < 2^48 for q16.16); else F bits */
+        NRM_FX_UNROLL3_
         for (int j = 0; j < 3; j++)
             l[j] = exact ? ea[j] * ((int64_t)1 << 14) + nrm_fx_round_shift_(nrm_fx_smul32_(eb[j] - ea[j], (uint32_t)t.t), 16)
                          : ea[j] + nrm_fx_round_shift_(nrm_fx_smul32_(eb[j] - ea[j], (uint32_t)t.t), 30);
@@ -106,6 +130,8 @@ nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_
                 nlerp_near_unit(1, m.norm, na, nb, M, &o);
             else
                 nlerp_near_unit(0, m.norm, na, nb, M, &o);
+        } else if ((m.norm == NRM_CLASSICAL || m.norm == NRM_ROBUST) && small_ends(f, na, nb)) {
+            nlerp_exact_small(na, nb, M, &o);
         } else {
             nlerp(f, m.norm, na, nb, M, &o);
         }

@@ -14,7 +14,7 @@ if [ "$fi" = auto ]; then one="-DM0_ONE_KERNEL=-1,-1,-1 -DM0_AUTO_ONLY"; else
 ids=$(printf '#include "nrm/methods.h"\n#include <stdio.h>\nint main(void){nrm_method m; if (nrm_method_parse("%s", &m)) return 1; printf("%%d,%%d", m.span, m.norm); return 0;}\n' "$method" |
       cc -std=c11 -Ilib -x c - -x none lib/libnormal.a -lm -o build/m0/method_ids && build/m0/method_ids) ||
     { echo "profile_m0: unknown method '$method'" >&2; exit 64; }
-one=$one; fi
+one="-DM0_ONE_KERNEL=$fi,$ids"; fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 arm-none-eabi-gcc -std=c11 -Os -ffreestanding -mcpu=cortex-m0 -mthumb -Ilib -Itools/target $one \
