@@ -2,8 +2,8 @@
  * written for the Cortex-M0, which multiplies 32 x 32 -> 32 and has no
  * divide) give the bits of the plain 64-bit forms they replace: the
  * rounded split product, the small divide, a span's t steps, the first
- * Newton step of the reciprocal square root, and newton's and taylor's
- * nlerp in both formats.  Each oracle below is the 64-bit code as it was. */
+ * Newton step of the reciprocal square root, the exact unit vector's
+ * shifts and small inputs, and newton's and taylor's nlerp in both formats.  Each oracle below is the 64-bit code as it was. */
 #include <stdlib.h>
 #include "fixed/fixed_internal.h"
 #include "nrm/methods.h"
@@ -74,6 +74,53 @@ static void test_rsqrt_first_step(void **state)
         uint64_t d = i << 54;
         assert_int_equal(nrm_fx_rsqrt_q31_(d), rsqrt_oracle(d));
         assert_int_equal(nrm_fx_rsqrt_q31_(d - (i > 64)), rsqrt_oracle(d - (i > 64)));
+    }
+}
+
+/* nrm_fx_unit_() as the plain 64-bit code: shifts found by loops, products
+ * and rounding in 128 bits. */
+static nrm_fq3_ unit_oracle(int64_t x, int64_t y, int64_t z, int frac)
+{
+    int64_t c[3] = {x, y, z};
+    uint64_t m = nrm_fx_mag_(x) | nrm_fx_mag_(y) | nrm_fx_mag_(z);
+    nrm_fq3_ r = {0, 0, 0};
+    if (m == 0)
+        return r;
+    int pre = 0;
+    while ((m >> pre) >= ((uint64_t)1 << 31))
+        pre++;
+    uint64_t d = 0;
+    for (int j = 0; j < 3; j++) {
+        c[j] = nrm_fx_round_shift_(c[j], pre);
+        d += (uint64_t)(c[j] * c[j]);
+    }
+    int sh = 0;
+    while (d < ((uint64_t)1 << 60)) { d <<= 2; sh++; }
+    while (d >= ((uint64_t)1 << 62)) { d >>= 2; sh--; }
+    i128 R = nrm_fx_rsqrt_q31_(d), h = (i128)1 << (61 - frac - sh - 1);
+    int64_t o[3];
+    for (int j = 0; j < 3; j++) {
+        i128 p = c[j] * R;
+        o[j] = (int64_t)(p >= 0 ? (p + h) >> (61 - frac - sh) : -((-p + h) >> (61 - frac - sh)));
+    }
+    r.x = o[0]; r.y = o[1]; r.z = o[2];
+    return r;
+}
+
+/* Every size of input: below 2^15 (V and H, 32-bit), 2^16, 2^31 and beyond. */
+static void test_unit_forms(void **state)
+{
+    (void)state;
+    uint64_t r = 13;
+    const int fracs[] = {13, 16, 30};
+    for (int k = 0; k < 1 << 19; k++) {
+        int bits = 1 + k % 40, frac = fracs[k % 3];
+        int64_t lim = (int64_t)1 << bits, v[3];
+        for (int j = 0; j < 3; j++)
+            v[j] = (int64_t)(nrm_rand01(&r) * 2.0 * (double)lim) - lim;
+        nrm_fq3_ a = nrm_fx_unit_(v[0], v[1], v[2], frac), b = unit_oracle(v[0], v[1], v[2], frac);
+        if (a.x != b.x || a.y != b.y || a.z != b.z)
+            fail_msg("nrm_fx_unit_(%lld, %lld, %lld, %d)", (long long)v[0], (long long)v[1], (long long)v[2], frac);
     }
 }
 
@@ -178,6 +225,7 @@ int main(void)
         cmocka_unit_test(test_div_small_exhaustive),
         cmocka_unit_test(test_tstep),
         cmocka_unit_test(test_rsqrt_first_step),
+        cmocka_unit_test(test_unit_forms),
         cmocka_unit_test(test_near_unit_forms),
         cmocka_unit_test(test_nlerp_spans),
     };

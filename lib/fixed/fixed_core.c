@@ -17,9 +17,10 @@ uint32_t nrm_fx_isqrt64_(uint64_t n)
     return (uint32_t)res;
 }
 
-uint32_t nrm_fx_rsqrt_q31_(uint64_t d)
+/* The reciprocal square root of x = d >> 30, Q30 in [1, 4): all of d that
+ * nrm_fx_rsqrt_q31_() reads. */
+static uint32_t rsqrt_of_q30(uint32_t x)
 {
-    uint32_t x = (uint32_t)(d >> 30); /* Q30 in [1, 4) */
     uint32_t s = nrm_fx_rsqrt_seed_[(x >> 24) - 64]; /* y = s 2^15, Q31, within 2^-8 */
     /* Newton for 1/sqrt: y (3 - x y^2) / 2 (seed eq. (4), corrected), twice.
      * The first step's products with y = s 2^15 are the same bits in 32-bit
@@ -30,6 +31,26 @@ uint32_t nrm_fx_rsqrt_q31_(uint64_t d)
     y2 = (uint32_t)((nrm_fx_umul32_(y, y) + (1u << 30)) >> 31);
     uint32_t xy2 = (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* Q30, near 1 */
     return (uint32_t)((nrm_fx_umul32_(y, (3u << 30) - xy2) + (1u << 30)) >> 31);
+}
+
+uint32_t nrm_fx_rsqrt_q31_(uint64_t d) { return rsqrt_of_q30((uint32_t)(d >> 30)); }
+
+/* nrm_fx_unit_() for components below 2^15 (H, a sum of two Q13 unit
+ * vectors; V, mostly) and an output shift in [16, 47]: the same bits in 32-bit
+ * arithmetic.  N.N < 3 2^30; c R rounded by 2^shift is, with R = 2^16 Rh + Rl,
+ * floor((c Rh + 2^(shift-17) + floor(c Rl / 2^16)) / 2^(shift-16)) (shift >= 17). */
+static int unit_small(uint32_t ax, uint32_t ay, uint32_t az, int frac, uint32_t out[3])
+{
+    uint32_t d = ax * ax + ay * ay + az * az;
+    int sh = (62 - nrm_fx_bits32_(d)) >> 1, shift = 61 - frac - sh; /* sh >= 15 */
+    if (shift < 16 || shift > 47)
+        return 0;
+    uint32_t R = rsqrt_of_q30(d << (2 * sh - 30)), Rh = R >> 16, Rl = R & 0xffffu;
+    const uint32_t c[3] = {ax, ay, az};
+    for (int k = 0; k < 3; k++)
+        out[k] = shift == 16 ? c[k] * Rh + ((c[k] * Rl + (1u << 15)) >> 16)
+                             : (c[k] * Rh + (1u << (shift - 17)) + ((c[k] * Rl) >> 16)) >> (shift - 16);
+    return 1;
 }
 
 nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
@@ -47,6 +68,13 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     }
     uint64_t d;
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z); /* now <= 2^31 */
+    uint32_t q[3];
+    if (m < (1u << 15) && unit_small(ax, ay, az, frac, q)) {
+        r.x = x < 0 ? -(int64_t)q[0] : (int64_t)q[0];
+        r.y = y < 0 ? -(int64_t)q[1] : (int64_t)q[1];
+        r.z = z < 0 ? -(int64_t)q[2] : (int64_t)q[2];
+        return r;
+    }
     int small = m < (1u << 16); /* V and H: 32-bit squares, and 16 x 32-bit products below */
     if (small)
         d = (uint64_t)(ax * ax) + ay * ay + (uint64_t)(az * az);
