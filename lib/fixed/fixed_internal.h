@@ -24,6 +24,12 @@ uint32_t nrm_fx_rsqrt_q31_(uint64_t d);
 #else
 #define NRM_FX_INLINE_ static inline
 #endif
+/* Kept out of line: on the M0 a large caller's registers spill. */
+#if defined(__GNUC__)
+#define NRM_FX_NOINLINE_ __attribute__((noinline))
+#else
+#define NRM_FX_NOINLINE_
+#endif
 /* Unroll the next loop of 3 (a vector's components): -Os keeps loops, and
  * its counter costs the M0 more than these bodies. */
 #if defined(__GNUC__) && !defined(__clang__)
@@ -65,6 +71,11 @@ NRM_FX_INLINE_ uint64_t nrm_fx_umul32_small_(uint32_t a, uint32_t b)
     if (a >> 16 == 0) return nrm_fx_umul16_(a, b);
     if (b >> 16 == 0) return nrm_fx_umul16_(b, a);
     return nrm_fx_umul32_(a, b);
+}
+/* a^2: one 32-bit multiply below 2^16. */
+NRM_FX_INLINE_ uint64_t nrm_fx_usq_(uint32_t a)
+{
+    return a >> 16 == 0 ? (uint64_t)(a * a) : nrm_fx_umul32_(a, a);
 }
 /* The bit length of v (0 for 0), by halves: the M0 has no CLZ. */
 NRM_FX_INLINE_ int nrm_fx_bits32_(uint32_t v)
@@ -112,6 +123,8 @@ NRM_FX_INLINE_ int64_t nrm_fx_round_shift_(int64_t v, int sh)
     int64_t half = (int64_t)1 << (sh - 1);
     return v >= 0 ? (v + half) >> sh : -((-v + half) >> sh);
 }
+/* nrm_format_frac_bits(), inline: 13 for q2.13, else 16 (the fixed formats). */
+NRM_FX_INLINE_ int nrm_fx_frac_bits_(nrm_format f) { return f == NRM_FORMAT_Q2_13 ? 13 : 16; }
 /* The value clamped to the raw range of format f (nrm_format_raw_min/max). */
 NRM_FX_INLINE_ int32_t nrm_fx_saturate_(nrm_format f, int64_t v)
 {
@@ -134,7 +147,7 @@ int nrm_fx_has_kernel_(nrm_method m);
 
 static inline int nrm_fx_in_format_(nrm_format f, nrm_fx3 v)
 {
-    int32_t lo = nrm_format_raw_min(f), hi = nrm_format_raw_max(f);
+    int32_t lo = f == NRM_FORMAT_Q2_13 ? INT16_MIN : INT32_MIN, hi = f == NRM_FORMAT_Q2_13 ? INT16_MAX : INT32_MAX; /* nrm_format_raw_min/max(), inline */
     return v.x >= lo && v.x <= hi && v.y >= lo && v.y <= hi && v.z >= lo && v.z <= hi;
 }
 
@@ -213,8 +226,7 @@ NRM_FX_INLINE_ int nrm_fx_near_unit16_(int taylor, int32_t x, int32_t y, int32_t
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z);
     if ((ax | ay | az) >> 18)
         return 0;
-    uint64_t d = nrm_fx_umul32_small_(ax, ax) + nrm_fx_umul32_small_(ay, ay) + nrm_fx_umul32_small_(az, az),
-             three = (uint64_t)3 << 32;
+    uint64_t d = nrm_fx_usq_(ax) + nrm_fx_usq_(ay) + nrm_fx_usq_(az), three = (uint64_t)3 << 32;
     if (d == 0 || d >= three)
         return 0;
     uint32_t sh = 0, sl;
@@ -225,9 +237,11 @@ NRM_FX_INLINE_ int nrm_fx_near_unit16_(int taylor, int32_t x, int32_t y, int32_t
     } else {
         int64_t e = nrm_fx_round_shift_((int64_t)d - ((int64_t)1 << 32), 16); /* Q16, in (-2^16, 2^17) */
         uint32_t ae = nrm_fx_mag32_(e);
-        uint64_t e2 = nrm_fx_umul32_small_(ae, ae);
-        e2 += e2 << 1; /* 3 e^2, below 3 2^34: not libgcc's 64-bit multiply */
-        sl = (uint32_t)((1 << 16) - nrm_fx_round_shift_(e, 1) + (int64_t)((e2 + (1u << 18)) >> 19));
+        uint64_t e2 = nrm_fx_usq_(ae); /* below 2^34 */
+        /* round(3 e^2 / 2^19) = 3 h + floor((3 l + 2^18) / 2^19) for e^2 = 2^19 h + l: 32-bit, where
+         * 3 e^2 in 64 bits would be libgcc's multiply */
+        uint32_t eh = (uint32_t)(e2 >> 19), el = (uint32_t)e2 & 0x7ffffu;
+        sl = (uint32_t)((1 << 16) - (int32_t)nrm_fx_round_shift_(e, 1) + (int32_t)(3 * eh + ((3 * el + (1u << 18)) >> 19)));
     }
     uint32_t qx = nrm_fx_q16_scaled_(ax, taylor, sh, sl), qy = nrm_fx_q16_scaled_(ay, taylor, sh, sl),
              qz = nrm_fx_q16_scaled_(az, taylor, sh, sl);

@@ -20,7 +20,7 @@ nrm_fx3 nrm_fx_normalize_checked_(nrm_format f, nrm_normalizer m, nrm_fx3 v)
                                   : nrm_fx_near_unit16_(m == NRM_TAYLOR, v.x, v.y, v.z, &r))
             return r;
     }
-    int F = nrm_format_frac_bits(f);
+    int F = nrm_fx_frac_bits_(f);
     int64_t x = v.x, y = v.y, z = v.z;
     uint64_t d = nrm_fx_norm2_(x, y, z); /* 2F fraction bits */
     uint64_t three = (uint64_t)3 << (2 * F);

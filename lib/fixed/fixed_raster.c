@@ -9,9 +9,15 @@
 #define ONE28 ((int64_t)1 << 28)
 
 /* r . (p, 1) for a Q16 row and a Q12 point: Q28. */
+static int64_t mul_16(int32_t r, int16_t p) /* r p exactly, by 16 x 32-bit pieces (not libgcc's 64-bit multiply) */
+{
+    uint64_t m = nrm_fx_umul16_(nrm_fx_mag32_(p), nrm_fx_mag32_(r));
+    return (r < 0) != (p < 0) ? -(int64_t)m : (int64_t)m;
+}
+
 static int64_t row_dot(const int32_t r[4], const int16_t p[3])
 {
-    return (int64_t)r[0] * p[0] + (int64_t)r[1] * p[1] + (int64_t)r[2] * p[2] + (int64_t)r[3] * 4096;
+    return mul_16(r[0], p[0]) + mul_16(r[1], p[1]) + mul_16(r[2], p[2]) + (int64_t)r[3] * 4096;
 }
 
 /* n / d rounded to nearest, d > 0. */
@@ -71,6 +77,7 @@ typedef struct tri {
     int32_t a[3], b[3], c[3], t[3]; /* E_i = a X + b Y + c >= t_i inside */
     int esh;                        /* e_i = E_i >> esh <= 2^15 */
     uint32_t area;                  /* 2 area >> esh */
+    uint32_t area_recip;            /* floor((2^32 - 1) / area): depth without a divide a span end */
     uint32_t wq[3];                 /* (1/w_i) / max (1/w), Q15 */
     const nrm_fxr_vertex *v[3];
     uint32_t z[3];
@@ -107,10 +114,11 @@ static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv
     uint32_t ar = (uint32_t)(area2 * sg);
     t->esh = bits32(ar) > 15 ? bits32(ar) - 15 : 0;
     t->area = ar >> t->esh;
+    t->area_recip = 0xffffffffu / t->area;
     int wsh = bits32(iwmax) > 16 ? bits32(iwmax) - 16 : 0;
     uint32_t m = iwmax >> wsh;
     for (int i = 0; i < 3; i++)
-        t->wq[i] = (uint32_t)(((v[i]->iw >> wsh) << 15) / m);
+        t->wq[i] = v[i]->iw == iwmax ? 1u << 15 : (uint32_t)(((v[i]->iw >> wsh) << 15) / m); /* the largest: m / m */
     return 1;
 }
 
@@ -164,16 +172,21 @@ static uint32_t sq30(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
     return s;
 }
 
-/* The pair (Q28) scaled by s (Q30), in Q15: 32-bit products only (|n| <= 1, s < 1.5). */
-static void scaled15(const int32_t n[3], uint32_t s, int32_t out[3])
-{
-    int32_t s15 = (int32_t)(s >> 15);
-    NRM_FX_UNROLL3_
-    for (int k = 0; k < 3; k++)
-        out[k] = ((n[k] >> 13) * s15) >> 15;
-}
-
 static uint32_t dist1(uint32_t l) { return l > (1u << 30) ? l - (1u << 30) : (1u << 30) - l; }
+
+/* The first triangle from ti on (or end) not wholly above row centre c0 or
+ * below c1: most of a strip's triangles, skipped in a loop of their own (in
+ * the strip's loop, its registers spill on the M0). */
+NRM_FX_NOINLINE_ static uint32_t next_in_strip(const uint16_t *indices, const nrm_fxr_screen_vertex *sv, uint32_t ti, uint32_t end,
+                              int32_t c0, int32_t c1)
+{
+    for (const uint16_t *ix = indices + 3 * ti; ti < end; ti++, ix += 3) {
+        int32_t ya = sv[ix[0]].y, yb = sv[ix[1]].y, yc = sv[ix[2]].y;
+        if (!((ya < c0 && yb < c0 && yc < c0) || (ya > c1 && yb > c1 && yc > c1)))
+            break;
+    }
+    return ti;
+}
 
 static int supported(nrm_fxr_kernel k)
 {
@@ -184,24 +197,21 @@ static int supported(nrm_fxr_kernel k)
 
 static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], const int32_t nb[3], uint32_t s, uint32_t M)
 {
-    int32_t a[3], b[3];
-    scaled15(na, s, a);
-    scaled15(nb, s, b);
-    uint32_t la = 0, lb = 0, half = 0; /* |a|^2, |b|^2 and |a - b|^2 / 4, Q30 */
+    int32_t s15 = (int32_t)(s >> 15);
+    uint32_t la = 0, lb = 0, half = 0; /* |a|^2, |b|^2 and |a - b|^2 / 4, Q30, for the pair scaled by s in Q15 */
     NRM_FX_UNROLL3_
     for (int k = 0; k < 3; k++) {
-        int32_t h = (a[k] - b[k]) / 2;
-        la += (uint32_t)(a[k] * a[k]);
-        lb += (uint32_t)(b[k] * b[k]);
+        int32_t a = ((na[k] >> 13) * s15) >> 15, b = ((nb[k] >> 13) * s15) >> 15, h = (a - b) / 2;
+        la += (uint32_t)(a * a);
+        lb += (uint32_t)(b * b);
         half += (uint32_t)(h * h);
     }
     uint32_t ea = dist1(la), eb = dist1(lb), D = (ea > eb ? ea : eb) + half;
     uint32_t i = 0;
     while (i < p->psi_bins && D > p->d_upper[i])
         i++;
-    uint32_t j = 0;
-    while (j + 1 < p->length_bins && M > (2u << j))
-        j++;
+    uint32_t j = M > 2 ? (uint32_t)bits32(M - 1) - 1 : 0; /* the least j with M <= 2^(j+1) */
+    if (j >= p->length_bins) j = p->length_bins - 1;
     uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
     uint32_t t = gap <= (1u << 19) ? 0 : gap <= 429496729u && gap * 10 <= big ? 1 : 2; /* gap <= big / 10: no divide, no 64 bits */
     return p->cell[(t * (p->psi_bins + 1) + i) * p->length_bins + j];
@@ -219,6 +229,7 @@ typedef struct strip_ctx {
     const nrm_fxr_strip *buf;
     const nrm_fxr_plan *plan;
     nrm_fxr_kernel k;
+    uint32_t checked[4]; /* the plan's kernels checked so far (packed; 0: none) */
     nrm_fxr_shader_ sh;
     nrm_fxr_stats *st;
     int y0;
@@ -244,7 +255,42 @@ NRM_FX_INLINE_ void zstep_next(zstep *d)
 
 static int32_t depth_at(const tri *t, const uint32_t e[3])
 {
-    return (int32_t)((e[0] * t->z[0] + e[1] * t->z[1] + e[2] * t->z[2]) / t->area);
+    /* n / area: n area_recip / 2^32 is at most 2 below it (n < 2^32), and the remainder corrects it */
+    uint32_t n = e[0] * t->z[0] + e[1] * t->z[1] + e[2] * t->z[2];
+    uint32_t q = (uint32_t)(nrm_fx_umul32_(n, t->area_recip) >> 32), r = n - q * t->area;
+    while (r >= t->area) { q++; r -= t->area; }
+    return (int32_t)q;
+}
+
+/* A span's pixels from its first: the kernel's normals, depth, outputs. */
+typedef struct span_px {
+    const int32_t *X, *Y, *Z;
+    int up; /* the normals' shift to Q16 */
+    uint16_t *depth, *color, *lin;
+    int32_t *nrm;
+} span_px;
+
+/* The pixels in front: depth, shading and outputs; how many.  Out of line:
+ * in draw_span() its registers spill on the M0. */
+NRM_FX_NOINLINE_ static uint32_t shade_span(const span_px *px, const nrm_fxr_shader_ *sh, zstep z, int32_t M)
+{
+    uint32_t shaded = 0;
+    int up = px->up;
+    for (int32_t i = 0; i < M; i++, zstep_next(&z)) {
+        if (z.z >= px->depth[i])
+            continue;
+        px->depth[i] = (uint16_t)z.z;
+        int32_t nx = px->X[i] * (1 << up), ny = px->Y[i] * (1 << up), nz = px->Z[i] * (1 << up);
+        while ((uint32_t)nx + 73728u > 147456u || (uint32_t)ny + 73728u > 147456u || (uint32_t)nz + 73728u > 147456u) {
+            nx /= 2; ny /= 2; nz /= 2; /* a runaway normal (a method's overshoot): its direction, under 1.125 */
+        }
+        px->color[i] = nrm_fxr_shade_pixel_(sh, nx, ny, nz, px->lin ? px->lin + 3 * i : NULL);
+        if (px->nrm) {
+            px->nrm[3 * i] = nx; px->nrm[3 * i + 1] = ny; px->nrm[3 * i + 2] = nz;
+        }
+        shaded++;
+    }
+    return shaded;
 }
 
 static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1)
@@ -278,10 +324,12 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     nrm_fxr_kernel kk = cx->k;
     if (cx->plan) {
         kk = plan_pick(cx->plan, na, nb, s, (uint32_t)M);
-        if (kk.format != cx->k.format || kk.span != cx->k.span || kk.norm != cx->k.norm) {
+        uint32_t key = 1u << 24 | (uint32_t)kk.format << 16 | (uint32_t)kk.span << 8 | kk.norm;
+        if (key != cx->checked[0] && key != cx->checked[1] && key != cx->checked[2] && key != cx->checked[3]) {
             if (!supported(kk)) /* a plan's cells are checked where a span picks them */
                 return NRM_E_UNSUPPORTED;
-            cx->k = kk; /* the last cell checked */
+            cx->checked[3] = cx->checked[2]; cx->checked[2] = cx->checked[1]; cx->checked[1] = cx->checked[0];
+            cx->checked[0] = key;
         }
     }
     nrm_format f = (nrm_format)kk.format;
@@ -309,24 +357,9 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
-    int up = 16 - nrm_format_frac_bits(f); /* to Q16 */
-    z = z0;
-    uint32_t shaded = 0;
-    for (int32_t i = 0; i < M; i++, zstep_next(&z)) {
-        int32_t x = x0 + i;
-        if (z.z >= depth[x])
-            continue;
-        depth[x] = (uint16_t)z.z;
-        int32_t nx = X[i] * (1 << up), ny = Y[i] * (1 << up), nz = Z[i] * (1 << up);
-        while ((uint32_t)nx + 73728u > 147456u || (uint32_t)ny + 73728u > 147456u || (uint32_t)nz + 73728u > 147456u) {
-            nx /= 2; ny /= 2; nz /= 2; /* a runaway normal (a method's overshoot): its direction, under 1.125 */
-        }
-        color[x] = nrm_fxr_shade_pixel_(&cx->sh, nx, ny, nz, lin ? lin + 3 * x : NULL);
-        if (nrm) {
-            nrm[3 * x] = nx; nrm[3 * x + 1] = ny; nrm[3 * x + 2] = nz;
-        }
-        shaded++;
-    }
+    span_px px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
+                  nrm ? nrm + 3 * x0 : NULL};
+    uint32_t shaded = shade_span(&px, &cx->sh, z0, M);
     if (cx->st) {
         cx->st->spans++;
         cx->st->pixels += shaded;
@@ -345,12 +378,17 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
         for (int i = 0; i < 3 && lo <= hi; i++) {
             k[i] = t->b[i] * Y + t->c[i] + t->a[i] * X0; /* E_i at pixel 0 */
             int32_t a16 = 16 * t->a[i];
-            if (a16 > 0) { /* x >= (t - k) / 16a */
-                int32_t x = -floor_div(k[i] - t->t[i], a16);
-                lo = x > lo ? x : lo;
-            } else if (a16 < 0) { /* x <= (k - t) / 16|a| */
-                int32_t x = floor_div(k[i] - t->t[i], -a16);
-                hi = x < hi ? x : hi;
+            int32_t n = k[i] - t->t[i];
+            if (a16 > 0) { /* x >= (t - k) / 16a; no divide where that is at most lo */
+                if (n < -lo * a16) {
+                    int32_t x = -floor_div(n, a16);
+                    lo = x > lo ? x : lo;
+                }
+            } else if (a16 < 0) { /* x <= (k - t) / 16|a|; no divide where that is at least hi */
+                if (n < hi * -a16) {
+                    int32_t x = floor_div(n, -a16);
+                    hi = x < hi ? x : hi;
+                }
             } else if (k[i] < t->t[i]) {
                 lo = hi + 1;
             }
@@ -391,18 +429,14 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         buf->linear[i] = 0;
     for (size_t i = 0; buf->normal && i < 3 * n; i++)
         buf->normal[i] = 0;
-    strip_ctx cx = {s, buf, plan, k, {{0, 0, 0}, NULL, 0, {{{0}, {0}, {0}, {0}}}}, st, y0};
-    if (plan)
-        cx.k = (nrm_fxr_kernel){255, 255, 255}; /* no cell checked yet */
+    strip_ctx cx = {s, buf, plan, k, {0, 0, 0, 0}, {{0, 0, 0}, NULL, 0, {{{0}, {0}, {0}, {0}}}}, st, y0};
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];
         int ready = 0;
-        for (uint32_t ti = me->first; ti < me->first + me->count; ti++) {
+        for (uint32_t ti = me->first, end = me->first + me->count; (ti = next_in_strip(s->indices, sv, ti, end, c0, c1)) < end; ti++) {
             const uint16_t *ix = s->indices + 3 * ti;
             const nrm_fxr_screen_vertex *a = &sv[ix[0]], *b = &sv[ix[1]], *c = &sv[ix[2]];
-            if ((a->y < c0 && b->y < c0 && c->y < c0) || (a->y > c1 && b->y > c1 && c->y > c1))
-                continue; /* wholly above or below the strip: the usual case, rejected first */
             if (!(a->drawable && b->drawable && c->drawable))
                 continue;
             int32_t ymin = a->y < b->y ? a->y : b->y, ymax = a->y > b->y ? a->y : b->y;

@@ -20,7 +20,13 @@ typedef struct nrm_fxr_shader_ {
 
 /* x^s for x = nh / 2^16 in (0, 1], Q16, from a material's table
  * (NRM_FXR_POW_N = 2^10 intervals, linear between). */
-uint32_t nrm_fxr_pow_lookup_(const uint16_t *T, uint32_t nh);
+static inline uint32_t nrm_fxr_pow_lookup_(const uint16_t *T, uint32_t nh)
+{
+    if (nh >= 65536)
+        return T[NRM_FXR_POW_N];
+    uint32_t i = nh >> 6, f = nh & 63;
+    return T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 32) >> 6);
+}
 
 /* The material's terms, once a triangle: colours and, for directional
  * lights, L (and H once the span's V is known). */

@@ -120,7 +120,7 @@ nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_
         return NRM_E_UNSUPPORTED;
     if (!nrm_fx_in_format_(f, na) || !nrm_fx_in_format_(f, nb))
         return NRM_E_RANGE;
-    nrm_fx_out_ o = {f, nrm_format_frac_bits(f), x, y, z};
+    nrm_fx_out_ o = {f, nrm_fx_frac_bits_(f), x, y, z};
     if (m.span == NRM_SPAN_NLERP) {
         if (M == 1) {
             nrm_fx3 r = nrm_fx_normalize_checked_(f, m.norm, na);

@@ -95,9 +95,14 @@ static double cell_bound(const nrm_kernel *c, size_t pb, size_t mb, const double
     double lsb = nrm_fx_error_bound(c->format, c->method, psi_hi * (M_PI / 180.0), M);
     if (lsb < 0)
         return INFINITY;
-    /* |N - model| on the quantized endpoints, plus rounding the endpoints (0.5 LSB a component) */
+    /* c = |N - model| on the quantized endpoints, plus rounding the endpoints (0.5 LSB a component).
+     * Against a unit model, N = (1 + p) model + q, q across it: the angle is at most |q| / (1 - c) and
+     * the length error |p| + q^2 / (2 (1 - c)), so angle + length <= sqrt(2) c / (1 - c) + c^2 for
+     * c <= 1/2 (|p| + |q| <= sqrt(2) c); a larger c serves no budget */
     double comp = sqrt(3.0) * (lsb + 0.5) / (double)(1 << nrm_format_frac_bits(c->format));
-    return 2.0 * comp + gap[nrm_method_model(c->method)];
+    if (!(comp <= 0.5))
+        return INFINITY;
+    return M_SQRT2 * comp / (1 - comp) + comp * comp + gap[nrm_method_model(c->method)];
 }
 
 /* newton and taylor assume near-unit lerps: their bounds hold for unit endpoints only */
