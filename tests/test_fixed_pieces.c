@@ -1,7 +1,7 @@
 /* test_fixed_pieces.c - the fixed-point core's 32-bit forms (fixed_internal.h,
  * written for the Cortex-M0, which multiplies 32 x 32 -> 32 and has no
  * divide) give the bits of the plain 64-bit forms they replace: the
- * rounded split product, the small divide, a span's t steps, the first
+ * rounded split product, the small divide, the divide by a reciprocal, a span's t steps, the first
  * Newton step of the reciprocal square root, the exact unit vector's
  * shifts and small inputs, and newton's and taylor's nlerp in both formats.  Each oracle below is the 64-bit code as it was. */
 #include <stdlib.h>
@@ -33,6 +33,21 @@ static void test_div_small_exhaustive(void **state)
         for (uint32_t n = 0; n < 1u << 16; n++)
             if (nrm_fx_div_small_(n, den) != n / den)
                 fail_msg("nrm_fx_div_small_(%u, %u) = %u", n, den, nrm_fx_div_small_(n, den));
+}
+
+static void test_div_recip(void **state)
+{
+    (void)state;
+    uint64_t r = 17;
+    for (int k = 0; k < 1 << 21; k++) {
+        uint32_t n = rand32(&r), d = k < 1 << 16 ? (uint32_t)k + 1 : rand32(&r) >> (k % 32);
+        if (d == 0)
+            d = 1;
+        if (k & 1)
+            n = n / d * d - (n >= d); /* just below a multiple */
+        if (nrm_fx_div_recip_(n, d, 0xffffffffu / d) != n / d)
+            fail_msg("nrm_fx_div_recip_(%u, %u)", n, d);
+    }
 }
 
 static void test_tstep(void **state)
@@ -223,6 +238,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_mul_round),
         cmocka_unit_test(test_div_small_exhaustive),
+        cmocka_unit_test(test_div_recip),
         cmocka_unit_test(test_tstep),
         cmocka_unit_test(test_rsqrt_first_step),
         cmocka_unit_test(test_unit_forms),

@@ -175,6 +175,16 @@ static void test_bad_input(void **state)
     assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_RSQRT}, NULL, 0, 1, &buf, NULL),
                      NRM_E_UNSUPPORTED);
     assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, 200, 0}, NULL, 0, 1, &buf, NULL), NRM_E_UNSUPPORTED);
+    /* a plan whose cells have no kernel: refused where a span picks one (the middle rows have spans) */
+    static const uint32_t d_upper[1] = {1u << 20};
+    nrm_fxr_kernel cells[NRM_FXR_PLAN_RATIOS * 2 * 1];
+    for (size_t i = 0; i < sizeof cells / sizeof cells[0]; i++)
+        cells[i] = (nrm_fxr_kernel){NRM_FORMAT_F32, NRM_SPAN_NLERP, NRM_CLASSICAL}; /* nrm_fx_span() alone would take it for a zero end */
+    nrm_fxr_plan bad_plan = {1, 1, d_upper, cells};
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, &bad_plan, H / 2, 1, &buf, NULL), NRM_E_UNSUPPORTED);
+    for (size_t i = 0; i < sizeof cells / sizeof cells[0]; i++)
+        cells[i] = ok;
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, &bad_plan, H / 2, 1, &buf, NULL), NRM_OK);
     nrm_fxr_scene many = *s;
     many.light_count = NRM_FXR_MAX_LIGHTS + 1;
     assert_int_equal(nrm_fxr_draw_strip(&many, sv, ok, NULL, 0, 1, &buf, NULL), NRM_E_RANGE);

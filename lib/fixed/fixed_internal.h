@@ -161,6 +161,14 @@ static inline nrm_fx_tstep_ nrm_fx_tstep_start_(size_t M)
     nrm_fx_tstep_ s = {0, den / 2, dq, (1u << 30) - dq * den, den};
     return s;
 }
+/* floor(n / d) for d >= 1 from r = floor((2^32 - 1) / d), made once for many n:
+ * n r / 2^32 is at most 2 below it, and the remainder corrects it. */
+NRM_FX_INLINE_ uint32_t nrm_fx_div_recip_(uint32_t n, uint32_t d, uint32_t r)
+{
+    uint32_t q = (uint32_t)(nrm_fx_umul32_(n, r) >> 32), rem = n - q * d;
+    while (rem >= d) { q++; rem -= d; }
+    return q;
+}
 /* floor(n / den) for n < 2^16 and 1 <= den < 512, exactly: from n floor(2^16 / den)
  * / 2^16, within 2 below, and up by the remainder. */
 NRM_FX_INLINE_ uint32_t nrm_fx_div_small_(uint32_t n, uint32_t den)

@@ -77,7 +77,7 @@ typedef struct tri {
     int32_t a[3], b[3], c[3], t[3]; /* E_i = a X + b Y + c >= t_i inside */
     int esh;                        /* e_i = E_i >> esh <= 2^15 */
     uint32_t area;                  /* 2 area >> esh */
-    uint32_t area_recip;            /* floor((2^32 - 1) / area): depth without a divide a span end */
+    uint32_t area_recip;            /* floor((2^32 - 1) / area): depth without a divide a span end (nrm_fx_div_recip_) */
     uint32_t wq[3];                 /* (1/w_i) / max (1/w), Q15 */
     const nrm_fxr_vertex *v[3];
     uint32_t z[3];
@@ -255,11 +255,7 @@ NRM_FX_INLINE_ void zstep_next(zstep *d)
 
 static int32_t depth_at(const tri *t, const uint32_t e[3])
 {
-    /* n / area: n area_recip / 2^32 is at most 2 below it (n < 2^32), and the remainder corrects it */
-    uint32_t n = e[0] * t->z[0] + e[1] * t->z[1] + e[2] * t->z[2];
-    uint32_t q = (uint32_t)(nrm_fx_umul32_(n, t->area_recip) >> 32), r = n - q * t->area;
-    while (r >= t->area) { q++; r -= t->area; }
-    return (int32_t)q;
+    return (int32_t)nrm_fx_div_recip_(e[0] * t->z[0] + e[1] * t->z[1] + e[2] * t->z[2], t->area, t->area_recip);
 }
 
 /* A span's pixels from its first: the kernel's normals, depth, outputs. */
