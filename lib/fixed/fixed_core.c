@@ -28,7 +28,7 @@ static uint32_t rsqrt_of_q30(uint32_t x)
     uint32_t y2 = (s * s + 1) >> 1;                                                  /* Q31 */
     uint32_t w = (3u << 30) - (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* 3 - x y^2, Q30 */
     uint32_t y = s * (w >> 16) + ((s * (w & 0xffffu) + (1u << 15)) >> 16);            /* Q31 */
-    y2 = (uint32_t)((nrm_fx_umul32_(y, y) + (1u << 30)) >> 31);
+    y2 = (uint32_t)((nrm_fx_usq_(y) + (1u << 30)) >> 31);
     uint32_t xy2 = (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* Q30, near 1 */
     return (uint32_t)((nrm_fx_umul32_(y, (3u << 30) - xy2) + (1u << 30)) >> 31);
 }
@@ -79,16 +79,28 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     if (small)
         d = (uint64_t)(ax * ax) + ay * ay + (uint64_t)(az * az);
     else
-        d = nrm_fx_umul32_(ax, ax) + nrm_fx_umul32_(ay, ay) + nrm_fx_umul32_(az, az);
+        d = nrm_fx_usq_(ax) + nrm_fx_usq_(ay) + nrm_fx_usq_(az);
     /* d * 4^sh in [2^60, 2^62): l = sqrt(d) 2^sh in [2^30, 2^31); the bit
      * length after the shift is 61 or 62 */
     int bd = nrm_fx_bits64_(d), sh = bd > 62 ? -1 : (62 - bd) >> 1;
-    d = sh >= 0 ? d << 2 * sh : d >> -2 * sh;
-    uint32_t R = nrm_fx_rsqrt_q31_(d); /* 2^61 / sqrt(d), in (2^30, 2^31] */
+    /* the rsqrt reads x = (d 4^sh) >> 30, the top of it: a 32-bit word's shifts, not libgcc's 64-bit ones */
+    int rs = 30 - 2 * sh; /* x = d >> rs (rs >= 0) or d << -rs */
+    uint32_t lo = (uint32_t)d, hi = (uint32_t)(d >> 32);
+    uint32_t xq = rs <= 0 ? lo << -rs : rs >= 32 ? hi >> (rs - 32) : lo >> rs | hi << (32 - rs);
+    uint32_t R = rsqrt_of_q30(xq); /* 2^61 / sqrt(d 4^sh), in (2^30, 2^31] */
     /* c / |N| = c R 2^sh / 2^61; |c| R < 2^62 */
     int shift = 61 - frac - sh;
     uint64_t px = small ? nrm_fx_umul16_(ax, R) : nrm_fx_umul32_(ax, R), py = small ? nrm_fx_umul16_(ay, R) : nrm_fx_umul32_(ay, R),
              pz = small ? nrm_fx_umul16_(az, R) : nrm_fx_umul32_(az, R);
+    if (shift >= 33 && shift <= 63) { /* round(p / 2^shift) from the high word alone: the half is there, and the low word cannot carry */
+        uint32_t h = 1u << (shift - 33);
+        int k = shift - 32;
+        uint32_t qx = ((uint32_t)(px >> 32) + h) >> k, qy = ((uint32_t)(py >> 32) + h) >> k, qz = ((uint32_t)(pz >> 32) + h) >> k;
+        r.x = x < 0 ? -(int64_t)qx : (int64_t)qx;
+        r.y = y < 0 ? -(int64_t)qy : (int64_t)qy;
+        r.z = z < 0 ? -(int64_t)qz : (int64_t)qz;
+        return r;
+    }
     r.x = nrm_fx_round_shift_(x < 0 ? -(int64_t)px : (int64_t)px, shift);
     r.y = nrm_fx_round_shift_(y < 0 ? -(int64_t)py : (int64_t)py, shift);
     r.z = nrm_fx_round_shift_(z < 0 ? -(int64_t)pz : (int64_t)pz, shift);

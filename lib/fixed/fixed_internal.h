@@ -72,10 +72,19 @@ NRM_FX_INLINE_ uint64_t nrm_fx_umul32_small_(uint32_t a, uint32_t b)
     if (b >> 16 == 0) return nrm_fx_umul16_(b, a);
     return nrm_fx_umul32_(a, b);
 }
-/* a^2: one 32-bit multiply below 2^16. */
+/* a^2: one 32-bit multiply below 2^16; above, three partial products on the
+ * M0 (a^2 = ah^2 2^32 + ah al 2^17 + al^2). */
 NRM_FX_INLINE_ uint64_t nrm_fx_usq_(uint32_t a)
 {
-    return a >> 16 == 0 ? (uint64_t)(a * a) : nrm_fx_umul32_(a, a);
+    if (a >> 16 == 0)
+        return (uint64_t)(a * a);
+#if defined(__ARM_ARCH_6M__)
+    uint32_t al = a & 0xffffu, ah = a >> 16, mid = ah * al, ll = al * al;
+    uint32_t lo = ll + (mid << 17), hi = ah * ah + (mid >> 15) + (lo < ll);
+    return (uint64_t)hi << 32 | lo;
+#else
+    return (uint64_t)a * a;
+#endif
 }
 /* The bit length of v (0 for 0), by halves: the M0 has no CLZ. */
 NRM_FX_INLINE_ int nrm_fx_bits32_(uint32_t v)
@@ -225,6 +234,12 @@ NRM_FX_INLINE_ int nrm_fx_near_unit13_(int taylor, int32_t x, int32_t y, int32_t
  * is 2^32 sh + sl (sh 0 or 1, Q32), taylor's p below 2^17 (Q16). */
 NRM_FX_INLINE_ uint32_t nrm_fx_q16_scaled_(uint32_t a, int taylor, uint32_t sh, uint32_t sl)
 {
+    if (a >> 16 == 0) { /* the usual case: 32-bit products, by floor((2^16 x + y) / 2^k) = floor((x + floor(y / 2^16)) / 2^(k-16)) */
+        uint32_t hi = a * (sl >> 16), lo = a * (sl & 0xffffu); /* each below 2^32 - 2^17 */
+        if (taylor) /* p < 2^17, so hi = a (p >> 16): round(a p / 2^16) */
+            return hi + ((lo + (1u << 15)) >> 16);
+        return ((hi + (1u << 15) + (lo >> 16)) >> 16) + (sh ? a : 0); /* round(a sl / 2^32) */
+    }
     if (taylor)
         return (uint32_t)((nrm_fx_umul32_small_(a, sl) + (1u << 15)) >> 16);
     return (uint32_t)((nrm_fx_umul32_small_(a, sl) + (1u << 31)) >> 32) + (sh ? a : 0);

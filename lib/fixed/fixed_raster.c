@@ -258,6 +258,21 @@ static int32_t depth_at(const tri *t, const uint32_t e[3])
     return (int32_t)nrm_fx_div_recip_(e[0] * t->z[0] + e[1] * t->z[1] + e[2] * t->z[2], t->area, t->area_recip);
 }
 
+/* V, L and H at pixel x of the row whose edge functions at x = 0 are k.  Out
+ * of line: in draw_span() its registers spill on the M0. */
+NRM_FX_NOINLINE_ static void view_at(strip_ctx *cx, const tri *t, const int32_t k[3], int32_t x)
+{
+    uint32_t ec[3], pc[3], bc[3];
+    at_pixel(t, k, x, ec);
+    weights(pc, scale_of(persp(t, ec, pc)), bc);
+    int32_t P[3];
+    NRM_FX_UNROLL3_
+    for (int j = 0; j < 3; j++) /* Q14 weights summing to 2^14 times |p| < 2^15: within 2^29 */
+        P[j] = (int32_t)nrm_fx_round_shift_((int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] +
+                                                (int32_t)bc[2] * t->v[2]->p[j], 14);
+    nrm_fxr_shader_at_(&cx->sh, cx->s, P);
+}
+
 /* A span's pixels from its first: the kernel's normals, depth, outputs. */
 typedef struct span_px {
     const int32_t *X, *Y, *Z;
@@ -292,7 +307,7 @@ NRM_FX_NOINLINE_ static uint32_t shade_span(const span_px *px, const nrm_fxr_sha
 static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1)
 {
     int32_t M = x1 - x0 + 1;
-    uint32_t ea[3], eb[3], ec[3], pa[3], pb[3], pc[3];
+    uint32_t ea[3], eb[3], pa[3], pb[3];
     at_pixel(t, k, x0, ea);
     at_pixel(t, k, x1, eb);
     /* the depth test first: a span wholly behind costs no normals */
@@ -340,16 +355,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     }
     if (r != NRM_OK)
         return r;
-    /* V, L and H at the span's middle pixel */
-    at_pixel(t, k, x0 + (M - 1) / 2, ec);
-    uint32_t bc[3];
-    weights(pc, scale_of(persp(t, ec, pc)), bc);
-    int32_t P[3];
-    NRM_FX_UNROLL3_
-    for (int j = 0; j < 3; j++) /* Q14 weights summing to 2^14 times |p| < 2^15: within 2^29 */
-        P[j] = (int32_t)nrm_fx_round_shift_((int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] +
-                                                (int32_t)bc[2] * t->v[2]->p[j], 14);
-    nrm_fxr_shader_at_(&cx->sh, cx->s, P);
+    view_at(cx, t, k, x0 + (M - 1) / 2);
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;

@@ -54,8 +54,8 @@ NRM_FX_INLINE_ void nlerp_near_unit(int q13, nrm_normalizer m, nrm_fx3 a, nrm_fx
         int32_t l[3];
         NRM_FX_UNROLL3_
         for (int j = 0; j < 3; j++) { /* round(|b - a| t / 2^30) */
-            int32_t q = q13 ? (int32_t)nrm_fx_mul_round_(ad[j], t.t, 30)
-                            : (int32_t)((nrm_fx_umul32_small_(ad[j], t.t) + (1u << 29)) >> 30);
+            int32_t q = q13 || ad[j] >> 16 == 0 ? (int32_t)nrm_fx_mul_round_(ad[j], t.t, 30)
+                                                : (int32_t)((nrm_fx_umul32_(ad[j], t.t) + (1u << 29)) >> 30);
             l[j] = ea[j] + (neg[j] ? -q : q);
         }
         nrm_fx3 r;
