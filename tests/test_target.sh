@@ -6,7 +6,7 @@
 # (run_render.sh), and its classical q2.13 frame is render --pipeline
 # integer's PNG byte for byte.  On mixed-curvature, --method auto at 0.5
 # levels: every pixel within 0.5 levels of the exact model (and on five more
-# scenes, drawn by the host build).  Its frame's instructions over those of
+# scenes, drawn by the host build; and at 0.25, 2 and 8 levels on three).  Its frame's instructions over those of
 # the cheapest single method that meets the budget at every pixel are
 # printed, not enforced (issue 20 asks for at most 0.8; README.md gives the
 # figure and what it is measured against).
@@ -38,6 +38,15 @@ for scene in sphere-coarse cube-hard torus sphere-fine big-triangles; do
     line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/fixed_errors "$scene" 160x128 0.5 build/m0/costs.txt 0.5lv | grep '^error auto')
     set -- $line
     if [ "${8:-x}" = 0 ] && awk -v w="${4:-9}" 'BEGIN { exit !(w <= 0.5) }'; then ok; else bad "$scene: auto over 0.5 levels: $line"; fi
+done
+# other budgets: the plan's bounds must hold at each (a bound that went wrong once let a
+# kernel 54 levels off into big-triangles' plan)
+for tol in 0.25 2 8; do
+    for scene in big-triangles mixed-curvature sphere-coarse; do
+        line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/fixed_errors "$scene" 160x128 "$tol" build/m0/costs.txt "${tol}lv" | grep '^error auto')
+        set -- $line
+        if [ "${8:-x}" = 0 ] && awk -v w="${4:-99}" -v t="$tol" 'BEGIN { exit !(w <= t) }'; then ok; else bad "$scene: auto over $tol levels: $line"; fi
+    done
 done
 echo "cortex-m0 target: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
