@@ -258,13 +258,17 @@ NRM_FX_INLINE_ int nrm_fx_near_unit16_(int taylor, int32_t x, int32_t y, int32_t
         sh = (uint32_t)(s >> 32);
         sl = (uint32_t)s;
     } else {
-        int64_t e = nrm_fx_round_shift_((int64_t)d - ((int64_t)1 << 32), 16); /* Q16, in (-2^16, 2^17) */
-        uint32_t ae = nrm_fx_mag32_(e);
+        /* e = round((d - 2^32) / 2^16), Q16 in (-2^16, 2^17), from d's words (d = 2^32 dh + dl, dh <= 2, d > 0):
+         * floor((x + 2^15) / 2^16) = floor((floor(x / 2) + 2^14) / 2^15) keeps each sum in 32 bits */
+        uint32_t dh = (uint32_t)(d >> 32), dl = (uint32_t)d;
+        uint32_t ae = dh ? ((dh - 1) << 16) + (((dl >> 1) + (1u << 14)) >> 15) : ((((0u - dl) >> 1) + (1u << 14)) >> 15);
+        int32_t e = dh ? (int32_t)ae : -(int32_t)ae;
         uint64_t e2 = nrm_fx_usq_(ae); /* below 2^34 */
         /* round(3 e^2 / 2^19) = 3 h + floor((3 l + 2^18) / 2^19) for e^2 = 2^19 h + l: 32-bit, where
          * 3 e^2 in 64 bits would be libgcc's multiply */
         uint32_t eh = (uint32_t)(e2 >> 19), el = (uint32_t)e2 & 0x7ffffu;
-        sl = (uint32_t)((1 << 16) - (int32_t)nrm_fx_round_shift_(e, 1) + (int32_t)(3 * eh + ((3 * el + (1u << 18)) >> 19)));
+        int32_t half = e >= 0 ? (e + 1) >> 1 : -((-e + 1) >> 1); /* round(e / 2), half away from zero */
+        sl = (uint32_t)((1 << 16) - half + (int32_t)(3 * eh + ((3 * el + (1u << 18)) >> 19)));
     }
     uint32_t qx = nrm_fx_q16_scaled_(ax, taylor, sh, sl), qy = nrm_fx_q16_scaled_(ay, taylor, sh, sl),
              qz = nrm_fx_q16_scaled_(az, taylor, sh, sl);
