@@ -7,7 +7,8 @@
 #include "nrm/auto.h"
 #include "nrm/methods.h"
 
-static const double psi_edge_deg[TARGET_PSI_BINS + 1] = {0, 0.5, 2, 5, 10, 15, 20, 25, 30, 35, 40, 45, 50, 55, 60, 65, 70, 75, 80, 85, 90};
+static const double psi_edge_deg[TARGET_PSI_BINS + 1] = {0,  0.5, 2,  5,  10, 15, 20, 25, 30, 35, 40,
+                                                         45, 50,  55, 60, 65, 70, 75, 80, 85, 90};
 #define D_MARGIN (1.0 / 8192) /* the target's D is computed from Q15 endpoints */
 
 /* Instructions a pixel, [candidate][cost span], from run_m0.sh --raw. */

@@ -6,7 +6,8 @@
 #include "nrm/fixed_raster.h"
 #include "nrm/scene.h"
 
-#define TARGET_PSI_BINS 20   /* edges 0, 0.5, 2, 5, then every 5 deg to 90 (the error model's cells, lib/model/error_bins.h); then beyond */
+/* edges 0, 0.5, 2, 5, then every 5 deg to 90 (the error model's cells, lib/model/error_bins.h); then beyond */
+#define TARGET_PSI_BINS 20
 #define TARGET_LENGTH_BINS 9 /* M <= 2, 4, ..., 256, then longer */
 
 typedef struct target_plan {

@@ -90,12 +90,15 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     uint32_t R = rsqrt_of_q30(xq); /* 2^61 / sqrt(d 4^sh), in (2^30, 2^31] */
     /* c / |N| = c R 2^sh / 2^61; |c| R < 2^62 */
     int shift = 61 - frac - sh;
-    uint64_t px = small ? nrm_fx_umul16_(ax, R) : nrm_fx_umul32_(ax, R), py = small ? nrm_fx_umul16_(ay, R) : nrm_fx_umul32_(ay, R),
-             pz = small ? nrm_fx_umul16_(az, R) : nrm_fx_umul32_(az, R);
-    if (shift >= 33 && shift <= 63) { /* round(p / 2^shift) from the high word alone: the half is there, and the low word cannot carry */
+    uint64_t px = small ? nrm_fx_umul16_(ax, R) : nrm_fx_umul32_(ax, R);
+    uint64_t py = small ? nrm_fx_umul16_(ay, R) : nrm_fx_umul32_(ay, R);
+    uint64_t pz = small ? nrm_fx_umul16_(az, R) : nrm_fx_umul32_(az, R);
+    if (shift >= 33 && shift <= 63) {
+        /* round(p / 2^shift) from the high word alone: the half is there, and the low word cannot carry */
         uint32_t h = 1u << (shift - 33);
         int k = shift - 32;
-        uint32_t qx = ((uint32_t)(px >> 32) + h) >> k, qy = ((uint32_t)(py >> 32) + h) >> k, qz = ((uint32_t)(pz >> 32) + h) >> k;
+        uint32_t qx = ((uint32_t)(px >> 32) + h) >> k, qy = ((uint32_t)(py >> 32) + h) >> k;
+        uint32_t qz = ((uint32_t)(pz >> 32) + h) >> k;
         r.x = x < 0 ? -(int64_t)qx : (int64_t)qx;
         r.y = y < 0 ? -(int64_t)qy : (int64_t)qy;
         r.z = z < 0 ? -(int64_t)qz : (int64_t)qz;

@@ -156,7 +156,8 @@ int nrm_fx_has_kernel_(nrm_method m);
 
 static inline int nrm_fx_in_format_(nrm_format f, nrm_fx3 v)
 {
-    int32_t lo = f == NRM_FORMAT_Q2_13 ? INT16_MIN : INT32_MIN, hi = f == NRM_FORMAT_Q2_13 ? INT16_MAX : INT32_MAX; /* nrm_format_raw_min/max(), inline */
+    int q13 = f == NRM_FORMAT_Q2_13; /* nrm_format_raw_min/max(), inline */
+    int32_t lo = q13 ? INT16_MIN : INT32_MIN, hi = q13 ? INT16_MAX : INT32_MAX;
     return v.x >= lo && v.x <= hi && v.y >= lo && v.y <= hi && v.z >= lo && v.z <= hi;
 }
 
@@ -229,12 +230,12 @@ NRM_FX_INLINE_ int nrm_fx_near_unit13_(int taylor, int32_t x, int32_t y, int32_t
     return 1;
 }
 
-/* The same for a q16.16 vector with components below 2^18 (3 2^32 > N.N
- * needs 64 bits): the scale's products by nrm_fx_umul32_.  Newton's scale
- * is 2^32 sh + sl (sh 0 or 1, Q32), taylor's p below 2^17 (Q16). */
+/* A q16.16 component a < 2^18 times the scale, rounded: newton's scale is
+ * 2^32 sh + sl (sh 0 or 1, Q32), taylor's p = sl below 2^17 (Q16). */
 NRM_FX_INLINE_ uint32_t nrm_fx_q16_scaled_(uint32_t a, int taylor, uint32_t sh, uint32_t sl)
 {
-    if (a >> 16 == 0) { /* the usual case: 32-bit products, by floor((2^16 x + y) / 2^k) = floor((x + floor(y / 2^16)) / 2^(k-16)) */
+    if (a >> 16 == 0) {
+        /* the usual case: 32-bit products, by floor((2^16 x + y) / 2^k) = floor((x + floor(y / 2^16)) / 2^(k-16)) */
         uint32_t hi = a * (sl >> 16), lo = a * (sl & 0xffffu); /* each below 2^32 - 2^17 */
         if (taylor) /* p < 2^17, so hi = a (p >> 16): round(a p / 2^16) */
             return hi + ((lo + (1u << 15)) >> 16);
@@ -244,6 +245,8 @@ NRM_FX_INLINE_ uint32_t nrm_fx_q16_scaled_(uint32_t a, int taylor, uint32_t sh, 
         return (uint32_t)((nrm_fx_umul32_small_(a, sl) + (1u << 15)) >> 16);
     return (uint32_t)((nrm_fx_umul32_small_(a, sl) + (1u << 31)) >> 32) + (sh ? a : 0);
 }
+/* nrm_fx_near_unit13_() for a q16.16 vector with components below 2^18
+ * (else 0): N.N < 3 2^32 needs 64 bits, the rest takes 32-bit pieces. */
 NRM_FX_INLINE_ int nrm_fx_near_unit16_(int taylor, int32_t x, int32_t y, int32_t z, nrm_fx3 *r)
 {
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z);

@@ -177,8 +177,8 @@ static uint32_t dist1(uint32_t l) { return l > (1u << 30) ? l - (1u << 30) : (1u
 /* The first triangle from ti on (or end) not wholly above row centre c0 or
  * below c1: most of a strip's triangles, skipped in a loop of their own (in
  * the strip's loop, its registers spill on the M0). */
-NRM_FX_NOINLINE_ static uint32_t next_in_strip(const uint16_t *indices, const nrm_fxr_screen_vertex *sv, uint32_t ti, uint32_t end,
-                              int32_t c0, int32_t c1)
+NRM_FX_NOINLINE_ static uint32_t next_in_strip(const uint16_t *indices, const nrm_fxr_screen_vertex *sv, uint32_t ti,
+                                               uint32_t end, int32_t c0, int32_t c1)
 {
     for (const uint16_t *ix = indices + 3 * ti; ti < end; ti++, ix += 3) {
         int32_t ya = sv[ix[0]].y, yb = sv[ix[1]].y, yc = sv[ix[2]].y;
@@ -436,7 +436,8 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];
         int ready = 0;
-        for (uint32_t ti = me->first, end = me->first + me->count; (ti = next_in_strip(s->indices, sv, ti, end, c0, c1)) < end; ti++) {
+        uint32_t end = me->first + me->count;
+        for (uint32_t ti = me->first; (ti = next_in_strip(s->indices, sv, ti, end, c0, c1)) < end; ti++) {
             const uint16_t *ix = s->indices + 3 * ti;
             const nrm_fxr_screen_vertex *a = &sv[ix[0]], *b = &sv[ix[1]], *c = &sv[ix[2]];
             if (!(a->drawable && b->drawable && c->drawable))

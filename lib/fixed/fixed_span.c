@@ -40,8 +40,9 @@ static int small_ends(nrm_format f, nrm_fx3 a, nrm_fx3 b)
 }
 
 /* nlerp for newton and taylor: the lerp and the normalizer in 32-bit
- * pieces, the same bits as nlerp() below.  q2.13's |b - a| < 2^16 takes
- * two 32-bit products a component; q16.16's a 32 x 32 -> 64 one. */
+ * pieces, the same bits as nlerp() below.  A component's |b - a| below
+ * 2^16 (always in q2.13) takes two 32-bit products; q16.16's larger ones a
+ * 32 x 32 -> 64 one. */
 NRM_FX_INLINE_ void nlerp_near_unit(int q13, nrm_normalizer m, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
 {
     nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
