@@ -70,8 +70,6 @@ uint32_t nrm_fxr_undrawable(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex 
     return n;
 }
 
-#define bits32 nrm_fx_bits32_
-
 /* One triangle, set up for a strip. */
 typedef struct tri {
     int32_t a[3], b[3], c[3], t[3]; /* E_i = a X + b Y + c >= t_i inside */
@@ -112,10 +110,10 @@ static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv
         iwmax = v[i]->iw > iwmax ? v[i]->iw : iwmax;
     }
     uint32_t ar = (uint32_t)(area2 * sg);
-    t->esh = bits32(ar) > 15 ? bits32(ar) - 15 : 0;
+    t->esh = nrm_fx_bits32_(ar) > 15 ? nrm_fx_bits32_(ar) - 15 : 0;
     t->area = ar >> t->esh;
     t->area_recip = 0xffffffffu / t->area;
-    int wsh = bits32(iwmax) > 16 ? bits32(iwmax) - 16 : 0;
+    int wsh = nrm_fx_bits32_(iwmax) > 16 ? nrm_fx_bits32_(iwmax) - 16 : 0;
     uint32_t m = iwmax >> wsh;
     for (int i = 0; i < 3; i++)
         t->wq[i] = v[i]->iw == iwmax ? 1u << 15 : (uint32_t)(((v[i]->iw >> wsh) << 15) / m); /* the largest: m / m */
@@ -144,7 +142,7 @@ typedef struct wscale { int sh; uint32_t R; } wscale;
 static wscale scale_of(uint32_t S)
 {
     wscale w;
-    w.sh = bits32(S) > 16 ? bits32(S) - 16 : 0;
+    w.sh = nrm_fx_bits32_(S) > 16 ? nrm_fx_bits32_(S) - 16 : 0;
     uint32_t Sp = S >> w.sh;
     w.R = (1u << 30) / (Sp ? Sp : 1);
     return w;
@@ -210,7 +208,7 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], cons
     uint32_t i = 0;
     while (i < p->psi_bins && D > p->d_upper[i])
         i++;
-    uint32_t j = M > 2 ? (uint32_t)bits32(M - 1) - 1 : 0; /* the least j with M <= 2^(j+1) */
+    uint32_t j = M > 2 ? (uint32_t)nrm_fx_bits32_(M - 1) - 1 : 0; /* the least j with M <= 2^(j+1) */
     if (j >= p->length_bins) j = p->length_bins - 1;
     uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
     uint32_t t = gap <= (1u << 19) ? 0 : gap <= 429496729u && gap * 10 <= big ? 1 : 2; /* gap <= big / 10: no divide, no 64 bits */

@@ -39,6 +39,16 @@ static int small_ends(nrm_format f, nrm_fx3 a, nrm_fx3 b)
     return m < (1u << 17);
 }
 
+/* b - a by component as a sign and a magnitude (the ends' 32-bit lerps below). */
+NRM_FX_INLINE_ void lerp_steps(nrm_fx3 a, nrm_fx3 b, int neg[3], uint32_t ad[3])
+{
+    const int64_t d[3] = {(int64_t)b.x - a.x, (int64_t)b.y - a.y, (int64_t)b.z - a.z};
+    for (int j = 0; j < 3; j++) {
+        neg[j] = d[j] < 0;
+        ad[j] = (uint32_t)nrm_fx_mag_(d[j]);
+    }
+}
+
 /* nlerp for newton and taylor: the lerp and the normalizer in 32-bit
  * pieces, the same bits as nlerp() below.  A component's |b - a| below
  * 2^16 (always in q2.13) takes two 32-bit products; q16.16's larger ones a
@@ -47,9 +57,9 @@ NRM_FX_INLINE_ void nlerp_near_unit(int q13, nrm_normalizer m, nrm_fx3 a, nrm_fx
 {
     nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
     const int32_t ea[3] = {a.x, a.y, a.z};
-    const int neg[3] = {b.x < a.x, b.y < a.y, b.z < a.z};
-    const uint32_t ad[3] = {(uint32_t)nrm_fx_mag_((int64_t)b.x - a.x), (uint32_t)nrm_fx_mag_((int64_t)b.y - a.y),
-                            (uint32_t)nrm_fx_mag_((int64_t)b.z - a.z)};
+    int neg[3];
+    uint32_t ad[3];
+    lerp_steps(a, b, neg, ad);
     int taylor = m == NRM_TAYLOR;
     for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
         int32_t l[3];
@@ -71,9 +81,9 @@ NRM_FX_INLINE_ void nlerp_near_unit(int q13, nrm_normalizer m, nrm_fx3 a, nrm_fx
 static void nlerp_exact_small(nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
 {
     const int64_t ea[3] = {(int64_t)a.x * (1 << 14), (int64_t)a.y * (1 << 14), (int64_t)a.z * (1 << 14)};
-    const int neg[3] = {b.x < a.x, b.y < a.y, b.z < a.z};
-    const uint32_t ad[3] = {(uint32_t)nrm_fx_mag_((int64_t)b.x - a.x), (uint32_t)nrm_fx_mag_((int64_t)b.y - a.y),
-                            (uint32_t)nrm_fx_mag_((int64_t)b.z - a.z)};
+    int neg[3];
+    uint32_t ad[3];
+    lerp_steps(a, b, neg, ad);
     nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
     for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
         int64_t l[3];
