@@ -8,13 +8,14 @@
 
 #define ONE28 ((int64_t)1 << 28)
 
-/* r . (p, 1) for a Q16 row and a Q12 point: Q28. */
-static int64_t mul_16(int32_t r, int16_t p) /* r p exactly, by 16 x 32-bit pieces (not libgcc's 64-bit multiply) */
+/* r p exactly, by 16 x 32-bit pieces (not libgcc's 64-bit multiply). */
+static int64_t mul_16(int32_t r, int16_t p)
 {
     uint64_t m = nrm_fx_umul16_(nrm_fx_mag32_(p), nrm_fx_mag32_(r));
     return (r < 0) != (p < 0) ? -(int64_t)m : (int64_t)m;
 }
 
+/* r . (p, 1) for a Q16 row and a Q12 point: Q28. */
 static int64_t row_dot(const int32_t r[4], const int16_t p[3])
 {
     return mul_16(r[0], p[0]) + mul_16(r[1], p[1]) + mul_16(r[2], p[2]) + (int64_t)r[3] * 4096;
@@ -401,7 +402,6 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
     }
     return NRM_OK;
 }
-
 
 nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, nrm_fxr_kernel k,
                               const nrm_fxr_plan *plan, int y0, int rows, const nrm_fxr_strip *buf, nrm_fxr_stats *st)

@@ -55,7 +55,6 @@ void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32
     }
 }
 
-
 /* round(n srgb(c / 65536)) for c < 65536: from the level at c's cell of 256,
  * up past the thresholds below c (at most four, one or none above c = 2^12). */
 NRM_FX_INLINE_ uint32_t level(const uint8_t *cell, const uint16_t *t, uint32_t n, uint32_t c)
@@ -69,11 +68,12 @@ NRM_FX_INLINE_ uint32_t level(const uint8_t *cell, const uint16_t *t, uint32_t n
 /* Q29: |n| < 2 (Q16), |a| <= 1 (Q13) */
 #define DOT29(a, nx, ny, nz) ((a)[0] * (nx) + (a)[1] * (ny) + (a)[2] * (nz))
 
-/* The body for nl lights (a constant 1 where the scene has one light). */
-NRM_FX_INLINE_ uint16_t shade(const nrm_fxr_shader_ *sh, uint32_t nl, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear)
+/* The body for `lights` lights (a constant 1 where the scene has one light). */
+NRM_FX_INLINE_ uint16_t shade(const nrm_fxr_shader_ *sh, uint32_t lights, int32_t nx, int32_t ny, int32_t nz,
+                              uint16_t *linear)
 {
     uint32_t r = sh->ambient[0], g = sh->ambient[1], b = sh->ambient[2];
-    for (uint32_t i = 0; i < nl; i++) {
+    for (uint32_t i = 0; i < lights; i++) {
         const nrm_fxr_light_term_ *t = &sh->light[i];
         int32_t d = DOT29(t->l, nx, ny, nz);
         if (d <= 0)
