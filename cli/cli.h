@@ -68,16 +68,15 @@ int cli_parse_gl(const char *cmd, const char *s, glref_backend *out);
 /* --model nlerp|slerp|dyadic-slerp|parabola (cmd_ref.c). */
 int cli_parse_model(const char *cmd, const char *s, nrm_model *out);
 
-/* --method auto (cli_auto.c): the budget as an angle ("0.05deg", or 8-bit
- * levels "0.5lv" converted through the scene's largest shading slope and the
- * sRGB curve's steepest slope), the plan, and the shares it chose. */
+/* --method auto (cli_auto.c): the budget as an angle ("0.05deg": it bounds
+ * the angle plus the length error, length weight 1) or as 8-bit levels
+ * ("0.5lv": through the scene's largest level slopes per radian of turn and
+ * per unit of length error, the angle budget and the length error's weight
+ * against it), the plan, and the shares it chose. */
 struct nrm_auto_plan;
 struct nrm_render_stats;
-int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad);
-/* The same with the sRGB curve's slope bounded by srgb_slope instead of 12.92
- * (where every colour the scene can make is known to be brighter). */
-int cli_auto_tolerance_slope(const char *cmd, const char *text, const nrm_scene *s, double srgb_slope, double *tol_rad);
-int cli_auto_plan(const char *cmd, double tol_rad, struct nrm_auto_plan **out);
+int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad, double *length_weight);
+int cli_auto_plan(const char *cmd, double tol_rad, double length_weight, struct nrm_auto_plan **out);
 void cli_auto_report(FILE *f, const struct nrm_auto_plan *p, const struct nrm_render_stats *st);
 
 /* s ends with suffix, in any case (file extensions: ".PNG" is ".png"). */

@@ -96,7 +96,7 @@ int cmd_compare(int argc, char **argv)
     if ((rc = scene_open("compare", run.scene, &no, &s)))
         return rc;
     nrm_raster_options ro;
-    if ((rc = render_request_options("compare", &req, s, &ro, &run.plan, &run.tol))) {
+    if ((rc = render_request_options("compare", &req, s, &ro, &run.plan, &run.tol, &run.length_weight))) {
         nrm_scene_destroy(s);
         return rc;
     }

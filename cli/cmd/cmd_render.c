@@ -93,8 +93,8 @@ int cmd_render(int argc, char **argv)
         return rc;
     nrm_raster_options ro;
     nrm_auto_plan *plan;
-    double tol;
-    if ((rc = render_request_options("render", &req, s, &ro, &plan, &tol))) {
+    double tol, length_weight;
+    if ((rc = render_request_options("render", &req, s, &ro, &plan, &tol, &length_weight))) {
         nrm_scene_destroy(s);
         return rc;
     }

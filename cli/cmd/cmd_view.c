@@ -362,12 +362,12 @@ int cmd_view(int argc, char **argv)
     v.scene_name = optind < argc ? argv[optind] : "default";
     if ((rc = scene_open("view", optind < argc ? argv[optind] : NULL, &no, &v.s)))
         return rc;
-    double tol;
+    double tol, length_weight;
     v.w = req.w;
     v.h = req.h;
     v.tolerance = req.tolerance;
     size_t n = (size_t)v.w * (size_t)v.h;
-    if ((rc = render_request_options("view", &req, v.s, &v.ro, &v.plan, &tol)))
+    if ((rc = render_request_options("view", &req, v.s, &v.ro, &v.plan, &tol, &length_weight)))
         goto done;
     choice first = {req.kernel, req.is_auto};
     if ((rc = make_choices(&v, &first)))

@@ -21,7 +21,7 @@ typedef struct compare_row {
     int is_auto;          /* the per-span choice under the run's plan */
     double ms;            /* median frame time */
     compare_errs own, nlerp; /* against GL's exact evaluation of the method's own model, and of nlerp */
-    double budget;        /* with --method auto: worst angle + length error against the exact software nlerp */
+    double budget;        /* with --method auto: worst angle + length_weight x length error against the exact software nlerp */
 } compare_row;
 
 typedef struct compare_run {
@@ -31,6 +31,7 @@ typedef struct compare_run {
     size_t repeat;
     const char *tolerance; /* with --method auto */
     double tol;            /* its angle, radians */
+    double length_weight;  /* the length error's weight against it (cli_auto_tolerance()) */
     nrm_auto_plan *plan;   /* with --method auto */
     glref_backend gl;      /* --gl */
     compare_row rows[COMPARE_MAX_ROWS]; /* classical f32 first: the ratios' baseline */

@@ -33,14 +33,14 @@ static int imax_(int a, int b) { return a > b ? a : b; }
 static int covered(const float *n, size_t i) { return n[3 * i] != 0 || n[3 * i + 1] != 0 || n[3 * i + 2] != 0; }
 static nrm_dvec3 dvec(const float *n, size_t i) { return (nrm_dvec3){n[3 * i], n[3 * i + 1], n[3 * i + 2]}; }
 
-/* Worst angle to ref plus length error, over pixels ref covers (radians). */
-static double budget_error(const float *n, const float *ref, size_t px)
+/* Worst angle to ref plus w times the length error, over pixels ref covers (radians). */
+static double budget_error(const float *n, const float *ref, size_t px, double w)
 {
     double worst = 0;
     for (size_t i = 0; i < px; i++) {
         nrm_dvec3 a = dvec(n, i), b = dvec(ref, i);
         if (nrm_dlen(b) > 0)
-            worst = fmax(worst, nrm_dangle(a, b) + fabs(nrm_dlen(a) - 1.0));
+            worst = fmax(worst, nrm_dangle(a, b) + w * fabs(nrm_dlen(a) - 1.0));
     }
     return worst;
 }
@@ -127,7 +127,7 @@ static nrm_status error_frames(measure_ctx *c)
         image_errors(col, n, c->rcol[NRM_MODEL_NLERP], c->rnrm[NRM_MODEL_NLERP], c->px, &row->nlerp);
         image_errors(col, n, c->rcol[md], c->rnrm[md], c->px, &row->own);
         if (c->exact)
-            row->budget = budget_error(n, c->exact, c->px);
+            row->budget = budget_error(n, c->exact, c->px, run->length_weight);
     }
     return NRM_OK;
 }

@@ -47,21 +47,6 @@ static int read_costs(const char *cmd, const char *path, nrm_auto_costs *costs, 
     return 0;
 }
 
-/* The sRGB curve's slope at linear c (IEC 61966-2-1), which falls with c. */
-static double srgb_slope(double c)
-{
-    return c <= 0.0031308 ? 12.92 : 1.055 / 2.4 * pow(c, 1 / 2.4 - 1);
-}
-
-static double darkest(const nrm_scene *s)
-{
-    double lo = INFINITY;
-    for (size_t m = 0; m < s->material_count; m++)
-        for (int k = 0; k < 3; k++)
-            lo = fmin(lo, s->materials[m].ambient[k]);
-    return lo < INFINITY ? lo : 0;
-}
-
 int target_plan_build(const char *cmd, const char *costs_path, const char *tolerance, const nrm_scene *s, target_plan *out)
 {
     nrm_kernel cand[NRM_AUTO_MAX_CANDIDATES];
@@ -69,10 +54,10 @@ int target_plan_build(const char *cmd, const char *costs_path, const char *toler
     costs.n = nrm_auto_candidates(cand, NRM_AUTO_MAX_CANDIDATES);
     int rc = read_costs(cmd, costs_path, &costs, cand);
     if (!rc)
-        rc = cli_auto_tolerance_slope(cmd, tolerance, s, srgb_slope(darkest(s)), &out->tol_rad);
+        rc = cli_auto_tolerance(cmd, tolerance, s, &out->tol_rad, &out->length_weight);
     if (rc)
         return rc;
-    nrm_auto_plan *p = nrm_auto_plan_create(&costs, out->tol_rad);
+    nrm_auto_plan *p = nrm_auto_plan_create(&costs, out->tol_rad, out->length_weight);
     if (!p)
         return cli_fail(EXIT_INTERNAL, cmd, "out of memory for the method plan");
     for (int i = 0; i < TARGET_PSI_BINS; i++) { /* D <= sin^2(psi / 2) at the bin's upper edge, less the margin */

@@ -14,15 +14,14 @@ typedef struct target_plan {
     nrm_fxr_plan plan; /* its pointers are into the arrays below */
     uint32_t d_upper[TARGET_PSI_BINS];
     nrm_fxr_kernel cell[NRM_FXR_PLAN_RATIOS * (TARGET_PSI_BINS + 1) * TARGET_LENGTH_BINS];
-    double tol_rad;
+    double tol_rad, length_weight; /* cli_auto_tolerance() */
 } target_plan;
 
 /* costs: what tools/target/run_m0.sh --raw printed (instructions a span by
- * method, format and length); tolerance as render's --tolerance.  The
- * budget in levels becomes an angle through the scene's largest shading
- * slope and the sRGB curve's slope at the darkest colour the scene can make
- * (its smallest ambient: every colour is ambient plus terms >= 0).  Costs
- * of 64-pixel spans stand for longer ones.  0, or the exit code after the error. */
+ * method, format and length); tolerance as render's --tolerance
+ * (cli_auto_tolerance(): a budget in levels bounds the angle and the length
+ * error, each by the scene's own level slope).  Costs of 64-pixel spans
+ * stand for longer ones.  0, or the exit code after the error. */
 int target_plan_build(const char *cmd, const char *costs, const char *tolerance, const nrm_scene *s, target_plan *out);
 
 #endif

@@ -8,54 +8,92 @@
 #include "nrm/auto.h"
 #include "nrm/raster.h"
 
-/* The largest rate at which a colour channel moves per radian of normal (or
- * per unit of length error): sum over lights of colour (diffuse + specular
- * times the largest slope of cos^s, s sin(t) cos^(s-1)(t) at tan^2 t = 1/(s-1)). */
-static double shading_slope(const nrm_scene *s)
+/* The sRGB curve's slope at linear c (IEC 61966-2-1), which falls with c;
+ * beyond 1, where the output clamps, the slope at 1. */
+static double srgb_slope(double c)
 {
-    double worst = 0;
-    for (size_t m = 0; m < s->material_count; m++) {
-        const nrm_material *mt = &s->materials[m];
-        double sh = mt->shininess, spec = sh > 1 ? sh * sin(atan(1 / sqrt(sh - 1))) * pow(cos(atan(1 / sqrt(sh - 1))), sh - 1) : sh;
-        for (int c = 0; c < 3; c++) {
-            double sum = 0;
-            for (size_t l = 0; l < s->light_count; l++)
-                sum += s->lights[l].color[c] * (mt->diffuse[c] + mt->specular[c] * spec);
-            worst = fmax(worst, sum);
-        }
-    }
-    return worst > 0 ? worst : 1;
+    return c <= 0.0031308 ? 12.92 : 1.055 / 2.4 * pow(c < 1 ? c : 1, 1 / 2.4 - 1);
 }
 
-int cli_auto_tolerance_slope(const char *cmd, const char *text, const nrm_scene *s, double srgb_slope, double *tol_rad)
+/* One light's term C (kd x + ks h^s) over ambient a, x = N.L and h = N.H in
+ * [0, 1] (the shaders of nrm/raster.h and nrm/fixed_raster.h): the largest
+ * rate at which 8-bit levels move, 255 srgb'(c) dc, per radian that N turns
+ * (dc <= C (kd sqrt(1 - x^2) + ks s h^(s-1) sqrt(1 - h^2))) and per unit of
+ * its length error (dc <= C (kd x + ks s h^s): at a highlight, s times
+ * what a turn can do).  To first order, over cells of x and of h = cos t on
+ * each of which every factor takes its bound at a corner (srgb' falls with c,
+ * and s cos^(s-1) t sin t peaks once, at tan^2 t = 1/(s - 1)): an upper
+ * bound that the cells' size does not loosen by more than their width.
+ * A shininess below 1 counts as 1 (h^s's slope is unbounded at h = 0). */
+static void light_slopes(double a, double C, double kd, double ks, double s, double *ang, double *len)
+{
+    enum { NX = 64, NT = 256 };
+    double e = s > 1 ? s : 1, peak = e > 1 ? atan(1 / sqrt(e - 1)) : M_PI / 2;
+    *ang = *len = 0;
+    for (int j = 0; j < NT; j++) {
+        double t0 = M_PI / 2 * j / NT, t1 = M_PI / 2 * (j + 1) / NT, tp = peak < t0 ? t0 : peak > t1 ? t1 : peak;
+        double h_lo = cos(t1), h_hi = cos(t0), g = e * pow(cos(tp), e - 1) * sin(tp);
+        double spec_lo = pow(h_lo, s), spec_len = s * pow(h_hi, s);
+        for (int i = 0; i < NX; i++) {
+            double x_lo = (double)i / NX, x_hi = (double)(i + 1) / NX;
+            double k = 255 * srgb_slope(a + C * (kd * x_lo + ks * spec_lo)) * C;
+            *ang = fmax(*ang, k * (kd * sqrt(1 - x_lo * x_lo) + ks * g));
+            *len = fmax(*len, k * (kd * x_hi + ks * spec_len));
+        }
+    }
+}
+
+/* The scene's largest level slopes per radian of turn and per unit of length
+ * error: the sum over lights of each light's (srgb' at the ambient plus that
+ * light's terms bounds it at the sum's colour, which is brighter). */
+static void level_slopes(const nrm_scene *s, double *ang, double *len)
+{
+    *ang = *len = 0;
+    for (size_t m = 0; m < s->material_count; m++) {
+        const nrm_material *mt = &s->materials[m];
+        for (int c = 0; c < 3; c++) {
+            double sa = 0, sl = 0;
+            for (size_t l = 0; l < s->light_count; l++) {
+                double la, ll;
+                light_slopes(mt->ambient[c], s->lights[l].color[c], mt->diffuse[c], mt->specular[c], mt->shininess, &la, &ll);
+                sa += la;
+                sl += ll;
+            }
+            *ang = fmax(*ang, sa);
+            *len = fmax(*len, sl);
+        }
+    }
+}
+
+int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad, double *length_weight)
 {
     char *end;
     double v = strtod(text, &end);
+    *length_weight = 1;
     if (end != text && v > 0 && isfinite(v) && strcmp(end, "deg") == 0) {
         *tol_rad = v * M_PI / 180;
         return 0;
     }
     if (end != text && v > 0 && isfinite(v) && strcmp(end, "lv") == 0) {
-        /* levels = 255 * sRGB slope * colour change */
-        *tol_rad = v / (255.0 * srgb_slope * shading_slope(s));
+        double ang, len;
+        level_slopes(s, &ang, &len);
+        if (!(ang > 0) || !isfinite(ang) || !isfinite(len)) /* a black scene: no normal moves a level */
+            ang = len = 255 * 12.92;
+        *tol_rad = v / ang;
+        *length_weight = len > ang ? len / ang : 1;
         return 0;
     }
     return cli_fail(EXIT_USAGE, cmd, "bad --tolerance '%s': expected an angle such as 0.05deg or 8-bit levels such as 0.5lv", text);
 }
 
-int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad)
-{
-    return cli_auto_tolerance_slope(cmd, text, s, 12.92, tol_rad); /* the sRGB curve's steepest, near black */
-}
-
-int cli_auto_plan(const char *cmd, double tol_rad, nrm_auto_plan **out)
+int cli_auto_plan(const char *cmd, double tol_rad, double length_weight, nrm_auto_plan **out)
 {
     static nrm_auto_costs costs; /* measured once a run */
     static int measured;
     if (!measured && nrm_auto_measure_costs(&costs) != NRM_OK)
         return cli_fail(EXIT_INTERNAL, cmd, "out of memory measuring the methods' costs");
     measured = 1;
-    *out = nrm_auto_plan_create(&costs, tol_rad);
+    *out = nrm_auto_plan_create(&costs, tol_rad, length_weight);
     if (!*out)
         return cli_fail(EXIT_INTERNAL, cmd, "out of memory for the method plan");
     return 0;

@@ -44,7 +44,7 @@ int render_request_check(const char *cmd, const render_request *r)
 }
 
 int render_request_options(const char *cmd, const render_request *r, const nrm_scene *s, nrm_raster_options *ro,
-                           nrm_auto_plan **plan, double *tol_rad)
+                           nrm_auto_plan **plan, double *tol_rad, double *length_weight)
 {
     *ro = nrm_raster_defaults();
     ro->kernel = r->kernel;
@@ -52,11 +52,12 @@ int render_request_options(const char *cmd, const render_request *r, const nrm_s
     ro->threads = r->threads;
     *plan = NULL;
     *tol_rad = 0;
+    *length_weight = 1;
     if (!r->is_auto)
         return 0;
-    int rc = cli_auto_tolerance(cmd, r->tolerance, s, tol_rad);
+    int rc = cli_auto_tolerance(cmd, r->tolerance, s, tol_rad, length_weight);
     if (!rc)
-        rc = cli_auto_plan(cmd, *tol_rad, plan);
+        rc = cli_auto_plan(cmd, *tol_rad, *length_weight, plan);
     ro->plan = *plan;
     return rc;
 }

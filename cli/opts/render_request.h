@@ -35,9 +35,9 @@ int render_request_option(const char *cmd, render_request *r, int c, const char 
  * the format.  0, or the exit code after the error. */
 int render_request_check(const char *cmd, const render_request *r);
 /* With the scene loaded: the raster options, and under auto the budget
- * (*tol_rad) and the plan (*plan, which the caller destroys; else NULL).
+ * (*tol_rad, *length_weight: cli_auto_tolerance()) and the plan (*plan, which the caller destroys; else NULL).
  * 0, or the exit code after the error. */
 int render_request_options(const char *cmd, const render_request *r, const nrm_scene *s, nrm_raster_options *ro,
-                           nrm_auto_plan **plan, double *tol_rad);
+                           nrm_auto_plan **plan, double *tol_rad, double *length_weight);
 
 #endif

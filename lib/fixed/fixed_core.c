@@ -53,6 +53,19 @@ static int unit_small(uint32_t ax, uint32_t ay, uint32_t az, int frac, uint32_t 
     return 1;
 }
 
+void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3])
+{
+    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z), q[3];
+    if ((ax | ay | az) >> 15 || !(ax | ay | az) || !unit_small(ax, ay, az, 13, q)) {
+        nrm_fq3_ u = nrm_fx_unit_(x, y, z, 13);
+        out[0] = (int32_t)u.x; out[1] = (int32_t)u.y; out[2] = (int32_t)u.z;
+        return;
+    }
+    out[0] = x < 0 ? -(int32_t)q[0] : (int32_t)q[0];
+    out[1] = y < 0 ? -(int32_t)q[1] : (int32_t)q[1];
+    out[2] = z < 0 ? -(int32_t)q[2] : (int32_t)q[2];
+}
+
 nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
 {
     nrm_fq3_ r = {0, 0, 0};

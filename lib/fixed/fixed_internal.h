@@ -143,6 +143,9 @@ NRM_FX_INLINE_ int32_t nrm_fx_saturate_(nrm_format f, int64_t v)
 /* Exact normalization of (x, y, z), any common scale, |components| < 2^62,
  * into `frac` fraction bits (<= 30); zero gives zero. */
 nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac);
+/* nrm_fx_unit_(x, y, z, 13) for 32-bit components, the same bits: in 32-bit
+ * arithmetic throughout where every |component| < 2^15 (V, L and H, once a span). */
+void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3]);
 /* The fixed perpendicular of a unit Q30 vector (as nrm_perpendicular()). */
 nrm_fq3_ nrm_fx_perpendicular_(nrm_fq3_ n);
 /* CORDIC (Volder 1959): cos and sin of a Q3.29 angle in [-pi, pi], as Q30. */

@@ -34,24 +34,18 @@ void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const
     }
 }
 
-static void unit13(int64_t x, int64_t y, int64_t z, int32_t out[3])
-{
-    nrm_fq3_ u = nrm_fx_unit_(x, y, z, 13);
-    out[0] = (int32_t)u.x; out[1] = (int32_t)u.y; out[2] = (int32_t)u.z;
-}
-
 void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t p[3])
 {
     int32_t v[3] = {0, 0, 0};
     if (sh->pow)
-        unit13(s->eye[0] - p[0], s->eye[1] - p[1], s->eye[2] - p[2], v);
+        nrm_fx_unit13_(s->eye[0] - p[0], s->eye[1] - p[1], s->eye[2] - p[2], v);
     for (uint32_t i = 0; i < sh->n; i++) {
         const nrm_fxr_light *L = &s->lights[i];
         nrm_fxr_light_term_ *t = &sh->light[i];
         if (L->point)
-            unit13(L->v[0] - p[0], L->v[1] - p[1], L->v[2] - p[2], t->l);
+            nrm_fx_unit13_(L->v[0] - p[0], L->v[1] - p[1], L->v[2] - p[2], t->l);
         if (sh->pow)
-            unit13(t->l[0] + v[0], t->l[1] + v[1], t->l[2] + v[2], t->h);
+            nrm_fx_unit13_(t->l[0] + v[0], t->l[1] + v[1], t->l[2] + v[2], t->h);
     }
 }
 

@@ -16,7 +16,7 @@ struct nrm_auto_plan {
     /* [endpoints unit][any candidate, nlerp only]: see nrm_auto_pick() */
     unsigned char pick[2][2][NRM_PSI_BINS][NRM_M_BINS];
     float bound[2][NRM_PSI_BINS][NRM_M_BINS]; /* of the "any candidate" pick */
-    double tol;
+    double tol, w;
     size_t unmet;
 };
 
@@ -68,9 +68,9 @@ nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs)
     return NRM_OK;
 }
 
-/* A candidate's bound over a cell: angle to nlerp plus length error, radians.
- * gap[model] holds the cell's exact model gaps, computed once a cell. */
-static double cell_bound(const nrm_kernel *c, size_t pb, size_t mb, const double *gap)
+/* A candidate's bound over a cell: angle to nlerp plus w times the length
+ * error, radians.  gap[model] holds the cell's exact model gaps, computed once a cell. */
+static double cell_bound(const nrm_kernel *c, size_t pb, size_t mb, const double *gap, double w)
 {
     if (c->format == NRM_FORMAT_F32) {
         nrm_span_error e;
@@ -86,7 +86,7 @@ static double cell_bound(const nrm_kernel *c, size_t pb, size_t mb, const double
                          : c->method.norm == NRM_RSQRT ? NRM_RSQRT_REL_ERR : 0.0;
             e.length = fmax(e.length, all_d);
         }
-        return e.angle_nlerp + e.length;
+        return e.angle_nlerp + w * e.length;
     }
     double psi_hi = nrm_psi_edges_deg_[pb + 1];
     if (psi_hi > 170.0) /* the fixed bounds are stated up to 170 deg */
@@ -96,13 +96,14 @@ static double cell_bound(const nrm_kernel *c, size_t pb, size_t mb, const double
     if (lsb < 0)
         return INFINITY;
     /* c = |N - model| on the quantized endpoints, plus rounding the endpoints (0.5 LSB a component).
-     * Against a unit model, N = (1 + p) model + q, q across it: the angle is at most |q| / (1 - c) and
-     * the length error |p| + q^2 / (2 (1 - c)), so angle + length <= sqrt(2) c / (1 - c) + c^2 for
-     * c <= 1/2 (|p| + |q| <= sqrt(2) c); a larger c serves no budget */
+     * Against a unit model, N = (1 + p) model + q, q across it, p^2 + q^2 <= c^2: the angle is at most
+     * |q| / (1 - c) and the length error |p| + q^2 / (2 (1 - c)), so by Cauchy-Schwarz angle + w length
+     * <= c sqrt(1 / (1 - c)^2 + w^2) + w c^2 / (2 (1 - c)); a c above 1/2 serves no budget */
     double comp = sqrt(3.0) * (lsb + 0.5) / (double)(1 << nrm_format_frac_bits(c->format));
     if (!(comp <= 0.5))
         return INFINITY;
-    return M_SQRT2 * comp / (1 - comp) + comp * comp + gap[nrm_method_model(c->method)];
+    return comp * sqrt(1 / ((1 - comp) * (1 - comp)) + w * w) + w * comp * comp / (2 * (1 - comp)) +
+           gap[nrm_method_model(c->method)];
 }
 
 /* newton and taylor assume near-unit lerps: their bounds hold for unit endpoints only */
@@ -122,7 +123,7 @@ static size_t choose(const nrm_auto_plan *p, const nrm_auto_costs *costs, double
     for (size_t i = 0; i < p->ncand && i < costs->n; i++) {
         if ((!unit && near_unit_only(&p->cand[i])) || (only_nlerp && p->cand[i].method.span != NRM_SPAN_NLERP))
             continue;
-        double b = cell_bound(&p->cand[i], pb, mb, gap);
+        double b = cell_bound(&p->cand[i], pb, mb, gap, p->w);
         if (b < tight) { tight = b; tightest = i; }
         if (b <= tol && costs->ns[i][k] < best_cost) { best_cost = costs->ns[i][k]; best = i; *bound = b; }
     }
@@ -134,15 +135,16 @@ static size_t choose(const nrm_auto_plan *p, const nrm_auto_costs *costs, double
     return best;
 }
 
-nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad)
+nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad, double w)
 {
-    if (!(tol_rad > 0) || !costs)
+    if (!(tol_rad > 0) || !(w >= 1 && w < INFINITY) || !costs)
         return NULL;
     nrm_auto_plan *p = calloc(1, sizeof *p);
     if (!p)
         return NULL;
     p->ncand = nrm_auto_candidates(p->cand, NRM_AUTO_MAX_CANDIDATES);
     p->tol = tol_rad;
+    p->w = w;
     for (size_t pb = 0; pb < NRM_PSI_BINS; pb++)
         for (size_t mb = 0; mb < NRM_M_BINS; mb++) {
             double gap[NRM_MODEL_COUNT];

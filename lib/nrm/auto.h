@@ -2,8 +2,10 @@
  * bound (nrm/error_model.h, nrm/fixed_error_model.h) meets a budget.
  *
  * The budget is an angle in radians that bounds, per pixel, the angle to
- * Phong's nlerp normal plus the length error |(|N| - 1)| (a length error of e
- * moves N.L as much as a rotation by e).  A plan holds, for each cell of the
+ * Phong's nlerp normal plus w times the length error |(|N| - 1)|.  A length
+ * error of e moves N.L as much as a rotation by e, but (N.H)^s by s e (N.H)^s,
+ * most at a highlight's peak, where a rotation moves it least: w = 1 weighs
+ * the two alike; a budget in levels has its own w (cli_auto_tolerance()).  A plan holds, for each cell of the
  * error model's table (psi, M), the cheapest candidate whose bound over the
  * whole cell meets the budget, by costs measured on this machine
  * (nrm_auto_measure_costs).  Where no candidate meets it the plan takes the
@@ -31,8 +33,9 @@ typedef struct nrm_auto_costs { size_t n; double ns[NRM_AUTO_MAX_CANDIDATES][NRM
 nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs);
 
 typedef struct nrm_auto_plan nrm_auto_plan;
-/* A plan for budget tol_rad > 0; NULL when out of memory or tol_rad <= 0. */
-nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad);
+/* A plan for budget tol_rad > 0 with length weight w >= 1 (finite); NULL
+ * when out of memory or either is out of its range. */
+nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad, double w);
 void nrm_auto_plan_destroy(nrm_auto_plan *p);
 /* The candidate (index into nrm_auto_candidates()) for a span of M pixels
  * whose endpoints are psi radians apart (M <= 16384: the rasterizer's spans
