@@ -35,6 +35,14 @@ static void test_div_small_exhaustive(void **state)
                 fail_msg("nrm_fx_div_small_(%u, %u) = %u", n, den, nrm_fx_div_small_(n, den));
 }
 
+static void test_recip30_16_exhaustive(void **state)
+{
+    (void)state;
+    for (uint32_t d = 1u << 15; d < 1u << 16; d++)
+        if (nrm_fx_recip30_16_(d) != (1u << 30) / d)
+            fail_msg("nrm_fx_recip30_16_(%u) = %u", d, nrm_fx_recip30_16_(d));
+}
+
 static void test_div_recip(void **state)
 {
     (void)state;
@@ -238,6 +246,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_mul_round),
         cmocka_unit_test(test_div_small_exhaustive),
+        cmocka_unit_test(test_recip30_16_exhaustive),
         cmocka_unit_test(test_div_recip),
         cmocka_unit_test(test_tstep),
         cmocka_unit_test(test_rsqrt_first_step),

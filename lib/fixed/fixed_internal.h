@@ -156,6 +156,11 @@ int32_t nrm_fx_atan2_(int64_t y, int64_t x);
 /* Non-zero when the fixed-point core has a kernel for m (by exhaustive switch;
  * tests/test_methods.c holds it to the registry's formats). */
 int nrm_fx_has_kernel_(nrm_method m);
+/* nrm_fx_span() for arguments it would accept (a fixed format, a kernel
+ * nrm_fx_has_kernel_() has, 1 <= M <= 2^20, ends in the format): its checks
+ * once a kernel for the integer pipeline, not once a span. */
+nrm_status nrm_fx_span_checked_(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_t M, int32_t *x, int32_t *y,
+                                int32_t *z);
 
 static inline int nrm_fx_in_format_(nrm_format f, nrm_fx3 v)
 {
@@ -181,6 +186,18 @@ NRM_FX_INLINE_ uint32_t nrm_fx_div_recip_(uint32_t n, uint32_t d, uint32_t r)
     uint32_t q = (uint32_t)(nrm_fx_umul32_(n, r) >> 32), rem = n - q * d;
     while (rem >= d) { q++; rem -= d; }
     return q;
+}
+/* floor(2^30 / d) for 2^15 <= d < 2^16, exactly: between the table's
+ * neighbours at d / 2^7 linearly (1/x is convex, and the chord with the
+ * entries' floors is within 1 of it: checked for every d by
+ * test_fixed_pieces), and the remainder corrects. */
+NRM_FX_INLINE_ uint32_t nrm_fx_recip30_16_(uint32_t d)
+{
+    uint32_t i = d >> 7, f = d & 127, r1 = i < 511 ? nrm_fx_recip30_[i + 1] : 1u << 21;
+    uint32_t q = (nrm_fx_recip30_[i] * (128 - f) + r1 * f) >> 14, p = q * d; /* p < 2^31 + 2^16 */
+    if (p > (1u << 30))
+        return q - 1;
+    return (1u << 30) - p >= d ? q + 1 : q;
 }
 /* floor(n / den) for n < 2^16 and 1 <= den < 512, exactly: from n floor(2^16 / den)
  * / 2^16, within 2 below, and up by the remainder. */

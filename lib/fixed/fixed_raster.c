@@ -90,6 +90,16 @@ static void edge(tri *t, int i, const nrm_fxr_screen_vertex *v1, const nrm_fxr_s
     t->c[i] = -t->b[i] * v1->y - t->a[i] * v1->x;
 }
 
+/* floor(2^15 a / m) for a < m, 2^15 <= m < 2^16, from R = floor(2^30 / m):
+ * a R / 2^15 is at most 2 below it (a (2^30 / m - R) < 2^16), and the
+ * remainder corrects. */
+static uint32_t quotient15(uint32_t a, uint32_t m, uint32_t R)
+{
+    uint32_t q = (a * R) >> 15, rem = (a << 15) - q * m;
+    while (rem >= m) { q++; rem -= m; }
+    return q;
+}
+
 /* 0 for no area.  Window coordinates below 2^13 keep every E within 2^29. */
 static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, const uint16_t *ix)
 {
@@ -115,9 +125,11 @@ static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv
     t->area = ar >> t->esh;
     t->area_recip = 0xffffffffu / t->area;
     int wsh = nrm_fx_bits32_(iwmax) > 16 ? nrm_fx_bits32_(iwmax) - 16 : 0;
-    uint32_t m = iwmax >> wsh;
-    for (int i = 0; i < 3; i++)
-        t->wq[i] = v[i]->iw == iwmax ? 1u << 15 : (uint32_t)(((v[i]->iw >> wsh) << 15) / m); /* the largest: m / m */
+    uint32_t m = iwmax >> wsh, R = m >> 15 ? nrm_fx_recip30_16_(m) : 0;
+    for (int i = 0; i < 3; i++) { /* floor(2^15 a / m); the largest: m / m */
+        uint32_t a = v[i]->iw >> wsh;
+        t->wq[i] = v[i]->iw == iwmax ? 1u << 15 : R ? quotient15(a, m, R) : (a << 15) / m;
+    }
     return 1;
 }
 
@@ -145,7 +157,7 @@ static wscale scale_of(uint32_t S)
     wscale w;
     w.sh = nrm_fx_bits32_(S) > 16 ? nrm_fx_bits32_(S) - 16 : 0;
     uint32_t Sp = S >> w.sh;
-    w.R = (1u << 30) / (Sp ? Sp : 1);
+    w.R = Sp >> 15 ? nrm_fx_recip30_16_(Sp) : (1u << 30) / (Sp ? Sp : 1); /* the usual case without a divide */
     return w;
 }
 
@@ -216,11 +228,21 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], cons
     return p->cell[(t * (p->psi_bins + 1) + i) * p->length_bins + j];
 }
 
-/* Q28 n scaled by s (Q30) into format f's raw value. */
+/* Q28 n scaled by s (Q30) into format f's raw value, round(|n| s / 2^k)
+ * with its sign, k = 58 - 13 or 58 - 16: from the product's high word h
+ * alone, floor((h + 2^(k-33)) / 2^(k-32)) (the low word cannot carry past
+ * the half).  |n| < 2^29 and s < 2^31 keep it below 2^16 (q2.13's range: the
+ * clamp never binds on the rasterizer's endpoints, near unit). */
 static int32_t to_format(nrm_format f, int32_t n, uint32_t s)
 {
-    int64_t p = nrm_fx_smul32_(n, s); /* each format's shift (nrm_format_frac_bits(): 13, 16) a constant: inline, not libgcc's 64-bit shift */
-    return nrm_fx_saturate_(f, f == NRM_FORMAT_Q2_13 ? nrm_fx_round_shift_(p, 58 - 13) : nrm_fx_round_shift_(p, 58 - 16));
+    uint32_t a = nrm_fx_mag32_(n), al = a & 0xffffu, ah = a >> 16, sl = s & 0xffffu, sh = s >> 16;
+    uint32_t mid1 = ah * sl, mid2 = al * sh;
+    uint32_t carry = ((al * sl >> 16) + (mid1 & 0xffffu) + (mid2 & 0xffffu)) >> 16;
+    uint32_t h = ah * sh + (mid1 >> 16) + (mid2 >> 16) + carry; /* floor(|n| s / 2^32) */
+    uint32_t q = f == NRM_FORMAT_Q2_13 ? (h + (1u << 12)) >> 13 : (h + (1u << 9)) >> 10;
+    if (f == NRM_FORMAT_Q2_13 && q > 32767)
+        q = n < 0 ? 32768 : 32767;
+    return n < 0 ? -(int32_t)q : (int32_t)q;
 }
 
 typedef struct strip_ctx {
@@ -347,10 +369,11 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     nrm_fx3 B = {to_format(f, nb[0], s), to_format(f, nb[1], s), to_format(f, nb[2], s)};
     nrm_method mm = {(nrm_span_kind)kk.span, (nrm_normalizer)kk.norm};
     int32_t *X = cx->buf->x, *Y = cx->buf->y, *Z = cx->buf->z;
-    nrm_status r = nrm_fx_span(f, mm, A, B, (size_t)M, X, Y, Z);
+    /* kk is supported(), to_format() saturates into f, and 1 <= M <= NRM_FXR_MAX_SIZE */
+    nrm_status r = nrm_fx_span_checked_(f, mm, A, B, (size_t)M, X, Y, Z);
     if (r == NRM_E_ARG) { /* a zero endpoint: Phong's value, as the float rasterizer */
         mm = (nrm_method){NRM_SPAN_NLERP, NRM_CLASSICAL};
-        r = nrm_fx_span(f, mm, A, B, (size_t)M, X, Y, Z);
+        r = nrm_fx_span_checked_(f, mm, A, B, (size_t)M, X, Y, Z);
     }
     if (r != NRM_OK)
         return r;

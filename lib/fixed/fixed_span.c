@@ -131,6 +131,12 @@ nrm_status nrm_fx_span(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_
         return NRM_E_UNSUPPORTED;
     if (!nrm_fx_in_format_(f, na) || !nrm_fx_in_format_(f, nb))
         return NRM_E_RANGE;
+    return nrm_fx_span_checked_(f, m, na, nb, M, x, y, z);
+}
+
+nrm_status nrm_fx_span_checked_(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 nb, size_t M, int32_t *x, int32_t *y,
+                                int32_t *z)
+{
     nrm_fx_out_ o = {f, nrm_fx_frac_bits_(f), x, y, z};
     if (m.span == NRM_SPAN_NLERP) {
         if (M == 1) {
