@@ -72,10 +72,14 @@ int cli_parse_model(const char *cmd, const char *s, nrm_model *out);
  * the angle plus the length error, length weight 1) or as 8-bit levels
  * ("0.5lv": through the scene's largest level slopes per radian of turn and
  * per unit of length error, the angle budget and the length error's weight
- * against it), the plan, and the shares it chose. */
+ * against it, above 0), the plan, and the shares it chose. */
 struct nrm_auto_plan;
 struct nrm_render_stats;
 int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad, double *length_weight);
+/* The same for pixels whose N.H is at most h_max for every light (the
+ * integer pipeline's plan by highlight, cli/fixed/target_plan.c). */
+int cli_auto_tolerance_below(const char *cmd, const char *text, const nrm_scene *s, double h_max, double *tol_rad,
+                             double *length_weight);
 int cli_auto_plan(const char *cmd, double tol_rad, double length_weight, struct nrm_auto_plan **out);
 void cli_auto_report(FILE *f, const struct nrm_auto_plan *p, const struct nrm_render_stats *st);
 

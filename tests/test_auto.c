@@ -112,7 +112,7 @@ static void test_choices_follow_the_budget(void **state)
         assert_false(c->method.span == NRM_SPAN_NLERP && (c->method.norm == NRM_NEWTON || c->method.norm == NRM_TAYLOR));
     }
     assert_null(nrm_auto_plan_create(&fake, 0, 1));
-    assert_null(nrm_auto_plan_create(&fake, loose_tol, 0.5));
+    assert_null(nrm_auto_plan_create(&fake, loose_tol, 0));
     assert_null(nrm_auto_plan_create(&fake, loose_tol, INFINITY));
     nrm_auto_plan_destroy(weighted);
     nrm_auto_plan_destroy(loose);

@@ -1,9 +1,11 @@
 /* test_auto_budget.c - a budget in 8-bit levels as an angle and a length
- * weight (cli_auto_tolerance()): on every scene in data/, no normal turned by
- * a small angle, or scaled by a small length error, moves a pixel's levels by
- * more than the bound says, at random shading states and at highlight peaks
- * (N = H, where a length error moves most and a turn least).  Away from
- * the specular's switch at N.L = 0, a step that no slope bounds. */
+ * weight (cli_auto_tolerance(), and cli_auto_tolerance_below() for pixels
+ * whose N.H is at most h_max): on every scene in data/, no normal turned by a
+ * small angle, or scaled by a small length error, moves a pixel's levels by
+ * more than the bound says, at random shading states and at the highest N.H
+ * allowed (at a highlight's peak, N = H, a length error moves most and a turn
+ * least).  Away from the specular's switch at N.L = 0, a step that no slope
+ * bounds. */
 #include <math.h>
 #include "cli.h"
 #include "scene_fixture.h"
@@ -53,45 +55,57 @@ static nrm_dvec3 turned(nrm_dvec3 n, double a)
     return (nrm_dvec3){n.x * cos(a) + q.x * sin(a), n.y * cos(a) + q.y * sin(a), n.z * cos(a) + q.z * sin(a)};
 }
 
+/* The largest level moves a radian of turn and a unit of length error, over
+ * random shading states of scene s whose N.H is at most h_max for every light. */
+static void worst_slopes(const nrm_scene *s, double h_max, double *worst_ang, double *worst_len)
+{
+    const double step = 1e-4; /* radians, and length error */
+    nrm_dvec3 L[8];
+    assert_true(s->light_count <= 8);
+    *worst_ang = *worst_len = 0;
+    for (int i = 0; i < 20000; i++) {
+        const nrm_material *mt = &s->materials[(size_t)(uniform() * (double)s->material_count)];
+        for (size_t l = 0; l < s->light_count; l++)
+            L[l] = unit_random();
+        nrm_dvec3 v = unit_random(), n = unit_random();
+        if (i % 2) /* near the first light's highest N.H (at 1, the highlight's peak) */
+            n = turned(unit((nrm_dvec3){L[0].x + v.x, L[0].y + v.y, L[0].z + v.z}), h_max < 1 ? acos(h_max - 3 * step) : 0);
+        int skip = 0;
+        for (size_t l = 0; l < s->light_count; l++) {
+            double nh = dot(n, unit((nrm_dvec3){L[l].x + v.x, L[l].y + v.y, L[l].z + v.z}));
+            skip |= fabs(dot(n, L[l])) < 2 * step || fabs(nh) < 2 * step; /* the specular's switch: a step, not a slope */
+            skip |= h_max < 1 && nh > h_max - 2 * step;                     /* not a pixel the bound is for */
+        }
+        for (int k = 0; k < 3 && !skip; k++) {
+            double c0 = levels(s, mt, k, n, L, v);
+            double ca = levels(s, mt, k, turned(n, step), L, v);
+            double cl = levels(s, mt, k, (nrm_dvec3){n.x * (1 + step), n.y * (1 + step), n.z * (1 + step)}, L, v);
+            *worst_ang = fmax(*worst_ang, fabs(ca - c0) / step);
+            *worst_len = fmax(*worst_len, fabs(cl - c0) / step);
+        }
+    }
+}
+
 static void test_level_bound_holds(void **state)
 {
     (void)state;
     DIR *d = opendir("data");
     assert_non_null(d);
     char path[300];
-    const double budget = 0.5, step = 1e-4; /* levels; radians and length error */
+    const double budget = 0.5, h_maxes[] = {1.0, 0.98, 0.9, 0.5};
     while (next_data_scene(d, path)) {
         nrm_scene *s = load_scene(path);
-        double tol, w;
-        assert_int_equal(cli_auto_tolerance("test", "0.5lv", s, &tol, &w), 0);
-        assert_true(tol > 0 && w >= 1);
-        double ang = budget / tol, len = w * ang; /* levels per radian, per unit of length error */
-        double worst_ang = 0, worst_len = 0;
-        nrm_dvec3 L[8];
-        assert_true(s->light_count <= 8);
-        for (int i = 0; i < 20000; i++) {
-            const nrm_material *mt = &s->materials[(size_t)(uniform() * (double)s->material_count)];
-            for (size_t l = 0; l < s->light_count; l++)
-                L[l] = unit_random();
-            nrm_dvec3 v = unit_random(), n = unit_random();
-            if (i % 2) /* a highlight's peak */
-                n = unit((nrm_dvec3){L[0].x + v.x, L[0].y + v.y, L[0].z + v.z});
-            int near_switch = 0; /* the specular's switch at N.L = 0 or N.H = 0: a step, not a slope */
-            for (size_t l = 0; l < s->light_count; l++)
-                near_switch |= fabs(dot(n, L[l])) < 2 * step ||
-                               fabs(dot(n, unit((nrm_dvec3){L[l].x + v.x, L[l].y + v.y, L[l].z + v.z}))) < 2 * step;
-            for (int k = 0; k < 3 && !near_switch; k++) {
-                double c0 = levels(s, mt, k, n, L, v);
-                double ca = levels(s, mt, k, turned(n, step), L, v);
-                double cl = levels(s, mt, k, (nrm_dvec3){n.x * (1 + step), n.y * (1 + step), n.z * (1 + step)}, L, v);
-                worst_ang = fmax(worst_ang, fabs(ca - c0) / step);
-                worst_len = fmax(worst_len, fabs(cl - c0) / step);
-            }
+        for (size_t hm = 0; hm < sizeof h_maxes / sizeof h_maxes[0]; hm++) {
+            double tol, w, worst_ang, worst_len;
+            assert_int_equal(cli_auto_tolerance_below("test", "0.5lv", s, h_maxes[hm], &tol, &w), 0);
+            assert_true(tol > 0 && w > 0);
+            double ang = budget / tol, len = w * ang; /* levels per radian, per unit of length error */
+            worst_slopes(s, h_maxes[hm], &worst_ang, &worst_len);
+            /* 2% for the second order over a step of 1e-4 (s (s - 1) step / 2 for s up to 256) */
+            if (!(worst_ang <= 1.02 * ang) || !(worst_len <= 1.02 * len))
+                fail_msg("%s, N.H <= %g: levels moved %.1f a radian (bound %.1f), %.1f a unit of length (bound %.1f)",
+                         path, h_maxes[hm], worst_ang, ang, worst_len, len);
         }
-        /* 2% for the second order over a step of 1e-4 (s (s - 1) step / 2 for s up to 256) */
-        if (!(worst_ang <= 1.02 * ang) || !(worst_len <= 1.02 * len))
-            fail_msg("%s: levels moved %.1f a radian (bound %.1f), %.1f a unit of length (bound %.1f)", path, worst_ang,
-                     ang, worst_len, len);
         nrm_scene_destroy(s);
     }
     closedir(d);

@@ -180,11 +180,13 @@ static void test_bad_input(void **state)
     nrm_fxr_kernel cells[NRM_FXR_PLAN_RATIOS * 2 * 1];
     for (size_t i = 0; i < sizeof cells / sizeof cells[0]; i++)
         cells[i] = (nrm_fxr_kernel){NRM_FORMAT_F32, NRM_SPAN_NLERP, NRM_CLASSICAL}; /* nrm_fx_span() alone would take it for a zero end */
-    nrm_fxr_plan bad_plan = {1, 1, d_upper, cells};
+    nrm_fxr_plan bad_plan = {1, 1, 1, d_upper, NULL, cells};
     assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, &bad_plan, H / 2, 1, &buf, NULL), NRM_E_UNSUPPORTED);
     for (size_t i = 0; i < sizeof cells / sizeof cells[0]; i++)
         cells[i] = ok;
     assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, &bad_plan, H / 2, 1, &buf, NULL), NRM_OK);
+    nrm_fxr_plan no_edges = {1, 1, 2, d_upper, NULL, cells}; /* two highlight bins need their edge */
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, &no_edges, H / 2, 1, &buf, NULL), NRM_E_ARG);
     nrm_fxr_scene many = *s;
     many.light_count = NRM_FXR_MAX_LIGHTS + 1;
     assert_int_equal(nrm_fxr_draw_strip(&many, sv, ok, NULL, 0, 1, &buf, NULL), NRM_E_RANGE);

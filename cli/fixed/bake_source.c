@@ -75,12 +75,17 @@ static void put_plan(FILE *f, const nrm_fxr_plan *p)
     fprintf(f, "static const uint32_t plan_d_upper[%u] = {", p->psi_bins);
     for (uint32_t i = 0; i < p->psi_bins; i++)
         fprintf(f, "%s%lu", i ? ", " : "", (unsigned long)p->d_upper[i]);
-    uint32_t n = NRM_FXR_PLAN_RATIOS * (p->psi_bins + 1) * p->length_bins;
+    fprintf(f, "};\nstatic const uint16_t plan_h_upper[%u] = {", p->highlight_bins > 1 ? p->highlight_bins - 1 : 1);
+    for (uint32_t i = 0; i + 1 < p->highlight_bins; i++)
+        fprintf(f, "%s%u", i ? ", " : "", p->h_upper[i]);
+    if (p->highlight_bins < 2)
+        fputs("0", f);
+    uint32_t n = p->highlight_bins * NRM_FXR_PLAN_RATIOS * (p->psi_bins + 1) * p->length_bins;
     fprintf(f, "};\nstatic const nrm_fxr_kernel plan_cell[%u] = {", n);
     for (uint32_t i = 0; i < n; i++)
         fprintf(f, "%s{%u, %u, %u}", sep(i, 6), p->cell[i].format, p->cell[i].span, p->cell[i].norm);
-    fprintf(f, "\n};\nstatic const nrm_fxr_plan plan = {%u, %u, plan_d_upper, plan_cell};\n"
-               "const nrm_fxr_plan *const nrm_baked_plan = &plan;\n", p->psi_bins, p->length_bins);
+    fprintf(f, "\n};\nstatic const nrm_fxr_plan plan = {%u, %u, %u, plan_d_upper, plan_h_upper, plan_cell};\n"
+               "const nrm_fxr_plan *const nrm_baked_plan = &plan;\n", p->psi_bins, p->length_bins, p->highlight_bins);
 }
 
 int bake_source_write(const char *path, const void *ctx, char *err, size_t errlen)

@@ -9,12 +9,14 @@
 /* edges 0, 0.5, 2, 5, then every 5 deg to 90 (the error model's cells, lib/model/error_bins.h); then beyond */
 #define TARGET_PSI_BINS 20
 #define TARGET_LENGTH_BINS 9 /* M <= 2, 4, ..., 256, then longer */
+#define TARGET_HIGHLIGHT_BINS 7 /* N.H <= 0.5, 0.8, 0.9, 0.95, 0.98, 0.99, then any */
 
 typedef struct target_plan {
     nrm_fxr_plan plan; /* its pointers are into the arrays below */
     uint32_t d_upper[TARGET_PSI_BINS];
-    nrm_fxr_kernel cell[NRM_FXR_PLAN_RATIOS * (TARGET_PSI_BINS + 1) * TARGET_LENGTH_BINS];
-    double tol_rad, length_weight; /* cli_auto_tolerance() */
+    uint16_t h_upper[TARGET_HIGHLIGHT_BINS - 1];
+    nrm_fxr_kernel cell[TARGET_HIGHLIGHT_BINS * NRM_FXR_PLAN_RATIOS * (TARGET_PSI_BINS + 1) * TARGET_LENGTH_BINS];
+    double tol_rad, length_weight; /* cli_auto_tolerance(): the whole scene's, the last highlight bin's */
 } target_plan;
 
 /* costs: what tools/target/run_m0.sh --raw printed (instructions a span by

@@ -15,8 +15,8 @@ static double srgb_slope(double c)
     return c <= 0.0031308 ? 12.92 : 1.055 / 2.4 * pow(c < 1 ? c : 1, 1 / 2.4 - 1);
 }
 
-/* One light's term C (kd x + ks h^s) over ambient a, x = N.L and h = N.H in
- * [0, 1] (the shaders of nrm/raster.h and nrm/fixed_raster.h): the largest
+/* One light's term C (kd x + ks h^s) over ambient a, x = N.L in [0, 1] and
+ * h = N.H in [0, h_max] (the shaders of nrm/raster.h and nrm/fixed_raster.h): the largest
  * rate at which 8-bit levels move, 255 srgb'(c) dc, per radian that N turns
  * (dc <= C (kd sqrt(1 - x^2) + ks s h^(s-1) sqrt(1 - h^2))) and per unit of
  * its length error (dc <= C (kd x + ks s h^s): at a highlight, s times
@@ -25,13 +25,14 @@ static double srgb_slope(double c)
  * and s cos^(s-1) t sin t peaks once, at tan^2 t = 1/(s - 1)): an upper
  * bound that the cells' size does not loosen by more than their width.
  * A shininess below 1 counts as 1 (h^s's slope is unbounded at h = 0). */
-static void light_slopes(double a, double C, double kd, double ks, double s, double *ang, double *len)
+static void light_slopes(double a, double C, double kd, double ks, double s, double h_max, double *ang, double *len)
 {
     enum { NX = 64, NT = 256 };
     double e = s > 1 ? s : 1, peak = e > 1 ? atan(1 / sqrt(e - 1)) : M_PI / 2;
+    double t_min = acos(h_max < 1 ? h_max : 1), span = M_PI / 2 - t_min;
     *ang = *len = 0;
     for (int j = 0; j < NT; j++) {
-        double t0 = M_PI / 2 * j / NT, t1 = M_PI / 2 * (j + 1) / NT, tp = peak < t0 ? t0 : peak > t1 ? t1 : peak;
+        double t0 = t_min + span * j / NT, t1 = t_min + span * (j + 1) / NT, tp = peak < t0 ? t0 : peak > t1 ? t1 : peak;
         double h_lo = cos(t1), h_hi = cos(t0), g = e * pow(cos(tp), e - 1) * sin(tp);
         double spec_lo = pow(h_lo, s), spec_len = s * pow(h_hi, s);
         for (int i = 0; i < NX; i++) {
@@ -46,7 +47,7 @@ static void light_slopes(double a, double C, double kd, double ks, double s, dou
 /* The scene's largest level slopes per radian of turn and per unit of length
  * error: the sum over lights of each light's (srgb' at the ambient plus that
  * light's terms bounds it at the sum's colour, which is brighter). */
-static void level_slopes(const nrm_scene *s, double *ang, double *len)
+static void level_slopes(const nrm_scene *s, double h_max, double *ang, double *len)
 {
     *ang = *len = 0;
     for (size_t m = 0; m < s->material_count; m++) {
@@ -55,7 +56,7 @@ static void level_slopes(const nrm_scene *s, double *ang, double *len)
             double sa = 0, sl = 0;
             for (size_t l = 0; l < s->light_count; l++) {
                 double la, ll;
-                light_slopes(mt->ambient[c], s->lights[l].color[c], mt->diffuse[c], mt->specular[c], mt->shininess, &la, &ll);
+                light_slopes(mt->ambient[c], s->lights[l].color[c], mt->diffuse[c], mt->specular[c], mt->shininess, h_max, &la, &ll);
                 sa += la;
                 sl += ll;
             }
@@ -67,6 +68,12 @@ static void level_slopes(const nrm_scene *s, double *ang, double *len)
 
 int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, double *tol_rad, double *length_weight)
 {
+    return cli_auto_tolerance_below(cmd, text, s, 1.0, tol_rad, length_weight);
+}
+
+int cli_auto_tolerance_below(const char *cmd, const char *text, const nrm_scene *s, double h_max, double *tol_rad,
+                             double *length_weight)
+{
     char *end;
     double v = strtod(text, &end);
     *length_weight = 1;
@@ -76,11 +83,11 @@ int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, do
     }
     if (end != text && v > 0 && isfinite(v) && strcmp(end, "lv") == 0) {
         double ang, len;
-        level_slopes(s, &ang, &len);
+        level_slopes(s, h_max, &ang, &len);
         if (!(ang > 0) || !isfinite(ang) || !isfinite(len)) /* a black scene: no normal moves a level */
             ang = len = 255 * 12.92;
         *tol_rad = v / ang;
-        *length_weight = len > ang ? len / ang : 1;
+        *length_weight = fmax(len / ang, 1e-3); /* below 1 where diffuse light alone can move a level */
         return 0;
     }
     return cli_fail(EXIT_USAGE, cmd, "bad --tolerance '%s': expected an angle such as 0.05deg or 8-bit levels such as 0.5lv", text);

@@ -206,26 +206,63 @@ static int supported(nrm_fxr_kernel k)
            k.norm < NRM_NORMALIZER_COUNT && nrm_fx_has_kernel_(m);
 }
 
-static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const int32_t na[3], const int32_t nb[3], uint32_t s, uint32_t M)
+/* The highlight bin (nrm/fixed_raster.h) of a span with Q28 ends na, nb
+ * scaled by s15 (Q15), for D (Q30). */
+static uint32_t highlight_bin(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh, const int32_t na[3],
+                              const int32_t nb[3], uint32_t s15, uint32_t D)
 {
-    int32_t s15 = (int32_t)(s >> 15);
-    uint32_t la = 0, lb = 0, half = 0; /* |a|^2, |b|^2 and |a - b|^2 / 4, Q30, for the pair scaled by s in Q15 */
+    if (D > (1u << 29))
+        return p->highlight_bins - 1;
+    int32_t top = 0; /* max over lights and ends of N.H before the scale, Q28 */
+    for (uint32_t l = 0; l < sh->n; l++) {
+        const int32_t *h = sh->light[l].h;
+        int32_t da = (na[0] >> 13) * h[0] + (na[1] >> 13) * h[1] + (na[2] >> 13) * h[2];
+        int32_t db = (nb[0] >> 13) * h[0] + (nb[1] >> 13) * h[1] + (nb[2] >> 13) * h[2];
+        top = da > top ? da : top;
+        top = db > top ? db : top;
+    }
+    uint32_t q = (((uint32_t)top >> 13) * s15) >> 15;        /* Q15 */
+    uint32_t bound = q + ((q * (D >> 15)) >> 15) + 2;        /* rounded up past the truncations */
+    uint32_t hb = 0;
+    while (hb + 1 < p->highlight_bins && bound > p->h_upper[hb])
+        hb++;
+    return hb;
+}
+
+/* v s^2 for a Q30 v below 2^31 and the scale s in Q15 (s15 < 1.5 2^15): Q30, by two rounded steps. */
+static uint32_t scaled_sq(uint32_t v, uint32_t s15)
+{
+    return (((((v + (1u << 14)) >> 15) * s15 + (1u << 14)) >> 15) * s15);
+}
+
+/* The plan's cell for the span of M pixels with Q28 ends na, nb, |n|^2 in
+ * Q30 sqa, sqb (sq30()), scaled by s (Q30) toward unit length.  D from
+ * |a|^2 = s^2 sqa and |a - b|^2 / 4 = s^2 |(na - nb) / 2|^2: sq30()'s
+ * truncations move |a|^2 by under 1.1e-4, the scale's roundings by under
+ * 0.8e-4, within the plan's margin (cli/fixed/target_plan.c). */
+static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh, const int32_t na[3],
+                                const int32_t nb[3], uint32_t sqa, uint32_t sqb, uint32_t s, uint32_t M)
+{
+    uint32_t s15 = s >> 15, la = scaled_sq(sqa, s15), lb = scaled_sq(sqb, s15), half = 0;
     NRM_FX_UNROLL3_
     for (int k = 0; k < 3; k++) {
-        int32_t a = ((na[k] >> 13) * s15) >> 15, b = ((nb[k] >> 13) * s15) >> 15, h = (a - b) / 2;
-        la += (uint32_t)(a * a);
-        lb += (uint32_t)(b * b);
-        half += (uint32_t)(h * h);
+        int32_t d = (na[k] - nb[k] + (1 << 13)) >> 14; /* (a - b) / 2 before the scale, Q15 */
+        half += (uint32_t)(d * d);
     }
-    uint32_t ea = dist1(la), eb = dist1(lb), D = (ea > eb ? ea : eb) + half;
+    uint32_t ea = dist1(la), eb = dist1(lb), e = ea > eb ? ea : eb;
+    uint32_t D = half >= (1u << 30) ? UINT32_MAX : e + scaled_sq(half, s15); /* beyond 90 deg: the last bin */
+    if (D < e)
+        D = UINT32_MAX;
     uint32_t i = 0;
     while (i < p->psi_bins && D > p->d_upper[i])
         i++;
-    uint32_t j = M > 2 ? (uint32_t)nrm_fx_bits32_(M - 1) - 1 : 0; /* the least j with M <= 2^(j+1) */
-    if (j >= p->length_bins) j = p->length_bins - 1;
+    uint32_t j = 0; /* the least j with M <= 2^(j+1) */
+    while (j + 1 < p->length_bins && M > (2u << j))
+        j++;
     uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
     uint32_t t = gap <= (1u << 19) ? 0 : gap <= 429496729u && gap * 10 <= big ? 1 : 2; /* gap <= big / 10: no divide, no 64 bits */
-    return p->cell[(t * (p->psi_bins + 1) + i) * p->length_bins + j];
+    uint32_t hb = p->highlight_bins < 2 || !sh->pow ? 0 : highlight_bin(p, sh, na, nb, s15, D);
+    return p->cell[((hb * NRM_FXR_PLAN_RATIOS + t) * (p->psi_bins + 1) + i) * p->length_bins + j];
 }
 
 /* Q28 n scaled by s (Q30) into format f's raw value, round(|n| s / 2^k)
@@ -351,11 +388,12 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     normal_at(t, bb, nb);
     /* the pair's rescale toward unit length: one Newton step for 1/sqrt of the
      * mean square, s = (3 - m) / 2 (seed eq. (4) corrected); the same s for both */
-    uint32_t m = (uint32_t)(((uint64_t)sq30(na) + sq30(nb)) >> 1);
+    uint32_t sqa = sq30(na), sqb = sq30(nb), m = (uint32_t)(((uint64_t)sqa + sqb) >> 1);
     uint32_t s = (uint32_t)(((3ull << 30) - m) >> 1);
+    view_at(cx, t, k, x0 + (M - 1) / 2); /* V, L, H: the shader's, and the plan's highlight */
     nrm_fxr_kernel kk = cx->k;
     if (cx->plan) {
-        kk = plan_pick(cx->plan, na, nb, s, (uint32_t)M);
+        kk = plan_pick(cx->plan, &cx->sh, na, nb, sqa, sqb, s, (uint32_t)M);
         uint32_t key = 1u << 24 | (uint32_t)kk.format << 16 | (uint32_t)kk.span << 8 | kk.norm;
         if (key != cx->checked[0] && key != cx->checked[1] && key != cx->checked[2] && key != cx->checked[3]) {
             if (!supported(kk)) /* a plan's cells are checked where a span picks them */
@@ -377,7 +415,6 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     }
     if (r != NRM_OK)
         return r;
-    view_at(cx, t, k, x0 + (M - 1) / 2);
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
@@ -436,7 +473,8 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     if (s->light_count > NRM_FXR_MAX_LIGHTS)
         return NRM_E_RANGE;
     if (plan) {
-        if (!plan->psi_bins || !plan->length_bins || !plan->d_upper || !plan->cell)
+        if (!plan->psi_bins || !plan->length_bins || !plan->highlight_bins || !plan->d_upper || !plan->cell ||
+            (plan->highlight_bins > 1 && !plan->h_upper))
             return NRM_E_ARG;
     } else if (!supported(k)) {
         return NRM_E_UNSUPPORTED;

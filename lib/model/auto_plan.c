@@ -137,7 +137,7 @@ static size_t choose(const nrm_auto_plan *p, const nrm_auto_costs *costs, double
 
 nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad, double w)
 {
-    if (!(tol_rad > 0) || !(w >= 1 && w < INFINITY) || !costs)
+    if (!(tol_rad > 0) || !(w > 0 && w < INFINITY) || !costs)
         return NULL;
     nrm_auto_plan *p = calloc(1, sizeof *p);
     if (!p)

@@ -5,7 +5,8 @@
  * Phong's nlerp normal plus w times the length error |(|N| - 1)|.  A length
  * error of e moves N.L as much as a rotation by e, but (N.H)^s by s e (N.H)^s,
  * most at a highlight's peak, where a rotation moves it least: w = 1 weighs
- * the two alike; a budget in levels has its own w (cli_auto_tolerance()).  A plan holds, for each cell of the
+ * the two alike; a budget in levels has its own w (cli_auto_tolerance()),
+ * below 1 where only diffuse light can move a level.  A plan holds, for each cell of the
  * error model's table (psi, M), the cheapest candidate whose bound over the
  * whole cell meets the budget, by costs measured on this machine
  * (nrm_auto_measure_costs).  Where no candidate meets it the plan takes the
@@ -33,7 +34,7 @@ typedef struct nrm_auto_costs { size_t n; double ns[NRM_AUTO_MAX_CANDIDATES][NRM
 nrm_status nrm_auto_measure_costs(nrm_auto_costs *costs);
 
 typedef struct nrm_auto_plan nrm_auto_plan;
-/* A plan for budget tol_rad > 0 with length weight w >= 1 (finite); NULL
+/* A plan for budget tol_rad > 0 with length weight w > 0 (finite); NULL
  * when out of memory or either is out of its range. */
 nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad, double w);
 void nrm_auto_plan_destroy(nrm_auto_plan *p);

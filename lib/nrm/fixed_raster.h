@@ -99,11 +99,18 @@ typedef struct nrm_fxr_kernel { uint8_t format, span, norm; } nrm_fxr_kernel;
  * deg).  Length bin j holds M <= 2^(j+1), the last every longer span.
  * NRM_FXR_PLAN_RATIOS tables by |Nb| / |Na| (the slerp-type methods' extra
  * error, see nrm/auto.h): 0 within about 1.0003, 1 within 1.055, 2 any.
- * cell[(t * (psi_bins + 1) + i) * length_bins + j]. */
+ * And by highlight, where the material has a specular term: the exact nlerp
+ * normal's N.H along the span is at most max(Na.H, Nb.H) / sqrt(1 - D) for
+ * every light's H, bounded by max(Na.H, Nb.H) (1 + D) for D <= 1/2;
+ * highlight bin h < highlight_bins - 1 holds a bound at most h_upper[h] (Q15,
+ * ascending), the last bin every larger one, and bin 0 every span of a
+ * material without specular.  One highlight bin: h_upper unread.
+ * cell[((h * NRM_FXR_PLAN_RATIOS + t) * (psi_bins + 1) + i) * length_bins + j]. */
 #define NRM_FXR_PLAN_RATIOS 3
 typedef struct nrm_fxr_plan {
-    uint32_t psi_bins, length_bins;
+    uint32_t psi_bins, length_bins, highlight_bins;
     const uint32_t *d_upper;
+    const uint16_t *h_upper;
     const nrm_fxr_kernel *cell;
 } nrm_fxr_plan;
 
