@@ -202,6 +202,11 @@ static void test_near_unit_forms(void **state)
             check_near_unit(NRM_FORMAT_Q16_16, taylor, w); /* q16.16 up to 2^18 */
         }
         check_near_unit(NRM_FORMAT_Q2_13, taylor, (nrm_fx3){-32768, -32768, -32768});
+        for (int32_t c = 14100; c < 14190; c++) { /* N.N just below 3 on an axis: taylor's largest output */
+            check_near_unit(NRM_FORMAT_Q2_13, taylor, (nrm_fx3){c, 0, 0});
+            check_near_unit(NRM_FORMAT_Q2_13, taylor, (nrm_fx3){0, -c, 0});
+            check_near_unit(NRM_FORMAT_Q2_13, taylor, (nrm_fx3){c / 2, c / 2, c / 2 + 1});
+        }
         check_near_unit(NRM_FORMAT_Q2_13, taylor, (nrm_fx3){0, 0, 0});
         check_near_unit(NRM_FORMAT_Q16_16, taylor, (nrm_fx3){-262143, 0, 1});
     }

@@ -244,9 +244,11 @@ NRM_FX_INLINE_ int nrm_fx_near_unit13_(int taylor, int32_t x, int32_t y, int32_t
         uint32_t p = (uint32_t)((1 << 13) - (int32_t)nrm_fx_round_shift_(e, 1)) + ((e2 + (1u << 15)) >> 16);
         qx = (ax * p + 4096) >> 13; qy = (ay * p + 4096) >> 13; qz = (az * p + 4096) >> 13; /* p < 2^14 */
     }
-    r->x = nrm_fx_saturate_(NRM_FORMAT_Q2_13, x < 0 ? -(int64_t)qx : (int64_t)qx);
-    r->y = nrm_fx_saturate_(NRM_FORMAT_Q2_13, y < 0 ? -(int64_t)qy : (int64_t)qy);
-    r->z = nrm_fx_saturate_(NRM_FORMAT_Q2_13, z < 0 ? -(int64_t)qz : (int64_t)qz);
+    /* no saturation: for 0 < N.N < 3 a component's |c| s is at most |N| s(|N|), which
+     * peaks at 8192 for newton (N (3 - N^2) / 2 <= 1) and below 21300 for taylor (at N^2 -> 3) */
+    r->x = x < 0 ? -(int32_t)qx : (int32_t)qx;
+    r->y = y < 0 ? -(int32_t)qy : (int32_t)qy;
+    r->z = z < 0 ? -(int32_t)qz : (int32_t)qz;
     return 1;
 }
 

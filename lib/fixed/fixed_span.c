@@ -53,14 +53,14 @@ NRM_FX_INLINE_ void lerp_steps(nrm_fx3 a, nrm_fx3 b, int neg[3], uint32_t ad[3])
  * pieces, the same bits as nlerp() below.  A component's |b - a| below
  * 2^16 (always in q2.13) takes two 32-bit products; q16.16's larger ones a
  * 32 x 32 -> 64 one. */
-NRM_FX_INLINE_ void nlerp_near_unit(int q13, nrm_normalizer m, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
+NRM_FX_INLINE_ void nlerp_near_unit(int q13, int taylor, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
 {
+    nrm_normalizer m = taylor ? NRM_TAYLOR : NRM_NEWTON;
     nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
     const int32_t ea[3] = {a.x, a.y, a.z};
     int neg[3];
     uint32_t ad[3];
     lerp_steps(a, b, neg, ad);
-    int taylor = m == NRM_TAYLOR;
     for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
         int32_t l[3];
         NRM_FX_UNROLL3_
@@ -143,10 +143,15 @@ nrm_status nrm_fx_span_checked_(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 
             nrm_fx3 r = nrm_fx_normalize_checked_(f, m.norm, na);
             *x = r.x; *y = r.y; *z = r.z;
         } else if ((m.norm == NRM_NEWTON || m.norm == NRM_TAYLOR) && small_ends(f, na, nb)) {
-            if (f == NRM_FORMAT_Q2_13) /* one loop a format */
-                nlerp_near_unit(1, m.norm, na, nb, M, &o);
+            int taylor = m.norm == NRM_TAYLOR; /* one loop a format and normalizer */
+            if (f == NRM_FORMAT_Q2_13 && !taylor)
+                nlerp_near_unit(1, 0, na, nb, M, &o);
+            else if (f == NRM_FORMAT_Q2_13)
+                nlerp_near_unit(1, 1, na, nb, M, &o);
+            else if (!taylor)
+                nlerp_near_unit(0, 0, na, nb, M, &o);
             else
-                nlerp_near_unit(0, m.norm, na, nb, M, &o);
+                nlerp_near_unit(0, 1, na, nb, M, &o);
         } else if ((m.norm == NRM_CLASSICAL || m.norm == NRM_ROBUST) && small_ends(f, na, nb)) {
             nlerp_exact_small(na, nb, M, &o);
         } else {
