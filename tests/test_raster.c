@@ -293,6 +293,54 @@ static void test_chunks_change_nothing(void **state)
     nrm_scene_destroy(s);
 }
 
+/* The bands' clear (o.clear) leaves what a clear before the frame does: on a
+ * frame drawn over with another scene, at 1 and 2 threads, in chunks of 7
+ * triangles (only the first chunk's bands clear), in 8-bit and float
+ * buffers, and where nothing is drawn at all. */
+static void test_band_clear_is_a_clear(void **state)
+{
+    (void)state;
+    nrm_scene *s = load_scene("data/sphere-16k.gltf"), *other = load_scene("data/torus.gltf");
+    const int W = 160, H = 120;
+    const unsigned flags[2] = {NRM_FB_COLOR_SRGB8, NRM_FB_COLOR_FLOAT | NRM_FB_NORMALS};
+    for (int f = 0; f < 2; f++)
+        for (int threads = 1; threads <= 2; threads++)
+            for (int chunked = 0; chunked < 2; chunked++) {
+                nrm_setup_chunk_ = chunked ? 7 : NRM_SETUP_CHUNK_;
+                nrm_raster_options o = nrm_raster_defaults();
+                o.threads = threads;
+                nrm_framebuffer *a = nrm_framebuffer_create_with(W, H, flags[f]), *b = nrm_framebuffer_create_with(W, H, flags[f]);
+                assert_int_equal(nrm_render(other, &o, a, NULL), NRM_OK); /* something to clear */
+                assert_int_equal(nrm_render(other, &o, b, NULL), NRM_OK);
+                nrm_framebuffer_clear(a);
+                assert_int_equal(nrm_render(s, &o, a, NULL), NRM_OK);
+                o.clear = 1;
+                assert_int_equal(nrm_render(s, &o, b, NULL), NRM_OK);
+                size_t n = (size_t)W * H;
+                assert_memory_equal(nrm_framebuffer_depth(a), nrm_framebuffer_depth(b), n * sizeof(float));
+                if (f == 0)
+                    assert_memory_equal(nrm_framebuffer_srgb8(a), nrm_framebuffer_srgb8(b), 3 * n);
+                else
+                    assert_memory_equal(nrm_framebuffer_color(a), nrm_framebuffer_color(b), 3 * n * sizeof(float));
+                nrm_framebuffer_destroy(a);
+                nrm_framebuffer_destroy(b);
+            }
+    nrm_setup_chunk_ = NRM_SETUP_CHUNK_;
+    /* nothing drawn: a scene whose camera looks away still clears */
+    nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+    nrm_raster_options o = nrm_raster_defaults();
+    assert_int_equal(nrm_render(other, &o, fb, NULL), NRM_OK);
+    for (int k = 0; k < 16; k++) s->camera.view[k] = k % 5 == 0 ? 1.0f : 0.0f;
+    s->camera.view[14] = 1000.0f; /* the sphere far behind the eye */
+    o.clear = 1;
+    assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+    for (size_t i = 0; i < (size_t)W * H; i++)
+        assert_true(nrm_framebuffer_depth(fb)[i] == 1.0f && nrm_framebuffer_color(fb)[3 * i] == 0.0f);
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(other);
+    nrm_scene_destroy(s);
+}
+
 /* Deferred shading (raster_internal.h) changes no pixel: batches of one
  * span (every pixel that passes is shaded, as forward shading does), of 7
  * (with ids starting again every 50 spans) and of the most give the same
@@ -469,6 +517,7 @@ int main(void)
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_thread_count_invariance),
         cmocka_unit_test(test_chunks_change_nothing),
+        cmocka_unit_test(test_band_clear_is_a_clear),
         cmocka_unit_test(test_deferral_changes_nothing),
         cmocka_unit_test(test_pixel_loop_normals_are_nrm_span),
         cmocka_unit_test(test_every_method_every_scene),

@@ -143,6 +143,7 @@ int main(int argc, char **argv)
     nrm_framebuffer *fb = nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_SRGB8);
     nrm_raster_options o = nrm_raster_defaults();
     o.threads = threads;
+    o.clear = 1;
     double gl[ROUNDS], sw[ROUNDS];
     for (int r = -1; r < ROUNDS; r++) { /* round -1: the untimed warm-up */
         double t0 = cli_now_ms();
@@ -150,8 +151,7 @@ int main(int argc, char **argv)
         glDrawElements(GL_TRIANGLES, (GLsizei)(3 * m->triangle_count), GL_UNSIGNED_INT, NULL);
         glFinish();
         double t1 = cli_now_ms();
-        nrm_framebuffer_clear(fb);
-        if (nrm_render(s, &o, fb, NULL) != NRM_OK) return 70;
+        if (nrm_render(s, &o, fb, NULL) != NRM_OK) return 70; /* o.clear: the clear by the bands */
         double t2 = cli_now_ms();
         if (r >= 0) { gl[r] = t1 - t0; sw[r] = t2 - t1; }
     }

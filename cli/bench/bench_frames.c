@@ -4,7 +4,7 @@
  * the same frame with its normalization left out (nlerp's lerp shaded
  * unnormalized), which gives each method's normalization share of the frame.
  * A frame is a clear and a render into 8-bit sRGB colour and depth, what a
- * PNG render draws; under --buffers float, a render into float colour,
+ * PNG render draws (the clear by the bands, strip by strip: o.clear); under --buffers float, a render into float colour,
  * normals and depth with the clear outside the timing (the frame that
  * compare timed until it raced GL on one footing, which
  * tools/race_frames.sh times older builds on).  Rows are interleaved: every round draws every row once,
@@ -70,12 +70,12 @@ static int time_rows(const nrm_scene *s, int w, int h, int threads, size_t round
     *shaded = st.pixels_shaded;
     for (size_t k = 0; k < rounds && r == NRM_OK; k++)
         for (size_t i = 0; i < nr && r == NRM_OK; i++) {
+            nrm_raster_options o = rows[i].o;
             if (float_buffers)
                 nrm_framebuffer_clear(fb);
+            o.clear = !float_buffers; /* the 8-bit frame's clear, timed: by the bands, strip by strip */
             double t0 = cli_now_ms();
-            if (!float_buffers)
-                nrm_framebuffer_clear(fb);
-            r = nrm_render(s, &rows[i].o, fb, NULL);
+            r = nrm_render(s, &o, fb, NULL);
             t[i][k] = cli_now_ms() - t0;
         }
     for (size_t i = 0; i < nr; i++)

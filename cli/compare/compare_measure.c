@@ -158,12 +158,13 @@ static nrm_status timed_path_check(measure_ctx *c, glref *g)
     return NRM_OK;
 }
 
-/* One software frame of row r as the race times it: from the clear on. */
+/* One software frame of row r as the race times it: from the clear on (the bands', strip by strip). */
 static nrm_status race_frame(measure_ctx *c, size_t r, double *ms)
 {
+    nrm_raster_options o = c->opt[r];
+    o.clear = 1;
     double t0 = cli_now_ms();
-    nrm_framebuffer_clear(c->fb_timed);
-    nrm_status st = nrm_render(c->s, &c->opt[r], c->fb_timed, NULL);
+    nrm_status st = nrm_render(c->s, &o, c->fb_timed, NULL);
     *ms = cli_now_ms() - t0;
     return st;
 }

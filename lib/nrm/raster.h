@@ -94,12 +94,14 @@ typedef struct nrm_raster_options {
     void *probe_ctx;
     int unnormalized;          /* 1: shade with nlerp's lerp left unnormalized (kernel classical f32, no plan):
                                   the frame without its normalization, which benchmarks subtract */
+    int clear;                 /* 1: clear fb first, as nrm_framebuffer_clear(), each thread the strips it
+                                  draws (in parallel, and each strip still in cache when drawn) */
 } nrm_raster_options;
 
-/* classical nlerp in f32, perspective-correct, one thread, no plan, no probe. */
+/* classical nlerp in f32, perspective-correct, one thread, no plan, no probe, no clear. */
 static inline nrm_raster_options nrm_raster_defaults(void)
 {
-    nrm_raster_options o = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, 1, NULL, NULL, NULL, 0};
+    nrm_raster_options o = {{{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, 1, 1, NULL, NULL, NULL, 0, 0};
     return o;
 }
 

@@ -35,15 +35,17 @@ nrm_framebuffer *nrm_framebuffer_create(int w, int h)
     return nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_FLOAT | NRM_FB_NORMALS);
 }
 
-void nrm_framebuffer_clear(nrm_framebuffer *fb)
+void nrm_framebuffer_clear_rows_(nrm_framebuffer *fb, int r0, int r1)
 {
-    size_t n = (size_t)fb->w * (size_t)fb->h;
-    if (fb->color) memset(fb->color, 0, 3 * n * sizeof(float)); /* all-zero bits are 0.0f */
-    if (fb->normals) memset(fb->normals, 0, 3 * n * sizeof(float));
-    if (fb->srgb) memset(fb->srgb, 0, 3 * n);
-    for (size_t i = 0; i < n; i++)
+    size_t a = (size_t)r0 * (size_t)fb->w, n = (size_t)(r1 - r0 + 1) * (size_t)fb->w;
+    if (fb->color) memset(fb->color + 3 * a, 0, 3 * n * sizeof(float)); /* all-zero bits are 0.0f */
+    if (fb->normals) memset(fb->normals + 3 * a, 0, 3 * n * sizeof(float));
+    if (fb->srgb) memset(fb->srgb + 3 * a, 0, 3 * n);
+    for (size_t i = a; i < a + n; i++)
         fb->depth[i] = 1.0f;
 }
+
+void nrm_framebuffer_clear(nrm_framebuffer *fb) { nrm_framebuffer_clear_rows_(fb, 0, fb->h - 1); }
 
 void nrm_framebuffer_destroy(nrm_framebuffer *fb)
 {

@@ -64,7 +64,7 @@ static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size
 
 /* One chunk of triangles: binned, then drawn by nt bands (threads); into out. */
 static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, const nrm_rtri_ *tris,
-                             size_t n, const nrm_shade_light_ *lights, nrm_vec3 eye, nrm_render_stats *out)
+                             size_t n, const nrm_shade_light_ *lights, nrm_vec3 eye, int clear, nrm_render_stats *out)
 {
     int strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
     int nt = o->threads < strips ? o->threads : strips;
@@ -82,7 +82,7 @@ static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nr
     nrm_queue_fn_ queue_kernel = nrm_queue_kernel_(path);
     for (int i = 0; i < nt; i++) {
         bands[i] = (nrm_band_){.opt = o, .fused = fused, .fb = fb, .tris = tris, .bins = bins, .bin_start = bin_start,
-                               .path = path, .queue_kernel = queue_kernel, .strip_rows = STRIP_ROWS, .index = i, .next_strip = &next_strip,
+                               .path = path, .queue_kernel = queue_kernel, .strip_rows = STRIP_ROWS, .clear = clear, .index = i, .next_strip = &next_strip,
                                .status = NRM_OK};
         bands[i].prm = (nrm_shade_params_){{eye.x, eye.y, eye.z}, NULL, 0, lights, s->light_count};
     }
@@ -131,13 +131,18 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     nrm_setup_cursor_ cur;
     nrm_raster_setup_begin_(s, fb->w, fb->h, &cur);
     nrm_status st = NRM_OK;
+    int clear = o->clear; /* by the first chunk's bands */
     while (st == NRM_OK && !nrm_raster_setup_done_(s, &cur)) { /* chunk by chunk, in the scene's order */
         nrm_rtri_ *tris;
         size_t n;
         st = nrm_raster_setup_(s, fb, &cur, &tris, &n);
-        if (st == NRM_OK && n > 0)
-            st = draw_chunk(s, o, fb, tris, n, lights, eye, &out);
+        if (st == NRM_OK && n > 0) {
+            st = draw_chunk(s, o, fb, tris, n, lights, eye, clear, &out);
+            clear = 0;
+        }
     }
+    if (st == NRM_OK && clear) /* nothing drawn */
+        nrm_framebuffer_clear(fb);
     if (stats)
         *stats = out;
     return st;

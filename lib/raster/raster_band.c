@@ -189,6 +189,8 @@ int nrm_raster_band_(void *arg)
     for (int strip; b->status == NRM_OK && (strip = atomic_fetch_add(b->next_strip, 1)) * R < H;) {
         int64_t top = (int64_t)strip * R, bottom = top + R - 1 < H - 1 ? top + R - 1 : H - 1;
         b->strip_top = (int)top;
+        if (b->clear)
+            nrm_framebuffer_clear_rows_(b->fb, (int)top, (int)bottom);
         for (size_t j = b->bin_start[strip]; j < b->bin_start[strip + 1] && b->status == NRM_OK; j++) {
             const nrm_rtri_ *t = &b->tris[b->bins[j]];
             int64_t r0 = t->row0, r1 = t->row1;

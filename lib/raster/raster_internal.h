@@ -28,6 +28,9 @@ enum { NRM_SCR_TRIS_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_
 enum { NRM_BAND_SCR_RAW_, NRM_BAND_SCR_QUEUE_, NRM_BAND_SCR_SPANS_, NRM_BAND_SCR_OWNER_, NRM_BAND_SCR_POOL_,
        NRM_BAND_SCR_COUNT_ };
 
+/* Rows r0..r1 of fb as nrm_framebuffer_clear() leaves them. */
+void nrm_framebuffer_clear_rows_(struct nrm_framebuffer *fb, int r0, int r1);
+
 struct nrm_framebuffer {
     int w, h;
     unsigned flags;       /* NRM_FB_* */
@@ -139,6 +142,7 @@ typedef struct nrm_band_ {
     nrm_simd path;                  /* the shading kernels' */
     nrm_queue_fn_ queue_kernel;     /* pass 2's, for path */
     int strip_rows;                 /* rows a strip */
+    int clear;                      /* clear each strip before drawing it (the frame's first chunk, opt->clear) */
     int index;                      /* the band's: its scratch in the framebuffer */
     atomic_int *next_strip;         /* the next strip no band has taken, shared by the frame's bands */
     nrm_shade_batch_ *queue;        /* pixels pass 2 found owned, waiting for shading */
