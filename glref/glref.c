@@ -296,6 +296,13 @@ static nrm_status draw_meshes(glref *g, const gl_target *t, const glref_program 
             gl->Uniform3f(p->eye, g->eye.x, g->eye.y, g->eye.z);
             cur = p;
         }
+        if (mt->single_sided) { /* back faces culled, as the software rasterizer culls them (nrm/raster.h) */
+            gl->Enable(GL_CULL_FACE);
+            gl->CullFace(GL_BACK);
+            gl->FrontFace(nrm_mat4_det3(gm->m->model) < 0 ? GL_CW : GL_CCW);
+        } else {
+            gl->Disable(GL_CULL_FACE);
+        }
         gl->UniformMatrix4fv(p->model, 1, GL_FALSE, gm->m->model);
         gl->UniformMatrix3fv(p->nmat, 1, GL_FALSE, nm);
         gl->Uniform3fv(p->ambient, 1, mt->ambient);

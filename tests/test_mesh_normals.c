@@ -21,7 +21,7 @@ static nrm_scene *cube(void)
         for (int k = 0; k < 6; k++) ix[6 * i + k] = t[k];
     }
     nrm_scene *s = nrm_scene_create();
-    nrm_material m = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1};
+    nrm_material m = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
     float id[16];
     nrm_mat4_identity(id);
     assert_int_equal(nrm_scene_add_material(s, &m), NRM_OK);
@@ -105,7 +105,7 @@ static void test_area_weighting_and_degenerate_faces(void **state)
                        0, 0, 0, 0, 0, 0}; /* and a zero-area triangle (0, 5, 6) */
     const uint32_t ix[] = {0, 1, 2, 0, 3, 4, 0, 5, 6};
     nrm_scene *s = nrm_scene_create();
-    nrm_material m = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1};
+    nrm_material m = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
     float id[16];
     nrm_mat4_identity(id);
     nrm_scene_add_material(s, &m);
@@ -160,7 +160,7 @@ static void test_max_weighting_on_a_sphere(void **state)
     double err[4];
     for (int w = 0; w < 4; w++) {
         nrm_scene *s = nrm_scene_create();
-        nrm_material m = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1};
+        nrm_material m = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
         float id[16];
         nrm_mat4_identity(id);
         nrm_scene_add_material(s, &m);

@@ -5,7 +5,9 @@
 #include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
+#include "nrm/bake.h"
 #include "nrm/color.h"
+#include "nrm/fixed_raster.h"
 #include "nrm/kernel.h"
 #include "nrm/mat4.h"
 #include "nrm/methods.h"
@@ -62,7 +64,7 @@ static void test_triangle_coverage(void **state)
     const float pos[] = {-0.93f, 0.71f, -1.3f, 0.87f, 0.33f, -1.1f, -0.21f, -0.77f, -0.9f};
     const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1};
     const uint32_t ix[] = {0, 1, 2};
-    nrm_scene *s = scene_of(pos, nrm, 3, ix, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+    nrm_scene *s = scene_of(pos, nrm, 3, ix, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1, 0}, nrm_v3(0, 0, -1));
     nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
     nrm_render_stats st;
     assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
@@ -82,6 +84,52 @@ static void test_triangle_coverage(void **state)
     nrm_scene_destroy(s);
 }
 
+/* A single-sided material draws a triangle counter-clockwise on screen
+ * (glTF's front) and not its reverse, unless the model mirrors, which swaps
+ * the two; a double-sided one draws both.  The integer pipeline, from the
+ * bake, the same. */
+static void test_back_faces(void **state)
+{
+    (void)state;
+    const int W = 64, H = 48;
+    const float pos[] = {-0.5f, -0.5f, -1.5f, 0.5f, -0.5f, -1.5f, 0.0f, 0.5f, -1.5f}; /* counter-clockwise seen from the eye */
+    const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const uint32_t ccw[] = {0, 1, 2}, cw[] = {0, 2, 1};
+    for (int single = 0; single < 2; single++)
+        for (int mirror = 0; mirror < 2; mirror++)
+            for (int order = 0; order < 2; order++) {
+                nrm_material mat = {{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1, single};
+                nrm_scene *s = scene_of(pos, nrm, 3, order ? cw : ccw, 1, mat, nrm_v3(0, 0, -1));
+                if (mirror) { /* x -> -x: the same triangle on screen, its winding reversed */
+                    s->meshes[0].model[0] = -1.0f;
+                    for (int k = 0; k < 3; k++) s->meshes[0].positions[3 * k] *= -1.0f;
+                }
+                int front = (order == 0) != mirror, want = !single || front;
+                nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+                nrm_render_stats st;
+                assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
+                if ((int)st.triangles_drawn != want)
+                    fail_msg("single-sided %d, mirrored %d, %s: %zu drawn, expected %d", single, mirror, order ? "cw" : "ccw",
+                             st.triangles_drawn, want);
+                nrm_baked *b;
+                assert_int_equal(nrm_bake(s, W, H, &b), NRM_OK);
+                nrm_fxr_screen_vertex sv[3];
+                assert_int_equal(nrm_fxr_transform(&b->scene, sv), NRM_OK);
+                uint16_t color[64 * 48], depth[64 * 48];
+                int32_t x[64], y[64], z[64];
+                nrm_fxr_strip buf = {color, depth, x, y, z, NULL, NULL};
+                nrm_fxr_stats fst = {0, 0, 0, {{0}}};
+                nrm_fxr_kernel k = {NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_CLASSICAL};
+                assert_int_equal(nrm_fxr_draw_strip(&b->scene, sv, k, NULL, 0, H, &buf, &fst), NRM_OK);
+                if ((fst.pixels > 0) != want)
+                    fail_msg("integer pipeline: single-sided %d, mirrored %d, %s: %u pixels", single, mirror,
+                             order ? "cw" : "ccw", (unsigned)fst.pixels);
+                nrm_baked_destroy(b);
+                nrm_framebuffer_destroy(fb);
+                nrm_scene_destroy(s);
+            }
+}
+
 /* Exact ties: the tie rule.  Two triangles sharing the diagonal of a
  * square cover every pixel of it exactly once. */
 static void test_top_left_rule_shared_edge(void **state)
@@ -91,7 +139,7 @@ static void test_top_left_rule_shared_edge(void **state)
     const float pos[] = {-1, 1, -1, 1, 1, -1, 1, -1, -1, -1, -1, -1};
     const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
     const uint32_t one[] = {0, 1, 3}, both[] = {0, 1, 3, 1, 2, 3};
-    nrm_scene *s = scene_of(pos, nrm, 4, one, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+    nrm_scene *s = scene_of(pos, nrm, 4, one, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1, 0}, nrm_v3(0, 0, -1));
     nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
     nrm_render_stats st;
     assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
@@ -99,7 +147,7 @@ static void test_top_left_rule_shared_edge(void **state)
     assert_int_equal(st.pixels_shaded, 28);
     nrm_framebuffer_destroy(fb);
     nrm_scene_destroy(s);
-    s = scene_of(pos, nrm, 4, both, 2, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+    s = scene_of(pos, nrm, 4, both, 2, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1, 0}, nrm_v3(0, 0, -1));
     fb = nrm_framebuffer_create(W, H);
     assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
     assert_int_equal(st.pixels_shaded, 64); /* no gap, no pixel twice */
@@ -118,7 +166,7 @@ static void test_horizontal_edge_rule(void **state)
     const float pos[] = {-1, 0.375f, -1, 1, 0.375f, -1, 1, -0.375f, -1, -1, -0.375f, -1};
     const float nrm[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
     const uint32_t quad[] = {0, 1, 2, 0, 2, 3};
-    nrm_scene *s = scene_of(pos, nrm, 4, quad, 2, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+    nrm_scene *s = scene_of(pos, nrm, 4, quad, 2, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1, 0}, nrm_v3(0, 0, -1));
     nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
     nrm_render_stats st;
     assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
@@ -143,7 +191,7 @@ static void test_full_screen_shading_closed_form(void **state)
     const float sa = (float)sin(a), ca = (float)cos(a);
     const float nrm[] = {-sa, 0, ca, sa, 0, ca, sa, 0, ca, -sa, 0, ca};
     const uint32_t ix[] = {0, 1, 2, 0, 2, 3};
-    nrm_material mat = {{0.05f, 0.04f, 0.03f}, {0.6f, 0.5f, 0.4f}, {0.3f, 0.3f, 0.3f}, 20};
+    nrm_material mat = {{0.05f, 0.04f, 0.03f}, {0.6f, 0.5f, 0.4f}, {0.3f, 0.3f, 0.3f}, 20, 0};
     nrm_vec3 ld = nrm_normalize_robust(nrm_v3(0.3f, -0.2f, -1.0f));
     nrm_scene *s = scene_of(pos, nrm, 4, ix, 2, mat, ld);
     nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
@@ -179,7 +227,7 @@ static void test_depth(void **state)
     const uint32_t far_first[] = {0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7}, near_first[] = {4, 5, 6, 4, 6, 7, 0, 1, 2, 0, 2, 3};
     const uint32_t *orders[2] = {far_first, near_first};
     for (int o = 0; o < 2; o++) {
-        nrm_scene *s = scene_of(pos, nrm, 8, orders[o], 4, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, 0, -1));
+        nrm_scene *s = scene_of(pos, nrm, 8, orders[o], 4, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1, 0}, nrm_v3(0, 0, -1));
         nrm_framebuffer *fb = nrm_framebuffer_create(32, 32);
         assert_int_equal(nrm_render(s, &classical, fb, NULL), NRM_OK);
         /* pixel (20, 12) is in both squares: its depth is the near square's */
@@ -201,7 +249,7 @@ static void test_near_plane_clipping(void **state)
     const float pos[] = {-3.1f, -1.0f, -6.3f, 2.7f, -1.0f, -5.9f, 0.13f, -1.0f, 2.2f};
     const float nrm[] = {0, 1, 0, 0, 1, 0, 0, 1, 0};
     const uint32_t ix[] = {0, 1, 2};
-    nrm_scene *s = scene_of(pos, nrm, 3, ix, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1}, nrm_v3(0, -1, 0));
+    nrm_scene *s = scene_of(pos, nrm, 3, ix, 1, (nrm_material){{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1, 0}, nrm_v3(0, -1, 0));
     nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
     nrm_render_stats st;
     assert_int_equal(nrm_render(s, &classical, fb, &st), NRM_OK);
@@ -350,6 +398,7 @@ static void test_deferral_changes_nothing(void **state)
 {
     (void)state;
     nrm_scene *s = load_scene("data/sphere-16k.gltf");
+    s->materials[0].single_sided = 0; /* both faces: the far side, drawn first for half the sphere, to overdraw */
     const size_t limits[3] = {1, 7, NRM_DEFER_SPANS_};
     const char *methods[3] = {"classical", "newton", "quadratic"};
     const int W = 160, H = 120;
@@ -517,6 +566,7 @@ int main(void)
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_thread_count_invariance),
         cmocka_unit_test(test_chunks_change_nothing),
+        cmocka_unit_test(test_back_faces),
         cmocka_unit_test(test_band_clear_is_a_clear),
         cmocka_unit_test(test_deferral_changes_nothing),
         cmocka_unit_test(test_pixel_loop_normals_are_nrm_span),

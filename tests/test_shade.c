@@ -50,7 +50,7 @@ static nrm_normalizer fused_of(int round)
 static void test_every_path_matches_the_portable_twin(void **state)
 {
     (void)state;
-    nrm_material mt = {{0.05f, 0.05f, 0.06f}, {0.6f, 0.5f, 0.4f}, {0.5f, 0.5f, 0.5f}, 37.5f};
+    nrm_material mt = {{0.05f, 0.05f, 0.06f}, {0.6f, 0.5f, 0.4f}, {0.5f, 0.5f, 0.5f}, 37.5f, 0};
     nrm_shade_light_ lights[2] = {{0, {0.267f, 0.535f, 0.802f}, {1, 0.9f, 0.8f}}, {1, {2, 3, 4}, {0.3f, 0.3f, 0.4f}}};
     static nrm_shade_batch_ want, got;
     uint64_t r = 7;
@@ -82,7 +82,7 @@ static void test_every_path_matches_the_portable_twin(void **state)
 static void test_fused_normalization_is_nrm_normalize(void **state)
 {
     (void)state;
-    nrm_material mt = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1};
+    nrm_material mt = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
     nrm_shade_light_ l = {0, {0, 0, 1}, {1, 1, 1}};
     nrm_shade_params_ prm = {{0, 0, 5}, &mt, 0, &l, 1};
     static nrm_shade_batch_ b, in;

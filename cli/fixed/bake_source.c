@@ -41,7 +41,8 @@ static void put_scene(FILE *f, const nrm_baked *b)
     put_u16s(f, "static const uint16_t indices", s->indices, 3 * (size_t)tris);
     fprintf(f, "static const nrm_fxr_mesh meshes[%u] = {", s->mesh_count ? s->mesh_count : 1);
     for (uint32_t i = 0; i < s->mesh_count; i++)
-        fprintf(f, "\n    {%u, %u, %u},", s->meshes[i].first, s->meshes[i].count, s->meshes[i].material);
+        fprintf(f, "\n    {%u, %u, %u, %d},", s->meshes[i].first, s->meshes[i].count, s->meshes[i].material,
+                (int)s->meshes[i].back);
     fputs("\n};\n", f);
     for (uint32_t i = 0; i < s->material_count; i++) {
         char decl[48];

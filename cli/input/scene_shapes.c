@@ -162,9 +162,11 @@ static int build(const char *name, builder *b, nrm_material *mat, int *crease)
         grid(b, 6, 4, placed_sphere_fn, coarse);
     }
     else return 0;
-    nrm_material m = {{0.05f, 0.05f, 0.05f}, {0.7f, 0.35f, 0.25f}, {0.6f, 0.6f, 0.6f}, 64.0f};
-    if (strcmp(name, "torus") == 0) m = (nrm_material){{0.05f, 0.05f, 0.05f}, {0.25f, 0.45f, 0.7f}, {0.5f, 0.5f, 0.5f}, 32.0f};
-    if (strcmp(name, "cube-hard") == 0) m = (nrm_material){{0.05f, 0.05f, 0.05f}, {0.6f, 0.6f, 0.55f}, {0.4f, 0.4f, 0.4f}, 16.0f};
+    /* the closed shapes single-sided: their far side is hidden; the open ones show both faces */
+    int closed = strncmp(name, "sphere-", 7) == 0 || strcmp(name, "torus") == 0 || strcmp(name, "cube-hard") == 0;
+    nrm_material m = {{0.05f, 0.05f, 0.05f}, {0.7f, 0.35f, 0.25f}, {0.6f, 0.6f, 0.6f}, 64.0f, closed};
+    if (strcmp(name, "torus") == 0) m = (nrm_material){{0.05f, 0.05f, 0.05f}, {0.25f, 0.45f, 0.7f}, {0.5f, 0.5f, 0.5f}, 32.0f, 1};
+    if (strcmp(name, "cube-hard") == 0) m = (nrm_material){{0.05f, 0.05f, 0.05f}, {0.6f, 0.6f, 0.55f}, {0.4f, 0.4f, 0.4f}, 16.0f, 1};
     *mat = m;
     return 1;
 }

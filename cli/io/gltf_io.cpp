@@ -241,12 +241,13 @@ std::vector<uint32_t> triangle_list(const std::vector<uint32_t> &v, int mode, co
 
 nrm_material map_material(const tinygltf::Model &m, int index)
 {
-    nrm_material out = {{0.04f, 0.04f, 0.04f}, {0.8f, 0.8f, 0.8f}, {0.2f, 0.2f, 0.2f}, 32.0f};
+    nrm_material out = {{0.04f, 0.04f, 0.04f}, {0.8f, 0.8f, 0.8f}, {0.2f, 0.2f, 0.2f}, 32.0f, 1}; /* glTF's default material: single-sided */
     if (index < 0)
         return out;
     if ((size_t)index >= m.materials.size())
         fail("material " + std::to_string(index) + " does not exist");
     const tinygltf::Material &mat = m.materials[index];
+    out.single_sided = !mat.doubleSided;
     if (mat.extras.Has("phong")) {
         const tinygltf::Value &ph = mat.extras.Get("phong");
         auto rgb = [&](const char *key, float *dst) {
@@ -714,6 +715,7 @@ static void save_materials(tinygltf::Model &m, const nrm_scene *s)
         tinygltf::Material out;
         out.pbrMetallicRoughness.baseColorFactor = {mt.diffuse[0], mt.diffuse[1], mt.diffuse[2], 1.0};
         out.pbrMetallicRoughness.metallicFactor = 0.0;
+        out.doubleSided = !mt.single_sided;
         double alpha = std::sqrt(2.0 / (mt.shininess + 2.0)); // inverse of the loader's mapping
         out.pbrMetallicRoughness.roughnessFactor = std::sqrt(alpha);
         tinygltf::Value::Object ph;

@@ -100,14 +100,15 @@ static uint32_t quotient15(uint32_t a, uint32_t m, uint32_t R)
     return q;
 }
 
-/* 0 for no area.  Window coordinates below 2^13 keep every E within 2^29. */
-static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, const uint16_t *ix)
+/* 0 for no area, or a back face where back (nrm_fxr_mesh) says which.
+ * Window coordinates below 2^13 keep every E within 2^29. */
+static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, const uint16_t *ix, int32_t back)
 {
     const nrm_fxr_screen_vertex *v[3] = {&sv[ix[0]], &sv[ix[1]], &sv[ix[2]]};
     for (int i = 0; i < 3; i++)
         edge(t, i, v[(i + 1) % 3], v[(i + 2) % 3]);
     int32_t area2 = t->a[0] * v[0]->x + t->b[0] * v[0]->y + t->c[0];
-    if (area2 == 0)
+    if (area2 == 0 || (back && (area2 < 0 ? -1 : 1) == back))
         return 0;
     int32_t sg = area2 < 0 ? -1 : 1; /* inside is E >= 0 for both windings */
     uint32_t iwmax = 0;
@@ -511,7 +512,7 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
             if (ylo > yhi)
                 continue;
             tri t;
-            if (!setup(&t, s, sv, ix))
+            if (!setup(&t, s, sv, ix, me->back))
                 continue;
             if (!ready) {
                 nrm_fxr_shader_material_(&cx.sh, s, &s->materials[me->material]);

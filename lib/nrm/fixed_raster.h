@@ -50,7 +50,10 @@ extern "C" {
 typedef struct nrm_fxr_vertex { int16_t p[3], n[3]; } nrm_fxr_vertex;
 
 /* Triangles [first, first + count) of the index array, one material. */
-typedef struct nrm_fxr_mesh { uint32_t first, count; uint32_t material; } nrm_fxr_mesh;
+/* back: 0 when both faces are drawn; else the sign (1 or -1) of a back
+ * face's doubled window area, E at a vertex of its opposite edge (the bake's,
+ * from the material's single_sided and the model's winding, nrm/raster.h). */
+typedef struct nrm_fxr_mesh { uint32_t first, count; uint32_t material; int32_t back; } nrm_fxr_mesh;
 
 /* Linear colours in Q12 (0..16); pow: x^shininess in Q16 at x = i / NRM_FXR_POW_N,
  * NRM_FXR_POW_N + 1 entries; specular 0 everywhere: no specular work. */

@@ -25,6 +25,9 @@ nrm_vec3 nrm_mat4_point(const float m[16], nrm_vec3 p);
 nrm_vec3 nrm_mat4_dir(const float m[16], nrm_vec3 d);
 /* The normal matrix: inverse transpose of m's upper 3x3, column-major float[9]; 0 if singular. */
 int nrm_mat4_normal_matrix(float out[9], const float m[16]);
+/* The determinant of m's upper 3x3, in double: negative where m mirrors,
+ * and so reverses a triangle's winding (glTF, meshes). */
+double nrm_mat4_det3(const float m[16]);
 /* nm (column-major 3x3, as above) applied to the normal n[3], not normalized. */
 nrm_vec3 nrm_mat3_apply(const float nm[9], const float n[3]);
 

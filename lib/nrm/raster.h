@@ -16,7 +16,9 @@
  *     (whose rows run bottom-up): a centre on a left edge, or on a
  *     horizontal edge with the triangle above it, is inside; on a right
  *     edge, or a horizontal edge with the triangle below, outside; depth
- *     test LESS; no culling: both faces are drawn;
+ *     test LESS; a single-sided material's back faces culled (GL_CULL_FACE,
+ *     GL_BACK; counter-clockwise is the front, clockwise under a mirroring
+ *     model transform), a double-sided one's both faces drawn;
  *   - span endpoints: the vertex normals (normal matrix, then normalized per
  *     vertex) interpolated perspective-correctly (or screen-linearly with
  *     perspective = 0, GL's noperspective) at the span's first and last pixel

@@ -33,6 +33,8 @@ typedef struct nrm_mesh {
 typedef struct nrm_material {
     float ambient[3], diffuse[3], specular[3];
     float shininess;
+    int single_sided; /* 1: back faces are not drawn (glTF's doubleSided false, GL_CULL_FACE): a closed
+                         surface's far side, which its near side hides; 0: both faces are drawn */
 } nrm_material;
 
 /* Whether m has a specular term at all (a colour not all zero; NaN counts):

@@ -113,9 +113,11 @@ static nrm_rvert_ to_window(const cvert *v, int w, int h)
  * planes would then be steep where the snapped triangle still covers
  * pixels): then from the snapped ones. */
 static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, const nrm_rvert_ *c,
-                    const nrm_material *mat)
+                    const nrm_material *mat, int back)
 {
     const nrm_rvert_ *t;
+    if (back && ((b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y)) * back > 0)
+        return 0; /* a back face of a single-sided material */
     if (b->y < a->y) { t = a; a = b; b = t; }
     if (c->y < b->y) { t = b; b = c; c = t; }
     if (b->y < a->y) { t = a; a = b; b = t; }
@@ -137,6 +139,18 @@ static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, con
     tr->inv_area2 = 1.0 / area; /* the barycentric edge functions sum to the area */
     tr->mat = mat;
     return 1;
+}
+
+/* Which window orientation is a back face of mesh m, for make_tri(): 0
+ * when its material draws both.  Counter-clockwise in the object's space is
+ * the front (glTF, GL_CCW), which a model transform of negative determinant
+ * mirrors (glTF: the winding then reverses); window rows run top-down, so a
+ * front face's orientation there is negative. */
+static int back_faces(const nrm_mesh *m, const nrm_material *mat)
+{
+    if (!mat->single_sided)
+        return 0;
+    return nrm_mat4_det3(m->model) < 0 ? -1 : 1;
 }
 
 /* Planes v is outside of, one bit each (Cohen & Sutherland's outcodes). */
@@ -215,7 +229,7 @@ static void transform_vertices(const nrm_mesh *m, const float vp[16], const floa
 
 /* Triangle t of mesh m clipped to the planes some vertex is outside of: its fan into tris; how many. */
 static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, unsigned planes, const float vp[16],
-                               const float nm[9], int w, int h, nrm_rtri_ *tris, const nrm_material *mat)
+                               const float nm[9], int w, int h, nrm_rtri_ *tris, const nrm_material *mat, int back)
 {
     cvert poly[MAXV] = {transform(m, ix[0], vp, nm), transform(m, ix[1], vp, nm), transform(m, ix[2], vp, nm)};
     int nv = clip(poly, 3, planes);
@@ -227,7 +241,7 @@ static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, unsigned p
         pw[k] = to_window(&poly[k], w, h);
     size_t n = 0;
     for (int k = 1; k + 1 < nv; k++) /* fan */
-        n += (size_t)make_tri(&tris[n], &pw[0], &pw[k], &pw[k + 1], mat);
+        n += (size_t)make_tri(&tris[n], &pw[0], &pw[k], &pw[k + 1], mat, back);
     return n;
 }
 
@@ -254,6 +268,7 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
             c->ready_mesh = c->mesh;
         }
         const nrm_material *mat = &s->materials[m->material];
+        int back = back_faces(m, mat);
         for (; c->tri < m->triangle_count && n < chunk; c->tri++, c->left--) {
             const uint32_t *ix = m->indices + 3 * c->tri;
             unsigned o0 = oc[ix[0]], o1 = oc[ix[1]], o2 = oc[ix[2]];
@@ -261,10 +276,10 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
                 continue; /* wholly outside one plane */
             if (!((o0 | o1 | o2) & ~NOT_DRAWABLE)) { /* inside every plane: the shared window vertices */
                 if (!((o0 | o1 | o2) & NOT_DRAWABLE))
-                    n += (size_t)make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat);
+                    n += (size_t)make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat, back);
                 continue;
             }
-            n += clipped_triangle(m, ix, (o0 | o1 | o2) & ~NOT_DRAWABLE, c->vp, nm, w, h, tris + n, mat);
+            n += clipped_triangle(m, ix, (o0 | o1 | o2) & ~NOT_DRAWABLE, c->vp, nm, w, h, tris + n, mat, back);
         }
         if (c->tri < m->triangle_count)
             break; /* the chunk is full: this mesh goes on next time */

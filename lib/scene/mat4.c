@@ -110,6 +110,13 @@ nrm_vec3 nrm_mat3_apply(const float nm[9], const float n[3])
                   nm[2] * n[0] + nm[5] * n[1] + nm[8] * n[2]);
 }
 
+double nrm_mat4_det3(const float m[16])
+{
+    return (double)m[0] * ((double)m[5] * m[10] - (double)m[9] * m[6]) -
+           (double)m[4] * ((double)m[1] * m[10] - (double)m[9] * m[2]) +
+           (double)m[8] * ((double)m[1] * m[6] - (double)m[5] * m[2]);
+}
+
 int nrm_mat4_normal_matrix(float out[9], const float m[16])
 {
     float inv[16];
