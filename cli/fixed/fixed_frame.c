@@ -1,5 +1,5 @@
 /* fixed_frame.c - a baked scene drawn on the host by the integer pipeline,
- * in strips of FIXED_STRIP_ROWS as the firmware draws it. */
+ * in strips of FIXED_STRIP_ROWS, as the firmware draws it in its own strips. */
 #include <stdlib.h>
 #include <string.h>
 #include "cli.h"
