@@ -112,11 +112,17 @@ static nrm_rvert_ to_window(const cvert *v, int w, int h)
  * area is under half the snapped one or of the other sign (a sliver, whose
  * planes would then be steep where the snapped triangle still covers
  * pixels): then from the snapped ones. */
+/* Whether a, b, c in this order is a back face, for back (back_faces()). */
+static int is_back(const nrm_rvert_ *a, const nrm_rvert_ *b, const nrm_rvert_ *c, int back)
+{
+    return back && ((b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y)) * back > 0;
+}
+
 static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, const nrm_rvert_ *c,
                     const nrm_material *mat, int back)
 {
     const nrm_rvert_ *t;
-    if (back && ((b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y)) * back > 0)
+    if (is_back(a, b, c, back))
         return 0; /* a back face of a single-sided material */
     if (b->y < a->y) { t = a; a = b; b = t; }
     if (c->y < b->y) { t = b; b = c; c = t; }
@@ -166,9 +172,9 @@ static unsigned outcode(const cvert *v)
  * vertex shader (vp * (model * p), each product a column-order sum in
  * float, no fused multiply-add: llvmpipe's gl_Position, read back by
  * transform feedback, equals it bit for bit), its normal and world position. */
-static cvert transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const float nm[9])
+static cvert transform_clip(const nrm_mesh *m, uint32_t vi, const float vp[16])
 {
-    const float *p = m->positions + 3 * vi, *q = m->normals + 3 * vi, *M = m->model;
+    const float *p = m->positions + 3 * vi, *M = m->model;
     cvert c;
     float wp[4];
     for (int r = 0; r < 4; r++)
@@ -176,8 +182,23 @@ static cvert transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const
     for (int r = 0; r < 4; r++)
         c.c[r] = vp[r] * wp[0] + vp[4 + r] * wp[1] + vp[8 + r] * wp[2] + vp[12 + r] * wp[3];
     c.made = 0;
-    c.n = nrm_normalize_robust(nrm_mat3_apply(nm, q));
-    c.p = nrm_mat4_point(m->model, nrm_v3(p[0], p[1], p[2]));
+    c.n = c.p = nrm_v3(0, 0, 0); /* vertex_attributes() fills them where a triangle needs them */
+    return c;
+}
+
+/* Vertex vi's world normal and position, which shading needs: only for the
+ * vertices of a triangle that is drawn (a closed mesh's far side is not). */
+static void vertex_attributes(const nrm_mesh *m, uint32_t vi, const float nm[9], nrm_vec3 *n, nrm_vec3 *p)
+{
+    const float *x = m->positions + 3 * vi, *q = m->normals + 3 * vi;
+    *n = nrm_normalize_robust(nrm_mat3_apply(nm, q));
+    *p = nrm_mat4_point(m->model, nrm_v3(x[0], x[1], x[2]));
+}
+
+static cvert transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const float nm[9])
+{
+    cvert c = transform_clip(m, vi, vp);
+    vertex_attributes(m, vi, nm, &c.n, &c.p);
     return c;
 }
 
@@ -212,15 +233,16 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c)
 }
 
 #define NOT_DRAWABLE 0x40u /* beside the six outcode bits */
+#define OUTCODES 0x3fu
+#define ATTRIBUTES 0x80u /* the window vertex has its normal and position (vertex_attributes()) */
 
 /* Mesh m's vertices: each one's outcode (and NOT_DRAWABLE), and its window
- * vertex where it is inside every plane; computed once, shared by every
- * triangle that uses it. */
-static void transform_vertices(const nrm_mesh *m, const float vp[16], const float nm[9], int w, int h, uint8_t *oc,
-                               nrm_rvert_ *wv)
+ * vertex where it is inside every plane, its normal and position to come
+ * (ATTRIBUTES); computed once, shared by every triangle that uses it. */
+static void transform_vertices(const nrm_mesh *m, const float vp[16], int w, int h, uint8_t *oc, nrm_rvert_ *wv)
 {
     for (uint32_t vi = 0; vi < m->vertex_count; vi++) {
-        cvert cv = transform(m, vi, vp, nm);
+        cvert cv = transform_clip(m, vi, vp);
         oc[vi] = (uint8_t)(outcode(&cv) | (drawable(&cv) ? 0 : NOT_DRAWABLE));
         if (!oc[vi])
             wv[vi] = to_window(&cv, w, h);
@@ -264,7 +286,7 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
             continue;
         }
         if (c->ready_mesh != c->mesh) {
-            transform_vertices(m, c->vp, nm, w, h, oc, wv);
+            transform_vertices(m, c->vp, w, h, oc, wv);
             c->ready_mesh = c->mesh;
         }
         const nrm_material *mat = &s->materials[m->material];
@@ -272,14 +294,20 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
         for (; c->tri < m->triangle_count && n < chunk; c->tri++, c->left--) {
             const uint32_t *ix = m->indices + 3 * c->tri;
             unsigned o0 = oc[ix[0]], o1 = oc[ix[1]], o2 = oc[ix[2]];
-            if (o0 & o1 & o2 & ~NOT_DRAWABLE)
+            if (o0 & o1 & o2 & OUTCODES)
                 continue; /* wholly outside one plane */
-            if (!((o0 | o1 | o2) & ~NOT_DRAWABLE)) { /* inside every plane: the shared window vertices */
-                if (!((o0 | o1 | o2) & NOT_DRAWABLE))
-                    n += (size_t)make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat, back);
+            if (!((o0 | o1 | o2) & OUTCODES)) { /* inside every plane: the shared window vertices */
+                if (!((o0 | o1 | o2) & NOT_DRAWABLE) && !is_back(&wv[ix[0]], &wv[ix[1]], &wv[ix[2]], back)) {
+                    for (int k = 0; k < 3; k++)
+                        if (!(oc[ix[k]] & ATTRIBUTES)) {
+                            vertex_attributes(m, ix[k], nm, &wv[ix[k]].n, &wv[ix[k]].p);
+                            oc[ix[k]] |= ATTRIBUTES;
+                        }
+                    n += (size_t)make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat, 0);
+                }
                 continue;
             }
-            n += clipped_triangle(m, ix, (o0 | o1 | o2) & ~NOT_DRAWABLE, c->vp, nm, w, h, tris + n, mat, back);
+            n += clipped_triangle(m, ix, (o0 | o1 | o2) & OUTCODES, c->vp, nm, w, h, tris + n, mat, back);
         }
         if (c->tri < m->triangle_count)
             break; /* the chunk is full: this mesh goes on next time */
