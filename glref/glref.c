@@ -296,10 +296,11 @@ static nrm_status draw_meshes(glref *g, const gl_target *t, const glref_program 
             gl->Uniform3f(p->eye, g->eye.x, g->eye.y, g->eye.z);
             cur = p;
         }
-        if (mt->single_sided) { /* back faces culled, as the software rasterizer culls them (nrm/raster.h) */
+        int back = nrm_mesh_back_sign(g->scene, gm->m);
+        if (back) { /* back faces culled, as the software rasterizer culls them (nrm/raster.h) */
             gl->Enable(GL_CULL_FACE);
             gl->CullFace(GL_BACK);
-            gl->FrontFace(nrm_mat4_det3(gm->m->model) < 0 ? GL_CW : GL_CCW);
+            gl->FrontFace(back < 0 ? GL_CW : GL_CCW);
         } else {
             gl->Disable(GL_CULL_FACE);
         }

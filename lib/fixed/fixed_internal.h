@@ -54,6 +54,17 @@ NRM_FX_INLINE_ uint64_t nrm_fx_umul32_(uint32_t a, uint32_t b)
     return (uint64_t)a * b;
 #endif
 }
+/* floor(a b / 2^32): on the M0, the high word from the partial products'
+ * high halves and the carry of their low ones, without the low word. */
+NRM_FX_INLINE_ uint32_t nrm_fx_umulhi32_(uint32_t a, uint32_t b)
+{
+#if defined(__ARM_ARCH_6M__)
+    uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16, m1 = ah * bl, m2 = al * bh;
+    return ah * bh + (m1 >> 16) + (m2 >> 16) + (((al * bl >> 16) + (m1 & 0xffffu) + (m2 & 0xffffu)) >> 16);
+#else
+    return (uint32_t)(((uint64_t)a * b) >> 32);
+#endif
+}
 /* s o for s < 2^16, exactly: two partial products on the M0. */
 NRM_FX_INLINE_ uint64_t nrm_fx_umul16_(uint32_t s, uint32_t o)
 {
@@ -183,7 +194,7 @@ static inline nrm_fx_tstep_ nrm_fx_tstep_start_(size_t M)
  * n r / 2^32 is at most 2 below it, and the remainder corrects it. */
 NRM_FX_INLINE_ uint32_t nrm_fx_div_recip_(uint32_t n, uint32_t d, uint32_t r)
 {
-    uint32_t q = (uint32_t)(nrm_fx_umul32_(n, r) >> 32), rem = n - q * d;
+    uint32_t q = nrm_fx_umulhi32_(n, r), rem = n - q * d;
     while (rem >= d) { q++; rem -= d; }
     return q;
 }

@@ -273,10 +273,7 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh
  * clamp never binds on the rasterizer's endpoints, near unit). */
 static int32_t to_format(nrm_format f, int32_t n, uint32_t s)
 {
-    uint32_t a = nrm_fx_mag32_(n), al = a & 0xffffu, ah = a >> 16, sl = s & 0xffffu, sh = s >> 16;
-    uint32_t mid1 = ah * sl, mid2 = al * sh;
-    uint32_t carry = ((al * sl >> 16) + (mid1 & 0xffffu) + (mid2 & 0xffffu)) >> 16;
-    uint32_t h = ah * sh + (mid1 >> 16) + (mid2 >> 16) + carry; /* floor(|n| s / 2^32) */
+    uint32_t h = nrm_fx_umulhi32_(nrm_fx_mag32_(n), s);
     uint32_t q = f == NRM_FORMAT_Q2_13 ? (h + (1u << 12)) >> 13 : (h + (1u << 9)) >> 10;
     if (f == NRM_FORMAT_Q2_13 && q > 32767)
         q = n < 0 ? 32768 : 32767;

@@ -83,6 +83,14 @@ nrm_status nrm_scene_add_mesh(nrm_scene *s, const float *positions, const float 
 nrm_status nrm_scene_add_material(nrm_scene *s, const nrm_material *m);
 nrm_status nrm_scene_add_light(nrm_scene *s, const nrm_light *l);
 
+/* Which faces of mesh m are culled: 0 when its material draws both;
+ * else the sign (1 or -1) of a back face's orientation (b - a) x (c - a),
+ * its vertices in order, in window coordinates whose rows run top-down.
+ * Counter-clockwise in object space is the front (glTF, GL_CCW), and a
+ * model transform of negative determinant mirrors it (glTF: the winding
+ * reverses, GL_CW): 1 for an unmirrored mesh, -1 for a mirrored one. */
+int nrm_mesh_back_sign(const nrm_scene *s, const nrm_mesh *m);
+
 /* World-space bounding box of every vertex; 0 if the scene has no vertices. */
 int nrm_scene_bounds(const nrm_scene *s, nrm_vec3 *lo, nrm_vec3 *hi);
 size_t nrm_scene_triangle_count(const nrm_scene *s);

@@ -112,7 +112,7 @@ static nrm_rvert_ to_window(const cvert *v, int w, int h)
  * area is under half the snapped one or of the other sign (a sliver, whose
  * planes would then be steep where the snapped triangle still covers
  * pixels): then from the snapped ones. */
-/* Whether a, b, c in this order is a back face, for back (back_faces()). */
+/* Whether a, b, c in this order is a back face, for back (nrm_mesh_back_sign()). */
 static int is_back(const nrm_rvert_ *a, const nrm_rvert_ *b, const nrm_rvert_ *c, int back)
 {
     return back && ((b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y)) * back > 0;
@@ -147,17 +147,6 @@ static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, con
     return 1;
 }
 
-/* Which window orientation is a back face of mesh m, for make_tri(): 0
- * when its material draws both.  Counter-clockwise in the object's space is
- * the front (glTF, GL_CCW), which a model transform of negative determinant
- * mirrors (glTF: the winding then reverses); window rows run top-down, so a
- * front face's orientation there is negative. */
-static int back_faces(const nrm_mesh *m, const nrm_material *mat)
-{
-    if (!mat->single_sided)
-        return 0;
-    return nrm_mat4_det3(m->model) < 0 ? -1 : 1;
-}
 
 /* Planes v is outside of, one bit each (Cohen & Sutherland's outcodes). */
 static unsigned outcode(const cvert *v)
@@ -290,7 +279,7 @@ nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_
             c->ready_mesh = c->mesh;
         }
         const nrm_material *mat = &s->materials[m->material];
-        int back = back_faces(m, mat);
+        int back = nrm_mesh_back_sign(s, m);
         for (; c->tri < m->triangle_count && n < chunk; c->tri++, c->left--) {
             const uint32_t *ix = m->indices + 3 * c->tri;
             unsigned o0 = oc[ix[0]], o1 = oc[ix[1]], o2 = oc[ix[2]];

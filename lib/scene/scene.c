@@ -99,6 +99,13 @@ nrm_status nrm_scene_add_light(nrm_scene *s, const nrm_light *l)
     return NRM_OK;
 }
 
+int nrm_mesh_back_sign(const nrm_scene *s, const nrm_mesh *m)
+{
+    if (!s->materials[m->material].single_sided)
+        return 0;
+    return nrm_mat4_det3(m->model) < 0 ? -1 : 1;
+}
+
 int nrm_scene_bounds(const nrm_scene *s, nrm_vec3 *lo, nrm_vec3 *hi)
 {
     int any = 0;

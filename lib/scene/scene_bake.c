@@ -61,9 +61,8 @@ static nrm_status bake_vertices(const nrm_scene *s, const double c[3], double k,
         if (!nrm_mat4_normal_matrix(nm, m->model)) /* a singular transform draws nothing, as in render */
             continue;
         nrm_fxr_mesh *me = &b->meshes[b->scene.mesh_count++];
-        /* a front face's doubled area E is negative on screen (rows top-down), positive mirrored */
-        int32_t back = !s->materials[m->material].single_sided ? 0 : nrm_mat4_det3(m->model) < 0 ? -1 : 1;
-        *me = (nrm_fxr_mesh){nt, (uint32_t)m->triangle_count, m->material, back};
+        /* E at a vertex of the opposite edge is the orientation nrm_mesh_back_sign() means */
+        *me = (nrm_fxr_mesh){nt, (uint32_t)m->triangle_count, m->material, nrm_mesh_back_sign(s, m)};
         for (size_t v = 0; v < m->vertex_count; v++, nv++) {
             const float *p = m->positions + 3 * v, *q = m->normals + 3 * v;
             nrm_vec3 w = nrm_mat4_point(m->model, nrm_v3(p[0], p[1], p[2]));
