@@ -6,10 +6,11 @@
 # (run_render.sh), and its classical q2.13 frame is render --pipeline
 # integer's PNG byte for byte.  On mixed-curvature, --method auto at 0.5
 # levels: every pixel within 0.5 levels of the exact model (and on five more
-# scenes, drawn by the host build; and at 0.25, 2 and 8 levels on three).  Its frame's instructions over those of
-# the cheapest single method that meets the budget at every pixel are
-# printed, not enforced (issue 20 asks for at most 0.8; README.md gives the
-# figure and what it is measured against).
+# scenes, drawn by the host build; and at 0.25, 2 and 8 levels on three).
+# Its frame's instructions over those of the cheapest single method that
+# meets the budget at every pixel are printed, not enforced (issue 20 asks
+# for at most 0.8; README.md gives the figure and what it is measured
+# against).
 set -u
 pass=0 fail=0
 ok() { pass=$((pass + 1)); }

@@ -54,20 +54,20 @@ static const double highlight_edge[TARGET_HIGHLIGHT_BINS - 1] = {0.5, 0.8, 0.9, 
  * shader sees the kernel's normal instead, up to tol away in angle and
  * tol / w in length, so the slopes are taken up to (h_up + tol)(1 + tol / w)
  * (the mean value theorem along the way from one to the other), a few
- * rounds until that holds; 2^-12 more for H's and the ends' rounding. */
+ * rounds until that holds, else the whole scene's budget (N.H up to 1,
+ * which holds for every span); 2^-12 more for H's and the ends' rounding. */
 static int bin_budget(const char *cmd, const char *tolerance, const nrm_scene *s, double h_up, double *tol, double *w)
 {
     double reach = h_up;
-    for (int round = 0; round < 4; round++) {
+    for (int round = 0;; round++) {
         int rc = cli_auto_tolerance_below(cmd, tolerance, s, reach, tol, w);
         if (rc)
             return rc;
         double need = (h_up + *tol + 1.0 / 4096) * (1 + *tol / *w);
         if (need <= reach || reach >= 1)
-            break;
-        reach = need * 1.01;
+            return 0;
+        reach = round < 3 ? need * 1.01 : 1;
     }
-    return 0;
 }
 
 /* One highlight bin's cells from its plan: table t by the ends' length ratio

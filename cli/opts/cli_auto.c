@@ -45,8 +45,9 @@ static void light_slopes(double a, double C, double kd, double ks, double s, dou
 }
 
 /* The scene's largest level slopes per radian of turn and per unit of length
- * error: the sum over lights of each light's (srgb' at the ambient plus that
- * light's terms bounds it at the sum's colour, which is brighter). */
+ * error, for pixels with N.H <= h_max: the sum over lights of each light's
+ * slopes (srgb' at the ambient plus one light's terms bounds srgb' at the
+ * colour of them all, which is brighter). */
 static void level_slopes(const nrm_scene *s, double h_max, double *ang, double *len)
 {
     *ang = *len = 0;
