@@ -309,6 +309,32 @@ static void test_thread_count_invariance(void **state)
     nrm_scene_destroy(s);
 }
 
+/* A framebuffer keeps its render threads between renders (crew.h): one
+ * framebuffer drawn at 3, 1, 2, 5, 2 and 4 threads in turn, its crew growing
+ * and its workers sitting out a render, gives the one-thread image each time. */
+static void test_kept_threads_any_count(void **state)
+{
+    (void)state;
+    nrm_scene *s = load_scene("data/torus.gltf");
+    const int threads[6] = {3, 1, 2, 5, 2, 4}, W = 120, H = 97;
+    nrm_raster_options o = nrm_raster_defaults();
+    nrm_framebuffer *one = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8),
+                    *fb = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
+    assert_int_equal(nrm_render(s, &o, one, NULL), NRM_OK);
+    for (int i = 0; i < 6; i++) {
+        o.threads = threads[i];
+        o.clear = 1;
+        nrm_render_stats st;
+        assert_int_equal(nrm_render(s, &o, fb, &st), NRM_OK);
+        assert_true(st.pixels_shaded > 1000);
+        assert_memory_equal(nrm_framebuffer_srgb8(one), nrm_framebuffer_srgb8(fb), 3 * W * H);
+        assert_memory_equal(nrm_framebuffer_depth(one), nrm_framebuffer_depth(fb), W * H * sizeof(float));
+    }
+    nrm_framebuffer_destroy(one);
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+}
+
 /* The setup runs in chunks (raster_internal.h): the images do not depend on
  * the chunk size (sphere-16k's 15.9k triangles in one chunk, or in chunks of
  * 1000 and 7), and the triangles' scratch is the chunk's, not the scene's. */
@@ -565,6 +591,7 @@ int main(void)
         cmocka_unit_test(test_depth),
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_thread_count_invariance),
+        cmocka_unit_test(test_kept_threads_any_count),
         cmocka_unit_test(test_chunks_change_nothing),
         cmocka_unit_test(test_back_faces),
         cmocka_unit_test(test_band_clear_is_a_clear),

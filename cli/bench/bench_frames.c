@@ -7,8 +7,9 @@
  * PNG render draws (the clear by the bands, strip by strip: o.clear); under --buffers float, a render into float colour,
  * normals and depth with the clear outside the timing (the frame that
  * compare timed until it raced GL on one footing, which
- * tools/race_frames.sh times older builds on).  Rows are interleaved: every round draws every row once,
- * after one untimed frame each; figures are medians.  A benchmark, not a test. */
+ * tools/race_frames.sh times older builds on).  Rows are interleaved: every round draws every row once
+ * at every thread count, after one untimed frame each; figures are medians, and each thread count's
+ * classical frame is also given as a ratio to the first count's.  A benchmark, not a test. */
 #include <getopt.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,64 +23,75 @@
 #include "timing.h"
 
 #define MAX_LIST 8
-#define MAX_ROWS 16
+#define MAX_ROWS 64 /* at least nrm_method_count() + 1 */
 #define MAX_ROUNDS 101
 
 static const char *const help =
     "usage: shellrender bench --frames [--scenes LIST] [--sizes WxH,...] [--threads LIST] [--rounds N]\n"
-    "                                  [--buffers srgb8|float] [--csv FILE]\n"
+    "                                  [--methods LIST|all] [--buffers srgb8|float] [--csv FILE]\n"
     "Time whole frames (clear + render to 8-bit sRGB and depth; --buffers float: render to float\n"
     "colour, normals and depth, the clear untimed) of every nlerp method and of\n"
-    "angular-recurrence, beside the frame with the normalization left out (rows interleaved,\n"
-    "medians of N rounds, default 5).  Defaults: scenes sphere-16k,torus,big-triangles,sphere-fine;\n"
-    "sizes 640x480,1024x1024,4096x4096; threads 1,2.\n";
+    "angular-recurrence, beside the frame with the normalization left out (rows and thread\n"
+    "counts interleaved, medians of N rounds, default 5), and classical's speedup over the\n"
+    "first thread count.  Defaults: scenes sphere-16k,torus,big-triangles,sphere-fine;\n"
+    "sizes 640x480,1024x1024,4096x4096; threads 1,2; methods: every nlerp one and\n"
+    "angular-recurrence (--methods: those named, or all).\n";
 
-typedef struct frame_row { const char *name; nrm_raster_options o; double ms; } frame_row;
+typedef struct frame_row { const char *name; nrm_raster_options o; } frame_row;
 
-/* The rows: the unnormalized lerp first, then the methods. */
-static size_t make_rows(frame_row *rows)
+/* The rows: the unnormalized lerp first, then the methods (those of wanted,
+ * or every nlerp method and angular-recurrence). */
+static size_t make_rows(frame_row *rows, const unsigned char *wanted)
 {
     size_t n = 0;
-    rows[n] = (frame_row){"lerp (unnormalized)", nrm_raster_defaults(), 0};
+    rows[n] = (frame_row){"lerp (unnormalized)", nrm_raster_defaults()};
     rows[n++].o.unnormalized = 1;
     for (size_t i = 0; i < nrm_method_count() && n < MAX_ROWS; i++) {
         const nrm_method_info *m = nrm_method_at(i);
-        if (m->method.span == NRM_SPAN_NLERP || m->method.span == NRM_SPAN_ANGULAR_RECURRENCE) {
-            rows[n] = (frame_row){m->name, nrm_raster_defaults(), 0};
+        if (wanted ? wanted[i] : m->method.span == NRM_SPAN_NLERP || m->method.span == NRM_SPAN_ANGULAR_RECURRENCE) {
+            rows[n] = (frame_row){m->name, nrm_raster_defaults()};
             rows[n++].o.kernel.method = m->method;
         }
     }
     return n;
 }
 
-/* One configuration: every row's median frame; the shaded pixel count. */
-static int time_rows(const nrm_scene *s, int w, int h, int threads, size_t rounds, int float_buffers, frame_row *rows,
-                     size_t nr, size_t *shaded)
+/* One scene and size: every row's median frame at every thread count, the
+ * thread counts interleaved too (each round draws every row at each), so
+ * that their ratios, like the rows', come from one stretch of the machine's
+ * drift; ms[k][i] is row i's at thr[k]; the shaded pixel count. */
+static int time_rows(const nrm_scene *s, int w, int h, const double *thr, size_t nt, size_t rounds, int float_buffers,
+                     const frame_row *rows, size_t nr, double ms[][MAX_ROWS], size_t *shaded)
 {
     nrm_framebuffer *fb = float_buffers ? nrm_framebuffer_create(w, h) : nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_SRGB8);
-    static double t[MAX_ROWS][MAX_ROUNDS];
+    static double t[MAX_LIST][MAX_ROWS][MAX_ROUNDS];
     if (!fb)
         return cli_fail(EXIT_INTERNAL, "bench", "out of memory for a %dx%d framebuffer", w, h);
     nrm_render_stats st = {0};
     nrm_status r = NRM_OK;
-    for (size_t i = 0; i < nr && r == NRM_OK; i++) { /* one untimed frame a row */
-        rows[i].o.threads = threads;
-        nrm_framebuffer_clear(fb);
-        r = nrm_render(s, &rows[i].o, fb, &st);
-    }
-    *shaded = st.pixels_shaded;
-    for (size_t k = 0; k < rounds && r == NRM_OK; k++)
-        for (size_t i = 0; i < nr && r == NRM_OK; i++) {
+    for (size_t k = 0; k < nt; k++)
+        for (size_t i = 0; i < nr && r == NRM_OK; i++) { /* one untimed frame a row */
             nrm_raster_options o = rows[i].o;
-            if (float_buffers)
-                nrm_framebuffer_clear(fb);
-            o.clear = !float_buffers; /* the 8-bit frame's clear, timed: by the bands, strip by strip */
-            double t0 = cli_now_ms();
-            r = nrm_render(s, &o, fb, NULL);
-            t[i][k] = cli_now_ms() - t0;
+            o.threads = (int)thr[k];
+            nrm_framebuffer_clear(fb);
+            r = nrm_render(s, &o, fb, &st);
         }
-    for (size_t i = 0; i < nr; i++)
-        rows[i].ms = cli_median(t[i], rounds);
+    *shaded = st.pixels_shaded;
+    for (size_t j = 0; j < rounds && r == NRM_OK; j++)
+        for (size_t k = 0; k < nt; k++)
+            for (size_t i = 0; i < nr && r == NRM_OK; i++) {
+                nrm_raster_options o = rows[i].o;
+                o.threads = (int)thr[k];
+                if (float_buffers)
+                    nrm_framebuffer_clear(fb);
+                o.clear = !float_buffers; /* the 8-bit frame's clear, timed: by the bands, strip by strip */
+                double t0 = cli_now_ms();
+                r = nrm_render(s, &o, fb, NULL);
+                t[k][i][j] = cli_now_ms() - t0;
+            }
+    for (size_t k = 0; k < nt; k++)
+        for (size_t i = 0; i < nr; i++)
+            ms[k][i] = cli_median(t[k][i], rounds);
     nrm_framebuffer_destroy(fb);
     return r == NRM_OK ? 0 : cli_fail(EXIT_DATA, "bench", "%s", nrm_strerror(r));
 }
@@ -150,11 +162,13 @@ int bench_frames(int argc, char **argv)
     static const struct option opts[] = {
         {"frames", no_argument, 0, 'F'}, {"scenes", required_argument, 0, 'S'}, {"sizes", required_argument, 0, 'z'},
         {"threads", required_argument, 0, 't'}, {"rounds", required_argument, 0, 'r'}, {"csv", required_argument, 0, 'c'},
-        {"buffers", required_argument, 0, 'b'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+        {"buffers", required_argument, 0, 'b'}, {"methods", required_argument, 0, 'm'}, {"help", no_argument, 0, 'h'},
+        {0, 0, 0, 0}};
     const char *scenes = "sphere-16k,torus,big-triangles,sphere-fine", *csv = NULL;
     int w[MAX_LIST], h[MAX_LIST], c, rc, float_buffers = 0;
     double thr[MAX_LIST] = {1, 2};
     size_t nsz, nt = 2, rounds = 5;
+    unsigned char wanted[MAX_ROWS], *methods = NULL;
     if ((rc = parse_sizes("640x480,1024x1024,4096x4096", w, h, &nsz)))
         return rc;
     cli_getopt_reset();
@@ -166,6 +180,10 @@ int bench_frames(int argc, char **argv)
         case 't': if ((rc = cli_parse_list("bench", "--threads", optarg, 1, 256, thr, MAX_LIST, &nt))) return rc; break;
         case 'r': if ((rc = cli_parse_size("bench", "--rounds", optarg, 1, MAX_ROUNDS, &rounds))) return rc; break;
         case 'c': csv = optarg; break;
+        case 'm':
+            if ((rc = cli_parse_method_set("bench", optarg, wanted))) return rc;
+            methods = wanted;
+            break;
         case 'b':
             if (strcmp(optarg, "float") == 0 || strcmp(optarg, "srgb8") == 0) float_buffers = optarg[0] == 'f';
             else return cli_fail(EXIT_USAGE, "bench", "bad --buffers '%s': expected srgb8 or float", optarg);
@@ -182,7 +200,9 @@ int bench_frames(int argc, char **argv)
         return rc;
     printf("%-14s %-11s %2s  %-20s %9s %8s %7s\n", "scene", "size", "th", "method", "ms/frame", "ns/px", "normal.");
     frame_row rows[MAX_ROWS];
-    size_t nr = make_rows(rows);
+    size_t nr = make_rows(rows, methods), classical = 0;
+    while (classical < nr && strcmp(rows[classical].name, "classical") != 0)
+        classical++;
     frame_results all = {0};
     char list[512];
     snprintf(list, sizeof list, "%s", scenes);
@@ -193,19 +213,23 @@ int bench_frames(int argc, char **argv)
         if ((rc = scene_open("bench", name, &no, &s)))
             break;
         const char *scene = name; /* points into list, which outlives the results */
-        for (size_t z = 0; z < nsz && !rc; z++)
-            for (size_t k = 0; k < nt && !rc; k++) {
-                size_t shaded = 0;
-                if ((rc = time_rows(s, w[z], h[z], (int)thr[k], rounds, float_buffers, rows, nr, &shaded)))
-                    break;
+        for (size_t z = 0; z < nsz && !rc; z++) {
+            size_t shaded = 0;
+            double ms[MAX_LIST][MAX_ROWS];
+            if ((rc = time_rows(s, w[z], h[z], thr, nt, rounds, float_buffers, rows, nr, ms, &shaded)))
+                break;
+            for (size_t k = 0; k < nt && !rc; k++)
                 for (size_t i = 0; i < nr && !rc; i++) {
-                    frame_result r = {scene, rows[i].name, w[z], h[z], (int)thr[k], shaded, rows[i].ms,
-                                      i ? (rows[i].ms - rows[0].ms) / rows[i].ms : 0};
+                    frame_result r = {scene, rows[i].name, w[z], h[z], (int)thr[k], shaded, ms[k][i],
+                                      i ? (ms[k][i] - ms[k][0]) / ms[k][i] : 0};
                     print_result(&r, i == 0);
                     rc = keep(&all, &r);
                 }
-                fflush(stdout);
-            }
+            for (size_t k = 1; k < nt && classical < nr; k++) /* the classical row against the first thread count's */
+                printf("%-14s %5dx%-5d %2d  classical: %.2fx the frame at %d thread%s\n", scene, w[z], h[z], (int)thr[k],
+                       ms[0][classical] / ms[k][classical], (int)thr[0], thr[0] == 1 ? "" : "s");
+            fflush(stdout);
+        }
         nrm_scene_destroy(s);
     }
     if (!rc && csv)

@@ -2,6 +2,7 @@
  * and the renders' scratch (raster_internal.h). */
 #include <stdlib.h>
 #include <string.h>
+#include "raster/crew.h"
 #include "raster/raster_internal.h"
 
 nrm_framebuffer *nrm_framebuffer_create_with(int w, int h, unsigned flags)
@@ -62,6 +63,7 @@ void nrm_framebuffer_destroy(nrm_framebuffer *fb)
     free(fb->srgb);
     free(fb->lut);
     free(fb->depth);
+    nrm_crew_destroy_(fb->crew);
     for (int i = 0; i < NRM_SCR_COUNT_; i++)
         free(fb->scratch[i].p);
     for (int b = 0; b < NRM_RASTER_MAX_THREADS_; b++)

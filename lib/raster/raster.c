@@ -1,15 +1,16 @@
 /* raster.c - nrm_render(): the vertex stage once, then one band a thread
- * (C11 threads), each band taking the next strip of STRIP_ROWS rows that no
- * band has taken, so that the threads share the work evenly whatever the
- * scene's layout and however fast each core runs.  A strip's pixels depend
+ * (C11 threads, which the framebuffer keeps between frames: crew.h), each
+ * band taking the next strip of STRIP_ROWS rows that no band has taken, so
+ * that the threads share the work evenly whatever the scene's layout and
+ * however fast each core runs.  A strip's pixels depend
  * on nothing but its triangles, in scene order: the image is the same
  * whichever band draws it. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <threads.h>
 #include "nrm/mat4.h"
 #include "nrm/methods.h"
+#include "raster/crew.h"
 #include "raster/raster_internal.h"
 
 #define MAX_THREADS NRM_RASTER_MAX_THREADS_
@@ -62,6 +63,12 @@ static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size
     return NRM_OK;
 }
 
+static void band_job(void *bands, int worker, int workers)
+{
+    (void)workers;
+    nrm_raster_band_((nrm_band_ *)bands + worker);
+}
+
 /* One chunk of triangles: binned, then drawn by nt bands (threads); into out. */
 static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, const nrm_rtri_ *tris,
                              size_t n, const nrm_shade_light_ *lights, nrm_vec3 eye, int clear, nrm_render_stats *out)
@@ -74,7 +81,6 @@ static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nr
     if (st != NRM_OK)
         return st;
     nrm_band_ bands[MAX_THREADS];
-    thrd_t th[MAX_THREADS];
     atomic_int next_strip = 0;
     int fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
                 nrm_shade_fuses_(o->kernel.method.norm);
@@ -86,14 +92,7 @@ static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nr
                                .status = NRM_OK};
         bands[i].prm = (nrm_shade_params_){{eye.x, eye.y, eye.z}, NULL, 0, lights, s->light_count};
     }
-    int started = 0;
-    for (; started < nt - 1; started++) /* the last band runs on this thread */
-        if (thrd_create(&th[started], nrm_raster_band_, &bands[started]) != thrd_success)
-            break;
-    for (int i = started; i < nt; i++)
-        nrm_raster_band_(&bands[i]);
-    for (int i = 0; i < started; i++)
-        thrd_join(th[i], NULL);
+    nrm_crew_run_(&fb->crew, nt, band_job, bands); /* any count of bands draws every strip */
     for (int i = 0; i < nt; i++) {
         out->pixels_shaded += bands[i].shaded;
         out->pixels_passed += bands[i].passed;

@@ -39,6 +39,7 @@ struct nrm_framebuffer {
     nrm_srgb_lut_ *lut;   /* with srgb: its exact encoding table */
     nrm_scratch_ scratch[NRM_SCR_COUNT_];
     nrm_scratch_ band_scratch[NRM_RASTER_MAX_THREADS_][NRM_BAND_SCR_COUNT_];
+    struct nrm_crew_ *crew; /* the bands' threads, asleep between renders (crew.h); NULL until a render has two */
 };
 
 /* A vertex after clipping and the viewport transform. */
