@@ -28,7 +28,11 @@ int nrm_srgb_lut_init_(nrm_srgb_lut_ *t)
         unsigned lo = nrm_srgb8(from_bits(b0)), hi = nrm_srgb8(from_bits(b1));
         if (hi > lo + 1)
             return 0;
-        t->first[i] = (int32_t)lo;
+        uint32_t next, cut = 0x10000u; /* level lo + 1's first float, if in the bucket */
+        memcpy(&next, &t->threshold[lo + 1], sizeof next);
+        if (lo < 255 && next >> 16 == b0 >> 16)
+            cut = next & 0xffffu;
+        t->bucket[i] = lo << NRM_SRGB_LUT_CUT_BITS | cut;
     }
     return 1;
 }

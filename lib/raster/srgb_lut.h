@@ -2,9 +2,11 @@
  * Level k starts at threshold[k], the least float that nrm_srgb8() maps to k
  * or more (found by bisection on the float order, nrm_srgb8() being
  * monotonic: `make verify` checks it on every float in [0, 1]).  A float in
- * [2^-13, 1) picks its bucket by its exponent and top 7 mantissa bits; no
- * bucket holds more than one threshold (checked when the table is built), so
- * the bucket's first level and one comparison give the level. */
+ * [2^-13, 1) picks its bucket by its exponent and top 7 mantissa bits (the
+ * high 16 bits of the float); no bucket holds more than one threshold
+ * (checked when the table is built), so the bucket's first level and one
+ * comparison of the low 16 bits with that threshold's give the level: one
+ * 32-bit entry a bucket holds both, so that a vector takes one gather. */
 #ifndef NRM_SRGB_LUT_H
 #define NRM_SRGB_LUT_H
 
@@ -15,8 +17,12 @@
 #define NRM_SRGB_LUT_E0 114 /* biased exponent of 2^-13: below it every value encodes as 0 */
 #define NRM_SRGB_LUT_N ((127 - NRM_SRGB_LUT_E0) << 7)
 
+/* A bucket's entry: its least float's level k, above NRM_SRGB_LUT_CUT_BITS
+ * bits that hold the low 16 bits of the least float of level k + 1 if that
+ * float is in the bucket, else 0x10000, which no 16 bits reach. */
+#define NRM_SRGB_LUT_CUT_BITS 17
 typedef struct nrm_srgb_lut_ {
-    int32_t first[NRM_SRGB_LUT_N]; /* the level of each bucket's least float (32-bit words, for gathers) */
+    uint32_t bucket[NRM_SRGB_LUT_N];
     float threshold[257];          /* [k]: the least float of level k; [256] = +inf */
 } nrm_srgb_lut_;
 
@@ -24,7 +30,7 @@ typedef struct nrm_srgb_lut_ {
 int nrm_srgb_lut_init_(nrm_srgb_lut_ *t);
 
 /* The levels of n values v[] into out[], exactly: a branch-free loop
- * (srgb/srgb_encode_body.h), 8 or 16 at a time with gathers on AVX2 and
+ * (srgb/srgb_encode_body.h), 8 or 16 at a time with a gather on AVX2 and
  * AVX-512; SSE2 has no gather and runs the portable loop. */
 void nrm_srgb_encode_(nrm_simd p, const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);
 void nrm_srgb_encode_portable_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);

@@ -1,5 +1,5 @@
 /* srgb_encode_avx2.c - nrm_srgb_encode_() on AVX2, 8 values at a time: the
- * portable loop's operations (srgb_encode_body.h) with two gathers; built
+ * portable loop's operations (srgb_encode_body.h) with one gather; built
  * with -mavx2 and called only where the CPU has it. */
 #include "raster/srgb_lut.h"
 #if defined(__AVX2__)
@@ -9,14 +9,17 @@ void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out,
 {
     const __m256i lo = _mm256_set1_epi32(NRM_SRGB_LUT_E0 << 7), zero = _mm256_setzero_si256();
     const __m256i last = _mm256_set1_epi32(NRM_SRGB_LUT_N - 1), top = _mm256_set1_epi32(255);
+    const __m256i low16 = _mm256_set1_epi32(0xffff), cut_mask = _mm256_set1_epi32((1 << NRM_SRGB_LUT_CUT_BITS) - 1);
     size_t i = 0;
     for (; i + 8 <= n; i += 8) {
         __m256 x = _mm256_loadu_ps(v + i);
         __m256i bits = _mm256_castps_si256(x);
         __m256i idx = _mm256_min_epi32(_mm256_max_epi32(_mm256_sub_epi32(_mm256_srli_epi32(bits, 16), lo), zero), last);
-        __m256i k = _mm256_i32gather_epi32(t->first, idx, 4);
-        __m256 th = _mm256_i32gather_ps(t->threshold + 1, k, 4);
-        __m256i level = _mm256_sub_epi32(k, _mm256_castps_si256(_mm256_cmp_ps(x, th, _CMP_GE_OQ))); /* true is -1 */
+        __m256i e = _mm256_i32gather_epi32((const int *)t->bucket, idx, 4);
+        __m256i k = _mm256_srli_epi32(e, NRM_SRGB_LUT_CUT_BITS);
+        /* k + (low >= cut) = k + 1 - (cut > low), as signed words (both below 2^17); true is -1 */
+        __m256i below = _mm256_cmpgt_epi32(_mm256_and_si256(e, cut_mask), _mm256_and_si256(bits, low16));
+        __m256i level = _mm256_add_epi32(_mm256_add_epi32(k, _mm256_set1_epi32(1)), below);
         /* as signed words: negative bits are negative floats; the rest order as the floats */
         __m256i tiny = _mm256_cmpgt_epi32(_mm256_set1_epi32((NRM_SRGB_LUT_E0 << 7) << 16), bits);
         __m256i one = _mm256_cmpgt_epi32(bits, _mm256_set1_epi32(0x3f7fffff));

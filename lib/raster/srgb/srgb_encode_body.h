@@ -9,17 +9,16 @@
 void SRGB_ENCODE(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n)
 {
     const int32_t lo = NRM_SRGB_LUT_E0 << 7;
-    const int32_t *first = t->first;
-    const float *thr = t->threshold + 1;
+    const uint32_t *bucket = t->bucket;
     for (size_t i = 0; i < n; i++) {
         uint32_t bits;
         memcpy(&bits, &v[i], sizeof bits);
         int32_t idx = (int32_t)(bits >> 16) - lo;
         idx = idx > 0 ? idx : 0;
         idx = idx < NRM_SRGB_LUT_N - 1 ? idx : NRM_SRGB_LUT_N - 1;
-        int32_t k = first[idx];
-        int32_t up = v[i] >= thr[k];
-        int32_t level = k + up;
+        uint32_t e = bucket[idx];
+        int32_t level = (int32_t)(e >> NRM_SRGB_LUT_CUT_BITS) +
+                        ((bits & 0xffffu) >= (e & ((1u << NRM_SRGB_LUT_CUT_BITS) - 1))); /* the bucket's threshold */
         int32_t tiny = bits < (uint32_t)lo << 16, one = bits >= 0x3f800000u, nan_or_neg = bits > 0x7f800000u;
         level = tiny ? 0 : level;      /* below 2^-13 (and +0) */
         level = one ? 255 : level;     /* 1 and above, +inf */
