@@ -13,6 +13,7 @@
 #include "nrm/methods.h"
 #include "nrm/raster.h"
 #include "raster/raster_internal.h"
+#include "raster/raster_planes.h"
 #include "scene_fixture.h"
 
 /* A scene of one mesh seen by a camera at the origin looking down -z (90 deg). */
@@ -278,6 +279,49 @@ static void test_near_plane_clipping(void **state)
     nrm_scene_destroy(s);
 }
 
+
+/* Pass 1's depth-only planes (nrm_planes_make_depth_()) are the full
+ * planes' anchor and depth plane bit for bit, with and without perspective,
+ * on every triangle sphere-16k and torus set up, and its finite_normals
+ * says whether every vertex's N/w is finite. */
+static void test_depth_planes_are_the_planes(void **state)
+{
+    (void)state;
+    const char *scenes[2] = {"data/sphere-16k.gltf", "data/torus.gltf"};
+    size_t checked = 0;
+    for (int sc = 0; sc < 2; sc++) {
+        nrm_scene *s = load_scene(scenes[sc]);
+        nrm_framebuffer *fb = nrm_framebuffer_create(160, 120);
+        nrm_setup_cursor_ cur;
+        nrm_raster_setup_begin_(s, 160, 120, &cur);
+        while (!nrm_raster_setup_done_(s, &cur)) {
+            nrm_rtri_ *t;
+            size_t n;
+            assert_int_equal(nrm_raster_setup_(s, fb, &cur, &t, &n), NRM_OK);
+            for (size_t i = 0; i < n; i++)
+                for (int persp = 0; persp < 2; persp++) {
+                    nrm_planes_ full, depth;
+                    nrm_planes_make_(&t[i], persp, &full);
+                    nrm_planes_make_depth_(&t[i], persp, &depth);
+                    assert_memory_equal(&full.x0, &depth.x0, sizeof full.x0);
+                    assert_memory_equal(&full.y0, &depth.y0, sizeof full.y0);
+                    assert_memory_equal(&full.c0[A_Z], &depth.c0[A_Z], sizeof(double));
+                    assert_memory_equal(&full.c1[A_Z], &depth.c1[A_Z], sizeof(double));
+                    assert_memory_equal(&full.c2[A_Z], &depth.c2[A_Z], sizeof(double));
+                    assert_memory_equal(&full.step[A_Z], &depth.step[A_Z], sizeof(double));
+                    assert_true(depth.finite_normals);
+                    nrm_rtri_ bad = t[i];
+                    bad.v[2].n.y = NAN;
+                    nrm_planes_make_depth_(&bad, persp, &depth);
+                    assert_false(depth.finite_normals);
+                    checked++;
+                }
+        }
+        nrm_framebuffer_destroy(fb);
+        nrm_scene_destroy(s);
+    }
+    assert_true(checked > 10000);
+}
 
 static void test_thread_count_invariance(void **state)
 {
@@ -591,6 +635,7 @@ int main(void)
         cmocka_unit_test(test_depth),
         cmocka_unit_test(test_near_plane_clipping),
         cmocka_unit_test(test_thread_count_invariance),
+        cmocka_unit_test(test_depth_planes_are_the_planes),
         cmocka_unit_test(test_kept_threads_any_count),
         cmocka_unit_test(test_chunks_change_nothing),
         cmocka_unit_test(test_back_faces),

@@ -158,7 +158,10 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
 {
     const nrm_rvert_ *v = t->v;
     nrm_planes_ pl;
-    nrm_planes_make_(t, b->opt->perspective, &pl);
+    if (b->fused)
+        nrm_planes_make_depth_(t, b->opt->perspective, &pl);
+    if (!b->fused || !pl.finite_normals) /* the span stage's spans, made in pass 1 */
+        nrm_planes_make_(t, b->opt->perspective, &pl);
     int64_t yc = 256 * r0 + 128;
     int upper = yc <= v[1].y; /* the short edge is v0->v1 down to v1, v1->v2 below it (rows are (top, bottom]) */
     edge_walk el, es;

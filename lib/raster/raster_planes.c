@@ -3,11 +3,41 @@
 #include <math.h>
 #include "raster/raster_planes.h"
 
-void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+/* Attribute k's plane from its values a0, a1, a2 at the vertices. */
+static void plane(const nrm_rtri_ *t, int k, double a0, double a1, double a2, nrm_planes_ *pl)
 {
     const nrm_rvert_ *v = t->v;
     double dx1 = v[1].fx - v[0].fx, dy1 = v[1].fy - v[0].fy;
     double dx2 = v[2].fx - v[0].fx, dy2 = v[2].fy - v[0].fy;
+    double d1 = a1 - a0, d2 = a2 - a0;
+    pl->c0[k] = a0;
+    pl->c1[k] = (d1 * dy2 - d2 * dy1) * t->inv_area2;
+    pl->c2[k] = (dx1 * d2 - dx2 * d1) * t->inv_area2;
+    pl->step[k] = 256.0 * pl->c1[k];
+}
+
+static int finite_normals(const nrm_rtri_ *t, int persp)
+{
+    int finite = 1;
+    for (int i = 0; i < 3; i++) {
+        double w = persp ? t->v[i].inv_w : 1.0;
+        finite &= fabs(t->v[i].n.x * w) <= FLT_MAX && fabs(t->v[i].n.y * w) <= FLT_MAX &&
+                  fabs(t->v[i].n.z * w) <= FLT_MAX; /* NaN compares false */
+    }
+    return finite;
+}
+
+void nrm_planes_make_depth_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+{
+    pl->x0 = t->v[0].fx;
+    pl->y0 = t->v[0].fy;
+    plane(t, A_Z, t->v[0].z, t->v[1].z, t->v[2].z, pl);
+    pl->finite_normals = finite_normals(t, persp);
+}
+
+void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+{
+    const nrm_rvert_ *v = t->v;
     double a[3][A_COUNT];
     for (int i = 0; i < 3; i++) {
         double w = persp ? v[i].inv_w : 1.0;
@@ -18,16 +48,6 @@ void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
     }
     pl->x0 = v[0].fx;
     pl->y0 = v[0].fy;
-    for (int k = 0; k < A_COUNT; k++) {
-        double d1 = a[1][k] - a[0][k], d2 = a[2][k] - a[0][k];
-        pl->c0[k] = a[0][k];
-        pl->c1[k] = (d1 * dy2 - d2 * dy1) * t->inv_area2;
-        pl->c2[k] = (dx1 * d2 - dx2 * d1) * t->inv_area2;
-        pl->step[k] = 256.0 * pl->c1[k];
-    }
-    int finite = 1;
-    for (int i = 0; i < 3; i++)
-        for (int k = A_NX; k <= A_NZ; k++)
-            finite &= fabs(a[i][k]) <= FLT_MAX; /* NaN compares false */
-    pl->finite_normals = finite;
+    for (int k = 0; k < A_COUNT; k++)
+        plane(t, k, a[0][k], a[1][k], a[2][k], pl);
 }

@@ -19,11 +19,18 @@ typedef struct nrm_planes_ {
     double x0, y0;
     double c0[A_COUNT], c1[A_COUNT], c2[A_COUNT];
     double step[A_COUNT]; /* each attribute's step a pixel, 256 c1[k] */
-    int finite_normals;   /* the vertices' N/w are finite: so is every span's end (a convex combination) */
+    /* the vertices' N/w are finite: so is every span's end (a convex
+     * combination); set by nrm_planes_make_depth_() alone */
+    int finite_normals;
 } nrm_planes_;
 
 /* Triangle t's planes (persp: perspective-correct). */
 void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
+/* Only its anchor, its depth's plane and finite_normals, with the same bits:
+ * what pass 1 needs of a span it defers to pass 2 with its triangle
+ * (nrm_span_rec_.tri), which makes the rest only for a triangle one of
+ * whose spans still owns a pixel. */
+void nrm_planes_make_depth_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
 
 /* Every attribute at (dx, dy) from the planes' anchor: a span's first pixel centre. */
 static inline void nrm_planes_at_(const nrm_planes_ *pl, double dx, double dy, double at[A_COUNT])
