@@ -354,19 +354,23 @@ static void test_thread_count_invariance(void **state)
 }
 
 /* A framebuffer keeps its render threads between renders (crew.h): one
- * framebuffer drawn at 3, 1, 2, 5, 2 and 4 threads in turn, its crew growing
- * and its workers sitting out a render, gives the one-thread image each time. */
+ * framebuffer drawn at 3, 1, 12, 2, 5, 2 and 4 threads in turn, its crew
+ * growing and its workers sitting out a render, gives the one-thread image
+ * each time, whether each thread sets up the frame (up to
+ * NRM_RASTER_SETUP_COPIES_) or one does, in one chunk or in chunks of 7. */
 static void test_kept_threads_any_count(void **state)
 {
     (void)state;
     nrm_scene *s = load_scene("data/torus.gltf");
-    const int threads[6] = {3, 1, 2, 5, 2, 4}, W = 120, H = 97;
+    const int threads[7] = {3, 1, 12, 2, 5, 2, 4}, W = 120, H = 197;
+    assert_true(12 > NRM_RASTER_SETUP_COPIES_ && 12 <= (H + 15) / 16);
     nrm_raster_options o = nrm_raster_defaults();
     nrm_framebuffer *one = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8),
                     *fb = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
     assert_int_equal(nrm_render(s, &o, one, NULL), NRM_OK);
-    for (int i = 0; i < 6; i++) {
-        o.threads = threads[i];
+    for (int i = 0; i < 14; i++) {
+        nrm_setup_chunk_ = i < 7 ? NRM_SETUP_CHUNK_ : 7;
+        o.threads = threads[i % 7];
         o.clear = 1;
         nrm_render_stats st;
         assert_int_equal(nrm_render(s, &o, fb, &st), NRM_OK);
@@ -374,6 +378,7 @@ static void test_kept_threads_any_count(void **state)
         assert_memory_equal(nrm_framebuffer_srgb8(one), nrm_framebuffer_srgb8(fb), 3 * W * H);
         assert_memory_equal(nrm_framebuffer_depth(one), nrm_framebuffer_depth(fb), W * H * sizeof(float));
     }
+    nrm_setup_chunk_ = NRM_SETUP_CHUNK_;
     nrm_framebuffer_destroy(one);
     nrm_framebuffer_destroy(fb);
     nrm_scene_destroy(s);

@@ -32,7 +32,11 @@
  *     normalized exactly; point lights are not attenuated.
  * The colour buffer holds linear RGB; nrm/color.h encodes it.  Rendering runs
  * in strips of rows, which the threads take one at a time as they finish;
- * the result is bit-identical whatever the thread count. */
+ * the result is bit-identical whatever the thread count.  Up to 8 threads,
+ * each sets up (transforms, clips, bins) the frame's triangles itself, in
+ * memory of its own; beyond, one does.  A framebuffer keeps the threads a
+ * render asked for (asleep) and their memory until it is destroyed, and a
+ * framebuffer is drawn by one nrm_render() at a time. */
 #ifndef NRM_RASTER_H
 #define NRM_RASTER_H
 

@@ -66,9 +66,14 @@ static nrm_crew_ *crew_create(void)
     return c;
 }
 
-/* Threads until the crew has n - 1 (fewer if one cannot be made): how many workers a job can have. */
-static int crew_grow(nrm_crew_ *c, int n)
+int nrm_crew_ready_(nrm_crew_ **crew, int n)
 {
+    if (n <= 1)
+        return 1;
+    if (!*crew && !(*crew = crew_create()))
+        return 1;
+    nrm_crew_ *c = *crew;
+    mtx_lock(&c->m);
     while (c->threads < n - 1 && c->threads < MAX_WORKERS) {
         struct worker *w = &c->who[c->threads];
         *w = (struct worker){c, c->threads, c->gen}; /* no job yet: the next one is its first */
@@ -76,20 +81,18 @@ static int crew_grow(nrm_crew_ *c, int n)
             break;
         c->threads++;
     }
-    return n - 1 < c->threads ? n : c->threads + 1;
+    int workers = n - 1 < c->threads ? n : c->threads + 1;
+    mtx_unlock(&c->m);
+    return workers;
 }
 
-int nrm_crew_run_(nrm_crew_ **crew, int n, nrm_crew_job_ job, void *ctx)
+void nrm_crew_run_(nrm_crew_ *c, int n, nrm_crew_job_ job, void *ctx)
 {
-    if (n > 1 && !*crew)
-        *crew = crew_create();
-    nrm_crew_ *c = *crew;
-    if (n <= 1 || !c) {
+    if (n <= 1) {
         job(ctx, 0, 1);
-        return 1;
+        return;
     }
     mtx_lock(&c->m);
-    n = crew_grow(c, n);
     c->active = n - 1;
     c->running = n - 1;
     c->job = job;
@@ -102,7 +105,6 @@ int nrm_crew_run_(nrm_crew_ **crew, int n, nrm_crew_job_ job, void *ctx)
     while (c->running > 0)
         cnd_wait(&c->done, &c->m);
     mtx_unlock(&c->m);
-    return n;
 }
 
 void nrm_crew_destroy_(nrm_crew_ *c)
@@ -119,4 +121,24 @@ void nrm_crew_destroy_(nrm_crew_ *c)
     cnd_destroy(&c->wake);
     mtx_destroy(&c->m);
     free(c);
+}
+
+void nrm_barrier_init_(nrm_barrier_ *b, int n)
+{
+    atomic_init(&b->arrived, 0);
+    atomic_init(&b->round, 0u);
+    b->n = n;
+}
+
+void nrm_barrier_wait_(nrm_barrier_ *b)
+{
+    unsigned round = atomic_load_explicit(&b->round, memory_order_acquire);
+    if (atomic_fetch_add_explicit(&b->arrived, 1, memory_order_acq_rel) == b->n - 1) {
+        atomic_store_explicit(&b->arrived, 0, memory_order_relaxed);
+        atomic_store_explicit(&b->round, round + 1, memory_order_release); /* the last one in lets all go */
+        return;
+    }
+    for (unsigned spins = 0; atomic_load_explicit(&b->round, memory_order_acquire) == round; spins++)
+        if (spins > 4096)
+            thrd_yield(); /* more workers than cores, or one descheduled */
 }

@@ -69,6 +69,9 @@ void nrm_framebuffer_destroy(nrm_framebuffer *fb)
     for (int b = 0; b < NRM_RASTER_MAX_THREADS_; b++)
         for (int i = 0; i < NRM_BAND_SCR_COUNT_; i++)
             free(fb->band_scratch[b][i].p);
+    for (int b = 0; b < NRM_RASTER_SETUP_COPIES_; b++)
+        for (int i = 0; i < NRM_SCR_COUNT_; i++)
+            free(fb->setup_scratch[b][i].p);
     free(fb);
 }
 

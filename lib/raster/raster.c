@@ -1,10 +1,15 @@
-/* raster.c - nrm_render(): the vertex stage once, then one band a thread
- * (C11 threads, which the framebuffer keeps between frames: crew.h), each
- * band taking the next strip of STRIP_ROWS rows that no band has taken, so
- * that the threads share the work evenly whatever the scene's layout and
- * however fast each core runs.  A strip's pixels depend
- * on nothing but its triangles, in scene order: the image is the same
- * whichever band draws it. */
+/* raster.c - nrm_render(): the vertex stage, then one band a thread (C11
+ * threads, which the framebuffer keeps between frames: crew.h), each band
+ * taking the next strip of STRIP_ROWS rows that no band has taken, so that
+ * the threads share the work evenly whatever the scene's layout and however
+ * fast each core runs.  A strip's pixels depend on nothing but its
+ * triangles, in scene order: the image is the same whichever band draws it.
+ * Up to NRM_RASTER_SETUP_COPIES_ threads, each sets up and bins every chunk
+ * itself, so that none waits for the setup and none writes triangles
+ * another core has read: with one thread setting up for both, sphere-16k's
+ * setup took 0.59 ms of a two-thread 1024x1024 frame on the 2-core VM
+ * against 0.38 ms of a one-thread one, and the frame 2.68 ms with a setup a
+ * thread against 3.01 ms (alternating runs, medians of 6). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,11 +37,10 @@ static int tri_rows(const nrm_rtri_ *t, int h, int32_t *r0, int32_t *r1)
 /* Each strip's triangles, in scene order (a counting sort): *bins lists them,
  * strip s's at [(*start)[s], (*start)[s + 1]); *drawn, those with a row on
  * screen. */
-static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size_t n, int strips, size_t **start,
+static nrm_status bin_triangles(nrm_scratch_ *scr, int h, const nrm_rtri_ *tris, size_t n, int strips, size_t **start,
                                 uint32_t **bins, size_t *drawn)
 {
-    int h = fb->h;
-    size_t *st = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_BIN_START_], ((size_t)strips + 1) * sizeof *st), total = 0;
+    size_t *st = nrm_scratch_reserve_(&scr[NRM_SCR_BIN_START_], ((size_t)strips + 1) * sizeof *st), total = 0;
     if (st)
         memset(st, 0, ((size_t)strips + 1) * sizeof *st);
     int32_t r0, r1;
@@ -49,8 +53,8 @@ static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size
     for (int s = 0; st && s < strips; s++)
         st[s + 1] += st[s];
     total = st ? st[strips] : 0;
-    uint32_t *b = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_BINS_], (total ? total : 1) * sizeof *b);
-    size_t *cur = nrm_scratch_reserve_(&fb->scratch[NRM_SCR_BIN_CUR_], (size_t)strips * sizeof *cur);
+    uint32_t *b = nrm_scratch_reserve_(&scr[NRM_SCR_BINS_], (total ? total : 1) * sizeof *b);
+    size_t *cur = nrm_scratch_reserve_(&scr[NRM_SCR_BIN_CUR_], (size_t)strips * sizeof *cur);
     if (!st || !b || !cur)
         return NRM_E_NOMEM;
     memcpy(cur, st, (size_t)strips * sizeof *cur);
@@ -63,45 +67,151 @@ static nrm_status bin_triangles(nrm_framebuffer *fb, const nrm_rtri_ *tris, size
     return NRM_OK;
 }
 
-static void band_job(void *bands, int worker, int workers)
+/* What a frame's bands share. */
+typedef struct frame {
+    const nrm_scene *s;
+    const nrm_raster_options *o;
+    nrm_framebuffer *fb;
+    const nrm_shade_light_ *lights;
+    nrm_vec3 eye;
+    int fused;               /* nlerp in f32 without a plan, a normalizer nrm_shade_fuses_() */
+    nrm_simd path;
+    nrm_queue_fn_ queue_kernel;
+    int strips;
+    atomic_int next_strip;   /* a chunk's strips are strip_base + 0 .. strips - 1 */
+    nrm_barrier_ barrier;
+    nrm_status status[2][NRM_RASTER_SETUP_COPIES_]; /* each worker's, at the end of a chunk (two, alternately) */
+    nrm_render_stats out[NRM_RASTER_SETUP_COPIES_];
+    nrm_band_ bands[MAX_THREADS];
+} frame;
+
+/* Band i, to draw a chunk's triangles tris, binned as bins and bin_start. */
+static void band_begin(frame *f, int i, const nrm_rtri_ *tris, const uint32_t *bins, const size_t *bin_start, int clear,
+                       int strip_base)
 {
-    (void)workers;
-    nrm_raster_band_((nrm_band_ *)bands + worker);
+    f->bands[i] = (nrm_band_){.opt = f->o, .fused = f->fused, .fb = f->fb, .tris = tris, .bins = bins,
+                              .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel,
+                              .strip_rows = STRIP_ROWS, .clear = clear, .index = i, .next_strip = &f->next_strip,
+                              .strip_base = strip_base, .status = NRM_OK};
+    f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count};
 }
 
-/* One chunk of triangles: binned, then drawn by nt bands (threads); into out. */
-static nrm_status draw_chunk(const nrm_scene *s, const nrm_raster_options *o, nrm_framebuffer *fb, const nrm_rtri_ *tris,
-                             size_t n, const nrm_shade_light_ *lights, nrm_vec3 eye, int clear, nrm_render_stats *out)
+/* Band b's counts into out. */
+static void band_counts(const nrm_band_ *b, nrm_render_stats *out)
 {
-    int strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
-    int nt = o->threads < strips ? o->threads : strips;
-    size_t *bin_start;
-    uint32_t *bins;
-    nrm_status st = bin_triangles(fb, tris, n, strips, &bin_start, &bins, &out->triangles_drawn);
-    if (st != NRM_OK)
-        return st;
-    nrm_band_ bands[MAX_THREADS];
-    atomic_int next_strip = 0;
-    int fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
-                nrm_shade_fuses_(o->kernel.method.norm);
-    nrm_simd path = nrm_simd_best();
-    nrm_queue_fn_ queue_kernel = nrm_queue_kernel_(path);
-    for (int i = 0; i < nt; i++) {
-        bands[i] = (nrm_band_){.opt = o, .fused = fused, .fb = fb, .tris = tris, .bins = bins, .bin_start = bin_start,
-                               .path = path, .queue_kernel = queue_kernel, .strip_rows = STRIP_ROWS, .clear = clear, .index = i, .next_strip = &next_strip,
-                               .status = NRM_OK};
-        bands[i].prm = (nrm_shade_params_){{eye.x, eye.y, eye.z}, NULL, 0, lights, s->light_count};
+    out->pixels_shaded += b->shaded;
+    out->pixels_passed += b->passed;
+    for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {
+        out->auto_spans[c] += b->auto_spans[c];
+        out->auto_pixels[c] += b->auto_pixels[c];
     }
-    nrm_crew_run_(&fb->crew, nt, band_job, bands); /* any count of bands draws every strip */
-    for (int i = 0; i < nt; i++) {
-        out->pixels_shaded += bands[i].shaded;
-        out->pixels_passed += bands[i].passed;
-        for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {
-            out->auto_spans[c] += bands[i].auto_spans[c];
-            out->auto_pixels[c] += bands[i].auto_pixels[c];
+}
+
+static void band_job(void *ctx, int worker, int workers)
+{
+    (void)workers;
+    nrm_raster_band_(&((frame *)ctx)->bands[worker]);
+}
+
+/* The frame with one setup: each chunk set up and binned by this thread,
+ * then drawn by nt bands (threads), the crew's. */
+static nrm_status frame_shared(frame *f, int nt, nrm_render_stats *out)
+{
+    nrm_framebuffer *fb = f->fb;
+    nrm_setup_cursor_ cur;
+    nrm_raster_setup_begin_(f->s, fb->w, fb->h, &cur);
+    nrm_status st = NRM_OK;
+    int clear = f->o->clear; /* by the first chunk's bands */
+    while (st == NRM_OK && !nrm_raster_setup_done_(f->s, &cur)) { /* chunk by chunk, in the scene's order */
+        nrm_rtri_ *tris;
+        size_t n, *bin_start;
+        uint32_t *bins;
+        st = nrm_raster_setup_(f->s, fb, &cur, &tris, &n);
+        if (st != NRM_OK || n == 0)
+            continue;
+        if ((st = bin_triangles(fb->scratch, fb->h, tris, n, f->strips, &bin_start, &bins, &out->triangles_drawn)) != NRM_OK)
+            break;
+        atomic_store(&f->next_strip, 0);
+        for (int i = 0; i < nt; i++)
+            band_begin(f, i, tris, bins, bin_start, clear, 0);
+        nrm_crew_run_(fb->crew, nt, band_job, f);
+        for (int i = 0; i < nt; i++) {
+            band_counts(&f->bands[i], out);
+            if (f->bands[i].status != NRM_OK)
+                st = f->bands[i].status;
         }
-        if (bands[i].status != NRM_OK)
-            st = bands[i].status;
+        clear = 0;
+    }
+    return st;
+}
+
+/* The frame as one worker of `workers` draws it when each sets up every
+ * chunk itself, in its own scratch (the same triangles: the setup is
+ * deterministic), then draws the strips it takes: no worker waits for
+ * another's setup, nor writes what another core reads.  A chunk's strips are
+ * next_strip's values strip_base .. strip_base + strips - 1; each worker
+ * draws until it takes one past them, so the next chunk's start at
+ * strip_base + strips + workers.  The chunks meet at a barrier, where every
+ * worker learns whether one failed. */
+static void frame_copy_job(void *ctx, int worker, int workers)
+{
+    frame *f = ctx;
+    nrm_framebuffer *fb = f->fb;
+    nrm_scratch_ *scr = fb->setup_scratch[worker];
+    nrm_render_stats *out = &f->out[worker];
+    size_t want = nrm_setup_chunk_ > 0 ? nrm_setup_chunk_ : 1;
+    size_t chunk = (want + (size_t)workers - 1) / (size_t)workers; /* the triangles' scratch shared out */
+    chunk = chunk > 16384 ? chunk : want < 16384 ? want : 16384;
+    nrm_setup_cursor_ cur;
+    nrm_raster_setup_begin_(f->s, fb->w, fb->h, &cur);
+    int clear = f->o->clear, base = 0;
+    for (int parity = 0; !nrm_raster_setup_done_(f->s, &cur); parity ^= 1) {
+        nrm_rtri_ *tris;
+        size_t n = 0, drawn = 0, *bin_start;
+        uint32_t *bins;
+        nrm_status st = nrm_raster_setup_in_(f->s, fb->w, fb->h, scr, chunk, &cur, &tris, &n);
+        if (st == NRM_OK && n > 0 && (st = bin_triangles(scr, fb->h, tris, n, f->strips, &bin_start, &bins, &drawn)) == NRM_OK) {
+            band_begin(f, worker, tris, bins, bin_start, clear, base);
+            nrm_raster_band_(&f->bands[worker]);
+            band_counts(&f->bands[worker], out);
+            st = f->bands[worker].status;
+        }
+        if (worker == 0)
+            out->triangles_drawn += drawn;
+        if (n > 0) { /* n is every worker's, unless one failed: then all stop below */
+            base += f->strips + workers;
+            clear = 0;
+        }
+        f->status[parity][worker] = st;
+        nrm_barrier_wait_(&f->barrier);
+        for (int k = 0; k < workers; k++)
+            if (f->status[parity][k] != NRM_OK)
+                return;
+    }
+}
+
+/* The frame with a setup a worker (frame_copy_job()); its status. */
+static nrm_status frame_copies(frame *f, int nt, nrm_render_stats *out)
+{
+    nrm_barrier_init_(&f->barrier, nt);
+    for (int k = 0; k < nt; k++) {
+        f->out[k] = (nrm_render_stats){0};
+        f->status[0][k] = f->status[1][k] = NRM_OK;
+    }
+    atomic_store(&f->next_strip, 0);
+    nrm_crew_run_(f->fb->crew, nt, frame_copy_job, f);
+    nrm_status st = NRM_OK;
+    for (int k = 0; k < nt; k++) {
+        out->triangles_drawn += f->out[k].triangles_drawn;
+        out->pixels_shaded += f->out[k].pixels_shaded;
+        out->pixels_passed += f->out[k].pixels_passed;
+        for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {
+            out->auto_spans[c] += f->out[k].auto_spans[c];
+            out->auto_pixels[c] += f->out[k].auto_pixels[c];
+        }
+        for (int p = 0; p < 2; p++)
+            if (f->status[p][k] != NRM_OK)
+                st = f->status[p][k];
     }
     return st;
 }
@@ -125,22 +235,22 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
         nrm_vec3 v = point ? l->position : nrm_v3_scale(l->direction, -1.0f);
         lights[i] = (nrm_shade_light_){point, {v.x, v.y, v.z}, {l->color[0], l->color[1], l->color[2]}};
     }
-    nrm_vec3 eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
+    frame fr, *f = &fr; /* on the stack, as bands are aligned to cache lines */
+    f->s = s;
+    f->o = o;
+    f->fb = fb;
+    f->lights = lights;
+    f->eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
+    f->fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
+               nrm_shade_fuses_(o->kernel.method.norm);
+    f->path = nrm_simd_best();
+    f->queue_kernel = nrm_queue_kernel_(f->path);
+    f->strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
+    int nt = nrm_crew_ready_(&fb->crew, o->threads < f->strips ? o->threads : f->strips); /* any count draws every strip */
     nrm_render_stats out = {0};
-    nrm_setup_cursor_ cur;
-    nrm_raster_setup_begin_(s, fb->w, fb->h, &cur);
-    nrm_status st = NRM_OK;
-    int clear = o->clear; /* by the first chunk's bands */
-    while (st == NRM_OK && !nrm_raster_setup_done_(s, &cur)) { /* chunk by chunk, in the scene's order */
-        nrm_rtri_ *tris;
-        size_t n;
-        st = nrm_raster_setup_(s, fb, &cur, &tris, &n);
-        if (st == NRM_OK && n > 0) {
-            st = draw_chunk(s, o, fb, tris, n, lights, eye, clear, &out);
-            clear = 0;
-        }
-    }
-    if (st == NRM_OK && clear) /* nothing drawn */
+    nrm_status st = nt > 1 && nt <= NRM_RASTER_SETUP_COPIES_ ? frame_copies(f, nt, &out) : frame_shared(f, nt, &out);
+    int clear = o->clear && out.triangles_drawn == 0 && st == NRM_OK;
+    if (clear) /* nothing drawn */
         nrm_framebuffer_clear(fb);
     if (stats)
         *stats = out;

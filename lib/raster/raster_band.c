@@ -189,7 +189,7 @@ int nrm_raster_band_(void *arg)
     int W = b->fb->w, H = b->fb->h, R = b->strip_rows;
     int32_t *raw = nrm_scratch_reserve_(&b->fb->band_scratch[b->index][NRM_BAND_SCR_RAW_], 3 * (size_t)W * sizeof *raw);
     b->status = raw ? nrm_defer_begin_(b) : NRM_E_NOMEM;
-    for (int strip; b->status == NRM_OK && (strip = atomic_fetch_add(b->next_strip, 1)) * R < H;) {
+    for (int strip; b->status == NRM_OK && (strip = atomic_fetch_add(b->next_strip, 1) - b->strip_base) * R < H;) {
         int64_t top = (int64_t)strip * R, bottom = top + R - 1 < H - 1 ? top + R - 1 : H - 1;
         b->strip_top = (int)top;
         if (b->clear)

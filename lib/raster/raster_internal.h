@@ -11,6 +11,8 @@
 #include "raster/srgb_lut.h"
 
 #define NRM_RASTER_MAX_THREADS_ 256
+/* Up to this many threads, each sets up the whole frame itself (raster.c). */
+#define NRM_RASTER_SETUP_COPIES_ 8
 
 /* Working memory that renders keep in their framebuffer from frame to frame,
  * so that a frame pays neither the allocator nor the kernel's first-touch
@@ -39,6 +41,8 @@ struct nrm_framebuffer {
     nrm_srgb_lut_ *lut;   /* with srgb: its exact encoding table */
     nrm_scratch_ scratch[NRM_SCR_COUNT_];
     nrm_scratch_ band_scratch[NRM_RASTER_MAX_THREADS_][NRM_BAND_SCR_COUNT_];
+    /* each band's own setup, when every band sets up the frame (raster.c): band 0's is scratch */
+    nrm_scratch_ setup_scratch[NRM_RASTER_SETUP_COPIES_][NRM_SCR_COUNT_];
     struct nrm_crew_ *crew; /* the bands' threads, asleep between renders (crew.h); NULL until a render has two */
 };
 
@@ -94,6 +98,10 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c);
 /* Transform, clip and snap the next chunk of s's triangles for fb's size:
  * *out (in fb's scratch, valid until the next chunk or render) and *n. */
 nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *n);
+/* The same for a w x h target into the scratch scr (NRM_SCR_COUNT_ blocks),
+ * in chunks of at most chunk_max triangles. */
+nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *scr, size_t chunk_max,
+                                nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *n);
 
 /* Deferred shading (raster_defer.c).  Pass 1 depth-tests each span and
  * marks the pixels in front as its own (owner[] holds the last span that
@@ -145,7 +153,8 @@ typedef struct nrm_band_ {
     int strip_rows;                 /* rows a strip */
     int clear;                      /* clear each strip before drawing it (the frame's first chunk, opt->clear) */
     int index;                      /* the band's: its scratch in the framebuffer */
-    atomic_int *next_strip;         /* the next strip no band has taken, shared by the frame's bands */
+    atomic_int *next_strip;         /* the next strip no band has taken (less strip_base), shared by the frame's bands */
+    int strip_base;
     nrm_shade_batch_ *queue;        /* pixels pass 2 found owned, waiting for shading */
     nrm_shade_params_ prm;          /* the eye, the scene's lights and the queue's material */
     int row;                        /* the span being drawn, for the probe */

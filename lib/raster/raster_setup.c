@@ -258,9 +258,13 @@ static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, unsigned p
 
 nrm_status nrm_raster_setup_(const nrm_scene *s, nrm_framebuffer *fb, nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *count)
 {
-    int w = fb->w, h = fb->h;
-    nrm_scratch_ *scr = fb->scratch;
-    size_t want = nrm_setup_chunk_ > 0 ? nrm_setup_chunk_ : 1, chunk = c->left < want ? c->left : want, n = 0;
+    return nrm_raster_setup_in_(s, fb->w, fb->h, fb->scratch, nrm_setup_chunk_, c, out, count);
+}
+
+nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *scr, size_t chunk_max,
+                                nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *count)
+{
+    size_t want = chunk_max > 0 ? chunk_max : 1, chunk = c->left < want ? c->left : want, n = 0;
     size_t maxv = c->max_vertices > 0 ? c->max_vertices : 1;
     nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], (chunk + MAXV) * sizeof *tris); /* + one clipped fan */
     uint8_t *oc = nrm_scratch_reserve_(&scr[NRM_SCR_OUTCODE_], maxv * sizeof *oc);
