@@ -1,6 +1,7 @@
 /* test_scene.c - glTF loading: every scene in data/ with its counts and
  * normals checked against independent computation, the malformed files and
  * hand-made broken ones rejected cleanly, and save/load round trips. */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include "io/gltf_io.h"
@@ -42,6 +43,47 @@ static void check_normals_agree_with_faces(const char *name, const nrm_mesh *m, 
 
 /* Counts from the generators' closed forms and, for the Khronos models, from
  * their accessors as Python's json module reads them. */
+/* nrm_scene_add_mesh() takes a good mesh and refuses, with NRM_E_ARG and
+ * nothing added, each documented bad argument: NULL arrays, zero counts, an
+ * index past the vertices, a material not yet added, and a NaN or an
+ * infinity in the positions, the normals or the model. */
+static void test_add_mesh_arguments(void **state)
+{
+    (void)state;
+    nrm_scene *s = nrm_scene_create();
+    nrm_material mat = {{1, 1, 1}, {0, 0, 0}, {0, 0, 0}, 1, 0};
+    assert_int_equal(nrm_scene_add_material(s, &mat), NRM_OK);
+    float id[16], pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0}, nrm[9] = {0, 0, 1, 0, 0, 2, 0, 0, 1};
+    nrm_mat4_identity(id);
+    const uint32_t ix[3] = {0, 1, 2}, bad_ix[3] = {0, 1, 3};
+    assert_int_equal(nrm_scene_add_mesh(NULL, pos, nrm, 3, ix, 1, id, 0), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_mesh(s, NULL, nrm, 3, ix, 1, id, 0), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 3, NULL, 1, id, 0), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 3, ix, 1, NULL, 0), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 0, ix, 1, id, 0), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 3, ix, 0, id, 0), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 3, bad_ix, 1, id, 0), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 3, ix, 1, id, 1), NRM_E_ARG);
+    const float specials[3] = {NAN, INFINITY, -INFINITY};
+    for (int k = 0; k < 3; k++) {
+        float p2[9], n2[9], m2[16];
+        memcpy(p2, pos, sizeof p2);
+        memcpy(n2, nrm, sizeof n2);
+        memcpy(m2, id, sizeof m2);
+        p2[4] = specials[k];
+        assert_int_equal(nrm_scene_add_mesh(s, p2, nrm, 3, ix, 1, id, 0), NRM_E_ARG);
+        n2[7] = specials[k];
+        assert_int_equal(nrm_scene_add_mesh(s, pos, n2, 3, ix, 1, id, 0), NRM_E_ARG);
+        m2[13] = specials[k];
+        assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 3, ix, 1, m2, 0), NRM_E_ARG);
+    }
+    assert_int_equal(s->mesh_count, 0);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 3, ix, 1, id, 0), NRM_OK);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, NULL, 3, ix, 1, id, 0), NRM_OK);
+    assert_int_equal(s->mesh_count, 2);
+    nrm_scene_destroy(s);
+}
+
 static void test_every_scene_in_data(void **state)
 {
     (void)state;
@@ -332,6 +374,7 @@ static void test_strips_quantized_sparse(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_add_mesh_arguments),
         cmocka_unit_test(test_every_scene_in_data),
         cmocka_unit_test(test_analytic_normals),
         cmocka_unit_test(test_malformed_files_rejected),

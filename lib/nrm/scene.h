@@ -74,9 +74,11 @@ nrm_scene *nrm_scene_create(void);
 void nrm_scene_destroy(nrm_scene *s); /* NULL is a no-op */
 
 /* Copy a mesh in.  normals may be NULL (then zero: generate them with
- * nrm/mesh_normals.h).  NRM_E_ARG for NULL arrays, a count of zero,
- * out-of-range indices, non-finite positions or a material index not yet
- * added; NRM_E_RANGE past the limits above; NRM_E_NOMEM. */
+ * nrm/mesh_normals.h); they need not be unit (nrm_render() normalizes
+ * them), but must be finite.  NRM_E_ARG for NULL arrays, a count of zero,
+ * out-of-range indices, non-finite positions, normals or model, or a
+ * material index not yet added; NRM_E_RANGE past the limits above;
+ * NRM_E_NOMEM. */
 nrm_status nrm_scene_add_mesh(nrm_scene *s, const float *positions, const float *normals, size_t vertex_count,
                               const uint32_t *indices, size_t triangle_count, const float model[16],
                               uint32_t material);

@@ -150,9 +150,12 @@ static nrm_status frame_shared(frame *f, int nt, nrm_render_stats *out)
  * deterministic), then draws the strips it takes: no worker waits for
  * another's setup, nor writes what another core reads.  A chunk's strips are
  * next_strip's values strip_base .. strip_base + strips - 1; each worker
- * draws until it takes one past them, so the next chunk's start at
+ * draws until it takes one past them, so the next chunk's strips start at
  * strip_base + strips + workers.  The chunks meet at a barrier, where every
- * worker learns whether one failed. */
+ * worker learns whether one failed.  A worker's chunks are its share of
+ * nrm_setup_chunk_ triangles, so that the workers' triangles take the
+ * memory one setup's would, but at least 16384 (or nrm_setup_chunk_), so
+ * that few chunks end in a barrier. */
 static void frame_copy_job(void *ctx, int worker, int workers)
 {
     frame *f = ctx;
@@ -160,7 +163,7 @@ static void frame_copy_job(void *ctx, int worker, int workers)
     nrm_scratch_ *scr = fb->setup_scratch[worker];
     nrm_render_stats *out = &f->out[worker];
     size_t want = nrm_setup_chunk_ > 0 ? nrm_setup_chunk_ : 1;
-    size_t chunk = (want + (size_t)workers - 1) / (size_t)workers; /* the triangles' scratch shared out */
+    size_t chunk = (want + (size_t)workers - 1) / (size_t)workers;
     chunk = chunk > 16384 ? chunk : want < 16384 ? want : 16384;
     nrm_setup_cursor_ cur;
     nrm_raster_setup_begin_(f->s, fb->w, fb->h, &cur);

@@ -78,9 +78,11 @@ static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_di
  * clipped triangle's fan), each drawn before the next is made, so that its
  * memory is bounded whatever the scene: the vertex stage's, per vertex of
  * the largest mesh, is 57 bytes (the window vertex and its outcode), the
- * triangles' is the chunk's.  Chunks keep the scene's order, so images do
- * not depend on the chunk size: nrm_setup_chunk_ (default
- * NRM_SETUP_CHUNK_), which tests set smaller to show it. */
+ * triangles' is the chunk's; where each thread sets up the frame itself
+ * (raster.c), each has both, in chunks that share out nrm_setup_chunk_.
+ * Chunks keep the scene's order, so images do not depend on the chunk
+ * size: nrm_setup_chunk_ (default NRM_SETUP_CHUNK_), which tests set
+ * smaller to show it. */
 #define NRM_SETUP_CHUNK_ 65536
 /* The most vertices a clipped triangle has (Mesa draw's bound: a plane
  * through a vertex may add one more), and so a bound on its fan. */

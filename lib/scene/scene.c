@@ -44,7 +44,7 @@ nrm_status nrm_scene_add_mesh(nrm_scene *s, const float *positions, const float 
     if (vertex_count > NRM_SCENE_MAX_VERTICES || triangle_count > NRM_SCENE_MAX_TRIANGLES)
         return NRM_E_RANGE;
     for (size_t i = 0; i < 3 * vertex_count; i++)
-        if (!isfinite(positions[i]))
+        if (!isfinite(positions[i]) || (normals && !isfinite(normals[i])))
             return NRM_E_ARG;
     for (size_t i = 0; i < 3 * triangle_count; i++)
         if (indices[i] >= vertex_count)
