@@ -31,8 +31,9 @@
  *     + specular max(N.H, 0)^shininess when N.L > 0), with L, V and H
  *     normalized exactly; point lights are not attenuated.
  * The colour buffer holds linear RGB; nrm/color.h encodes it.  Rendering runs
- * in strips of rows, which the threads take one at a time as they finish;
- * the result is bit-identical whatever the thread count.  Up to 8 threads,
+ * in strips of rows, each thread its own (every n-th) and then those the
+ * others have not taken; the result is bit-identical whatever the thread
+ * count.  Up to 8 threads,
  * each sets up (transforms, clips, bins) the frame's triangles itself, in
  * memory of its own; beyond, one does.  A framebuffer keeps the threads a
  * render asked for (asleep) and their memory until it is destroyed, and a

@@ -1,8 +1,11 @@
 /* raster.c - nrm_render(): the vertex stage, then one band a thread (C11
  * threads, which the framebuffer keeps between frames: crew.h), each band
- * taking the next strip of STRIP_ROWS rows that no band has taken, so that
- * the threads share the work evenly whatever the scene's layout and however
- * fast each core runs.  A strip's pixels depend on nothing but its
+ * taking its own strips of STRIP_ROWS rows (every n-th), then those of the
+ * others that no band has taken yet, so that the threads share the work
+ * evenly whatever the scene's layout and however fast each core runs, and
+ * a strip's rows stay in one core's cache from frame to frame (sphere-16k,
+ * two threads, 1024x1024: 2.89 -> 2.76 ms against taking the next strip
+ * that no band has taken).  A strip's pixels depend on nothing but its
  * triangles, in scene order: the image is the same whichever band draws it.
  * Up to NRM_RASTER_SETUP_COPIES_ threads, each sets up and bins every chunk
  * itself, so that none waits for the setup and none writes triangles
@@ -78,7 +81,7 @@ typedef struct frame {
     nrm_simd path;
     nrm_queue_fn_ queue_kernel;
     int strips;
-    atomic_int next_strip;   /* a chunk's strips are strip_base + 0 .. strips - 1 */
+    nrm_strip_list_ lists[MAX_THREADS]; /* each band's own strips (take_strip(), raster_band.c) */
     nrm_barrier_ barrier;
     nrm_status status[2][NRM_RASTER_SETUP_COPIES_]; /* each worker's, at the end of a chunk (two, alternately) */
     nrm_render_stats out[NRM_RASTER_SETUP_COPIES_];
@@ -86,13 +89,13 @@ typedef struct frame {
 } frame;
 
 /* Band i, to draw a chunk's triangles tris, binned as bins and bin_start. */
-static void band_begin(frame *f, int i, const nrm_rtri_ *tris, const uint32_t *bins, const size_t *bin_start, int clear,
-                       int strip_base)
+static void band_begin(frame *f, int i, int workers, const nrm_rtri_ *tris, const uint32_t *bins, const size_t *bin_start,
+                       int clear, int chunk_no)
 {
     f->bands[i] = (nrm_band_){.opt = f->o, .fused = f->fused, .fb = f->fb, .tris = tris, .bins = bins,
                               .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel,
-                              .strip_rows = STRIP_ROWS, .clear = clear, .index = i, .next_strip = &f->next_strip,
-                              .strip_base = strip_base, .status = NRM_OK};
+                              .strip_rows = STRIP_ROWS, .clear = clear, .index = i, .lists = f->lists,
+                              .workers = workers, .chunk_no = chunk_no, .status = NRM_OK};
     f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count};
 }
 
@@ -131,9 +134,10 @@ static nrm_status frame_shared(frame *f, int nt, nrm_render_stats *out)
             continue;
         if ((st = bin_triangles(fb->scratch, fb->h, tris, n, f->strips, &bin_start, &bins, &out->triangles_drawn)) != NRM_OK)
             break;
-        atomic_store(&f->next_strip, 0);
-        for (int i = 0; i < nt; i++)
-            band_begin(f, i, tris, bins, bin_start, clear, 0);
+        for (int i = 0; i < nt; i++) {
+            atomic_store(&f->lists[i].taken, 0);
+            band_begin(f, i, nt, tris, bins, bin_start, clear, 0);
+        }
         nrm_crew_run_(fb->crew, nt, band_job, f);
         for (int i = 0; i < nt; i++) {
             band_counts(&f->bands[i], out);
@@ -148,11 +152,9 @@ static nrm_status frame_shared(frame *f, int nt, nrm_render_stats *out)
 /* The frame as one worker of `workers` draws it when each sets up every
  * chunk itself, in its own scratch (the same triangles: the setup is
  * deterministic), then draws the strips it takes: no worker waits for
- * another's setup, nor writes what another core reads.  A chunk's strips are
- * next_strip's values strip_base .. strip_base + strips - 1; each worker
- * draws until it takes one past them, so the next chunk's strips start at
- * strip_base + strips + workers.  The chunks meet at a barrier, where every
- * worker learns whether one failed.  A worker's chunks are its share of
+ * another's setup, nor writes what another core reads.  The lists of strips
+ * count on from chunk to chunk (take_strip(), raster_band.c).  The chunks
+ * meet at a barrier, where every worker learns whether one failed.  A worker's chunks are its share of
  * nrm_setup_chunk_ triangles, so that the workers' triangles take the
  * memory one setup's would, but at least 16384 (or nrm_setup_chunk_), so
  * that few chunks end in a barrier. */
@@ -167,14 +169,14 @@ static void frame_copy_job(void *ctx, int worker, int workers)
     chunk = chunk > 16384 ? chunk : want < 16384 ? want : 16384;
     nrm_setup_cursor_ cur;
     nrm_raster_setup_begin_(f->s, fb->w, fb->h, &cur);
-    int clear = f->o->clear, base = 0;
+    int clear = f->o->clear, chunk_no = 0;
     for (int parity = 0; !nrm_raster_setup_done_(f->s, &cur); parity ^= 1) {
         nrm_rtri_ *tris;
         size_t n = 0, drawn = 0, *bin_start;
         uint32_t *bins;
         nrm_status st = nrm_raster_setup_in_(f->s, fb->w, fb->h, scr, chunk, &cur, &tris, &n);
         if (st == NRM_OK && n > 0 && (st = bin_triangles(scr, fb->h, tris, n, f->strips, &bin_start, &bins, &drawn)) == NRM_OK) {
-            band_begin(f, worker, tris, bins, bin_start, clear, base);
+            band_begin(f, worker, workers, tris, bins, bin_start, clear, chunk_no);
             nrm_raster_band_(&f->bands[worker]);
             band_counts(&f->bands[worker], out);
             st = f->bands[worker].status;
@@ -182,7 +184,7 @@ static void frame_copy_job(void *ctx, int worker, int workers)
         if (worker == 0)
             out->triangles_drawn += drawn;
         if (n > 0) { /* n is every worker's, unless one failed: then all stop below */
-            base += f->strips + workers;
+            chunk_no++;
             clear = 0;
         }
         f->status[parity][worker] = st;
@@ -201,7 +203,8 @@ static nrm_status frame_copies(frame *f, int nt, nrm_render_stats *out)
         f->out[k] = (nrm_render_stats){0};
         f->status[0][k] = f->status[1][k] = NRM_OK;
     }
-    atomic_store(&f->next_strip, 0);
+    for (int k = 0; k < nt; k++)
+        atomic_init(&f->lists[k].taken, 0);
     nrm_crew_run_(f->fb->crew, nt, frame_copy_job, f);
     nrm_status st = NRM_OK;
     for (int k = 0; k < nt; k++) {

@@ -180,16 +180,35 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
     return st;
 }
 
-/* The strips this band takes (the next one no band has taken, until none is
- * left), each with the triangles binned to it in scene order, pass 2 at
- * its end: a strip's depth and colour rows stay in cache while it is drawn. */
+/* The next strip the band draws, or -1: its own (band w's are w, w + n, w +
+ * 2n, ... of n bands), so that from frame to frame a strip's rows stay in
+ * one core's cache, then those the other bands have not taken yet.  Each
+ * band takes from every list until it finds the list empty, so that a
+ * list's count ends a chunk at its strips + n, where the next chunk's
+ * starts. */
+static int take_strip(nrm_band_ *b, int strips)
+{
+    int n = b->workers;
+    for (; b->tried < n; b->tried++) {
+        int v = (b->index + b->tried) % n, count = (strips - v + n - 1) / n;
+        int k = atomic_fetch_add_explicit(&b->lists[v].taken, 1, memory_order_relaxed) - b->chunk_no * (count + n);
+        if (k < count)
+            return v + k * n;
+    }
+    return -1;
+}
+
+/* The strips this band takes (take_strip()), each with the triangles binned
+ * to it in scene order, pass 2 at its end: a strip's depth and colour rows
+ * stay in cache while it is drawn. */
 int nrm_raster_band_(void *arg)
 {
     nrm_band_ *b = arg;
     int W = b->fb->w, H = b->fb->h, R = b->strip_rows;
     int32_t *raw = nrm_scratch_reserve_(&b->fb->band_scratch[b->index][NRM_BAND_SCR_RAW_], 3 * (size_t)W * sizeof *raw);
     b->status = raw ? nrm_defer_begin_(b) : NRM_E_NOMEM;
-    for (int strip; b->status == NRM_OK && (strip = atomic_fetch_add(b->next_strip, 1) - b->strip_base) * R < H;) {
+    int strips = (H + R - 1) / R;
+    for (int strip; b->status == NRM_OK && (strip = take_strip(b, strips)) >= 0;) {
         int64_t top = (int64_t)strip * R, bottom = top + R - 1 < H - 1 ? top + R - 1 : H - 1;
         b->strip_top = (int)top;
         if (b->clear)

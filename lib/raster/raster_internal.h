@@ -140,6 +140,10 @@ extern size_t nrm_defer_spans_;
  * small. */
 extern uint32_t nrm_defer_ids_;
 
+/* The next of a band's own strips that no band has taken, counted on from
+ * chunk to chunk; aligned so that no two share a cache line. */
+typedef struct nrm_strip_list_ { alignas(64) atomic_int taken; } nrm_strip_list_;
+
 /* What one thread needs to draw its strips of rows.  Aligned to a cache
  * line, so that the counters one thread writes do not share a line with
  * what its neighbour reads (an array of bands lives on the stack). */
@@ -155,8 +159,10 @@ typedef struct nrm_band_ {
     int strip_rows;                 /* rows a strip */
     int clear;                      /* clear each strip before drawing it (the frame's first chunk, opt->clear) */
     int index;                      /* the band's: its scratch in the framebuffer */
-    atomic_int *next_strip;         /* the next strip no band has taken (less strip_base), shared by the frame's bands */
-    int strip_base;
+    struct nrm_strip_list_ *lists;  /* the frame's: band w's own strips are w, w + workers, ...; it takes from the others' when its own run out */
+    int workers;
+    int chunk_no;                   /* the chunk's number: each list's count runs on from the last chunk's */
+    int tried;                      /* lists it has emptied, its own first */
     nrm_shade_batch_ *queue;        /* pixels pass 2 found owned, waiting for shading */
     nrm_shade_params_ prm;          /* the eye, the scene's lights and the queue's material */
     int row;                        /* the span being drawn, for the probe */
