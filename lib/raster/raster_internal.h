@@ -25,7 +25,7 @@ typedef struct nrm_scratch_ { void *p; size_t cap; } nrm_scratch_;
  * of memory (s as it was). */
 void *nrm_scratch_reserve_(nrm_scratch_ *s, size_t n);
 /* The frame's blocks (nrm_render, nrm_raster_setup_), and each band's. */
-enum { NRM_SCR_TRIS_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_SCR_BINS_,
+enum { NRM_SCR_TRIS_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_SCR_BIN_SPAN_, NRM_SCR_BINS_,
        NRM_SCR_BIN_CUR_, NRM_SCR_LIGHTS_, NRM_SCR_COUNT_ };
 enum { NRM_BAND_SCR_RAW_, NRM_BAND_SCR_QUEUE_, NRM_BAND_SCR_SPANS_, NRM_BAND_SCR_OWNER_, NRM_BAND_SCR_POOL_,
        NRM_BAND_SCR_COUNT_ };

@@ -27,15 +27,9 @@ typedef struct cvert {
  * w, ...  Its sign is exact. */
 static float plane_dist(const cvert *v, int plane)
 {
-    const float *c = v->c;
-    switch (plane) {
-    case 0: return -c[0] + c[3];
-    case 1: return c[0] + c[3];
-    case 2: return -c[1] + c[3];
-    case 3: return c[1] + c[3];
-    case 4: return c[2] + c[3];
-    default: return -c[2] + c[3];
-    }
+    static const int axis[6] = {0, 0, 1, 1, 2, 2};
+    static const float sign[6] = {-1, 1, -1, 1, 1, -1}; /* a product by +-1 is exact: -x + w as draw forms it */
+    return sign[plane] * v->c[axis[plane]] + v->c[3];
 }
 
 /* out + t (in - out), every attribute, as draw_pipe_clip.c interpolates. */
