@@ -357,7 +357,8 @@ static void test_thread_count_invariance(void **state)
  * framebuffer drawn at 3, 1, 12, 2, 5, 2 and 4 threads in turn, its crew
  * growing and its workers sitting out a render, gives the one-thread image
  * each time, whether each thread sets up the frame (up to
- * NRM_RASTER_SETUP_COPIES_) or one does, in one chunk or in chunks of 7. */
+ * NRM_RASTER_SETUP_COPIES_ threads, within nrm_setup_copies_bytes_) or one
+ * does, in one chunk or in chunks of 7. */
 static void test_kept_threads_any_count(void **state)
 {
     (void)state;
@@ -379,6 +380,16 @@ static void test_kept_threads_any_count(void **state)
         assert_memory_equal(nrm_framebuffer_depth(one), nrm_framebuffer_depth(fb), W * H * sizeof(float));
     }
     nrm_setup_chunk_ = NRM_SETUP_CHUNK_;
+    /* past the copies' memory budget, two threads share one setup */
+    nrm_setup_copies_bytes_ = 0;
+    nrm_framebuffer *shared = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
+    o.threads = 2;
+    assert_int_equal(nrm_render(s, &o, shared, NULL), NRM_OK);
+    nrm_setup_copies_bytes_ = NRM_SETUP_COPIES_BYTES_;
+    assert_memory_equal(nrm_framebuffer_srgb8(one), nrm_framebuffer_srgb8(shared), 3 * W * H);
+    assert_true(shared->setup_scratch[0][NRM_SCR_TRIS_].cap == 0 && shared->scratch[NRM_SCR_TRIS_].cap > 0);
+    assert_true(fb->setup_scratch[0][NRM_SCR_TRIS_].cap > 0);
+    nrm_framebuffer_destroy(shared);
     nrm_framebuffer_destroy(one);
     nrm_framebuffer_destroy(fb);
     nrm_scene_destroy(s);

@@ -33,10 +33,11 @@
  * The colour buffer holds linear RGB; nrm/color.h encodes it.  Rendering runs
  * in strips of rows, each thread its own (every n-th) and then those the
  * others have not taken; the result is bit-identical whatever the thread
- * count.  Up to 8 threads,
- * each sets up (transforms, clips, bins) the frame's triangles itself, in
- * memory of its own; beyond, one does.  A framebuffer keeps the threads a
- * render asked for (asleep) and their memory until it is destroyed, and a
+ * count.  Up to 8 threads, each sets up (transforms, clips, bins) the
+ * frame's triangles itself, in memory of its own, while those copies of the
+ * vertex stage (73 bytes a vertex of the largest mesh) take at most
+ * 256 MiB; beyond, one does.  A framebuffer keeps the threads a render
+ * asked for (asleep) and their memory until it is destroyed, and a
  * framebuffer is drawn by one nrm_render() at a time. */
 #ifndef NRM_RASTER_H
 #define NRM_RASTER_H

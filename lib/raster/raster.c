@@ -22,6 +22,8 @@
 #include "raster/raster_internal.h"
 
 #define MAX_THREADS NRM_RASTER_MAX_THREADS_
+
+size_t nrm_setup_copies_bytes_ = NRM_SETUP_COPIES_BYTES_;
 #define STRIP_ROWS 16 /* rows a strip */
 
 void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
@@ -261,7 +263,11 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     f->strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
     int nt = nrm_crew_ready_(&fb->crew, o->threads < f->strips ? o->threads : f->strips); /* any count draws every strip */
     nrm_render_stats out = {0};
-    nrm_status st = nt > 1 && nt <= NRM_RASTER_SETUP_COPIES_ ? frame_copies(f, nt, &out) : frame_shared(f, nt, &out);
+    nrm_setup_cursor_ cur;
+    nrm_raster_setup_begin_(s, fb->w, fb->h, &cur);
+    size_t copies_bytes = (size_t)nt * cur.max_vertices * (sizeof(nrm_rvert_) + 1); /* each thread's vertex stage */
+    int copies = nt > 1 && nt <= NRM_RASTER_SETUP_COPIES_ && copies_bytes <= nrm_setup_copies_bytes_;
+    nrm_status st = copies ? frame_copies(f, nt, &out) : frame_shared(f, nt, &out);
     int clear = o->clear && out.triangles_drawn == 0 && st == NRM_OK;
     if (clear) /* nothing drawn */
         nrm_framebuffer_clear(fb);

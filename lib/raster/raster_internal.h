@@ -11,8 +11,13 @@
 #include "raster/srgb_lut.h"
 
 #define NRM_RASTER_MAX_THREADS_ 256
-/* Up to this many threads, each sets up the whole frame itself (raster.c). */
+/* Up to this many threads, each sets up the whole frame itself (raster.c),
+ * while their vertex stages (73 bytes a vertex of the largest mesh each)
+ * take at most nrm_setup_copies_bytes_ (default NRM_SETUP_COPIES_BYTES_,
+ * 256 MiB: two threads on a mesh of 2.3M vertices; tests set it to 0). */
 #define NRM_RASTER_SETUP_COPIES_ 8
+#define NRM_SETUP_COPIES_BYTES_ ((size_t)256 << 20)
+extern size_t nrm_setup_copies_bytes_;
 
 /* Working memory that renders keep in their framebuffer from frame to frame,
  * so that a frame pays neither the allocator nor the kernel's first-touch
@@ -77,7 +82,7 @@ static inline int64_t nrm_tri_last_row_(const nrm_rtri_ *t) { return nrm_ceil_di
 /* The setup runs in chunks of at most NRM_SETUP_CHUNK_ triangles (plus a
  * clipped triangle's fan), each drawn before the next is made, so that its
  * memory is bounded whatever the scene: the vertex stage's, per vertex of
- * the largest mesh, is 57 bytes (the window vertex and its outcode), the
+ * the largest mesh, is 73 bytes (the window vertex and its outcode), the
  * triangles' is the chunk's; where each thread sets up the frame itself
  * (raster.c), each has both, in chunks that share out nrm_setup_chunk_.
  * Chunks keep the scene's order, so images do not depend on the chunk
