@@ -64,6 +64,7 @@ void nrm_framebuffer_destroy(nrm_framebuffer *fb)
     free(fb->lut);
     free(fb->depth);
     nrm_crew_destroy_(fb->crew);
+    free(fb->frame);
     for (int i = 0; i < NRM_SCR_COUNT_; i++)
         free(fb->scratch[i].p);
     for (int b = 0; b < NRM_RASTER_MAX_THREADS_; b++)

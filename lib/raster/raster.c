@@ -79,8 +79,10 @@ static nrm_status bin_triangles(nrm_scratch_ *scr, int h, const nrm_rtri_ *tris,
     return NRM_OK;
 }
 
-/* What a frame's bands share. */
-typedef struct frame {
+/* What a frame's bands share: kept by the framebuffer (fb->frame), since
+ * its bands for up to MAX_THREADS threads take 360 KB, too much for the
+ * caller's stack. */
+typedef struct nrm_frame_ {
     const nrm_scene *s;
     const nrm_raster_options *o;
     nrm_framebuffer *fb;
@@ -96,6 +98,14 @@ typedef struct frame {
     nrm_render_stats out[NRM_RASTER_SETUP_COPIES_];
     nrm_band_ bands[MAX_THREADS];
 } frame;
+
+/* fb's frame, made at its first render (aligned for the bands' cache lines); NULL if out of memory. */
+static frame *frame_of(nrm_framebuffer *fb)
+{
+    if (!fb->frame)
+        fb->frame = aligned_alloc(_Alignof(frame), (sizeof(frame) + _Alignof(frame) - 1) / _Alignof(frame) * _Alignof(frame));
+    return fb->frame;
+}
 
 /* Band i, to draw a chunk's triangles tris, binned as bins and bin_start. */
 static void band_begin(frame *f, int i, int workers, const nrm_rtri_ *tris, const uint32_t *bins, const size_t *bin_start,
@@ -250,7 +260,9 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
         nrm_vec3 v = point ? l->position : nrm_v3_scale(l->direction, -1.0f);
         lights[i] = (nrm_shade_light_){point, {v.x, v.y, v.z}, {l->color[0], l->color[1], l->color[2]}};
     }
-    frame fr, *f = &fr; /* on the stack, as bands are aligned to cache lines */
+    frame *f = frame_of(fb);
+    if (!f)
+        return NRM_E_NOMEM;
     f->s = s;
     f->o = o;
     f->fb = fb;

@@ -48,6 +48,7 @@ struct nrm_framebuffer {
     nrm_scratch_ band_scratch[NRM_RASTER_MAX_THREADS_][NRM_BAND_SCR_COUNT_];
     /* each band's own setup, when every band sets up the frame (raster.c): band 0's is scratch */
     nrm_scratch_ setup_scratch[NRM_RASTER_SETUP_COPIES_][NRM_SCR_COUNT_];
+    struct nrm_frame_ *frame; /* what a render's bands share (raster.c); NULL until the first render */
     struct nrm_crew_ *crew; /* the bands' threads, asleep between renders (crew.h); NULL until a render has two */
 };
 
