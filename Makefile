@@ -28,6 +28,8 @@ CLI_LIBS := -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lcjson -lm
 # --as-needed drops the shared libraries it does not call.
 LINK_LIBS := -Wl,--as-needed $(CLI_LIBS)
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+# ThreadSanitizer for the render threads (lib/raster/crew.c on POSIX threads, which it sees).
+TSAN := -fsanitize=thread -DNRM_CREW_PTHREADS
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev libcjson-dev \
                 libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
@@ -80,6 +82,12 @@ build/rel/%.o: %.cpp
 build/san/%.o: %.cpp
 	@mkdir -p $(dir $@)
 	$(CXX) $(ALL_CXXFLAGS) $(SAN) -c $< -o $@
+build/tsan/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(TSAN) $(SIMD_FLAGS_$(notdir $*)) -c $< -o $@
+build/tsan/%.o: %.cpp
+	@mkdir -p $(dir $@)
+	$(CXX) $(ALL_CXXFLAGS) $(TSAN) -c $< -o $@
 -include $(shell find build -name '*.d' 2>/dev/null)
 
 lib/libnormal.a: $(LIB_SRC:%.c=build/rel/%.o)
@@ -89,6 +97,10 @@ build/san/libnormal.a: $(LIB_SRC:%.c=build/san/%.o)
 build/rel/libcli.a: $(CLI_PARTS:%=build/rel/%)
 	rm -f $@ && ar rcs $@ $^
 build/san/libcli.a: $(CLI_PARTS:%=build/san/%)
+	rm -f $@ && ar rcs $@ $^
+build/tsan/libnormal.a: $(LIB_SRC:%.c=build/tsan/%.o)
+	rm -f $@ && ar rcs $@ $^
+build/tsan/libcli.a: $(CLI_PARTS:%=build/tsan/%)
 	rm -f $@ && ar rcs $@ $^
 build/%/libtools.a: build/%/tools/minimax.o
 	rm -f $@ && ar rcs $@ $^
@@ -103,6 +115,8 @@ build/rel/tests/%: build/rel/tests/%.o build/rel/libtools.a build/rel/libcli.a l
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lcmocka $(LINK_LIBS)
 build/san/tests/%: build/san/tests/%.o build/san/libtools.a build/san/libcli.a build/san/libnormal.a
 	$(CC) $(CFLAGS) $(SAN) $(LDFLAGS) -o $@ $^ -lcmocka $(LINK_LIBS)
+build/tsan/tests/%: build/tsan/tests/%.o build/tsan/libtools.a build/tsan/libcli.a build/tsan/libnormal.a
+	$(CC) $(CFLAGS) $(TSAN) $(LDFLAGS) -o $@ $^ -lcmocka $(LINK_LIBS)
 
 # --- fuzzing: libFuzzer harnesses (clang) in tests/fuzz/, replayed with gcc ---
 FUZZ_NAMES := gltf image expr args
@@ -147,10 +161,11 @@ check: deps
 	@$(MAKE) --no-print-directory test
 build/rel/tests/make_diff_pairs: build/rel/tests/make_diff_pairs.o
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lpng
-test: all build/m0/costs.elf build/san/shellrender build/rel/tests/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%)
+test: all build/m0/costs.elf build/san/shellrender build/rel/tests/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%) build/tsan/tests/test_raster
 	@SHELLRENDER=./shellrender sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
 	    sh tests/run-tests.sh build/san $(TEST_NAMES)
+	@sh tests/test_tsan.sh build/tsan/tests/test_raster
 	@sh tests/test_install.sh
 	@for n in $(FUZZ_NAMES); do LSAN_OPTIONS=suppressions=tests/lsan.supp build/san/tests/fuzz/replay_$$n tests/fuzz/corpus/$$n \
 	    tests/fuzz/regressions/$$n >/dev/null || { echo "fuzz replay $$n: 0 passed, 1 failed"; exit 1; }; done; \

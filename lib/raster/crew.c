@@ -1,9 +1,34 @@
 /* crew.c - a framebuffer's worker threads (crew.h): asleep on a condition
- * variable between jobs; a job's generation number wakes them. */
+ * variable between jobs; a job's generation number wakes them.  C11 threads;
+ * with NRM_CREW_PTHREADS, POSIX threads under the same names, for the
+ * ThreadSanitizer build (make check's tsan line), since gcc 12's and clang
+ * 14's TSan do not see glibc 2.36's C11 threads and locks. */
 #include <stdlib.h>
 #include <threads.h>
 #include "raster/crew.h"
 #include "raster/raster_internal.h"
+
+#ifdef NRM_CREW_PTHREADS
+#include <pthread.h>
+#include <sched.h>
+#define mtx_t pthread_mutex_t
+#define cnd_t pthread_cond_t
+#define thrd_t pthread_t
+#define mtx_init(m, kind) (pthread_mutex_init(m, NULL) ? thrd_error : thrd_success)
+#define mtx_lock pthread_mutex_lock
+#define mtx_unlock pthread_mutex_unlock
+#define mtx_destroy pthread_mutex_destroy
+#define cnd_init(c) (pthread_cond_init(c, NULL) ? thrd_error : thrd_success)
+#define cnd_wait pthread_cond_wait
+#define cnd_signal pthread_cond_signal
+#define cnd_broadcast pthread_cond_broadcast
+#define cnd_destroy pthread_cond_destroy
+#define thrd_yield sched_yield
+static int worker_main(void *arg);
+static void *worker_start(void *arg) { return worker_main(arg), NULL; }
+#define thrd_create(t, fn, arg) (pthread_create(t, NULL, worker_start, arg) ? thrd_error : thrd_success)
+#define thrd_join pthread_join
+#endif
 
 #define MAX_WORKERS (NRM_RASTER_MAX_THREADS_ - 1) /* besides the caller */
 
