@@ -26,6 +26,7 @@
 #define thrd_yield sched_yield
 static int worker_main(void *arg);
 static void *worker_start(void *arg) { return worker_main(arg), NULL; }
+/* fn is worker_main, the one thread function here */
 #define thrd_create(t, fn, arg) (pthread_create(t, NULL, worker_start, arg) ? thrd_error : thrd_success)
 #define thrd_join pthread_join
 #endif

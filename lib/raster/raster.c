@@ -22,9 +22,9 @@
 #include "raster/raster_internal.h"
 
 #define MAX_THREADS NRM_RASTER_MAX_THREADS_
+#define STRIP_ROWS 16 /* rows a strip */
 
 size_t nrm_setup_copies_bytes_ = NRM_SETUP_COPIES_BYTES_;
-#define STRIP_ROWS 16 /* rows a strip */
 
 void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
 {
@@ -92,6 +92,7 @@ typedef struct nrm_frame_ {
     nrm_simd path;
     nrm_queue_fn_ queue_kernel;
     int strips;
+    nrm_setup_cursor_ start; /* the setup's cursor at the frame's start, each setup's copy to run on */
     nrm_strip_list_ lists[MAX_THREADS]; /* each band's own strips (take_strip(), raster_band.c) */
     nrm_barrier_ barrier;
     nrm_status status[2][NRM_RASTER_SETUP_COPIES_]; /* each worker's, at the end of a chunk (two, alternately) */
@@ -129,6 +130,18 @@ static void band_counts(const nrm_band_ *b, nrm_render_stats *out)
     }
 }
 
+/* A worker's counts into the frame's. */
+static void stats_add(nrm_render_stats *out, const nrm_render_stats *in)
+{
+    out->triangles_drawn += in->triangles_drawn;
+    out->pixels_shaded += in->pixels_shaded;
+    out->pixels_passed += in->pixels_passed;
+    for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {
+        out->auto_spans[c] += in->auto_spans[c];
+        out->auto_pixels[c] += in->auto_pixels[c];
+    }
+}
+
 static void band_job(void *ctx, int worker, int workers)
 {
     (void)workers;
@@ -140,8 +153,7 @@ static void band_job(void *ctx, int worker, int workers)
 static nrm_status frame_shared(frame *f, int nt, nrm_render_stats *out)
 {
     nrm_framebuffer *fb = f->fb;
-    nrm_setup_cursor_ cur;
-    nrm_raster_setup_begin_(f->s, fb->w, fb->h, &cur);
+    nrm_setup_cursor_ cur = f->start;
     nrm_status st = NRM_OK;
     int clear = f->o->clear; /* by the first chunk's bands */
     while (st == NRM_OK && !nrm_raster_setup_done_(f->s, &cur)) { /* chunk by chunk, in the scene's order */
@@ -173,10 +185,10 @@ static nrm_status frame_shared(frame *f, int nt, nrm_render_stats *out)
  * deterministic), then draws the strips it takes: no worker waits for
  * another's setup, nor writes what another core reads.  The lists of strips
  * count on from chunk to chunk (take_strip(), raster_band.c).  The chunks
- * meet at a barrier, where every worker learns whether one failed.  A worker's chunks are its share of
- * nrm_setup_chunk_ triangles, so that the workers' triangles take the
- * memory one setup's would, but at least 16384 (or nrm_setup_chunk_), so
- * that few chunks end in a barrier. */
+ * meet at a barrier, where every worker learns whether one failed.  A
+ * worker's chunks are its share of nrm_setup_chunk_ triangles, so that the
+ * workers' triangles take the memory one setup's would, but at least 16384
+ * (or nrm_setup_chunk_), so that few chunks end in a barrier. */
 static void frame_copy_job(void *ctx, int worker, int workers)
 {
     frame *f = ctx;
@@ -186,8 +198,7 @@ static void frame_copy_job(void *ctx, int worker, int workers)
     size_t want = nrm_setup_chunk_ > 0 ? nrm_setup_chunk_ : 1;
     size_t chunk = (want + (size_t)workers - 1) / (size_t)workers;
     chunk = chunk > 16384 ? chunk : want < 16384 ? want : 16384;
-    nrm_setup_cursor_ cur;
-    nrm_raster_setup_begin_(f->s, fb->w, fb->h, &cur);
+    nrm_setup_cursor_ cur = f->start;
     int clear = f->o->clear, chunk_no = 0;
     for (int parity = 0; !nrm_raster_setup_done_(f->s, &cur); parity ^= 1) {
         nrm_rtri_ *tris;
@@ -227,13 +238,7 @@ static nrm_status frame_copies(frame *f, int nt, nrm_render_stats *out)
     nrm_crew_run_(f->fb->crew, nt, frame_copy_job, f);
     nrm_status st = NRM_OK;
     for (int k = 0; k < nt; k++) {
-        out->triangles_drawn += f->out[k].triangles_drawn;
-        out->pixels_shaded += f->out[k].pixels_shaded;
-        out->pixels_passed += f->out[k].pixels_passed;
-        for (int c = 0; c < NRM_AUTO_MAX_CANDIDATES; c++) {
-            out->auto_spans[c] += f->out[k].auto_spans[c];
-            out->auto_pixels[c] += f->out[k].auto_pixels[c];
-        }
+        stats_add(out, &f->out[k]);
         for (int p = 0; p < 2; p++)
             if (f->status[p][k] != NRM_OK)
                 st = f->status[p][k];
@@ -275,13 +280,11 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     f->strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
     int nt = nrm_crew_ready_(&fb->crew, o->threads < f->strips ? o->threads : f->strips); /* any count draws every strip */
     nrm_render_stats out = {0};
-    nrm_setup_cursor_ cur;
-    nrm_raster_setup_begin_(s, fb->w, fb->h, &cur);
-    size_t copies_bytes = (size_t)nt * cur.max_vertices * (sizeof(nrm_rvert_) + 1); /* each thread's vertex stage */
+    nrm_raster_setup_begin_(s, fb->w, fb->h, &f->start);
+    size_t copies_bytes = (size_t)nt * f->start.max_vertices * (sizeof(nrm_rvert_) + 1); /* each thread's vertex stage */
     int copies = nt > 1 && nt <= NRM_RASTER_SETUP_COPIES_ && copies_bytes <= nrm_setup_copies_bytes_;
     nrm_status st = copies ? frame_copies(f, nt, &out) : frame_shared(f, nt, &out);
-    int clear = o->clear && out.triangles_drawn == 0 && st == NRM_OK;
-    if (clear) /* nothing drawn */
+    if (o->clear && out.triangles_drawn == 0 && st == NRM_OK) /* nothing drawn: no band may have cleared */
         nrm_framebuffer_clear(fb);
     if (stats)
         *stats = out;

@@ -46,7 +46,7 @@ struct nrm_framebuffer {
     nrm_srgb_lut_ *lut;   /* with srgb: its exact encoding table */
     nrm_scratch_ scratch[NRM_SCR_COUNT_];
     nrm_scratch_ band_scratch[NRM_RASTER_MAX_THREADS_][NRM_BAND_SCR_COUNT_];
-    /* each band's own setup, when every band sets up the frame (raster.c): band 0's is scratch */
+    /* each worker's own setup, where every worker sets up the frame (raster.c) */
     nrm_scratch_ setup_scratch[NRM_RASTER_SETUP_COPIES_][NRM_SCR_COUNT_];
     struct nrm_frame_ *frame; /* what a render's bands share (raster.c); NULL until the first render */
     struct nrm_crew_ *crew; /* the bands' threads, asleep between renders (crew.h); NULL until a render has two */
@@ -152,7 +152,7 @@ typedef struct nrm_strip_list_ { alignas(64) atomic_int taken; } nrm_strip_list_
 
 /* What one thread needs to draw its strips of rows.  Aligned to a cache
  * line, so that the counters one thread writes do not share a line with
- * what its neighbour reads (an array of bands lives on the stack). */
+ * what its neighbour reads (the frame's array of bands, raster.c). */
 typedef struct nrm_band_ {
     alignas(64) const nrm_raster_options *opt;
     int fused;                /* nlerp in f32 without a plan, a normalizer nrm_shade_fuses_(): the shading kernel normalizes */

@@ -99,19 +99,19 @@ static nrm_rvert_ to_window(const cvert *v, int w, int h)
     return r;
 }
 
-/* The triangle a, b, c with its vertices sorted top to bottom (a stable
- * sort on y), its orientation and its material; 0 if it has no area once
- * snapped.  Coverage comes from the snapped positions; the attributes'
- * planes, as llvmpipe's, from the positions before the snap, unless their
- * area is under half the snapped one or of the other sign (a sliver, whose
- * planes would then be steep where the snapped triangle still covers
- * pixels): then from the snapped ones. */
 /* Whether a, b, c in this order is a back face, for back (nrm_mesh_back_sign()). */
 static int is_back(const nrm_rvert_ *a, const nrm_rvert_ *b, const nrm_rvert_ *c, int back)
 {
     return back && ((b->x - a->x) * (c->y - a->y) - (c->x - a->x) * (b->y - a->y)) * back > 0;
 }
 
+/* The triangle a, b, c with its vertices sorted top to bottom (a stable
+ * sort on y), its orientation and its material; 0 if it has no area once
+ * snapped, or is a back face for back.  Coverage comes from the snapped
+ * positions; the attributes' planes, as llvmpipe's, from the positions
+ * before the snap, unless their area is under half the snapped one or of
+ * the other sign (a sliver, whose planes would then be steep where the
+ * snapped triangle still covers pixels): then from the snapped ones. */
 static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, const nrm_rvert_ *c,
                     const nrm_material *mat, int back)
 {
@@ -140,7 +140,6 @@ static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, con
     tr->mat = mat;
     return 1;
 }
-
 
 /* Planes v is outside of, one bit each (Cohen & Sutherland's outcodes). */
 static unsigned outcode(const cvert *v)

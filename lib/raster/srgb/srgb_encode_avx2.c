@@ -8,7 +8,7 @@
 void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n)
 {
     const __m256i lo = _mm256_set1_epi32(NRM_SRGB_LUT_E0 << 7), zero = _mm256_setzero_si256();
-    const __m256i last = _mm256_set1_epi32(NRM_SRGB_LUT_N - 1), top = _mm256_set1_epi32(255);
+    const __m256i last = _mm256_set1_epi32(NRM_SRGB_LUT_N - 1), top = _mm256_set1_epi32(255), one1 = _mm256_set1_epi32(1);
     const __m256i low16 = _mm256_set1_epi32(0xffff), cut_mask = _mm256_set1_epi32((1 << NRM_SRGB_LUT_CUT_BITS) - 1);
     size_t i = 0;
     for (; i + 8 <= n; i += 8) {
@@ -19,7 +19,7 @@ void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out,
         __m256i k = _mm256_srli_epi32(e, NRM_SRGB_LUT_CUT_BITS);
         /* k + (low >= cut) = k + 1 - (cut > low), as signed words (both below 2^17); true is -1 */
         __m256i below = _mm256_cmpgt_epi32(_mm256_and_si256(e, cut_mask), _mm256_and_si256(bits, low16));
-        __m256i level = _mm256_add_epi32(_mm256_add_epi32(k, _mm256_set1_epi32(1)), below);
+        __m256i level = _mm256_add_epi32(_mm256_add_epi32(k, one1), below);
         /* as signed words: negative bits are negative floats; the rest order as the floats */
         __m256i tiny = _mm256_cmpgt_epi32(_mm256_set1_epi32((NRM_SRGB_LUT_E0 << 7) << 16), bits);
         __m256i one = _mm256_cmpgt_epi32(bits, _mm256_set1_epi32(0x3f7fffff));
