@@ -38,7 +38,8 @@ struct nrm_crew_ {
     cnd_t wake, done;
     int threads;            /* made */
     thrd_t th[MAX_WORKERS];
-    struct worker { nrm_crew_ *crew; int index; unsigned long seen; } who[MAX_WORKERS]; /* seen: the last job it has been offered */
+    /* each thread's: its crew, its worker number, the last job it has been offered */
+    struct worker { nrm_crew_ *crew; int index; unsigned long seen; } who[MAX_WORKERS];
     unsigned long gen;      /* the job's number: a worker runs each job once */
     int active, running;    /* workers in the job (the caller aside), and those not yet finished */
     int quit;

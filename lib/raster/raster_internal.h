@@ -165,7 +165,9 @@ typedef struct nrm_band_ {
     int strip_rows;                 /* rows a strip */
     int clear;                      /* clear each strip before drawing it (the frame's first chunk, opt->clear) */
     int index;                      /* the band's: its scratch in the framebuffer */
-    struct nrm_strip_list_ *lists;  /* the frame's: band w's own strips are w, w + workers, ...; it takes from the others' when its own run out */
+    /* the frame's lists: band w's own strips are w, w + workers, ...; it
+     * takes from the others' when its own run out (take_strip()) */
+    struct nrm_strip_list_ *lists;
     int workers;
     int chunk_no;                   /* the chunk's number: each list's count runs on from the last chunk's */
     int tried;                      /* lists it has emptied, its own first */
