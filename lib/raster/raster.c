@@ -22,7 +22,12 @@
 #include "raster/raster_internal.h"
 
 #define MAX_THREADS NRM_RASTER_MAX_THREADS_
-#define STRIP_ROWS 16 /* rows a strip */
+/* Rows a strip.  32 against 16: fewer triangles cross a strip's edge, each
+ * crossing costing its planes and edge walks again; sphere-16k 1024x1024,
+ * in one process, rounds interleaved: 4.78 -> 4.65 ms at one thread, 2.66 ->
+ * 2.51 ms at two; 4096x4096, 39.2 -> 38.9 and 21.4 -> 20.7 ms.  48 and 64
+ * rows gained no more at 1024x1024 and leave fewer strips to share out. */
+#define STRIP_ROWS 32
 
 size_t nrm_setup_copies_bytes_ = NRM_SETUP_COPIES_BYTES_;
 
