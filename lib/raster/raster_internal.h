@@ -100,6 +100,7 @@ typedef struct nrm_setup_cursor_ {
     size_t max_vertices; /* of the scene's largest mesh: the vertex stage's scratch */
     size_t ready_mesh; /* the mesh whose vertices the scratch holds transformed (SIZE_MAX: none) */
     float vp[16];      /* projection x view */
+    nrm_simd path;     /* the vertex stage's (vertex/vertex_kernels.h) */
 } nrm_setup_cursor_;
 void nrm_raster_setup_begin_(const nrm_scene *s, int w, int h, nrm_setup_cursor_ *c);
 int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c);

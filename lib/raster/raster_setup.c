@@ -1,6 +1,8 @@
-/* raster_setup.c - vertex stage: model-view-projection, clipping against the
- * view frustum (Sutherland & Hodgman 1974, in clip space, where attributes
- * interpolate linearly), viewport transform and snapping to 1/256 pixel.
+/* raster_setup.c - the setup: each mesh's vertex stage (model-view-
+ * projection, outcodes, viewport transform and snap to 1/256 pixel, on the
+ * CPU's SIMD path: vertex/vertex_kernels.h), back faces culled, and the
+ * triangles that cross the view frustum clipped against it (Sutherland &
+ * Hodgman 1974, in clip space, where attributes interpolate linearly).
  * Every step that decides coverage is done as Mesa's draw module and
  * llvmpipe do it, in float and in the same order, so that both snap every
  * vertex alike (tests/test_coverage.c): the frustum has no guard band, the
@@ -13,29 +15,14 @@
 #include "nrm/mat4.h"
 #include "nrm/normalize.h"
 #include "raster/raster_internal.h"
+#include "raster/vertex/vertex_kernels.h"
 
 #define MAXV NRM_CLIP_MAXV_
 
-typedef struct cvert {
-    float c[4];   /* clip coordinates */
-    nrm_vec3 n, p;
-    int made;     /* made by clipping */
-} cvert;
-
-/* The signed distance to clip plane k in draw's order (right, left, top,
- * bottom, near, far), as draw's dot product forms it in float: -x + w, x +
- * w, ...  Its sign is exact. */
-static float plane_dist(const cvert *v, int plane)
-{
-    static const int axis[6] = {0, 0, 1, 1, 2, 2};
-    static const float sign[6] = {-1, 1, -1, 1, 1, -1}; /* a product by +-1 is exact: -x + w as draw forms it */
-    return sign[plane] * v->c[axis[plane]] + v->c[3];
-}
-
 /* out + t (in - out), every attribute, as draw_pipe_clip.c interpolates. */
-static cvert lerp(const cvert *out, const cvert *in, float t)
+static nrm_cvert_ lerp(const nrm_cvert_ *out, const nrm_cvert_ *in, float t)
 {
-    cvert r;
+    nrm_cvert_ r;
     for (int k = 0; k < 4; k++) r.c[k] = out->c[k] + t * (in->c[k] - out->c[k]);
     r.n = nrm_v3_add(out->n, nrm_v3_scale(nrm_v3_sub(in->n, out->n), t));
     r.p = nrm_v3_add(out->p, nrm_v3_scale(nrm_v3_sub(in->p, out->p), t));
@@ -47,16 +34,16 @@ static cvert lerp(const cvert *out, const cvert *in, float t)
  * do_clip_tri: its vertex count, 0 if nothing is left or a distance is not
  * finite.  A new vertex is made wherever the two ends' distances differ in
  * sign, a zero counting as either, and interpolated from the end outside. */
-static int clip(cvert *poly, int n, unsigned mask)
+static int clip(nrm_cvert_ *poly, int n, unsigned mask)
 {
-    cvert tmp[MAXV];
+    nrm_cvert_ tmp[MAXV];
     for (int plane = 0; plane < 6 && n >= 3; plane++) {
         if (!(mask >> plane & 1u))
             continue;
         int m = 0;
         for (int i = 0; i < n; i++) {
-            const cvert *a = &poly[i], *b = &poly[(i + 1) % n];
-            float da = plane_dist(a, plane), db = plane_dist(b, plane);
+            const nrm_cvert_ *a = &poly[i], *b = &poly[(i + 1) % n];
+            float da = nrm_plane_dist_(a, plane), db = nrm_plane_dist_(b, plane);
             if (!isfinite(da) || !isfinite(db) || m + 2 > MAXV)
                 return 0;
             if (!(da < 0))
@@ -68,35 +55,6 @@ static int clip(cvert *poly, int n, unsigned mask)
         n = m;
     }
     return n >= 3 ? n : 0;
-}
-
-/* The viewport transform and the snap to 1/256 pixel as draw and llvmpipe
- * do them, in float: window = clip * (1/w) * size/2 + size/2 (fused for a
- * mesh's vertex, in llvm; two roundings for one made by clipping, in C), then
- * (window - 1/2) * 256 rounded to nearest (even on ties), the half being
- * GL's pixel centre; GL's rows run bottom-up, ours top-down.  Depth and 1/w
- * are in double. */
-static nrm_rvert_ to_window(const cvert *v, int w, int h)
-{
-    nrm_rvert_ r;
-    double iw = 1.0 / (double)v->c[3];
-    float fw = 1.0f / v->c[3], hw = 0.5f * (float)w, hh = 0.5f * (float)h, xw, yw;
-    if (v->made) {
-        xw = v->c[0] * fw * hw + hw;
-        yw = v->c[1] * fw * hh + hh;
-    } else {
-        xw = fmaf(v->c[0] * fw, hw, hw);
-        yw = fmaf(v->c[1] * fw, hh, hh);
-    }
-    r.x = (int64_t)rintf((xw - 0.5f) * 256.0f) + 128;
-    r.y = 256 * (int64_t)h - 128 - (int64_t)rintf((yw - 0.5f) * 256.0f);
-    r.fx = ((double)xw - 0.5) * 256.0 + 128.0;
-    r.fy = 256.0 * h - 128.0 - ((double)yw - 0.5) * 256.0;
-    r.z = ((double)v->c[2] * iw + 1.0) * 0.5;
-    r.inv_w = iw;
-    r.n = v->n;
-    r.p = v->p;
-    return r;
 }
 
 /* Whether a, b, c in this order is a back face, for back (nrm_mesh_back_sign()). */
@@ -141,33 +99,6 @@ static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, con
     return 1;
 }
 
-/* Planes v is outside of, one bit each (Cohen & Sutherland's outcodes). */
-static unsigned outcode(const cvert *v)
-{
-    unsigned oc = 0;
-    for (int plane = 0; plane < 6; plane++)
-        oc |= (unsigned)(plane_dist(v, plane) < 0) << plane;
-    return oc;
-}
-
-/* Vertex vi of mesh m in clip space exactly as GL computes it from glref's
- * vertex shader (vp * (model * p), each product a column-order sum in
- * float, no fused multiply-add: llvmpipe's gl_Position, read back by
- * transform feedback, equals it bit for bit), its normal and world position. */
-static cvert transform_clip(const nrm_mesh *m, uint32_t vi, const float vp[16])
-{
-    const float *p = m->positions + 3 * vi, *M = m->model;
-    cvert c;
-    float wp[4];
-    for (int r = 0; r < 4; r++)
-        wp[r] = M[r] * p[0] + M[4 + r] * p[1] + M[8 + r] * p[2] + M[12 + r];
-    for (int r = 0; r < 4; r++)
-        c.c[r] = vp[r] * wp[0] + vp[4 + r] * wp[1] + vp[8 + r] * wp[2] + vp[12 + r] * wp[3];
-    c.made = 0;
-    c.n = c.p = nrm_v3(0, 0, 0); /* vertex_attributes() fills them where a triangle needs them */
-    return c;
-}
-
 /* Vertex vi's world normal and position, which shading needs: only for the
  * vertices of a triangle that is drawn (a closed mesh's far side is not). */
 static void vertex_attributes(const nrm_mesh *m, uint32_t vi, const float nm[9], nrm_vec3 *n, nrm_vec3 *p)
@@ -177,17 +108,11 @@ static void vertex_attributes(const nrm_mesh *m, uint32_t vi, const float nm[9],
     *p = nrm_mat4_point(m->model, nrm_v3(x[0], x[1], x[2]));
 }
 
-static cvert transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const float nm[9])
+static nrm_cvert_ transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const float nm[9])
 {
-    cvert c = transform_clip(m, vi, vp);
+    nrm_cvert_ c = nrm_transform_clip_(m, vi, vp);
     vertex_attributes(m, vi, nm, &c.n, &c.p);
     return c;
-}
-
-/* w = 0 (the eye itself) or overflow: nothing to draw. */
-static int drawable(const cvert *v)
-{
-    return v->c[3] > 1e-30 && isfinite(v->c[0]) && isfinite(v->c[1]) && isfinite(v->c[2]);
 }
 
 size_t nrm_setup_chunk_ = NRM_SETUP_CHUNK_;
@@ -206,6 +131,7 @@ void nrm_raster_setup_begin_(const nrm_scene *s, int w, int h, nrm_setup_cursor_
         c->max_vertices = s->meshes[i].vertex_count > c->max_vertices ? s->meshes[i].vertex_count : c->max_vertices;
     }
     c->ready_mesh = SIZE_MAX;
+    c->path = nrm_simd_best();
 }
 
 int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c)
@@ -214,35 +140,23 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c)
     return c->left == 0;
 }
 
-#define NOT_DRAWABLE 0x40u /* beside the six outcode bits */
-#define OUTCODES 0x3fu
-#define ATTRIBUTES 0x80u /* the window vertex has its normal and position (vertex_attributes()) */
-
-/* Mesh m's vertices: each one's outcode (and NOT_DRAWABLE), and its window
- * vertex where it is inside every plane, its normal and position to come
- * (ATTRIBUTES); computed once, shared by every triangle that uses it. */
-static void transform_vertices(const nrm_mesh *m, const float vp[16], int w, int h, uint8_t *oc, nrm_rvert_ *wv)
-{
-    for (uint32_t vi = 0; vi < m->vertex_count; vi++) {
-        cvert cv = transform_clip(m, vi, vp);
-        oc[vi] = (uint8_t)(outcode(&cv) | (drawable(&cv) ? 0 : NOT_DRAWABLE));
-        if (!oc[vi])
-            wv[vi] = to_window(&cv, w, h);
-    }
-}
+/* Beside a vertex's outcode (vertex_kernels.h): its window vertex has its
+ * normal and position (vertex_attributes()), made for the first triangle
+ * drawn with it. */
+#define ATTRIBUTES 0x80u
 
 /* Triangle t of mesh m clipped to the planes some vertex is outside of: its fan into tris; how many. */
 static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, unsigned planes, const float vp[16],
                                const float nm[9], int w, int h, nrm_rtri_ *tris, const nrm_material *mat, int back)
 {
-    cvert poly[MAXV] = {transform(m, ix[0], vp, nm), transform(m, ix[1], vp, nm), transform(m, ix[2], vp, nm)};
+    nrm_cvert_ poly[MAXV] = {transform(m, ix[0], vp, nm), transform(m, ix[1], vp, nm), transform(m, ix[2], vp, nm)};
     int nv = clip(poly, 3, planes);
     for (int k = 0; k < nv; k++)
-        if (!drawable(&poly[k]))
+        if (!nrm_drawable_(&poly[k]))
             nv = 0;
     nrm_rvert_ pw[MAXV];
     for (int k = 0; k < nv; k++)
-        pw[k] = to_window(&poly[k], w, h);
+        pw[k] = nrm_to_window_(&poly[k], w, h);
     size_t n = 0;
     for (int k = 1; k + 1 < nv; k++) /* fan */
         n += (size_t)make_tri(&tris[n], &pw[0], &pw[k], &pw[k + 1], mat, back);
@@ -272,7 +186,7 @@ nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *
             continue;
         }
         if (c->ready_mesh != c->mesh) {
-            transform_vertices(m, c->vp, w, h, oc, wv);
+            nrm_vertex_kernel_(c->path)(m, c->vp, w, h, 0, oc, wv);
             c->ready_mesh = c->mesh;
         }
         const nrm_material *mat = &s->materials[m->material];
@@ -280,10 +194,10 @@ nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *
         for (; c->tri < m->triangle_count && n < chunk; c->tri++, c->left--) {
             const uint32_t *ix = m->indices + 3 * c->tri;
             unsigned o0 = oc[ix[0]], o1 = oc[ix[1]], o2 = oc[ix[2]];
-            if (o0 & o1 & o2 & OUTCODES)
+            if (o0 & o1 & o2 & NRM_OUTCODES_)
                 continue; /* wholly outside one plane */
-            if (!((o0 | o1 | o2) & OUTCODES)) { /* inside every plane: the shared window vertices */
-                if (!((o0 | o1 | o2) & NOT_DRAWABLE) && !is_back(&wv[ix[0]], &wv[ix[1]], &wv[ix[2]], back)) {
+            if (!((o0 | o1 | o2) & NRM_OUTCODES_)) { /* inside every plane: the shared window vertices */
+                if (!((o0 | o1 | o2) & NRM_NOT_DRAWABLE_) && !is_back(&wv[ix[0]], &wv[ix[1]], &wv[ix[2]], back)) {
                     for (int k = 0; k < 3; k++)
                         if (!(oc[ix[k]] & ATTRIBUTES)) {
                             vertex_attributes(m, ix[k], nm, &wv[ix[k]].n, &wv[ix[k]].p);
@@ -293,7 +207,7 @@ nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *
                 }
                 continue;
             }
-            n += clipped_triangle(m, ix, (o0 | o1 | o2) & OUTCODES, c->vp, nm, w, h, tris + n, mat, back);
+            n += clipped_triangle(m, ix, (o0 | o1 | o2) & NRM_OUTCODES_, c->vp, nm, w, h, tris + n, mat, back);
         }
         if (c->tri < m->triangle_count)
             break; /* the chunk is full: this mesh goes on next time */
