@@ -363,8 +363,8 @@ static void test_kept_threads_any_count(void **state)
 {
     (void)state;
     nrm_scene *s = load_scene("data/torus.gltf");
-    const int threads[7] = {3, 1, 12, 2, 5, 2, 4}, W = 120, H = 197;
-    assert_true(12 > NRM_RASTER_SETUP_COPIES_ && 12 <= (H + 15) / 16);
+    const int threads[7] = {3, 1, 12, 2, 5, 2, 4}, W = 120, H = 397;
+    assert_true(12 > NRM_RASTER_SETUP_COPIES_ && 12 <= (H + NRM_STRIP_ROWS_ - 1) / NRM_STRIP_ROWS_); /* 12 bands, one setup */
     nrm_raster_options o = nrm_raster_defaults();
     nrm_framebuffer *one = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8),
                     *fb = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);

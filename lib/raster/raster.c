@@ -1,6 +1,6 @@
 /* raster.c - nrm_render(): the vertex stage, then one band a thread (C11
  * threads, which the framebuffer keeps between frames: crew.h), each band
- * taking its own strips of STRIP_ROWS rows (every n-th), then those of the
+ * taking its own strips of NRM_STRIP_ROWS_ rows (every n-th), then those of the
  * others that no band has taken yet, so that the threads share the work
  * evenly whatever the scene's layout and however fast each core runs, and
  * a strip's rows stay in one core's cache from frame to frame (sphere-16k,
@@ -22,12 +22,6 @@
 #include "raster/raster_internal.h"
 
 #define MAX_THREADS NRM_RASTER_MAX_THREADS_
-/* Rows a strip.  32 against 16: fewer triangles cross a strip's edge, each
- * crossing costing its planes and edge walks again; sphere-16k 1024x1024,
- * in one process, rounds interleaved: 4.78 -> 4.65 ms at one thread, 2.66 ->
- * 2.51 ms at two; 4096x4096, 39.2 -> 38.9 and 21.4 -> 20.7 ms.  48 and 64
- * rows gained no more at 1024x1024 and leave fewer strips to share out. */
-#define STRIP_ROWS 32
 
 size_t nrm_setup_copies_bytes_ = NRM_SETUP_COPIES_BYTES_;
 
@@ -62,9 +56,9 @@ static nrm_status bin_triangles(nrm_scratch_ *scr, int h, const nrm_rtri_ *tris,
         span[i][1] = 0;
         if (tri_rows(&tris[i], h, &r0, &r1)) {
             ++*drawn;
-            span[i][0] = (uint16_t)(r0 / STRIP_ROWS);
-            span[i][1] = (uint16_t)(r1 / STRIP_ROWS);
-            for (int32_t s = r0 / STRIP_ROWS; s <= r1 / STRIP_ROWS; s++)
+            span[i][0] = (uint16_t)(r0 / NRM_STRIP_ROWS_);
+            span[i][1] = (uint16_t)(r1 / NRM_STRIP_ROWS_);
+            for (int32_t s = r0 / NRM_STRIP_ROWS_; s <= r1 / NRM_STRIP_ROWS_; s++)
                 st[s + 1]++;
         }
     }
@@ -119,7 +113,7 @@ static void band_begin(frame *f, int i, int workers, const nrm_rtri_ *tris, cons
 {
     f->bands[i] = (nrm_band_){.opt = f->o, .fused = f->fused, .fb = f->fb, .tris = tris, .bins = bins,
                               .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel,
-                              .strip_rows = STRIP_ROWS, .clear = clear, .index = i, .lists = f->lists,
+                              .strip_rows = NRM_STRIP_ROWS_, .clear = clear, .index = i, .lists = f->lists,
                               .workers = workers, .chunk_no = chunk_no, .status = NRM_OK};
     f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count};
 }
@@ -282,7 +276,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
                nrm_shade_fuses_(o->kernel.method.norm);
     f->path = nrm_simd_best();
     f->queue_kernel = nrm_queue_kernel_(f->path);
-    f->strips = (fb->h + STRIP_ROWS - 1) / STRIP_ROWS;
+    f->strips = (fb->h + NRM_STRIP_ROWS_ - 1) / NRM_STRIP_ROWS_;
     int nt = nrm_crew_ready_(&fb->crew, o->threads < f->strips ? o->threads : f->strips); /* any count draws every strip */
     nrm_render_stats out = {0};
     nrm_raster_setup_begin_(s, fb->w, fb->h, &f->start);

@@ -11,6 +11,12 @@
 #include "raster/srgb_lut.h"
 
 #define NRM_RASTER_MAX_THREADS_ 256
+/* Rows a strip.  32 against 16: fewer triangles cross a strip's edge, each
+ * crossing costing its planes and edge walks again; sphere-16k 1024x1024,
+ * in one process, rounds interleaved: 4.78 -> 4.65 ms at one thread, 2.66 ->
+ * 2.51 ms at two; 4096x4096, 39.2 -> 38.9 and 21.4 -> 20.7 ms.  48 and 64
+ * rows gained no more at 1024x1024 and leave fewer strips to share out. */
+#define NRM_STRIP_ROWS_ 32
 /* Up to this many threads, each sets up the whole frame itself (raster.c),
  * while their vertex stages (73 bytes a vertex of the largest mesh each)
  * take at most nrm_setup_copies_bytes_ (default NRM_SETUP_COPIES_BYTES_,

@@ -99,19 +99,17 @@ static int make_tri(nrm_rtri_ *tr, const nrm_rvert_ *a, const nrm_rvert_ *b, con
     return 1;
 }
 
-/* Vertex vi's world normal and position, which shading needs: only for the
- * vertices of a triangle that is drawn (a closed mesh's far side is not). */
-static void vertex_attributes(const nrm_mesh *m, uint32_t vi, const float nm[9], nrm_vec3 *n, nrm_vec3 *p)
+/* Vertex vi's world normal, which shading needs: only for the vertices of
+ * a triangle that is drawn (a closed mesh's far side is not). */
+static nrm_vec3 vertex_normal(const nrm_mesh *m, uint32_t vi, const float nm[9])
 {
-    const float *x = m->positions + 3 * vi, *q = m->normals + 3 * vi;
-    *n = nrm_normalize_robust(nrm_mat3_apply(nm, q));
-    *p = nrm_mat4_point(m->model, nrm_v3(x[0], x[1], x[2]));
+    return nrm_normalize_robust(nrm_mat3_apply(nm, m->normals + 3 * (size_t)vi));
 }
 
 static nrm_cvert_ transform(const nrm_mesh *m, uint32_t vi, const float vp[16], const float nm[9])
 {
     nrm_cvert_ c = nrm_transform_clip_(m, vi, vp);
-    vertex_attributes(m, vi, nm, &c.n, &c.p);
+    c.n = vertex_normal(m, vi, nm);
     return c;
 }
 
@@ -141,7 +139,7 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c)
 }
 
 /* Beside a vertex's outcode (vertex_kernels.h): its window vertex has its
- * normal and position (vertex_attributes()), made for the first triangle
+ * normal (vertex_normal()), made for the first triangle
  * drawn with it. */
 #define ATTRIBUTES 0x80u
 
@@ -200,7 +198,7 @@ nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *
                 if (!((o0 | o1 | o2) & NRM_NOT_DRAWABLE_) && !is_back(&wv[ix[0]], &wv[ix[1]], &wv[ix[2]], back)) {
                     for (int k = 0; k < 3; k++)
                         if (!(oc[ix[k]] & ATTRIBUTES)) {
-                            vertex_attributes(m, ix[k], nm, &wv[ix[k]].n, &wv[ix[k]].p);
+                            wv[ix[k]].n = vertex_normal(m, ix[k], nm);
                             oc[ix[k]] |= ATTRIBUTES;
                         }
                     n += (size_t)make_tri(&tris[n], &wv[ix[0]], &wv[ix[1]], &wv[ix[2]], mat, 0);

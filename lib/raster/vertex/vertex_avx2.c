@@ -81,6 +81,10 @@ void nrm_vertices_avx2_(const nrm_mesh *m, const float vp[16], int w, int h, siz
         __m256 xw = _mm256_fmadd_ps(_mm256_mul_ps(c[0], fw), hw, hw), yw = _mm256_fmadd_ps(_mm256_mul_ps(c[1], fw), hh, hh);
         alignas(32) int32_t sx[8], sy[8];
         alignas(32) double fx[8], fy[8], z[8], iw[8];
+        alignas(32) float px[8], py[8], pz[8]; /* the world position */
+        _mm256_store_ps(px, wp[0]);
+        _mm256_store_ps(py, wp[1]);
+        _mm256_store_ps(pz, wp[2]);
         _mm256_store_si256((__m256i *)(void *)sx, snap(xw));
         _mm256_store_si256((__m256i *)(void *)sy, snap(yw));
         for (int k = 0; k < 2; k++) { /* the doubles, 4 lanes at a time */
@@ -97,7 +101,8 @@ void nrm_vertices_avx2_(const nrm_mesh *m, const float vp[16], int w, int h, siz
         for (int j = 0; j < 8; j++)
             if (inside >> j & 1u)
                 wv[vi + (size_t)j] = (nrm_rvert_){.x = (int64_t)sx[j] + 128, .y = 256 * (int64_t)h - 128 - (int64_t)sy[j],
-                                                  .fx = fx[j], .fy = fy[j], .z = z[j], .inv_w = iw[j]};
+                                                  .fx = fx[j], .fy = fy[j], .z = z[j], .inv_w = iw[j],
+                                                  .p = {px[j], py[j], pz[j]}};
     }
     nrm_vertices_portable_(m, vp, w, h, vi, oc, wv);
 }

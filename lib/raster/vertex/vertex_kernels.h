@@ -53,7 +53,8 @@ static inline int nrm_drawable_(const nrm_cvert_ *v)
 /* Vertex vi of mesh m in clip space exactly as GL computes it from glref's
  * vertex shader (vp * (model * p), each product a column-order sum in
  * float, no fused multiply-add: llvmpipe's gl_Position, read back by
- * transform feedback, equals it bit for bit); normal and position zero. */
+ * transform feedback, equals it bit for bit); its world position model *
+ * p, the same sums (nrm_mat4_point()'s); its normal zero. */
 static inline nrm_cvert_ nrm_transform_clip_(const nrm_mesh *m, uint32_t vi, const float vp[16])
 {
     const float *p = m->positions + 3 * (size_t)vi, *M = m->model;
@@ -64,7 +65,8 @@ static inline nrm_cvert_ nrm_transform_clip_(const nrm_mesh *m, uint32_t vi, con
     for (int r = 0; r < 4; r++)
         c.c[r] = vp[r] * wp[0] + vp[4 + r] * wp[1] + vp[8 + r] * wp[2] + vp[12 + r] * wp[3];
     c.made = 0;
-    c.n = c.p = (nrm_vec3){0, 0, 0};
+    c.n = (nrm_vec3){0, 0, 0};
+    c.p = (nrm_vec3){wp[0], wp[1], wp[2]};
     return c;
 }
 
@@ -100,8 +102,8 @@ static inline nrm_rvert_ nrm_to_window_(const nrm_cvert_ *v, int w, int h)
 /* Vertices first .. vertex_count - 1 of mesh m for a w x h target, vp the
  * projection x view: oc[vi], the vertex's outcode (NRM_OUTCODES_) and
  * NRM_NOT_DRAWABLE_; where it is 0 (inside every plane), wv[vi], its window
- * vertex (nrm_to_window_()), normal and position zero.  The rest of wv is
- * left as it was. */
+ * vertex (nrm_to_window_()), its world position and a zero normal.  The
+ * rest of wv is left as it was. */
 typedef void (*nrm_vertex_fn_)(const nrm_mesh *m, const float vp[16], int w, int h, size_t first, uint8_t *oc,
                                nrm_rvert_ *wv);
 void nrm_vertices_portable_(const nrm_mesh *m, const float vp[16], int w, int h, size_t first, uint8_t *oc,
