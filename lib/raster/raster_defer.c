@@ -63,7 +63,8 @@ static int owns_a_pixel(const nrm_span_rec_ *r)
 }
 
 /* A fused span's numerators and ends, from its triangle's planes (made
- * again, once for a run of its spans: the batch has a triangle's rows in turn). */
+ * again, once for a run of its spans: the batch has a triangle's rows in
+ * turn); the ends as they come, N/w, which scale_ends() then scales. */
 static void complete(nrm_band_ *b, nrm_span_rec_ *r, const nrm_rtri_ **made, nrm_planes_ *pl)
 {
     if (*made != r->tri) {
@@ -74,38 +75,69 @@ static void complete(nrm_band_ *b, nrm_span_rec_ *r, const nrm_rtri_ **made, nrm
     nrm_planes_at_(pl, r->dx, r->dy, at);
     nrm_vec3 ends[2];
     nrm_planes_ends_(at, pl->step, r->q.M, ends);
+    nrm_planes_queue_span_(&r->q, at, pl->step, ends);
+}
+
+/* Span r's lerp ends (q.a, and q.e: ends[1], or ends[0] for one pixel,
+ * the same bits) scaled as nrm_planes_fused_scale_() scales ends[0] and
+ * ends[1]; the probe told. */
+static void scale_ends(const nrm_band_ *b, nrm_span_rec_ *r)
+{
+    nrm_vec3 ends[2] = {nrm_v3(r->q.a[0], r->q.a[1], r->q.a[2]), nrm_v3(r->q.e[0], r->q.e[1], r->q.e[2])};
     nrm_planes_fused_scale_(b, ends);
+    r->q.a[0] = ends[0].x; r->q.a[1] = ends[0].y; r->q.a[2] = ends[0].z;
+    r->q.e[0] = ends[1].x; r->q.e[1] = ends[1].y; r->q.e[2] = ends[1].z;
     if (b->opt->probe) { /* pixel 0's row and column from its index */
         uint32_t W = (uint32_t)b->fb->w;
         b->opt->probe(b->opt->probe_ctx, (int)(r->q.px0 / W), (int)(r->q.px0 % W), r->q.M, b->opt->kernel, ends[0], ends[1]);
     }
-    nrm_planes_queue_span_(&r->q, at, pl->step, ends);
 }
+
+/* Pass 2 runs a batch's spans in groups of GROUP: each span of a group
+ * that still owns a pixel completed, then their ends scaled, then their
+ * pixels queued, so that the scales' square roots and divide, a chain of
+ * latency a span, overlap from span to span.  sphere-16k, 1024x1024, one
+ * thread, in one process: newton's frame from 1.10-1.19 times classical's
+ * to 0.98-1.06 (5 runs each); in vectors across the group (sqrtf without
+ * errno), no faster. */
+#define GROUP 32
 
 void nrm_defer_resolve_(nrm_band_ *b)
 {
     nrm_shade_batch_ *q = b->queue;
     const nrm_rtri_ *made = NULL;
     nrm_planes_ pl;
-    for (size_t j = 0; j < b->nspans; j++) {
-        nrm_span_rec_ *r = &b->spans[j];
-        if (r->tri) {
-            if (!owns_a_pixel(r))
-                continue;
-            complete(b, r, &made, &pl);
+    int scaled = b->opt->kernel.method.norm != NRM_CLASSICAL; /* classical's ends need no scale */
+    for (size_t j0 = 0; j0 < b->nspans; j0 += GROUP) {
+        size_t j1 = b->nspans - j0 < GROUP ? b->nspans : j0 + GROUP;
+        unsigned char live[GROUP]; /* owns a pixel */
+        for (size_t j = j0; j < j1; j++) {
+            nrm_span_rec_ *r = &b->spans[j];
+            live[j - j0] = !r->tri || owns_a_pixel(r);
+            if (r->tri && live[j - j0])
+                complete(b, r, &made, &pl);
         }
-        use_material(b, r->mat, r->normalize);
-        for (size_t i = r->first, M = r->q.M; i < M;) {
-            size_t room = nrm_queue_room_(q->n);
-            if (room == 0) {
-                nrm_defer_flush_(b);
+        if (scaled || b->opt->probe)
+            for (size_t j = j0; j < j1; j++)
+                if (b->spans[j].tri && live[j - j0])
+                    scale_ends(b, &b->spans[j]);
+        for (size_t j = j0; j < j1; j++) {
+            nrm_span_rec_ *r = &b->spans[j];
+            if (!live[j - j0])
                 continue;
+            use_material(b, r->mat, r->normalize);
+            for (size_t i = r->first, M = r->q.M; i < M;) {
+                size_t room = nrm_queue_room_(q->n);
+                if (room == 0) {
+                    nrm_defer_flush_(b);
+                    continue;
+                }
+                size_t to = M - i <= room ? M : i + room;
+                size_t n = q->n;
+                b->queue_kernel(&r->q, i, to, q);
+                b->shaded += q->n - n;
+                i = to;
             }
-            size_t to = M - i <= room ? M : i + room;
-            size_t n = q->n;
-            b->queue_kernel(&r->q, i, to, q);
-            b->shaded += q->n - n;
-            i = to;
         }
     }
     b->nspans = 0;

@@ -98,7 +98,6 @@ static inline void v_normalize_by(nrm_normalizer m, v_f *x, v_f *y, v_f *z)
         v_f l = v_sqrt(d);
         *x = v_div(ox, l); *y = v_div(oy, l); *z = v_div(oz, l);
         if (!v_all(ok))
-        if (!v_all(ok))
             v_robust_lanes(ok, ox, oy, oz, x, y, z);
         return;
     }
