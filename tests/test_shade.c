@@ -42,10 +42,11 @@ static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
 /* Every normalizer the kernels fuse (nrm_shade_fuses_()), in rounds. */
 static nrm_normalizer fused_of(int round)
 {
-    static const nrm_normalizer m[] = {NRM_CLASSICAL, NRM_CLASSICAL_3DIV, NRM_NEWTON, NRM_TAYLOR, NRM_FASTINV, NRM_FASTINV_WM};
+    static const nrm_normalizer m[] = {NRM_CLASSICAL, NRM_CLASSICAL_3DIV, NRM_NEWTON, NRM_TAYLOR,
+                                       NRM_FASTINV,   NRM_FASTINV_WM,     NRM_RSQRT,  NRM_ROBUST};
     return m[round % (int)(sizeof m / sizeof m[0])];
 }
-#define FUSED_COUNT 6
+#define FUSED_COUNT 8
 
 static void test_every_path_matches_the_portable_twin(void **state)
 {

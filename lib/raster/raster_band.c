@@ -113,7 +113,10 @@ static void defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size
     b->passed += passed;
 }
 
-static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const nrm_planes_ *pl, int row, int64_t xs, int64_t xl,
+/* One row's span of t: deferred to pass 2 with its triangle where the kernel
+ * fuses it, else its ends or the span stage's normals made now, from the
+ * full planes (made here if pl has only its depth's: *full). */
+static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, int *full, int row, int64_t xs, int64_t xl,
                            int32_t *raw)
 {
     row_span s;
@@ -124,7 +127,8 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const nrm_planes_ *
         return NRM_OK;
     b->row = row;
     b->x0 = s.x0;
-    if (b->fused && pl->finite_normals) { /* its numerators and ends in pass 2, if it still owns a pixel */
+    int fuse = b->fused && nrm_shade_fuses_span_(b->opt->kernel.method.norm, s.M);
+    if (fuse && pl->finite_normals) { /* its numerators and ends in pass 2, if it still owns a pixel */
         nrm_span_rec_ *rec = nrm_defer_span_(b, s.M, 0);
         rec->tri = t;
         rec->dx = s.dx;
@@ -132,10 +136,14 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, const nrm_planes_ *
         defer_span(b, t, &s, first, rec, NULL);
         return NRM_OK;
     }
+    if (!*full) {
+        nrm_planes_make_(t, b->opt->perspective, pl); /* its depth's plane with the same bits */
+        *full = 1;
+    }
     nrm_planes_at_(pl, s.dx, s.dy, s.at);
     nrm_vec3 ends[2];
     nrm_planes_ends_(s.at, s.step, s.M, ends);
-    if (b->fused && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
+    if (fuse && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
         nrm_planes_fused_scale_(b, ends);
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);
@@ -158,10 +166,13 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
 {
     const nrm_rvert_ *v = t->v;
     nrm_planes_ pl;
+    int full = 0; /* pl has every plane, not just its depth's */
     if (b->fused)
         nrm_planes_make_depth_(t, b->opt->perspective, &pl);
-    if (!b->fused || !pl.finite_normals) /* the span stage's spans, made in pass 1 */
+    if (!b->fused || !pl.finite_normals) { /* the span stage's spans, made in pass 1 */
         nrm_planes_make_(t, b->opt->perspective, &pl);
+        full = 1;
+    }
     int64_t yc = 256 * r0 + 128;
     int upper = yc <= v[1].y; /* the short edge is v0->v1 down to v1, v1->v2 below it (rows are (top, bottom]) */
     edge_walk el, es;
@@ -173,7 +184,7 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
             upper = 0;
             edge_start(&es, &v[1], &v[2], yc);
         }
-        st = draw_row(b, t, &pl, (int)r, es.x, el.x, raw);
+        st = draw_row(b, t, &pl, &full, (int)r, es.x, el.x, raw);
         edge_step(&el);
         edge_step(&es);
     }

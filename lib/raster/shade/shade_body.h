@@ -119,9 +119,14 @@ static inline void v_normalize_by(nrm_normalizer m, v_f *x, v_f *y, v_f *z)
         y0 = v_as_f(v_i_rsub(0x5f1ffff9, v_i_srl1(v_as_i(d))));
         s = v_mul(v_mul(v_set(0.703952253f), y0), v_sub(v_set(2.38924456f), v_mul(v_mul(d, y0), y0)));
         break;
+    case NRM_RSQRT: /* nrm_rsqrt_portable_(): 0x5f3759df and three Newton steps, y (1.5 - ((0.5 d) y) y) */
+        y0 = v_as_f(v_i_rsub(0x5f3759df, v_i_srl1(v_as_i(d))));
+        for (int k = 0; k < 3; k++)
+            y0 = v_mul(y0, v_sub(v_set(1.5f), v_mul(v_mul(v_mul(v_set(0.5f), d), y0), y0)));
+        s = y0;
+        break;
     case NRM_CLASSICAL: /* above */
-    case NRM_ROBUST: /* not fused: nrm_shade_fuses_() */
-    case NRM_RSQRT:
+    case NRM_ROBUST: /* in double, lane by lane */
     case NRM_NORMALIZER_COUNT: ok = v_lt(d, d); break; /* every lane robust */
     }
     *x = v_mul(ox, s); *y = v_mul(oy, s); *z = v_mul(oz, s);

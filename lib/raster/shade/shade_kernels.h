@@ -22,6 +22,7 @@
 #include <stdint.h>
 #include "nrm/scene.h"
 #include "nrm/simd.h"
+#include "span/span_internal.h"
 
 #define NRM_SHADE_BATCH 256 /* pixels a queue holds; a multiple of every width */
 
@@ -51,13 +52,20 @@ typedef struct nrm_shade_batch_ {
     float r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
 } nrm_shade_batch_;
 
-/* The normalizers the kernels fuse: every one whose batch form is the
- * same operations on every path (nrm/simd.h), so that a lane gives
- * nrm_span()'s bits.  Not robust (double) nor rsqrt (each path's own estimate). */
-static inline int nrm_shade_fuses_(nrm_normalizer m)
+/* The normalizers the kernels fuse: each lane gives nrm_span()'s bits for
+ * a span nrm_shade_fuses_span_() admits.  Every nlerp normalizer: the
+ * batch forms of classical, classical-3div, newton, taylor, fastinv and
+ * fastinv-wm are the same operations on every path, robust is the scalar
+ * double rule on every lane, and rsqrt the portable twin's estimate and
+ * Newton steps (nrm_rsqrt_portable_()), which nrm_span() runs on spans
+ * under NRM_SPAN_SIMD_MIN_ pixels. */
+static inline int nrm_shade_fuses_(nrm_normalizer m) { return (unsigned)m < NRM_NORMALIZER_COUNT; }
+
+/* Whether the kernel gives an M-pixel span of normalizer m nrm_span()'s
+ * bits: rsqrt's longer spans take each path's own estimate there. */
+static inline int nrm_shade_fuses_span_(nrm_normalizer m, size_t M)
 {
-    return m == NRM_CLASSICAL || m == NRM_CLASSICAL_3DIV || m == NRM_NEWTON || m == NRM_TAYLOR || m == NRM_FASTINV ||
-           m == NRM_FASTINV_WM;
+    return m != NRM_RSQRT || M < NRM_SPAN_SIMD_MIN_;
 }
 
 /* Shade entries 0 .. n-1 of b on path p (the portable twin where the CPU
