@@ -106,6 +106,47 @@ static void test_fused_normalization_is_nrm_normalize(void **state)
         }
 }
 
+/* rsqrt's flagged lanes (NRM_PX_BLOCK_) are the path's batch normalizer's
+ * bits (nrm_normalize_soa_on(), whole blocks: its estimate and one Newton
+ * step), the rest the portable twin's, in one batch, on every SIMD path. */
+static void test_rsqrt_block_lanes_are_the_batch_normalizer(void **state)
+{
+    (void)state;
+    nrm_material mt = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
+    nrm_shade_light_ l = {0, {0, 0, 1}, {1, 1, 1}};
+    nrm_shade_params_ prm = {{0, 0, 5}, &mt, 0, &l, 1};
+    static nrm_shade_batch_ b, in;
+    static float x[NRM_SHADE_BATCH], y[NRM_SHADE_BATCH], z[NRM_SHADE_BATCH];
+    uint64_t r = 23;
+    size_t flagged = 0;
+    for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
+        if (!nrm_simd_supported((nrm_simd)p))
+            continue;
+        fill(&b, &r, 1);
+        b.norm = NRM_RSQRT;
+        for (size_t i = 0; i < NRM_SHADE_BATCH; i++)
+            if (i / nrm_shade_lanes_((nrm_simd)p) % 3 != 1) /* whole blocks flagged, some not, and a mixed one */
+                b.px[i] |= NRM_PX_BLOCK_;
+        b.px[5] ^= NRM_PX_BLOCK_;
+        in = b;
+        nrm_shade_batch_on_((nrm_simd)p, &prm, &b);
+        memcpy(x, in.nx, sizeof x); memcpy(y, in.ny, sizeof y); memcpy(z, in.nz, sizeof z);
+        assert_int_equal(nrm_normalize_soa_on((nrm_simd)p, NRM_RSQRT, x, y, z, NRM_SHADE_BATCH), NRM_OK);
+        for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
+            nrm_vec3 want = nrm_v3(x[i], y[i], z[i]);
+            if (!(in.px[i] & NRM_PX_BLOCK_))
+                want = nrm_normalize(NRM_RSQRT, nrm_v3(in.nx[i], in.ny[i], in.nz[i]));
+            else
+                flagged++;
+            if (memcmp(&want.x, &b.nx[i], 4) || memcmp(&want.y, &b.ny[i], 4) || memcmp(&want.z, &b.nz[i], 4))
+                fail_msg("rsqrt on %s, lane %zu (%s): %.9g %.9g %.9g, want %.9g %.9g %.9g", nrm_simd_name((nrm_simd)p), i,
+                         in.px[i] & NRM_PX_BLOCK_ ? "block" : "portable", b.nx[i], b.ny[i], b.nz[i], want.x, want.y,
+                         want.z);
+        }
+    }
+    assert_true(flagged > 0 || !nrm_simd_supported(NRM_SIMD_SSE2));
+}
+
 /* pow within 2^-21 (1 + |t|) relative, t = s log2 x, where x^s >= 2^-126;
  * below 2^-126 absolute; on a sweep (make verify runs every float). */
 static void test_pow_bound(void **state)
@@ -186,6 +227,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_path_matches_the_portable_twin),
         cmocka_unit_test(test_fused_normalization_is_nrm_normalize),
+        cmocka_unit_test(test_rsqrt_block_lanes_are_the_batch_normalizer),
         cmocka_unit_test(test_pow_bound),
         cmocka_unit_test(test_srgb_table_is_exact),
         cmocka_unit_test(test_srgb_batch_paths),

@@ -86,14 +86,14 @@ static size_t first_visible(const row_span *s)
  * record's pool) or, with ends, nlerp's lerp of ends[0], ends[1] exactly as
  * nrm_span() computes it (span_internal.h), which the kernel normalizes. */
 static void defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size_t first, nrm_span_rec_ *rec,
-                       const nrm_vec3 *ends)
+                       const nrm_vec3 *ends, uint32_t flag)
 {
     size_t M = s->M;
     uint32_t *owner = b->owner + (size_t)(b->row - b->strip_top) * (size_t)b->fb->w + (size_t)s->x0;
     nrm_queue_span_ *q = &rec->q;
     q->M = M;
     q->owner = owner;
-    q->px0 = (uint32_t)(s->depth - b->fb->depth);
+    q->px0 = (uint32_t)(s->depth - b->fb->depth) | flag; /* flag: NRM_PX_BLOCK_ or 0 */
     if (!rec->tri)
         nrm_planes_queue_span_(q, s->at, s->step, ends);
     rec->first = first;
@@ -127,13 +127,14 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
         return NRM_OK;
     b->row = row;
     b->x0 = s.x0;
-    int fuse = b->fused && nrm_shade_fuses_span_(b->opt->kernel.method.norm, s.M);
-    if (fuse && pl->finite_normals) { /* its numerators and ends in pass 2, if it still owns a pixel */
+    int how = b->fused ? nrm_shade_fuse_(b->path, b->opt->kernel.method.norm, s.M) : NRM_FUSE_NONE_;
+    uint32_t flag = how == NRM_FUSE_BLOCK_ ? NRM_PX_BLOCK_ : 0;
+    if (how != NRM_FUSE_NONE_ && pl->finite_normals) { /* its numerators and ends in pass 2, if it still owns a pixel */
         nrm_span_rec_ *rec = nrm_defer_span_(b, s.M, 0);
         rec->tri = t;
         rec->dx = s.dx;
         rec->dy = s.dy;
-        defer_span(b, t, &s, first, rec, NULL);
+        defer_span(b, t, &s, first, rec, NULL, flag);
         return NRM_OK;
     }
     if (!*full) {
@@ -143,11 +144,11 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
     nrm_planes_at_(pl, s.dx, s.dy, s.at);
     nrm_vec3 ends[2];
     nrm_planes_ends_(s.at, s.step, s.M, ends);
-    if (fuse && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
+    if (how != NRM_FUSE_NONE_ && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
         nrm_planes_fused_scale_(b, ends);
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);
-        defer_span(b, t, &s, first, nrm_defer_span_(b, s.M, 0), ends);
+        defer_span(b, t, &s, first, nrm_defer_span_(b, s.M, 0), ends, flag);
         return NRM_OK;
     }
     nrm_span_rec_ *rec = nrm_defer_span_(b, s.M, 1);
@@ -157,7 +158,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
         b->nspans--; /* its id stays unused */
         return st;
     }
-    defer_span(b, t, &s, first, rec, NULL);
+    defer_span(b, t, &s, first, rec, NULL, 0);
     return NRM_OK;
 }
 

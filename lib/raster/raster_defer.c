@@ -89,7 +89,8 @@ static void scale_ends(const nrm_band_ *b, nrm_span_rec_ *r)
     r->q.e[0] = ends[1].x; r->q.e[1] = ends[1].y; r->q.e[2] = ends[1].z;
     if (b->opt->probe) { /* pixel 0's row and column from its index */
         uint32_t W = (uint32_t)b->fb->w;
-        b->opt->probe(b->opt->probe_ctx, (int)(r->q.px0 / W), (int)(r->q.px0 % W), r->q.M, b->opt->kernel, ends[0], ends[1]);
+        uint32_t px0 = r->q.px0 & NRM_PX_INDEX_;
+        b->opt->probe(b->opt->probe_ctx, (int)(px0 / W), (int)(px0 % W), r->q.M, b->opt->kernel, ends[0], ends[1]);
     }
 }
 
@@ -159,12 +160,12 @@ void nrm_defer_flush_(nrm_band_ *b)
     nrm_framebuffer *fb = b->fb;
     if (fb->normals)
         for (size_t i = 0; i < n; i++) {
-            float *no = fb->normals + 3 * (size_t)q->px[i];
+            float *no = fb->normals + 3 * (size_t)(q->px[i] & NRM_PX_INDEX_);
             no[0] = q->nx[i]; no[1] = q->ny[i]; no[2] = q->nz[i];
         }
     if (fb->color)
         for (size_t i = 0; i < n; i++) {
-            float *c = fb->color + 3 * (size_t)q->px[i];
+            float *c = fb->color + 3 * (size_t)(q->px[i] & NRM_PX_INDEX_);
             c[0] = q->r[i]; c[1] = q->g[i]; c[2] = q->b[i];
         }
     if (fb->srgb) {
@@ -173,7 +174,7 @@ void nrm_defer_flush_(nrm_band_ *b)
         nrm_srgb_encode_(b->path, fb->lut, q->g, e[1], n);
         nrm_srgb_encode_(b->path, fb->lut, q->b, e[2], n);
         for (size_t i = 0; i < n; i++) {
-            uint8_t *c = fb->srgb + 3 * (size_t)q->px[i];
+            uint8_t *c = fb->srgb + 3 * (size_t)(q->px[i] & NRM_PX_INDEX_);
             c[0] = e[0][i]; c[1] = e[1][i]; c[2] = e[2][i];
         }
     }

@@ -20,6 +20,11 @@ static inline v_m v_lt(v_f a, v_f b) { return _mm256_cmp_ps(a, b, _CMP_LT_OQ); }
 static inline v_m v_gt(v_f a, v_f b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
 static inline v_m v_ge(v_f a, v_f b) { return _mm256_cmp_ps(a, b, _CMP_GE_OQ); }
 static inline v_m v_le(v_f a, v_f b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
+static inline v_m v_flag(const uint32_t *p)
+{
+    return _mm256_castsi256_ps(_mm256_srai_epi32(_mm256_loadu_si256((const __m256i *)(const void *)p), 31));
+}
+static inline v_f v_rsqrt_est(v_f a) { return _mm256_rsqrt_ps(a); } /* normalize_avx2.c's V_RSQRT_EST */
 static inline v_m v_and(v_m a, v_m b) { return _mm256_and_ps(a, b); }
 static inline v_m v_or(v_m a, v_m b) { return _mm256_or_ps(a, b); }
 static inline int v_all(v_m m) { return _mm256_movemask_ps(m) == 0xff; }

@@ -19,6 +19,8 @@ static inline v_m v_lt(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_O
 static inline v_m v_gt(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OQ); }
 static inline v_m v_ge(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OQ); }
 static inline v_m v_le(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
+static inline v_m v_flag(const uint32_t *p) { return _mm512_cmplt_epi32_mask(_mm512_loadu_si512(p), _mm512_setzero_si512()); }
+static inline v_f v_rsqrt_est(v_f a) { return _mm512_rsqrt14_ps(a); } /* normalize_avx512.c's V_RSQRT_EST */
 static inline v_m v_and(v_m a, v_m b) { return (v_m)(a & b); }
 static inline v_m v_or(v_m a, v_m b) { return (v_m)(a | b); }
 static inline int v_all(v_m m) { return m == 0xffff; }

@@ -79,10 +79,11 @@ static inline void v_normalize(v_f *x, v_f *y, v_f *z)
         v_robust_lanes(ok, ox, oy, oz, x, y, z);
 }
 
-/* Normalize (x, y, z) in place by normalizer m (one that
- * nrm_shade_fuses_() names), lane by lane with nrm/normalize.h's operations
- * in its order; lanes out of m's domain take nrm_normalize_robust(). */
-static inline void v_normalize_by(nrm_normalizer m, v_f *x, v_f *y, v_f *z)
+/* Normalize (x, y, z) in place by normalizer m, lane by lane with
+ * nrm/normalize.h's operations in its order; lanes out of m's domain take
+ * nrm_normalize_robust().  rsqrt's lanes in blk take the path's estimate
+ * and one Newton step instead, as normalize_simd_body.h's rsqrt block. */
+static inline void v_normalize_by(nrm_normalizer m, v_m blk, v_f *x, v_f *y, v_f *z)
 {
     if (m == NRM_CLASSICAL) {
         v_normalize(x, y, z);
@@ -124,6 +125,10 @@ static inline void v_normalize_by(nrm_normalizer m, v_f *x, v_f *y, v_f *z)
         for (int k = 0; k < 3; k++)
             y0 = v_mul(y0, v_sub(v_set(1.5f), v_mul(v_mul(v_mul(v_set(0.5f), d), y0), y0)));
         s = y0;
+        if (v_any(blk)) { /* (e/2)(3 - d e^2), e the path's estimate: v_rsqrt_newton_() */
+            v_f e = v_rsqrt_est(d);
+            s = v_sel(blk, v_mul(v_mul(v_set(0.5f), e), v_sub(v_set(3.0f), v_mul(d, v_mul(e, e)))), y0);
+        }
         break;
     case NRM_CLASSICAL: /* above */
     case NRM_ROBUST: /* in double, lane by lane */
@@ -140,7 +145,7 @@ static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b
     const nrm_material *mt = prm->mat;
     v_f nx = v_load(b->nx + i), ny = v_load(b->ny + i), nz = v_load(b->nz + i);
     if (b->normalize) {
-        v_normalize_by(b->norm, &nx, &ny, &nz);
+        v_normalize_by(b->norm, v_flag(b->px + i), &nx, &ny, &nz);
         v_store(b->nx + i, nx); v_store(b->ny + i, ny); v_store(b->nz + i, nz);
     }
     v_f rw = v_div(v_set(1.0f), v_load(b->qw + i));

@@ -53,20 +53,38 @@ typedef struct nrm_shade_batch_ {
 } nrm_shade_batch_;
 
 /* The normalizers the kernels fuse: each lane gives nrm_span()'s bits for
- * a span nrm_shade_fuses_span_() admits.  Every nlerp normalizer: the
- * batch forms of classical, classical-3div, newton, taylor, fastinv and
- * fastinv-wm are the same operations on every path, robust is the scalar
- * double rule on every lane, and rsqrt the portable twin's estimate and
- * Newton steps (nrm_rsqrt_portable_()), which nrm_span() runs on spans
- * under NRM_SPAN_SIMD_MIN_ pixels. */
+ * a span nrm_shade_fuse_() admits.  Every nlerp normalizer: the batch forms
+ * of classical, classical-3div, newton, taylor, fastinv and fastinv-wm are
+ * the same operations on every path, robust is the scalar double rule on
+ * every lane, and rsqrt what nrm_span() runs: on spans under
+ * NRM_SPAN_SIMD_MIN_ pixels the portable twin's estimate and Newton steps
+ * (nrm_rsqrt_portable_()), on spans of one vector block at most the path's
+ * own estimate and one Newton step (normalize_simd_body.h's rsqrt block). */
 static inline int nrm_shade_fuses_(nrm_normalizer m) { return (unsigned)m < NRM_NORMALIZER_COUNT; }
 
-/* Whether the kernel gives an M-pixel span of normalizer m nrm_span()'s
- * bits: rsqrt's longer spans take each path's own estimate there. */
-static inline int nrm_shade_fuses_span_(nrm_normalizer m, size_t M)
+/* Pixels a block on path p: the shading kernels' and the batch
+ * normalizers' (normalize_simd_body.h's V_W) alike. */
+static inline size_t nrm_shade_lanes_(nrm_simd p)
 {
-    return m != NRM_RSQRT || M < NRM_SPAN_SIMD_MIN_;
+    return p == NRM_SIMD_AVX512 ? 16 : p == NRM_SIMD_AVX2 ? 8 : p == NRM_SIMD_SSE2 ? 4 : 1;
 }
+
+/* How the kernel on path p gives an M-pixel span of normalizer m
+ * nrm_span()'s bits: NRM_FUSE_ALL_, every pixel; NRM_FUSE_BLOCK_, every
+ * pixel flagged NRM_PX_BLOCK_ (rsqrt's block form); NRM_FUSE_NONE_, it
+ * cannot (rsqrt's longer spans, whose first blocks nrm_span() fuses with
+ * its lerp): the span stage's. */
+enum { NRM_FUSE_NONE_, NRM_FUSE_ALL_, NRM_FUSE_BLOCK_ };
+static inline int nrm_shade_fuse_(nrm_simd p, nrm_normalizer m, size_t M)
+{
+    if (m != NRM_RSQRT || M < NRM_SPAN_SIMD_MIN_ || p == NRM_SIMD_PORTABLE) /* the portable loop's, at any M */
+        return NRM_FUSE_ALL_;
+    return M <= nrm_shade_lanes_(p) ? NRM_FUSE_BLOCK_ : NRM_FUSE_NONE_;
+}
+/* A queued pixel's index (nrm_shade_batch_.px) with the top bit: its
+ * normal takes rsqrt's block form; the index itself is below 2^26. */
+#define NRM_PX_BLOCK_ 0x80000000u
+#define NRM_PX_INDEX_ 0x7fffffffu
 
 /* Shade entries 0 .. n-1 of b on path p (the portable twin where the CPU
  * lacks p, or p has no kernel). */

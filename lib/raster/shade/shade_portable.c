@@ -19,6 +19,9 @@ static inline v_m v_lt(v_f a, v_f b) { return a < b; }
 static inline v_m v_gt(v_f a, v_f b) { return a > b; }
 static inline v_m v_ge(v_f a, v_f b) { return a >= b; }
 static inline v_m v_le(v_f a, v_f b) { return a <= b; }
+static inline v_m v_flag(const uint32_t *p) { return *p >> 31; }
+/* the portable path has no estimate: nrm_shade_fuse_() flags no span for it */
+static inline v_f v_rsqrt_est(v_f a) { return nrm_rsqrt_portable_(a); }
 static inline v_m v_and(v_m a, v_m b) { return a & b; }
 static inline v_m v_or(v_m a, v_m b) { return a | b; }
 static inline int v_all(v_m m) { return m != 0; }

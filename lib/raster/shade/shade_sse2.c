@@ -18,6 +18,8 @@ static inline v_m v_lt(v_f a, v_f b) { return _mm_cmplt_ps(a, b); }
 static inline v_m v_gt(v_f a, v_f b) { return _mm_cmpgt_ps(a, b); }
 static inline v_m v_ge(v_f a, v_f b) { return _mm_cmpge_ps(a, b); }
 static inline v_m v_le(v_f a, v_f b) { return _mm_cmple_ps(a, b); }
+static inline v_m v_flag(const uint32_t *p) { return _mm_castsi128_ps(_mm_srai_epi32(_mm_loadu_si128((const __m128i *)(const void *)p), 31)); }
+static inline v_f v_rsqrt_est(v_f a) { return _mm_rsqrt_ps(a); } /* normalize_sse2.c's V_RSQRT_EST */
 static inline v_m v_and(v_m a, v_m b) { return _mm_and_ps(a, b); }
 static inline v_m v_or(v_m a, v_m b) { return _mm_or_ps(a, b); }
 static inline int v_all(v_m m) { return _mm_movemask_ps(m) == 0xf; }
