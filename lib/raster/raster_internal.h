@@ -162,7 +162,7 @@ typedef struct nrm_strip_list_ { alignas(64) atomic_int taken; } nrm_strip_list_
  * what its neighbour reads (the frame's array of bands, raster.c). */
 typedef struct nrm_band_ {
     alignas(64) const nrm_raster_options *opt;
-    int fused;                /* nlerp in f32 without a plan: the shading kernel normalizes what nrm_shade_fuses_span_() admits */
+    int fused;                /* nlerp in f32 without a plan: the shading kernel normalizes what nrm_shade_fuse_() admits */
     nrm_framebuffer *fb;
     const nrm_rtri_ *tris;
     const uint32_t *bins;     /* triangle indices by strip, in scene order */

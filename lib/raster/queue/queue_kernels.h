@@ -20,7 +20,7 @@ typedef struct nrm_queue_span_ {
     size_t M;                     /* the span's pixels */
     const uint32_t *owner;        /* each pixel's owner, from pixel 0 */
     uint32_t id;                  /* the span's own id */
-    uint32_t px0;                 /* pixel 0's index in the framebuffer */
+    uint32_t px0;                 /* pixel 0's index in the framebuffer, NRM_PX_BLOCK_ set for rsqrt's block form */
     float q0[4], dq[4];           /* P/w (x, y, z) and 1/w at pixel 0, and their steps */
     const float *nx, *ny, *nz;    /* the span stage's normals, or NULL: the lerp below */
     float a[3], e[3], h;          /* the lerp's ends and h = 1/(M - 1) (unused for M = 1) */

@@ -46,7 +46,7 @@ typedef struct nrm_shade_batch_ {
     size_t n;
     int normalize;   /* 1: the normals are nlerp's lerps, to normalize by norm first */
     nrm_normalizer norm;
-    uint32_t px[NRM_SHADE_BATCH];
+    uint32_t px[NRM_SHADE_BATCH];  /* each pixel's index, and NRM_PX_BLOCK_ (nrm_shade_fuse_()) */
     float nx[NRM_SHADE_BATCH], ny[NRM_SHADE_BATCH], nz[NRM_SHADE_BATCH];
     float qx[NRM_SHADE_BATCH], qy[NRM_SHADE_BATCH], qz[NRM_SHADE_BATCH], qw[NRM_SHADE_BATCH];
     float r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
