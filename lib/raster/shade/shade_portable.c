@@ -19,9 +19,11 @@ static inline v_m v_lt(v_f a, v_f b) { return a < b; }
 static inline v_m v_gt(v_f a, v_f b) { return a > b; }
 static inline v_m v_ge(v_f a, v_f b) { return a >= b; }
 static inline v_m v_le(v_f a, v_f b) { return a <= b; }
-static inline v_m v_flag(const uint32_t *p) { return *p >> 31; }
-/* the portable path has no estimate: nrm_shade_fuse_() flags no span for it */
-static inline v_f v_rsqrt_est(v_f a) { return nrm_rsqrt_portable_(a); }
+/* No lane takes rsqrt's block form here: the twin has no estimate of its
+ * own, and where a path's kernels are missing nrm_span() runs the portable
+ * loop too (nrm_shade_fuse_() flags no span on the portable path). */
+static inline v_m v_flag(const uint32_t *p) { (void)p; return 0; }
+static inline v_f v_rsqrt_est(v_f a) { return a; } /* unused */
 static inline v_m v_and(v_m a, v_m b) { return a & b; }
 static inline v_m v_or(v_m a, v_m b) { return a | b; }
 static inline int v_all(v_m m) { return m != 0; }
