@@ -78,14 +78,16 @@ static void test_every_path_matches_the_portable_twin(void **state)
     }
 }
 
+/* What the normalization tests shade with: a white diffuse material lit head-on. */
+static const nrm_material white = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
+static const nrm_shade_light_ head_on = {0, {0, 0, 1}, {1, 1, 1}};
+static const nrm_shade_params_ head_on_prm = {{0, 0, 5}, &white, 0, &head_on, 1};
+
 /* The fused normalization is nrm_normalize()'s, bit for bit, for every
  * normalizer the kernels fuse, on every path. */
 static void test_fused_normalization_is_nrm_normalize(void **state)
 {
     (void)state;
-    nrm_material mt = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
-    nrm_shade_light_ l = {0, {0, 0, 1}, {1, 1, 1}};
-    nrm_shade_params_ prm = {{0, 0, 5}, &mt, 0, &l, 1};
     static nrm_shade_batch_ b, in;
     uint64_t r = 11;
     for (int k = 0; k < FUSED_COUNT; k++)
@@ -95,7 +97,7 @@ static void test_fused_normalization_is_nrm_normalize(void **state)
             fill(&b, &r, 1);
             b.norm = fused_of(k);
             in = b;
-            nrm_shade_batch_on_((nrm_simd)p, &prm, &b);
+            nrm_shade_batch_on_((nrm_simd)p, &head_on_prm, &b);
             for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
                 nrm_vec3 n = nrm_normalize(b.norm, nrm_v3(in.nx[i], in.ny[i], in.nz[i]));
                 if (memcmp(&n.x, &b.nx[i], 4) || memcmp(&n.y, &b.ny[i], 4) || memcmp(&n.z, &b.nz[i], 4))
@@ -112,9 +114,6 @@ static void test_fused_normalization_is_nrm_normalize(void **state)
 static void test_rsqrt_block_lanes_are_the_batch_normalizer(void **state)
 {
     (void)state;
-    nrm_material mt = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
-    nrm_shade_light_ l = {0, {0, 0, 1}, {1, 1, 1}};
-    nrm_shade_params_ prm = {{0, 0, 5}, &mt, 0, &l, 1};
     static nrm_shade_batch_ b, in;
     static float x[NRM_SHADE_BATCH], y[NRM_SHADE_BATCH], z[NRM_SHADE_BATCH];
     uint64_t r = 23;
@@ -129,7 +128,7 @@ static void test_rsqrt_block_lanes_are_the_batch_normalizer(void **state)
                 b.px[i] |= NRM_PX_BLOCK_;
         b.px[5] ^= NRM_PX_BLOCK_;
         in = b;
-        nrm_shade_batch_on_((nrm_simd)p, &prm, &b);
+        nrm_shade_batch_on_((nrm_simd)p, &head_on_prm, &b);
         memcpy(x, in.nx, sizeof x); memcpy(y, in.ny, sizeof y); memcpy(z, in.nz, sizeof z);
         assert_int_equal(nrm_normalize_soa_on((nrm_simd)p, NRM_RSQRT, x, y, z, NRM_SHADE_BATCH), NRM_OK);
         for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
