@@ -282,8 +282,9 @@ static void test_near_plane_clipping(void **state)
 
 /* Pass 1's depth-only planes (nrm_planes_make_depth_()) are the full
  * planes' anchor and depth plane bit for bit, with and without perspective,
- * on every triangle sphere-16k and torus set up, and its finite_normals
- * says whether every vertex's N/w is finite. */
+ * on every triangle sphere-16k and torus set up; that plane gives each
+ * vertex its own depth (to rounding); and its finite_normals says whether
+ * every vertex's N/w is finite. */
 static void test_depth_planes_are_the_planes(void **state)
 {
     (void)state;
@@ -309,6 +310,14 @@ static void test_depth_planes_are_the_planes(void **state)
                     assert_memory_equal(&full.c1[A_Z], &depth.c1[A_Z], sizeof(double));
                     assert_memory_equal(&full.c2[A_Z], &depth.c2[A_Z], sizeof(double));
                     assert_memory_equal(&full.step[A_Z], &depth.step[A_Z], sizeof(double));
+                    for (int k = 0; k < 3; k++) { /* through the vertices, whichever positions it took (a sliver's snapped ones) */
+                        double dx = t[i].v[k].fx - depth.x0, dy = t[i].v[k].fy - depth.y0;
+                        double z = depth.c0[A_Z] + depth.c1[A_Z] * dx + depth.c2[A_Z] * dy;
+                        double scale = fabs(depth.c0[A_Z]) + fabs(depth.c1[A_Z] * dx) + fabs(depth.c2[A_Z] * dy);
+                        if (!(fabs(z - t[i].v[k].z) <= 1e-12 * scale))
+                            fail_msg("triangle %zu, vertex %d: the depth plane gives %.17g, the vertex %.17g", i, k, z,
+                                     t[i].v[k].z);
+                    }
                     assert_true(depth.finite_normals);
                     nrm_rtri_ bad = t[i];
                     bad.v[2].n.y = NAN;

@@ -41,8 +41,6 @@ static void check_normals_agree_with_faces(const char *name, const nrm_mesh *m, 
     }
 }
 
-/* Counts from the generators' closed forms and, for the Khronos models, from
- * their accessors as Python's json module reads them. */
 /* nrm_scene_add_mesh() takes a good mesh and refuses, with NRM_E_ARG and
  * nothing added, each documented bad argument: NULL arrays, zero counts, an
  * index past the vertices, a material not yet added, and a NaN or an
@@ -84,6 +82,8 @@ static void test_add_mesh_arguments(void **state)
     nrm_scene_destroy(s);
 }
 
+/* Counts from the generators' closed forms and, for the Khronos models, from
+ * their accessors as Python's json module reads them. */
 static void test_every_scene_in_data(void **state)
 {
     (void)state;

@@ -39,14 +39,9 @@ static void fill(nrm_shade_batch_ *b, uint64_t *r, int normalize)
     }
 }
 
-/* Every normalizer the kernels fuse (nrm_shade_fuses_()), in rounds. */
-static nrm_normalizer fused_of(int round)
-{
-    static const nrm_normalizer m[] = {NRM_CLASSICAL, NRM_CLASSICAL_3DIV, NRM_NEWTON, NRM_TAYLOR,
-                                       NRM_FASTINV,   NRM_FASTINV_WM,     NRM_RSQRT,  NRM_ROBUST};
-    return m[round % (int)(sizeof m / sizeof m[0])];
-}
-#define FUSED_COUNT 8
+/* Every normalizer, each of which the kernels fuse (nrm_shade_fuse_()), in rounds. */
+static nrm_normalizer fused_of(int round) { return (nrm_normalizer)(round % NRM_NORMALIZER_COUNT); }
+#define FUSED_COUNT NRM_NORMALIZER_COUNT
 
 static void test_every_path_matches_the_portable_twin(void **state)
 {
@@ -59,7 +54,6 @@ static void test_every_path_matches_the_portable_twin(void **state)
         nrm_shade_params_ prm = {{0, 0, 5}, &mt, round % 4 != 3, lights, (size_t)(1 + round % 2)};
         fill(&want, &r, round % 2);
         want.norm = fused_of(round / 8);
-        assert_true(nrm_shade_fuses_(want.norm));
         got = want;
         nrm_shade_portable_(&prm, &want);
         for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {

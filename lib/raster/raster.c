@@ -87,7 +87,7 @@ typedef struct nrm_frame_ {
     nrm_framebuffer *fb;
     const nrm_shade_light_ *lights;
     nrm_vec3 eye;
-    int fused;               /* nlerp in f32 without a plan, a normalizer nrm_shade_fuses_() */
+    int fused;               /* nlerp in f32 without a plan: the shading kernel normalizes (nrm_shade_fuse_()) */
     nrm_simd path;
     nrm_queue_fn_ queue_kernel;
     int strips;
@@ -272,8 +272,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     f->fb = fb;
     f->lights = lights;
     f->eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
-    f->fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP &&
-               nrm_shade_fuses_(o->kernel.method.norm);
+    f->fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP;
     f->path = nrm_simd_best();
     f->queue_kernel = nrm_queue_kernel_(f->path);
     f->strips = (fb->h + NRM_STRIP_ROWS_ - 1) / NRM_STRIP_ROWS_;

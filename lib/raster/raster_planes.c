@@ -3,16 +3,22 @@
 #include <math.h>
 #include "raster/raster_planes.h"
 
-/* Attribute k's plane from its values a0, a1, a2 at the vertices. */
-static void plane(const nrm_rtri_ *t, int k, double a0, double a1, double a2, nrm_planes_ *pl)
+/* A triangle's edges from vertex 0, in 1/256 pixel, before the snap. */
+typedef struct edges { double dx1, dy1, dx2, dy2, inv_area2; } edges;
+
+static edges edges_of(const nrm_rtri_ *t)
 {
     const nrm_rvert_ *v = t->v;
-    double dx1 = v[1].fx - v[0].fx, dy1 = v[1].fy - v[0].fy;
-    double dx2 = v[2].fx - v[0].fx, dy2 = v[2].fy - v[0].fy;
+    return (edges){v[1].fx - v[0].fx, v[1].fy - v[0].fy, v[2].fx - v[0].fx, v[2].fy - v[0].fy, t->inv_area2};
+}
+
+/* Attribute k's plane from its values a0, a1, a2 at the vertices. */
+static void plane(const edges *e, int k, double a0, double a1, double a2, nrm_planes_ *pl)
+{
     double d1 = a1 - a0, d2 = a2 - a0;
     pl->c0[k] = a0;
-    pl->c1[k] = (d1 * dy2 - d2 * dy1) * t->inv_area2;
-    pl->c2[k] = (dx1 * d2 - dx2 * d1) * t->inv_area2;
+    pl->c1[k] = (d1 * e->dy2 - d2 * e->dy1) * e->inv_area2;
+    pl->c2[k] = (e->dx1 * d2 - e->dx2 * d1) * e->inv_area2;
     pl->step[k] = 256.0 * pl->c1[k];
 }
 
@@ -31,7 +37,8 @@ void nrm_planes_make_depth_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
 {
     pl->x0 = t->v[0].fx;
     pl->y0 = t->v[0].fy;
-    plane(t, A_Z, t->v[0].z, t->v[1].z, t->v[2].z, pl);
+    edges e = edges_of(t);
+    plane(&e, A_Z, t->v[0].z, t->v[1].z, t->v[2].z, pl);
     pl->finite_normals = finite_normals(t, persp);
 }
 
@@ -48,6 +55,7 @@ void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
     }
     pl->x0 = v[0].fx;
     pl->y0 = v[0].fy;
+    edges e = edges_of(t); /* once, for every attribute */
     for (int k = 0; k < A_COUNT; k++)
-        plane(t, k, a[0][k], a[1][k], a[2][k], pl);
+        plane(&e, k, a[0][k], a[1][k], a[2][k], pl);
 }

@@ -139,8 +139,7 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c)
 }
 
 /* Beside a vertex's outcode (vertex_kernels.h): its window vertex has its
- * normal (vertex_normal()), made for the first triangle
- * drawn with it. */
+ * normal (vertex_normal()), made for the first triangle drawn with it. */
 #define ATTRIBUTES 0x80u
 
 /* Triangle t of mesh m clipped to the planes some vertex is outside of: its fan into tris; how many. */

@@ -6,8 +6,8 @@
  * same order, so that every path gives the same bits.
  *
  * Per pixel: with b->normalize, N = normalize(N) by normalizer b->norm
- * (written back: nlerp fused, bit for bit nrm_span()'s; nrm_shade_fuses_()
- * names the normalizers it takes); P =
+ * (written back: nlerp fused, bit for bit nrm_span()'s on the spans
+ * nrm_shade_fuse_() admits); P =
  * (P/w) * (1/(1/w)), one reciprocal; V = normalize(eye - P)
  * and H = normalize(L + V) by the exact classical rule (1/sqrt(d), 3
  * multiplies; lanes with d outside [FLT_MIN, FLT_MAX] take
@@ -52,16 +52,6 @@ typedef struct nrm_shade_batch_ {
     float r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
 } nrm_shade_batch_;
 
-/* The normalizers the kernels fuse: each lane gives nrm_span()'s bits for
- * a span nrm_shade_fuse_() admits.  Every nlerp normalizer: the batch forms
- * of classical, classical-3div, newton, taylor, fastinv and fastinv-wm are
- * the same operations on every path, robust is the scalar double rule on
- * every lane, and rsqrt what nrm_span() runs: on spans under
- * NRM_SPAN_SIMD_MIN_ pixels the portable twin's estimate and Newton steps
- * (nrm_rsqrt_portable_()), on spans of one vector block at most the path's
- * own estimate and one Newton step (normalize_simd_body.h's rsqrt block). */
-static inline int nrm_shade_fuses_(nrm_normalizer m) { return (unsigned)m < NRM_NORMALIZER_COUNT; }
-
 /* Pixels a block on path p: the shading kernels' and the batch
  * normalizers' (normalize_simd_body.h's V_W) alike. */
 static inline size_t nrm_shade_lanes_(nrm_simd p)
@@ -69,11 +59,18 @@ static inline size_t nrm_shade_lanes_(nrm_simd p)
     return p == NRM_SIMD_AVX512 ? 16 : p == NRM_SIMD_AVX2 ? 8 : p == NRM_SIMD_SSE2 ? 4 : 1;
 }
 
-/* How the kernel on path p gives an M-pixel span of normalizer m
- * nrm_span()'s bits: NRM_FUSE_ALL_, every pixel; NRM_FUSE_BLOCK_, every
- * pixel flagged NRM_PX_BLOCK_ (rsqrt's block form); NRM_FUSE_NONE_, it
- * cannot (rsqrt's longer spans, whose first blocks nrm_span() fuses with
- * its lerp): the span stage's. */
+/* How the kernel on path p gives an M-pixel nlerp span of normalizer m
+ * nrm_span()'s bits, lane by lane: NRM_FUSE_ALL_, every pixel; NRM_FUSE_BLOCK_,
+ * every pixel flagged NRM_PX_BLOCK_ (rsqrt's block form); NRM_FUSE_NONE_, it
+ * cannot: the span stage's.  Every normalizer fuses: the batch forms of
+ * classical, classical-3div, newton, taylor, fastinv and fastinv-wm are the
+ * same operations on every path, robust is the scalar double rule on every
+ * lane, and rsqrt is what nrm_span() runs, on spans under
+ * NRM_SPAN_SIMD_MIN_ pixels the portable twin's estimate and Newton steps
+ * (nrm_rsqrt_portable_()), on spans of one vector block at most the path's
+ * own estimate and one Newton step (normalize_simd_body.h's rsqrt block);
+ * its longer spans, whose first blocks nrm_span() fuses with the lerp, do
+ * not. */
 enum { NRM_FUSE_NONE_, NRM_FUSE_ALL_, NRM_FUSE_BLOCK_ };
 static inline int nrm_shade_fuse_(nrm_simd p, nrm_normalizer m, size_t M)
 {
