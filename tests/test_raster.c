@@ -5,6 +5,8 @@
 #include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
+#include <threads.h>
+#include <time.h>
 #include "nrm/bake.h"
 #include "nrm/color.h"
 #include "nrm/fixed_raster.h"
@@ -367,7 +369,8 @@ static void test_thread_count_invariance(void **state)
  * growing and its workers sitting out a render, gives the one-thread image
  * each time, whether each thread sets up the frame (up to
  * NRM_RASTER_SETUP_COPIES_ threads, within nrm_setup_copies_bytes_) or one
- * does, in one chunk or in chunks of 7. */
+ * does, in one chunk or in chunks of 7, and whether its workers still look
+ * for the next render (crew.c's SPIN_NS) or sleep, 1 ms after the last. */
 static void test_kept_threads_any_count(void **state)
 {
     (void)state;
@@ -382,6 +385,8 @@ static void test_kept_threads_any_count(void **state)
         nrm_setup_chunk_ = i < 7 ? NRM_SETUP_CHUNK_ : 7;
         o.threads = threads[i % 7];
         o.clear = 1;
+        if (i % 2)
+            thrd_sleep(&(struct timespec){.tv_nsec = 1000000}, NULL);
         nrm_render_stats st;
         assert_int_equal(nrm_render(s, &o, fb, &st), NRM_OK);
         assert_true(st.pixels_shaded > 1000);

@@ -1,10 +1,12 @@
-/* crew.c - a framebuffer's worker threads (crew.h): asleep on a condition
- * variable between jobs; a job's generation number wakes them.  C11 threads;
+/* crew.c - a framebuffer's worker threads (crew.h): between jobs each looks
+ * for the next job's number for SPIN_NS, then sleeps on a condition
+ * variable, which the next job's caller broadcasts.  C11 threads;
  * with NRM_CREW_PTHREADS, POSIX threads under the same names, for the
  * ThreadSanitizer build (make check's tsan line), since gcc 12's and clang
  * 14's TSan do not see glibc 2.36's C11 threads and locks. */
 #include <stdlib.h>
 #include <threads.h>
+#include <time.h>
 #include "raster/crew.h"
 #include "raster/raster_internal.h"
 
@@ -33,6 +35,18 @@ static void *worker_start(void *arg) { return worker_main(arg), NULL; }
 
 #define MAX_WORKERS (NRM_RASTER_MAX_THREADS_ - 1) /* besides the caller */
 
+/* How long a worker looks for the next job, and the caller for the job's
+ * end, before it sleeps on a condition variable, so that a frame drawn soon
+ * after the last (bench --frames, view) starts without a wake-up.  On the
+ * 2-core VM a two-worker job whose thread's share ran 30 us took 50-54 us
+ * from call to return right after the last job, 87 us 0.3 ms after it;
+ * spinning made those 31-35 and 43 us.  OpenMP's runtimes spin before they
+ * sleep for the same reason (libgomp: GOMP_SPINCOUNT). */
+#define SPIN_NS 200000LL
+#define JOBS 512ul /* job_no: the job's number times JOBS plus its workers, or QUIT */
+#define QUIT (JOBS - 1) /* the workers stop */
+_Static_assert(MAX_WORKERS < QUIT, "a job's workers fit beside its number");
+
 struct nrm_crew_ {
     mtx_t m;
     cnd_t wake, done;
@@ -40,37 +54,82 @@ struct nrm_crew_ {
     thrd_t th[MAX_WORKERS];
     /* each thread's: its crew, its worker number, the last job it has been offered */
     struct worker { nrm_crew_ *crew; int index; unsigned long seen; } who[MAX_WORKERS];
-    unsigned long gen;      /* the job's number: a worker runs each job once */
-    int active, running;    /* workers in the job (the caller aside), and those not yet finished */
-    int quit;
+    /* The job: its number times JOBS (a worker runs each job once) plus how
+     * many workers it has besides the caller, or QUIT; set under m, after
+     * job and ctx, which only the job's workers read. */
+    atomic_ulong job_no;
+    atomic_int running;     /* the job's workers not yet finished */
     nrm_crew_job_ job;
     void *ctx;
 };
+
+/* Now in ns, from CLOCK_MONOTONIC where POSIX has it, else C11's TIME_UTC. */
+static long long now_ns(void)
+{
+    struct timespec t;
+#ifdef CLOCK_MONOTONIC
+    clock_gettime(CLOCK_MONOTONIC, &t);
+#else
+    timespec_get(&t, TIME_UTC);
+#endif
+    return (long long)t.tv_sec * 1000000000LL + t.tv_nsec;
+}
+
+static int job_moved(nrm_crew_ *c, unsigned long seen)
+{
+    return atomic_load_explicit(&c->job_no, memory_order_acquire) != seen;
+}
+
+static int all_done(nrm_crew_ *c, unsigned long unused)
+{
+    (void)unused;
+    return atomic_load_explicit(&c->running, memory_order_acquire) == 0;
+}
+
+/* Whether done(c, arg) came true within SPIN_NS (sooner if the clock goes back). */
+static int spin_until(int (*done)(nrm_crew_ *, unsigned long), nrm_crew_ *c, unsigned long arg)
+{
+    long long start = now_ns();
+    for (unsigned spins = 1;; spins++) {
+        if (done(c, arg))
+            return 1;
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause(); /* leave the core's other thread its share */
+#endif
+        if (spins % 256 == 0) {
+            long long t = now_ns();
+            if (t - start > SPIN_NS || t < start)
+                return 0;
+            thrd_yield(); /* to a worker that waits for this core */
+        }
+    }
+}
 
 static int worker_main(void *arg)
 {
     struct worker *w = arg;
     nrm_crew_ *c = w->crew;
-    mtx_lock(&c->m);
     unsigned long seen = w->seen;
     for (;;) {
-        while (!c->quit && c->gen == seen)
-            cnd_wait(&c->wake, &c->m);
-        if (c->quit)
+        if (!spin_until(job_moved, c, seen)) {
+            mtx_lock(&c->m);
+            while (atomic_load_explicit(&c->job_no, memory_order_relaxed) == seen)
+                cnd_wait(&c->wake, &c->m);
+            mtx_unlock(&c->m);
+        }
+        seen = atomic_load_explicit(&c->job_no, memory_order_acquire);
+        int active = (int)(seen % JOBS);
+        if (active == (int)QUIT)
             break;
-        seen = c->gen;
-        if (w->index >= c->active)
+        if (w->index >= active)
             continue; /* not in this job */
-        nrm_crew_job_ job = c->job;
-        void *ctx = c->ctx;
-        int workers = c->active + 1;
-        mtx_unlock(&c->m);
-        job(ctx, w->index, workers);
-        mtx_lock(&c->m);
-        if (--c->running == 0)
+        c->job(c->ctx, w->index, active + 1);
+        if (atomic_fetch_sub_explicit(&c->running, 1, memory_order_acq_rel) == 1) {
+            mtx_lock(&c->m); /* the caller may be asleep */
             cnd_signal(&c->done);
+            mtx_unlock(&c->m);
+        }
     }
-    mtx_unlock(&c->m);
     return 0;
 }
 
@@ -103,7 +162,7 @@ int nrm_crew_ready_(nrm_crew_ **crew, int n)
     mtx_lock(&c->m);
     while (c->threads < n - 1 && c->threads < MAX_WORKERS) {
         struct worker *w = &c->who[c->threads];
-        *w = (struct worker){c, c->threads, c->gen}; /* no job yet: the next one is its first */
+        *w = (struct worker){c, c->threads, atomic_load_explicit(&c->job_no, memory_order_relaxed)}; /* no job yet: the next one is its first */
         if (thrd_create(&c->th[c->threads], worker_main, w) != thrd_success)
             break;
         c->threads++;
@@ -120,18 +179,20 @@ void nrm_crew_run_(nrm_crew_ *c, int n, nrm_crew_job_ job, void *ctx)
         return;
     }
     mtx_lock(&c->m);
-    c->active = n - 1;
-    c->running = n - 1;
+    atomic_store_explicit(&c->running, n - 1, memory_order_relaxed);
     c->job = job;
     c->ctx = ctx;
-    c->gen++;
+    unsigned long no = atomic_load_explicit(&c->job_no, memory_order_relaxed) / JOBS + 1;
+    atomic_store_explicit(&c->job_no, no * JOBS + (unsigned long)(n - 1), memory_order_release);
     cnd_broadcast(&c->wake);
     mtx_unlock(&c->m);
     job(ctx, n - 1, n);
-    mtx_lock(&c->m);
-    while (c->running > 0)
-        cnd_wait(&c->done, &c->m);
-    mtx_unlock(&c->m);
+    if (!spin_until(all_done, c, 0)) {
+        mtx_lock(&c->m);
+        while (atomic_load_explicit(&c->running, memory_order_acquire) > 0)
+            cnd_wait(&c->done, &c->m);
+        mtx_unlock(&c->m);
+    }
 }
 
 void nrm_crew_destroy_(nrm_crew_ *c)
@@ -139,7 +200,8 @@ void nrm_crew_destroy_(nrm_crew_ *c)
     if (!c)
         return;
     mtx_lock(&c->m);
-    c->quit = 1;
+    atomic_store_explicit(&c->job_no, (atomic_load_explicit(&c->job_no, memory_order_relaxed) / JOBS + 1) * JOBS + QUIT,
+                          memory_order_release);
     cnd_broadcast(&c->wake);
     mtx_unlock(&c->m);
     for (int i = 0; i < c->threads; i++)
