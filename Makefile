@@ -53,10 +53,10 @@ SIMD_FLAGS_span_lanes_sse2 := -msse2 -ftree-vectorize -fvect-cost-model=dynamic
 SIMD_FLAGS_span_lanes_avx2 := -mavx2 -ftree-vectorize -fvect-cost-model=dynamic
 SIMD_FLAGS_span_lanes_avx512 := -mavx512f -mprefer-vector-width=512 -ftree-vectorize -fvect-cost-model=dynamic
 # The shading kernels: one body, each ISA's intrinsics, no FMA (every path rounds alike).
-SIMD_FLAGS_shade_avx2 := -mavx2
+SIMD_FLAGS_shade_avx2 := -mavx2 -mfma
 SIMD_FLAGS_shade_avx512 := -mavx512f
 # The queue's entry: one body, each ISA's intrinsics (the portable twin is its own loop).
-SIMD_FLAGS_queue_avx2 := -mavx2
+SIMD_FLAGS_queue_avx2 := -mavx2 -mfma
 SIMD_FLAGS_queue_avx512 := -mavx512f
 # The sRGB encoding: intrinsics with gathers; the portable twin stays scalar.
 SIMD_FLAGS_srgb_encode_portable := -fno-tree-vectorize

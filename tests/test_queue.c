@@ -1,9 +1,13 @@
 /* test_queue.c - pass 2's queue entry (raster/queue/queue_kernels.h): every
  * SIMD path queues exactly what the portable twin queues, bit for bit, for
- * every span length, start and end, both sources of normals and any
- * pattern of ownership, the queue filled to its room. */
+ * every span length, start and end, both sources of normals, with and
+ * without rsqrt's fused lanes, and any pattern of ownership, the queue
+ * filled to its room; an rsqrt span queued and shaded on a path is
+ * nrm_span()'s on that path. */
+#include <math.h>
 #include <string.h>
 #include "nrm/reference.h"
+#include "nrm/span.h"
 #include "raster/queue/queue_kernels.h"
 #include "testing.h"
 
@@ -16,6 +20,11 @@ static void make_span(nrm_queue_span_ *s, uint32_t *owner, float *n, size_t M, i
     s->owner = owner;
     s->id = 1000 + (uint32_t)M;
     s->px0 = (uint32_t)(nrm_rand01(r) * 1e6);
+    /* rsqrt's vector forms on a third of the spans: fused lanes below either width's end, or below M/2 */
+    size_t ends[3] = {(M - 1) / 16 * 16, (M - 1) / 8 * 8, M / 2}, pick = (size_t)(nrm_rand01(r) * 9);
+    s->fma_end = pick < 3 ? (uint32_t)ends[pick] : 0;
+    if (pick < 3)
+        s->px0 |= NRM_PX_BLOCK_;
     for (int k = 0; k < 4; k++) {
         s->q0[k] = rand_range(r, -3, 3);
         s->dq[k] = rand_range(r, -0.1f, 0.1f);
@@ -109,11 +118,63 @@ static void test_portable_queues_the_owned_pixels(void **state)
     assert_true(q.nx[0] == s.e[0] && q.ny[0] == s.e[1] && q.nz[0] == s.e[2]); /* 0 a + 1 e */
 }
 
+/* rsqrt's spans of NRM_SPAN_SIMD_MIN_ pixels or more, queued and shaded on
+ * each SIMD path as the rasterizer flags them (nrm_shade_fuse_(),
+ * nrm_rsqrt_fma_end_()), get nrm_span_on()'s normals on that path, bit for
+ * bit: ends of any length, near-opposite ones, and ones whose lerp leaves
+ * the estimate's domain (robust lanes). */
+static void test_rsqrt_spans_shade_to_nrm_span(void **state)
+{
+    (void)state;
+    static nrm_shade_batch_ q;
+    static uint32_t owner[MAX_M];
+    static float x[MAX_M], y[MAX_M], z[MAX_M];
+    nrm_material mt = {{0.05f, 0.05f, 0.06f}, {0.6f, 0.5f, 0.4f}, {0.5f, 0.5f, 0.5f}, 37.5f, 0};
+    nrm_shade_light_ light = {0, {0.267f, 0.535f, 0.802f}, {1, 0.9f, 0.8f}};
+    nrm_shade_params_ prm = {{0, 0, 5}, &mt, 1, &light, 1};
+    const nrm_method rsqrt = {NRM_SPAN_NLERP, NRM_RSQRT};
+    uint64_t r = 29;
+    size_t fused = 0;
+    for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
+        if (!nrm_simd_supported((nrm_simd)p))
+            continue;
+        for (size_t M = NRM_SPAN_SIMD_MIN_; M <= MAX_M; M++)
+            for (int kind = 0; kind < 4; kind++) {
+                assert_int_equal(nrm_shade_fuse_((nrm_simd)p, NRM_RSQRT, M), NRM_FUSE_BLOCK_);
+                nrm_queue_span_ s = {.M = M, .owner = owner, .id = 7, .px0 = NRM_PX_BLOCK_ | 100,
+                                     .fma_end = (uint32_t)nrm_rsqrt_fma_end_((nrm_simd)p, M), .h = 1.0f / (float)(M - 1)};
+                float scale = kind == 2 ? 1e-21f : kind == 3 ? 2e19f : rand_range(&r, 0.8f, 1.25f);
+                for (int k = 0; k < 3; k++) {
+                    s.a[k] = rand_range(&r, -1, 1) * scale;
+                    s.e[k] = kind == 1 ? -s.a[k] * 0.999f : rand_range(&r, -1, 1) * scale;
+                }
+                for (size_t i = 0; i < M; i++) owner[i] = 7;
+                q.n = 0;
+                q.normalize = 1;
+                q.norm = NRM_RSQRT;
+                assert_int_equal(nrm_queue_kernel_((nrm_simd)p)(&s, 0, M, &q), 1);
+                assert_int_equal(q.n, M);
+                nrm_shade_batch_on_((nrm_simd)p, &prm, &q);
+                nrm_vec3 a = nrm_v3(s.a[0], s.a[1], s.a[2]), e = nrm_v3(s.e[0], s.e[1], s.e[2]);
+                assert_int_equal(nrm_span_on((nrm_simd)p, rsqrt, a, e, M, x, y, z), NRM_OK);
+                for (size_t i = 0; i < M; i++) {
+                    fused += (q.px[i] & NRM_PX_FMA_) != 0;
+                    if (memcmp(&q.nx[i], &x[i], 4) || memcmp(&q.ny[i], &y[i], 4) || memcmp(&q.nz[i], &z[i], 4))
+                        fail_msg("%s: M %zu, kind %d, pixel %zu (%s): %.9g %.9g %.9g, nrm_span_on %.9g %.9g %.9g",
+                                 nrm_simd_name((nrm_simd)p), M, kind, i, q.px[i] & NRM_PX_FMA_ ? "fused" : "block",
+                                 q.nx[i], q.ny[i], q.nz[i], x[i], y[i], z[i]);
+                }
+            }
+    }
+    assert_true(fused > 0 || !nrm_simd_supported(NRM_SIMD_AVX2));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_path_matches_the_portable_twin),
         cmocka_unit_test(test_portable_queues_the_owned_pixels),
+        cmocka_unit_test(test_rsqrt_spans_shade_to_nrm_span),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

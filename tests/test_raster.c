@@ -609,6 +609,13 @@ static void test_pixel_loop_normals_are_nrm_span(void **state)
             }
         nrm_scene_destroy(s);
     }
+    /* spans past NRM_FUSE_MAX_PX_, which classical and rsqrt take to the span stage, and rsqrt's fused blocks */
+    nrm_scene *s = load_scene("data/big-triangles.gltf");
+    for (int m = 0; m < 2; m++) {
+        nrm_kernel k = {{NRM_SPAN_NLERP, m ? NRM_RSQRT : NRM_CLASSICAL}, NRM_FORMAT_F32};
+        checked += check_span_normals(s, k, 400, 300);
+    }
+    nrm_scene_destroy(s);
     print_message("%zu pixels checked\n", checked);
     assert_true(checked > 100000);
 }

@@ -94,6 +94,7 @@ static void defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size
     q->M = M;
     q->owner = owner;
     q->px0 = (uint32_t)(s->depth - b->fb->depth) | flag; /* flag: NRM_PX_BLOCK_ or 0 */
+    q->fma_end = flag ? (uint32_t)nrm_rsqrt_fma_end_(b->path, M) : 0;
     if (!rec->tri)
         nrm_planes_queue_span_(q, s->at, s->step, ends);
     rec->first = first;

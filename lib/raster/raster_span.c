@@ -32,7 +32,10 @@ nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size
 {
     float la = sqrtf(nrm_v3_dot(ea, ea)), lb = sqrtf(nrm_v3_dot(eb, eb));
     nrm_kernel k = b->opt->plan ? plan_pick(b, ea, eb, la, lb, M) : b->opt->kernel;
-    nrm_raster_span_scale_(&ea, &eb, la, lb);
+    /* in a fused band classical takes N/w as it comes, as the shading kernel
+     * does (nrm_planes_fused_scale_()): the same bits whichever made them */
+    if (!(b->fused && k.method.norm == NRM_CLASSICAL && nrm_finite3_(ea) && nrm_finite3_(eb)))
+        nrm_raster_span_scale_(&ea, &eb, la, lb);
     /* fixed formats: near unit already (the headroom of q2.13 holds nlerp's
      * lerp); the other methods normalize their endpoints anyway: quantize them
      * unit, so that a short N/w keeps its bits */

@@ -14,6 +14,7 @@ static inline v_f v_set(float a) { return _mm512_set1_ps(a); }
 static inline v_f v_add(v_f a, v_f b) { return _mm512_add_ps(a, b); }
 static inline v_f v_sub(v_f a, v_f b) { return _mm512_sub_ps(a, b); }
 static inline v_f v_mul(v_f a, v_f b) { return _mm512_mul_ps(a, b); }
+static inline v_f v_fma(v_f a, v_f b, v_f c) { return _mm512_fmadd_ps(a, b, c); }
 static inline v_m v_and(v_m a, v_m b) { return (v_m)(a & b); }
 static inline int v_any(v_m m) { return m != 0; }
 static inline size_t v_count(v_m m) { return (size_t)__builtin_popcount(m); }
@@ -23,6 +24,11 @@ static inline v_i v_lane_index(int32_t i)
     return _mm512_add_epi32(_mm512_set1_epi32(i), _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
 }
 static inline v_i v_i_add(v_i a, int32_t b) { return _mm512_add_epi32(a, _mm512_set1_epi32(b)); }
+/* a ^ x in the lanes where iv < end */
+static inline v_i v_i_xor_below(v_i a, v_i iv, int32_t end, int32_t x)
+{
+    return _mm512_mask_xor_epi32(a, _mm512_cmplt_epi32_mask(iv, _mm512_set1_epi32(end)), a, _mm512_set1_epi32(x));
+}
 static inline v_m v_i_lt(v_i a, int32_t b) { return _mm512_cmplt_epi32_mask(a, _mm512_set1_epi32(b)); }
 static inline v_m v_i_eq(v_i a, int32_t b) { return _mm512_cmpeq_epi32_mask(a, _mm512_set1_epi32(b)); }
 static inline v_f v_i2f(v_i a) { return _mm512_cvtepi32_ps(a); }

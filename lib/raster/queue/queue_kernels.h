@@ -4,7 +4,9 @@
  * span of the batch took them) are appended to the queue in pixel order:
  * their index, their normal (the span stage's nx[i], ny[i], nz[i], or
  * Phong's lerp (1 - t) a + t e with t = nrm_span_t_(i, M, h), as nrm_span()
- * computes it, span_internal.h) and their perspective numerators q0 + dq i.
+ * computes it, span_internal.h, its last add fused below fma_end, as
+ * rsqrt's fused blocks compute it, normalize_simd_body.h) and their
+ * perspective numerators q0 + dq i.
  * AVX2 (8 lanes) and AVX-512 (16) from one body (queue_body.h), and the
  * portable twin; every path gives the same queue, bit for bit, since each
  * lane does the scalar loop's operations in its order. */
@@ -20,7 +22,8 @@ typedef struct nrm_queue_span_ {
     size_t M;                     /* the span's pixels */
     const uint32_t *owner;        /* each pixel's owner, from pixel 0 */
     uint32_t id;                  /* the span's own id */
-    uint32_t px0;                 /* pixel 0's index in the framebuffer, NRM_PX_BLOCK_ set for rsqrt's block form */
+    uint32_t px0;                 /* pixel 0's index in the framebuffer, NRM_PX_BLOCK_ set for rsqrt's vector forms */
+    uint32_t fma_end;             /* pixels below it take rsqrt's fused form (nrm_rsqrt_fma_end_()): NRM_PX_FMA_ for NRM_PX_BLOCK_ */
     float q0[4], dq[4];           /* P/w (x, y, z) and 1/w at pixel 0, and their steps */
     const float *nx, *ny, *nz;    /* the span stage's normals, or NULL: the lerp below */
     float a[3], e[3], h;          /* the lerp's ends and h = 1/(M - 1) (unused for M = 1) */

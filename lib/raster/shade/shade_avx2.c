@@ -1,6 +1,7 @@
 /* shade_avx2.c - the shading kernel on AVX2, 8 lanes (shade_body.h); built
- * with -mavx2 (no FMA: the same roundings as every other path) and only run
- * after nrm_simd_supported(NRM_SIMD_AVX2). */
+ * with -mavx2 -mfma and -ffp-contract=off, so that only rsqrt's fused lanes
+ * (v_fma) round otherwise than every other path, and only run after
+ * nrm_simd_supported(NRM_SIMD_AVX2), which checks for FMA too. */
 #include "raster/shade/shade_kernels.h"
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -25,6 +26,14 @@ static inline v_m v_flag(const uint32_t *p)
     return _mm256_castsi256_ps(_mm256_srai_epi32(_mm256_loadu_si256((const __m256i *)(const void *)p), 31));
 }
 static inline v_f v_rsqrt_est(v_f a) { return _mm256_rsqrt_ps(a); } /* normalize_avx2.c's V_RSQRT_EST */
+#define SHADE_FMA
+static inline v_f v_fma(v_f a, v_f b, v_f c) { return _mm256_fmadd_ps(a, b, c); }
+static inline v_f v_fnma(v_f a, v_f b, v_f c) { return _mm256_fnmadd_ps(a, b, c); }
+static inline v_m v_flag_fma(const uint32_t *p) /* NRM_PX_FMA_, bit 30, moved to the sign */
+{
+    return _mm256_castsi256_ps(_mm256_srai_epi32(_mm256_slli_epi32(_mm256_loadu_si256((const __m256i *)(const void *)p), 1), 31));
+}
+static inline v_m v_msel(v_m m, v_m a, v_m b) { return _mm256_blendv_ps(b, a, m); }
 static inline v_m v_and(v_m a, v_m b) { return _mm256_and_ps(a, b); }
 static inline v_m v_or(v_m a, v_m b) { return _mm256_or_ps(a, b); }
 static inline int v_all(v_m m) { return _mm256_movemask_ps(m) == 0xff; }

@@ -21,6 +21,14 @@ static inline v_m v_ge(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_O
 static inline v_m v_le(v_f a, v_f b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OQ); }
 static inline v_m v_flag(const uint32_t *p) { return _mm512_cmplt_epi32_mask(_mm512_loadu_si512(p), _mm512_setzero_si512()); }
 static inline v_f v_rsqrt_est(v_f a) { return _mm512_rsqrt14_ps(a); } /* normalize_avx512.c's V_RSQRT_EST */
+#define SHADE_FMA
+static inline v_f v_fma(v_f a, v_f b, v_f c) { return _mm512_fmadd_ps(a, b, c); }
+static inline v_f v_fnma(v_f a, v_f b, v_f c) { return _mm512_fnmadd_ps(a, b, c); }
+static inline v_m v_flag_fma(const uint32_t *p)
+{
+    return _mm512_test_epi32_mask(_mm512_loadu_si512(p), _mm512_set1_epi32((int32_t)NRM_PX_FMA_));
+}
+static inline v_m v_msel(v_m m, v_m a, v_m b) { return (v_m)((m & a) | (~m & b)); }
 static inline v_m v_and(v_m a, v_m b) { return (v_m)(a & b); }
 static inline v_m v_or(v_m a, v_m b) { return (v_m)(a | b); }
 static inline int v_all(v_m m) { return m == 0xffff; }

@@ -1,7 +1,10 @@
 /* shade_body.h - internal: the one shading body every path instantiates
  * (shade_kernels.h).  Each including file defines the vector type v_f (W
  * floats), v_i (W int32), v_m (a lane mask) and the v_* operations below,
- * then SHADE_ENTRY, the kernel's name. */
+ * then SHADE_ENTRY, the kernel's name; a path with FMA defines SHADE_FMA
+ * and v_fma(a, b, c) = a b + c, v_fnma(a, b, c) = c - a b (one rounding),
+ * v_flag_fma() and v_msel() for rsqrt's fused lanes, which no other path
+ * is given (nrm_rsqrt_fma_end_()). */
 #include <float.h>
 #include "nrm/normalize.h"
 #include "raster/shade/shade_kernels.h"
@@ -81,9 +84,11 @@ static inline void v_normalize(v_f *x, v_f *y, v_f *z)
 
 /* Normalize (x, y, z) in place by normalizer m, lane by lane with
  * nrm/normalize.h's operations in its order; lanes out of m's domain take
- * nrm_normalize_robust().  rsqrt's lanes in blk take the path's estimate
- * and one Newton step instead, as normalize_simd_body.h's rsqrt block. */
-static inline void v_normalize_by(nrm_normalizer m, v_m blk, v_f *x, v_f *y, v_f *z)
+ * nrm_normalize_robust().  rsqrt's lanes flagged in px (NRM_PX_BLOCK_,
+ * NRM_PX_FMA_) take the path's estimate and one Newton step instead, as
+ * normalize_simd_body.h's rsqrt blocks: unfused, or (on paths with FMA)
+ * N.N and the step fused as in its rsqrt_nlerp_. */
+static inline void v_normalize_by(nrm_normalizer m, const uint32_t *px, v_f *x, v_f *y, v_f *z)
 {
     if (m == NRM_CLASSICAL) {
         v_normalize(x, y, z);
@@ -120,16 +125,32 @@ static inline void v_normalize_by(nrm_normalizer m, v_m blk, v_f *x, v_f *y, v_f
         y0 = v_as_f(v_i_rsub(0x5f1ffff9, v_i_srl1(v_as_i(d))));
         s = v_mul(v_mul(v_set(0.703952253f), y0), v_sub(v_set(2.38924456f), v_mul(v_mul(d, y0), y0)));
         break;
-    case NRM_RSQRT: /* nrm_rsqrt_portable_(): 0x5f3759df and three Newton steps, y (1.5 - ((0.5 d) y) y) */
-        y0 = v_as_f(v_i_rsub(0x5f3759df, v_i_srl1(v_as_i(d))));
-        for (int k = 0; k < 3; k++)
-            y0 = v_mul(y0, v_sub(v_set(1.5f), v_mul(v_mul(v_mul(v_set(0.5f), d), y0), y0)));
-        s = y0;
+    case NRM_RSQRT: { /* nrm_rsqrt_portable_(): 0x5f3759df and three Newton steps, y (1.5 - ((0.5 d) y) y) */
+        v_m blk = v_flag(px), flagged = blk;
+#ifdef SHADE_FMA
+        v_m fused = v_flag_fma(px);
+        flagged = v_or(blk, fused);
+#endif
+        if (!v_all(flagged)) {
+            y0 = v_as_f(v_i_rsub(0x5f3759df, v_i_srl1(v_as_i(d))));
+            for (int k = 0; k < 3; k++)
+                y0 = v_mul(y0, v_sub(v_set(1.5f), v_mul(v_mul(v_mul(v_set(0.5f), d), y0), y0)));
+            s = y0;
+        }
         if (v_any(blk)) { /* (e/2)(3 - d e^2), e the path's estimate: v_rsqrt_newton_() */
             v_f e = v_rsqrt_est(d);
-            s = v_sel(blk, v_mul(v_mul(v_set(0.5f), e), v_sub(v_set(3.0f), v_mul(d, v_mul(e, e)))), y0);
+            s = v_sel(blk, v_mul(v_mul(v_set(0.5f), e), v_sub(v_set(3.0f), v_mul(d, v_mul(e, e)))), s);
         }
+#ifdef SHADE_FMA
+        if (v_any(fused)) { /* d = x x + (y y + z z), (e/2)(3 - (d e) e), each add fused */
+            v_f df = v_fma(ox, ox, v_fma(oy, oy, v_mul(oz, oz))), e = v_rsqrt_est(df);
+            s = v_sel(fused, v_mul(v_mul(v_set(0.5f), e), v_fnma(v_mul(df, e), e, v_set(3.0f))), s);
+            v_m ok_fused = v_and(v_ge(df, v_set(FLT_MIN)), v_le(df, v_set(FLT_MAX)));
+            ok = v_msel(fused, ok_fused, ok);
+        }
+#endif
         break;
+    }
     case NRM_CLASSICAL: /* above */
     case NRM_ROBUST: /* in double, lane by lane */
     case NRM_NORMALIZER_COUNT: ok = v_lt(d, d); break; /* every lane robust */
@@ -139,15 +160,19 @@ static inline void v_normalize_by(nrm_normalizer m, v_m blk, v_f *x, v_f *y, v_f
         v_robust_lanes(ok, ox, oy, oz, x, y, z);
 }
 
+/* The normals of the block of SHADE_W pixels at entry i, normalized in place. */
+static inline void normalize_block(nrm_shade_batch_ *b, size_t i)
+{
+    v_f nx = v_load(b->nx + i), ny = v_load(b->ny + i), nz = v_load(b->nz + i);
+    v_normalize_by(b->norm, b->px + i, &nx, &ny, &nz);
+    v_store(b->nx + i, nx); v_store(b->ny + i, ny); v_store(b->nz + i, nz);
+}
+
 /* One block of SHADE_W pixels starting at entry i. */
 static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b, size_t i)
 {
     const nrm_material *mt = prm->mat;
     v_f nx = v_load(b->nx + i), ny = v_load(b->ny + i), nz = v_load(b->nz + i);
-    if (b->normalize) {
-        v_normalize_by(b->norm, v_flag(b->px + i), &nx, &ny, &nz);
-        v_store(b->nx + i, nx); v_store(b->ny + i, ny); v_store(b->nz + i, nz);
-    }
     v_f rw = v_div(v_set(1.0f), v_load(b->qw + i));
     v_f px = v_mul(v_load(b->qx + i), rw), py = v_mul(v_load(b->qy + i), rw), pz = v_mul(v_load(b->qz + i), rw);
     v_f vx = v_sub(v_set(prm->eye[0]), px), vy = v_sub(v_set(prm->eye[1]), py), vz = v_sub(v_set(prm->eye[2]), pz);
@@ -186,6 +211,9 @@ static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b
 #ifdef SHADE_ENTRY
 SHADE_ENTRY
 {
+    if (b->normalize)
+        for (size_t i = 0; i < b->n; i += SHADE_W)
+            normalize_block(b, i);
     for (size_t i = 0; i < b->n; i += SHADE_W)
         shade_block(prm, b, i);
     SHADE_DONE();

@@ -46,7 +46,7 @@ typedef struct nrm_shade_batch_ {
     size_t n;
     int normalize;   /* 1: the normals are nlerp's lerps, to normalize by norm first */
     nrm_normalizer norm;
-    uint32_t px[NRM_SHADE_BATCH];  /* each pixel's index, and NRM_PX_BLOCK_ (nrm_shade_fuse_()) */
+    uint32_t px[NRM_SHADE_BATCH];  /* each pixel's index, and NRM_PX_BLOCK_ or NRM_PX_FMA_ (nrm_shade_fuse_()) */
     float nx[NRM_SHADE_BATCH], ny[NRM_SHADE_BATCH], nz[NRM_SHADE_BATCH];
     float qx[NRM_SHADE_BATCH], qy[NRM_SHADE_BATCH], qz[NRM_SHADE_BATCH], qw[NRM_SHADE_BATCH];
     float r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
@@ -61,27 +61,50 @@ static inline size_t nrm_shade_lanes_(nrm_simd p)
 
 /* How the kernel on path p gives an M-pixel nlerp span of normalizer m
  * nrm_span()'s bits, lane by lane: NRM_FUSE_ALL_, every pixel; NRM_FUSE_BLOCK_,
- * every pixel flagged NRM_PX_BLOCK_ (rsqrt's block form); NRM_FUSE_NONE_, it
- * cannot: the span stage's.  Every normalizer fuses: the batch forms of
- * classical, classical-3div, newton, taylor, fastinv and fastinv-wm are the
- * same operations on every path, robust is the scalar double rule on every
- * lane, and rsqrt is what nrm_span() runs, on spans under
- * NRM_SPAN_SIMD_MIN_ pixels the portable twin's estimate and Newton steps
- * (nrm_rsqrt_portable_()), on spans of one vector block at most the path's
- * own estimate and one Newton step (normalize_simd_body.h's rsqrt block);
- * its longer spans, whose first blocks nrm_span() fuses with the lerp, do
- * not. */
+ * every pixel flagged NRM_PX_BLOCK_ or NRM_PX_FMA_ (rsqrt's vector forms);
+ * NRM_FUSE_NONE_, the span stage's.  Every normalizer fuses: the batch
+ * forms of classical, classical-3div, newton, taylor, fastinv and
+ * fastinv-wm are the same operations on every path, robust is the scalar
+ * double rule on every lane, and rsqrt is what nrm_span() runs: on spans
+ * under NRM_SPAN_SIMD_MIN_ pixels the portable twin's estimate and Newton
+ * steps (nrm_rsqrt_portable_()); on longer ones, in the blocks of
+ * normalize_simd_body.h's rsqrt_nlerp_, the path's own estimate and one
+ * Newton step, with the lerp's last add, N.N and the step fused on paths
+ * with FMA, pixels 0 .. nrm_rsqrt_fma_end_() - 1 (NRM_PX_FMA_), and
+ * unfused in the block that holds the last pixel (NRM_PX_BLOCK_).
+ * Classical's and rsqrt's spans over NRM_FUSE_MAX_PX_ pixels take the span
+ * stage all the same on a SIMD path, whose nlerp kernels fuse the lerp
+ * (normalize_simd_body.h): in pass 1 their normals cost nothing measurable
+ * over the unnormalized frame, where the shading kernel's normalization
+ * cost rsqrt 5-7% of the frame and classical 3-4% (big-triangles, one
+ * thread, 1024x1024 and 4096x4096; bench --frames, alternating runs), and
+ * at 64-256 px the two were even (sphere-16k at 4096x4096, whose spans
+ * average 10 px).  The other normalizers' span stage lerps pixel by pixel
+ * and costs 1.3-1.6 times the frame there. */
+#define NRM_FUSE_MAX_PX_ 128
 enum { NRM_FUSE_NONE_, NRM_FUSE_ALL_, NRM_FUSE_BLOCK_ };
 static inline int nrm_shade_fuse_(nrm_simd p, nrm_normalizer m, size_t M)
 {
+    if (M > NRM_FUSE_MAX_PX_ && (m == NRM_CLASSICAL || m == NRM_RSQRT) && p != NRM_SIMD_PORTABLE)
+        return NRM_FUSE_NONE_;
     if (m != NRM_RSQRT || M < NRM_SPAN_SIMD_MIN_ || p == NRM_SIMD_PORTABLE) /* the portable loop's, at any M */
         return NRM_FUSE_ALL_;
-    return M <= nrm_shade_lanes_(p) ? NRM_FUSE_BLOCK_ : NRM_FUSE_NONE_;
+    return NRM_FUSE_BLOCK_;
 }
-/* A queued pixel's index (nrm_shade_batch_.px) with the top bit: its
- * normal takes rsqrt's block form; the index itself is below 2^26. */
+/* The pixels of an M-pixel rsqrt span (M >= NRM_SPAN_SIMD_MIN_) that take
+ * the fused form on path p: the whole blocks before the one holding the
+ * last pixel, on paths with FMA (AVX2 and AVX-512); none on SSE2. */
+static inline size_t nrm_rsqrt_fma_end_(nrm_simd p, size_t M)
+{
+    size_t w = nrm_shade_lanes_(p);
+    return p == NRM_SIMD_AVX2 || p == NRM_SIMD_AVX512 ? (M - 1) / w * w : 0;
+}
+/* A queued pixel's index (nrm_shade_batch_.px) with its flags: its normal
+ * takes rsqrt's unfused block form (the top bit) or its fused form (the
+ * next); the index itself is below 2^26. */
 #define NRM_PX_BLOCK_ 0x80000000u
-#define NRM_PX_INDEX_ 0x7fffffffu
+#define NRM_PX_FMA_ 0x40000000u
+#define NRM_PX_INDEX_ 0x3fffffffu
 
 /* Shade entries 0 .. n-1 of b on path p (the portable twin where the CPU
  * lacks p, or p has no kernel). */
