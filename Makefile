@@ -52,7 +52,7 @@ SIMD_FLAGS_span_lanes_portable := -fno-tree-vectorize
 SIMD_FLAGS_span_lanes_sse2 := -msse2 -ftree-vectorize -fvect-cost-model=dynamic
 SIMD_FLAGS_span_lanes_avx2 := -mavx2 -ftree-vectorize -fvect-cost-model=dynamic
 SIMD_FLAGS_span_lanes_avx512 := -mavx512f -mprefer-vector-width=512 -ftree-vectorize -fvect-cost-model=dynamic
-# The shading kernels: one body, each ISA's intrinsics, no FMA (every path rounds alike).
+# The shading kernels: one body, each ISA's intrinsics, FMA only where rsqrt's fused lanes ask for it.
 SIMD_FLAGS_shade_avx2 := -mavx2 -mfma
 SIMD_FLAGS_shade_avx512 := -mavx512f
 # The queue's entry: one body, each ISA's intrinsics (the portable twin is its own loop).
@@ -63,6 +63,8 @@ SIMD_FLAGS_srgb_encode_portable := -fno-tree-vectorize
 SIMD_FLAGS_srgb_encode_avx2 := -mavx2
 SIMD_FLAGS_srgb_encode_avx512 := -mavx512f
 SIMD_FLAGS_vertex_avx2 := -mavx2 -mfma
+SIMD_FLAGS_depth_avx2 := -mavx2
+SIMD_FLAGS_depth_avx512 := -mavx512f
 
 .PHONY: all deps check test verify bench install uninstall clean calibrate derive demo data fuzz man firmware
 all: lib/libnormal.a shellrender

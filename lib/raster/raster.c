@@ -90,6 +90,7 @@ typedef struct nrm_frame_ {
     int fused;               /* nlerp in f32 without a plan: the shading kernel normalizes (nrm_shade_fuse_()) */
     nrm_simd path;
     nrm_queue_fn_ queue_kernel;
+    nrm_depth_kernels_ depth;
     int strips;
     nrm_setup_cursor_ start; /* the setup's cursor at the frame's start, each setup's copy to run on */
     nrm_strip_list_ lists[MAX_THREADS]; /* each band's own strips (take_strip(), raster_band.c) */
@@ -112,7 +113,7 @@ static void band_begin(frame *f, int i, int workers, const nrm_rtri_ *tris, cons
                        int clear, int chunk_no)
 {
     f->bands[i] = (nrm_band_){.opt = f->o, .fused = f->fused, .fb = f->fb, .tris = tris, .bins = bins,
-                              .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel,
+                              .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel, .depth = f->depth,
                               .strip_rows = NRM_STRIP_ROWS_, .clear = clear, .index = i, .lists = f->lists,
                               .workers = workers, .chunk_no = chunk_no, .status = NRM_OK};
     f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count};
@@ -275,6 +276,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     f->fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP;
     f->path = nrm_simd_best();
     f->queue_kernel = nrm_queue_kernel_(f->path);
+    f->depth = nrm_depth_kernels_on_(f->path);
     f->strips = (fb->h + NRM_STRIP_ROWS_ - 1) / NRM_STRIP_ROWS_;
     int nt = nrm_crew_ready_(&fb->crew, o->threads < f->strips ? o->threads : f->strips); /* any count draws every strip */
     nrm_render_stats out = {0};

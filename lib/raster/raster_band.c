@@ -1,5 +1,6 @@
 /* raster_band.c - pass 1 for one band (strips of rows): edge walking with
- * llvmpipe's tie rule (raster_internal.h), the depth test, and a record of
+ * llvmpipe's tie rule (raster_internal.h), the depth test (a lane mask a
+ * block on SIMD paths: depth/depth_kernels.h), and a record of
  * each span with a pixel in front, whose pixels pass 2 shades
  * (raster_defer.c); the span stage's normals (raster_span.c) for the
  * methods the shading kernel does not fuse. */
@@ -66,17 +67,11 @@ static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, const nrm_planes_ 
     return 1;
 }
 
-/* Depth at pixel i, as the queue computes it: in float. */
-static float span_depth(const row_span *s, size_t i) { return (float)s->at[A_Z] + (float)s->step[A_Z] * (float)i; }
-
 /* The first pixel in front of what is drawn (M if none): a span hidden behind
  * the depth buffer needs no normals. */
-static size_t first_visible(const row_span *s)
+static size_t first_visible(const nrm_band_ *b, const row_span *s)
 {
-    size_t i = 0;
-    while (i < s->M && !(span_depth(s, i) < s->depth[i]))
-        i++;
-    return i;
+    return b->depth.first((float)s->at[A_Z], (float)s->step[A_Z], s->M, s->depth);
 }
 
 /* Pass 1 for pixels first .. M-1 of span s: each in front of the depth
@@ -100,18 +95,7 @@ static void defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size
     rec->first = first;
     rec->mat = t->mat;
     rec->normalize = (ends != NULL || rec->tri != NULL) && !b->opt->unnormalized;
-    const float z0 = (float)s->at[A_Z], dz = (float)s->step[A_Z];
-    uint32_t id = q->id;
-    size_t passed = 0;
-    for (size_t i = first; i < M; i++) {
-        float z = z0 + dz * (float)i;
-        if (z < s->depth[i]) {
-            s->depth[i] = z;
-            owner[i] = id;
-            passed++;
-        }
-    }
-    b->passed += passed;
+    b->passed += b->depth.write((float)s->at[A_Z], (float)s->step[A_Z], first, M, s->depth, owner, q->id);
 }
 
 /* One row's span of t: deferred to pass 2 with its triangle where the kernel
@@ -123,7 +107,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
     row_span s;
     if (!row_extent(b, t, pl, row, xs, xl, &s))
         return NRM_OK;
-    size_t first = first_visible(&s);
+    size_t first = first_visible(b, &s);
     if (first == s.M)
         return NRM_OK;
     b->row = row;

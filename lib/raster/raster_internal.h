@@ -6,6 +6,7 @@
 #include <stdatomic.h>
 #include <stdint.h>
 #include "nrm/raster.h"
+#include "raster/depth/depth_kernels.h"
 #include "raster/queue/queue_kernels.h"
 #include "raster/shade/shade_kernels.h"
 #include "raster/srgb_lut.h"
@@ -169,6 +170,7 @@ typedef struct nrm_band_ {
     const size_t *bin_start;  /* strip s's are bins[bin_start[s] .. bin_start[s + 1]) */
     nrm_simd path;                  /* the shading kernels' */
     nrm_queue_fn_ queue_kernel;     /* pass 2's, for path */
+    nrm_depth_kernels_ depth;       /* pass 1's depth test, for path */
     int strip_rows;                 /* rows a strip */
     int clear;                      /* clear each strip before drawing it (the frame's first chunk, opt->clear) */
     int index;                      /* the band's: its scratch in the framebuffer */
