@@ -1,7 +1,7 @@
 /* test_depth.c - pass 1's depth test (raster/depth/depth_kernels.h): every
  * SIMD path finds the first pixel in front and writes the pixels in front,
- * depths and owners, exactly as the portable twin, for every span length
- * and first pixel, against buffers with pixels in front and behind, ties,
+ * depths and owners, exactly as the portable twin, for every span length,
+ * against buffers with pixels in front and behind, ties,
  * NaN, infinities and signed zeros, and writes nothing past the span. */
 #include <string.h>
 #include "raster/depth/depth_kernels.h"
@@ -39,13 +39,14 @@ static void test_every_path_matches_the_portable_twin(void **state)
                 memcpy(got_d, want_d, sizeof got_d);
                 for (size_t i = 0; i < M + PAD; i++) want_o[i] = got_o[i] = 77;
                 size_t first = nrm_depth_first_portable_(z0, dz, M, want_d), got_first = k.first(z0, dz, M, got_d);
-                size_t from = first + (size_t)round % 3 < M ? first + (size_t)round % 3 : first;
-                size_t n = nrm_depth_write_portable_(z0, dz, from, M, want_d, want_o, 5);
-                size_t got_n = k.write(z0, dz, from, M, got_d, got_o, 5);
-                if (got_first != first || got_n != n || memcmp(want_d, got_d, sizeof got_d) ||
-                    memcmp(want_o, got_o, sizeof got_o))
-                    fail_msg("%s: M %zu, round %d: first %zu (portable %zu), %zu written (%zu), or the depths or owners differ",
-                             nrm_simd_name((nrm_simd)p), M, round, got_first, first, got_n, n);
+                size_t wfirst, gfirst;
+                size_t n = nrm_depth_write_portable_(z0, dz, M, want_d, want_o, 5, &wfirst);
+                size_t got_n = k.write(z0, dz, M, got_d, got_o, 5, &gfirst);
+                if (got_first != first || wfirst != first || gfirst != first || got_n != n ||
+                    memcmp(want_d, got_d, sizeof got_d) || memcmp(want_o, got_o, sizeof got_o))
+                    fail_msg("%s: M %zu, round %d: first %zu and %zu (portable %zu and %zu), %zu written (%zu), or the "
+                             "depths or owners differ", nrm_simd_name((nrm_simd)p), M, round, got_first, gfirst, first,
+                             wfirst, got_n, n);
                 checked++;
                 written += n;
             }
@@ -59,11 +60,15 @@ static void test_portable_tests_strictly(void **state)
     (void)state;
     float depth[6] = {0.5f, 0.25f, NAN, 0.75f, 1.0f, 0.0f}; /* the span: 0.5, 0.6, 0.7, 0.8, 0.9, 1.0 */
     uint32_t owner[6] = {0, 0, 0, 0, 0, 0};
+    size_t first;
     assert_int_equal(nrm_depth_first_portable_(0.5f, 0.1f, 6, depth), 4); /* a tie, behind, NaN, behind: 0.9 < 1 */
-    assert_int_equal(nrm_depth_write_portable_(0.5f, 0.1f, 0, 6, depth, owner, 9), 1);
+    assert_int_equal(nrm_depth_write_portable_(0.5f, 0.1f, 6, depth, owner, 9, &first), 1);
+    assert_int_equal(first, 4);
     assert_true(depth[4] == 0.5f + 0.1f * 4.0f && owner[4] == 9);
     assert_true(depth[0] == 0.5f && owner[0] == 0 && isnan(depth[2]) && owner[5] == 0);
     assert_int_equal(nrm_depth_first_portable_(0.5f, 0.1f, 4, depth), 4); /* none of the first four: M */
+    assert_int_equal(nrm_depth_write_portable_(0.5f, 0.1f, 4, depth, owner, 9, &first), 0);
+    assert_int_equal(first, 4);
 }
 
 int main(void)

@@ -74,14 +74,14 @@ static size_t first_visible(const nrm_band_ *b, const row_span *s)
     return b->depth.first((float)s->at[A_Z], (float)s->step[A_Z], s->M, s->depth);
 }
 
-/* Pass 1 for pixels first .. M-1 of span s: each in front of the depth
- * buffer takes its depth and becomes the span's (rec).  The record keeps
+/* Pass 1 for span s: each pixel in front of the depth buffer takes its
+ * depth and becomes the span's (rec); how many did (0: rec is dropped).  The record keeps
  * what pass 2 queues its pixels with: their perspective numerators P/w and
  * 1/w (P and 1 screen-linearly) and their normals, the span stage's (in the
  * record's pool) or, with ends, nlerp's lerp of ends[0], ends[1] exactly as
  * nrm_span() computes it (span_internal.h), which the kernel normalizes. */
-static void defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size_t first, nrm_span_rec_ *rec,
-                       const nrm_vec3 *ends, uint32_t flag)
+static size_t defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, nrm_span_rec_ *rec,
+                         const nrm_vec3 *ends, uint32_t flag)
 {
     size_t M = s->M;
     uint32_t *owner = b->owner + (size_t)(b->row - b->strip_top) * (size_t)b->fb->w + (size_t)s->x0;
@@ -92,10 +92,15 @@ static void defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, size
     q->fma_end = flag ? (uint32_t)nrm_rsqrt_fma_end_(b->path, M) : 0;
     if (!rec->tri)
         nrm_planes_queue_span_(q, s->at, s->step, ends);
-    rec->first = first;
     rec->mat = t->mat;
     rec->normalize = (ends != NULL || rec->tri != NULL) && !b->opt->unnormalized;
-    b->passed += b->depth.write((float)s->at[A_Z], (float)s->step[A_Z], first, M, s->depth, owner, q->id);
+    size_t passed = b->depth.write((float)s->at[A_Z], (float)s->step[A_Z], M, s->depth, owner, q->id, &rec->first);
+    if (passed == 0) { /* hidden: the record given back, its id unused */
+        b->nspans--;
+        b->next_id--;
+    }
+    b->passed += passed;
+    return passed;
 }
 
 /* One row's span of t: deferred to pass 2 with its triangle where the kernel
@@ -107,9 +112,6 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
     row_span s;
     if (!row_extent(b, t, pl, row, xs, xl, &s))
         return NRM_OK;
-    size_t first = first_visible(b, &s);
-    if (first == s.M)
-        return NRM_OK;
     b->row = row;
     b->x0 = s.x0;
     int how = b->fused ? nrm_shade_fuse_(b->path, b->opt->kernel.method.norm, s.M) : NRM_FUSE_NONE_;
@@ -119,9 +121,11 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
         rec->tri = t;
         rec->dx = s.dx;
         rec->dy = s.dy;
-        defer_span(b, t, &s, first, rec, NULL, flag);
+        defer_span(b, t, &s, rec, NULL, flag); /* the depth test first: a hidden span's record is dropped */
         return NRM_OK;
     }
+    if (first_visible(b, &s) == s.M)
+        return NRM_OK; /* hidden: no normals to make */
     if (!*full) {
         nrm_planes_make_(t, b->opt->perspective, pl); /* its depth's plane with the same bits */
         *full = 1;
@@ -133,7 +137,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
         nrm_planes_fused_scale_(b, ends);
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);
-        defer_span(b, t, &s, first, nrm_defer_span_(b, s.M, 0), ends, flag);
+        defer_span(b, t, &s, nrm_defer_span_(b, s.M, 0), ends, flag);
         return NRM_OK;
     }
     nrm_span_rec_ *rec = nrm_defer_span_(b, s.M, 1);
@@ -143,7 +147,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
         b->nspans--; /* its id stays unused */
         return st;
     }
-    defer_span(b, t, &s, first, rec, NULL, 0);
+    defer_span(b, t, &s, rec, NULL, 0);
     return NRM_OK;
 }
 

@@ -29,8 +29,8 @@ size_t nrm_depth_first_avx512_(float z0, float dz, size_t M, const float *depth)
 {
     return nrm_depth_first_portable_(z0, dz, M, depth);
 }
-size_t nrm_depth_write_avx512_(float z0, float dz, size_t first, size_t M, float *depth, uint32_t *owner, uint32_t id)
+size_t nrm_depth_write_avx512_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first)
 {
-    return nrm_depth_write_portable_(z0, dz, first, M, depth, owner, id);
+    return nrm_depth_write_portable_(z0, dz, M, depth, owner, id, first);
 }
 #endif

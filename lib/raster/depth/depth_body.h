@@ -27,16 +27,22 @@ size_t DEPTH_NAME(first_)(float z0, float dz, size_t M, const float *depth)
     return M;
 }
 
-size_t DEPTH_NAME(write_)(float z0, float dz, size_t first, size_t M, float *depth, uint32_t *owner, uint32_t id)
+size_t DEPTH_NAME(write_)(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first)
 {
     size_t passed = 0;
-    for (size_t i = first; i < M; i += DEPTH_W) {
+    *first = M;
+    for (size_t i = 0; i < M; i += DEPTH_W) {
         v_m in = v_below(M - i);
         v_f z = lane_depths(z0, dz, i);
         v_m front = v_lt_in(in, z, v_load_in(depth + i, in));
+        unsigned bits = v_bits(front);
+        if (!bits)
+            continue;
         v_store_in(depth + i, front, z);
         v_store_id(owner + i, front, id);
-        passed += (size_t)__builtin_popcount(v_bits(front));
+        if (passed == 0)
+            *first = i + (size_t)__builtin_ctz(bits);
+        passed += (size_t)__builtin_popcount(bits);
     }
     DEPTH_DONE();
     return passed;

@@ -13,10 +13,10 @@
 
 /* The span's first pixel in front of depth[] (M if none), which it leaves as it is. */
 typedef size_t (*nrm_depth_first_fn_)(float z0, float dz, size_t M, const float *depth);
-/* Pixels first .. M-1 in front of depth[] take their depth there and id in
- * owner[]; how many did. */
-typedef size_t (*nrm_depth_write_fn_)(float z0, float dz, size_t first, size_t M, float *depth, uint32_t *owner,
-                                      uint32_t id);
+/* The span's pixels in front of depth[] take their depth there and id in
+ * owner[]; how many did, and *first, the first of them (M if none). */
+typedef size_t (*nrm_depth_write_fn_)(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id,
+                                      size_t *first);
 
 typedef struct nrm_depth_kernels_ {
     nrm_depth_first_fn_ first;
@@ -27,13 +27,13 @@ typedef struct nrm_depth_kernels_ {
 nrm_depth_kernels_ nrm_depth_kernels_on_(nrm_simd p);
 
 size_t nrm_depth_first_portable_(float z0, float dz, size_t M, const float *depth);
-size_t nrm_depth_write_portable_(float z0, float dz, size_t first, size_t M, float *depth, uint32_t *owner, uint32_t id);
+size_t nrm_depth_write_portable_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first);
 /* Each SIMD path's: ready_ is 0 where this build has no code for it. */
 int nrm_depth_ready_avx2_(void);
 size_t nrm_depth_first_avx2_(float z0, float dz, size_t M, const float *depth);
-size_t nrm_depth_write_avx2_(float z0, float dz, size_t first, size_t M, float *depth, uint32_t *owner, uint32_t id);
+size_t nrm_depth_write_avx2_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first);
 int nrm_depth_ready_avx512_(void);
 size_t nrm_depth_first_avx512_(float z0, float dz, size_t M, const float *depth);
-size_t nrm_depth_write_avx512_(float z0, float dz, size_t first, size_t M, float *depth, uint32_t *owner, uint32_t id);
+size_t nrm_depth_write_avx512_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first);
 
 #endif

@@ -10,15 +10,17 @@ size_t nrm_depth_first_portable_(float z0, float dz, size_t M, const float *dept
     return i;
 }
 
-size_t nrm_depth_write_portable_(float z0, float dz, size_t first, size_t M, float *depth, uint32_t *owner, uint32_t id)
+size_t nrm_depth_write_portable_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first)
 {
     size_t passed = 0;
-    for (size_t i = first; i < M; i++) {
+    *first = M;
+    for (size_t i = 0; i < M; i++) {
         float z = z0 + dz * (float)i;
         if (z < depth[i]) {
             depth[i] = z;
             owner[i] = id;
-            passed++;
+            if (passed++ == 0)
+                *first = i;
         }
     }
     return passed;
