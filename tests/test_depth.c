@@ -30,6 +30,8 @@ static void test_every_path_matches_the_portable_twin(void **state)
     size_t checked = 0, written = 0;
     for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
         nrm_depth_kernels_ k = nrm_depth_kernels_on_((nrm_simd)p);
+        if ((p == NRM_SIMD_AVX2 || p == NRM_SIMD_AVX512) && nrm_simd_supported((nrm_simd)p))
+            assert_true(k.first != nrm_depth_first_portable_ && k.write != nrm_depth_write_portable_);
         for (size_t M = 1; M <= MAX_M; M++)
             for (int round = 0; round < 12; round++) {
                 float z0 = round % 4 == 3 ? 0.0f : rand_range(&r, -0.5f, 1.5f), dz = rand_range(&r, -0.05f, 0.05f);

@@ -21,16 +21,8 @@ static inline unsigned v_bits(v_m m) { return (unsigned)m; }
 static inline void v_store_in(float *p, v_m m, v_f a) { _mm512_mask_storeu_ps(p, m, a); }
 static inline void v_store_id(uint32_t *p, v_m m, uint32_t id) { _mm512_mask_storeu_epi32(p, m, _mm512_set1_epi32((int32_t)id)); }
 #define DEPTH_DONE() _mm256_zeroupper()
-#define DEPTH_NAME(x) nrm_depth_##x##avx512_
+#define DEPTH_ENTRY nrm_depth_kernels_ nrm_depth_avx512_(void)
 #include "raster/depth/depth_body.h"
 #else
-int nrm_depth_ready_avx512_(void) { return 0; }
-size_t nrm_depth_first_avx512_(float z0, float dz, size_t M, const float *depth)
-{
-    return nrm_depth_first_portable_(z0, dz, M, depth);
-}
-size_t nrm_depth_write_avx512_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first)
-{
-    return nrm_depth_write_portable_(z0, dz, M, depth, owner, id, first);
-}
+nrm_depth_kernels_ nrm_depth_avx512_(void) { return (nrm_depth_kernels_){NULL, NULL}; }
 #endif

@@ -1,7 +1,7 @@
 /* depth_body.h - internal: pass 1's depth test, W lanes a block, that the
  * SIMD paths instantiate (depth_kernels.h).  Each including file defines
  * v_f (W floats), v_m (a lane mask) and the v_* operations below, then
- * DEPTH_NAME(x), its kernels' names; each lane does the portable twin's
+ * DEPTH_ENTRY, the function that gives its kernels; each lane does the portable twin's
  * operations (depth_portable.c). */
 #include "raster/depth/depth_kernels.h"
 
@@ -11,9 +11,7 @@ static inline v_f lane_depths(float z0, float dz, size_t i)
     return v_add(v_set(z0), v_mul(v_set(dz), v_lane_index((int32_t)i)));
 }
 
-int DEPTH_NAME(ready_)(void) { return 1; }
-
-size_t DEPTH_NAME(first_)(float z0, float dz, size_t M, const float *depth)
+static size_t first_in_front(float z0, float dz, size_t M, const float *depth)
 {
     for (size_t i = 0; i < M; i += DEPTH_W) {
         v_m in = v_below(M - i);
@@ -27,7 +25,7 @@ size_t DEPTH_NAME(first_)(float z0, float dz, size_t M, const float *depth)
     return M;
 }
 
-size_t DEPTH_NAME(write_)(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first)
+static size_t write_in_front(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first)
 {
     size_t passed = 0;
     *first = M;
@@ -47,3 +45,5 @@ size_t DEPTH_NAME(write_)(float z0, float dz, size_t M, float *depth, uint32_t *
     DEPTH_DONE();
     return passed;
 }
+
+DEPTH_ENTRY { return (nrm_depth_kernels_){first_in_front, write_in_front}; }

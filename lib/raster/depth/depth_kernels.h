@@ -28,12 +28,8 @@ nrm_depth_kernels_ nrm_depth_kernels_on_(nrm_simd p);
 
 size_t nrm_depth_first_portable_(float z0, float dz, size_t M, const float *depth);
 size_t nrm_depth_write_portable_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first);
-/* Each SIMD path's: ready_ is 0 where this build has no code for it. */
-int nrm_depth_ready_avx2_(void);
-size_t nrm_depth_first_avx2_(float z0, float dz, size_t M, const float *depth);
-size_t nrm_depth_write_avx2_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first);
-int nrm_depth_ready_avx512_(void);
-size_t nrm_depth_first_avx512_(float z0, float dz, size_t M, const float *depth);
-size_t nrm_depth_write_avx512_(float z0, float dz, size_t M, float *depth, uint32_t *owner, uint32_t id, size_t *first);
+/* Each SIMD path's kernels: NULL where this build has no code for it. */
+nrm_depth_kernels_ nrm_depth_avx2_(void);
+nrm_depth_kernels_ nrm_depth_avx512_(void);
 
 #endif
