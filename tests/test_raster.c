@@ -364,6 +364,53 @@ static void test_thread_count_invariance(void **state)
     nrm_scene_destroy(s);
 }
 
+/* The pixel pipeline on each SIMD path (nrm_raster_path_) draws the portable
+ * twin's frame: the same sRGB bytes and depths for every nlerp normalizer
+ * but rsqrt, whose vector forms take each path's own estimate, and for it
+ * the same depths and colours within 1 level. */
+static void test_every_path_draws_the_portable_frame(void **state)
+{
+    (void)state;
+    const char *scenes[] = {"data/torus.gltf", "data/big-triangles.gltf", "data/near-antiparallel.gltf",
+                            "data/paper-surface.gltf"};
+    const int W = 240, H = 180;
+    size_t compared = 0, off_by_one = 0;
+    for (size_t si = 0; si < sizeof scenes / sizeof scenes[0]; si++) {
+        nrm_scene *s = load_scene(scenes[si]);
+        for (int n = 0; n < NRM_NORMALIZER_COUNT; n++) {
+            nrm_raster_options o = nrm_raster_defaults();
+            o.kernel.method = (nrm_method){NRM_SPAN_NLERP, (nrm_normalizer)n};
+            o.threads = 2;
+            nrm_framebuffer *twin = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
+            nrm_raster_path_ = NRM_SIMD_PORTABLE;
+            assert_int_equal(nrm_render(s, &o, twin, NULL), NRM_OK);
+            for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
+                if (!nrm_simd_supported((nrm_simd)p))
+                    continue;
+                nrm_framebuffer *fb = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
+                nrm_raster_path_ = (nrm_simd)p;
+                assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+                assert_memory_equal(nrm_framebuffer_depth(twin), nrm_framebuffer_depth(fb), (size_t)W * H * sizeof(float));
+                const uint8_t *a = nrm_framebuffer_srgb8(twin), *b = nrm_framebuffer_srgb8(fb);
+                for (size_t i = 0; i < 3 * (size_t)W * H; i++) {
+                    int d = abs((int)a[i] - (int)b[i]);
+                    if (d > (n == NRM_RSQRT))
+                        fail_msg("%s, %s on %s: byte %zu is %d, the portable twin's %d", scenes[si],
+                                 nrm_method_name(o.kernel.method), nrm_simd_name((nrm_simd)p), i, b[i], a[i]);
+                    off_by_one += d != 0;
+                }
+                compared++;
+                nrm_framebuffer_destroy(fb);
+            }
+            nrm_framebuffer_destroy(twin);
+        }
+        nrm_scene_destroy(s);
+    }
+    nrm_raster_path_ = NRM_SIMD_COUNT;
+    print_message("%zu frames against the portable twin's, %zu bytes 1 level off (rsqrt)\n", compared, off_by_one);
+    assert_true(compared >= 4 * NRM_NORMALIZER_COUNT);
+}
+
 /* A framebuffer keeps its render threads between renders (crew.h): one
  * framebuffer drawn at 3, 1, 12, 2, 5, 2 and 4 threads in turn, its crew
  * growing and its workers sitting out a render, gives the one-thread image
@@ -674,6 +721,7 @@ int main(void)
         cmocka_unit_test(test_thread_count_invariance),
         cmocka_unit_test(test_depth_planes_are_the_planes),
         cmocka_unit_test(test_kept_threads_any_count),
+        cmocka_unit_test(test_every_path_draws_the_portable_frame),
         cmocka_unit_test(test_chunks_change_nothing),
         cmocka_unit_test(test_back_faces),
         cmocka_unit_test(test_band_clear_is_a_clear),

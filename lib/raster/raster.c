@@ -24,6 +24,7 @@
 #define MAX_THREADS NRM_RASTER_MAX_THREADS_
 
 size_t nrm_setup_copies_bytes_ = NRM_SETUP_COPIES_BYTES_;
+nrm_simd nrm_raster_path_ = NRM_SIMD_COUNT;
 
 void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
 {
@@ -274,7 +275,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     f->lights = lights;
     f->eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
     f->fused = !o->plan && o->kernel.format == NRM_FORMAT_F32 && o->kernel.method.span == NRM_SPAN_NLERP;
-    f->path = nrm_simd_best();
+    f->path = nrm_raster_simd_();
     f->queue_kernel = nrm_queue_kernel_(f->path);
     f->depth = nrm_depth_kernels_on_(f->path);
     f->strips = (fb->h + NRM_STRIP_ROWS_ - 1) / NRM_STRIP_ROWS_;

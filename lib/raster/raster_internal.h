@@ -25,6 +25,15 @@
 #define NRM_RASTER_SETUP_COPIES_ 8
 #define NRM_SETUP_COPIES_BYTES_ ((size_t)256 << 20)
 extern size_t nrm_setup_copies_bytes_;
+/* The SIMD path of the pixel pipeline's kernels (vertex stage, depth test,
+ * queue, shading, sRGB): nrm_simd_best() while nrm_raster_path_ is
+ * NRM_SIMD_COUNT (the default) or names a path this CPU lacks; tests set it
+ * to draw a frame on each path. */
+extern nrm_simd nrm_raster_path_;
+static inline nrm_simd nrm_raster_simd_(void)
+{
+    return nrm_raster_path_ < NRM_SIMD_COUNT && nrm_simd_supported(nrm_raster_path_) ? nrm_raster_path_ : nrm_simd_best();
+}
 
 /* Working memory that renders keep in their framebuffer from frame to frame,
  * so that a frame pays neither the allocator nor the kernel's first-touch

@@ -129,7 +129,7 @@ void nrm_raster_setup_begin_(const nrm_scene *s, int w, int h, nrm_setup_cursor_
         c->max_vertices = s->meshes[i].vertex_count > c->max_vertices ? s->meshes[i].vertex_count : c->max_vertices;
     }
     c->ready_mesh = SIZE_MAX;
-    c->path = nrm_simd_best();
+    c->path = nrm_raster_simd_();
 }
 
 int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c)
