@@ -4,7 +4,9 @@
  * then SHADE_ENTRY, the kernel's name; a path with FMA defines SHADE_FMA
  * and v_fma(a, b, c) = a b + c, v_fnma(a, b, c) = c - a b (one rounding),
  * v_flag_fma() and v_msel() for rsqrt's fused lanes, which no other path
- * is given (nrm_rsqrt_fma_end_()). */
+ * is given (nrm_rsqrt_fma_end_()); a path with vectors of doubles defines
+ * SHADE_ROBUST_D, v_abs() and v_robust_d(), robust's formula in double
+ * (nrm_normalize_robust(): the same operations, so the same bits). */
 #include <float.h>
 #include "nrm/normalize.h"
 #include "raster/shade/shade_kernels.h"
@@ -151,8 +153,20 @@ static inline void v_normalize_by(nrm_normalizer m, const uint32_t *px, v_f *x, 
 #endif
         break;
     }
+    case NRM_ROBUST: /* nrm_normalize_robust(): in double, by the path where it has the form */
+#ifdef SHADE_ROBUST_D
+    {
+        v_f big = v_set(FLT_MAX), zero = v_set(0.0f), ax = v_abs(ox), ay = v_abs(oy), az = v_abs(oz);
+        /* finite and not zero: its formula; the rest (NaN, Inf, zero) one by one */
+        ok = v_and(v_and(v_le(ax, big), v_le(ay, big)), v_le(az, big));
+        ok = v_and(ok, v_or(v_or(v_gt(ax, zero), v_gt(ay, zero)), v_gt(az, zero)));
+        v_robust_d(ox, oy, oz, x, y, z);
+        if (!v_all(ok))
+            v_robust_lanes(ok, ox, oy, oz, x, y, z);
+        return;
+    }
+#endif
     case NRM_CLASSICAL: /* above */
-    case NRM_ROBUST: /* in double, lane by lane */
     case NRM_NORMALIZER_COUNT: ok = v_lt(d, d); break; /* every lane robust */
     }
     *x = v_mul(ox, s); *y = v_mul(oy, s); *z = v_mul(oz, s);
