@@ -64,8 +64,9 @@ static inline size_t nrm_shade_lanes_(nrm_simd p)
  * every pixel flagged NRM_PX_BLOCK_ or NRM_PX_FMA_ (rsqrt's vector forms);
  * NRM_FUSE_NONE_, the span stage's.  Every normalizer fuses: the batch
  * forms of classical, classical-3div, newton, taylor, fastinv and
- * fastinv-wm are the same operations on every path, robust is the scalar
- * double rule on every lane, and rsqrt is what nrm_span() runs: on spans
+ * fastinv-wm are the same operations on every path, robust is the double
+ * rule's operations on every lane (in vectors of doubles on the SIMD
+ * paths), and rsqrt is what nrm_span() runs: on spans
  * under NRM_SPAN_SIMD_MIN_ pixels the portable twin's estimate and Newton
  * steps (nrm_rsqrt_portable_()); on longer ones, in the blocks of
  * normalize_simd_body.h's rsqrt_nlerp_, the path's own estimate and one
