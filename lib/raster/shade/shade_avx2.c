@@ -36,25 +36,14 @@ static inline v_m v_flag_fma(const uint32_t *p) /* NRM_PX_FMA_, bit 30, moved to
 static inline v_m v_msel(v_m m, v_m a, v_m b) { return _mm256_blendv_ps(b, a, m); }
 #define SHADE_ROBUST_D
 static inline v_f v_abs(v_f a) { return _mm256_and_ps(a, _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff))); }
-/* (x, y, z) / sqrt(x x + y y + z z) in double, 4 lanes a half */
-static inline void v_robust_d(v_f x, v_f y, v_f z, v_f *rx, v_f *ry, v_f *rz)
-{
-    v_f in[3] = {x, y, z}, *out[3] = {rx, ry, rz};
-    __m256d c[2][3];
-    for (int k = 0; k < 3; k++) {
-        c[0][k] = _mm256_cvtps_pd(_mm256_castps256_ps128(in[k]));
-        c[1][k] = _mm256_cvtps_pd(_mm256_extractf128_ps(in[k], 1));
-    }
-    __m128 q[2][3];
-    for (int h = 0; h < 2; h++) {
-        __m256d dd = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(c[h][0], c[h][0]), _mm256_mul_pd(c[h][1], c[h][1])),
-                                   _mm256_mul_pd(c[h][2], c[h][2]));
-        __m256d l = _mm256_sqrt_pd(dd);
-        for (int k = 0; k < 3; k++) q[h][k] = _mm256_cvtpd_ps(_mm256_div_pd(c[h][k], l));
-    }
-    for (int k = 0; k < 3; k++)
-        *out[k] = _mm256_insertf128_ps(_mm256_castps128_ps256(q[0][k]), q[1][k], 1);
-}
+/* half h of a vector as doubles, and two halves back as floats (rounded to nearest) */
+typedef __m256d v_d;
+static inline v_d vd_half(v_f a, int h) { return _mm256_cvtps_pd(h ? _mm256_extractf128_ps(a, 1) : _mm256_castps256_ps128(a)); }
+static inline v_f vd_join(v_d lo, v_d hi) { return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(lo)), _mm256_cvtpd_ps(hi), 1); }
+static inline v_d vd_add(v_d a, v_d b) { return _mm256_add_pd(a, b); }
+static inline v_d vd_mul(v_d a, v_d b) { return _mm256_mul_pd(a, b); }
+static inline v_d vd_div(v_d a, v_d b) { return _mm256_div_pd(a, b); }
+static inline v_d vd_sqrt(v_d a) { return _mm256_sqrt_pd(a); }
 static inline v_m v_and(v_m a, v_m b) { return _mm256_and_ps(a, b); }
 static inline v_m v_or(v_m a, v_m b) { return _mm256_or_ps(a, b); }
 static inline int v_all(v_m m) { return _mm256_movemask_ps(m) == 0xff; }

@@ -31,25 +31,21 @@ static inline v_m v_flag_fma(const uint32_t *p)
 static inline v_m v_msel(v_m m, v_m a, v_m b) { return (v_m)((m & a) | (~m & b)); }
 #define SHADE_ROBUST_D
 static inline v_f v_abs(v_f a) { return _mm512_castsi512_ps(_mm512_and_si512(_mm512_castps_si512(a), _mm512_set1_epi32(0x7fffffff))); }
-/* (x, y, z) / sqrt(x x + y y + z z) in double, 8 lanes a half */
-static inline void v_robust_d(v_f x, v_f y, v_f z, v_f *rx, v_f *ry, v_f *rz)
+/* half h of a vector as doubles, and two halves back as floats (rounded to nearest) */
+typedef __m512d v_d;
+static inline v_d vd_half(v_f a, int h)
 {
-    v_f in[3] = {x, y, z}, *out[3] = {rx, ry, rz};
-    __m512d c[2][3];
-    for (int k = 0; k < 3; k++) {
-        c[0][k] = _mm512_cvtps_pd(_mm512_castps512_ps256(in[k]));
-        c[1][k] = _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(in[k]), 1)));
-    }
-    __m256 q[2][3];
-    for (int h = 0; h < 2; h++) {
-        __m512d dd = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(c[h][0], c[h][0]), _mm512_mul_pd(c[h][1], c[h][1])),
-                                   _mm512_mul_pd(c[h][2], c[h][2]));
-        __m512d l = _mm512_sqrt_pd(dd);
-        for (int k = 0; k < 3; k++) q[h][k] = _mm512_cvtpd_ps(_mm512_div_pd(c[h][k], l));
-    }
-    for (int k = 0; k < 3; k++)
-        *out[k] = _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(q[0][k])), _mm256_castps_pd(q[1][k]), 1));
+    return _mm512_cvtps_pd(h ? _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(a), 1)) : _mm512_castps512_ps256(a));
 }
+static inline v_f vd_join(v_d lo, v_d hi)
+{
+    return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castps_pd(_mm512_castps256_ps512(_mm512_cvtpd_ps(lo))),
+                                               _mm256_castps_pd(_mm512_cvtpd_ps(hi)), 1));
+}
+static inline v_d vd_add(v_d a, v_d b) { return _mm512_add_pd(a, b); }
+static inline v_d vd_mul(v_d a, v_d b) { return _mm512_mul_pd(a, b); }
+static inline v_d vd_div(v_d a, v_d b) { return _mm512_div_pd(a, b); }
+static inline v_d vd_sqrt(v_d a) { return _mm512_sqrt_pd(a); }
 static inline v_m v_and(v_m a, v_m b) { return (v_m)(a & b); }
 static inline v_m v_or(v_m a, v_m b) { return (v_m)(a | b); }
 static inline int v_all(v_m m) { return m == 0xffff; }

@@ -5,8 +5,8 @@
  * and v_fma(a, b, c) = a b + c, v_fnma(a, b, c) = c - a b (one rounding),
  * v_flag_fma() and v_msel() for rsqrt's fused lanes, which no other path
  * is given (nrm_rsqrt_fma_end_()); a path with vectors of doubles defines
- * SHADE_ROBUST_D, v_abs() and v_robust_d(), robust's formula in double
- * (nrm_normalize_robust(): the same operations, so the same bits). */
+ * SHADE_ROBUST_D, v_abs(), v_d (half a vector's lanes as doubles) and the
+ * vd_* operations, for robust's formula in double (v_robust_d()). */
 #include <float.h>
 #include "nrm/normalize.h"
 #include "raster/shade/shade_kernels.h"
@@ -83,6 +83,22 @@ static inline void v_normalize(v_f *x, v_f *y, v_f *z)
     if (!v_all(ok))
         v_robust_lanes(ok, ox, oy, oz, x, y, z);
 }
+
+#ifdef SHADE_ROBUST_D
+/* nrm_normalize_robust()'s formula for finite non-zero (x, y, z): d = x x +
+ * y y + z z in double (each square exact), each component over sqrt(d),
+ * rounded to float; the same operations, so the same bits. */
+static inline void v_robust_d(v_f x, v_f y, v_f z, v_f *rx, v_f *ry, v_f *rz)
+{
+    v_d q[3][2];
+    for (int h = 0; h < 2; h++) {
+        v_d dx = vd_half(x, h), dy = vd_half(y, h), dz = vd_half(z, h);
+        v_d l = vd_sqrt(vd_add(vd_add(vd_mul(dx, dx), vd_mul(dy, dy)), vd_mul(dz, dz)));
+        q[0][h] = vd_div(dx, l); q[1][h] = vd_div(dy, l); q[2][h] = vd_div(dz, l);
+    }
+    *rx = vd_join(q[0][0], q[0][1]); *ry = vd_join(q[1][0], q[1][1]); *rz = vd_join(q[2][0], q[2][1]);
+}
+#endif
 
 /* Normalize (x, y, z) in place by normalizer m, lane by lane with
  * nrm/normalize.h's operations in its order; lanes out of m's domain take

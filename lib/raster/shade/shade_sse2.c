@@ -22,24 +22,14 @@ static inline v_m v_flag(const uint32_t *p) { return _mm_castsi128_ps(_mm_srai_e
 static inline v_f v_rsqrt_est(v_f a) { return _mm_rsqrt_ps(a); } /* normalize_sse2.c's V_RSQRT_EST */
 #define SHADE_ROBUST_D
 static inline v_f v_abs(v_f a) { return _mm_and_ps(a, _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff))); }
-/* (x, y, z) / sqrt(x x + y y + z z) in double, 2 lanes a half */
-static inline void v_robust_d(v_f x, v_f y, v_f z, v_f *rx, v_f *ry, v_f *rz)
-{
-    v_f in[3] = {x, y, z}, *out[3] = {rx, ry, rz};
-    __m128d c[2][3];
-    for (int k = 0; k < 3; k++) {
-        c[0][k] = _mm_cvtps_pd(in[k]);
-        c[1][k] = _mm_cvtps_pd(_mm_movehl_ps(in[k], in[k]));
-    }
-    __m128 q[2][3];
-    for (int h = 0; h < 2; h++) {
-        __m128d dd = _mm_add_pd(_mm_add_pd(_mm_mul_pd(c[h][0], c[h][0]), _mm_mul_pd(c[h][1], c[h][1])), _mm_mul_pd(c[h][2], c[h][2]));
-        __m128d l = _mm_sqrt_pd(dd);
-        for (int k = 0; k < 3; k++) q[h][k] = _mm_cvtpd_ps(_mm_div_pd(c[h][k], l));
-    }
-    for (int k = 0; k < 3; k++)
-        *out[k] = _mm_movelh_ps(q[0][k], q[1][k]);
-}
+/* half h of a vector as doubles, and two halves back as floats (rounded to nearest) */
+typedef __m128d v_d;
+static inline v_d vd_half(v_f a, int h) { return _mm_cvtps_pd(h ? _mm_movehl_ps(a, a) : a); }
+static inline v_f vd_join(v_d lo, v_d hi) { return _mm_movelh_ps(_mm_cvtpd_ps(lo), _mm_cvtpd_ps(hi)); }
+static inline v_d vd_add(v_d a, v_d b) { return _mm_add_pd(a, b); }
+static inline v_d vd_mul(v_d a, v_d b) { return _mm_mul_pd(a, b); }
+static inline v_d vd_div(v_d a, v_d b) { return _mm_div_pd(a, b); }
+static inline v_d vd_sqrt(v_d a) { return _mm_sqrt_pd(a); }
 static inline v_m v_and(v_m a, v_m b) { return _mm_and_ps(a, b); }
 static inline v_m v_or(v_m a, v_m b) { return _mm_or_ps(a, b); }
 static inline int v_all(v_m m) { return _mm_movemask_ps(m) == 0xf; }
