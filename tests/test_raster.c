@@ -365,29 +365,31 @@ static void test_thread_count_invariance(void **state)
 }
 
 /* The pixel pipeline on each SIMD path (nrm_raster_path_) draws the portable
- * twin's frame: the same sRGB bytes and depths for every nlerp normalizer
- * but rsqrt, whose vector forms take each path's own estimate, and for it
- * the same depths and colours within 1 level. */
+ * twin's frame: the same sRGB bytes, normals and depths for every nlerp
+ * normalizer but rsqrt, whose vector forms take each path's own estimate,
+ * and for it the same depths and colours within 1 level; its normals
+ * differ somewhere, which shows that the path was taken. */
 static void test_every_path_draws_the_portable_frame(void **state)
 {
     (void)state;
     const char *scenes[] = {"data/torus.gltf", "data/big-triangles.gltf", "data/near-antiparallel.gltf",
                             "data/paper-surface.gltf"};
     const int W = 240, H = 180;
-    size_t compared = 0, off_by_one = 0;
+    const unsigned flags = NRM_FB_COLOR_SRGB8 | NRM_FB_NORMALS;
+    size_t compared = 0, off_by_one = 0, rsqrt_normals_off = 0;
     for (size_t si = 0; si < sizeof scenes / sizeof scenes[0]; si++) {
         nrm_scene *s = load_scene(scenes[si]);
         for (int n = 0; n < NRM_NORMALIZER_COUNT; n++) {
             nrm_raster_options o = nrm_raster_defaults();
             o.kernel.method = (nrm_method){NRM_SPAN_NLERP, (nrm_normalizer)n};
             o.threads = 2;
-            nrm_framebuffer *twin = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
+            nrm_framebuffer *twin = nrm_framebuffer_create_with(W, H, flags);
             nrm_raster_path_ = NRM_SIMD_PORTABLE;
             assert_int_equal(nrm_render(s, &o, twin, NULL), NRM_OK);
             for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
                 if (!nrm_simd_supported((nrm_simd)p))
                     continue;
-                nrm_framebuffer *fb = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
+                nrm_framebuffer *fb = nrm_framebuffer_create_with(W, H, flags);
                 nrm_raster_path_ = (nrm_simd)p;
                 assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
                 assert_memory_equal(nrm_framebuffer_depth(twin), nrm_framebuffer_depth(fb), (size_t)W * H * sizeof(float));
@@ -399,6 +401,12 @@ static void test_every_path_draws_the_portable_frame(void **state)
                                  nrm_method_name(o.kernel.method), nrm_simd_name((nrm_simd)p), i, b[i], a[i]);
                     off_by_one += d != 0;
                 }
+                const float *na = nrm_framebuffer_normals(twin), *nb = nrm_framebuffer_normals(fb);
+                if (n != NRM_RSQRT)
+                    assert_memory_equal(na, nb, 3 * (size_t)W * H * sizeof(float));
+                else
+                    for (size_t i = 0; i < 3 * (size_t)W * H; i++)
+                        rsqrt_normals_off += memcmp(&na[i], &nb[i], sizeof(float)) != 0;
                 compared++;
                 nrm_framebuffer_destroy(fb);
             }
@@ -407,8 +415,10 @@ static void test_every_path_draws_the_portable_frame(void **state)
         nrm_scene_destroy(s);
     }
     nrm_raster_path_ = NRM_SIMD_COUNT;
-    print_message("%zu frames against the portable twin's, %zu bytes 1 level off (rsqrt)\n", compared, off_by_one);
+    print_message("%zu frames against the portable twin's, %zu bytes 1 level off and %zu normal components "
+                  "otherwise (rsqrt)\n", compared, off_by_one, rsqrt_normals_off);
     assert_true(compared >= 4 * NRM_NORMALIZER_COUNT);
+    assert_true(rsqrt_normals_off > 0 || !nrm_simd_supported(NRM_SIMD_SSE2));
 }
 
 /* A framebuffer keeps its render threads between renders (crew.h): one

@@ -75,13 +75,13 @@ static size_t first_visible(const nrm_band_ *b, const row_span *s)
 }
 
 /* Pass 1 for span s: each pixel in front of the depth buffer takes its
- * depth and becomes the span's (rec); how many did (0: rec is dropped).  The record keeps
+ * depth and becomes the span's (rec), which is given back if none did.  The record keeps
  * what pass 2 queues its pixels with: their perspective numerators P/w and
  * 1/w (P and 1 screen-linearly) and their normals, the span stage's (in the
  * record's pool) or, with ends, nlerp's lerp of ends[0], ends[1] exactly as
  * nrm_span() computes it (span_internal.h), which the kernel normalizes. */
-static size_t defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, nrm_span_rec_ *rec,
-                         const nrm_vec3 *ends, uint32_t flag)
+static void defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, nrm_span_rec_ *rec,
+                       const nrm_vec3 *ends, uint32_t flag)
 {
     size_t M = s->M;
     uint32_t *owner = b->owner + (size_t)(b->row - b->strip_top) * (size_t)b->fb->w + (size_t)s->x0;
@@ -100,7 +100,6 @@ static size_t defer_span(nrm_band_ *b, const nrm_rtri_ *t, const row_span *s, nr
         b->next_id--;
     }
     b->passed += passed;
-    return passed;
 }
 
 /* One row's span of t: deferred to pass 2 with its triangle where the kernel
