@@ -131,7 +131,7 @@ static void test_rsqrt_spans_shade_to_nrm_span(void **state)
     static float x[MAX_M], y[MAX_M], z[MAX_M];
     nrm_material mt = {{0.05f, 0.05f, 0.06f}, {0.6f, 0.5f, 0.4f}, {0.5f, 0.5f, 0.5f}, 37.5f, 0};
     nrm_shade_light_ light = {0, {0.267f, 0.535f, 0.802f}, {1, 0.9f, 0.8f}};
-    nrm_shade_params_ prm = {{0, 0, 5}, &mt, 1, &light, 1};
+    nrm_shade_params_ prm = {{0, 0, 5}, &mt, 1, &light, 1, 1};
     const nrm_method rsqrt = {NRM_SPAN_NLERP, NRM_RSQRT};
     uint64_t r = 29;
     size_t fused = 0;

@@ -51,7 +51,7 @@ static void test_every_path_matches_the_portable_twin(void **state)
     static nrm_shade_batch_ want, got;
     uint64_t r = 7;
     for (int round = 0; round < 8 * FUSED_COUNT; round++) {
-        nrm_shade_params_ prm = {{0, 0, 5}, &mt, round % 4 != 3, lights, (size_t)(1 + round % 2)};
+        nrm_shade_params_ prm = {{0, 0, 5}, &mt, round % 4 != 3, lights, (size_t)(1 + round % 2), 1};
         fill(&want, &r, round % 2);
         want.norm = fused_of(round / 8);
         got = want;
@@ -75,7 +75,7 @@ static void test_every_path_matches_the_portable_twin(void **state)
 /* What the normalization tests shade with: a white diffuse material lit head-on. */
 static const nrm_material white = {{0, 0, 0}, {1, 1, 1}, {0, 0, 0}, 1, 0};
 static const nrm_shade_light_ head_on = {0, {0, 0, 1}, {1, 1, 1}};
-static const nrm_shade_params_ head_on_prm = {{0, 0, 5}, &white, 0, &head_on, 1};
+static const nrm_shade_params_ head_on_prm = {{0, 0, 5}, &white, 0, &head_on, 1, 1};
 
 /* The fused normalization is nrm_normalize()'s, bit for bit, for every
  * normalizer the kernels fuse, on every path. */

@@ -2,7 +2,10 @@
  * rasterizer, for every scene, size and thread count asked for, every nlerp
  * method and the fastest slerp-type one (angular-recurrence, 16 lanes), beside
  * the same frame with its normalization left out (nlerp's lerp shaded
- * unnormalized), which gives each method's normalization share of the frame.
+ * unnormalized), which gives each method's normalization share of the frame,
+ * and the frame with no normalization at all (V and H left unnormalized
+ * too), which bounds that share: all three normalizations' share of
+ * classical's frame.
  * A frame is a clear and a render into 8-bit sRGB colour and depth, what a
  * PNG render draws (the clear by the bands, strip by strip: o.clear); under --buffers float, a render into float colour,
  * normals and depth with the clear outside the timing (the frame that
@@ -31,21 +34,26 @@ static const char *const help =
     "                                  [--methods LIST|all] [--buffers srgb8|float] [--csv FILE]\n"
     "Time whole frames (clear + render to 8-bit sRGB and depth; --buffers float: render to float\n"
     "colour, normals and depth, the clear untimed) of every nlerp method and of\n"
-    "angular-recurrence, beside the frame with the normalization left out (rows and thread\n"
-    "counts interleaved, medians of N rounds, default 5), and classical's speedup over the\n"
-    "first thread count.  Defaults: scenes sphere-16k,torus,big-triangles,sphere-fine;\n"
+    "angular-recurrence, beside the frame with the normalization left out and the frame with\n"
+    "none at all (V and H unnormalized too; rows and thread counts interleaved, medians of N\n"
+    "rounds, default 5); the share of classical's frame that its three normalizations (N, V,\n"
+    "H) take, and classical's speedup over the first thread count.  Defaults: scenes sphere-16k,torus,big-triangles,sphere-fine;\n"
     "sizes 640x480,1024x1024,4096x4096; threads 1,2; methods: every nlerp one and\n"
     "angular-recurrence (--methods: those named, or all).\n";
 
 typedef struct frame_row { const char *name; nrm_raster_options o; } frame_row;
 
-/* The rows: the unnormalized lerp first, then the methods (those of wanted,
+/* The rows: the unnormalized lerp first, then the frame with no
+ * normalization (NO_NORMALIZATION_ROW), then the methods (those of wanted,
  * or every nlerp method and angular-recurrence). */
+#define NO_NORMALIZATION_ROW 1
 static size_t make_rows(frame_row *rows, const unsigned char *wanted)
 {
     size_t n = 0;
     rows[n] = (frame_row){"lerp (unnormalized)", nrm_raster_defaults()};
     rows[n++].o.unnormalized = 1;
+    rows[n] = (frame_row){"none (N, V, H)", nrm_raster_defaults()};
+    rows[n++].o.unnormalized = 2;
     for (size_t i = 0; i < nrm_method_count() && n < MAX_ROWS; i++) {
         const nrm_method_info *m = nrm_method_at(i);
         if (wanted ? wanted[i] : m->method.span == NRM_SPAN_NLERP || m->method.span == NRM_SPAN_ANGULAR_RECURRENCE) {
@@ -222,9 +230,12 @@ int bench_frames(int argc, char **argv)
                 for (size_t i = 0; i < nr && !rc; i++) {
                     frame_result r = {scene, rows[i].name, w[z], h[z], (int)thr[k], shaded, ms[k][i],
                                       i ? (ms[k][i] - ms[k][0]) / ms[k][i] : 0};
-                    print_result(&r, i == 0);
+                    print_result(&r, i <= NO_NORMALIZATION_ROW);
                     rc = keep(&all, &r);
                 }
+            for (size_t k = 0; k < nt && classical < nr; k++)
+                printf("%-14s %5dx%-5d %2d  classical: N, V and H take %.1f%% of the frame\n", scene, w[z], h[z],
+                       (int)thr[k], 100 * (ms[k][classical] - ms[k][NO_NORMALIZATION_ROW]) / ms[k][classical]);
             for (size_t k = 1; k < nt && classical < nr; k++) /* the classical row against the first thread count's */
                 printf("%-14s %5dx%-5d %2d  classical: %.2fx the frame at %d thread%s\n", scene, w[z], h[z], (int)thr[k],
                        ms[0][classical] / ms[k][classical], (int)thr[0], thr[0] == 1 ? "" : "s");

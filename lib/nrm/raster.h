@@ -101,7 +101,9 @@ typedef struct nrm_raster_options {
     nrm_span_probe *probe;     /* non-NULL: called for every span (slows the frame; for tests) */
     void *probe_ctx;
     int unnormalized;          /* 1: shade with nlerp's lerp left unnormalized (kernel classical f32, no plan):
-                                  the frame without its normalization, which benchmarks subtract */
+                                  the frame without its normalization, which benchmarks subtract;
+                                  2: the eye and half vectors V and H unnormalized too, the frame
+                                  without any normalization (wrong colours: for benchmarks only) */
     int clear;                 /* 1: clear fb first, as nrm_framebuffer_clear(), each thread the strips it
                                   draws (in parallel, and each strip still in cache when drawn) */
 } nrm_raster_options;

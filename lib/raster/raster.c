@@ -117,7 +117,8 @@ static void band_begin(frame *f, int i, int workers, const nrm_rtri_ *tris, cons
                               .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel, .depth = f->depth,
                               .strip_rows = NRM_STRIP_ROWS_, .clear = clear, .index = i, .lists = f->lists,
                               .workers = workers, .chunk_no = chunk_no, .status = NRM_OK};
-    f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count};
+    f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count,
+                                          f->o->unnormalized < 2};
 }
 
 /* Band b's counts into out. */
@@ -251,6 +252,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
 {
     if (!s || !o || !fb || !s->has_camera || o->threads < 1 || o->threads > MAX_THREADS ||
         (!o->plan && !nrm_format_supports(o->kernel.format, o->kernel.method)) ||
+        o->unnormalized < 0 || o->unnormalized > 2 ||
         (o->unnormalized && (o->plan || o->kernel.format != NRM_FORMAT_F32 || o->kernel.method.span != NRM_SPAN_NLERP ||
                              o->kernel.method.norm != NRM_CLASSICAL)))
         return NRM_E_ARG;

@@ -206,7 +206,8 @@ static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b
     v_f rw = v_div(v_set(1.0f), v_load(b->qw + i));
     v_f px = v_mul(v_load(b->qx + i), rw), py = v_mul(v_load(b->qy + i), rw), pz = v_mul(v_load(b->qz + i), rw);
     v_f vx = v_sub(v_set(prm->eye[0]), px), vy = v_sub(v_set(prm->eye[1]), py), vz = v_sub(v_set(prm->eye[2]), pz);
-    v_normalize(&vx, &vy, &vz);
+    if (prm->normalize_vh)
+        v_normalize(&vx, &vy, &vz);
     v_f c[3] = {v_set(mt->ambient[0]), v_set(mt->ambient[1]), v_set(mt->ambient[2])};
     for (size_t l = 0; l < prm->nlights; l++) {
         const nrm_shade_light_ *L = &prm->lights[l];
@@ -222,7 +223,8 @@ static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b
         v_f sp = v_set(0.0f);
         if (prm->specular) {
             v_f hx = v_add(lx, vx), hy = v_add(ly, vy), hz = v_add(lz, vz);
-            v_normalize(&hx, &hy, &hz);
+            if (prm->normalize_vh)
+                v_normalize(&hx, &hy, &hz);
             v_f nh = v_dot(nx, ny, nz, hx, hy, hz);
             v_m up = v_and(lit, v_gt(nh, v_set(0.0f)));
             if (v_any(up))

@@ -14,7 +14,8 @@
  * nrm_normalize_robust(), as nrm_normalize_classical() does); colour =
  * ambient + sum over lights of colour (diffuse max(N.L, 0) + specular
  * pow(N.H, s) where N.L > 0 and N.H > 0), as nrm/raster.h states.  pow is
- * nrm_shade_pow_ below; materials without specular skip H and pow. */
+ * nrm_shade_pow_ below; materials without specular skip H and pow.  A
+ * benchmark's frame with prm->normalize_vh 0 leaves V and H as they come. */
 #ifndef NRM_SHADE_KERNELS_H
 #define NRM_SHADE_KERNELS_H
 
@@ -38,6 +39,8 @@ typedef struct nrm_shade_params_ {
     int specular;    /* the material has a non-zero specular colour */
     const nrm_shade_light_ *lights;
     size_t nlights;
+    int normalize_vh; /* 1 (every render): V and H normalized; 0: left as they come
+                         (nrm_raster_options.unnormalized 2, a benchmark's frame) */
 } nrm_shade_params_;
 
 /* The queue: n pixels in, their linear RGB out.  Entries n .. up to the next
