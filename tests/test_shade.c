@@ -8,6 +8,7 @@
 #include "nrm/methods.h"
 #include "nrm/reference.h"
 #include "raster/shade/shade_kernels.h"
+#include "raster/srgb/rgb8_scatter.h"
 #include "raster/srgb_lut.h"
 #include "testing.h"
 
@@ -69,6 +70,48 @@ static void test_every_path_matches_the_portable_twin(void **state)
         }
         for (size_t i = 0; i < NRM_SHADE_BATCH; i++)
             assert_true(isfinite(want.r[i]) && isfinite(want.g[i]) && isfinite(want.b[i]));
+    }
+}
+
+/* The block loop is specialized to each light count up to a few (shade_body.h's
+ * shade_blocks()): on every path and at counts 1 to 6, a last light of no
+ * colour leaves the colours of the lights before it bit for bit, and one
+ * of some colour changes them, so each count shades with its own lights. */
+static void test_every_light_count(void **state)
+{
+    (void)state;
+    nrm_material mt = {{0.05f, 0.05f, 0.06f}, {0.6f, 0.5f, 0.4f}, {0.5f, 0.5f, 0.5f}, 37.5f, 0};
+    nrm_shade_light_ lights[6] = {{0, {0.267f, 0.535f, 0.802f}, {1, 0.9f, 0.8f}}, {1, {2, 3, 4}, {0.3f, 0.3f, 0.4f}},
+                                  {0, {-0.6f, 0.0f, 0.8f}, {0.2f, 0.1f, 0.3f}}, {1, {-3, 1, 2}, {0.5f, 0.2f, 0.1f}},
+                                  {0, {0.0f, -0.6f, 0.8f}, {0.1f, 0.4f, 0.2f}}, {1, {1, -2, 6}, {0.2f, 0.2f, 0.2f}}};
+    static nrm_shade_batch_ in, fewer, dark, lit;
+    uint64_t r = 11;
+    fill(&in, &r, 1);
+    for (int p = NRM_SIMD_PORTABLE; p < NRM_SIMD_COUNT; p++) {
+        if (!nrm_simd_supported((nrm_simd)p))
+            continue;
+        for (size_t k = 2; k <= 6; k++) {
+            nrm_shade_light_ l[6];
+            memcpy(l, lights, sizeof l);
+            nrm_shade_params_ prm = {{0, 0, 5}, &mt, 1, l, k - 1, 1};
+            fewer = in;
+            nrm_shade_batch_on_((nrm_simd)p, &prm, &fewer);
+            prm.nlights = k;
+            lit = in;
+            nrm_shade_batch_on_((nrm_simd)p, &prm, &lit);
+            l[k - 1].color[0] = l[k - 1].color[1] = l[k - 1].color[2] = 0;
+            dark = in;
+            nrm_shade_batch_on_((nrm_simd)p, &prm, &dark);
+            int changed = 0;
+            for (size_t i = 0; i < NRM_SHADE_BATCH; i++) {
+                if (memcmp(&dark.r[i], &fewer.r[i], 4) || memcmp(&dark.g[i], &fewer.g[i], 4) || memcmp(&dark.b[i], &fewer.b[i], 4))
+                    fail_msg("%s, %zu lights, the last dark, lane %zu: %.9g, with %zu lights %.9g", nrm_simd_name((nrm_simd)p),
+                             k, i, dark.r[i], k - 1, fewer.r[i]);
+                changed |= lit.r[i] != fewer.r[i];
+            }
+            if (!changed)
+                fail_msg("%s: light %zu of %zu changed no colour", nrm_simd_name((nrm_simd)p), k, k);
+        }
     }
 }
 
@@ -215,15 +258,54 @@ static void test_srgb_batch_paths(void **state)
     }
 }
 
+/* Every path's scatter of a batch's bytes leaves the portable twin's
+ * framebuffer: runs of consecutive pixels at every offset and length, gaps,
+ * a pixel twice (the later entry wins), flags in the indices' top bits. */
+static void test_rgb8_scatter_paths(void **state)
+{
+    (void)state;
+    enum { PIXELS = 1024 };
+    static uint8_t want[3 * PIXELS], got[3 * PIXELS];
+    uint8_t r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
+    uint32_t px[NRM_SHADE_BATCH];
+    uint64_t rs = 5;
+    for (int round = 0; round < 400; round++) {
+        size_t n = 1 + (size_t)(rand_range(&rs, 0, 1) * (NRM_SHADE_BATCH - 1)), i = 0;
+        uint32_t at = (uint32_t)(rand_range(&rs, 0, 1) * (PIXELS - 1));
+        while (i < n) { /* spans of 1 to 60 pixels from random places, now and then right after the last */
+            size_t len = 1 + (size_t)(rand_range(&rs, 0, 1) * 59);
+            if (rand_range(&rs, 0, 1) < 0.7f)
+                at = (uint32_t)(rand_range(&rs, 0, 1) * (PIXELS - 1));
+            for (size_t k = 0; k < len && i < n; k++, i++) {
+                uint32_t flag = round % 3 == 0 ? 0 : (uint32_t)(i % 4) << 30; /* NRM_PX_BLOCK_, NRM_PX_FMA_ */
+                px[i] = (at++ % PIXELS) | flag;
+                r[i] = (uint8_t)(rand_range(&rs, 0, 255)); g[i] = (uint8_t)(rand_range(&rs, 0, 255)); b[i] = (uint8_t)(rand_range(&rs, 0, 255));
+            }
+        }
+        memset(want, 0x5A, sizeof want);
+        nrm_rgb8_scatter_portable_(r, g, b, px, n, want);
+        for (int p = 0; p < NRM_SIMD_COUNT; p++) {
+            if (!nrm_simd_supported((nrm_simd)p))
+                continue;
+            memset(got, 0x5A, sizeof got);
+            nrm_rgb8_scatter_((nrm_simd)p, r, g, b, px, n, got);
+            if (memcmp(got, want, sizeof want))
+                fail_msg("%s, round %d (%zu entries): not the portable twin's bytes", nrm_simd_name((nrm_simd)p), round, n);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_path_matches_the_portable_twin),
+        cmocka_unit_test(test_every_light_count),
         cmocka_unit_test(test_fused_normalization_is_nrm_normalize),
         cmocka_unit_test(test_rsqrt_block_lanes_are_the_batch_normalizer),
         cmocka_unit_test(test_pow_bound),
         cmocka_unit_test(test_srgb_table_is_exact),
         cmocka_unit_test(test_srgb_batch_paths),
+        cmocka_unit_test(test_rgb8_scatter_paths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -8,6 +8,7 @@
  * SHADE_ROBUST_D, v_abs(), v_d (half a vector's lanes as doubles) and the
  * vd_* operations, for robust's formula in double (v_robust_d()). */
 #include <float.h>
+#include <string.h>
 #include "nrm/normalize.h"
 #include "raster/shade/shade_kernels.h"
 
@@ -198,10 +199,12 @@ static inline void normalize_block(nrm_shade_batch_ *b, size_t i)
     v_store(b->nx + i, nx); v_store(b->ny + i, ny); v_store(b->nz + i, nz);
 }
 
-/* One block of SHADE_W pixels starting at entry i. */
-static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b, size_t i)
+/* One block of SHADE_W pixels starting at entry i, lit by nl lights (a
+ * constant where shade_blocks() specializes the loop to the count). */
+static inline __attribute__((always_inline)) void shade_block(const nrm_shade_params_ *prm, const nrm_material *mt,
+                                                              const nrm_shade_light_ *lights, size_t nl,
+                                                              nrm_shade_batch_ *b, size_t i)
 {
-    const nrm_material *mt = prm->mat;
     v_f nx = v_load(b->nx + i), ny = v_load(b->ny + i), nz = v_load(b->nz + i);
     v_f rw = v_div(v_set(1.0f), v_load(b->qw + i));
     v_f px = v_mul(v_load(b->qx + i), rw), py = v_mul(v_load(b->qy + i), rw), pz = v_mul(v_load(b->qz + i), rw);
@@ -209,8 +212,8 @@ static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b
     if (prm->normalize_vh)
         v_normalize(&vx, &vy, &vz);
     v_f c[3] = {v_set(mt->ambient[0]), v_set(mt->ambient[1]), v_set(mt->ambient[2])};
-    for (size_t l = 0; l < prm->nlights; l++) {
-        const nrm_shade_light_ *L = &prm->lights[l];
+    for (size_t l = 0; l < nl; l++) {
+        const nrm_shade_light_ *L = &lights[l];
         v_f lx = v_set(L->v[0]), ly = v_set(L->v[1]), lz = v_set(L->v[2]);
         if (L->point) {
             lx = v_sub(lx, px); ly = v_sub(ly, py); lz = v_sub(lz, pz);
@@ -240,14 +243,41 @@ static inline void shade_block(const nrm_shade_params_ *prm, nrm_shade_batch_ *b
     v_store(b->b + i, c[2]);
 }
 
+/* The blocks of b, the loop specialized to scenes of 1 to SHADE_LIGHTS_MAX
+ * lights: the count a constant, so the light loop unrolls, and the lights
+ * and the material copied where the blocks' stores cannot reach them, so
+ * their vectors can stay in registers from block to block.  Against the
+ * loop over prm's lights: the AVX2 kernel's instructions on the torus at
+ * 1024x1024 (callgrind) 56.2M -> 45.3M, the frame's 4% fewer; one thread,
+ * classical, medians of 4-5 alternating runs: in a slow hour big-triangles
+ * 9.71 -> 9.05 ms and the torus 3.12 -> 2.95 ms, in a fast one 1-3%. */
+#define SHADE_LIGHTS_MAX 4
+#define SHADE_BLOCKS(lights, nl)                                                                                       \
+    for (size_t i = 0; i < b->n; i += SHADE_W)                                                                         \
+    shade_block(prm, &mt, lights, nl, b, i)
+static void shade_blocks(const nrm_shade_params_ *prm, nrm_shade_batch_ *b)
+{
+    const nrm_material mt = *prm->mat;
+    nrm_shade_light_ l[SHADE_LIGHTS_MAX];
+    size_t nl = prm->nlights;
+    if (nl >= 1 && nl <= SHADE_LIGHTS_MAX)
+        memcpy(l, prm->lights, nl * sizeof *l);
+    switch (nl) {
+    case 1: SHADE_BLOCKS(l, 1); break;
+    case 2: SHADE_BLOCKS(l, 2); break;
+    case 3: SHADE_BLOCKS(l, 3); break;
+    case 4: SHADE_BLOCKS(l, 4); break;
+    default: SHADE_BLOCKS(prm->lights, nl); break;
+    }
+}
+
 #ifdef SHADE_ENTRY
 SHADE_ENTRY
 {
     if (b->normalize)
         for (size_t i = 0; i < b->n; i += SHADE_W)
             normalize_block(b, i);
-    for (size_t i = 0; i < b->n; i += SHADE_W)
-        shade_block(prm, b, i);
+    shade_blocks(prm, b);
     SHADE_DONE();
     SHADE_RETURN;
 }
