@@ -3,6 +3,7 @@
  * queue's shading in SIMD blocks (shade/shade_kernels.h) and stores. */
 #include <string.h>
 #include "raster/raster_planes.h"
+#include "raster/srgb/rgb8_scatter.h"
 
 size_t nrm_defer_spans_ = NRM_DEFER_SPANS_;
 uint32_t nrm_defer_ids_ = UINT32_MAX;
@@ -173,10 +174,7 @@ void nrm_defer_flush_(nrm_band_ *b)
         nrm_srgb_encode_(b->path, fb->lut, q->r, e[0], n);
         nrm_srgb_encode_(b->path, fb->lut, q->g, e[1], n);
         nrm_srgb_encode_(b->path, fb->lut, q->b, e[2], n);
-        for (size_t i = 0; i < n; i++) {
-            uint8_t *c = fb->srgb + 3 * (size_t)(q->px[i] & NRM_PX_INDEX_);
-            c[0] = e[0][i]; c[1] = e[1][i]; c[2] = e[2][i];
-        }
+        nrm_rgb8_scatter_(b->path, e[0], e[1], e[2], q->px, n, fb->srgb);
     }
     q->n = 0;
 }
