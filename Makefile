@@ -58,9 +58,9 @@ SIMD_FLAGS_shade_avx512 := -mavx512f
 # The queue's entry: one body, each ISA's intrinsics (the portable twin is its own loop).
 SIMD_FLAGS_queue_avx2 := -mavx2 -mfma
 SIMD_FLAGS_queue_avx512 := -mavx512f
-# The sRGB encoding: intrinsics with gathers; the portable twin stays scalar.
+# The sRGB encoding: intrinsics (an estimate by multiply-adds, a gather near a threshold); the portable twin stays scalar.
 SIMD_FLAGS_srgb_encode_portable := -fno-tree-vectorize
-SIMD_FLAGS_srgb_encode_avx2 := -mavx2
+SIMD_FLAGS_srgb_encode_avx2 := -mavx2 -mfma
 SIMD_FLAGS_srgb_encode_avx512 := -mavx512f
 SIMD_FLAGS_rgb8_scatter_avx2 := -mavx2
 SIMD_FLAGS_vertex_avx2 := -mavx2 -mfma

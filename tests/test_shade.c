@@ -242,9 +242,26 @@ static void test_srgb_batch_paths(void **state)
         uint32_t bits = i << 12 | (i * 2654435761u) >> 20; /* every 2^12th pattern, low bits stirred */
         memcpy(&v[i], &bits, sizeof bits);
     }
+    /* then every level's threshold, its predecessor and its successor, where the
+     * SIMD paths' estimate is nearest an integer (srgb_lut.h) */
+    static float edge[3 * 255];
+    static uint8_t edge_out[3 * 255];
+    for (int k = 1; k < 256; k++) {
+        uint32_t b;
+        memcpy(&b, &t.threshold[k], sizeof b);
+        for (int d = -1; d <= 1; d++) {
+            uint32_t e = b + (uint32_t)d;
+            memcpy(&edge[3 * (k - 1) + d + 1], &e, sizeof e);
+        }
+    }
     for (int p = 0; p < NRM_SIMD_COUNT; p++) {
         if (!nrm_simd_supported((nrm_simd)p))
             continue;
+        nrm_srgb_encode_((nrm_simd)p, &t, edge, edge_out, 3 * 255);
+        for (size_t i = 0; i < 3 * 255; i++)
+            if (edge_out[i] != nrm_srgb8(edge[i]))
+                fail_msg("path %d: threshold value %a gives %d, nrm_srgb8() %d", p, (double)edge[i], edge_out[i],
+                         nrm_srgb8(edge[i]));
         for (size_t n = 1; n <= 34; n++) { /* every tail length, then all 2^20 */
             size_t len = n == 34 ? (size_t)1 << 20 : n, at = n == 34 ? 0 : (size_t)n * 30011;
             memset(out, 0xAB, sizeof out);

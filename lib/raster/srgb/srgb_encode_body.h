@@ -1,8 +1,8 @@
 /* srgb_encode_body.h - internal: the exact sRGB encoding of srgb_lut.h as
  * one branch-free loop (the portable twin, srgb_encode_portable.c, under the
  * name SRGB_ENCODE), whose operations the AVX2 and AVX-512 files repeat with
- * gathers, so every path gives its bytes; nrm_srgb_lut_encode_() is this
- * loop on one value. */
+ * a gather for the lanes their estimate leaves near a threshold, so every
+ * path gives its bytes; nrm_srgb_lut_encode_() is this loop on one value. */
 #include <string.h>
 #include "raster/srgb_lut.h"
 
