@@ -1,15 +1,11 @@
 /* rgb8_scatter.c - nrm_rgb8_scatter_(): the path's loop, and the portable
  * twin (rgb8_scatter.h). */
 #include "raster/srgb/rgb8_scatter.h"
-#include "raster/shade/shade_kernels.h"
 
 void nrm_rgb8_scatter_portable_(const uint8_t *r, const uint8_t *g, const uint8_t *b, const uint32_t *px, size_t n,
                                 uint8_t *dst)
 {
-    for (size_t i = 0; i < n; i++) {
-        uint8_t *c = dst + 3 * (size_t)(px[i] & NRM_PX_INDEX_);
-        c[0] = r[i]; c[1] = g[i]; c[2] = b[i];
-    }
+    nrm_rgb8_store_(r, g, b, px, 0, n, dst);
 }
 
 void nrm_rgb8_scatter_(nrm_simd p, const uint8_t *r, const uint8_t *g, const uint8_t *b, const uint32_t *px, size_t n,

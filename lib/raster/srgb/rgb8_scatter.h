@@ -13,6 +13,17 @@
 #include <stddef.h>
 #include <stdint.h>
 #include "nrm/simd.h"
+#include "raster/shade/shade_kernels.h"
+
+/* Entries i .. i + n - 1 byte by byte: the portable twin's loop. */
+static inline void nrm_rgb8_store_(const uint8_t *r, const uint8_t *g, const uint8_t *b, const uint32_t *px, size_t i,
+                                   size_t n, uint8_t *dst)
+{
+    for (; i < n; i++) {
+        uint8_t *c = dst + 3 * (size_t)(px[i] & NRM_PX_INDEX_);
+        c[0] = r[i]; c[1] = g[i]; c[2] = b[i];
+    }
+}
 
 void nrm_rgb8_scatter_(nrm_simd p, const uint8_t *r, const uint8_t *g, const uint8_t *b, const uint32_t *px, size_t n,
                        uint8_t *dst);

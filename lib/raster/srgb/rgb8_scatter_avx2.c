@@ -3,7 +3,6 @@
  * bytes, the rest byte by byte (rgb8_scatter.h); built with -mavx2 and
  * called only where the CPU has it. */
 #include "raster/srgb/rgb8_scatter.h"
-#include "raster/shade/shade_kernels.h"
 #if defined(__AVX2__)
 #include <immintrin.h>
 
@@ -21,9 +20,12 @@ static const int8_t pick[3][3][16] = {
      {-1, -1, 11, -1, -1, 12, -1, -1, 13, -1, -1, 14, -1, -1, 15, -1},
      {10, -1, -1, 11, -1, -1, 12, -1, -1, 13, -1, -1, 14, -1, -1, 15}}};
 
-/* Entries i .. i + 15 are pixels p, p + 1, ..., p + 15, p that of entry i. */
+/* Entries i .. i + 15 are pixels p, p + 1, ..., p + 15, p that of entry i
+ * (first the ends, which most batches of short spans fail). */
 static int consecutive(const uint32_t *px, size_t i)
 {
+    if ((px[i + 15] & NRM_PX_INDEX_) - (px[i] & NRM_PX_INDEX_) != 15)
+        return 0;
     const __m256i index = _mm256_set1_epi32((int)NRM_PX_INDEX_);
     __m256i first = _mm256_set1_epi32((int)(px[i] & NRM_PX_INDEX_));
     __m256i lo = _mm256_sub_epi32(_mm256_and_si256(_mm256_loadu_si256((const __m256i *)(const void *)(px + i)), index), first);
@@ -52,7 +54,7 @@ void nrm_rgb8_scatter_avx2_(const uint8_t *r, const uint8_t *g, const uint8_t *b
             i += 16;
         } else { /* up to the next multiple of 16 entries, byte by byte */
             size_t to = (i | 15) + 1 < n ? (i | 15) + 1 : n;
-            nrm_rgb8_scatter_portable_(r + i, g + i, b + i, px + i, to - i, dst);
+            nrm_rgb8_store_(r, g, b, px, i, to, dst);
             i = to;
         }
     }
