@@ -183,10 +183,12 @@ static void test_horizontal_edge_rule(void **state)
 }
 
 /* A full-screen quad at z = -1 whose normals tilt from -a to +a across x:
- * at every pixel, nlerp's normal and Blinn-Phong have a closed form. */
-static void test_full_screen_shading_closed_form(void **state)
+ * at every pixel, nlerp's normal and Blinn-Phong have a closed form, which
+ * o's frame is held to; under o->unnormalized 1 with nlerp's lerp N as it
+ * comes, under 2 with V and H unnormalized too.  The quad's scene is left
+ * in *sp and a frame of it in *fbp. */
+static void check_tilted_quad(const nrm_raster_options *o, float shininess, nrm_scene **sp, nrm_framebuffer **fbp)
 {
-    (void)state;
     const int W = 40, H = 30;
     const double a = 0.6, aspect = (double)W / H;
     float ax = (float)aspect * 1.2f;
@@ -194,72 +196,59 @@ static void test_full_screen_shading_closed_form(void **state)
     const float sa = (float)sin(a), ca = (float)cos(a);
     const float nrm[] = {-sa, 0, ca, sa, 0, ca, sa, 0, ca, -sa, 0, ca};
     const uint32_t ix[] = {0, 1, 2, 0, 2, 3};
-    nrm_material mat = {{0.05f, 0.04f, 0.03f}, {0.6f, 0.5f, 0.4f}, {0.3f, 0.3f, 0.3f}, 20, 0};
+    nrm_material mat = {{0.05f, 0.04f, 0.03f}, {0.6f, 0.5f, 0.4f}, {0.3f, 0.3f, 0.3f}, shininess, 0};
     nrm_vec3 ld = nrm_normalize_robust(nrm_v3(0.3f, -0.2f, -1.0f));
     nrm_scene *s = scene_of(pos, nrm, 4, ix, 2, mat, ld);
     nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
-    assert_int_equal(nrm_render(s, &classical, fb, NULL), NRM_OK);
+    assert_int_equal(nrm_render(s, o, fb, NULL), NRM_OK);
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             double xn = (2.0 * (x + 0.5) / W - 1), yn = 1 - 2.0 * (y + 0.5) / H;
             double px = xn * aspect, py = yn, pz = -1;             /* the eye-space point (z = -1) */
             double u = (px + 1.2 * aspect) / (2.4 * aspect);       /* its place between the quad's sides */
-            double nx = -sin(a) + 2 * u * sin(a), nz = cos(a), nl = sqrt(nx * nx + nz * nz);
+            double nx = -sin(a) + 2 * u * sin(a), nz = cos(a), nl = o->unnormalized ? 1 : sqrt(nx * nx + nz * nz);
             nx /= nl; nz /= nl;
-            double L[3] = {-ld.x, -ld.y, -ld.z}, vl = sqrt(px * px + py * py + 1), V[3] = {-px / vl, -py / vl, -pz / vl};
-            double Hh[3] = {L[0] + V[0], L[1] + V[1], L[2] + V[2]}, hl = sqrt(Hh[0] * Hh[0] + Hh[1] * Hh[1] + Hh[2] * Hh[2]);
+            double vl = o->unnormalized == 2 ? 1 : sqrt(px * px + py * py + 1), V[3] = {-px / vl, -py / vl, -pz / vl};
+            double L[3] = {-ld.x, -ld.y, -ld.z}, Hh[3] = {L[0] + V[0], L[1] + V[1], L[2] + V[2]};
+            double hl = o->unnormalized == 2 ? 1 : sqrt(Hh[0] * Hh[0] + Hh[1] * Hh[1] + Hh[2] * Hh[2]);
             double nd = nx * L[0] + nz * L[2], nh = (nx * Hh[0] + nz * Hh[2]) / hl;
             for (int k = 0; k < 3; k++) {
-                double want = mat.ambient[k] + (nd > 0 ? mat.diffuse[k] * nd + mat.specular[k] * pow(fmax(nh, 0), 20) : 0);
+                double want = mat.ambient[k] + (nd > 0 ? mat.diffuse[k] * nd + mat.specular[k] * pow(fmax(nh, 0), shininess) : 0);
                 double got = nrm_framebuffer_color(fb)[3 * (y * W + x) + k];
-                if (!(fabs(got - want) <= 2e-5))
-                    fail_msg("pixel (%d, %d) channel %d: %.7f, closed form %.7f", x, y, k, got, want);
+                if (!(fabs(got - want) <= 2e-5 * fmax(1, fabs(want))))
+                    fail_msg("unnormalized %d, pixel (%d, %d) channel %d: %.7f, closed form %.7f", o->unnormalized, x, y, k,
+                             got, want);
             }
         }
+    *sp = s;
+    *fbp = fb;
+}
+
+static void test_full_screen_shading_closed_form(void **state)
+{
+    (void)state;
+    nrm_scene *s;
+    nrm_framebuffer *fb;
+    check_tilted_quad(&classical, 20, &s, &fb);
     nrm_framebuffer_destroy(fb);
     nrm_scene_destroy(s);
 }
 
 /* The benchmarks' frames without normalization, in closed form on the same
- * quad: unnormalized 1 shades with nlerp's lerp N as it comes, 2 with V and
- * H unnormalized too (shininess 1, as N.H then passes 1); other values, or
- * another kernel, are refused. */
+ * quad (shininess 1, as N.H passes 1 with H unnormalized); other values of
+ * unnormalized, or another kernel, are refused. */
 static void test_unnormalized_frames_closed_form(void **state)
 {
     (void)state;
-    const int W = 40, H = 30;
-    const double a = 0.6, aspect = (double)W / H;
-    float ax = (float)aspect * 1.2f;
-    const float pos[] = {-ax, -1.2f, -1, ax, -1.2f, -1, ax, 1.2f, -1, -ax, 1.2f, -1};
-    const float sa = (float)sin(a), ca = (float)cos(a);
-    const float nrm[] = {-sa, 0, ca, sa, 0, ca, sa, 0, ca, -sa, 0, ca};
-    const uint32_t ix[] = {0, 1, 2, 0, 2, 3};
-    nrm_material mat = {{0.05f, 0.04f, 0.03f}, {0.6f, 0.5f, 0.4f}, {0.3f, 0.3f, 0.3f}, 1, 0};
-    nrm_vec3 ld = nrm_normalize_robust(nrm_v3(0.3f, -0.2f, -1.0f));
-    nrm_scene *s = scene_of(pos, nrm, 4, ix, 2, mat, ld);
-    nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+    nrm_scene *s;
+    nrm_framebuffer *fb;
     nrm_raster_options o = classical;
-    for (o.unnormalized = 1; o.unnormalized <= 2; o.unnormalized++) {
-        nrm_framebuffer_clear(fb);
-        assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
-        for (int y = 0; y < H; y++)
-            for (int x = 0; x < W; x++) {
-                double xn = (2.0 * (x + 0.5) / W - 1), yn = 1 - 2.0 * (y + 0.5) / H;
-                double px = xn * aspect, py = yn, u = (px + 1.2 * aspect) / (2.4 * aspect);
-                double nx = -sin(a) + 2 * u * sin(a), nz = cos(a); /* the lerp, unnormalized */
-                double vl = o.unnormalized == 2 ? 1 : sqrt(px * px + py * py + 1), V[3] = {-px / vl, -py / vl, 1 / vl};
-                double L[3] = {-ld.x, -ld.y, -ld.z}, Hh[3] = {L[0] + V[0], L[1] + V[1], L[2] + V[2]};
-                double hl = o.unnormalized == 2 ? 1 : sqrt(Hh[0] * Hh[0] + Hh[1] * Hh[1] + Hh[2] * Hh[2]);
-                double nd = nx * L[0] + nz * L[2], nh = (nx * Hh[0] + nz * Hh[2]) / hl;
-                for (int k = 0; k < 3; k++) {
-                    double want = mat.ambient[k] + (nd > 0 ? mat.diffuse[k] * nd + mat.specular[k] * fmax(nh, 0) : 0);
-                    double got = nrm_framebuffer_color(fb)[3 * (y * W + x) + k];
-                    if (!(fabs(got - want) <= 2e-5 * (1 + fabs(want))))
-                        fail_msg("unnormalized %d, pixel (%d, %d) channel %d: %.7f, closed form %.7f", o.unnormalized, x, y,
-                                 k, got, want);
-                }
-            }
-    }
+    o.unnormalized = 1;
+    check_tilted_quad(&o, 1, &s, &fb);
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+    o.unnormalized = 2;
+    check_tilted_quad(&o, 1, &s, &fb);
     o.unnormalized = 3;
     assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_E_ARG);
     o.unnormalized = 2;
