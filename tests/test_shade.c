@@ -275,8 +275,8 @@ static void test_srgb_batch_paths(void **state)
     }
 }
 
-/* Every path's scatter of a batch's bytes leaves the portable twin's
- * framebuffer: runs of consecutive pixels at every offset and length, gaps,
+/* Every path's scatter of a batch's bytes, the portable twin's too, leaves
+ * each pixel its last entry's colour and the others untouched: runs of consecutive pixels at every offset and length, gaps,
  * a pixel twice (the later entry wins), flags in the indices' top bits. */
 static void test_rgb8_scatter_paths(void **state)
 {
@@ -299,15 +299,18 @@ static void test_rgb8_scatter_paths(void **state)
                 r[i] = (uint8_t)(rand_range(&rs, 0, 255)); g[i] = (uint8_t)(rand_range(&rs, 0, 255)); b[i] = (uint8_t)(rand_range(&rs, 0, 255));
             }
         }
-        memset(want, 0x5A, sizeof want);
-        nrm_rgb8_scatter_portable_(r, g, b, px, n, want);
+        memset(want, 0x5A, sizeof want); /* each pixel's last entry, or untouched */
+        for (size_t e = 0; e < n; e++) {
+            uint32_t at_px = px[e] & NRM_PX_INDEX_;
+            want[3 * at_px] = r[e]; want[3 * at_px + 1] = g[e]; want[3 * at_px + 2] = b[e];
+        }
         for (int p = 0; p < NRM_SIMD_COUNT; p++) {
             if (!nrm_simd_supported((nrm_simd)p))
                 continue;
             memset(got, 0x5A, sizeof got);
             nrm_rgb8_scatter_((nrm_simd)p, r, g, b, px, n, got);
             if (memcmp(got, want, sizeof want))
-                fail_msg("%s, round %d (%zu entries): not the portable twin's bytes", nrm_simd_name((nrm_simd)p), round, n);
+                fail_msg("%s, round %d (%zu entries): not each pixel's last entry", nrm_simd_name((nrm_simd)p), round, n);
         }
     }
 }

@@ -105,6 +105,13 @@ static int spin_until(int (*done)(nrm_crew_ *, unsigned long), nrm_crew_ *c, uns
     }
 }
 
+/* The next job's job_no, for `workers` workers besides the caller or QUIT
+ * (called under m, where job_no changes). */
+static unsigned long next_job_no(nrm_crew_ *c, unsigned long workers)
+{
+    return (atomic_load_explicit(&c->job_no, memory_order_relaxed) / JOBS + 1) * JOBS + workers;
+}
+
 static int worker_main(void *arg)
 {
     struct worker *w = arg;
@@ -182,8 +189,7 @@ void nrm_crew_run_(nrm_crew_ *c, int n, nrm_crew_job_ job, void *ctx)
     atomic_store_explicit(&c->running, n - 1, memory_order_relaxed);
     c->job = job;
     c->ctx = ctx;
-    unsigned long no = atomic_load_explicit(&c->job_no, memory_order_relaxed) / JOBS + 1;
-    atomic_store_explicit(&c->job_no, no * JOBS + (unsigned long)(n - 1), memory_order_release);
+    atomic_store_explicit(&c->job_no, next_job_no(c, (unsigned long)(n - 1)), memory_order_release);
     cnd_broadcast(&c->wake);
     mtx_unlock(&c->m);
     job(ctx, n - 1, n);
@@ -200,8 +206,7 @@ void nrm_crew_destroy_(nrm_crew_ *c)
     if (!c)
         return;
     mtx_lock(&c->m);
-    atomic_store_explicit(&c->job_no, (atomic_load_explicit(&c->job_no, memory_order_relaxed) / JOBS + 1) * JOBS + QUIT,
-                          memory_order_release);
+    atomic_store_explicit(&c->job_no, next_job_no(c, QUIT), memory_order_release);
     cnd_broadcast(&c->wake);
     mtx_unlock(&c->m);
     for (int i = 0; i < c->threads; i++)

@@ -15,7 +15,7 @@
 #include "nrm/simd.h"
 #include "raster/shade/shade_kernels.h"
 
-/* Entries i .. i + n - 1 byte by byte: the portable twin's loop. */
+/* Entries i .. n - 1 byte by byte: the portable twin's loop. */
 static inline void nrm_rgb8_store_(const uint8_t *r, const uint8_t *g, const uint8_t *b, const uint32_t *px, size_t i,
                                    size_t n, uint8_t *dst)
 {
