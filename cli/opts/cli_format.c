@@ -17,12 +17,19 @@ int cli_parse_format(const char *cmd, const char *s, nrm_format *out)
 int cli_quantize(const char *cmd, const char *what, nrm_format f, nrm_vec3 v, nrm_fx3 *out)
 {
     double one = ldexp(1.0, nrm_format_frac_bits(f)), c[3] = {v.x, v.y, v.z};
+    /* the format's range is [raw_min, raw_max + 1) / 2^F: its top, 32768 for
+     * q16.16, is not a value (%g would round raw_max / 2^F up to it) */
+    double lo = nrm_format_raw_min(f) / one, top = ((double)nrm_format_raw_max(f) + 1.0) / one;
     int32_t r[3];
     for (int i = 0; i < 3; i++) {
         double q = nearbyint(c[i] * one);
-        if (!(q >= nrm_format_raw_min(f) && q <= nrm_format_raw_max(f)))
-            return cli_fail(EXIT_USAGE, cmd, "%s component %.9g is outside %s's range [%g, %g]", what, c[i],
-                            nrm_format_name(f), nrm_format_raw_min(f) / one, nrm_format_raw_max(f) / one);
+        if (!(q >= nrm_format_raw_min(f) && q <= nrm_format_raw_max(f))) {
+            if (c[i] >= lo && c[i] < top) /* inside, but nearer the top than the last value */
+                return cli_fail(EXIT_USAGE, cmd, "%s component %.9g rounds to %.9g, outside %s's range [%g, %g)", what,
+                                c[i], q / one, nrm_format_name(f), lo, top);
+            return cli_fail(EXIT_USAGE, cmd, "%s component %.9g is outside %s's range [%g, %g)", what, c[i],
+                            nrm_format_name(f), lo, top);
+        }
         r[i] = (int32_t)q;
     }
     *out = (nrm_fx3){r[0], r[1], r[2]};

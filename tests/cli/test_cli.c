@@ -115,7 +115,14 @@ static void test_fixed_formats(void **state)
     assert_int_equal(run("normalize --format q16.16 --method classical 300,-400,0"), 0);
     assert_string_equal(out, "0.600006103515625,-0.8000030517578125,0\n"); /* 39321.6, -52428.8 rounded */
     assert_int_equal(run("normalize --format q2.13 4,0,0"), 64); /* 4 is outside [-4, 4) */
-    assert_non_null(strstr(err, "q2.13"));
+    assert_non_null(strstr(err, "outside q2.13's range [-4, 4)"));
+    /* the top of q16.16's range is no value of it: the message's range says so (it read [-32768, 32768]) */
+    assert_int_equal(run("normalize --format q16.16 32768,0,0"), 64);
+    assert_non_null(strstr(err, "component 32768 is outside q16.16's range [-32768, 32768)"));
+    assert_int_equal(run("normalize --format q2.13 3.99999,0,0"), 64); /* in range, but rounds to its top */
+    assert_non_null(strstr(err, "component 3.99998999 rounds to 4, outside q2.13's range [-4, 4)"));
+    assert_int_equal(run("normalize --format q16.16 -32768,0,0"), 0);
+    assert_string_equal(out, "-1,0,0\n");
     assert_int_equal(run("normalize --format q2.13 --method fastinv 1,0,0"), 64);
     assert_int_equal(run("span --format q2.13 --method angular-stable --from 1,0,0 --to 0,1,0 --pixels 3"), 0);
     assert_string_equal(out, "0,0,1,0,0\n1,0.5,0.7071533203125,0.7071533203125,0\n2,1,0,1,0\n");
