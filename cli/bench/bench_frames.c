@@ -12,8 +12,13 @@
  * compare timed until it raced GL on one footing, which
  * tools/bench/race_frames.sh times older builds on).  Rows are interleaved: every round draws every row once
  * at every thread count, after one untimed frame each; figures are medians, and each thread count's
- * classical frame is also given as a ratio to the first count's.  A benchmark, not a test. */
+ * classical frame is also given as a ratio to the first count's.  A share is the median over the
+ * rounds of each round's own share (its rows drawn back to back), with the rounds' least and
+ * greatest as its interval: one whose interval holds 0 is within the noise and is printed as
+ * "~0 (+-spread)", not as a signed percentage (with one round there is no interval).  A benchmark,
+ * not a test. */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,7 +42,9 @@ static const char *const help =
     "angular-recurrence, beside the frame with the normalization left out and the frame with\n"
     "none at all (V and H unnormalized too; rows and thread counts interleaved, medians of N\n"
     "rounds, default 5); the share of classical's frame that its three normalizations (N, V,\n"
-    "H) take, and classical's speedup over the first thread count.  Defaults: scenes sphere-16k,torus,big-triangles,sphere-fine;\n"
+    "H) take, and classical's speedup over the first thread count.  A share is the median of the\n"
+    "rounds' own, with their spread; one whose rounds disagree on its sign is within the noise:\n"
+    "~0 (\u00b1spread).  Defaults: scenes sphere-16k,torus,big-triangles,sphere-fine;\n"
     "sizes 640x480,1024x1024,4096x4096; threads 1,2; methods: every nlerp one and\n"
     "angular-recurrence (--methods: those named, or all).\n";
 
@@ -64,12 +71,47 @@ static size_t make_rows(frame_row *rows, const unsigned char *wanted)
     return n;
 }
 
+/* A share of a frame over the rounds: (row - base) / row in each round. */
+typedef struct share { double med, lo, hi; size_t rounds; } share;
+
+static share share_of(const double *row, const double *base, size_t rounds)
+{
+    double v[MAX_ROUNDS];
+    for (size_t j = 0; j < rounds; j++)
+        v[j] = (row[j] - base[j]) / row[j];
+    share r = {0, 0, 0, rounds};
+    r.med = cli_median(v, rounds); /* sorts v */
+    r.lo = v[0];
+    r.hi = v[rounds - 1];
+    return r;
+}
+
+/* Within the noise: the rounds disagree on its sign. */
+static int share_in_noise(const share *s) { return s->rounds > 1 && s->lo <= 0 && s->hi >= 0; }
+/* Half the interval, the spread printed beside a share. */
+static double share_spread(const share *s) { return 0.5 * (s->hi - s->lo); }
+
+/* "12.3% (+-0.4%)", or "~0 (+-1.2%)" within the noise; one round: the share alone. */
+static const char *share_text(const share *s, char *buf, size_t n)
+{
+    if (s->rounds < 2)
+        snprintf(buf, n, "%.1f%% (1 round)", 100 * s->med);
+    else if (share_in_noise(s))
+        snprintf(buf, n, "~0 (\u00b1%.1f%%)", 100 * fmax(-s->lo, s->hi));
+    else
+        snprintf(buf, n, "%.1f%% (\u00b1%.1f%%)", 100 * s->med, 100 * share_spread(s));
+    return buf;
+}
+
 /* One scene and size: every row's median frame at every thread count, the
  * thread counts interleaved too (each round draws every row at each), so
  * that their ratios, like the rows', come from one stretch of the machine's
- * drift; ms[k][i] is row i's at thr[k]; the shaded pixel count. */
+ * drift; ms[k][i] is row i's at thr[k], sh[k][i] its share over row 0
+ * (the unnormalized lerp), nvh[k] the share of the classical row over the
+ * frame with no normalization; the shaded pixel count. */
 static int time_rows(const nrm_scene *s, int w, int h, const double *thr, size_t nt, size_t rounds, int float_buffers,
-                     const frame_row *rows, size_t nr, double ms[][MAX_ROWS], size_t *shaded)
+                     const frame_row *rows, size_t nr, size_t classical, double ms[][MAX_ROWS], share sh[][MAX_ROWS],
+                     share *nvh, size_t *shaded)
 {
     nrm_framebuffer *fb = float_buffers ? nrm_framebuffer_create(w, h) : nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_SRGB8);
     static double t[MAX_LIST][MAX_ROWS][MAX_ROUNDS];
@@ -97,6 +139,12 @@ static int time_rows(const nrm_scene *s, int w, int h, const double *thr, size_t
                 r = nrm_render(s, &o, fb, NULL);
                 t[k][i][j] = cli_now_ms() - t0;
             }
+    for (size_t k = 0; k < nt && r == NRM_OK; k++) { /* the shares first: the medians sort the rounds */
+        for (size_t i = 0; i < nr; i++)
+            sh[k][i] = share_of(t[k][i], t[k][0], rounds);
+        if (classical < nr)
+            nvh[k] = share_of(t[k][classical], t[k][NO_NORMALIZATION_ROW], rounds);
+    }
     for (size_t k = 0; k < nt; k++)
         for (size_t i = 0; i < nr; i++)
             ms[k][i] = cli_median(t[k][i], rounds);
@@ -109,7 +157,8 @@ typedef struct frame_result {
     const char *scene, *method;
     int w, h, threads;
     size_t shaded;
-    double ms, share; /* share: (ms - the unnormalized frame's) / ms */
+    double ms;
+    share share; /* (ms - the unnormalized frame's) / ms, over the rounds */
 } frame_result;
 
 typedef struct frame_results { frame_result *r; size_t n, cap; } frame_results;
@@ -130,9 +179,10 @@ static double ns_px(const frame_result *r) { return 1e6 * r->ms / (double)(r->sh
 
 static void print_result(const frame_result *r, int baseline)
 {
+    char buf[64];
     printf("%-14s %5dx%-5d %2d  %-20s %9.3f %8.2f", r->scene, r->w, r->h, r->threads, r->method, r->ms, ns_px(r));
     if (baseline) printf("      -\n");
-    else printf(" %6.1f%%\n", 100 * r->share);
+    else printf(" %s\n", share_text(&r->share, buf, sizeof buf));
 }
 
 static int write_csv(const char *tmp, const void *ctx, char *err, size_t errlen)
@@ -141,11 +191,14 @@ static int write_csv(const char *tmp, const void *ctx, char *err, size_t errlen)
     FILE *f = bench_report_open(tmp, err, errlen);
     if (!f)
         return 1;
-    fputs("scene,width,height,threads,method,pixels_shaded,ms_per_frame,ns_per_shaded_pixel,normalization_share\n", f);
+    /* the share's median, its interval over the rounds (least, greatest) and
+     * 1 where that holds 0 (within the noise) */
+    fputs("scene,width,height,threads,method,pixels_shaded,ms_per_frame,ns_per_shaded_pixel,normalization_share,"
+          "share_min,share_max,share_in_noise\n", f);
     for (size_t i = 0; i < all->n; i++) {
         const frame_result *r = &all->r[i];
-        fprintf(f, "%s,%d,%d,%d,%s,%zu,%.4f,%.3f,%.4f\n", r->scene, r->w, r->h, r->threads, r->method, r->shaded, r->ms,
-                ns_px(r), r->share);
+        fprintf(f, "%s,%d,%d,%d,%s,%zu,%.4f,%.3f,%.4f,%.4f,%.4f,%d\n", r->scene, r->w, r->h, r->threads, r->method,
+                r->shaded, r->ms, ns_px(r), r->share.med, r->share.lo, r->share.hi, share_in_noise(&r->share));
     }
     return bench_report_close(f, err, errlen);
 }
@@ -223,19 +276,23 @@ int bench_frames(int argc, char **argv)
         const char *scene = name; /* points into list, which outlives the results */
         for (size_t z = 0; z < nsz && !rc; z++) {
             size_t shaded = 0;
-            double ms[MAX_LIST][MAX_ROWS];
-            if ((rc = time_rows(s, w[z], h[z], thr, nt, rounds, float_buffers, rows, nr, ms, &shaded)))
+            static double ms[MAX_LIST][MAX_ROWS];
+            static share sh[MAX_LIST][MAX_ROWS], nvh[MAX_LIST];
+            if ((rc = time_rows(s, w[z], h[z], thr, nt, rounds, float_buffers, rows, nr, classical, ms, sh, nvh, &shaded)))
                 break;
             for (size_t k = 0; k < nt && !rc; k++)
                 for (size_t i = 0; i < nr && !rc; i++) {
-                    frame_result r = {scene, rows[i].name, w[z], h[z], (int)thr[k], shaded, ms[k][i],
-                                      i ? (ms[k][i] - ms[k][0]) / ms[k][i] : 0};
+                    frame_result r = {scene, rows[i].name, w[z], h[z], (int)thr[k], shaded, ms[k][i], sh[k][i]};
+                    if (i == 0)
+                        r.share = (share){0, 0, 0, 1}; /* the baseline itself */
                     print_result(&r, i <= NO_NORMALIZATION_ROW);
                     rc = keep(&all, &r);
                 }
-            for (size_t k = 0; k < nt && classical < nr; k++)
-                printf("%-14s %5dx%-5d %2d  classical: N, V and H take %.1f%% of the frame\n", scene, w[z], h[z],
-                       (int)thr[k], 100 * (ms[k][classical] - ms[k][NO_NORMALIZATION_ROW]) / ms[k][classical]);
+            for (size_t k = 0; k < nt && classical < nr; k++) {
+                char buf[64];
+                printf("%-14s %5dx%-5d %2d  classical: N, V and H take %s of the frame\n", scene, w[z], h[z],
+                       (int)thr[k], share_text(&nvh[k], buf, sizeof buf));
+            }
             for (size_t k = 1; k < nt && classical < nr; k++) /* the classical row against the first thread count's */
                 printf("%-14s %5dx%-5d %2d  classical: %.2fx the frame at %d thread%s\n", scene, w[z], h[z], (int)thr[k],
                        ms[0][classical] / ms[k][classical], (int)thr[0], thr[0] == 1 ? "" : "s");
