@@ -138,6 +138,61 @@ static void test_near_degenerate_pairs(void **state)
     }
 }
 
+/* Just short of antiparallel, 1e-3 to 1e-8 rad, where slerp's direct weights
+ * (1/sin psi) once gave its own endpoints length 1.5 and dichotomy's shared
+ * denominators lengths 0.7 off: every slerp-type method that is unit by
+ * design (not the parabolas, the polynomial denominators or (13) as printed)
+ * stays unit, in every format, and slerp is angular's rotation bit for bit
+ * (the one form from 120 deg to antiparallel, nrm/span.h's rule at pi). */
+static void test_near_antiparallel_stays_unit(void **state)
+{
+    (void)state;
+    static int32_t raw[3 * 4097];
+    const double short_of_pi[] = {1e-3, 1e-5, 1.3e-6, 1e-7, 1e-8, 0};
+    nrm_method ang = method("angular");
+    uint64_t rng = 180;
+    for (size_t d = 0; d < sizeof short_of_pi / sizeof short_of_pi[0]; d++)
+        for (int axis = 0; axis < 2; axis++) {
+            nrm_vec3 a, b;
+            nrm_ref_pair(M_PI - short_of_pi[d], &rng, &a, &b);
+            if (axis) { /* near an axis, where the float sum keeps psi's last bits */
+                double e = short_of_pi[d];
+                a = nrm_v3(1, 0, 0);
+                b = nrm_v3((float)-cos(e), (float)sin(e), 0);
+            }
+            for (size_t mi = 0; mi < nrm_method_count(); mi++) {
+                const nrm_method_info *in = nrm_method_at(mi);
+                nrm_span_kind k = in->method.span;
+                if (k == NRM_SPAN_NLERP || k == NRM_SPAN_ANGULAR_RECURRENCE || in->model == NRM_MODEL_PARABOLA ||
+                    k == NRM_SPAN_DICHOTOMY_CHEB1 || k == NRM_SPAN_DICHOTOMY_CHEB2 || k == NRM_SPAN_DICHOTOMY_PAPER)
+                    continue; /* not unit by design: their own length errors */
+                for (int f = 0; f < NRM_FORMAT_COUNT; f++) {
+                    nrm_kernel kr = {in->method, (nrm_format)f};
+                    if (!nrm_format_supports(kr.format, kr.method))
+                        continue;
+                    const size_t M = 4097;
+                    assert_int_equal(nrm_span_any(kr, a, b, M, X, Y, Z, raw), NRM_OK);
+                    check_all_finite(in->name, M);
+                    double tol = f == NRM_FORMAT_F32 ? 2e-6 : ldexp(8.0, -nrm_format_frac_bits(kr.format));
+                    for (size_t i = 0; i < M; i++) {
+                        double l = sqrt((double)X[i] * X[i] + (double)Y[i] * Y[i] + (double)Z[i] * Z[i]);
+                        if (!(fabs(l - 1) <= tol))
+                            fail_msg("%s/%s, %g rad short of pi: pixel %zu of %zu at length %.9g", in->name,
+                                     nrm_format_name(kr.format), short_of_pi[d], i, M, l);
+                    }
+                    if (f == NRM_FORMAT_F32) /* the ends: Na, and Nb to within its rounding */
+                        assert_le(nrm_dangle((nrm_dvec3){X[0], Y[0], Z[0]}, (nrm_dvec3){a.x, a.y, a.z}), 1e-6, in->name);
+                }
+            }
+            static float sx[4097], sy[4097], sz[4097];
+            assert_int_equal(nrm_span(method("slerp"), a, b, 4097, sx, sy, sz), NRM_OK);
+            assert_int_equal(nrm_span(ang, a, b, 4097, X, Y, Z), NRM_OK);
+            for (size_t i = 0; i < 4097; i++)
+                if (sx[i] != X[i] || sy[i] != Y[i] || sz[i] != Z[i])
+                    fail_msg("slerp and angular differ at pixel %zu, %g rad short of pi", i, short_of_pi[d]);
+        }
+}
+
 /* Endpoints at the ends of the float range: every method's output is finite
  * and, apart from nlerp's unnormalized lerp, starts from the normalized Na. */
 static void test_extreme_endpoint_magnitudes(void **state)
@@ -220,6 +275,7 @@ int main(void)
         cmocka_unit_test(test_endpoints_every_method),
         cmocka_unit_test(test_identical_endpoints),
         cmocka_unit_test(test_antiparallel_endpoints),
+        cmocka_unit_test(test_near_antiparallel_stays_unit),
         cmocka_unit_test(test_near_degenerate_pairs),
         cmocka_unit_test(test_extreme_endpoint_magnitudes),
         cmocka_unit_test(test_recurrence_drift_and_stable_form),
