@@ -1,6 +1,7 @@
 /* error_model_fixed.c - nrm_fx_error_bound(): see nrm/fixed_error_model.h. */
 #include <math.h>
 #include <threads.h>
+#include "fixed/fixed_internal.h"
 #include "fixed/fixed_tables.h"
 #include "error/fixed_bounds.h"
 #include "nrm/fixed_error_model.h"
@@ -42,18 +43,46 @@ double nrm_fx_dichotomy_level_error(nrm_format f, nrm_span_kind kind)
     return level_errors[f == NRM_FORMAT_Q16_16][kind - NRM_SPAN_DICHOTOMY_CHEB1];
 }
 
-static int depth(size_t M)
+/* The plane of a slerp-type method beyond psi = pi/2, in LSB (fixed_span.c's
+ * arc_setup(), as error_model.c's float plane_conditioning()): the Q30 unit
+ * endpoints are within 0.87 2^-30 of exact (nrm_fx_unit_: 0.5 + 2^-16 a
+ * component), s = a + b is exact in Q30, and p = s - a (a.s) rounds by
+ * 1.4 2^-30 more, so k is within (pi/2)(3.2 2^-30 + 3.5 2^-30 |s|)/sin psi
+ * + 2^-30 of the exact plane's (|s|/sin psi <= sqrt 2 beyond pi/2), and the
+ * midpoint s/|s| within (pi/2) 1.74 2^-30 / |s|: a component off by at most
+ * 5.6 2^-30 (1/sin psi - 1) more than at pi/2 (where it is in the 0.51).
+ * Where p is below 16 2^-30 (sin psi <= 40 2^-30) the plane is the fixed
+ * perpendicular, any plane: a component off by up to 2. */
+static double plane_lsb(nrm_format f, double psi)
 {
-    int d = 0;
-    while (M > 2 && ((size_t)1 << d) < M - 1)
-        d++;
-    return d;
+    double one = ldexp(1.0, nrm_format_frac_bits(f)), s = sin(psi);
+    if (psi <= 0.5 * M_PI)
+        return 0.0;
+    if (!(s > 40 * 0x1p-30))
+        return 2.0 * one;
+    return fmin(2.0 * one, 5.6 * 0x1p-30 * (1.0 / s - 1.0) * one);
+}
+
+/* nlerp with the exact normalizer, unit endpoints: the lerp (fixed_span.c)
+ * is a + t'(b - a) with t' = t_i in Q30 (|t' - t| <= 2^-31), each component
+ * rounded to 2^-(F+14), then normalized within 0.5 + 2^-16 LSB.  nlerp turns
+ * at the rate sin psi/|L|^2 and a rounding of |E| turns it by |E|/|L|, |L|
+ * least at the pixel nearest t = 1/2 (as error_model.c's nlerp_direction()):
+ * 2^F (2^-31 sin psi/Lmin^2 + sqrt 3 2^-(F+15)/Lmin) LSB more, at most the 2
+ * between two unit vectors. */
+static double lerp_lsb(nrm_format f, double psi, size_t M)
+{
+    double one = ldexp(1.0, nrm_format_frac_bits(f)), c = cos(0.5 * psi), s = sin(0.5 * psi), l2 = c * c;
+    if (M >= 2 && M % 2 == 0)
+        l2 += s * s / ((double)(M - 1) * (double)(M - 1));
+    if (!(l2 > 0.0))
+        return 2.0 * one;
+    return fmin(2.0 * one, 1.01 * (0x1p-31 * sin(psi) / l2 * one + sqrt(3.0) * 0x1p-15 / sqrt(l2)));
 }
 
 double nrm_fx_bound_rounded_(nrm_format f, nrm_method m, double psi, size_t M)
 {
-    (void)f; (void)m; (void)psi; (void)M;
-    return 0.51;
+    return 0.51 + (m.span == NRM_SPAN_NLERP ? lerp_lsb(f, psi, M) : plane_lsb(f, psi));
 }
 
 double nrm_fx_bound_near_unit_(nrm_format f, nrm_method m, double psi, size_t M)
@@ -67,28 +96,69 @@ double nrm_fx_bound_near_unit_(nrm_format f, nrm_method m, double psi, size_t M)
 
 double nrm_fx_bound_re_anchored_(nrm_format f, nrm_method m, double psi, size_t M)
 {
-    (void)f; (void)m; (void)psi; (void)M;
-    return 1.0;
+    (void)m; (void)M;
+    return 1.0 + plane_lsb(f, psi);
 }
 
 double nrm_fx_bound_forward_differences_(nrm_format f, nrm_method m, double psi, size_t M)
 {
-    (void)f; (void)m; (void)psi;
-    return 0.51 + (double)M * (double)M / 4294967296.0;
+    (void)m;
+    return 0.51 + (double)M * (double)M / 4294967296.0 + plane_lsb(f, psi);
 }
 
 double nrm_fx_bound_recurrence_(nrm_format f, nrm_method m, double psi, size_t M)
 {
-    (void)m; (void)psi; /* until it saturates at the format's edge */
-    return fmin(0.5 + (double)M * (double)M / 2, ldexp(1.0, nrm_format_frac_bits(f)) + nrm_format_raw_max(f));
+    (void)m; /* until it saturates at the format's edge; (13) carries a plane's error unamplified */
+    return fmin(0.5 + (double)M * (double)M / 2, ldexp(1.0, nrm_format_frac_bits(f)) + nrm_format_raw_max(f)) +
+           plane_lsb(f, psi);
 }
 
+/* fixed_span_dichotomy.c's r_L = reciprocal(z_L), the same integer steps. */
+static int64_t dichotomy_reciprocal(nrm_span_kind kind, int F, int64_t z)
+{
+    static const int64_t c13[3][3] = {NRM_FX13_CHEB1, NRM_FX13_CHEB2, NRM_FX13_PAPER2};
+    static const int64_t c16[3][3] = {NRM_FX16_CHEB1, NRM_FX16_CHEB2, NRM_FX16_PAPER2};
+    int64_t zmin = F == 13 ? NRM_FX13_ZMIN : NRM_FX16_ZMIN;
+    if (kind == NRM_SPAN_DICHOTOMY || z < zmin) {
+        uint64_t v30 = (uint64_t)(((int64_t)2 << F) + z) << (30 - F);
+        uint64_t s30 = nrm_fx_isqrt64_(v30 << 30);
+        return (int64_t)((((uint64_t)1 << (30 + F)) + s30 / 2) / s30);
+    }
+    int p = kind == NRM_SPAN_DICHOTOMY_CHEB1 ? 0 : kind == NRM_SPAN_DICHOTOMY_CHEB2 ? 1 : 2;
+    const int64_t *c = F == 13 ? c13[p] : c16[p];
+    return c[0] + nrm_fx_round_shift_((c[1] + nrm_fx_round_shift_(c[2] * z, F)) * z, F);
+}
+
+/* Each bisection out = round((N_lo + N_hi) r_L) against the model's
+ * (M_lo + M_hi) rho_L, rho_L = 1/sqrt(2 + 2 cos(psi/2^L)), unit M: a
+ * component's error e_L <= 2 r_L e_(L-1) + |r_L/rho_L - 1| 2^F + 0.5 LSB
+ * ((M_lo + M_hi) has components up to 1/rho_L), e_0 = 0.5 + 2^(F-29) for
+ * the ends and the midpoint (Q30 unit vectors rounded to F bits).  The kernel's r_L follow from z_1 = |a + b| in F
+ * bits by z_(L+1) = round((2 + z_L) r_L), which this replays for each z_1
+ * the Q30 endpoints can give (within 1 of 2 cos(psi/2) 2^F, rounded): the
+ * polynomials' error (nrm_fx_dichotomy_level_error()) at the z_L the span
+ * meets, compounded level by level, and the rounding of z_L, r_L themselves. */
 double nrm_fx_bound_dichotomy_(nrm_format f, nrm_method m, double psi, size_t M)
 {
-    (void)psi;
-    int L = depth(M);
-    double one = ldexp(1.0, nrm_format_frac_bits(f));
-    return 0.5 + 0.5 * L + (pow(1.0 + nrm_fx_dichotomy_level_error(f, m.span), L) - 1.0) * one;
+    int F = nrm_format_frac_bits(f), L = 1;
+    while (L < 24 && ((size_t)1 << L) < M - 1)
+        L++;
+    double one = ldexp(1.0, F), e0 = 0.5 + ldexp(1.0, F - 29), worst = e0;
+    if (M >= 3) {
+        double z1 = 2.0 * cos(0.5 * psi) * one;
+        for (int64_t z0 = (int64_t)floor(z1) - 1; z0 <= (int64_t)floor(z1) + 2; z0++) {
+            int64_t z = z0 < 0 ? 0 : z0 > (2 << F) ? (2 << F) : z0;
+            double e = e0;
+            for (int l = 1; l <= L; l++) {
+                int64_t r = dichotomy_reciprocal(m.span, F, z);
+                double rr = (double)r / one, rho = 1.0 / sqrt(2.0 + 2.0 * cos(ldexp(psi, -l)));
+                e = 2.0 * rr * e + fabs(rr / rho - 1.0) * one + 0.5;
+                z = nrm_fx_round_shift_((((int64_t)2 << F) + z) * r, F);
+            }
+            worst = fmax(worst, e);
+        }
+    }
+    return worst * (1.0 + 1e-9) + plane_lsb(f, psi);
 }
 
 double nrm_fx_error_bound(nrm_format f, nrm_method m, double psi, size_t M)

@@ -1,13 +1,34 @@
 /* nrm/error_model.h - the worst-case error of every method, as a function of
- * the endpoint angle psi and the span length M.
+ * the endpoint angle psi and the span length M, for unit endpoints (within
+ * u = 2^-24 of unit length, as a unit vector rounded to float is).
  *
- * length and angle_model are tabulated from measurement: the worst seen over
- * random endpoint pairs, psi and M across each table cell (tools/calibrate_error_model,
- * which writes lib/error/error_table.c), doubled, plus 2^-24.  angle_nlerp adds the
- * exact-arithmetic distance from the method's model to nlerp (closed form for
- * slerp, plus the dyadic fraction offsets, plus the parabola's deviation),
- * by the triangle inequality.  tests/error/test_error_model.c re-measures on other
- * random pairs and checks the bound holds and is not loose. */
+ * Each bound is the calibrated table's cell plus the terms derived in
+ * lib/error/error_model.c, where each derivation is written out:
+ *   table  the worst length error and angle to the method's own model seen
+ *          over random endpoint pairs, psi and M across each cell
+ *          (tools/gen/calibrate_error_model.c, which writes
+ *          lib/error/error_table.c), times the margin 2 (4 where rounding
+ *          accumulates), plus 2^-24: the rounding of the non-recursive kernels;
+ *   nlerp  its angle (every normalizer): a first-order rounding analysis of
+ *          the lerp, u (2.5 sin psi/Lmin^2 + 2.1/Lmin + 1.01), Lmin the
+ *          shortest lerp, cos(psi/2) (when the table is below it);
+ *   plane  the slerp-type methods beyond psi = pi/2: the float endpoints'
+ *          rounding tilts the plane by up to 2u/sin psi, 3.2u (1/sin psi - 1)
+ *          more than the table saw; dichotomy's shared denominators also
+ *          lose the length there, 2u (min(1/sin psi, 16) - 1) (past 16 it
+ *          takes its midpoint from the plane);
+ *   recurrences  quadratic (forward differences), angular-recurrence and
+ *          angular-stable: worst-case bounds on the accumulated rounding,
+ *          instead of the table;
+ *   parabola  the model's own length error, at most psi^4/512 (its leading
+ *          term), added to the rounding of quadratic and quadratic-horner.
+ * angle_nlerp adds, by the triangle inequality, the exact-arithmetic distance
+ * from the method's model to nlerp (closed form for slerp, plus the dyadic
+ * fraction offsets, plus the parabola's deviation) and u tan(psi/2) for float
+ * endpoints' lengths.  Every bound is at most pi.  `make verify`
+ * (tools/verify/span_bounds.c) searches for inputs that break them;
+ * tests/error/test_error_model.c re-measures on other random pairs and checks
+ * that each holds and is not loose. */
 #ifndef NRM_ERROR_MODEL_H
 #define NRM_ERROR_MODEL_H
 

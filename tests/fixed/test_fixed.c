@@ -150,8 +150,8 @@ static void test_spans_dense_grid(void **state)
     enum { MAXM = 4096 };
     static int32_t X[MAXM], Y[MAXM], Z[MAXM];
     static float fx[MAXM], fy[MAXM], fz[MAXM];
-    const double psis[] = {0, 1e-3, 1, 5, 10, 20, 30, 45, 60, 90, 120, 150, 170};
-    const size_t ms[] = {1, 2, 3, 17, 64, 257, 1000, 4096};
+    const double psis[] = {0, 1e-3, 1, 5, 10, 20, 30, 45, 60, 90, 114.4, 120, 150, 170, 176, 179.9, 179.999, 180};
+    const size_t ms[] = {1, 2, 3, 4, 17, 64, 257, 1000, 4096};
     uint64_t rng = 1234;
     for (size_t k = 0; k < 2; k++) {
         nrm_format f = fixed_formats[k];
@@ -168,7 +168,10 @@ static void test_spans_dense_grid(void **state)
                         nrm_fx3 qa = quantize(f, a), qb = quantize(f, b);
                         size_t M = ms[j];
                         assert_int_equal(nrm_fx_span(f, m, qa, qb, M, X, Y, Z), NRM_OK);
-                        double bound = nrm_fx_error_bound(f, m, psis[p] * M_PI / 180, M);
+                        nrm_vec3 qra = nrm_v3((float)(qa.x / one), (float)(qa.y / one), (float)(qa.z / one));
+                        nrm_vec3 qrb = nrm_v3((float)(qb.x / one), (float)(qb.y / one), (float)(qb.z / one));
+                        /* the bound at the quantized endpoints' own angle */
+                        double bound = nrm_fx_error_bound(f, m, fmin(nrm_pair_angle(qra, qrb), M_PI), M);
                         double got = fx_error_vs_model(f, m, qa, qb, M, X, Y, Z);
                         if (!(got <= bound))
                             fail_msg("%s %s psi=%g M=%zu: %.3g LSB over the bound %.3g", nrm_format_name(f),
@@ -188,6 +191,34 @@ static void test_spans_dense_grid(void **state)
                         }
                     }
         }
+    }
+}
+
+/* Inputs on which the search of `make verify` broke the fixed bounds of
+ * then (tools/verify/span_bounds.c): dichotomy's 0.5 + 0.5 LSB a level was
+ * 1.5 at M = 4, where a bisection of two rounded ends by a rounded
+ * denominator reached 1.54 (q2.13) and 1.76 (q16.16). */
+static void test_searched_counterexamples(void **state)
+{
+    (void)state;
+    static const struct { nrm_format f; nrm_fx3 a, b; size_t M; } cases[] = {
+        {NRM_FORMAT_Q2_13, {-3064, 3575, -6704}, {2488, -7724, -1117}, 4},
+        {NRM_FORMAT_Q16_16, {-29957, -284844, 43200}, {-477569493, 597966520, -1379395901}, 4},
+    };
+    int32_t X[8], Y[8], Z[8];
+    nrm_method m = {NRM_SPAN_DICHOTOMY, NRM_CLASSICAL};
+    for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        nrm_format f = cases[c].f;
+        double one = ldexp(1.0, nrm_format_frac_bits(f));
+        nrm_fx3 qa = cases[c].a, qb = cases[c].b;
+        assert_int_equal(nrm_fx_span(f, m, qa, qb, cases[c].M, X, Y, Z), NRM_OK);
+        nrm_vec3 ra = nrm_v3((float)(qa.x / one), (float)(qa.y / one), (float)(qa.z / one));
+        nrm_vec3 rb = nrm_v3((float)(qb.x / one), (float)(qb.y / one), (float)(qb.z / one));
+        double got = fx_error_vs_model(f, m, qa, qb, cases[c].M, X, Y, Z);
+        double bound = nrm_fx_error_bound(f, m, nrm_pair_angle(ra, rb), cases[c].M);
+        assert_true(got > 1.5); /* over the old bound */
+        if (!(got <= bound))
+            fail_msg("%s dichotomy M=%zu: %.4g LSB over the bound %.4g", nrm_format_name(f), cases[c].M, got, bound);
     }
 }
 
@@ -227,6 +258,7 @@ int main(void)
         cmocka_unit_test(test_classical_exhaustive),
         cmocka_unit_test(test_arguments_and_support),
         cmocka_unit_test(test_spans_dense_grid),
+        cmocka_unit_test(test_searched_counterexamples),
         cmocka_unit_test(test_extremes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
