@@ -36,25 +36,29 @@
 
 #define NRM_NORMALIZER_LIST(X)                                                                                         \
     X(CLASSICAL, classical, "classical", ALL, rounded, "nlerp (Phong 1975), 1/sqrt(d) then 3 multiplies",              \
-      "lerp + 1 sqrt, 1 div, 3 mul", "within 2 ulp of exact nlerp")                                                    \
+      "lerp + 1 sqrt, 1 div, 3 mul",                                                                                   \
+      "within 2 ulp (of 1) of exact nlerp to 100 deg; 2.4 at 110-120, 14 at 160-170: the short lerp, ~5u tan(psi/2)")  \
     X(CLASSICAL_3DIV, classical_3div, "classical-3div", F32, none,                                                     \
-      "nlerp, the seed paper's count (eq. 2): sqrt, 3 divides", "lerp + 1 sqrt, 3 div", "within 2 ulp of exact nlerp") \
+      "nlerp, the seed paper's count (eq. 2): sqrt, 3 divides", "lerp + 1 sqrt, 3 div",                                \
+      "within 2 ulp (of 1) of exact nlerp to 100 deg; 2.5 at 110-120, 14 at 160-170: the short lerp, ~5u tan(psi/2)")  \
     X(ROBUST, robust, "robust", ALL, rounded, "nlerp, double-width N.N (no overflow or underflow)",                    \
-      "lerp + double sqrt, 3 div", "within 1 ulp per component, any input")                                            \
+      "lerp + double sqrt, 3 div",                                                                                     \
+      "normalizes within 1 ulp per component, any input; a span's lerp as classical's (2 ulp to 100 deg)")             \
     X(NEWTON, newton, "newton", ALL, near_unit, "nlerp, seed eq. (4) corrected: N(3-N.N)/2 (Barrera et al. 2006)",     \
-      "lerp + 5 mul, 3 add", "length error ~3/8 (1-d)^2, d = N.N: 0.85% at the midpoint of a 45 deg span")            \
+      "lerp + 5 mul, 3 add", "length error ~3/8 (1-d)^2, d = N.N: 0.85% at the midpoint of a 45 deg span")             \
     X(TAYLOR, taylor, "taylor", ALL, near_unit, "nlerp, seed eq. (5): 3-term Taylor series of 1/sqrt (Lyon 1993)",     \
-      "lerp + 6 mul, 4 add", "length error ~5/16 |1-d|^3, d = N.N: 0.1% at the midpoint of a 45 deg span")            \
+      "lerp + 6 mul, 4 add", "length error ~5/16 |1-d|^3, d = N.N: 0.1% at the midpoint of a 45 deg span")             \
     X(FASTINV, fastinv, "fastinv", F32, none, "nlerp, 0x5f3759df + 1 Newton step (Lomont 2003)",                       \
-      "lerp + int sub, 7 mul", "relative length error <= 1.76e-3, direction exact")                                    \
+      "lerp + int sub, 7 mul", "relative length error <= 1.76e-3; direction the lerp's (as classical)")                \
     X(FASTINV_WM, fastinv_wm, "fastinv-wm", F32, none, "nlerp, Walczyk, Moroz & Cieslinski 2019 InvSqrt1",             \
-      "lerp + int sub, 7 mul", "relative length error <= 6.6e-4, direction exact")                                     \
+      "lerp + int sub, 7 mul", "relative length error <= 6.6e-4; direction the lerp's (as classical)")                 \
     X(RSQRT, rsqrt, "rsqrt", F32, none, "nlerp, SIMD rsqrt estimate + 1 Newton step (portable: 3 steps)",              \
-      "lerp + rsqrt, 7 mul", "relative length error <= 6e-7, direction exact")
+      "lerp + rsqrt, 7 mul", "relative length error <= 6e-7; direction the lerp's (as classical)")
 
 #define NRM_SPAN_LIST(X)                                                                                               \
     X(SLERP, slerp, "slerp", slerp, none, F32, SLERP, none, 0, "seed eq. (6), direct (Hast 2004)",                     \
-      "2 sinf, 8 mul, 3 add", "slerp model; accurate until psi nears 180 deg, where the weights blow up")              \
+      "2 sinf, 8 mul, 3 add",                                                                                          \
+      "slerp model; direct to 120 deg, rotated beyond (no 1/sin psi): a few ulp, the plane's 3.2u/sin psi near 180")   \
     X(DICHOTOMY, dichotomy, "dichotomy", dichotomy, dichotomy, ALL, DYADIC, dichotomy, 0,                              \
       "seed eq. (7), exact shared denominators", "3 add, 3 mul", "dyadic-slerp model; a few ulp per bisection level")  \
     X(DICHOTOMY_CHEB1, dichotomy_cheb1, "dichotomy-cheb1", dichotomy, dichotomy, ALL, DYADIC, dichotomy, 0,            \
@@ -68,17 +72,17 @@
       "length error up to 2.0e-3 per level (not the 0.004% claimed)")                                                  \
     X(QUADRATIC, quadratic, "quadratic", lanes, quadratic, ALL, PARABOLA, forward_differences, 1,                      \
       "seed eqs. (10), (11) by forward differences", "6 add",                                                          \
-      "parabola model: length error ~ psi^4/1000; rounding grows along the span")                                      \
+      "parabola model: length error psi^4/512 (1.1% at 90 deg); rounding grows like M/16 along the span")              \
     X(QUADRATIC_HORNER, quadratic_horner, "quadratic-horner", quadratic_horner, quadratic, ALL, PARABOLA, rounded, 0,  \
       "seed eqs. (10), (11), Horner per pixel", "6 mul, 6 add",                                                        \
-      "parabola model: length error ~ psi^4/1000; a few ulp of rounding")                                              \
+      "parabola model: length error psi^4/512 (1.1% at 90 deg); a few ulp of rounding")                                \
     X(ANGULAR, angular, "angular", angular, angular, ALL, SLERP, rounded, 0, "seed eq. (12), direct sinf/cosf",        \
-      "sinf, cosf, 6 mul, 3 add", "slerp model; a few ulp at every psi")                                               \
+      "sinf, cosf, 6 mul, 3 add", "slerp model; a few ulp, and the plane's 3.2u/sin psi near 180 deg")                 \
     X(ANGULAR_RECURRENCE, angular_recurrence, "angular-recurrence", lanes, angular_recurrence, ALL, SLERP, recurrence, \
       1, "seed eq. (13) as printed", "3 mul, 3 add",                                                                   \
-      "slerp model; error grows like M^2: unusable beyond a few hundred pixels")                                       \
+      "slerp model; error grows like M^2 (4u M^2/512): unusable beyond a few hundred pixels")                          \
     X(ANGULAR_STABLE, angular_stable, "angular-stable", angular_stable, angular_stable, ALL, SLERP, re_anchored, 0,    \
       "seed eq. (13) in Reinsch's form, re-anchored every 256 pixels", "6 add, 3 mul",                                 \
-      "slerp model; bounded error at every psi and span length")
+      "slerp model; bounded error at every span length: u (phi n^2 + ...), n = min(M, 256)")
 
 #endif
