@@ -233,15 +233,19 @@ M0_RENDER := $(patsubst %,build/m0/render-%.elf,$(M0_SCENES) $(M0_AUTO_SCENE)) \
              $(patsubst %,build/host/render-%,$(M0_SCENES) $(M0_AUTO_SCENE))
 firmware: build/m0/costs.elf $(M0_RENDER) build/rel/tools/m0_frames build/rel/tools/fixed_errors
 
-# --- verify: every 1/sqrt kernel on every positive normal float (minutes) ---
+# --- verify: every 1/sqrt kernel on every positive normal float, the shading kernels on
+# every float in [0, 1], and a search of every span bound (tools/verify/span_bounds.c) (minutes) ---
 VERIFY_ARGS ?=
 build/rel/tools/verify_rsqrt: build/rel/tools/verify/verify_rsqrt.o lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 build/rel/tools/verify_shade: build/rel/tools/verify/verify_shade.o lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
-verify: build/rel/tools/verify_rsqrt build/rel/tools/verify_shade
+build/rel/tools/span_bounds: build/rel/tools/verify/span_bounds.o lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+verify: build/rel/tools/verify_rsqrt build/rel/tools/verify_shade build/rel/tools/span_bounds
 	build/rel/tools/verify_rsqrt $(VERIFY_ARGS)
 	build/rel/tools/verify_shade $(VERIFY_ARGS)
+	build/rel/tools/span_bounds $(VERIFY_ARGS)
 
 # --- generated sources, rebuilt on request only (their output is committed) ---
 build/rel/tools/derive_dichotomy_coeffs: build/rel/tools/gen/derive_dichotomy_coeffs.o build/rel/tools/gen/minimax.o

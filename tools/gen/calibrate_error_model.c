@@ -1,9 +1,13 @@
 /* calibrate_error_model.c - measures every method over the error model's
- * cells and prints lib/error/error_table.c: per cell, the worst length error and
- * angle to the method's own model seen over random pairs, psi samples across
- * the cell and M samples across (2^(k-1), 2^k], times 2 (4 where rounding
- * accumulates along the span), plus 2^-24.
- * Run: make calibrate   (a few minutes on 2 cores; deterministic seed) */
+ * cells and prints lib/error/error_table.c: per cell, the worst length error
+ * (for the parabola's methods ||N| - |P||, the rounding alone) and angle to
+ * the method's own model seen over random pairs, psi samples across the cell
+ * and M samples across (2^(k-1), 2^k], times the margin 2 (4 where rounding
+ * accumulates along the span), plus 2^-24.  nrm_error_model() adds the
+ * derived terms (lib/error/error_model.c) and, for quadratic,
+ * angular-recurrence and angular-stable, uses derived bounds on the
+ * accumulated rounding instead of their rows, which stay for comparison.
+ * Run: make calibrate   (a minute or two; deterministic seed) */
 #include <stdio.h>
 #include "error/error_bins.h"
 #include "nrm/methods.h"
