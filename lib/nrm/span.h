@@ -28,7 +28,14 @@
  *                            nrm/normalize.h) is large: newton's length is
  *                            0.6875 at t = 1/4.  In a fixed format the short
  *                            lerp also keeps few bits, so near t = 1/2 its
- *                            direction is a few LSB's (tens of degrees).
+ *                            direction is a few LSB's (tens of degrees);
+ *   nearly antiparallel      the plane comes from Nb's part orthogonal to Na,
+ *                            which the endpoints' own rounding tilts by up to
+ *                            2u/sin psi (u = 2^-24; nrm/error_model.h): every
+ *                            slerp-type method stays finite and, where it is
+ *                            unit by design, unit (slerp rotates beyond
+ *                            120 deg; dichotomy takes its midpoint from the
+ *                            plane once |Na + Nb| < 2^-4).
  * Errors: NRM_E_ARG for M = 0 or M > NRM_SPAN_MAX, NULL outputs, a non-finite
  * endpoint, or a zero endpoint for a method other than nlerp; the outputs are
  * then untouched. */
