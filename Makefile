@@ -342,15 +342,19 @@ build/cycles/rv32_loops.elf: tests/target/cycles/rv32_loops.S tests/target/cycle
 	@mkdir -p $(dir $@)
 	$(CYCLES_RV_CC) -march=rv32imac -misa-spec=2.2 -mabi=ilp32 -nostdlib -T tests/target/cycles/rv32.ld -o $@ $<
 
-# --- verify: every 1/sqrt kernel on every positive normal float (minutes) ---
+# --- verify: every 1/sqrt kernel on every positive normal float, the shading kernels on
+# every float in [0, 1], and a search of every span bound (tools/verify/span_bounds.c) (minutes) ---
 VERIFY_ARGS ?=
 build/rel/tools/verify_rsqrt: build/rel/tools/verify/verify_rsqrt.o lib/libnormal.a
 	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
 build/rel/tools/verify_shade: build/rel/tools/verify/verify_shade.o lib/libnormal.a
 	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
-verify: build/rel/tools/verify_rsqrt build/rel/tools/verify_shade
+build/rel/tools/span_bounds: build/rel/tools/verify/span_bounds.o lib/libnormal.a
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+verify: build/rel/tools/verify_rsqrt build/rel/tools/verify_shade build/rel/tools/span_bounds
 	build/rel/tools/verify_rsqrt $(VERIFY_ARGS)
 	build/rel/tools/verify_shade $(VERIFY_ARGS)
+	build/rel/tools/span_bounds $(VERIFY_ARGS)
 
 # --- generated sources, rebuilt on request only (their output is committed) ---
 build/rel/tools/derive_dichotomy_coeffs: build/rel/tools/gen/derive_dichotomy_coeffs.o build/rel/tools/gen/minimax.o

@@ -1,8 +1,12 @@
 /* calibrate_error_model.c - measures every method over the error model's
- * cells and prints lib/error/error_table.c: per cell, the worst length error and
- * angle to the method's own model seen over random pairs, psi samples across
- * the cell and M samples across (2^(k-1), 2^k], times 2 (4 where rounding
- * accumulates along the span), plus 2^-24.
+ * cells and prints lib/error/error_table.c: per cell, the worst length error
+ * (for the parabola's methods ||N| - |P||, the rounding alone) and angle to
+ * the method's own model seen over random pairs, psi samples across the cell
+ * and M samples across (2^(k-1), 2^k], times the margin 2 (4 where rounding
+ * accumulates along the span), plus 2^-24.  nrm_error_model() adds the
+ * derived terms (lib/error/error_model.c) and, for quadratic,
+ * angular-recurrence and angular-stable, uses derived bounds on the
+ * accumulated rounding instead of their rows, which stay for comparison.
  * Each method draws from its own seed (from its name), so that a row does
  * not change when another is added.
  * Run: make calibrate   (a few minutes on 2 cores; deterministic) */
@@ -23,6 +27,27 @@ static uint64_t seed_of(const char *s)
     uint64_t h = 1469598103934665603ull ^ 20091u;
     while (*s) { h ^= (unsigned char)*s++; h *= 1099511628211ull; }
     return h;
+}
+
+/* nrm_span_measure(), but for the parabola's methods the length error is
+ * ||N| - |P||, P the exact parabola: nrm_error_model() adds the parabola's
+ * own length (derived) to the rounding measured here. */
+static nrm_status measure(const nrm_method_info *info, nrm_vec3 a, nrm_vec3 b, size_t M, nrm_span_error *e)
+{
+    static float x[(size_t)2 << (NRM_M_BINS - 1)], y[sizeof x / sizeof x[0]], z[sizeof x / sizeof x[0]];
+    if (info->model != NRM_MODEL_PARABOLA)
+        return nrm_span_measure(info->method, a, b, M, e);
+    nrm_status st = nrm_span(info->method, a, b, M, x, y, z);
+    if (st != NRM_OK)
+        return st;
+    nrm_span_measure_output(info->method, a, b, M, x, y, z, e);
+    e->length = 0.0;
+    for (size_t i = 0; i < M; i++) {
+        nrm_dvec3 p = nrm_ref_pixel(NRM_MODEL_PARABOLA, a, b, i, M);
+        double n = sqrt((double)x[i] * x[i] + (double)y[i] * y[i] + (double)z[i] * z[i]);
+        e->length = fmax(e->length, fabs(n - nrm_dlen(p)));
+    }
+    return NRM_OK;
 }
 
 int main(void)
@@ -57,7 +82,7 @@ int main(void)
                             nrm_vec3 a, b;
                             nrm_span_error e;
                             nrm_ref_pair(psi * (M_PI / 180.0), &rng, &a, &b);
-                            if (nrm_span_measure(info->method, a, b, ms[k], &e) != NRM_OK)
+                            if (measure(info, a, b, ms[k], &e) != NRM_OK)
                                 return 1;
                             len = fmax(len, e.length);
                             ang = fmax(ang, e.angle_model);
