@@ -310,8 +310,12 @@ bench-targets:
 
 # --- cycle models: a firmware's qemu exec trace priced per core (tools/target/cycles/, docs/cycle-models.md) ---
 TRACE_CYCLES_SRC := $(wildcard tools/target/cycles/*.c)
-build/rel/tools/trace_cycles: $(TRACE_CYCLES_SRC:%.c=build/rel/%.o)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^
+build/rel/tools/trace_cycles: $(TRACE_CYCLES_SRC:%.c=build/rel/%.o) build/rel/tools/trace_log_buffer.so
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(filter %.o,$^)
+# traced.sh preloads it into qemu: the log in large buffers, not a write(2) a line (preload/log_buffer.c)
+build/rel/tools/trace_log_buffer.so: tools/target/cycles/preload/log_buffer.c
+	@mkdir -p $(dir $@)
+	$(CC) $(STD) $(WARN) $(CFLAGS) -fPIC -shared -o $@ $< -ldl
 # their validation firmware: hand-counted loops, one file a board (tests/target/cycles/),
 # built where the cross compilers are (tests/target/test_cycles.sh skips the others)
 build/cycles/m0_loops.elf: tests/target/cycles/m0_loops.S tests/target/cycles/m0.ld

@@ -1,11 +1,12 @@
 #!/bin/sh
 # test_cycles.sh - the cycle models (tools/target/cycles/) against loops
 # counted by hand (make check).  Each firmware in tests/target/cycles/ runs
-# under qemu through traced.sh; every take must equal, exactly, the
-# instructions and cycles worked out in the firmware's comments from the
-# manuals' tables: cortex-m0 at muls=1 and muls=32 and cortex-m0plus on the
-# micro:bit firmware, cortex-m4f on mps2-an386, sifive-e31 on sifive_e.  A
-# board is skipped, with the reason, where its qemu or firmware is missing.
+# under qemu through traced.sh, in block mode and in the singlestep
+# reference; every take must equal, exactly, the instructions and cycles
+# worked out in the firmware's comments from the manuals' tables: cortex-m0
+# at muls=1 and muls=32 and cortex-m0plus on the micro:bit firmware,
+# cortex-m4f on mps2-an386, sifive-e31 on sifive_e.  A board is skipped,
+# with the reason, where its qemu or firmware is missing.
 set -u
 traced=tools/target/cycles/traced.sh
 pass=0 fail=0 ran=0
@@ -56,13 +57,19 @@ rv32_expect='
 7 csr        801 1604
 '
 
-# run MODEL COLUMN EXPECT ELF QEMU...: compare every take with the table
+# run MODEL COLUMN EXPECT ELF QEMU...: compare every take with the table, in both modes
 run() {
-    model=$1 col=$2 expect=$3 elf=$4
-    shift 4
-    name=$(echo "$model" | tr ',=' '__')
-    if ! sh "$traced" "$model" "$elf" -o "$out/$name.fw" -- timeout 60 "$@" >"$out/$name.takes" 2>"$out/$name.err"; then
-        echo "cycle models: $model on $elf: $(tail -n 1 "$out/$name.err")"
+    for mode in block singlestep; do run_mode "$mode" "$@"; done
+}
+run_mode() {
+    mode=$1 model=$2 col=$3 expect=$4 elf=$5
+    shift 5
+    name=$(echo "$model" | tr ',=' '__').$mode
+    flag=
+    [ "$mode" = singlestep ] && flag=--singlestep
+    # shellcheck disable=SC2086
+    if ! sh "$traced" "$model" "$elf" -o "$out/$name.fw" $flag -- timeout 60 "$@" >"$out/$name.takes" 2>"$out/$name.err"; then
+        echo "cycle models: $model ($mode) on $elf: $(tail -n 1 "$out/$name.err")"
         fail=$((fail + 1))
         return
     fi
@@ -80,7 +87,7 @@ EOF
 )
     p=$(printf '%s\n' "$got" | grep -c '^ok$')
     f=$(printf '%s\n' "$got" | grep -c '^FAIL')
-    printf '%s\n' "$got" | grep '^FAIL' | sed "s|^FAIL|cycle models: $model:|"
+    printf '%s\n' "$got" | grep '^FAIL' | sed "s|^FAIL|cycle models: $model ($mode):|"
     pass=$((pass + p))
     fail=$((fail + f))
 }
