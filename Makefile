@@ -195,8 +195,8 @@ test: all build/rel/tools/trace_cycles $(CYCLES_FW) build/san/shellrender build/
 	@./shellrender bench --spans 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && \
 	    ./shellrender bench --frames --scenes sphere-coarse --sizes 64x48 --threads 1,2 --rounds 1 --csv build/frames-smoke.csv >/dev/null && \
 	    test "$$(wc -l < build/frames-smoke.csv)" -eq 27 && echo "bench smoke: 2 passed, 0 failed"
-	@sh tests/target/test_cycles.sh
 	@$(call tgt_each,sh tests/target/test_target.sh $$t)
+	@sh tests/target/test_cycles.sh
 
 # --- the targets: the fixed-point core and tools/target/ on qemu's boards (docs/targets.md) ---
 # m0: the micro:bit's Cortex-M0; rv32: the sifive_e's RV32IMAC; m4f: the

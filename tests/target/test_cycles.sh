@@ -5,8 +5,11 @@
 # reference; every take must equal, exactly, the instructions and cycles
 # worked out in the firmware's comments from the manuals' tables: cortex-m0
 # at muls=1 and muls=32 and cortex-m0plus on the micro:bit firmware,
-# cortex-m4f on mps2-an386, sifive-e31 on sifive_e.  A board is skipped,
-# with the reason, where its qemu or firmware is missing.
+# cortex-m4f on mps2-an386, sifive-e31 on sifive_e.  Then, where `make
+# firmware` built it, each board's costs.elf under the board's own qemu
+# command (-icount: blocks stopped and rewound by I/O) must give the same
+# takes both ways (compare_modes.sh).  A board is skipped, with the reason,
+# where its qemu or firmware is missing.
 set -u
 traced=tools/target/cycles/traced.sh
 pass=0 fail=0 ran=0
@@ -117,6 +120,18 @@ else
     run sifive-e31 4 "$rv32_expect" build/cycles/rv32_loops.elf \
         qemu-system-riscv32 -M sifive_e -nographic -semihosting -kernel build/cycles/rv32_loops.elf
 fi
+# block mode against the reference on each board's costs.elf, where it is built
+for t in m0 rv32 m4f; do
+    why=$(sh tools/target/need_tools.sh "$t" run 2>&1) || { echo "cycle models: $t costs.elf skipped ($why)"; continue; }
+    [ -f "build/$t/costs.elf" ] || { echo "cycle models: $t costs.elf skipped (not built: make firmware-$t)"; continue; }
+    if r=$(sh tools/target/cycles/compare_modes.sh "$t" "build/$t/costs.elf" 2>&1); then
+        pass=$((pass + 1))
+        ran=1
+    else
+        echo "cycle models: $r"
+        fail=$((fail + 1))
+    fi
+done
 if [ "$ran" -eq 0 ] && [ "$fail" -eq 0 ]; then
     echo "cycle models: skipped (no board could run)"
     exit 0

@@ -2,11 +2,14 @@
 # on qemu's micro:bit: -semihosting for text and exit (on stderr), -icount
 # shift=6,sleep=off so that an instruction is 64 ns of virtual time, the
 # same on every run (counter.h turns TIMER0's ticks into instructions);
-# killed after 10 minutes.
+# killed after 10 minutes.  tgt_qemu_args: the options, for a traced run
+# (targets.sh: tgt_trace).
 tgt_qemu_tool=qemu-system-arm
+tgt_qemu_args="-M microbit -nographic -semihosting -icount shift=6,sleep=off"
 tgt_title="Cortex-M0 (qemu -M microbit, -icount shift=6)"
 tgt_qemu() {
     elf=$1
     shift
-    timeout 600 qemu-system-arm -M microbit -nographic -semihosting -icount shift=6,sleep=off -kernel "$elf" "$@"
+    # shellcheck disable=SC2086
+    timeout 600 $tgt_qemu_tool $tgt_qemu_args -kernel "$elf" "$@"
 }
