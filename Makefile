@@ -301,12 +301,13 @@ tgt_each = for t in $(TARGETS); do \
         if why=$$(sh tools/target/need_tools.sh $$t build 2>&1 && sh tools/target/need_tools.sh $$t run 2>&1); then \
             $(MAKE) --no-print-directory -s firmware-$$t >/dev/null && { $1; } || exit 1; \
         else echo "$$why; skipped"; fi; done
-# make bench's target part: every target's tables, then the costs side by side
-bench-targets:
+# make bench's target part: every target's tables, instructions and cycles (the firmware
+# traced: docs/cycle-models.md), then the costs side by side
+bench-targets: build/rel/tools/trace_cycles
 	@mkdir -p build/bench
-	@$(call tgt_each,{ sh tools/target/run_costs.sh $$t && for s in $(TGT_ALL_SCENES); do sh tools/target/run_render.sh $$t $$s; done; } \
+	@$(call tgt_each,{ sh tools/target/run_costs.sh $$t --cycles && for s in $(TGT_ALL_SCENES); do sh tools/target/run_render.sh $$t $$s --cycles; done; } \
 	    >build/bench/target-$$t.txt && cat build/bench/target-$$t.txt)
-	@sh tools/target/compare_costs.sh $(TARGETS) | tee build/bench/targets.txt
+	@sh tools/target/compare_costs.sh --cycles $(TARGETS) | tee build/bench/targets.txt
 
 # --- cycle models: a firmware's qemu exec trace priced per core (tools/target/cycles/, docs/cycle-models.md) ---
 TRACE_CYCLES_SRC := $(wildcard tools/target/cycles/*.c)

@@ -12,7 +12,8 @@
 # target's costs.txt: every pixel within 0.5 levels of the exact model (and
 # on five more scenes, drawn by the host build; and at 0.25, 2 and 8 levels
 # on three).  Its frame's instructions over those of the cheapest single
-# method that meets the budget at every pixel are printed, not enforced.
+# method that meets the budget at every pixel are printed, not enforced;
+# where make bench-targets measured cycles, the same in each model's cycles.
 set -u
 . tools/target/targets.sh
 tgt_select "${1:-}" test_target
@@ -40,6 +41,11 @@ if [ -f "$r" ]; then
               else if (best == "") print "ok, and no single method meets 0.5 levels everywhere";
               else printf "ok %.3f of %s\n", auto / best, name }' "$r")
     case $verdict in ok*) ok; echo "$tgt_label: auto on mixed-curvature, 0.5 lv everywhere, ${verdict#ok } instructions";; *) bad "$verdict";; esac
+    # and in cycles, where run_render.sh --cycles (make bench-targets) measured this firmware
+    c=build/$tgt/frames-mixed-curvature/cycles.txt
+    if [ -f "$c" ] && [ "$c" -nt "build/$tgt/render-mixed-curvature.elf" ]; then
+        tgt_auto_ratio "$r" "$c" | awk -v l="$tgt_label" '$1 != "instructions" { printf "%s: auto on mixed-curvature, 0.5 lv everywhere, %s of %s %s %s cycles\n", l, $2, $3, $4, $1 }'
+    fi
 fi
 # auto's budget on more scenes, from the same counts (frame_errors draws with the host build, byte for byte the target's)
 costs=build/$tgt/costs.txt

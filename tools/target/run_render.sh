@@ -1,7 +1,7 @@
 #!/bin/sh
-# run_render.sh TARGET SCENE [DIR] - the integer pipeline on an emulated
-# target (m0, rv32 or m4f: targets.sh).  SCENE is a scene of data/ at
-# 160x128 (an ST7735's panel) or SCENE-240x240 (an ST7789's).  Runs
+# run_render.sh TARGET SCENE [DIR] [--cycles] - the integer pipeline on an
+# emulated target (m0, rv32 or m4f: targets.sh).  SCENE is a scene of data/
+# at 160x128 (an ST7735's panel) or SCENE-240x240 (an ST7789's).  Runs
 # build/TARGET/render-SCENE.elf (common/render.c, made by `make firmware`)
 # under the board's qemu and its host twin (build/TARGET/host/render-SCENE:
 # the same render.c on host_runtime.c), fails unless both print the same
@@ -13,10 +13,23 @@
 # would make of it (a model), and the image error against the exact model
 # (host/frame_errors.c: max and mean 8-bit levels, max degrees, pixels over
 # 0.5 levels).
+# --cycles runs the firmware traced instead (targets.sh: tgt_trace, minutes)
+# and writes DIR/cycles.txt ("cycles MODEL count ..." records): the table
+# gains each of the target's cycle models, cycles a frame and a pixel, and
+# frames a second at the clocks of tgt_clocks in place of the 48 MHz
+# column (a model: below); then which kernels reach issue 35's frame rates
+# there, and, where the scene has an auto frame, auto's frame over the
+# cheapest single kernel's that keeps every pixel within 0.5 levels, in
+# instructions and in each model's cycles.
 set -eu
 . tools/target/targets.sh
+cycles=0
+for a; do
+    shift
+    case $a in --cycles) cycles=1 ;; *) set -- "$@" "$a" ;; esac
+done
 tgt_select "${1:-}" run_render
-scene=${2:?usage: run_render.sh TARGET SCENE [DIR]}
+scene=${2:?usage: run_render.sh TARGET SCENE [DIR] [--cycles]}
 case $scene in
 *-[0-9]*x[0-9]*) size=${scene##*-} name=${scene%-*} ;;
 *) size=160x128 name=$scene ;;
@@ -25,7 +38,13 @@ dir=${3:-build/$tgt/frames-$scene}
 elf=build/$tgt/render-$scene.elf host=build/$tgt/host/render-$scene
 tgt_need_run run_render
 mkdir -p "$dir"
-tgt_run run_render "$elf" "$dir/target.txt"
+if [ "$cycles" = 1 ]; then
+    tgt_trace run_render "$elf" "$dir/target.txt"
+    mv "$dir/target.txt.cycles" "$dir/cycles.txt"
+    rm -f "$dir/target.txt.takes" "$dir/target.txt.err"
+else
+    tgt_run run_render "$elf" "$dir/target.txt"
+fi
 "$host" >"$dir/host.txt"
 grep -v '^count\|^calibrate' "$dir/target.txt" >"$dir/target.frames"
 grep -v '^count\|^calibrate' "$dir/host.txt" >"$dir/host.frames"
@@ -43,6 +62,31 @@ $1 == "count" { k = $2 " " $3; fr = $4 + $5
 ' dir="$dir" "$dir/errors.txt" "$dir/target.txt"
 rows=$(awk '$1 == "scene" { print $5; exit }' "$dir/target.txt")
 echo "$tgt_title: $name at $size, the integer pipeline, strips of $rows rows"
+if [ "$cycles" = 0 ]; then
 printf "%-8s %-19s %12s %9s %9s %9s %9s %9s %8s\n" format method instr/frame instr/px "48MHz fps" "max lv" "mean lv" "max deg" "px>0.5lv"
 awk '{ printf "%-8s %-19s %12d %9.0f %9.2f %9.3f %9.4f %9.4f %8d\n", $2, $3, $4, $5, 48e6 / $4, $6, $7, $8, $9 }' "$dir/report.txt"
 echo "(instructions counted exactly on the emulated target; fps models a 48 MHz core at one instruction a cycle, no stalls; errors against the exact model: the same pipeline with Phong's nlerp normal normalized exactly, q16.16 classical; host twin byte-identical)"
+exit 0
+fi
+# the table with cycles: a column pair a model (cycles a frame, a shaded pixel), and
+# frames a second for each clock of tgt_clocks on its model
+awk -v models="$tgt_models" -v clocks="$tgt_clocks" '
+BEGIN { nm = split(models, mn, "+"); nc = split(clocks, cl, " ")
+        for (i = 1; i <= nc; i++) { split(cl[i], f, ":"); cname[i] = f[1]; mhz[i] = f[2]; cmod[i] = f[3]; cfps[i] = f[4] }
+        printf "%-8s %-19s %12s %8s", "format", "method", "instr/frame", "instr/px"
+        for (j = 1; j <= nm; j++) { split(mn[j], s, ","); printf " %12s %8s", s[1], "cyc/px"
+            for (i = 1; i <= nc; i++) if (cmod[i] == j) printf " %9s", cname[i] " fps" }
+        printf " %8s %8s %8s %8s\n", "max lv", "mean lv", "max deg", "px>0.5lv" }
+FNR == NR { if ($1 == "cycles" && $3 == "count") { cyc[$2, $4 " " $5] = $6 + $7; px[$4 " " $5] = $9 } next }
+{ k = $2 " " $3; printf "%-8s %-19s %12d %8.0f", $2, $3, $4, $5
+  for (j = 1; j <= nm; j++) { c = cyc[mn[j], k]; printf " %12d %8.0f", c, c / px[k]
+      for (i = 1; i <= nc; i++) if (cmod[i] == j) printf " %9.2f", mhz[i] * 1e6 / c }
+  printf " %8.3f %8.4f %8.4f %8d\n", $6, $7, $8, $9
+  for (i = 1; i <= nc; i++) if ($2 != "auto" && mhz[i] * 1e6 / cyc[mn[cmod[i]], k] >= cfps[i]) reach[i] = reach[i] sprintf(" %s %s (max %.2f lv),", $2, $3, $6) }
+END { for (i = 1; i <= nc; i++) { r = reach[i]; sub(/,$/, "", r)
+          printf "%d fps on the %s model (%s MHz, %s):%s\n", cfps[i], cname[i], mhz[i], mn[cmod[i]], r == "" ? " none" : r } }
+' "$dir/cycles.txt" "$dir/report.txt"
+if grep -q '^row auto' "$dir/report.txt"; then
+    tgt_auto_ratio "$dir/report.txt" "$dir/cycles.txt" | awk '{ printf "auto, 0.5 lv everywhere: %s of %s %s, in %s\n", $2, $3, $4, $1 }'
+fi
+echo "(instructions counted exactly on the emulated target; cycles from the executed instructions by each model (docs/cycle-models.md): zero wait states, no stalls but the model's; a frame is the vertex stage and the strips as this firmware draws them, $rows rows at a time, without sending them to a panel; fps is the clock over the cycles a frame; errors against the exact model: the same pipeline with Phong's nlerp normal normalized exactly, q16.16 classical; host twin byte-identical)"
