@@ -82,9 +82,12 @@ FNR == NR { if ($1 == "cycles" && $3 == "count") { cyc[$2, $4 " " $5] = $6 + $7;
   for (j = 1; j <= nm; j++) { c = cyc[mn[j], k]; printf " %12d %8.0f", c, c / px[k]
       for (i = 1; i <= nc; i++) if (cmod[i] == j) printf " %9.2f", mhz[i] * 1e6 / c }
   printf " %8.3f %8.4f %8.4f %8d\n", $6, $7, $8, $9
-  for (i = 1; i <= nc; i++) if ($2 != "auto" && mhz[i] * 1e6 / cyc[mn[cmod[i]], k] >= cfps[i]) reach[i] = reach[i] sprintf(" %s %s (max %.2f lv),", $2, $3, $6) }
+  for (i = 1; i <= nc; i++) if ($2 != "auto") { r = mhz[i] * 1e6 / cyc[mn[cmod[i]], k]
+      if (r >= cfps[i]) reach[i] = reach[i] sprintf(" %s %s (%.1f fps, max %.2f lv),", $2, $3, r, $6)
+      if ($9 == 0 && r > bestf[i]) { bestf[i] = r; best[i] = k } } }
 END { for (i = 1; i <= nc; i++) { r = reach[i]; sub(/,$/, "", r)
-          printf "%d fps on the %s model (%s MHz, %s):%s\n", cfps[i], cname[i], mhz[i], mn[cmod[i]], r == "" ? " none" : r } }
+          printf "%d fps on the %s model (%s MHz, %s):%s; the fastest kernel within 0.5 lv everywhere: %s, %.1f fps\n",
+                 cfps[i], cname[i], mhz[i], mn[cmod[i]], r == "" ? " none" : r, best[i], bestf[i] } }
 ' "$dir/cycles.txt" "$dir/report.txt"
 if grep -q '^row auto' "$dir/report.txt"; then
     tgt_auto_ratio "$dir/report.txt" "$dir/cycles.txt" | awk '{ printf "auto, 0.5 lv everywhere: %s of %s %s, in %s\n", $2, $3, $4, $1 }'
