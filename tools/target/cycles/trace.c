@@ -238,17 +238,18 @@ static size_t slot(const struct trace *t, const struct trace_tb *k)
     return i;
 }
 
-static int grow(void **p, size_t *cap, size_t need, size_t size)
-{
-    if (need <= *cap) return 0;
-    size_t c = *cap ? *cap : 64;
-    while (c < need) c *= 2;
-    void *q = realloc(*p, c * size);
-    if (!q) return -1;
-    *p = q;
-    *cap = c;
-    return 0;
-}
+/* Room for need elements in the array p of capacity cap, doubling; aborts out of memory. */
+#define GROW(p, cap, need)                                                     \
+    do {                                                                       \
+        if ((need) > (cap)) {                                                  \
+            size_t c_ = (cap) ? (cap) : 64;                                    \
+            while (c_ < (need)) c_ *= 2;                                       \
+            void *q_ = realloc((p), c_ * sizeof *(p));                         \
+            if (!q_) abort();                                                  \
+            (p) = q_;                                                          \
+            (cap) = c_;                                                        \
+        }                                                                      \
+    } while (0)
 
 /* The listing just read becomes the block named k (replacing an older one). */
 static long bind_listing(struct trace *t, const struct trace_tb *k)
@@ -262,7 +263,7 @@ static long bind_listing(struct trace *t, const struct trace_tb *k)
         t->hashcap = cap;
         for (size_t i = 0; i < t->ntb; i++) t->hash[slot(t, &t->tb[i])] = (uint32_t)i + 1;
     }
-    if (grow((void **)&t->pool, &t->cappool, t->npool + t->nlisting, sizeof *t->pool)) abort();
+    GROW(t->pool, t->cappool, t->npool + t->nlisting);
     struct trace_tb b = *k;
     b.first = (uint32_t)t->npool;
     b.n = (uint32_t)t->nlisting;
@@ -278,7 +279,7 @@ static long bind_listing(struct trace *t, const struct trace_tb *k)
         t->tb[t->hash[at] - 1] = b;
         return (long)t->hash[at] - 1;
     }
-    if (grow((void **)&t->tb, &t->captb, t->ntb + 1, sizeof *t->tb)) abort();
+    GROW(t->tb, t->captb, t->ntb + 1);
     t->tb[t->ntb] = b;
     t->hash[at] = (uint32_t)++t->ntb;
     return (long)t->ntb - 1;
@@ -333,7 +334,7 @@ static int block_next(struct trace *t, uint32_t *pc, uint64_t *next, const struc
             uint64_t a;
             const char *p = s + 2;
             if (starts(s, e, "0x") && hex(&p, e, &a) && p < e && *p == ':') {
-                if (grow((void **)&t->listing, &t->caplisting, t->nlisting + 1, sizeof *t->listing)) abort();
+                GROW(t->listing, t->caplisting, t->nlisting + 1);
                 t->listing[t->nlisting++] = (uint32_t)a;
                 continue;
             }
