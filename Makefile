@@ -212,8 +212,8 @@ test: all build/rel/tools/trace_cycles $(CYCLES_FW) build/san/shellrender build/
 	@$(SUITE) "bench smoke" sh -c './shellrender bench --pixels 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && \
 	    ./shellrender bench --frames sphere-coarse --size 64x48 --threads 1,2 --rounds 1 --csv build/frames-smoke.csv >/dev/null && \
 	    test "$$(wc -l < build/frames-smoke.csv)" -eq 27 && echo "bench smoke: 2 passed, 0 failed"'
-	@$(SUITE) "cycle models" sh tests/target/test_cycles.sh
 	@$(call tgt_each,$(SUITE) "$$t target" sh tests/target/test_target.sh $$t)
+	@$(SUITE) "cycle models" sh tests/target/test_cycles.sh
 	@sh tests/check_summary.sh build/check-summary
 
 # --- the targets: the fixed-point core and tools/target/ on qemu's boards (docs/targets.md) ---
@@ -319,17 +319,22 @@ tgt_each = for t in $(TARGETS); do \
         if why=$$(sh tools/target/need_tools.sh $$t build 2>&1 && sh tools/target/need_tools.sh $$t run 2>&1); then \
             $(MAKE) --no-print-directory -s firmware-$$t >/dev/null && { $1; } || exit 1; \
         else echo "$$why; skipped"; fi; done
-# make bench's target part: every target's tables, then the costs side by side
-bench-targets:
+# make bench's target part: every target's tables, instructions and cycles (the firmware
+# traced: docs/cycle-models.md), then the costs side by side
+bench-targets: build/rel/tools/trace_cycles
 	@mkdir -p build/bench
-	@$(call tgt_each,{ sh tools/target/run_costs.sh $$t && for s in $(TGT_ALL_SCENES); do sh tools/target/run_render.sh $$t $$s; done; } \
+	@$(call tgt_each,{ sh tools/target/run_costs.sh $$t --cycles && for s in $(TGT_ALL_SCENES); do sh tools/target/run_render.sh $$t $$s --cycles; done; } \
 	    >build/bench/target-$$t.txt && cat build/bench/target-$$t.txt)
-	@sh tools/target/compare_costs.sh $(TARGETS) | tee build/bench/targets.txt
+	@sh tools/target/compare_costs.sh --cycles $(TARGETS) | tee build/bench/targets.txt
 
 # --- cycle models: a firmware's qemu exec trace priced per core (tools/target/cycles/, docs/cycle-models.md) ---
 TRACE_CYCLES_SRC := $(wildcard tools/target/cycles/*.c)
-build/rel/tools/trace_cycles: $(TRACE_CYCLES_SRC:%.c=build/rel/%.o)
-	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^
+build/rel/tools/trace_cycles: $(TRACE_CYCLES_SRC:%.c=build/rel/%.o) build/rel/tools/trace_log_buffer.so
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(filter %.o,$^)
+# traced.sh preloads it into qemu: the log in large buffers, not a write(2) a line (preload/log_buffer.c)
+build/rel/tools/trace_log_buffer.so: tools/target/cycles/preload/log_buffer.c
+	@mkdir -p $(dir $@)
+	$(CC) $(STD) $(WARN) $(CFLAGS) -fPIC -shared -o $@ $< -ldl
 # their validation firmware: hand-counted loops, one file a board (tests/target/cycles/),
 # built where the cross compilers are (tests/target/test_cycles.sh skips the others)
 build/cycles/m0_loops.elf: tests/target/cycles/m0_loops.S tests/target/cycles/m0.ld

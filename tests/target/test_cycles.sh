@@ -1,11 +1,15 @@
 #!/bin/sh
 # test_cycles.sh - the cycle models (tools/target/cycles/) against loops
 # counted by hand (make check).  Each firmware in tests/target/cycles/ runs
-# under qemu through traced.sh; every take must equal, exactly, the
-# instructions and cycles worked out in the firmware's comments from the
-# manuals' tables: cortex-m0 at muls=1 and muls=32 and cortex-m0plus on the
-# micro:bit firmware, cortex-m4f on mps2-an386, sifive-e31 on sifive_e.  A
-# board is skipped, with the reason, where its qemu or firmware is missing.
+# under qemu through traced.sh, in block mode and in the singlestep
+# reference; every take must equal, exactly, the instructions and cycles
+# worked out in the firmware's comments from the manuals' tables: cortex-m0
+# at muls=1 and muls=32 and cortex-m0plus on the micro:bit firmware,
+# cortex-m4f on mps2-an386, sifive-e31 on sifive_e.  Then, where `make
+# firmware` built it, each board's costs.elf under the board's own qemu
+# command (-icount: blocks stopped and rewound by I/O) must give the same
+# takes both ways (compare_modes.sh).  A board is skipped, with the reason,
+# where its qemu or firmware is missing.
 set -u
 traced=tools/target/cycles/traced.sh
 pass=0 fail=0 ran=0
@@ -56,13 +60,19 @@ rv32_expect='
 7 csr        801 1604
 '
 
-# run MODEL COLUMN EXPECT ELF QEMU...: compare every take with the table
+# run MODEL COLUMN EXPECT ELF QEMU...: compare every take with the table, in both modes
 run() {
-    model=$1 col=$2 expect=$3 elf=$4
-    shift 4
-    name=$(echo "$model" | tr ',=' '__')
-    if ! sh "$traced" "$model" "$elf" -o "$out/$name.fw" -- timeout 60 "$@" >"$out/$name.takes" 2>"$out/$name.err"; then
-        echo "cycle models: $model on $elf: $(tail -n 1 "$out/$name.err")"
+    for mode in block singlestep; do run_mode "$mode" "$@"; done
+}
+run_mode() {
+    mode=$1 model=$2 col=$3 expect=$4 elf=$5
+    shift 5
+    name=$(echo "$model" | tr ',=' '__').$mode
+    flag=
+    [ "$mode" = singlestep ] && flag=--singlestep
+    # shellcheck disable=SC2086
+    if ! sh "$traced" "$model" "$elf" -o "$out/$name.fw" $flag -- timeout 60 "$@" >"$out/$name.takes" 2>"$out/$name.err"; then
+        echo "cycle models: $model ($mode) on $elf: $(tail -n 1 "$out/$name.err")"
         fail=$((fail + 1))
         return
     fi
@@ -80,7 +90,7 @@ EOF
 )
     p=$(printf '%s\n' "$got" | grep -c '^ok$')
     f=$(printf '%s\n' "$got" | grep -c '^FAIL')
-    printf '%s\n' "$got" | grep '^FAIL' | sed "s|^FAIL|cycle models: $model:|"
+    printf '%s\n' "$got" | grep '^FAIL' | sed "s|^FAIL|cycle models: $model ($mode):|"
     pass=$((pass + p))
     fail=$((fail + f))
 }
@@ -110,6 +120,18 @@ else
     run sifive-e31 4 "$rv32_expect" build/cycles/rv32_loops.elf \
         qemu-system-riscv32 -M sifive_e -nographic -semihosting -kernel build/cycles/rv32_loops.elf
 fi
+# block mode against the reference on each board's costs.elf, where it is built
+for t in m0 rv32 m4f; do
+    why=$(sh tools/target/need_tools.sh "$t" run 2>&1) || { echo "cycle models: $t costs.elf skipped ($why)"; continue; }
+    [ -f "build/$t/costs.elf" ] || { echo "cycle models: $t costs.elf skipped (not built: make firmware-$t)"; continue; }
+    if r=$(sh tools/target/cycles/compare_modes.sh "$t" "build/$t/costs.elf" 2>&1); then
+        pass=$((pass + 1))
+        ran=1
+    else
+        echo "cycle models: $r"
+        fail=$((fail + 1))
+    fi
+done
 if [ "$ran" -eq 0 ] && [ "$fail" -eq 0 ]; then
     echo "cycle models: skipped (no board could run)"
     exit 0
