@@ -10,7 +10,7 @@
 #include "input/surface_expr.h"
 
 const char *const shape_scene_names[] = {"sphere-coarse", "sphere-fine", "sphere-16k", "torus", "paper-surface", "cube-hard",
-                                         "big-triangles", "near-parallel", "near-antiparallel", "mixed-curvature", NULL};
+                                         "big-triangles", "near-parallel", "near-antiparallel", "mixed-curvature", "torus-1k", NULL};
 
 /* A growing triangle mesh under construction. */
 typedef struct builder { float *p, *n; uint32_t *ix; size_t nv, nt, capv, capt; int oom; } builder;
@@ -85,6 +85,26 @@ static void torus_fn(double u, double v, nrm_vec3 *p, nrm_vec3 *n, const void *c
     *p = nrm_v3((float)((R + r * cos(b)) * cos(a)), (float)(r * sin(b)), (float)(-(R + r * cos(b)) * sin(a)));
 }
 
+/* The torus on nu x nv vertices with its seams shared (no column or row
+ * repeated): 2 nu nv triangles, the most that a budget of vertices buys. */
+static void torus_shared(builder *b, int nu, int nv)
+{
+    uint32_t base = (uint32_t)b->nv;
+    for (int j = 0; j < nv; j++)
+        for (int i = 0; i < nu; i++) {
+            nrm_vec3 p, n;
+            torus_fn((double)i / nu, (double)j / nv, &p, &n, NULL);
+            vert(b, p, n);
+        }
+    for (int j = 0; j < nv; j++)
+        for (int i = 0; i < nu; i++) { /* grid()'s cell: (a, a+1, c+1), (a, c+1, c) */
+            uint32_t a = base + (uint32_t)(j * nu + i), a1 = base + (uint32_t)(j * nu + (i + 1) % nu);
+            uint32_t c = base + (uint32_t)((j + 1) % nv * nu + i), c1 = base + (uint32_t)((j + 1) % nv * nu + (i + 1) % nu);
+            tri(b, a, a1, c1);
+            tri(b, a, c1, c);
+        }
+}
+
 /* A sphere of radius r about c: ctx is {cx, cy, cz, r}. */
 static void placed_sphere_fn(double u, double v, nrm_vec3 *p, nrm_vec3 *n, const void *ctx)
 {
@@ -134,6 +154,7 @@ static int build(const char *name, builder *b, nrm_material *mat, int *crease)
     else if (strcmp(name, "sphere-fine") == 0) grid(b, 96, 48, sphere_fn, NULL);
     else if (strcmp(name, "sphere-16k") == 0) grid(b, 128, 64, sphere_fn, NULL); /* the whole-frame benchmark's sphere */
     else if (strcmp(name, "torus") == 0) grid(b, 64, 32, torus_fn, NULL);
+    else if (strcmp(name, "torus-1k") == 0) torus_shared(b, 32, 16); /* the race against tgx: 512 vertices, the firmware's most */
     else if (strcmp(name, "paper-surface") == 0) {
         static const char *const ex[3] = {"2*s", "t^2", "4+2*s*t"};
         surface sf = {{NULL, NULL, NULL}, 1.0, 3.0, 0.0, 2.0};
@@ -163,9 +184,9 @@ static int build(const char *name, builder *b, nrm_material *mat, int *crease)
     }
     else return 0;
     /* the closed shapes single-sided: their far side is hidden; the open ones show both faces */
-    int closed = strncmp(name, "sphere-", 7) == 0 || strcmp(name, "torus") == 0 || strcmp(name, "cube-hard") == 0;
+    int closed = strncmp(name, "sphere-", 7) == 0 || strncmp(name, "torus", 5) == 0 || strcmp(name, "cube-hard") == 0;
     nrm_material m = {{0.05f, 0.05f, 0.05f}, {0.7f, 0.35f, 0.25f}, {0.6f, 0.6f, 0.6f}, 64.0f, closed};
-    if (strcmp(name, "torus") == 0) m = (nrm_material){{0.05f, 0.05f, 0.05f}, {0.25f, 0.45f, 0.7f}, {0.5f, 0.5f, 0.5f}, 32.0f, 1};
+    if (strncmp(name, "torus", 5) == 0) m = (nrm_material){{0.05f, 0.05f, 0.05f}, {0.25f, 0.45f, 0.7f}, {0.5f, 0.5f, 0.5f}, 32.0f, 1};
     if (strcmp(name, "cube-hard") == 0) m = (nrm_material){{0.05f, 0.05f, 0.05f}, {0.6f, 0.6f, 0.55f}, {0.4f, 0.4f, 0.4f}, 16.0f, 1};
     *mat = m;
     return 1;
@@ -193,6 +214,12 @@ nrm_scene *shape_scene(const char *name)
         }
         if (ok && strcmp(name, "mixed-curvature") == 0) { /* the three fill a small screen, the floor runs off it */
             ok = nrm_mat4_look_at(s->camera.view, nrm_v3(0, 1.4f, 5.2f), nrm_v3(0, -0.7f, 0), nrm_v3(0, 1, 0));
+            s->camera.yfov = (float)(M_PI / 4);
+            s->camera.znear = 0.5f;
+            s->camera.zfar = 20.0f;
+        }
+        if (ok && strcmp(name, "torus-1k") == 0) { /* close, from above: the torus fills a small screen */
+            ok = nrm_mat4_look_at(s->camera.view, nrm_v3(0, 1.8f, 2.6f), nrm_v3(0, -0.1f, 0), nrm_v3(0, 1, 0));
             s->camera.yfov = (float)(M_PI / 4);
             s->camera.znear = 0.5f;
             s->camera.zfar = 20.0f;

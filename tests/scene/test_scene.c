@@ -89,7 +89,7 @@ static void test_every_scene_in_data(void **state)
     (void)state;
     const struct { const char *file; size_t v, t; double face_angle_deg; } sc[] = {
         {"data/sphere-coarse.gltf", 9 * 5, 8 * 2 * 2 + 2 * 8, 50}, {"data/sphere-fine.gltf", 97 * 49, 96 * 46 * 2 + 2 * 96, 5},
-        {"data/torus.gltf", 65 * 33, 64 * 32 * 2, 8},          {"data/paper-surface.gltf", 33 * 33, 32 * 32 * 2, 6},
+        {"data/torus.gltf", 65 * 33, 64 * 32 * 2, 8},          {"data/torus-1k.gltf", 32 * 16, 32 * 16 * 2, 16},          {"data/paper-surface.gltf", 33 * 33, 32 * 32 * 2, 6},
         {"data/cube-hard.gltf", 24, 12, 1e-4},                 {"data/big-triangles.gltf", 4, 2, 40.01},
         {"data/near-parallel.gltf", 4, 2, 0.01},               {"data/near-antiparallel.gltf", 4, 2, 89.96},
         {"data/Box.glb", 24, 12, 1e-4},                        {"data/BoxVertexColors.gltf", 24, 12, 1e-4},
