@@ -350,6 +350,9 @@ calibrate: build/rel/tools/calibrate_error_model
 # The skeptic's GL race (tools/bench/race_gl.sh): its own OSMesa context, linked.
 build/rel/tools/gl_race_harness: build/rel/tools/bench/gl_race_harness.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS) -lOSMesa
+# The race against tgx (tools/bench/tgx_race.sh): the scene as a header for its harness.
+build/rel/tools/tgx_scene: build/rel/tools/bench/tgx_scene.o build/rel/libcli.a lib/libnormal.a
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 # The vertex stage against GL's, by transform feedback (tools/verify/gl_vertex_check.c).
 build/rel/tools/gl_vertex_check: build/rel/tools/verify/gl_vertex_check.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS) -lOSMesa
