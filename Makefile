@@ -76,7 +76,7 @@ SIMD_FLAGS_vertex_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx2 := -mavx2
 SIMD_FLAGS_depth_avx512 := -mavx512f
 
-.PHONY: all deps check test verify bench bench-targets install uninstall clean calibrate derive demo data fuzz man firmware
+.PHONY: all deps check test verify bench bench-targets install uninstall clean calibrate derive demo data fuzz man firmware race-tgx
 all: lib/libnormal.a shellrender
 
 deps:
@@ -275,6 +275,23 @@ build/$1/host/scene-%.o: build/$1/scene-%.c
 build/$1/host/render-%: build/rel/tools/target/common/render.o build/rel/tools/target/common/host_runtime.o \
                         build/rel/tools/target/common/text.o build/$1/host/scene-%.o lib/libnormal.a
 	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^
+# the race against tgx (tools/bench/tgx_race.sh): any scene of data/, baked with auto's plan at 0.5 levels
+build/race/$1/scene-%.c: data/%.gltf shellrender build/$1/costs.txt
+	@mkdir -p $$(dir $$@)
+	./shellrender bake $$< --size 160x128 --costs build/$1/costs.txt --tolerance 0.5lv -o $$@ >/dev/null
+build/race/$1/scene-%-240x240.c: data/%.gltf shellrender build/$1/costs.txt
+	@mkdir -p $$(dir $$@)
+	./shellrender bake $$< --size 240x240 --costs build/$1/costs.txt --tolerance 0.5lv -o $$@ >/dev/null
+build/race/$1/scene-%.o: build/race/$1/scene-%.c | build/$1/tools.ok
+	$$(TGT_CC_$1) $$(call TGT_FLAGS,$1) -c $$< -o $$@
+build/race/$1/render-%.elf: $$(call TGT_OBJ,$1) build/$1/tools/target/common/render.o build/race/$1/scene-%.o $$(call TGT_LD,$1)
+	$$(TGT_CC_$1) $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) -lgcc
+build/race/$1/host/scene-%.o: build/race/$1/scene-%.c
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(ALL_CFLAGS) -c $$< -o $$@
+build/race/$1/host/render-%: build/rel/tools/target/common/render.o build/rel/tools/target/common/host_runtime.o \
+                             build/rel/tools/target/common/text.o build/race/$1/host/scene-%.o lib/libnormal.a
+	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^
 build/$1/float/%.o: %.c | build/$1/tools.ok
 	@mkdir -p $$(dir $$@)
 	$$(TGT_CC_$1) $$(call TGT_FLOAT_FLAGS,$1) -MMD -MP -c $$< -o $$@
@@ -353,6 +370,14 @@ build/rel/tools/gl_race_harness: build/rel/tools/bench/gl_race_harness.o build/r
 # The race against tgx (tools/bench/tgx_race.sh): the scene as a header for its harness.
 build/rel/tools/tgx_scene: build/rel/tools/bench/tgx_scene.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
+# qemu's block trace (-d in_asm,exec,nochain) as the instruction trace trace_cycles reads: the race's long M0 runs.
+build/rel/tools/tb_expand: build/rel/tools/bench/tb_expand.o
+	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^
+# The race against tgx (docs/race-tgx.md): `make race-tgx TGX=PATH [RACE_SCENE=NAME]`, PATH a copy of
+# github:vindar/tgx.  Minutes of tracing, so not part of make check; it builds what it needs.
+RACE_SCENE ?= torus-1k
+race-tgx: shellrender
+	sh tools/bench/tgx_race.sh "$(TGX)" $(RACE_SCENE)
 # The vertex stage against GL's, by transform feedback (tools/verify/gl_vertex_check.c).
 build/rel/tools/gl_vertex_check: build/rel/tools/verify/gl_vertex_check.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS) -lOSMesa
