@@ -12,7 +12,8 @@
 # meter) and a shaded pixel, what a 48 MHz core at one instruction a cycle
 # would make of it (a model), and the image error against the exact model
 # (host/frame_errors.c: max and mean 8-bit levels, max degrees, pixels over
-# 0.5 levels).
+# 0.5 levels).  $TGT_FIRMWARE names another folder of firmware and twins
+# than build/TARGET (the race's, build/race/TARGET: tools/bench/tgx_race.sh).
 set -eu
 . tools/target/targets.sh
 tgt_select "${1:-}" run_render
@@ -22,7 +23,8 @@ case $scene in
 *) size=160x128 name=$scene ;;
 esac
 dir=${3:-build/$tgt/frames-$scene}
-elf=build/$tgt/render-$scene.elf host=build/$tgt/host/render-$scene
+fw=${TGT_FIRMWARE:-build/$tgt}
+elf=$fw/render-$scene.elf host=$fw/host/render-$scene
 tgt_need_run run_render
 mkdir -p "$dir"
 tgt_run run_render "$elf" "$dir/target.txt"
