@@ -46,28 +46,28 @@ if [ "${1:-}" = --trace ]; then # --trace TARGET ELF: ELF.takes, the take lines 
 fi
 if [ "${1:-}" = --print-table ]; then
     read -r version commit scene tgx <"$out/about.txt"
-    rows=$out/rows.txt
     echo "The race against tgx $version (github:vindar/tgx, commit $commit), scene $scene; build/race/"
     printf '%-4s %-8s %-16s %-22s %12s %12s %8s %8s\n' chip size renderer shading instr/frame cycles/frame "ours/tgx" "(cyc)"
     while read -r t z who what _ elf; do
-        # the frame: ours, its two takes after calibrate (vertices, strips); tgx's, its one; the
-        # meter's count from the traced run itself (ours: the vertices and the strips; tgx: 0 and the frame)
-        instr=$(awk '$1 == "count" { print $4 + $5 }' "$elf.trace-out")
+        # the frame: ours, the two takes after calibrate (vertices, strips); tgx's, its one take; and
+        # the meter's count from the same ELF's run (ours: vertices + strips; tgx: 0 + the frame)
+        instr=$(cat "$elf.trace-out" "${elf%/*}/target.txt" 2>/dev/null | awk '$1 == "count" { print $4 + $5; exit }')
+        [ -n "$instr" ] || { echo "tgx_race: $elf: no frame counted" >&2; exit 70; }
         # shellcheck disable=SC2046
-        set -- $(awk '$1 == "take" && $2 >= 2 { i += $3; c += $4 } END { print i + 0, c + 0 }' "$elf.takes")
-        [ -n "$instr" ] && [ "$1" = "$instr" ] ||
-            { echo "tgx_race: $elf: the trace counted $1 instructions, the meter ${instr:-none}" >&2; exit 70; }
+        set -- $(awk '$1 == "take" && $2 >= 2 { i += $3; c += $4 } END { print i + 0, c + 0 }' "$elf.takes" 2>/dev/null)
+        if [ "${1:-0}" = 0 ]; then set -- "$instr" -; fi # no trace: --table on a run cut short
+        [ "$1" = "$instr" ] || { echo "tgx_race: $elf: the trace counted $1 instructions, the meter $instr" >&2; exit 70; }
         echo "$t $z $who $what $instr $2"
-    done <"$rows" >"$out/cycles.txt"
+    done <"$out/rows.txt" >"$out/cycles.txt"
     awk '
     { t[NR] = $1; z[NR] = $2; who[NR] = $3; what[NR] = $4; ins[NR] = $5; cyc[NR] = $6
-      if ($3 ~ /^tgx/ && (best[$1 " " $2] == "" || $6 < bestc[$1 " " $2])) { best[$1 " " $2] = NR; bestc[$1 " " $2] = $6 } }
+      if ($3 ~ /^tgx/ && $6 != "-" && (best[$1 " " $2] == "" || $6 < bestc[$1 " " $2])) { best[$1 " " $2] = NR; bestc[$1 " " $2] = $6 } }
     END { for (i = 1; i <= NR; i++) {
-            k = t[i] " " z[i]; b = best[k]
-            if (who[i] == "ours") { sh = "Phong/px " what[i]; r = sprintf("%8.2f %8.2f", ins[i] / ins[b], cyc[i] / cyc[b]) }
+            b = best[t[i] " " z[i]]
+            if (who[i] == "ours") { sh = "Phong/px " what[i]; r = b ? sprintf("%8.2f %8.2f", ins[i] / ins[b], cyc[i] / cyc[b]) : "" }
             else { sh = "Gouraud, " what[i]; r = (i == b ? "    best" : "") }
-            printf "%-4s %-8s %-16s %-22s %12d %12d %s\n", (t[i] == "m4f" ? "M4F" : "M0"), z[i], who[i], sh, ins[i], cyc[i], r } }' "$out/cycles.txt"
-    echo "(instructions: the meter, exact; cycles: trace_cycles cortex-m4f (M4F) and cortex-m0 with MULS 1 (M0) on the same frames; ratios against tgx's best build on that chip and size; tgx at $tgx)"
+            printf "%-4s %-8s %-16s %-22s %12d %12s %s\n", (t[i] == "m4f" ? "M4F" : "M0"), z[i], who[i], sh, ins[i], cyc[i], r } }' "$out/cycles.txt"
+    echo "(instructions: the meter, exact; cycles: trace_cycles cortex-m4f (M4F) and cortex-m0, MULS 1 (M0), on the same frames; ours/tgx: against tgx's build with the fewest cycles on that chip and size; tgx from $tgx)"
     exit 0
 fi
 tgx=${1:-}
