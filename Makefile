@@ -34,7 +34,8 @@ TSAN := -fsanitize=thread -DNRM_CREW_PTHREADS
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev libcjson-dev \
                 libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
                 libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb clang libclang-rt-14-dev qemu-system-arm \
-                qemu-system-misc gcc-riscv64-unknown-elf picolibc-arm-none-eabi
+                qemu-system-misc gcc-riscv64-unknown-elf picolibc-arm-none-eabi \
+                libstdc++-arm-none-eabi-newlib
 
 LIB_SRC := $(sort $(shell find lib -name '*.c'))
 CLI_SRC := $(sort $(shell find cli glref -name '*.c' -o -name '*.cpp'))

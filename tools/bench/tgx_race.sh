@@ -80,7 +80,7 @@ for t in arm-none-eabi-gcc arm-none-eabi-g++ qemu-system-arm cc make; do
 done
 [ -f /usr/lib/picolibc/arm-none-eabi/picolibc.specs ] || die 69 "picolibc-arm-none-eabi is missing (make deps)"
 printf '#include <type_traits>\n' | arm-none-eabi-g++ -x c++ -fsyntax-only - 2>/dev/null ||
-    die 69 "libstdc++-arm-none-eabi-dev is missing (tgx includes <type_traits>: apt-get install libstdc++-arm-none-eabi-newlib)"
+    die 69 "libstdc++-arm-none-eabi-newlib is missing (tgx includes <type_traits>: make deps)"
 [ -f "data/$scene.gltf" ] || die 64 "no scene data/$scene.gltf"
 tgx=$(cd "$tgx" && pwd)
 version=$(sed -n 's/^version=//p' "$tgx/library.properties" 2>/dev/null)
