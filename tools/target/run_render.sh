@@ -20,7 +20,9 @@
 # column (a model: below); then which kernels reach issue 35's frame rates
 # there, and, where the scene has an auto frame, auto's frame over the
 # cheapest single kernel's that keeps every pixel within 0.5 levels, in
-# instructions and in each model's cycles.
+# instructions and in each model's cycles.  $TGT_FIRMWARE names another
+# folder of firmware and twins than build/TARGET (the race's, build/race/TARGET:
+# tools/bench/tgx_race.sh).
 set -eu
 . tools/target/targets.sh
 cycles=0
@@ -35,7 +37,8 @@ case $scene in
 *) size=160x128 name=$scene ;;
 esac
 dir=${3:-build/$tgt/frames-$scene}
-elf=build/$tgt/render-$scene.elf host=build/$tgt/host/render-$scene
+fw=${TGT_FIRMWARE:-build/$tgt}
+elf=$fw/render-$scene.elf host=$fw/host/render-$scene
 tgt_need_run run_render
 mkdir -p "$dir"
 if [ "$cycles" = 1 ]; then
