@@ -263,6 +263,52 @@ NRM_FX_INLINE_ int nrm_fx_near_unit13_(int taylor, int32_t x, int32_t y, int32_t
     return 1;
 }
 
+/* floor((a b + 2^(S-1)) / 2^S) for 16 < S < 32 and a result below 2^32, by
+ * four 16 x 16-bit products (the M0's multiply gives 32 bits): with
+ * a b = 2^32 hh + 2^16 (m1 + m2) + ll, floor((a b + 2^(S-1)) / 2^16) =
+ * 2^16 (hh + m1_hi + m2_hi) + t, t = ll_hi + m1_lo + m2_lo + 2^(S-17) below
+ * 2^18: no carry to propagate.  Elsewhere the compiler's widening multiply. */
+NRM_FX_INLINE_ uint32_t nrm_fx_mul_rs32_(uint32_t a, uint32_t b, int S)
+{
+    uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;
+    uint32_t m1 = al * bh, m2 = ah * bl;
+    uint32_t t = (al * bl >> 16) + (m1 & 0xffffu) + (m2 & 0xffffu) + (1u << (S - 17));
+    return ((ah * bh + (m1 >> 16) + (m2 >> 16)) << (32 - S)) + (t >> (S - 16));
+}
+NRM_FX_INLINE_ uint32_t nrm_fx_mul_rs_(uint32_t a, uint32_t b, int S)
+{
+#if defined(__ARM_ARCH_6M__)
+    return nrm_fx_mul_rs32_(a, b, S);
+#else
+    return (uint32_t)(((uint64_t)a * b + (1u << (S - 1))) >> S);
+#endif
+}
+
+/* newton-2 and newton-3 (fixed_normalize.c's newton_steps, k = 2 or 3) on a
+ * q2.13 vector in 32-bit arithmetic, the same bits: 0 when N.N is 0 or at
+ * least 3.  d30 = 16 d and y = (3 2^30 - d30 + 1) / 2 = 8 (3 2^26 - d)
+ * exactly; every step's product is below 2^32 after its shift, and the
+ * components (below 14190) times y (below 2^32) take nrm_fx_mul_round_.
+ * No saturation: after a step y |N| <= 1 plus roundings, so |c| y / 2^30
+ * stays near 2^13. */
+NRM_FX_INLINE_ int nrm_fx_newton_steps13_(int k, int32_t x, int32_t y, int32_t z, nrm_fx3 *r)
+{
+    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z);
+    uint32_t d = ax * ax + ay * ay + az * az;
+    if (d == 0 || d >= 3u << 26)
+        return 0;
+    uint32_t d30 = d << 4, s = ((3u << 26) - d) << 3; /* Q30 */
+    for (int j = 1; j < k; j++) {
+        uint32_t dy = nrm_fx_mul_rs_(d30, s, 30), dy2 = nrm_fx_mul_rs_(dy, s, 30);
+        s = nrm_fx_mul_rs_(s, (3u << 30) - dy2, 31);
+    }
+    uint32_t qx = nrm_fx_mul_round_(ax, s, 30), qy = nrm_fx_mul_round_(ay, s, 30), qz = nrm_fx_mul_round_(az, s, 30);
+    r->x = x < 0 ? -(int32_t)qx : (int32_t)qx;
+    r->y = y < 0 ? -(int32_t)qy : (int32_t)qy;
+    r->z = z < 0 ? -(int32_t)qz : (int32_t)qz;
+    return 1;
+}
+
 /* A q16.16 component a < 2^18 times the scale, rounded: newton's scale is
  * 2^32 sh + sl (sh 0 or 1, Q32), taylor's p = sl below 2^17 (Q16). */
 NRM_FX_INLINE_ uint32_t nrm_fx_q16_scaled_(uint32_t a, int taylor, uint32_t sh, uint32_t sl)

@@ -58,6 +58,9 @@ NRM_FX_INLINE_ nrm_fx3 near_unit(nrm_format f, int taylor, nrm_fx3 v)
  * newton-3 state the error); exact outside 0 < d < 3. */
 NRM_FX_INLINE_ nrm_fx3 newton_steps(nrm_format f, int k, nrm_fx3 v)
 {
+    nrm_fx3 r;
+    if (f == NRM_FORMAT_Q2_13 && nrm_fx_newton_steps13_(k, v.x, v.y, v.z, &r))
+        return r;
     int F = nrm_fx_frac_bits_(f);
     uint64_t d = nrm_fx_norm2_(v.x, v.y, v.z); /* 2F fraction bits */
     if (!(d > 0 && d < (uint64_t)3 << (2 * F)))
@@ -69,9 +72,9 @@ NRM_FX_INLINE_ nrm_fx3 newton_steps(nrm_format f, int k, nrm_fx3 v)
         uint32_t dy2 = (uint32_t)((nrm_fx_umul32_(dy, y) + (1u << 29)) >> 30);   /* d y^2 <= 1 + 2^-28 */
         y = (uint32_t)((nrm_fx_umul32_(y, (3u << 30) - dy2) + (1u << 30)) >> 31);
     }
-    nrm_fx3 r = {nrm_fx_saturate_(f, nrm_fx_round_shift_(nrm_fx_smul32_(v.x, y), 30)),
-                 nrm_fx_saturate_(f, nrm_fx_round_shift_(nrm_fx_smul32_(v.y, y), 30)),
-                 nrm_fx_saturate_(f, nrm_fx_round_shift_(nrm_fx_smul32_(v.z, y), 30))};
+    r = (nrm_fx3){nrm_fx_saturate_(f, nrm_fx_round_shift_(nrm_fx_smul32_(v.x, y), 30)),
+                  nrm_fx_saturate_(f, nrm_fx_round_shift_(nrm_fx_smul32_(v.y, y), 30)),
+                  nrm_fx_saturate_(f, nrm_fx_round_shift_(nrm_fx_smul32_(v.z, y), 30))};
     return r;
 }
 

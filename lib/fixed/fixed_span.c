@@ -49,13 +49,15 @@ NRM_FX_INLINE_ void lerp_steps(nrm_fx3 a, nrm_fx3 b, int neg[3], uint32_t ad[3])
     }
 }
 
-/* nlerp for newton and taylor: the lerp and the normalizer in 32-bit
- * pieces, the same bits as nlerp() below.  A component's |b - a| below
- * 2^16 (always in q2.13) takes two 32-bit products; q16.16's larger ones a
- * 32 x 32 -> 64 one. */
-NRM_FX_INLINE_ void nlerp_near_unit(int q13, int taylor, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
+/* nlerp for newton, taylor (any format) and newton-2, newton-3 (q2.13):
+ * the lerp and the normalizer in 32-bit pieces, the same bits as nlerp()
+ * below.  A component's |b - a| below 2^16 (always in q2.13) takes two
+ * 32-bit products; q16.16's larger ones a 32 x 32 -> 64 one.  k: 0 for
+ * taylor, else newton's steps. */
+NRM_FX_INLINE_ void nlerp_near_unit(int q13, int k, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
 {
-    nrm_normalizer m = taylor ? NRM_TAYLOR : NRM_NEWTON;
+    int taylor = k == 0;
+    nrm_normalizer m = taylor ? NRM_TAYLOR : k == 1 ? NRM_NEWTON : k == 2 ? NRM_NEWTON2 : NRM_NEWTON3;
     nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
     const int32_t ea[3] = {a.x, a.y, a.z};
     int neg[3];
@@ -70,7 +72,10 @@ NRM_FX_INLINE_ void nlerp_near_unit(int q13, int taylor, nrm_fx3 a, nrm_fx3 b, s
             l[j] = ea[j] + (neg[j] ? -q : q);
         }
         nrm_fx3 r;
-        if (!(q13 ? nrm_fx_near_unit13_(taylor, l[0], l[1], l[2], &r) : nrm_fx_near_unit16_(taylor, l[0], l[1], l[2], &r)))
+        int got = k > 1 ? nrm_fx_newton_steps13_(k, l[0], l[1], l[2], &r)
+                  : q13 ? nrm_fx_near_unit13_(taylor, l[0], l[1], l[2], &r)
+                        : nrm_fx_near_unit16_(taylor, l[0], l[1], l[2], &r);
+        if (!got)
             r = nrm_fx_normalize_checked_(o->f, m, (nrm_fx3){l[0], l[1], l[2]});
         o->x[i] = r.x; o->y[i] = r.y; o->z[i] = r.z;
     }
@@ -145,15 +150,19 @@ nrm_status nrm_fx_span_checked_(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 
         } else if ((m.norm == NRM_NEWTON || m.norm == NRM_TAYLOR) && small_ends(f, na, nb)) {
             int taylor = m.norm == NRM_TAYLOR; /* one loop a format and normalizer */
             if (f == NRM_FORMAT_Q2_13 && !taylor)
-                nlerp_near_unit(1, 0, na, nb, M, &o);
-            else if (f == NRM_FORMAT_Q2_13)
                 nlerp_near_unit(1, 1, na, nb, M, &o);
+            else if (f == NRM_FORMAT_Q2_13)
+                nlerp_near_unit(1, 0, na, nb, M, &o);
             else if (!taylor)
-                nlerp_near_unit(0, 0, na, nb, M, &o);
-            else
                 nlerp_near_unit(0, 1, na, nb, M, &o);
+            else
+                nlerp_near_unit(0, 0, na, nb, M, &o);
         } else if ((m.norm == NRM_CLASSICAL || m.norm == NRM_ROBUST) && small_ends(f, na, nb)) {
             nlerp_exact_small(na, nb, M, &o);
+        } else if (f == NRM_FORMAT_Q2_13 && m.norm == NRM_NEWTON2) {
+            nlerp_near_unit(1, 2, na, nb, M, &o);
+        } else if (f == NRM_FORMAT_Q2_13 && m.norm == NRM_NEWTON3) {
+            nlerp_near_unit(1, 3, na, nb, M, &o);
         } else {
             nlerp(f, m.norm, na, nb, M, &o);
         }

@@ -3,9 +3,11 @@
  * divide) give the bits of the plain 64-bit forms they replace: the
  * rounded split product, the small divide, the divide by a reciprocal, a span's t steps, the first
  * Newton step of the reciprocal square root, the exact unit vector's
- * shifts and small inputs, and newton's and taylor's nlerp in both formats.  Each oracle below is the 64-bit code as it was. */
+ * shifts and small inputs, newton's and taylor's nlerp in both formats, and
+ * newton-2's and newton-3's in q2.13.  Each oracle below is the 64-bit code as it was. */
 #include <stdlib.h>
 #include "fixed/fixed_internal.h"
+#include "fixed/fixed_span_internal.h"
 #include "nrm/methods.h"
 #include "testing.h"
 
@@ -212,6 +214,76 @@ static void test_near_unit_forms(void **state)
     }
 }
 
+/* The split product against the 64-bit one, for every shift and results below 2^32. */
+static void test_mul_rs(void **state)
+{
+    (void)state;
+    uint64_t r = 19;
+    for (int k = 0; k < 1 << 21; k++) {
+        uint32_t a = rand32(&r) >> (k % 16), b = rand32(&r) >> (k / 16 % 8);
+        int S = 17 + k % 15;
+        uint64_t p = ((uint64_t)a * b + (1u << (S - 1))) >> S;
+        if (p >> 32)
+            continue;
+        if (nrm_fx_mul_rs32_(a, b, S) != (uint32_t)p || nrm_fx_mul_rs_(a, b, S) != (uint32_t)p)
+            fail_msg("nrm_fx_mul_rs32_(%u, %u, %d)", a, b, S);
+    }
+}
+
+/* fixed_normalize.c's newton_steps for q2.13 in 64-bit arithmetic; 0 outside (0, 3). */
+static int newton_steps_oracle(int k, nrm_fx3 v, nrm_fx3 *out)
+{
+    uint64_t d = (uint64_t)((int64_t)v.x * v.x + (int64_t)v.y * v.y + (int64_t)v.z * v.z);
+    if (!(d > 0 && d < (uint64_t)3 << 26))
+        return 0;
+    uint32_t d30 = (uint32_t)(d << 4), y = (uint32_t)(((3ull << 30) - d30 + 1) >> 1);
+    for (int j = 1; j < k; j++) {
+        uint32_t dy = (uint32_t)(((uint64_t)d30 * y + (1u << 29)) >> 30);
+        uint32_t dy2 = (uint32_t)(((uint64_t)dy * y + (1u << 29)) >> 30);
+        y = (uint32_t)(((uint64_t)y * ((3u << 30) - dy2) + (1u << 30)) >> 31);
+    }
+    const int32_t c[3] = {v.x, v.y, v.z};
+    int32_t o[3];
+    for (int j = 0; j < 3; j++)
+        o[j] = nrm_fx_saturate_(NRM_FORMAT_Q2_13, nrm_fx_round_shift_((int64_t)c[j] * y, 30));
+    *out = (nrm_fx3){o[0], o[1], o[2]};
+    return 1;
+}
+
+static void check_newton_steps(int k, nrm_fx3 v)
+{
+    nrm_fx3 a, b;
+    int in = newton_steps_oracle(k, v, &b), got = nrm_fx_newton_steps13_(k, v.x, v.y, v.z, &a);
+    assert_int_equal(got, in);
+    if (got && (a.x != b.x || a.y != b.y || a.z != b.z))
+        fail_msg("newton-%d (%d, %d, %d): (%d, %d, %d), not (%d, %d, %d)", k, v.x, v.y, v.z, a.x, a.y, a.z, b.x, b.y,
+                 b.z);
+    nrm_fx3 n = nrm_fx_normalize_checked_(NRM_FORMAT_Q2_13, k == 2 ? NRM_NEWTON2 : NRM_NEWTON3, v);
+    if (got && (n.x != b.x || n.y != b.y || n.z != b.z))
+        fail_msg("normalize newton-%d (%d, %d, %d)", k, v.x, v.y, v.z);
+}
+
+static void test_newton_steps_forms(void **state)
+{
+    (void)state;
+    uint64_t r = 23;
+    for (int k = 2; k <= 3; k++) {
+        for (int i = 0; i < 1 << 19; i++) {
+            int32_t lim = i % 3 == 0 ? 32768 : i % 3 == 1 ? 16384 : 9000; /* all of q2.13, and near unit */
+            nrm_fx3 v = {(int32_t)(rand32(&r) % (2u * lim)) - lim, (int32_t)(rand32(&r) % (2u * lim)) - lim,
+                         (int32_t)(rand32(&r) % (2u * lim)) - lim};
+            check_newton_steps(k, v);
+        }
+        for (int32_t c = 1; c < 14200; c++) { /* every length on an axis: N.N from 0 to past 3 */
+            check_newton_steps(k, (nrm_fx3){c, 0, 0});
+            check_newton_steps(k, (nrm_fx3){0, -c, 0});
+            check_newton_steps(k, (nrm_fx3){c / 2, -(c / 2), c / 2 + 1});
+        }
+        check_newton_steps(k, (nrm_fx3){0, 0, 0});
+        check_newton_steps(k, (nrm_fx3){-32768, -32768, -32768});
+    }
+}
+
 /* A span's nlerp against the 64-bit lerp and oracle, both formats. */
 static void test_nlerp_spans(void **state)
 {
@@ -244,6 +316,29 @@ static void test_nlerp_spans(void **state)
                 }
             }
     }
+    for (int k = 2; k <= 3; k++) /* newton-2 and newton-3, q2.13 */
+        for (int n = 0; n < 4000; n++) {
+            const int32_t one = 1 << 13;
+            nrm_fx3 a = {(int32_t)(rand32(&r) % (2u * one)) - one, (int32_t)(rand32(&r) % (2u * one)) - one,
+                         (int32_t)(rand32(&r) % (2u * one)) - one};
+            nrm_fx3 b = {(int32_t)(rand32(&r) % (2u * one)) - one, (int32_t)(rand32(&r) % (2u * one)) - one,
+                         (int32_t)(rand32(&r) % (2u * one)) - one};
+            size_t M = 2 + rand32(&r) % 63;
+            nrm_method m = {NRM_SPAN_NLERP, k == 2 ? NRM_NEWTON2 : NRM_NEWTON3};
+            assert_int_equal(nrm_fx_span(NRM_FORMAT_Q2_13, m, a, b, M, x, y, z), NRM_OK);
+            nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+            const int64_t ea[3] = {a.x, a.y, a.z}, eb[3] = {b.x, b.y, b.z};
+            for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+                int32_t l[3];
+                for (int j = 0; j < 3; j++)
+                    l[j] = (int32_t)(ea[j] + nrm_fx_round_shift_((eb[j] - ea[j]) * (int64_t)t.t, 30));
+                nrm_fx3 want;
+                if (!newton_steps_oracle(k, (nrm_fx3){l[0], l[1], l[2]}, &want))
+                    continue;
+                if (x[i] != want.x || y[i] != want.y || z[i] != want.z)
+                    fail_msg("newton-%d M %zu pixel %zu", k, M, i);
+            }
+        }
 }
 
 int main(void)
@@ -257,6 +352,8 @@ int main(void)
         cmocka_unit_test(test_rsqrt_first_step),
         cmocka_unit_test(test_unit_forms),
         cmocka_unit_test(test_near_unit_forms),
+        cmocka_unit_test(test_mul_rs),
+        cmocka_unit_test(test_newton_steps_forms),
         cmocka_unit_test(test_nlerp_spans),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
