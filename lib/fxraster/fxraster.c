@@ -200,6 +200,31 @@ NRM_FX_NOINLINE_ static uint32_t next_in_strip(const uint16_t *indices, const nr
     return ti;
 }
 
+/* p[0..n) = v, by whole words eight at a time where the compiler allows an
+ * aliasing word (the clear: most of a strip's stores on the M0). */
+#if defined(__GNUC__)
+typedef uint32_t __attribute__((may_alias)) fill_word;
+#endif
+static void fill16(uint16_t *p, uint16_t v, size_t n)
+{
+#if defined(__GNUC__)
+    if (n && ((uintptr_t)p & 2u)) {
+        *p++ = v;
+        n--;
+    }
+    uint32_t w = v * 0x10001u;
+    fill_word *q = (fill_word *)(void *)p;
+    for (; n >= 16; n -= 16, q += 8) {
+        q[0] = w; q[1] = w; q[2] = w; q[3] = w; q[4] = w; q[5] = w; q[6] = w; q[7] = w;
+    }
+    for (; n >= 2; n -= 2)
+        *q++ = w;
+    p = (uint16_t *)(void *)q;
+#endif
+    for (size_t i = 0; i < n; i++)
+        p[i] = v;
+}
+
 static int supported(nrm_fxr_kernel k)
 {
     nrm_method m = {(nrm_span_kind)k.span, (nrm_normalizer)k.norm};
@@ -291,22 +316,23 @@ typedef struct strip_ctx {
     int y0;
 } strip_ctx;
 
-/* Depth along the span by a DDA: z_a + (z_b - z_a) i / (M - 1), truncated. */
-typedef struct zstep { int32_t z, q, r, acc, den; } zstep;
-static zstep zstep_start(int32_t za, int32_t zb, int32_t M)
+/* The depth DDA (fxraster_shade.h) from z_a to z_b over M pixels: with
+ * den = M - 1 and |z_b - z_a| = q den + r, the step is 2^32 q + r R, R =
+ * 4 floor(2^30 / den) + 4 >= 2^32 / den; its excess over 2^32 |z_b - z_a| / den
+ * is under 4 den / 2^32, so i steps stay below the next multiple of 2^32 / den
+ * (i <= den < 2^10): the high word is z_a + floor(i |z_b - z_a| / den).  A
+ * descent starts at 2^32 z_a + 2^32 - 1 and subtracts: z_a - floor(...). */
+static nrm_fxr_zdda_ zdda_start(int32_t za, int32_t zb, int32_t M)
 {
-    zstep d = {za, 0, 0, 0, M > 1 ? M - 1 : 1};
-    int32_t q = (int32_t)nrm_fx_div_small_(nrm_fx_mag32_(zb - za), (uint32_t)d.den); /* |zb - za| < 2^16, M <= 512 */
-    d.q = zb < za ? -q : q; /* C's division: toward zero */
-    d.r = (zb - za) - d.q * d.den; /* the remainder, without a second divide */
+    uint32_t den = M > 1 ? (uint32_t)(M - 1) : 1, mag = nrm_fx_mag32_(zb - za);
+    uint32_t q = nrm_fx_div_small_(mag, den), r = mag - q * den; /* |zb - za| < 2^16, M <= 512 */
+    uint64_t step = (uint64_t)q << 32 | r * ((nrm_fx_recip30_[den] << 2) + 4); /* r = 0 for den = 1 */
+    nrm_fxr_zdda_ d = {(uint64_t)(uint32_t)za << 32, step};
+    if (zb < za) {
+        d.z |= 0xffffffffu;
+        d.dz = 0 - step;
+    }
     return d;
-}
-NRM_FX_INLINE_ void zstep_next(zstep *d)
-{
-    d->z += d->q;
-    d->acc += d->r;
-    if (d->acc >= d->den) { d->z++; d->acc -= d->den; }
-    else if (d->acc <= -d->den) { d->z--; d->acc += d->den; }
 }
 
 static int32_t depth_at(const tri *t, const uint32_t e[3])
@@ -329,37 +355,6 @@ NRM_FX_NOINLINE_ static void view_at(strip_ctx *cx, const tri *t, const int32_t 
     nrm_fxr_shader_at_(&cx->sh, cx->s, P);
 }
 
-/* A span's pixels from its first: the kernel's normals, depth, outputs. */
-typedef struct span_px {
-    const int32_t *X, *Y, *Z;
-    int up; /* the normals' shift to Q16 */
-    uint16_t *depth, *color, *lin;
-    int32_t *nrm;
-} span_px;
-
-/* The pixels in front: depth, shading and outputs; how many.  Out of line:
- * in draw_span() its registers spill on the M0. */
-NRM_FX_NOINLINE_ static uint32_t shade_span(const span_px *px, const nrm_fxr_shader_ *sh, zstep z, int32_t M)
-{
-    uint32_t shaded = 0;
-    int up = px->up;
-    for (int32_t i = 0; i < M; i++, zstep_next(&z)) {
-        if (z.z >= px->depth[i])
-            continue;
-        px->depth[i] = (uint16_t)z.z;
-        int32_t nx = px->X[i] * (1 << up), ny = px->Y[i] * (1 << up), nz = px->Z[i] * (1 << up);
-        while ((uint32_t)nx + 73728u > 147456u || (uint32_t)ny + 73728u > 147456u || (uint32_t)nz + 73728u > 147456u) {
-            nx /= 2; ny /= 2; nz /= 2; /* a runaway normal (a method's overshoot): its direction, under 1.125 */
-        }
-        px->color[i] = nrm_fxr_shade_pixel_(sh, nx, ny, nz, px->lin ? px->lin + 3 * i : NULL);
-        if (px->nrm) {
-            px->nrm[3 * i] = nx; px->nrm[3 * i + 1] = ny; px->nrm[3 * i + 2] = nz;
-        }
-        shaded++;
-    }
-    return shaded;
-}
-
 static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1)
 {
     int32_t M = x1 - x0 + 1;
@@ -368,11 +363,11 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     at_pixel(t, k, x1, eb);
     /* the depth test first: a span wholly behind costs no normals */
     uint16_t *depth = cx->buf->depth + (size_t)(row - cx->y0) * (size_t)cx->s->width;
-    const zstep z0 = zstep_start(depth_at(t, ea), depth_at(t, eb), M);
-    zstep z = z0;
+    const nrm_fxr_zdda_ z0 = zdda_start(depth_at(t, ea), depth_at(t, eb), M);
+    nrm_fxr_zdda_ z = z0;
     int any = 0;
-    for (int32_t i = 0; i < M && !any; i++, zstep_next(&z))
-        any = z.z < depth[x0 + i];
+    for (int32_t i = 0; i < M && !any; i++, z.z += z.dz)
+        any = (int32_t)(z.z >> 32) < depth[x0 + i];
     if (!any)
         return NRM_OK;
     /* endpoint normals: both scaled by the larger sum, so N/w lerps on screen */
@@ -416,9 +411,9 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
-    span_px px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
-                  nrm ? nrm + 3 * x0 : NULL};
-    uint32_t shaded = shade_span(&px, &cx->sh, z0, M);
+    nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
+                        nrm ? nrm + 3 * x0 : NULL};
+    uint32_t shaded = nrm_fxr_shade_span_(&cx->sh, &px, z0, M);
     if (cx->st) {
         cx->st->spans++;
         cx->st->pixels += shaded;
@@ -480,10 +475,8 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     if (rows > s->height - y0)
         rows = s->height - y0;
     size_t n = (size_t)rows * (size_t)s->width;
-    for (size_t i = 0; i < n; i++) {
-        buf->color[i] = NRM_FXR_BACKGROUND;
-        buf->depth[i] = 0xFFFF;
-    }
+    fill16(buf->color, NRM_FXR_BACKGROUND, n);
+    fill16(buf->depth, 0xFFFF, n);
     for (size_t i = 0; buf->linear && i < 3 * n; i++)
         buf->linear[i] = 0;
     for (size_t i = 0; buf->normal && i < 3 * n; i++)

@@ -99,3 +99,96 @@ uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny,
 {
     return sh->n == 1 ? shade(sh, 1, nx, ny, nz, linear) : shade(sh, sh->n, nx, ny, nz, linear);
 }
+
+/* A normal within 1.125 (Q16 after the shift up), else halved until it is
+ * (a method's overshoot: its direction); Q16. */
+NRM_FX_INLINE_ int fits(int32_t v, int up) { return (uint32_t)v + (73728u >> up) <= (147456u >> up); }
+static void tame(int32_t *nx, int32_t *ny, int32_t *nz)
+{
+    while ((uint32_t)*nx + 73728u > 147456u || (uint32_t)*ny + 73728u > 147456u || (uint32_t)*nz + 73728u > 147456u) {
+        *nx /= 2; *ny /= 2; *nz /= 2;
+    }
+}
+
+/* Pixel i of a span for one light, no linear colour or normals out: shade()
+ * on the kernel's normal in Q(16 - up) as it is, where it lies within 1.125
+ * (with N16 = 2^up N, (l . N16 + 2^13) >> 14 = (l . N + 2^(13-up)) >> (14 - up),
+ * and likewise for H: the same bits); else through tame().  Out of line: the
+ * span's loop keeps its registers. */
+NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i, int up)
+{
+    int32_t nx = px->X[i], ny = px->Y[i], nz = px->Z[i];
+    if (!(fits(nx, up) && fits(ny, up) && fits(nz, up))) {
+        nx *= 1 << up; ny *= 1 << up; nz *= 1 << up;
+        tame(&nx, &ny, &nz);
+        return shade(sh, 1, nx, ny, nz, NULL);
+    }
+    const nrm_fxr_light_term_ *t = &sh->light[0];
+    int32_t d = DOT29(t->l, nx, ny, nz);
+    uint32_t r = sh->ambient[0], g = sh->ambient[1], b = sh->ambient[2];
+    if (d > 0) {
+        int32_t e = sh->pow ? DOT29(t->h, nx, ny, nz) : 0;
+        uint32_t nl = ((uint32_t)d + (8192u >> up)) >> (14 - up); /* Q15 */
+        if (nl > 32768) nl = 32768;
+        r += (t->kd[0] * nl + 1024) >> 11;
+        g += (t->kd[1] * nl + 1024) >> 11;
+        b += (t->kd[2] * nl + 1024) >> 11;
+        if (e > 0) {
+            uint32_t pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + (4096u >> up)) >> (13 - up)) >> 2; /* Q14 */
+            r += (t->ks[0] * pw + 512) >> 10;
+            g += (t->ks[1] * pw + 512) >> 10;
+            b += (t->ks[2] * pw + 512) >> 10;
+        }
+    }
+    r = r > 65535 ? 65535 : r;
+    g = g > 65535 ? 65535 : g;
+    b = b > 65535 ? 65535 : b;
+    return (uint16_t)(level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, r) << 11 |
+                      level(nrm_fxr_srgb6_cell_, nrm_fxr_srgb6_, 63, g) << 5 | level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, b));
+}
+NRM_FX_NOINLINE_ static uint16_t pixel1_q13(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i)
+{
+    return pixel1(sh, px, i, 3);
+}
+NRM_FX_NOINLINE_ static uint16_t pixel1_q16(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i)
+{
+    return pixel1(sh, px, i, 0);
+}
+
+/* The span's loop for one light (q2.13's shift up of 3, q16.16's of 0). */
+NRM_FX_INLINE_ uint32_t span1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, nrm_fxr_zdda_ z, int32_t M, int q13)
+{
+    uint32_t shaded = 0;
+    uint16_t *depth = px->depth;
+    for (int32_t i = 0; i < M; i++, z.z += z.dz) {
+        int32_t zi = (int32_t)(z.z >> 32);
+        if (zi >= depth[i])
+            continue;
+        depth[i] = (uint16_t)zi;
+        px->color[i] = q13 ? pixel1_q13(sh, px, i) : pixel1_q16(sh, px, i);
+        shaded++;
+    }
+    return shaded;
+}
+
+uint32_t nrm_fxr_shade_span_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, nrm_fxr_zdda_ z, int32_t M)
+{
+    if (sh->n == 1 && !px->lin && !px->nrm && (px->up == 3 || px->up == 0))
+        return px->up == 3 ? span1(sh, px, z, M, 1) : span1(sh, px, z, M, 0);
+    uint32_t shaded = 0;
+    int up = px->up;
+    for (int32_t i = 0; i < M; i++, z.z += z.dz) {
+        int32_t zi = (int32_t)(z.z >> 32);
+        if (zi >= px->depth[i])
+            continue;
+        px->depth[i] = (uint16_t)zi;
+        int32_t nx = px->X[i] * (1 << up), ny = px->Y[i] * (1 << up), nz = px->Z[i] * (1 << up);
+        tame(&nx, &ny, &nz);
+        px->color[i] = nrm_fxr_shade_pixel_(sh, nx, ny, nz, px->lin ? px->lin + 3 * i : NULL);
+        if (px->nrm) {
+            px->nrm[3 * i] = nx; px->nrm[3 * i + 1] = ny; px->nrm[3 * i + 2] = nz;
+        }
+        shaded++;
+    }
+    return shaded;
+}
