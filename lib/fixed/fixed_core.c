@@ -25,12 +25,14 @@ static uint32_t rsqrt_of_q30(uint32_t x)
     /* Newton for 1/sqrt: y (3 - x y^2) / 2 (seed eq. (4), corrected), twice.
      * The first step's products with y = s 2^15 are the same bits in 32-bit
      * pieces: y^2 rounded is (s^2 + 1) / 2, and y w rounded is s w / 2^16. */
-    uint32_t y2 = (s * s + 1) >> 1;                                                  /* Q31 */
-    uint32_t w = (3u << 30) - (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* 3 - x y^2, Q30 */
-    uint32_t y = s * (w >> 16) + ((s * (w & 0xffffu) + (1u << 15)) >> 16);            /* Q31 */
-    y2 = (uint32_t)((nrm_fx_usq_(y) + (1u << 30)) >> 31);
-    uint32_t xy2 = (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* Q30, near 1 */
-    return (uint32_t)((nrm_fx_umul32_(y, (3u << 30) - xy2) + (1u << 30)) >> 31);
+    /* Each rounded product is below 2^32 (x y^2 and y (3 - x y^2) near 1 in
+     * Q30 and Q31, y^2 <= 2^62): nrm_fx_mul_rs_'s 32-bit pieces on the M0. */
+    uint32_t y2 = (s * s + 1) >> 1;                           /* Q31 */
+    uint32_t w = (3u << 30) - nrm_fx_mul_rs_(x, y2, 31);       /* 3 - x y^2, Q30 */
+    uint32_t y = s * (w >> 16) + ((s * (w & 0xffffu) + (1u << 15)) >> 16); /* Q31 */
+    y2 = nrm_fx_mul_rs_(y, y, 31);
+    uint32_t xy2 = nrm_fx_mul_rs_(x, y2, 31); /* Q30, near 1 */
+    return nrm_fx_mul_rs_(y, (3u << 30) - xy2, 31);
 }
 
 uint32_t nrm_fx_rsqrt_q31_(uint64_t d) { return rsqrt_of_q30((uint32_t)(d >> 30)); }

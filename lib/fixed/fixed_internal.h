@@ -263,11 +263,12 @@ NRM_FX_INLINE_ int nrm_fx_near_unit13_(int taylor, int32_t x, int32_t y, int32_t
     return 1;
 }
 
-/* floor((a b + 2^(S-1)) / 2^S) for 16 < S < 32 and a result below 2^32, by
+/* floor((a b + 2^(S-1)) / 2^S) mod 2^32 for 16 < S < 32, by
  * four 16 x 16-bit products (the M0's multiply gives 32 bits): with
  * a b = 2^32 hh + 2^16 (m1 + m2) + ll, floor((a b + 2^(S-1)) / 2^16) =
  * 2^16 (hh + m1_hi + m2_hi) + t, t = ll_hi + m1_lo + m2_lo + 2^(S-17) below
- * 2^18: no carry to propagate.  Elsewhere the compiler's widening multiply. */
+ * 2^18 (and hh + m1_hi + m2_hi below 2^32): no carry to propagate.
+ * Elsewhere the compiler's widening multiply. */
 NRM_FX_INLINE_ uint32_t nrm_fx_mul_rs32_(uint32_t a, uint32_t b, int S)
 {
     uint32_t al = a & 0xffffu, ah = a >> 16, bl = b & 0xffffu, bh = b >> 16;

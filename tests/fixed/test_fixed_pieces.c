@@ -214,7 +214,7 @@ static void test_near_unit_forms(void **state)
     }
 }
 
-/* The split product against the 64-bit one, for every shift and results below 2^32. */
+/* The split product against the 64-bit one, for every shift. */
 static void test_mul_rs(void **state)
 {
     (void)state;
@@ -222,9 +222,7 @@ static void test_mul_rs(void **state)
     for (int k = 0; k < 1 << 21; k++) {
         uint32_t a = rand32(&r) >> (k % 16), b = rand32(&r) >> (k / 16 % 8);
         int S = 17 + k % 15;
-        uint64_t p = ((uint64_t)a * b + (1u << (S - 1))) >> S;
-        if (p >> 32)
-            continue;
+        uint64_t p = ((uint64_t)a * b + (1u << (S - 1))) >> S; /* past 2^32: both keep its low word */
         if (nrm_fx_mul_rs32_(a, b, S) != (uint32_t)p || nrm_fx_mul_rs_(a, b, S) != (uint32_t)p)
             fail_msg("nrm_fx_mul_rs32_(%u, %u, %d)", a, b, S);
     }
