@@ -55,10 +55,33 @@ static int unit_small(uint32_t ax, uint32_t ay, uint32_t az, int frac, uint32_t 
     return 1;
 }
 
+/* nrm_fx_unit_() for 2^15 <= max |c| < 2^28 and frac 13 (q2.13's exact
+ * lerp in Q27, and V far from the eye): the same bits in 32-bit arithmetic.
+ * With c = 2^14 h + l, N.N = 2^28 A + 2^15 B + C, each sum of three below
+ * 2^30, into two words; then nrm_fx_unit_'s shifts (sh in [2, 15], so the
+ * rounding by 2^(48 - sh) reads the product's high word alone). */
+static int unit28(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
+{
+    uint32_t hx = ax >> 14, hy = ay >> 14, hz = az >> 14, lx = ax & 0x3fffu, ly = ay & 0x3fffu, lz = az & 0x3fffu;
+    uint32_t A = hx * hx + hy * hy + hz * hz, B = hx * lx + hy * ly + hz * lz, C = lx * lx + ly * ly + lz * lz;
+    uint32_t t = B << 15, lo = (A << 28) + t, hi = (A >> 4) + (B >> 17) + (lo < t);
+    lo += C;
+    hi += lo < C;
+    int bd = hi ? 32 + nrm_fx_bits32_(hi) : nrm_fx_bits32_(lo), sh = (62 - bd) >> 1, rs = 30 - 2 * sh;
+    uint32_t R = rsqrt_of_q30(rs ? lo >> rs | hi << (32 - rs) : lo); /* d < 2^32 where rs = 0 */
+    int k = 16 - sh;                                                   /* the shift 48 - sh, less 32 */
+    out[0] = (nrm_fx_umulhi32_(ax, R) + (1u << (k - 1))) >> k;
+    out[1] = (nrm_fx_umulhi32_(ay, R) + (1u << (k - 1))) >> k;
+    out[2] = (nrm_fx_umulhi32_(az, R) + (1u << (k - 1))) >> k;
+    return 1;
+}
+
 void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3])
 {
-    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z), q[3];
-    if ((ax | ay | az) >> 15 || !(ax | ay | az) || !unit_small(ax, ay, az, 13, q)) {
+    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z), q[3], m = ax | ay | az;
+    if (m >> 15 && !(m >> 28)) {
+        unit28(ax, ay, az, q);
+    } else if (m >> 15 || !m || !unit_small(ax, ay, az, 13, q)) {
         nrm_fq3_ u = nrm_fx_unit_(x, y, z, 13);
         out[0] = (int32_t)u.x; out[1] = (int32_t)u.y; out[2] = (int32_t)u.z;
         return;
@@ -84,7 +107,8 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     uint64_t d;
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z); /* now <= 2^31 */
     uint32_t q[3];
-    if (m < (1u << 15) && unit_small(ax, ay, az, frac, q)) {
+    if ((m < (1u << 15) && unit_small(ax, ay, az, frac, q)) ||
+        (frac == 13 && m >> 15 && m < (1u << 28) && unit28(ax, ay, az, q))) {
         r.x = x < 0 ? -(int64_t)q[0] : (int64_t)q[0];
         r.y = y < 0 ? -(int64_t)q[1] : (int64_t)q[1];
         r.z = z < 0 ? -(int64_t)q[2] : (int64_t)q[2];

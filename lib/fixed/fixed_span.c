@@ -102,6 +102,29 @@ static void nlerp_exact_small(nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ 
     }
 }
 
+/* nlerp_exact_small() for q2.13: the Q27 lerp below 2^31 in 32-bit
+ * arithmetic (round(|b - a| t / 2^16) by nrm_fx_mul_round_, |b - a| < 2^16),
+ * normalized by nrm_fx_unit13_ (the same bits as nrm_fx_unit_; a unit
+ * vector's Q13 components stay within 2^13, so no saturation). */
+static void nlerp_exact13(nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
+{
+    const int32_t ea[3] = {a.x * (1 << 14), a.y * (1 << 14), a.z * (1 << 14)};
+    int neg[3];
+    uint32_t ad[3];
+    lerp_steps(a, b, neg, ad);
+    nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+    for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+        int32_t l[3], u[3];
+        NRM_FX_UNROLL3_
+        for (int j = 0; j < 3; j++) {
+            int32_t q = (int32_t)nrm_fx_mul_round_(ad[j], t.t, 16);
+            l[j] = ea[j] + (neg[j] ? -q : q);
+        }
+        nrm_fx_unit13_(l[0], l[1], l[2], u);
+        o->x[i] = u[0]; o->y[i] = u[1]; o->z[i] = u[2];
+    }
+}
+
 /* nlerp: the lerp in Q30 for the exact normalizer (a small lerp near
  * antiparallel endpoints keeps its direction), in the format for newton and
  * taylor, whose formulas are the format's own arithmetic. */
@@ -157,6 +180,8 @@ nrm_status nrm_fx_span_checked_(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 
                 nlerp_near_unit(0, 1, na, nb, M, &o);
             else
                 nlerp_near_unit(0, 0, na, nb, M, &o);
+        } else if ((m.norm == NRM_CLASSICAL || m.norm == NRM_ROBUST) && f == NRM_FORMAT_Q2_13) {
+            nlerp_exact13(na, nb, M, &o);
         } else if ((m.norm == NRM_CLASSICAL || m.norm == NRM_ROBUST) && small_ends(f, na, nb)) {
             nlerp_exact_small(na, nb, M, &o);
         } else if (f == NRM_FORMAT_Q2_13 && m.norm == NRM_NEWTON2) {

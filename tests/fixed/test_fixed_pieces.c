@@ -132,7 +132,7 @@ static nrm_fq3_ unit_oracle(int64_t x, int64_t y, int64_t z, int frac)
     return r;
 }
 
-/* Every size of input: below 2^15 (V and H, 32-bit), 2^16, 2^31 and beyond. */
+/* Every size of input: below 2^15 (V and H, 32-bit), 2^16, 2^28 (q2.13's exact lerp), 2^31 and beyond. */
 static void test_unit_forms(void **state)
 {
     (void)state;
@@ -146,6 +146,12 @@ static void test_unit_forms(void **state)
         nrm_fq3_ a = nrm_fx_unit_(v[0], v[1], v[2], frac), b = unit_oracle(v[0], v[1], v[2], frac);
         if (a.x != b.x || a.y != b.y || a.z != b.z)
             fail_msg("nrm_fx_unit_(%lld, %lld, %lld, %d)", (long long)v[0], (long long)v[1], (long long)v[2], frac);
+        if (bits <= 31 && frac == 13) { /* the 32-bit entry: below 2^15, 2^28 and 2^31 */
+            int32_t u[3];
+            nrm_fx_unit13_((int32_t)v[0], (int32_t)v[1], (int32_t)v[2], u);
+            if (u[0] != b.x || u[1] != b.y || u[2] != b.z)
+                fail_msg("nrm_fx_unit13_(%lld, %lld, %lld)", (long long)v[0], (long long)v[1], (long long)v[2]);
+        }
     }
 }
 
@@ -313,6 +319,27 @@ static void test_nlerp_spans(void **state)
                         fail_msg("%s M %zu pixel %zu", nrm_format_name(f), M, i);
                 }
             }
+    }
+    for (int n = 0; n < 4000; n++) { /* classical, q2.13: the Q27 lerp in 32 bits and nrm_fx_unit13_ */
+        const int32_t lim = n & 1 ? 32768 : 1 << 13;
+        nrm_fx3 a = {(int32_t)(rand32(&r) % (2u * lim)) - lim, (int32_t)(rand32(&r) % (2u * lim)) - lim,
+                     (int32_t)(rand32(&r) % (2u * lim)) - lim};
+        nrm_fx3 b = {(int32_t)(rand32(&r) % (2u * lim)) - lim, (int32_t)(rand32(&r) % (2u * lim)) - lim,
+                     (int32_t)(rand32(&r) % (2u * lim)) - lim};
+        size_t M = 2 + rand32(&r) % 63;
+        assert_int_equal(nrm_fx_span(NRM_FORMAT_Q2_13, (nrm_method){NRM_SPAN_NLERP, NRM_CLASSICAL}, a, b, M, x, y, z),
+                         NRM_OK);
+        nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+        const int64_t ea[3] = {a.x, a.y, a.z}, eb[3] = {b.x, b.y, b.z};
+        for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+            int64_t l[3];
+            for (int j = 0; j < 3; j++)
+                l[j] = ea[j] * (1 << 14) + nrm_fx_round_shift_((eb[j] - ea[j]) * (int64_t)t.t, 16);
+            nrm_fq3_ want = unit_oracle(l[0], l[1], l[2], 13);
+            if (x[i] != nrm_fx_saturate_(NRM_FORMAT_Q2_13, want.x) || y[i] != nrm_fx_saturate_(NRM_FORMAT_Q2_13, want.y) ||
+                z[i] != nrm_fx_saturate_(NRM_FORMAT_Q2_13, want.z))
+                fail_msg("classical M %zu pixel %zu", M, i);
+        }
     }
     for (int k = 2; k <= 3; k++) /* newton-2 and newton-3, q2.13 */
         for (int n = 0; n < 4000; n++) {
