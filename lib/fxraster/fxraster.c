@@ -8,23 +8,44 @@
 
 #define ONE28 ((int64_t)1 << 28)
 
-/* r p exactly, by 16 x 32-bit pieces (not libgcc's 64-bit multiply). */
-static int64_t mul_16(int32_t r, int16_t p)
-{
-    uint64_t m = nrm_fx_umul16_(nrm_fx_mag32_(p), nrm_fx_mag32_(r));
-    return (r < 0) != (p < 0) ? -(int64_t)m : (int64_t)m;
-}
-
-/* r . (p, 1) for a Q16 row and a Q12 point: Q28. */
+/* r . (p, 1) for a Q16 row and a Q12 point: Q28.  With r = 2^16 h + l (h
+ * signed, l < 2^16), each h p and l p fits 32 bits: their sums in 64. */
 static int64_t row_dot(const int32_t r[4], const int16_t p[3])
 {
-    return mul_16(r[0], p[0]) + mul_16(r[1], p[1]) + mul_16(r[2], p[2]) + (int64_t)r[3] * 4096;
+    int64_t hi = 0, lo = 0;
+    NRM_FX_UNROLL3_
+    for (int j = 0; j < 3; j++) {
+        hi += (r[j] >> 16) * p[j];
+        lo += (int32_t)(r[j] & 0xffff) * p[j];
+    }
+    return hi * 65536 + lo + (int64_t)r[3] * 4096;
 }
 
 /* n / d rounded to nearest, d > 0. */
 static int64_t div_round(int64_t n, int64_t d)
 {
     return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
+}
+
+/* div_round(n, w) for 2^28 <= w < 2^32 from iw = floor(2^58 / w), or a
+ * value of magnitude 2^16 where the quotient's is at least that (which the
+ * caller refuses): for N = |n| + floor(w / 2) below 2^58,
+ * q = floor((N >> 26) iw / 2^32) is at most floor(N / w) and at most 2
+ * below it (N / 2^58 + 2^26 / w < 2), and the remainder corrects it. */
+static int32_t div_w(int64_t n, uint32_t w, uint32_t iw)
+{
+    uint64_t N = nrm_fx_mag_(n) + (w >> 1);
+    if (N >> 58)
+        return n < 0 ? -(1 << 16) : 1 << 16;
+    uint32_t q = nrm_fx_umulhi32_((uint32_t)(N >> 26), iw);
+    if (q >= 1u << 16) /* below: q w by nrm_fx_umul16_ */
+        return n < 0 ? -(1 << 16) : 1 << 16;
+    uint64_t r = N - nrm_fx_umul16_(q, w);
+    while (r >= w) {
+        q++;
+        r -= w;
+    }
+    return n < 0 ? -(int32_t)q : (int32_t)q;
 }
 
 static int32_t floor_div(int32_t n, int32_t d) /* d > 0 */
@@ -44,14 +65,25 @@ nrm_status nrm_fxr_transform(const nrm_fxr_scene *s, nrm_fxr_screen_vertex *sv)
         nrm_fxr_screen_vertex o = {0, 0, 0, 0, 0};
         if (w >= ONE28) { /* w >= 1: the bake's scale keeps every visible vertex there */
             /* window position relative to the frame's centre, 1/16 pixel */
-            int64_t x = div_round(16 * row_dot(s->m[0], p) - 8 * (int64_t)s->width * w, w);
-            int64_t y = div_round(16 * row_dot(s->m[1], p) - 8 * (int64_t)s->height * w, w);
-            int64_t z = div_round(row_dot(s->m[2], p) * 65535, w);
+            int64_t x, y, z, nz = row_dot(s->m[2], p) * 65536 - row_dot(s->m[2], p);
+            uint32_t iw;
+            if (w >> 32 == 0) { /* below 16: the divides by iw (div_w), 8 W w in 16 x 32-bit pieces */
+                uint32_t w32 = (uint32_t)w;
+                iw = (uint32_t)(((uint64_t)1 << 58) / w32);
+                x = div_w(16 * row_dot(s->m[0], p) - (int64_t)nrm_fx_umul16_(8 * (uint32_t)s->width, w32), w32, iw);
+                y = div_w(16 * row_dot(s->m[1], p) - (int64_t)nrm_fx_umul16_(8 * (uint32_t)s->height, w32), w32, iw);
+                z = div_w(nz, w32, iw);
+            } else {
+                iw = (uint32_t)(((int64_t)1 << 58) / w);
+                x = div_round(16 * row_dot(s->m[0], p) - 8 * (int64_t)s->width * w, w);
+                y = div_round(16 * row_dot(s->m[1], p) - 8 * (int64_t)s->height * w, w);
+                z = div_round(nz, w);
+            }
             if (x > -NRM_FXR_GUARD && x < NRM_FXR_GUARD && y > -NRM_FXR_GUARD && y < NRM_FXR_GUARD && z >= 0 && z <= 65535) {
                 o.x = (int16_t)x;
                 o.y = (int16_t)y;
                 o.z = (uint16_t)z;
-                o.iw = (uint32_t)(((int64_t)1 << 58) / w); /* 2^30 / w */
+                o.iw = iw; /* 2^30 / w */
                 o.drawable = 1;
             }
         }

@@ -146,6 +146,57 @@ static void test_strips_change_nothing(void **state)
     nrm_baked_destroy(b);
 }
 
+/* The vertex stage against its 64-bit divides (the code as it was), for
+ * rows that put w from 1 to past 16 (the 32-bit path's end) and points
+ * from the centre to far off screen. */
+static int64_t ref_round(int64_t n, int64_t d) { return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d); }
+static int64_t ref_row(const int32_t r[4], const int16_t p[3])
+{
+    return (int64_t)r[0] * p[0] + (int64_t)r[1] * p[1] + (int64_t)r[2] * p[2] + (int64_t)r[3] * 4096;
+}
+static void test_transform_divides(void **state)
+{
+    (void)state;
+    uint64_t r = 29;
+    enum { NV = 256 };
+    static nrm_fxr_vertex v[NV];
+    static nrm_fxr_screen_vertex sv[NV];
+    nrm_fxr_scene s = {0};
+    s.width = W;
+    s.height = H;
+    s.vertices = v;
+    s.vertex_count = NV;
+    for (int trial = 0; trial < 400; trial++) {
+        int wbits = 12 + trial % 10; /* r3's scale: w up to about 2^(28 + wbits - 12 + 3) */
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++) {
+                int bits = i == 3 ? wbits : 14 + trial % 17;
+                s.m[i][j] = (int32_t)((nrm_rand01(&r) * 2 - 1) * (double)(1 << bits));
+            }
+        s.m[3][3] = (int32_t)((1 << wbits) * (4 + 12 * nrm_rand01(&r)));
+        for (int k = 0; k < NV; k++)
+            for (int j = 0; j < 3; j++)
+                v[k].p[j] = (int16_t)((nrm_rand01(&r) * 2 - 1) * (k % 3 ? 32767 : 4096));
+        assert_int_equal(nrm_fxr_transform(&s, sv), NRM_OK);
+        for (int k = 0; k < NV; k++) {
+            const int16_t *p = v[k].p;
+            int64_t w = ref_row(s.m[3], p);
+            nrm_fxr_screen_vertex o = {0, 0, 0, 0, 0};
+            if (w >= (int64_t)1 << 28) {
+                int64_t x = ref_round(16 * ref_row(s.m[0], p) - 8 * (int64_t)W * w, w);
+                int64_t y = ref_round(16 * ref_row(s.m[1], p) - 8 * (int64_t)H * w, w);
+                int64_t z = ref_round(ref_row(s.m[2], p) * 65535, w);
+                if (x > -NRM_FXR_GUARD && x < NRM_FXR_GUARD && y > -NRM_FXR_GUARD && y < NRM_FXR_GUARD && z >= 0 &&
+                    z <= 65535)
+                    o = (nrm_fxr_screen_vertex){(int16_t)x, (int16_t)y, (uint16_t)z, 1,
+                                                (uint32_t)(((int64_t)1 << 58) / w)};
+            }
+            if (sv[k].x != o.x || sv[k].y != o.y || sv[k].z != o.z || sv[k].drawable != o.drawable || sv[k].iw != o.iw)
+                fail_msg("trial %d vertex %d", trial, k);
+        }
+    }
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -203,7 +254,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_srgb565_thresholds),
         cmocka_unit_test(test_pow_table_bound),    cmocka_unit_test(test_against_float),
-        cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_transform_divides),
+        cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
