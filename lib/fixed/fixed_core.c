@@ -76,12 +76,25 @@ static int unit28(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
     return 1;
 }
 
+/* unit_small() at frac 13, where the shift 48 - sh is in [18, 33]: unrolled. */
+NRM_FX_INLINE_ void unit_small13(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
+{
+    uint32_t d = ax * ax + ay * ay + az * az;
+    int sh = (62 - nrm_fx_bits32_(d)) >> 1, k = 32 - sh; /* the shift less 16 */
+    uint32_t R = rsqrt_of_q30(d << (2 * sh - 30)), Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
+    out[0] = (ax * Rh + h + ((ax * Rl) >> 16)) >> k;
+    out[1] = (ay * Rh + h + ((ay * Rl) >> 16)) >> k;
+    out[2] = (az * Rh + h + ((az * Rl) >> 16)) >> k;
+}
+
 void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3])
 {
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z), q[3], m = ax | ay | az;
-    if (m >> 15 && !(m >> 28)) {
+    if (m && !(m >> 15)) {
+        unit_small13(ax, ay, az, q);
+    } else if (m >> 15 && !(m >> 28)) {
         unit28(ax, ay, az, q);
-    } else if (m >> 15 || !m || !unit_small(ax, ay, az, 13, q)) {
+    } else {
         nrm_fq3_ u = nrm_fx_unit_(x, y, z, 13);
         out[0] = (int32_t)u.x; out[1] = (int32_t)u.y; out[2] = (int32_t)u.z;
         return;

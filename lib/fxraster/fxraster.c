@@ -137,8 +137,9 @@ static uint32_t quotient15(uint32_t a, uint32_t m, uint32_t R)
 static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, const uint16_t *ix, int32_t back)
 {
     const nrm_fxr_screen_vertex *v[3] = {&sv[ix[0]], &sv[ix[1]], &sv[ix[2]]};
-    for (int i = 0; i < 3; i++)
-        edge(t, i, v[(i + 1) % 3], v[(i + 2) % 3]);
+    edge(t, 0, v[1], v[2]);
+    edge(t, 1, v[2], v[0]);
+    edge(t, 2, v[0], v[1]);
     int32_t area2 = t->a[0] * v[0]->x + t->b[0] * v[0]->y + t->c[0];
     if (area2 == 0 || (back && (area2 < 0 ? -1 : 1) == back))
         return 0;
@@ -328,13 +329,27 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh
  * alone, floor((h + 2^(k-33)) / 2^(k-32)) (the low word cannot carry past
  * the half).  |n| < 2^29 and s < 2^31 keep it below 2^16 (q2.13's range: the
  * clamp never binds on the rasterizer's endpoints, near unit). */
-static int32_t to_format(nrm_format f, int32_t n, uint32_t s)
+NRM_FX_INLINE_ int32_t to_format(nrm_format f, int32_t n, uint32_t s)
 {
     uint32_t h = nrm_fx_umulhi32_(nrm_fx_mag32_(n), s);
     uint32_t q = f == NRM_FORMAT_Q2_13 ? (h + (1u << 12)) >> 13 : (h + (1u << 9)) >> 10;
     if (f == NRM_FORMAT_Q2_13 && q > 32767)
         q = n < 0 ? 32768 : 32767;
     return n < 0 ? -(int32_t)q : (int32_t)q;
+}
+/* Both ends into format f, one call a span. */
+NRM_FX_NOINLINE_ static void ends_to_format(nrm_format f, const int32_t na[3], const int32_t nb[3], uint32_t s,
+                                            nrm_fx3 *A, nrm_fx3 *B)
+{
+    if (f == NRM_FORMAT_Q2_13) {
+        *A = (nrm_fx3){to_format(NRM_FORMAT_Q2_13, na[0], s), to_format(NRM_FORMAT_Q2_13, na[1], s),
+                       to_format(NRM_FORMAT_Q2_13, na[2], s)};
+        *B = (nrm_fx3){to_format(NRM_FORMAT_Q2_13, nb[0], s), to_format(NRM_FORMAT_Q2_13, nb[1], s),
+                       to_format(NRM_FORMAT_Q2_13, nb[2], s)};
+    } else {
+        *A = (nrm_fx3){to_format(f, na[0], s), to_format(f, na[1], s), to_format(f, na[2], s)};
+        *B = (nrm_fx3){to_format(f, nb[0], s), to_format(f, nb[1], s), to_format(f, nb[2], s)};
+    }
 }
 
 typedef struct strip_ctx {
@@ -382,8 +397,10 @@ NRM_FX_NOINLINE_ static void view_at(strip_ctx *cx, const tri *t, const int32_t 
     int32_t P[3];
     NRM_FX_UNROLL3_
     for (int j = 0; j < 3; j++) /* Q14 weights summing to 2^14 times |p| < 2^15: within 2^29 */
-        P[j] = (int32_t)nrm_fx_round_shift_((int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] +
-                                                (int32_t)bc[2] * t->v[2]->p[j], 14);
+    {
+        int32_t v = (int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] + (int32_t)bc[2] * t->v[2]->p[j];
+        P[j] = v >= 0 ? (v + (1 << 13)) >> 14 : -((-v + (1 << 13)) >> 14); /* nrm_fx_round_shift_ in 32 bits */
+    }
     nrm_fxr_shader_at_(&cx->sh, cx->s, P);
 }
 
@@ -413,8 +430,8 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     normal_at(t, bb, nb);
     /* the pair's rescale toward unit length: one Newton step for 1/sqrt of the
      * mean square, s = (3 - m) / 2 (seed eq. (4) corrected); the same s for both */
-    uint32_t sqa = sq30(na), sqb = sq30(nb), m = (uint32_t)(((uint64_t)sqa + sqb) >> 1);
-    uint32_t s = (uint32_t)(((3ull << 30) - m) >> 1);
+    uint32_t sqa = sq30(na), sqb = sq30(nb), m = (sqa >> 1) + (sqb >> 1) + (sqa & sqb & 1u);
+    uint32_t dm = (3u << 30) - m, s = m <= 3u << 30 ? dm >> 1 : dm >> 1 | 1u << 31; /* the 64-bit halves' low words */
     view_at(cx, t, k, x0 + (M - 1) / 2); /* V, L, H: the shader's, and the plan's highlight */
     nrm_fxr_kernel kk = cx->k;
     if (cx->plan) {
@@ -428,8 +445,8 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
         }
     }
     nrm_format f = (nrm_format)kk.format;
-    nrm_fx3 A = {to_format(f, na[0], s), to_format(f, na[1], s), to_format(f, na[2], s)};
-    nrm_fx3 B = {to_format(f, nb[0], s), to_format(f, nb[1], s), to_format(f, nb[2], s)};
+    nrm_fx3 A, B;
+    ends_to_format(f, na, nb, s, &A, &B);
     nrm_method mm = {(nrm_span_kind)kk.span, (nrm_normalizer)kk.norm};
     int32_t *X = cx->buf->x, *Y = cx->buf->y, *Z = cx->buf->z;
     /* kk is supported(), to_format() saturates into f, and 1 <= M <= NRM_FXR_MAX_SIZE */
@@ -445,7 +462,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
                         nrm ? nrm + 3 * x0 : NULL};
-    uint32_t shaded = nrm_fxr_shade_span_(&cx->sh, &px, z0, M);
+    uint32_t shaded = nrm_fxr_shade_span_(&cx->sh, &px, &z0, M);
     if (cx->st) {
         cx->st->spans++;
         cx->st->pixels += shaded;

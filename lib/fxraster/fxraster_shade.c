@@ -49,14 +49,18 @@ void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32
     }
 }
 
-/* round(n srgb(c / 65536)) for c < 65536: from the level at c's cell of 256,
- * up past the thresholds below c (at most four, one or none above c = 2^12). */
-NRM_FX_INLINE_ uint32_t level(const uint8_t *cell, const uint16_t *t, uint32_t n, uint32_t c)
+/* round(n srgb(c / 65536)) for c < 65536: the level at c's cell of 64, and
+ * one more past the cell's threshold (srgb565.h). */
+NRM_FX_INLINE_ uint32_t level(const uint8_t *lv, const uint16_t *up, uint32_t c)
 {
-    uint32_t L = cell[c >> 8];
-    while (L < n && c >= t[L])
-        L++;
-    return L;
+    uint32_t j = c >> 6;
+    return lv[j] + (c > up[j]);
+}
+NRM_FX_INLINE_ uint16_t rgb565(uint32_t r, uint32_t g, uint32_t b)
+{
+    return (uint16_t)(level(nrm_fxr_srgb5_lv_, nrm_fxr_srgb5_up_, r) << 11 |
+                      level(nrm_fxr_srgb6_lv_, nrm_fxr_srgb6_up_, g) << 5 |
+                      level(nrm_fxr_srgb5_lv_, nrm_fxr_srgb5_up_, b));
 }
 
 /* Q29: |n| < 2 (Q16), |a| <= 1 (Q13) */
@@ -91,8 +95,7 @@ NRM_FX_INLINE_ uint16_t shade(const nrm_fxr_shader_ *sh, uint32_t lights, int32_
     if (linear) {
         linear[0] = (uint16_t)r; linear[1] = (uint16_t)g; linear[2] = (uint16_t)b;
     }
-    return (uint16_t)(level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, r) << 11 |
-                      level(nrm_fxr_srgb6_cell_, nrm_fxr_srgb6_, 63, g) << 5 | level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, b));
+    return rgb565(r, g, b);
 }
 
 uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear)
@@ -143,8 +146,7 @@ NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *p
     r = r > 65535 ? 65535 : r;
     g = g > 65535 ? 65535 : g;
     b = b > 65535 ? 65535 : b;
-    return (uint16_t)(level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, r) << 11 |
-                      level(nrm_fxr_srgb6_cell_, nrm_fxr_srgb6_, 63, g) << 5 | level(nrm_fxr_srgb5_cell_, nrm_fxr_srgb5_, 31, b));
+    return rgb565(r, g, b);
 }
 NRM_FX_NOINLINE_ static uint16_t pixel1_q13(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i)
 {
@@ -171,8 +173,9 @@ NRM_FX_INLINE_ uint32_t span1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px
     return shaded;
 }
 
-uint32_t nrm_fxr_shade_span_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, nrm_fxr_zdda_ z, int32_t M)
+uint32_t nrm_fxr_shade_span_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z0, int32_t M)
 {
+    nrm_fxr_zdda_ z = *z0;
     if (sh->n == 1 && !px->lin && !px->nrm && (px->up == 3 || px->up == 0))
         return px->up == 3 ? span1(sh, px, z, M, 1) : span1(sh, px, z, M, 0);
     uint32_t shaded = 0;
