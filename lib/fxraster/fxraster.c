@@ -460,7 +460,10 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
-    nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
+    /* nlerp by the exact normalizer or newton's steps: components within 2^F (1 + 2^-13), below 1.125 */
+    int bounded = mm.span == NRM_SPAN_NLERP && (mm.norm == NRM_CLASSICAL || mm.norm == NRM_ROBUST ||
+                                                mm.norm == NRM_NEWTON || mm.norm == NRM_NEWTON2 || mm.norm == NRM_NEWTON3);
+    nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), bounded, depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
                         nrm ? nrm + 3 * x0 : NULL};
     uint32_t shaded = nrm_fxr_shade_span_(&cx->sh, &px, &z0, M);
     if (cx->st) {
@@ -530,7 +533,11 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         buf->linear[i] = 0;
     for (size_t i = 0; buf->normal && i < 3 * n; i++)
         buf->normal[i] = 0;
-    strip_ctx cx = {s, buf, plan, k, {0, 0, 0, 0}, {{0, 0, 0}, NULL, 0, {{{0}, {0}, {0}, {0}}}}, st, y0};
+    strip_ctx cx; /* the shader's terms are set by nrm_fxr_shader_material_ before a triangle is drawn */
+    cx.s = s; cx.buf = buf; cx.plan = plan; cx.k = k; cx.st = st; cx.y0 = y0;
+    cx.checked[0] = cx.checked[1] = cx.checked[2] = cx.checked[3] = 0;
+    cx.sh.n = 0;
+    cx.sh.pow = NULL;
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];

@@ -118,10 +118,10 @@ static void tame(int32_t *nx, int32_t *ny, int32_t *nz)
  * (with N16 = 2^up N, (l . N16 + 2^13) >> 14 = (l . N + 2^(13-up)) >> (14 - up),
  * and likewise for H: the same bits); else through tame().  Out of line: the
  * span's loop keeps its registers. */
-NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i, int up)
+NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i, int up, int bounded)
 {
     int32_t nx = px->X[i], ny = px->Y[i], nz = px->Z[i];
-    if (!(fits(nx, up) && fits(ny, up) && fits(nz, up))) {
+    if (!bounded && !(fits(nx, up) && fits(ny, up) && fits(nz, up))) {
         nx *= 1 << up; ny *= 1 << up; nz *= 1 << up;
         tame(&nx, &ny, &nz);
         return shade(sh, 1, nx, ny, nz, NULL);
@@ -148,17 +148,20 @@ NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *p
     b = b > 65535 ? 65535 : b;
     return rgb565(r, g, b);
 }
-NRM_FX_NOINLINE_ static uint16_t pixel1_q13(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i)
-{
-    return pixel1(sh, px, i, 3);
-}
-NRM_FX_NOINLINE_ static uint16_t pixel1_q16(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i)
-{
-    return pixel1(sh, px, i, 0);
-}
+#define PIXEL1_(name, up, bounded)                                                                    \
+    NRM_FX_NOINLINE_ static uint16_t name(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i) \
+    {                                                                                                 \
+        return pixel1(sh, px, i, up, bounded);                                                        \
+    }
+PIXEL1_(pixel1_q13, 3, 0)
+PIXEL1_(pixel1_q16, 0, 0)
+PIXEL1_(pixel1_q13_bounded, 3, 1)
+PIXEL1_(pixel1_q16_bounded, 0, 1)
+#undef PIXEL1_
 
 /* The span's loop for one light (q2.13's shift up of 3, q16.16's of 0). */
-NRM_FX_INLINE_ uint32_t span1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, nrm_fxr_zdda_ z, int32_t M, int q13)
+NRM_FX_INLINE_ uint32_t span1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, nrm_fxr_zdda_ z, int32_t M,
+                              uint16_t (*pixel)(const nrm_fxr_shader_ *, const nrm_fxr_span_ *, int32_t))
 {
     uint32_t shaded = 0;
     uint16_t *depth = px->depth;
@@ -167,7 +170,7 @@ NRM_FX_INLINE_ uint32_t span1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px
         if (zi >= depth[i])
             continue;
         depth[i] = (uint16_t)zi;
-        px->color[i] = q13 ? pixel1_q13(sh, px, i) : pixel1_q16(sh, px, i);
+        px->color[i] = pixel(sh, px, i);
         shaded++;
     }
     return shaded;
@@ -177,7 +180,15 @@ uint32_t nrm_fxr_shade_span_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px,
 {
     nrm_fxr_zdda_ z = *z0;
     if (sh->n == 1 && !px->lin && !px->nrm && (px->up == 3 || px->up == 0))
-        return px->up == 3 ? span1(sh, px, z, M, 1) : span1(sh, px, z, M, 0);
+    {
+        if (px->up == 3 && px->bounded)
+            return span1(sh, px, z, M, pixel1_q13_bounded);
+        if (px->up == 3)
+            return span1(sh, px, z, M, pixel1_q13);
+        if (px->bounded)
+            return span1(sh, px, z, M, pixel1_q16_bounded);
+        return span1(sh, px, z, M, pixel1_q16);
+    }
     uint32_t shaded = 0;
     int up = px->up;
     for (int32_t i = 0; i < M; i++, z.z += z.dz) {

@@ -36,10 +36,11 @@ typedef struct nrm_fxr_zdda_ {
 } nrm_fxr_zdda_;
 
 /* A span's pixels from its first: the kernel's normals (shifted up by up
- * to Q16), depth, outputs (lin and nrm may be NULL). */
+ * to Q16; bounded: its kernel keeps them within 1.125), depth, outputs (lin
+ * and nrm may be NULL). */
 typedef struct nrm_fxr_span_ {
     const int32_t *X, *Y, *Z;
-    int up;
+    int up, bounded;
     uint16_t *depth, *color, *lin;
     int32_t *nrm;
 } nrm_fxr_span_;
