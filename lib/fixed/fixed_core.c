@@ -3,6 +3,17 @@
 #include "fixed/fixed_internal.h"
 #include "fixed/fixed_tables.h"
 
+const uint8_t nrm_fx_bits8_[256] = { /* the bit length of each byte */
+    0, 1, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5,
+    6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6,
+    7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7,
+    7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7,
+    8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+    8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+    8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+    8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+};
+
 uint32_t nrm_fx_isqrt64_(uint64_t n)
 {
     uint64_t res = 0, bit = (uint64_t)1 << 62;
@@ -55,6 +66,16 @@ static int unit_small(uint32_t ax, uint32_t ay, uint32_t az, int frac, uint32_t 
     return 1;
 }
 
+/* floor(c R / 2^32) for c < 2^28 and R = 2^16 Rh + Rl < 2^31 + 2^16 (the
+ * rsqrt's is at most 2^31): with c = 2^16 ch + cl, ch Rl < 2^28 and
+ * cl Rh < 2^31 + 2^16, so ch Rl + cl Rh + (cl Rl >> 16) < 2^32 and the
+ * middle sum needs no carry (nrm_fx_umulhi32_'s, for any a b). */
+NRM_FX_INLINE_ uint32_t hi28(uint32_t c, uint32_t Rh, uint32_t Rl)
+{
+    uint32_t ch = c >> 16, cl = c & 0xffffu;
+    return ch * Rh + ((ch * Rl + cl * Rh + ((cl * Rl) >> 16)) >> 16);
+}
+
 /* nrm_fx_unit_() for 2^15 <= max |c| < 2^28 and frac 13 (q2.13's exact
  * lerp in Q27, and V far from the eye): the same bits in 32-bit arithmetic.
  * With c = 2^14 h + l, N.N = 2^28 A + 2^15 B + C, each sum of three below
@@ -70,9 +91,10 @@ static int unit28(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
     int bd = hi ? 32 + nrm_fx_bits32_(hi) : nrm_fx_bits32_(lo), sh = (62 - bd) >> 1, rs = 30 - 2 * sh;
     uint32_t R = rsqrt_of_q30(rs ? lo >> rs | hi << (32 - rs) : lo); /* d < 2^32 where rs = 0 */
     int k = 16 - sh;                                                   /* the shift 48 - sh, less 32 */
-    out[0] = (nrm_fx_umulhi32_(ax, R) + (1u << (k - 1))) >> k;
-    out[1] = (nrm_fx_umulhi32_(ay, R) + (1u << (k - 1))) >> k;
-    out[2] = (nrm_fx_umulhi32_(az, R) + (1u << (k - 1))) >> k;
+    uint32_t Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
+    out[0] = (hi28(ax, Rh, Rl) + h) >> k;
+    out[1] = (hi28(ay, Rh, Rl) + h) >> k;
+    out[2] = (hi28(az, Rh, Rl) + h) >> k;
     return 1;
 }
 

@@ -97,16 +97,14 @@ NRM_FX_INLINE_ uint64_t nrm_fx_usq_(uint32_t a)
     return (uint64_t)a * a;
 #endif
 }
-/* The bit length of v (0 for 0), by halves: the M0 has no CLZ. */
+/* The bit length of v (0 for 0): its top non-zero byte's from a table (the
+ * M0 has no CLZ). */
+extern const uint8_t nrm_fx_bits8_[256];
 NRM_FX_INLINE_ int nrm_fx_bits32_(uint32_t v)
 {
-    int b = 0;
-    if (v >> 16) { v >>= 16; b += 16; }
-    if (v >> 8) { v >>= 8; b += 8; }
-    if (v >> 4) { v >>= 4; b += 4; }
-    if (v >> 2) { v >>= 2; b += 2; }
-    if (v >> 1) { v >>= 1; b += 1; }
-    return b + (int)v;
+    if (v >> 16)
+        return v >> 24 ? 24 + nrm_fx_bits8_[v >> 24] : 16 + nrm_fx_bits8_[v >> 16];
+    return v >> 8 ? 8 + nrm_fx_bits8_[v >> 8] : nrm_fx_bits8_[v];
 }
 NRM_FX_INLINE_ int nrm_fx_bits64_(uint64_t v)
 {

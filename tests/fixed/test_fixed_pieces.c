@@ -220,6 +220,22 @@ static void test_near_unit_forms(void **state)
     }
 }
 
+/* The bit length by its top byte's table, at every power of two and between. */
+static void test_bits(void **state)
+{
+    (void)state;
+    uint64_t r = 31;
+    assert_int_equal(nrm_fx_bits32_(0), 0);
+    for (int b = 1; b <= 32; b++) {
+        uint32_t lo = 1u << (b - 1), hi = b == 32 ? 0xffffffffu : (1u << b) - 1;
+        assert_int_equal(nrm_fx_bits32_(lo), b);
+        assert_int_equal(nrm_fx_bits32_(hi), b);
+        for (int k = 0; k < 1000; k++)
+            assert_int_equal(nrm_fx_bits32_(lo | (rand32(&r) & (hi >> 1))), b);
+    }
+    assert_int_equal(nrm_fx_bits64_((uint64_t)1 << 40), 41);
+}
+
 /* The split product against the 64-bit one, for every shift. */
 static void test_mul_rs(void **state)
 {
@@ -377,6 +393,7 @@ int main(void)
         cmocka_unit_test(test_rsqrt_first_step),
         cmocka_unit_test(test_unit_forms),
         cmocka_unit_test(test_near_unit_forms),
+        cmocka_unit_test(test_bits),
         cmocka_unit_test(test_mul_rs),
         cmocka_unit_test(test_newton_steps_forms),
         cmocka_unit_test(test_nlerp_spans),
