@@ -201,12 +201,15 @@ static void weights(const uint32_t p[3], wscale w, uint32_t b[3])
     for (int i = 0; i < 3; i++) b[i] = ((p[i] >> w.sh) * w.R) >> 16;
 }
 
-/* sum b_i N_i, Q28 (the normals are Q14). */
-static void normal_at(const tri *t, const uint32_t b[3], int32_t n[3])
+/* sum b_i N_i at both ends, Q28 (the normals are Q14): each N_i read once. */
+static void normals_at(const tri *t, const uint32_t ba[3], const uint32_t bb[3], int32_t na[3], int32_t nb[3])
 {
     NRM_FX_UNROLL3_
-    for (int k = 0; k < 3; k++)
-        n[k] = (int32_t)b[0] * t->v[0]->n[k] + (int32_t)b[1] * t->v[1]->n[k] + (int32_t)b[2] * t->v[2]->n[k];
+    for (int k = 0; k < 3; k++) {
+        int32_t n0 = t->v[0]->n[k], n1 = t->v[1]->n[k], n2 = t->v[2]->n[k];
+        na[k] = (int32_t)ba[0] * n0 + (int32_t)ba[1] * n1 + (int32_t)ba[2] * n2;
+        nb[k] = (int32_t)bb[0] * n0 + (int32_t)bb[1] * n1 + (int32_t)bb[2] * n2;
+    }
 }
 
 static uint32_t sq30(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
@@ -426,8 +429,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     weights(pa, ws, ba);
     weights(pb, ws, bb);
     int32_t na[3], nb[3];
-    normal_at(t, ba, na);
-    normal_at(t, bb, nb);
+    normals_at(t, ba, bb, na, nb);
     /* the pair's rescale toward unit length: one Newton step for 1/sqrt of the
      * mean square, s = (3 - m) / 2 (seed eq. (4) corrected); the same s for both */
     uint32_t sqa = sq30(na), sqb = sq30(nb), m = (sqa >> 1) + (sqb >> 1) + (sqa & sqb & 1u);
