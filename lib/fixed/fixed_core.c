@@ -3,6 +3,17 @@
 #include "fixed/fixed_internal.h"
 #include "fixed/fixed_tables.h"
 
+const uint8_t nrm_fx_bits8_[256] = { /* the bit length of each byte */
+    0, 1, 2, 2, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5,
+    6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6,
+    7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7,
+    7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7,
+    8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+    8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+    8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+    8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8,
+};
+
 uint32_t nrm_fx_isqrt64_(uint64_t n)
 {
     uint64_t res = 0, bit = (uint64_t)1 << 62;
@@ -25,12 +36,14 @@ static uint32_t rsqrt_of_q30(uint32_t x)
     /* Newton for 1/sqrt: y (3 - x y^2) / 2 (seed eq. (4), corrected), twice.
      * The first step's products with y = s 2^15 are the same bits in 32-bit
      * pieces: y^2 rounded is (s^2 + 1) / 2, and y w rounded is s w / 2^16. */
-    uint32_t y2 = (s * s + 1) >> 1;                                                  /* Q31 */
-    uint32_t w = (3u << 30) - (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* 3 - x y^2, Q30 */
-    uint32_t y = s * (w >> 16) + ((s * (w & 0xffffu) + (1u << 15)) >> 16);            /* Q31 */
-    y2 = (uint32_t)((nrm_fx_usq_(y) + (1u << 30)) >> 31);
-    uint32_t xy2 = (uint32_t)((nrm_fx_umul32_(x, y2) + (1u << 30)) >> 31); /* Q30, near 1 */
-    return (uint32_t)((nrm_fx_umul32_(y, (3u << 30) - xy2) + (1u << 30)) >> 31);
+    /* Each rounded product is below 2^32 (x y^2 and y (3 - x y^2) near 1 in
+     * Q30 and Q31, y^2 <= 2^62): nrm_fx_mul_rs_'s 32-bit pieces on the M0. */
+    uint32_t y2 = (s * s + 1) >> 1;                           /* Q31 */
+    uint32_t w = (3u << 30) - nrm_fx_mul_rs_(x, y2, 31);       /* 3 - x y^2, Q30 */
+    uint32_t y = s * (w >> 16) + ((s * (w & 0xffffu) + (1u << 15)) >> 16); /* Q31 */
+    y2 = nrm_fx_mul_rs_(y, y, 31);
+    uint32_t xy2 = nrm_fx_mul_rs_(x, y2, 31); /* Q30, near 1 */
+    return nrm_fx_mul_rs_(y, (3u << 30) - xy2, 31);
 }
 
 uint32_t nrm_fx_rsqrt_q31_(uint64_t d) { return rsqrt_of_q30((uint32_t)(d >> 30)); }
@@ -53,10 +66,57 @@ static int unit_small(uint32_t ax, uint32_t ay, uint32_t az, int frac, uint32_t 
     return 1;
 }
 
+/* floor(c R / 2^32) for c < 2^28 and R = 2^16 Rh + Rl < 2^31 + 2^16 (the
+ * rsqrt's is at most 2^31): with c = 2^16 ch + cl, ch Rl < 2^28 and
+ * cl Rh < 2^31 + 2^16, so ch Rl + cl Rh + (cl Rl >> 16) < 2^32 and the
+ * middle sum needs no carry (nrm_fx_umulhi32_'s, for any a b). */
+NRM_FX_INLINE_ uint32_t hi28(uint32_t c, uint32_t Rh, uint32_t Rl)
+{
+    uint32_t ch = c >> 16, cl = c & 0xffffu;
+    return ch * Rh + ((ch * Rl + cl * Rh + ((cl * Rl) >> 16)) >> 16);
+}
+
+/* nrm_fx_unit_() for 2^15 <= max |c| < 2^28 and frac 13 (q2.13's exact
+ * lerp in Q27, and V far from the eye): the same bits in 32-bit arithmetic.
+ * With c = 2^14 h + l, N.N = 2^28 A + 2^15 B + C, each sum of three below
+ * 2^30, into two words; then nrm_fx_unit_'s shifts (sh in [2, 15], so the
+ * rounding by 2^(48 - sh) reads the product's high word alone). */
+static int unit28(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
+{
+    uint32_t hx = ax >> 14, hy = ay >> 14, hz = az >> 14, lx = ax & 0x3fffu, ly = ay & 0x3fffu, lz = az & 0x3fffu;
+    uint32_t A = hx * hx + hy * hy + hz * hz, B = hx * lx + hy * ly + hz * lz, C = lx * lx + ly * ly + lz * lz;
+    uint32_t t = B << 15, lo = (A << 28) + t, hi = (A >> 4) + (B >> 17) + (lo < t);
+    lo += C;
+    hi += lo < C;
+    int bd = hi ? 32 + nrm_fx_bits32_(hi) : nrm_fx_bits32_(lo), sh = (62 - bd) >> 1, rs = 30 - 2 * sh;
+    uint32_t R = rsqrt_of_q30(rs ? lo >> rs | hi << (32 - rs) : lo); /* d < 2^32 where rs = 0 */
+    int k = 16 - sh;                                                   /* the shift 48 - sh, less 32 */
+    uint32_t Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
+    out[0] = (hi28(ax, Rh, Rl) + h) >> k;
+    out[1] = (hi28(ay, Rh, Rl) + h) >> k;
+    out[2] = (hi28(az, Rh, Rl) + h) >> k;
+    return 1;
+}
+
+/* unit_small() at frac 13, where the shift 48 - sh is in [18, 33]: unrolled. */
+NRM_FX_INLINE_ void unit_small13(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
+{
+    uint32_t d = ax * ax + ay * ay + az * az;
+    int sh = (62 - nrm_fx_bits32_(d)) >> 1, k = 32 - sh; /* the shift less 16 */
+    uint32_t R = rsqrt_of_q30(d << (2 * sh - 30)), Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
+    out[0] = (ax * Rh + h + ((ax * Rl) >> 16)) >> k;
+    out[1] = (ay * Rh + h + ((ay * Rl) >> 16)) >> k;
+    out[2] = (az * Rh + h + ((az * Rl) >> 16)) >> k;
+}
+
 void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3])
 {
-    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z), q[3];
-    if ((ax | ay | az) >> 15 || !(ax | ay | az) || !unit_small(ax, ay, az, 13, q)) {
+    uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z), q[3], m = ax | ay | az;
+    if (m && !(m >> 15)) {
+        unit_small13(ax, ay, az, q);
+    } else if (m >> 15 && !(m >> 28)) {
+        unit28(ax, ay, az, q);
+    } else {
         nrm_fq3_ u = nrm_fx_unit_(x, y, z, 13);
         out[0] = (int32_t)u.x; out[1] = (int32_t)u.y; out[2] = (int32_t)u.z;
         return;
@@ -82,7 +142,8 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     uint64_t d;
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z); /* now <= 2^31 */
     uint32_t q[3];
-    if (m < (1u << 15) && unit_small(ax, ay, az, frac, q)) {
+    if ((m < (1u << 15) && unit_small(ax, ay, az, frac, q)) ||
+        (frac == 13 && m >> 15 && m < (1u << 28) && unit28(ax, ay, az, q))) {
         r.x = x < 0 ? -(int64_t)q[0] : (int64_t)q[0];
         r.y = y < 0 ? -(int64_t)q[1] : (int64_t)q[1];
         r.z = z < 0 ? -(int64_t)q[2] : (int64_t)q[2];

@@ -49,13 +49,15 @@ NRM_FX_INLINE_ void lerp_steps(nrm_fx3 a, nrm_fx3 b, int neg[3], uint32_t ad[3])
     }
 }
 
-/* nlerp for newton and taylor: the lerp and the normalizer in 32-bit
- * pieces, the same bits as nlerp() below.  A component's |b - a| below
- * 2^16 (always in q2.13) takes two 32-bit products; q16.16's larger ones a
- * 32 x 32 -> 64 one. */
-NRM_FX_INLINE_ void nlerp_near_unit(int q13, int taylor, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
+/* nlerp for newton, taylor (any format) and newton-2, newton-3 (q2.13):
+ * the lerp and the normalizer in 32-bit pieces, the same bits as nlerp()
+ * below.  A component's |b - a| below 2^16 (always in q2.13) takes two
+ * 32-bit products; q16.16's larger ones a 32 x 32 -> 64 one.  k: 0 for
+ * taylor, else newton's steps. */
+NRM_FX_INLINE_ void nlerp_near_unit(int q13, int k, nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
 {
-    nrm_normalizer m = taylor ? NRM_TAYLOR : NRM_NEWTON;
+    int taylor = k == 0;
+    nrm_normalizer m = taylor ? NRM_TAYLOR : k == 1 ? NRM_NEWTON : k == 2 ? NRM_NEWTON2 : NRM_NEWTON3;
     nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
     const int32_t ea[3] = {a.x, a.y, a.z};
     int neg[3];
@@ -70,7 +72,10 @@ NRM_FX_INLINE_ void nlerp_near_unit(int q13, int taylor, nrm_fx3 a, nrm_fx3 b, s
             l[j] = ea[j] + (neg[j] ? -q : q);
         }
         nrm_fx3 r;
-        if (!(q13 ? nrm_fx_near_unit13_(taylor, l[0], l[1], l[2], &r) : nrm_fx_near_unit16_(taylor, l[0], l[1], l[2], &r)))
+        int got = k > 1 ? nrm_fx_newton_steps13_(k, l[0], l[1], l[2], &r)
+                  : q13 ? nrm_fx_near_unit13_(taylor, l[0], l[1], l[2], &r)
+                        : nrm_fx_near_unit16_(taylor, l[0], l[1], l[2], &r);
+        if (!got)
             r = nrm_fx_normalize_checked_(o->f, m, (nrm_fx3){l[0], l[1], l[2]});
         o->x[i] = r.x; o->y[i] = r.y; o->z[i] = r.z;
     }
@@ -94,6 +99,29 @@ static void nlerp_exact_small(nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ 
         }
         nrm_fq3_ u = nrm_fx_unit_(l[0], l[1], l[2], o->F);
         o->x[i] = nrm_fx_saturate_(o->f, u.x); o->y[i] = nrm_fx_saturate_(o->f, u.y); o->z[i] = nrm_fx_saturate_(o->f, u.z);
+    }
+}
+
+/* nlerp_exact_small() for q2.13: the Q27 lerp below 2^31 in 32-bit
+ * arithmetic (round(|b - a| t / 2^16) by nrm_fx_mul_round_, |b - a| < 2^16),
+ * normalized by nrm_fx_unit13_ (the same bits as nrm_fx_unit_; a unit
+ * vector's Q13 components stay within 2^13, so no saturation). */
+static void nlerp_exact13(nrm_fx3 a, nrm_fx3 b, size_t M, const nrm_fx_out_ *o)
+{
+    const int32_t ea[3] = {a.x * (1 << 14), a.y * (1 << 14), a.z * (1 << 14)};
+    int neg[3];
+    uint32_t ad[3];
+    lerp_steps(a, b, neg, ad);
+    nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+    for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+        int32_t l[3], u[3];
+        NRM_FX_UNROLL3_
+        for (int j = 0; j < 3; j++) {
+            int32_t q = (int32_t)nrm_fx_mul_round_(ad[j], t.t, 16);
+            l[j] = ea[j] + (neg[j] ? -q : q);
+        }
+        nrm_fx_unit13_(l[0], l[1], l[2], u);
+        o->x[i] = u[0]; o->y[i] = u[1]; o->z[i] = u[2];
     }
 }
 
@@ -145,15 +173,21 @@ nrm_status nrm_fx_span_checked_(nrm_format f, nrm_method m, nrm_fx3 na, nrm_fx3 
         } else if ((m.norm == NRM_NEWTON || m.norm == NRM_TAYLOR) && small_ends(f, na, nb)) {
             int taylor = m.norm == NRM_TAYLOR; /* one loop a format and normalizer */
             if (f == NRM_FORMAT_Q2_13 && !taylor)
-                nlerp_near_unit(1, 0, na, nb, M, &o);
-            else if (f == NRM_FORMAT_Q2_13)
                 nlerp_near_unit(1, 1, na, nb, M, &o);
+            else if (f == NRM_FORMAT_Q2_13)
+                nlerp_near_unit(1, 0, na, nb, M, &o);
             else if (!taylor)
-                nlerp_near_unit(0, 0, na, nb, M, &o);
-            else
                 nlerp_near_unit(0, 1, na, nb, M, &o);
+            else
+                nlerp_near_unit(0, 0, na, nb, M, &o);
+        } else if ((m.norm == NRM_CLASSICAL || m.norm == NRM_ROBUST) && f == NRM_FORMAT_Q2_13) {
+            nlerp_exact13(na, nb, M, &o);
         } else if ((m.norm == NRM_CLASSICAL || m.norm == NRM_ROBUST) && small_ends(f, na, nb)) {
             nlerp_exact_small(na, nb, M, &o);
+        } else if (f == NRM_FORMAT_Q2_13 && m.norm == NRM_NEWTON2) {
+            nlerp_near_unit(1, 2, na, nb, M, &o);
+        } else if (f == NRM_FORMAT_Q2_13 && m.norm == NRM_NEWTON3) {
+            nlerp_near_unit(1, 3, na, nb, M, &o);
         } else {
             nlerp(f, m.norm, na, nb, M, &o);
         }

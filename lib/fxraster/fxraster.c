@@ -8,23 +8,44 @@
 
 #define ONE28 ((int64_t)1 << 28)
 
-/* r p exactly, by 16 x 32-bit pieces (not libgcc's 64-bit multiply). */
-static int64_t mul_16(int32_t r, int16_t p)
-{
-    uint64_t m = nrm_fx_umul16_(nrm_fx_mag32_(p), nrm_fx_mag32_(r));
-    return (r < 0) != (p < 0) ? -(int64_t)m : (int64_t)m;
-}
-
-/* r . (p, 1) for a Q16 row and a Q12 point: Q28. */
+/* r . (p, 1) for a Q16 row and a Q12 point: Q28.  With r = 2^16 h + l (h
+ * signed, l < 2^16), each h p and l p fits 32 bits: their sums in 64. */
 static int64_t row_dot(const int32_t r[4], const int16_t p[3])
 {
-    return mul_16(r[0], p[0]) + mul_16(r[1], p[1]) + mul_16(r[2], p[2]) + (int64_t)r[3] * 4096;
+    int64_t hi = 0, lo = 0;
+    NRM_FX_UNROLL3_
+    for (int j = 0; j < 3; j++) {
+        hi += (r[j] >> 16) * p[j];
+        lo += (int32_t)(r[j] & 0xffff) * p[j];
+    }
+    return hi * 65536 + lo + (int64_t)r[3] * 4096;
 }
 
 /* n / d rounded to nearest, d > 0. */
 static int64_t div_round(int64_t n, int64_t d)
 {
     return n >= 0 ? (n + d / 2) / d : -((-n + d / 2) / d);
+}
+
+/* div_round(n, w) for 2^28 <= w < 2^32 from iw = floor(2^58 / w), or a
+ * value of magnitude 2^16 where the quotient's is at least that (which the
+ * caller refuses): for N = |n| + floor(w / 2) below 2^58,
+ * q = floor((N >> 26) iw / 2^32) is at most floor(N / w) and at most 2
+ * below it (N / 2^58 + 2^26 / w < 2), and the remainder corrects it. */
+static int32_t div_w(int64_t n, uint32_t w, uint32_t iw)
+{
+    uint64_t N = nrm_fx_mag_(n) + (w >> 1);
+    if (N >> 58)
+        return n < 0 ? -(1 << 16) : 1 << 16;
+    uint32_t q = nrm_fx_umulhi32_((uint32_t)(N >> 26), iw);
+    if (q >= 1u << 16) /* below: q w by nrm_fx_umul16_ */
+        return n < 0 ? -(1 << 16) : 1 << 16;
+    uint64_t r = N - nrm_fx_umul16_(q, w);
+    while (r >= w) {
+        q++;
+        r -= w;
+    }
+    return n < 0 ? -(int32_t)q : (int32_t)q;
 }
 
 static int32_t floor_div(int32_t n, int32_t d) /* d > 0 */
@@ -44,14 +65,25 @@ nrm_status nrm_fxr_transform(const nrm_fxr_scene *s, nrm_fxr_screen_vertex *sv)
         nrm_fxr_screen_vertex o = {0, 0, 0, 0, 0};
         if (w >= ONE28) { /* w >= 1: the bake's scale keeps every visible vertex there */
             /* window position relative to the frame's centre, 1/16 pixel */
-            int64_t x = div_round(16 * row_dot(s->m[0], p) - 8 * (int64_t)s->width * w, w);
-            int64_t y = div_round(16 * row_dot(s->m[1], p) - 8 * (int64_t)s->height * w, w);
-            int64_t z = div_round(row_dot(s->m[2], p) * 65535, w);
+            int64_t x, y, z, nz = row_dot(s->m[2], p) * 65536 - row_dot(s->m[2], p);
+            uint32_t iw;
+            if (w >> 32 == 0) { /* below 16: the divides by iw (div_w), 8 W w in 16 x 32-bit pieces */
+                uint32_t w32 = (uint32_t)w;
+                iw = (uint32_t)(((uint64_t)1 << 58) / w32);
+                x = div_w(16 * row_dot(s->m[0], p) - (int64_t)nrm_fx_umul16_(8 * (uint32_t)s->width, w32), w32, iw);
+                y = div_w(16 * row_dot(s->m[1], p) - (int64_t)nrm_fx_umul16_(8 * (uint32_t)s->height, w32), w32, iw);
+                z = div_w(nz, w32, iw);
+            } else {
+                iw = (uint32_t)(((int64_t)1 << 58) / w);
+                x = div_round(16 * row_dot(s->m[0], p) - 8 * (int64_t)s->width * w, w);
+                y = div_round(16 * row_dot(s->m[1], p) - 8 * (int64_t)s->height * w, w);
+                z = div_round(nz, w);
+            }
             if (x > -NRM_FXR_GUARD && x < NRM_FXR_GUARD && y > -NRM_FXR_GUARD && y < NRM_FXR_GUARD && z >= 0 && z <= 65535) {
                 o.x = (int16_t)x;
                 o.y = (int16_t)y;
                 o.z = (uint16_t)z;
-                o.iw = (uint32_t)(((int64_t)1 << 58) / w); /* 2^30 / w */
+                o.iw = iw; /* 2^30 / w */
                 o.drawable = 1;
             }
         }
@@ -105,8 +137,9 @@ static uint32_t quotient15(uint32_t a, uint32_t m, uint32_t R)
 static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, const uint16_t *ix, int32_t back)
 {
     const nrm_fxr_screen_vertex *v[3] = {&sv[ix[0]], &sv[ix[1]], &sv[ix[2]]};
-    for (int i = 0; i < 3; i++)
-        edge(t, i, v[(i + 1) % 3], v[(i + 2) % 3]);
+    edge(t, 0, v[1], v[2]);
+    edge(t, 1, v[2], v[0]);
+    edge(t, 2, v[0], v[1]);
     int32_t area2 = t->a[0] * v[0]->x + t->b[0] * v[0]->y + t->c[0];
     if (area2 == 0 || (back && (area2 < 0 ? -1 : 1) == back))
         return 0;
@@ -168,12 +201,15 @@ static void weights(const uint32_t p[3], wscale w, uint32_t b[3])
     for (int i = 0; i < 3; i++) b[i] = ((p[i] >> w.sh) * w.R) >> 16;
 }
 
-/* sum b_i N_i, Q28 (the normals are Q14). */
-static void normal_at(const tri *t, const uint32_t b[3], int32_t n[3])
+/* sum b_i N_i at both ends, Q28 (the normals are Q14): each N_i read once. */
+static void normals_at(const tri *t, const uint32_t ba[3], const uint32_t bb[3], int32_t na[3], int32_t nb[3])
 {
     NRM_FX_UNROLL3_
-    for (int k = 0; k < 3; k++)
-        n[k] = (int32_t)b[0] * t->v[0]->n[k] + (int32_t)b[1] * t->v[1]->n[k] + (int32_t)b[2] * t->v[2]->n[k];
+    for (int k = 0; k < 3; k++) {
+        int32_t n0 = t->v[0]->n[k], n1 = t->v[1]->n[k], n2 = t->v[2]->n[k];
+        na[k] = (int32_t)ba[0] * n0 + (int32_t)ba[1] * n1 + (int32_t)ba[2] * n2;
+        nb[k] = (int32_t)bb[0] * n0 + (int32_t)bb[1] * n1 + (int32_t)bb[2] * n2;
+    }
 }
 
 static uint32_t sq30(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
@@ -198,6 +234,31 @@ NRM_FX_NOINLINE_ static uint32_t next_in_strip(const uint16_t *indices, const nr
             break;
     }
     return ti;
+}
+
+/* p[0..n) = v, by whole words eight at a time where the compiler allows an
+ * aliasing word (the clear: most of a strip's stores on the M0). */
+#if defined(__GNUC__)
+typedef uint32_t __attribute__((may_alias)) fill_word;
+#endif
+static void fill16(uint16_t *p, uint16_t v, size_t n)
+{
+#if defined(__GNUC__)
+    if (n && ((uintptr_t)p & 2u)) {
+        *p++ = v;
+        n--;
+    }
+    uint32_t w = v * 0x10001u;
+    fill_word *q = (fill_word *)(void *)p;
+    for (; n >= 16; n -= 16, q += 8) {
+        q[0] = w; q[1] = w; q[2] = w; q[3] = w; q[4] = w; q[5] = w; q[6] = w; q[7] = w;
+    }
+    for (; n >= 2; n -= 2)
+        *q++ = w;
+    p = (uint16_t *)(void *)q;
+#endif
+    for (size_t i = 0; i < n; i++)
+        p[i] = v;
 }
 
 static int supported(nrm_fxr_kernel k)
@@ -271,13 +332,27 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh
  * alone, floor((h + 2^(k-33)) / 2^(k-32)) (the low word cannot carry past
  * the half).  |n| < 2^29 and s < 2^31 keep it below 2^16 (q2.13's range: the
  * clamp never binds on the rasterizer's endpoints, near unit). */
-static int32_t to_format(nrm_format f, int32_t n, uint32_t s)
+NRM_FX_INLINE_ int32_t to_format(nrm_format f, int32_t n, uint32_t s)
 {
     uint32_t h = nrm_fx_umulhi32_(nrm_fx_mag32_(n), s);
     uint32_t q = f == NRM_FORMAT_Q2_13 ? (h + (1u << 12)) >> 13 : (h + (1u << 9)) >> 10;
     if (f == NRM_FORMAT_Q2_13 && q > 32767)
         q = n < 0 ? 32768 : 32767;
     return n < 0 ? -(int32_t)q : (int32_t)q;
+}
+/* Both ends into format f, one call a span. */
+NRM_FX_NOINLINE_ static void ends_to_format(nrm_format f, const int32_t na[3], const int32_t nb[3], uint32_t s,
+                                            nrm_fx3 *A, nrm_fx3 *B)
+{
+    if (f == NRM_FORMAT_Q2_13) {
+        *A = (nrm_fx3){to_format(NRM_FORMAT_Q2_13, na[0], s), to_format(NRM_FORMAT_Q2_13, na[1], s),
+                       to_format(NRM_FORMAT_Q2_13, na[2], s)};
+        *B = (nrm_fx3){to_format(NRM_FORMAT_Q2_13, nb[0], s), to_format(NRM_FORMAT_Q2_13, nb[1], s),
+                       to_format(NRM_FORMAT_Q2_13, nb[2], s)};
+    } else {
+        *A = (nrm_fx3){to_format(f, na[0], s), to_format(f, na[1], s), to_format(f, na[2], s)};
+        *B = (nrm_fx3){to_format(f, nb[0], s), to_format(f, nb[1], s), to_format(f, nb[2], s)};
+    }
 }
 
 typedef struct strip_ctx {
@@ -291,22 +366,23 @@ typedef struct strip_ctx {
     int y0;
 } strip_ctx;
 
-/* Depth along the span by a DDA: z_a + (z_b - z_a) i / (M - 1), truncated. */
-typedef struct zstep { int32_t z, q, r, acc, den; } zstep;
-static zstep zstep_start(int32_t za, int32_t zb, int32_t M)
+/* The depth DDA (fxraster_shade.h) from z_a to z_b over M pixels: with
+ * den = M - 1 and |z_b - z_a| = q den + r, the step is 2^32 q + r R, R =
+ * 4 floor(2^30 / den) + 4 >= 2^32 / den; its excess over 2^32 |z_b - z_a| / den
+ * is under 4 den / 2^32, so i steps stay below the next multiple of 2^32 / den
+ * (i <= den < 2^10): the high word is z_a + floor(i |z_b - z_a| / den).  A
+ * descent starts at 2^32 z_a + 2^32 - 1 and subtracts: z_a - floor(...). */
+static nrm_fxr_zdda_ zdda_start(int32_t za, int32_t zb, int32_t M)
 {
-    zstep d = {za, 0, 0, 0, M > 1 ? M - 1 : 1};
-    int32_t q = (int32_t)nrm_fx_div_small_(nrm_fx_mag32_(zb - za), (uint32_t)d.den); /* |zb - za| < 2^16, M <= 512 */
-    d.q = zb < za ? -q : q; /* C's division: toward zero */
-    d.r = (zb - za) - d.q * d.den; /* the remainder, without a second divide */
+    uint32_t den = M > 1 ? (uint32_t)(M - 1) : 1, mag = nrm_fx_mag32_(zb - za);
+    uint32_t q = nrm_fx_div_small_(mag, den), r = mag - q * den; /* |zb - za| < 2^16, M <= 512 */
+    uint64_t step = (uint64_t)q << 32 | r * ((nrm_fx_recip30_[den] << 2) + 4); /* r = 0 for den = 1 */
+    nrm_fxr_zdda_ d = {(uint64_t)(uint32_t)za << 32, step};
+    if (zb < za) {
+        d.z |= 0xffffffffu;
+        d.dz = 0 - step;
+    }
     return d;
-}
-NRM_FX_INLINE_ void zstep_next(zstep *d)
-{
-    d->z += d->q;
-    d->acc += d->r;
-    if (d->acc >= d->den) { d->z++; d->acc -= d->den; }
-    else if (d->acc <= -d->den) { d->z--; d->acc += d->den; }
 }
 
 static int32_t depth_at(const tri *t, const uint32_t e[3])
@@ -324,40 +400,11 @@ NRM_FX_NOINLINE_ static void view_at(strip_ctx *cx, const tri *t, const int32_t 
     int32_t P[3];
     NRM_FX_UNROLL3_
     for (int j = 0; j < 3; j++) /* Q14 weights summing to 2^14 times |p| < 2^15: within 2^29 */
-        P[j] = (int32_t)nrm_fx_round_shift_((int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] +
-                                                (int32_t)bc[2] * t->v[2]->p[j], 14);
-    nrm_fxr_shader_at_(&cx->sh, cx->s, P);
-}
-
-/* A span's pixels from its first: the kernel's normals, depth, outputs. */
-typedef struct span_px {
-    const int32_t *X, *Y, *Z;
-    int up; /* the normals' shift to Q16 */
-    uint16_t *depth, *color, *lin;
-    int32_t *nrm;
-} span_px;
-
-/* The pixels in front: depth, shading and outputs; how many.  Out of line:
- * in draw_span() its registers spill on the M0. */
-NRM_FX_NOINLINE_ static uint32_t shade_span(const span_px *px, const nrm_fxr_shader_ *sh, zstep z, int32_t M)
-{
-    uint32_t shaded = 0;
-    int up = px->up;
-    for (int32_t i = 0; i < M; i++, zstep_next(&z)) {
-        if (z.z >= px->depth[i])
-            continue;
-        px->depth[i] = (uint16_t)z.z;
-        int32_t nx = px->X[i] * (1 << up), ny = px->Y[i] * (1 << up), nz = px->Z[i] * (1 << up);
-        while ((uint32_t)nx + 73728u > 147456u || (uint32_t)ny + 73728u > 147456u || (uint32_t)nz + 73728u > 147456u) {
-            nx /= 2; ny /= 2; nz /= 2; /* a runaway normal (a method's overshoot): its direction, under 1.125 */
-        }
-        px->color[i] = nrm_fxr_shade_pixel_(sh, nx, ny, nz, px->lin ? px->lin + 3 * i : NULL);
-        if (px->nrm) {
-            px->nrm[3 * i] = nx; px->nrm[3 * i + 1] = ny; px->nrm[3 * i + 2] = nz;
-        }
-        shaded++;
+    {
+        int32_t v = (int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] + (int32_t)bc[2] * t->v[2]->p[j];
+        P[j] = v >= 0 ? (v + (1 << 13)) >> 14 : -((-v + (1 << 13)) >> 14); /* nrm_fx_round_shift_ in 32 bits */
     }
-    return shaded;
+    nrm_fxr_shader_at_(&cx->sh, cx->s, P);
 }
 
 static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1)
@@ -368,11 +415,11 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     at_pixel(t, k, x1, eb);
     /* the depth test first: a span wholly behind costs no normals */
     uint16_t *depth = cx->buf->depth + (size_t)(row - cx->y0) * (size_t)cx->s->width;
-    const zstep z0 = zstep_start(depth_at(t, ea), depth_at(t, eb), M);
-    zstep z = z0;
+    const nrm_fxr_zdda_ z0 = zdda_start(depth_at(t, ea), depth_at(t, eb), M);
+    nrm_fxr_zdda_ z = z0;
     int any = 0;
-    for (int32_t i = 0; i < M && !any; i++, zstep_next(&z))
-        any = z.z < depth[x0 + i];
+    for (int32_t i = 0; i < M && !any; i++, z.z += z.dz)
+        any = (int32_t)(z.z >> 32) < depth[x0 + i];
     if (!any)
         return NRM_OK;
     /* endpoint normals: both scaled by the larger sum, so N/w lerps on screen */
@@ -382,12 +429,11 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     weights(pa, ws, ba);
     weights(pb, ws, bb);
     int32_t na[3], nb[3];
-    normal_at(t, ba, na);
-    normal_at(t, bb, nb);
+    normals_at(t, ba, bb, na, nb);
     /* the pair's rescale toward unit length: one Newton step for 1/sqrt of the
      * mean square, s = (3 - m) / 2 (seed eq. (4) corrected); the same s for both */
-    uint32_t sqa = sq30(na), sqb = sq30(nb), m = (uint32_t)(((uint64_t)sqa + sqb) >> 1);
-    uint32_t s = (uint32_t)(((3ull << 30) - m) >> 1);
+    uint32_t sqa = sq30(na), sqb = sq30(nb), m = (sqa >> 1) + (sqb >> 1) + (sqa & sqb & 1u);
+    uint32_t dm = (3u << 30) - m, s = m <= 3u << 30 ? dm >> 1 : dm >> 1 | 1u << 31; /* the 64-bit halves' low words */
     view_at(cx, t, k, x0 + (M - 1) / 2); /* V, L, H: the shader's, and the plan's highlight */
     nrm_fxr_kernel kk = cx->k;
     if (cx->plan) {
@@ -401,8 +447,8 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
         }
     }
     nrm_format f = (nrm_format)kk.format;
-    nrm_fx3 A = {to_format(f, na[0], s), to_format(f, na[1], s), to_format(f, na[2], s)};
-    nrm_fx3 B = {to_format(f, nb[0], s), to_format(f, nb[1], s), to_format(f, nb[2], s)};
+    nrm_fx3 A, B;
+    ends_to_format(f, na, nb, s, &A, &B);
     nrm_method mm = {(nrm_span_kind)kk.span, (nrm_normalizer)kk.norm};
     int32_t *X = cx->buf->x, *Y = cx->buf->y, *Z = cx->buf->z;
     /* kk is supported(), to_format() saturates into f, and 1 <= M <= NRM_FXR_MAX_SIZE */
@@ -416,9 +462,12 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
-    span_px px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
-                  nrm ? nrm + 3 * x0 : NULL};
-    uint32_t shaded = shade_span(&px, &cx->sh, z0, M);
+    /* nlerp by the exact normalizer or newton's steps: components within 2^F (1 + 2^-13), below 1.125 */
+    int bounded = mm.span == NRM_SPAN_NLERP && (mm.norm == NRM_CLASSICAL || mm.norm == NRM_ROBUST ||
+                                                mm.norm == NRM_NEWTON || mm.norm == NRM_NEWTON2 || mm.norm == NRM_NEWTON3);
+    nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), bounded, depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
+                        nrm ? nrm + 3 * x0 : NULL};
+    uint32_t shaded = nrm_fxr_shade_span_(&cx->sh, &px, &z0, M);
     if (cx->st) {
         cx->st->spans++;
         cx->st->pixels += shaded;
@@ -480,15 +529,17 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     if (rows > s->height - y0)
         rows = s->height - y0;
     size_t n = (size_t)rows * (size_t)s->width;
-    for (size_t i = 0; i < n; i++) {
-        buf->color[i] = NRM_FXR_BACKGROUND;
-        buf->depth[i] = 0xFFFF;
-    }
+    fill16(buf->color, NRM_FXR_BACKGROUND, n);
+    fill16(buf->depth, 0xFFFF, n);
     for (size_t i = 0; buf->linear && i < 3 * n; i++)
         buf->linear[i] = 0;
     for (size_t i = 0; buf->normal && i < 3 * n; i++)
         buf->normal[i] = 0;
-    strip_ctx cx = {s, buf, plan, k, {0, 0, 0, 0}, {{0, 0, 0}, NULL, 0, {{{0}, {0}, {0}, {0}}}}, st, y0};
+    strip_ctx cx; /* the shader's terms are set by nrm_fxr_shader_material_ before a triangle is drawn */
+    cx.s = s; cx.buf = buf; cx.plan = plan; cx.k = k; cx.st = st; cx.y0 = y0;
+    cx.checked[0] = cx.checked[1] = cx.checked[2] = cx.checked[3] = 0;
+    cx.sh.n = 0;
+    cx.sh.pow = NULL;
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];
