@@ -45,6 +45,8 @@ static const cli_opt opts[] = {
     {OPT_SCENES_OLD, 0, "scenes", CLI_ARG, "LIST", NULL, NULL, "SCENE arguments"},
     {OPT_SIZE, 0, "sizes", CLI_ARG, "LIST", NULL, NULL, "--size LIST"},
     {OPT_METHOD, 0, "methods", CLI_ARG, "LIST", NULL, NULL, "--method LIST"},
+    CLI_OPT_ALLOW_OUTSIDE,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_bench_frames = {

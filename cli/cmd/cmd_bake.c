@@ -21,6 +21,8 @@ static const cli_opt opts[] = {
     {OPT_TOLERANCE, 0, "tolerance", CLI_ARG, "T", "the plan's budget: levels or an angle (0.05deg)", CLI_AUTO_DEFAULT_TOLERANCE, NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_ALLOW_OUTSIDE,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_bake = {

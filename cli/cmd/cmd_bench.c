@@ -37,6 +37,7 @@ static const cli_opt opts[] = {
     {OPT_METHOD, 0, "methods", CLI_ARG, "LIST", NULL, NULL, "--method LIST"},
     {OPT_FORMAT, 0, "formats", CLI_ARG, "LIST", NULL, NULL, "--format LIST"},
     {OPT_PIXELS, 0, "spans", CLI_ARG, "LIST", NULL, NULL, "--pixels LIST"},
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_bench = {

@@ -30,6 +30,8 @@ static const cli_opt opts[] = {
     {OPT_METHOD, 0, "methods", CLI_ARG, "LIST", NULL, NULL, "--method LIST"},
     {OPT_FORMAT, 0, "formats", CLI_ARG, "LIST", NULL, NULL, "--format LIST"},
     {OPT_ROUNDS, 0, "repeat", CLI_ARG, "N", NULL, NULL, "--rounds N"},
+    CLI_OPT_ALLOW_OUTSIDE,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_compare = {

@@ -38,6 +38,7 @@ static const cli_opt opts[] = {
     {'q', 'q', "quiet", CLI_NOARG, NULL, "nothing on stdout; FAILURE on stderr (idiff's -q); no notes", NULL, NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_diff = {

@@ -8,7 +8,7 @@
 #include "nrm/error_model.h"
 #include "opts/cli_opts.h"
 
-static const cli_opt opts[] = {CLI_OPT_JSON, CLI_OPT_CSV, CLI_OPT_END};
+static const cli_opt opts[] = {CLI_OPT_JSON, CLI_OPT_CSV, CLI_OPT_FORCE, CLI_OPT_END};
 
 const cli_command cli_cmd_methods = {
     "methods", "", "List every method: model, formats, source, cost, error, and its error bound.",

@@ -18,6 +18,7 @@ static const cli_opt opts[] = {
     {OPT_SIMD, 0, "simd", CLI_ARG, "PATH", "f32's SIMD path: portable, sse2, avx2 or avx512", "the best here", NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_normalize = {

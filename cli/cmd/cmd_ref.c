@@ -29,6 +29,8 @@ static const cli_opt opts[] = {
     {OPT_GL, 0, "gl", CLI_ARG, "BACKEND", "OpenGL: osmesa, or egl (EGL's surfaceless platform)", "osmesa", NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_ALLOW_OUTSIDE,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_ref = {

@@ -34,6 +34,8 @@ static const cli_opt opts[] = {
     {OPT_COSTS, 0, "costs", CLI_ARG, "FILE", "with --pipeline integer --method auto: the target's instruction counts", NULL, NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_ALLOW_OUTSIDE,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_render = {

@@ -21,6 +21,8 @@ static const cli_opt opts[] = {
     {OPT_LIST, 0, "list", CLI_NOARG, NULL, "list the named scenes (data/, or $SHELLRENDER_DATA) instead", NULL, NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_ALLOW_OUTSIDE,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_scene = {

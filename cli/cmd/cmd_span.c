@@ -19,6 +19,7 @@ static const cli_opt opts[] = {
     {OPT_FORMAT, 0, "format", CLI_ARG, "F", "the number format: f32, q2.13 or q16.16", "f32", NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_span = {

@@ -18,6 +18,7 @@ static const cli_opt opts[] = {
     {0x200, 0, "at", CLI_ARG, "S,T", "the point; required", NULL, NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_surface = {

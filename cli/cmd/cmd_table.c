@@ -25,6 +25,7 @@ static const cli_opt opts[] = {
     {OPT_FORMAT, 0, "format", CLI_ARG, "LIST", "number formats: f32, q2.13, q16.16", "f32", NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_table = {

@@ -45,6 +45,7 @@ static const cli_opt opts[] = {
     {OPT_SPLIT, 0, "split", CLI_NOARG, NULL, "start split: software left, OpenGL right", NULL, NULL},
     {OPT_HEATMAP, 0, "heatmap", CLI_ARG, "H", "start on the error heatmap: levels or degrees", NULL, NULL},
     {OPT_GL, 0, "gl", CLI_ARG, "BACKEND", "OpenGL: osmesa, or egl (EGL's surfaceless platform)", "osmesa", NULL},
+    CLI_OPT_ALLOW_OUTSIDE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_view = {

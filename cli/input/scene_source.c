@@ -21,7 +21,7 @@ int scene_parse_normals(const char *cmd, const char *s, normals_opt *out)
     if (strcmp(s, "smooth") == 0) { out->mode = NORMALS_SMOOTH; out->crease_deg = 180; return 0; }
     if (strncmp(s, "smooth=", 7) == 0) {
         double a = strtod(s + 7, &end);
-        if (end != s + 7 && !*end && a >= 0 && a <= 180) { out->mode = NORMALS_SMOOTH; out->crease_deg = a; return 0; }
+        if (s[7] >= '0' && s[7] <= '9' && end != s + 7 && !*end && a >= 0 && a <= 180) { out->mode = NORMALS_SMOOTH; out->crease_deg = a; return 0; }
     }
     return cli_fail(EXIT_USAGE, cmd, "bad --normals '%s': expected keep, flat, smooth or smooth=DEG (0 to 180)", s);
 }
@@ -81,9 +81,13 @@ int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_sc
             return cli_fail(EXIT_NOINPUT, cmd, "%s: not a regular file (a scene is a .gltf or .glb file)", path);
         gltf_report rep;
         char err[256];
-        nrm_status st = gltf_load(path, &s, &rep, err, sizeof err);
+        gltf_policy policy = {cli_allow_outside_paths};
+        nrm_status st = gltf_load_with(path, &policy, &s, &rep, err, sizeof err);
         if (st != NRM_OK)
             return cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, cmd, "%s: %s", path, err);
+        if (rep.primitives_degenerate)
+            cli_note(cmd, "%s: skipped %zu primitives whose every triangle has a vertex twice (no area)", name,
+                     rep.primitives_degenerate);
         if (rep.primitives_skipped)
             cli_note(cmd, "%s: skipped %zu primitives that are not triangles", name, rep.primitives_skipped);
         if (rep.normals_generated && opt->mode == NORMALS_KEEP)

@@ -11,8 +11,10 @@
 #include <vector>
 
 extern "C" {
+#include <fcntl.h>
 #include <sys/stat.h>
-#include <cjson/cJSON.h>
+#include <unistd.h>
+#include "io/gltf_check.h"
 #include "io/gltf_io.h"
 #include "nrm/mat4.h"
 #include "nrm/mesh_normals.h"
@@ -35,37 +37,35 @@ bool skip_image(tinygltf::Image *, const int, std::string *, std::string *, int,
     return true;
 }
 
-// The files a glTF names (external buffers), read by our callbacks instead of
-// tinygltf's: regular files only (its own reader took a directory's size as
-// 2^63 - 1 and failed as "out of memory"), at most 2 GiB, the path as given
-// (no ~ or variable expansion), nothing written.
-const size_t max_external_file = (size_t)1 << 31;
-
-bool regular_file(const std::string &path, struct stat *st) { return ::stat(path.c_str(), st) == 0 && S_ISREG(st->st_mode); }
-
-bool external_exists(const std::string &path, void *)
+// The files a glTF names, read by our callbacks instead of tinygltf's: only
+// the buffer files gltf_check() approved, by the path tinygltf asks for, each
+// still the regular file of the size it was (images, and tinygltf's second
+// try in the working directory, are not found).
+bool external_exists(const std::string &path, void *user)
 {
-    struct stat st;
-    return regular_file(path, &st);
+    return gltf_checked_file(static_cast<const gltf_checked *>(user), path.c_str()) != nullptr;
 }
 
 std::string external_path(const std::string &path, void *) { return path; }
 
-bool external_read(std::vector<unsigned char> *out, std::string *err, const std::string &path, void *)
+bool external_read(std::vector<unsigned char> *out, std::string *err, const std::string &path, void *user)
 {
+    const gltf_buffer_file *f = gltf_checked_file(static_cast<const gltf_checked *>(user), path.c_str());
+    int fd = f ? ::open(f->real, O_RDONLY | O_NONBLOCK | O_CLOEXEC) : -1;
     struct stat st;
-    if (!regular_file(path, &st) || (size_t)st.st_size > max_external_file) {
-        if (err) *err += "'" + path + "' is not a regular file of at most 2 GiB";
+    if (fd < 0 || ::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || (size_t)st.st_size != f->bytes) {
+        if (err) *err += f ? "'" + path + "' changed since it was checked" : "'" + path + "' is not read";
+        if (fd >= 0) ::close(fd);
         return false;
     }
-    FILE *f = std::fopen(path.c_str(), "rb");
-    if (!f) {
-        if (err) *err += "cannot open '" + path + "': " + std::strerror(errno);
-        return false;
+    out->resize(f->bytes);
+    size_t got = 0;
+    while (got < out->size()) {
+        ssize_t r = ::read(fd, out->data() + got, out->size() - got);
+        if (r <= 0) break;
+        got += (size_t)r;
     }
-    out->resize((size_t)st.st_size);
-    size_t got = out->empty() ? 0 : std::fread(out->data(), 1, out->size(), f);
-    std::fclose(f);
+    ::close(fd);
     if (got != out->size()) {
         if (err) *err += "cannot read '" + path + "'";
         return false;
@@ -221,6 +221,10 @@ std::vector<uint32_t> read_indices(const tinygltf::Model &m, int index, size_t v
     return out;
 }
 
+// A triangle with a vertex twice has no area, and neither renderer draws it
+// (GL makes no fragment of it): dropped, so that it costs no memory.
+bool degenerate(uint32_t a, uint32_t b, uint32_t c) { return a == b || b == c || a == c; }
+
 // A strip's or a fan's vertices as a triangle list (glTF 2.0, 3.7.2.1): strip
 // triangle i is (i, i + 1 + i % 2, i + 2 - i % 2), fan triangle i (0, i + 1, i + 2).
 std::vector<uint32_t> triangle_list(const std::vector<uint32_t> &v, int mode, const std::string &mesh)
@@ -229,14 +233,32 @@ std::vector<uint32_t> triangle_list(const std::vector<uint32_t> &v, int mode, co
         fail("a triangle " + std::string(mode == TINYGLTF_MODE_TRIANGLE_STRIP ? "strip" : "fan") + " of mesh '" + mesh +
              "' has " + std::to_string(v.size()) + " vertices, fewer than 3");
     std::vector<uint32_t> out;
-    out.reserve(3 * (v.size() - 2));
-    for (size_t i = 0; i + 2 < v.size(); i++) {
-        size_t a = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i : 0;
-        size_t b = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i + 1 + i % 2 : i + 1;
-        size_t c = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i + 2 - i % 2 : i + 2;
-        out.push_back(v[a]); out.push_back(v[b]); out.push_back(v[c]);
+    size_t keep = 0;
+    for (int pass = 0; pass < 2; pass++) { /* count, then fill: no more memory than the triangles drawn */
+        if (pass) out.reserve(3 * keep);
+        for (size_t i = 0; i + 2 < v.size(); i++) {
+            size_t a = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i : 0;
+            size_t b = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i + 1 + i % 2 : i + 1;
+            size_t c = mode == TINYGLTF_MODE_TRIANGLE_STRIP ? i + 2 - i % 2 : i + 2;
+            if (degenerate(v[a], v[b], v[c])) continue;
+            if (!pass) { keep++; continue; }
+            out.push_back(v[a]); out.push_back(v[b]); out.push_back(v[c]);
+        }
     }
     return out;
+}
+
+// A triangle list without its degenerate triangles, in place.
+void drop_degenerate(std::vector<uint32_t> &idx)
+{
+    size_t n = 0;
+    for (size_t i = 0; i + 2 < idx.size(); i += 3)
+        if (!degenerate(idx[i], idx[i + 1], idx[i + 2])) {
+            idx[n] = idx[i]; idx[n + 1] = idx[i + 1]; idx[n + 2] = idx[i + 2];
+            n += 3;
+        }
+    idx.resize(n);
+    idx.shrink_to_fit();
 }
 
 nrm_material map_material(const tinygltf::Model &m, int index)
@@ -317,11 +339,18 @@ struct loader {
                 idx = read_indices(m, p.indices, vc);
             else
                 for (size_t i = 0; i < vc; i++) idx.push_back((uint32_t)i);
-            if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP || p.mode == TINYGLTF_MODE_TRIANGLE_FAN)
+            if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP || p.mode == TINYGLTF_MODE_TRIANGLE_FAN) {
                 idx = triangle_list(idx, p.mode, mesh.name);
-            if (idx.size() % 3 != 0 || idx.empty())
-                fail("a triangle primitive of mesh '" + mesh.name + "' has " + std::to_string(idx.size()) +
-                     " indices, not a multiple of 3");
+            } else {
+                if (idx.size() % 3 != 0 || idx.empty())
+                    fail("a triangle primitive of mesh '" + mesh.name + "' has " + std::to_string(idx.size()) +
+                         " indices, not a multiple of 3");
+                drop_degenerate(idx);
+            }
+            if (idx.empty()) { /* nothing to draw */
+                rep->primitives_degenerate++;
+                continue;
+            }
             std::vector<float> nrm;
             auto n_it = p.attributes.find("NORMAL");
             if (n_it != p.attributes.end()) {
@@ -337,8 +366,12 @@ struct loader {
                                                idx.size() / 3, world, (uint32_t)(s->material_count - 1));
             if (st != NRM_OK)
                 fail("mesh '" + mesh.name + "' was rejected: " + nrm_strerror(st), st);
+            bool flat = nrm.empty();
+            std::vector<float>().swap(pos); /* the scene has its copy: freed before flat normals take theirs */
+            std::vector<float>().swap(nrm);
+            std::vector<uint32_t>().swap(idx);
             nrm_mesh *added = &s->meshes[s->mesh_count - 1];
-            if (nrm.empty()) {
+            if (flat) {
                 rep->normals_generated++;
                 if (nrm_mesh_flat_normals(added) != NRM_OK)
                     fail("out of memory", NRM_E_NOMEM);
@@ -410,30 +443,6 @@ struct loader {
     }
 };
 
-// Input control over recursion: tinygltf's JSON parser recurses, so the
-// nesting is checked first, iteratively, outside strings.
-const int max_json_depth = 64;
-
-void check_nesting(const unsigned char *p, size_t n)
-{
-    int depth = 0, in_string = 0;
-    for (size_t i = 0; i < n; i++) {
-        unsigned char c = p[i];
-        if (in_string) {
-            if (c == '\\') i++;
-            else if (c == '"') in_string = 0;
-        } else if (c == '"') {
-            in_string = 1;
-        } else if (c == '{' || c == '[') {
-            if (++depth > max_json_depth)
-                fail("its JSON nests deeper than " + std::to_string(max_json_depth) + " (at byte " + std::to_string(i) + ")",
-                     NRM_E_RANGE);
-        } else if (c == '}' || c == ']') {
-            depth--;
-        }
-    }
-}
-
 // A message for one line of a terminal: the file's bytes outside printable
 // ASCII become '?'.
 std::string printable(const std::string &s)
@@ -444,144 +453,50 @@ std::string printable(const std::string &s)
     return out;
 }
 
-uint32_t le32(const unsigned char *p) { return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24; }
-
-// Strict where the spec is (glTF 2.0, 3.6.2 and 5.x): fields that tinygltf
-// reads leniently, checked in the JSON itself (cJSON, after the nesting scan).
-void check_fields(const char *json, size_t n)
-{
-    cJSON *root = cJSON_ParseWithLength(json, n);
-    if (!root)
-        return; // tinygltf reports what is wrong with it
-    const char *arrays[3] = {"bufferViews", "accessors", "nodes"};
-    std::string bad;
-    for (int k = 0; k < 3 && bad.empty(); k++) {
-        const cJSON *arr = cJSON_GetObjectItemCaseSensitive(root, arrays[k]);
-        int i = 0;
-        for (const cJSON *o = cJSON_IsArray(arr) ? arr->child : nullptr; o && bad.empty(); o = o->next, i++) {
-            for (const char *f : {"byteOffset", "byteStride", "byteLength", "count"}) {
-                const cJSON *v = cJSON_GetObjectItemCaseSensitive(o, f);
-                if (v && (!cJSON_IsNumber(v) || v->valuedouble < 0 || v->valuedouble != std::floor(v->valuedouble)))
-                    bad = std::string(arrays[k]) + "[" + std::to_string(i) + "]." + f + " is not a whole number >= 0";
-            }
-            const cJSON *mx = cJSON_GetObjectItemCaseSensitive(o, "matrix");
-            if (bad.empty() && mx && (!cJSON_IsArray(mx) || cJSON_GetArraySize(mx) != 16))
-                bad = std::string(arrays[k]) + "[" + std::to_string(i) + "].matrix has " +
-                      std::to_string(cJSON_IsArray(mx) ? cJSON_GetArraySize(mx) : 0) + " elements, not 16";
-        }
-    }
-    cJSON_Delete(root);
-    if (!bad.empty())
-        fail(bad);
-}
-
-// The JSON of a .gltf (all of it) or of a GLB (its first chunk, after a
-// version-2 header).
-void check_json(const std::vector<unsigned char> &f, bool binary)
-{
-    const unsigned char *j = f.data();
-    size_t n = f.size();
-    if (binary) {
-        if (f.size() < 20)
-            return; // tinygltf refuses it
-        if (le32(&f[4]) != 2)
-            fail("its GLB header says version " + std::to_string(le32(&f[4])) + "; glTF 2.0 is version 2");
-        j = f.data() + 20;
-        n = std::min<size_t>(le32(&f[12]), f.size() - 20);
-    }
-    check_nesting(j, n);
-    check_fields((const char *)j, n);
-}
-
-// Budgets on what the node graph expands to, counted before anything is
-// expanded: a node may list the same child many times, so a small DAG can
-// stand for exponentially many instances.  Node instances count too: the
-// loader visits every one, meshes or not.
-const double max_instances = 65536, max_triangles = 16777216, max_node_instances = 1048576;
-
-struct graph_count {
-    const tinygltf::Model &m;
-    std::vector<double> inst, tris, nodes;
-    std::vector<char> state; // 0 unseen, 1 on the path, 2 done
-
-    double mesh_triangles(int mi) const
-    {
-        double t = 0;
-        if (mi < 0 || (size_t)mi >= m.meshes.size())
-            return 0;
-        for (const tinygltf::Primitive &p : m.meshes[mi].primitives) {
-            auto pos = p.attributes.find("POSITION");
-            int a = p.indices >= 0 ? p.indices : pos != p.attributes.end() ? pos->second : -1;
-            if (a < 0 || (size_t)a >= m.accessors.size())
-                continue;
-            double n = (double)m.accessors[a].count;
-            if (p.mode == -1 || p.mode == TINYGLTF_MODE_TRIANGLES) t += n / 3;
-            else if (p.mode == TINYGLTF_MODE_TRIANGLE_STRIP || p.mode == TINYGLTF_MODE_TRIANGLE_FAN) t += std::fmax(0, n - 2);
-        }
-        return t;
-    }
-
-    void visit(int n, int depth)
-    {
-        if (n < 0 || (size_t)n >= m.nodes.size() || state[n] == 2)
-            return; // a missing node is the loader's to report
-        if (state[n] == 1)
-            fail("node " + std::to_string(n) + " is its own ancestor (a cycle)");
-        if (depth > 64)
-            fail("the node tree is deeper than 64", NRM_E_RANGE);
-        state[n] = 1;
-        const tinygltf::Node &nd = m.nodes[n];
-        inst[n] = nd.mesh >= 0 ? 1 : 0;
-        tris[n] = mesh_triangles(nd.mesh);
-        nodes[n] = 1;
-        for (int c : nd.children) {
-            visit(c, depth + 1);
-            if (c >= 0 && (size_t)c < m.nodes.size()) { inst[n] += inst[c]; tris[n] += tris[c]; nodes[n] += nodes[c]; }
-        }
-        state[n] = 2;
-    }
-};
-
-void check_budgets(const tinygltf::Model &m, const std::vector<int> &roots)
-{
-    std::vector<double> zero(m.nodes.size(), 0);
-    graph_count g{m, zero, zero, zero, std::vector<char>(m.nodes.size(), 0)};
-    double inst = 0, tris = 0, nodes = 0;
-    for (int r : roots) {
-        g.visit(r, 0);
-        if (r >= 0 && (size_t)r < m.nodes.size()) { inst += g.inst[r]; tris += g.tris[r]; nodes += g.nodes[r]; }
-    }
-    char msg[256];
-    if (nodes > max_node_instances || inst > max_instances || tris > max_triangles) {
-        std::snprintf(msg, sizeof msg,
-                      "its node graph makes %.0f node instances, %.0f mesh instances and %.0f triangles (at most %.0f, %.0f and %.0f)",
-                      nodes, inst, tris, max_node_instances, max_instances, max_triangles);
-        fail(msg, NRM_E_RANGE);
-    }
-}
-
+// The model file, its size known before it is read.
 std::vector<unsigned char> read_file(const char *path)
 {
-    FILE *f = std::fopen(path, "rb");
-    if (!f)
+    int fd = ::open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0)
         fail(std::string("cannot open: ") + std::strerror(errno));
-    std::vector<unsigned char> bytes;
-    unsigned char buf[65536];
-    size_t got;
-    while ((got = std::fread(buf, 1, sizeof buf, f)) > 0) {
-        if (bytes.size() + got > ((size_t)1 << 31)) {
-            std::fclose(f);
-            fail("larger than 2 GiB", NRM_E_RANGE);
-        }
-        bytes.insert(bytes.end(), buf, buf + got);
+    struct stat st;
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        fail("not a regular file");
     }
-    std::fclose(f);
+    if ((size_t)st.st_size > GLTF_MAX_FILE_BYTES) {
+        ::close(fd);
+        fail("it has " + std::to_string((long long)st.st_size) + " bytes; the budget is " +
+                 std::to_string(GLTF_MAX_FILE_BYTES) + " (docs/input-limits.md)", NRM_E_RANGE);
+    }
+    std::vector<unsigned char> bytes((size_t)st.st_size);
+    size_t got = 0;
+    while (got < bytes.size()) {
+        ssize_t r = ::read(fd, bytes.data() + got, bytes.size() - got);
+        if (r <= 0) break;
+        got += (size_t)r;
+    }
+    ::close(fd);
+    if (got != bytes.size())
+        fail("cannot read it whole");
     return bytes;
 }
 
 } // namespace
 
+// gltf_check()'s result, freed on every way out.
+struct checked_guard {
+    gltf_checked c{};
+    ~checked_guard() { gltf_checked_free(&c); }
+};
+
 extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *report, char *err, size_t errlen)
+{
+    return gltf_load_with(path, nullptr, out, report, err, errlen);
+}
+
+extern "C" nrm_status gltf_load_with(const char *path, const gltf_policy *policy, nrm_scene **out, gltf_report *report,
+                                     char *err, size_t errlen)
 {
     *out = nullptr;
     *report = gltf_report{};
@@ -591,19 +506,24 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
         return NRM_E_NOMEM;
     }
     try {
+        checked_guard checked;
         tinygltf::TinyGLTF io;
         io.SetImageLoader(skip_image, nullptr);
-        io.SetFsCallbacks(tinygltf::FsCallbacks{external_exists, external_path, external_read, external_write, nullptr});
+        io.SetFsCallbacks(tinygltf::FsCallbacks{external_exists, external_path, external_read, external_write, &checked.c});
         tinygltf::Model m;
         std::string e, w;
         std::vector<unsigned char> bytes = read_file(path);
         bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-        check_json(bytes, binary);
-        std::string dir = path;
-        size_t slash = dir.find_last_of('/');
-        dir = slash == std::string::npos ? "." : dir.substr(0, slash);
+        char why[256];
+        nrm_status cs = gltf_check(path, bytes.data(), bytes.size(), policy, &checked.c, why, sizeof why);
+        if (cs != NRM_OK)
+            fail(why, cs);
+        char dir[4096];
+        gltf_model_dir(path, dir, sizeof dir);
         bool ok = binary ? io.LoadBinaryFromMemory(&m, &e, &w, bytes.data(), (unsigned)bytes.size(), dir)
-                         : io.LoadASCIIFromString(&m, &e, &w, (const char *)bytes.data(), (unsigned)bytes.size(), dir);
+                         : io.LoadASCIIFromString(&m, &e, &w, (const char *)bytes.data() + checked.c.json_at,
+                                                  (unsigned)checked.c.json_len, dir);
+        std::vector<unsigned char>().swap(bytes); /* tinygltf copied what it keeps */
         if (!ok) {
             for (char &c : e) if (c == '\n') c = ' ';
             size_t tag = e.find("[json.exception."); /* the JSON library's exception name: not for the user */
@@ -611,10 +531,6 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
                 e = e.substr(0, tag) + e.substr(e.find("] ", tag) + 2);
             fail("not a valid glTF file: " + (e.empty() ? std::string("parse error") : e));
         }
-        for (const std::string &x : m.extensionsRequired)
-            if (x == "KHR_draco_mesh_compression")
-                fail("its meshes are Draco-compressed (KHR_draco_mesh_compression), which shellrender does not decode: "
-                     "export it uncompressed (for example gltf-transform's 'cp' command) and try again");
         loader L{m, s, report, std::vector<char>(m.nodes.size(), 0), {}};
         float id[16];
         nrm_mat4_identity(id);
@@ -628,7 +544,6 @@ extern "C" nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *
                 for (int c : n.children) if (c >= 0 && (size_t)c < child.size()) child[c] = 1;
             for (size_t i = 0; i < m.nodes.size(); i++) if (!child[i]) roots.push_back((int)i);
         }
-        check_budgets(m, roots);
         for (int n : roots) L.node(n, id, 0);
         if (s->mesh_count == 0)
             fail("the file has no triangles to draw");

@@ -20,6 +20,7 @@
 #define SHELLRENDER_GLTF_IO_H
 
 #include <stddef.h>
+#include "io/gltf_check.h"
 #include "nrm/scene.h"
 
 #ifdef __cplusplus
@@ -31,11 +32,16 @@ typedef struct gltf_report {
     size_t lights_from_file;
     size_t primitives_skipped;  /* not triangles */
     size_t normals_generated;   /* primitives that had no NORMAL */
+    size_t primitives_degenerate; /* triangles, each with a vertex twice: nothing to draw */
 } gltf_report;
 
-/* Load path into *out (a new scene, or NULL on error).  On error, err holds a
- * one-line message (without the file name) and the status is NRM_E_ARG for
- * malformed input, NRM_E_RANGE past a limit, NRM_E_NOMEM. */
+/* Load path into *out (a new scene, or NULL on error), after gltf_check()
+ * (gltf_check.h) under policy (NULL: buffers inside the model's directory
+ * only).  On error, err holds a one-line message (without the file name)
+ * and the status is NRM_E_ARG for malformed input or a path refused,
+ * NRM_E_RANGE past a budget, NRM_E_NOMEM.  gltf_load(): the default policy. */
+nrm_status gltf_load_with(const char *path, const gltf_policy *policy, nrm_scene **out, gltf_report *report, char *err,
+                          size_t errlen);
 nrm_status gltf_load(const char *path, nrm_scene **out, gltf_report *report, char *err, size_t errlen);
 
 /* Write s as a .gltf with one embedded buffer, to path (the caller renames). */

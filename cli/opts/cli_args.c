@@ -28,6 +28,8 @@ static int number(const char *s, const char **end, double *out)
 {
     errno = 0;
     char *e;
+    if (isspace((unsigned char)*s)) /* strtod would skip it */
+        return -1;
     double v = strtod(s, &e);
     if (e == s || errno == ERANGE || !isfinite(v))
         return -1;
@@ -83,7 +85,7 @@ int cli_parse_size(const char *cmd, const char *what, const char *s, size_t lo, 
     errno = 0;
     char *e;
     unsigned long long v = strtoull(s, &e, 10);
-    if (*s == '-' || e == s || *e || errno == ERANGE || v < lo || v > hi)
+    if (!(*s >= '0' && *s <= '9') || e == s || *e || errno == ERANGE || v < lo || v > hi) /* no sign, no space */
         return cli_fail(EXIT_USAGE, cmd, "bad %s '%s': expected a whole number from %zu to %zu", what, s, lo, hi);
     *out = (size_t)v;
     return 0;
@@ -244,7 +246,7 @@ int cli_parse_image_size(const char *cmd, const char *s, int *w, int *h)
 {
     char *e;
     long a = strtol(s, &e, 10), b = 0;
-    int ok = e != s && *e == 'x';
+    int ok = e != s && *e == 'x' && s[0] >= '0' && s[0] <= '9' && e[1] >= '0' && e[1] <= '9'; /* no sign, no space */
     if (ok) {
         const char *p = e + 1;
         b = strtol(p, &e, 10);

@@ -1,5 +1,6 @@
 /* cli_auto.c - `--method auto --tolerance VALUE` for render and compare:
  * the budget's parsing, its conversion to an angle, and the plan. */
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -76,7 +77,9 @@ int cli_auto_tolerance_below(const char *cmd, const char *text, const nrm_scene 
                              double *length_weight)
 {
     char *end;
-    double v = strtod(text, &end);
+    double v = isspace((unsigned char)text[0]) ? 0 : strtod(text, &end); /* strtod would skip a space */
+    if (isspace((unsigned char)text[0]))
+        end = (char *)text;
     *length_weight = 1;
     if (end != text && v > 0 && isfinite(v) && strcmp(end, "deg") == 0) {
         *tol_rad = v * M_PI / 180;

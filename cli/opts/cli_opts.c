@@ -8,7 +8,7 @@
 #include "cli.h"
 #include "opts/cli_opts.h"
 
-int cli_quiet;
+int cli_quiet, cli_force, cli_allow_outside_paths;
 
 void cli_note(const char *cmd, const char *fmt, ...)
 {
@@ -108,7 +108,7 @@ void cli_parse_begin(cli_parser *p, const cli_command *cmd, int argc, char **arg
     p->cmd = cmd;
     p->argc = argc;
     p->argv = argv;
-    cli_quiet = 0;
+    cli_quiet = cli_force = cli_allow_outside_paths = 0;
     size_t n = count_opts(cmd), k = 0;
     char *s = p->shorts;
     for (size_t i = 0; i < n && k < CLI_MAX_OPTS; i++) {
@@ -204,6 +204,14 @@ int cli_next(cli_parser *p, const char **arg)
             cli_quiet = 1;
             continue;
         }
+        if (c == CLI_ID_FORCE) {
+            cli_force = 1;
+            continue;
+        }
+        if (c == CLI_ID_ALLOW_OUTSIDE) {
+            cli_allow_outside_paths = 1;
+            continue;
+        }
         const cli_opt *o = entry_for(cmd, c, li);
         if (o && o->renamed_to) {
             size_t k = 0;
@@ -269,18 +277,19 @@ void cli_print_help(FILE *f, const cli_command *cmd)
     for (size_t i = 0; i < n; i++) {
         const cli_opt *o = &cmd->opts[i];
         label(buf, sizeof buf, o);
-        if (!o->renamed_to && (int)strlen(buf) + 2 > width)
+        if (!o->renamed_to && (int)strlen(buf) + 2 > width && strlen(buf) <= 26) /* a longer one does not widen the column */
             width = (int)strlen(buf) + 2;
     }
-    if (width > 32)
-        width = 32;
     for (size_t i = 0; i < n; i++) {
         const cli_opt *o = &cmd->opts[i];
         if (o->renamed_to)
             continue;
         label(buf, sizeof buf, o);
         int pad = width - (int)strlen(buf);
-        fprintf(f, "%s%*s%s", buf, pad > 2 ? pad : 2, "", o->help);
+        if (pad < 2) /* its help on the next line, in the column */
+            fprintf(f, "%s\n%*s%s", buf, width, "", o->help);
+        else
+            fprintf(f, "%s%*s%s", buf, pad, "", o->help);
         if (o->dflt)
             fprintf(f, " (default: %s)", o->dflt);
         fputc('\n', f);

@@ -51,9 +51,12 @@ typedef struct cli_command {
 } cli_command;
 
 /* The shared entries.  --json and --csv return these ids with the file ("-": stdout). */
-enum { CLI_ID_JSON = 0x180, CLI_ID_CSV, CLI_ID_QUIET, CLI_ID_HELP };
+enum { CLI_ID_JSON = 0x180, CLI_ID_CSV, CLI_ID_QUIET, CLI_ID_HELP, CLI_ID_FORCE, CLI_ID_ALLOW_OUTSIDE };
 #define CLI_OPT_JSON {CLI_ID_JSON, 0, "json", CLI_OPTARG, "FILE", "the results as JSON (docs/json.md) on stdout, or in FILE", NULL, NULL}
 #define CLI_OPT_CSV {CLI_ID_CSV, 0, "csv", CLI_OPTARG, "FILE", "the results as CSV on stdout, or in FILE", NULL, NULL}
+/* Taken by cli_next() itself, which sets cli_force and cli_allow_outside_paths. */
+#define CLI_OPT_FORCE {CLI_ID_FORCE, 0, "force", CLI_NOARG, NULL, "replace an output that is not a regular file (a symbolic link, a device)", NULL, NULL}
+#define CLI_OPT_ALLOW_OUTSIDE {CLI_ID_ALLOW_OUTSIDE, 0, "allow-outside-paths", CLI_NOARG, NULL, "read buffer files outside the scene's directory (docs/input-limits.md)", NULL, NULL}
 #define CLI_OPT_END {0, 0, NULL, 0, NULL, NULL, NULL, NULL}
 
 #define CLI_MAX_OPTS 48
@@ -91,6 +94,10 @@ int cli_operands(cli_parser *p, int min, int max);
 void cli_print_help(FILE *f, const cli_command *cmd);
 /* Set by -q/--quiet: no progress and no notes on stderr. */
 extern int cli_quiet;
+/* Set by --force: output_commit() replaces what is not a regular file. */
+extern int cli_force;
+/* Set by --allow-outside-paths: a scene's buffer uris may leave its directory (gltf_check.h). */
+extern int cli_allow_outside_paths;
 /* A one-line note on stderr, "shellrender CMD: ..." (nothing under --quiet). */
 void cli_note(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 

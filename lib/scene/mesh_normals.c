@@ -37,7 +37,10 @@ static nrm_status rebuild(nrm_mesh *m, corner *c)
         }
     }
     qsort(c, n, sizeof *c, corner_cmp);
-    float *pos = malloc(3 * n * sizeof *pos), *nrm = malloc(3 * n * sizeof *nrm);
+    size_t distinct = 0; /* the vertices, counted first: no more memory than they take */
+    for (size_t i = 0; i < n; i++)
+        distinct += i == 0 || corner_cmp(&c[i - 1], &c[i]) != 0;
+    float *pos = malloc(3 * distinct * sizeof *pos), *nrm = malloc(3 * distinct * sizeof *nrm);
     uint32_t *idx = malloc(n * sizeof *idx);
     if (!pos || !nrm || !idx) {
         free(pos); free(nrm); free(idx);
@@ -53,7 +56,7 @@ static nrm_status rebuild(nrm_mesh *m, corner *c)
         idx[c[i].id] = (uint32_t)(v - 1);
     }
     free(m->positions); free(m->normals); free(m->indices);
-    m->positions = pos; /* sized for one vertex a corner: v <= 3 T */
+    m->positions = pos; /* v == distinct <= 3 T */
     m->normals = nrm;
     m->indices = idx;
     m->vertex_count = v;
@@ -92,6 +95,9 @@ nrm_status nrm_mesh_flat_normals(nrm_mesh *m)
                 cc->p[0] = p.x; cc->p[1] = p.y; cc->p[2] = p.z;
                 cc->n[0] = q.x; cc->n[1] = q.y; cc->n[2] = q.z;
             }
+        free(fn); free(area); /* before rebuild() allocates */
+        fn = NULL;
+        area = NULL;
         st = rebuild(m, c);
     }
     free(c); free(fn); free(area);

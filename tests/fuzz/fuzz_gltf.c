@@ -1,13 +1,122 @@
 /* fuzz_gltf.c - libFuzzer harness: any bytes as a .gltf or .glb file, through
  * tinygltf, our accessor checks and scene building, mesh normals, and a tiny
- * frame of the rasterizer.  Built by `make fuzz`; replayed by `make check`. */
+ * frame of the rasterizer.  Built by `make fuzz`; replayed by `make check`.
+ *
+ * Its mutator knows the GLB layout (a 12-byte header, then chunks of an
+ * 8-byte header): one input in three gets a structural change instead of
+ * libFuzzer's byte-level ones: a version, the total length, a chunk's length
+ * off by 1, 4 or 8 or anything, a chunk's type, a chunk appended or cut, or
+ * a .gltf wrapped as a GLB, since byte flips alone took longer than a CI
+ * run to make the BIN chunk length that counts its own header. */
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <unistd.h>
 #include "fuzz_file.h"
 #include "io/gltf_io.h"
 #include "nrm/mesh_normals.h"
 #include "nrm/raster.h"
+
+/* libFuzzer's own mutator: weak, for the replay build (tests/fuzz/replay.c), which has none and mutates nothing. */
+size_t LLVMFuzzerMutate(uint8_t *data, size_t size, size_t max_size) __attribute__((weak));
+
+static uint32_t rd32(const uint8_t *p) { return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24; }
+static void wr32(uint8_t *p, uint32_t v) { p[0] = (uint8_t)v; p[1] = (uint8_t)(v >> 8); p[2] = (uint8_t)(v >> 16); p[3] = (uint8_t)(v >> 24); }
+
+/* A small deterministic generator from libFuzzer's seed. */
+static uint32_t next(uint32_t *s)
+{
+    *s ^= *s << 13;
+    *s ^= *s >> 17;
+    *s ^= *s << 5;
+    return *s;
+}
+
+/* A length nudged: by +-1, +-4 or +-8 (a chunk header counted or not), to a power of two, or random. */
+static uint32_t nudge(uint32_t v, uint32_t *s)
+{
+    static const int32_t d[] = {1, -1, 4, -4, 8, -8, 12, -12};
+    uint32_t r = next(s) % 10;
+    return r < 8 ? v + (uint32_t)d[r] : r == 8 ? (uint32_t)1 << (next(s) % 32) : next(s);
+}
+
+/* The offsets of up to 8 chunk headers in a GLB of size bytes, as laid out (lengths as written). */
+static size_t chunks(const uint8_t *d, size_t size, size_t at[8])
+{
+    size_t n = 0;
+    for (size_t o = 12; o + 8 <= size && n < 8; o += 8 + (size_t)rd32(d + o)) {
+        at[n++] = o;
+        if (rd32(d + o) > size)
+            break;
+    }
+    return n;
+}
+
+static size_t glb_mutate(uint8_t *d, size_t size, size_t max, uint32_t *s)
+{
+    if (size < 4 || memcmp(d, "glTF", 4) != 0) { /* a .gltf: wrapped as a GLB's JSON chunk */
+        size_t pad = (4 - size % 4) % 4, total = 20 + size + pad;
+        if (total > max)
+            return 0;
+        memmove(d + 20, d, size);
+        memset(d + 20 + size, ' ', pad);
+        memcpy(d, "glTF", 4);
+        wr32(d + 4, 2);
+        wr32(d + 8, (uint32_t)total);
+        wr32(d + 12, (uint32_t)(size + pad));
+        memcpy(d + 16, "JSON", 4);
+        return total;
+    }
+    if (size < 12)
+        return 0;
+    size_t at[8], n = chunks(d, size, at);
+    switch (next(s) % 7) {
+    case 0: wr32(d + 4, next(s) % 4); break; /* version 0 to 3 */
+    case 1: wr32(d + 8, next(s) % 2 ? (uint32_t)size : nudge((uint32_t)size, s)); break;
+    case 2: /* a chunk's length */
+        if (!n) return 0;
+        { size_t k = at[next(s) % n]; wr32(d + k, nudge(rd32(d + k), s)); }
+        break;
+    case 3: { /* a chunk's type */
+        static const char *const types[] = {"JSON", "BIN\0", "XYZW", "\0\0\0\0"};
+        if (!n) return 0;
+        memcpy(d + at[next(s) % n] + 4, types[next(s) % 4], 4);
+        break;
+    }
+    case 4: { /* a chunk appended, its length right or nudged */
+        uint32_t len = 4 * (next(s) % 16);
+        if (size + 8 + len > max) return 0;
+        wr32(d + size, next(s) % 2 ? len : nudge(len, s));
+        memcpy(d + size + 4, next(s) % 2 ? "BIN\0" : "XYZW", 4);
+        memset(d + size + 8, 0, len);
+        size += 8 + len;
+        wr32(d + 8, (uint32_t)size);
+        break;
+    }
+    case 5: /* cut at a chunk boundary or inside a header */
+        if (!n) return 0;
+        size = at[next(s) % n] + next(s) % 9;
+        wr32(d + 8, (uint32_t)size);
+        break;
+    default: /* the BIN chunk's length counting its own header, the total kept */
+        if (n < 2) return 0;
+        wr32(d + at[1], rd32(d + at[1]) + 8);
+        break;
+    }
+    return size;
+}
+
+size_t LLVMFuzzerCustomMutator(uint8_t *data, size_t size, size_t max_size, unsigned int seed)
+{
+    uint32_t s = seed | 1;
+    if (next(&s) % 3 == 0) {
+        size_t n = glb_mutate(data, size, max_size, &s);
+        if (n)
+            return n;
+    }
+    return LLVMFuzzerMutate ? LLVMFuzzerMutate(data, size, max_size) : size;
+}
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -154,15 +154,32 @@ static void test_malformed_files_rejected(void **state)
     /* input that controls recursion or expansion: refused before either */
     expect_rejected("tests/malformed/deep-nesting.gltf", "nests deeper than 64");
     expect_rejected("tests/malformed/deep-nesting.glb", "nests deeper than 64");
-    expect_rejected("tests/malformed/dag-instances.gltf", "1000000000 mesh instances");
-    expect_rejected("tests/malformed/dag-empty-nodes.gltf", "11111111 node instances");
-    expect_rejected("tests/malformed/zero-byte-length.gltf", "not a valid glTF file"); /* was a C++ exception's text */
+    expect_rejected("tests/malformed/dag-instances.gltf", "draws 1000000000 primitives");
+    expect_rejected("tests/malformed/dag-empty-nodes.gltf", "scene is 5, out of range (1 scenes)"); /* was scene 0 */
+    expect_rejected("tests/malformed/zero-byte-length.gltf", "buffers[0].byteLength is 0"); /* was a C++ exception's text */
     /* strict where the spec is, each case naming the field */
     expect_rejected("tests/malformed/glb-version-1.glb", "version 1");
     expect_rejected("tests/malformed/negative-byte-offset.gltf", "bufferViews[0].byteOffset");
     expect_rejected("tests/malformed/matrix-15.gltf", "nodes[0].matrix has 15 elements");
     expect_rejected("tests/malformed/misaligned-accessor.gltf", "not aligned");
     expect_rejected("tests/malformed/yfov-10-rad.gltf", "yfov");
+    /* issue 37: read past the GLB, silent acceptance, memory out of proportion, a path escape, Draco */
+    expect_rejected("tests/malformed/glb-bin-length-counts-header.glb", "GLB chunk 1 (at byte 452) says 52 bytes, 8 past the end");
+    expect_rejected("tests/malformed/glb-bin-type-wrong.glb", "not BIN");
+    expect_rejected("tests/malformed/mesh-2e40.gltf", "nodes[0].mesh is 1099511627776, out of range (1 meshes)");
+    expect_rejected("tests/malformed/scene-nodes-2e40.gltf", "scenes[0].nodes[1] is 1099511627776, out of range (1 nodes)");
+    expect_rejected("tests/malformed/scene-minus-5.gltf", "scene is -5, out of range (1 scenes)");
+    expect_rejected("tests/malformed/mesh-1.0.gltf", "nodes[0].mesh is 0 written with a fraction or an exponent");
+    expect_rejected("tests/malformed/duplicate-nodes-matrix-3.gltf", "its top-level object has two \"nodes\" keys");
+    expect_rejected("tests/malformed/duplicate-accessors-byte-offset-half.gltf", "has two \"accessors\" keys");
+    expect_rejected("tests/malformed/duplicate-key-in-node.gltf", "nodes[0] has two \"mesh\" keys");
+    expect_rejected("tests/malformed/nul-in-key.gltf", "\\u0000");
+    expect_rejected("tests/malformed/sparse-no-view-50M.gltf", "has 50331648 vertices (accessors[0].count); the budget is 4194304");
+    expect_rejected("tests/malformed/dag-65536-instances-256-primitives.gltf", "draws 16777216 primitives");
+    expect_rejected("tests/malformed/external-2GiB.gltf", "its buffers declare 2147483648 bytes; the budget is 536870912");
+    expect_rejected("tests/malformed/buffer-uri-etc-passwd.gltf", "'../../../../../../../etc/passwd' leaves the model's directory");
+    expect_rejected("tests/malformed/buffer-uri-absolute.gltf", "'/etc/passwd' is an absolute path");
+    expect_rejected("tests/malformed/draco-required.gltf", "Draco-compressed (KHR_draco_mesh_compression)");
     /* no exception text and no raw bytes from the file */
     expect_rejected("tests/malformed/raw-bytes-in-name.gltf", "parse error");
     {

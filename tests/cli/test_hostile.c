@@ -1,0 +1,518 @@
+/* test_hostile.c - hostile inputs, one class a case (issue 37): each is made
+ * here (the small ones are also in tests/malformed/), run through
+ * $SHELLRENDER's render, ref and bake (default ./shellrender) with a time
+ * limit, and must either draw within 1.5 GB and 60 s or be refused with
+ * the documented exit code and one line that names the input and what is
+ * wrong; the peak RSS is measured by wait4().
+ *
+ * `test_hostile --write DIR` only writes the inputs; `test_hostile --sweep`
+ * runs every case, the large ones too, and prints one line a run (seconds,
+ * peak MB, exit code, the error) without failing: tools/verify/hostile.sh
+ * runs it over the release and sanitized builds.  Under make check, cases
+ * marked heavy are left to the sweep when $SHELLRENDER is a sanitized build. */
+#define _GNU_SOURCE
+#include <errno.h>
+#include <fcntl.h>
+#include <png.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/time.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+#include "testing.h"
+
+static const char *dir = "build/hostile";
+static int sweep;
+
+/* --- writing the inputs --- */
+
+static void put(const char *name, const void *data, size_t n)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "wb");
+    if (!f || fwrite(data, 1, n, f) != n || fclose(f) != 0) {
+        fprintf(stderr, "cannot write %s\n", path);
+        exit(2);
+    }
+}
+
+static void put_text(const char *name, const char *text) { put(name, text, strlen(text)); }
+
+/* A sparse file of n bytes (all zeros, no blocks on disk). */
+static void put_sparse(const char *name, off_t n)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0 || ftruncate(fd, n) != 0 || close(fd) != 0) {
+        fprintf(stderr, "cannot write %s\n", path);
+        exit(2);
+    }
+}
+
+static void le32(unsigned char *p, uint32_t v) { p[0] = (unsigned char)v; p[1] = (unsigned char)(v >> 8); p[2] = (unsigned char)(v >> 16); p[3] = (unsigned char)(v >> 24); }
+
+/* One triangle, positions then three u16 indices and padding: 44 bytes. */
+static void triangle_bin(unsigned char out[44])
+{
+    const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    const uint16_t idx[4] = {0, 1, 2, 0};
+    memcpy(out, pos, 36);
+    memcpy(out + 36, idx, 8);
+}
+
+#define TRI_JSON_HEAD "{\"asset\":{\"version\":\"2.0\"},"
+#define TRI_VIEWS "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":6}],"
+#define TRI_ACCESSORS "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]}," \
+                      "{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}],"
+#define TRI_MESH "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],"
+/* the triangle's 44 bytes, base64 */
+#define TRI_URI "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA="
+
+/* A GLB of the triangle: JSON chunk, then a BIN chunk whose length field is bin_len_delta off. */
+static void put_glb(const char *name, int bin_len_delta, uint32_t version, const char *bin_type)
+{
+    char json[1024];
+    int n = snprintf(json, sizeof json, TRI_JSON_HEAD "\"buffers\":[{\"byteLength\":44}]," TRI_VIEWS TRI_ACCESSORS TRI_MESH
+                                        "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}");
+    while (n % 4) json[n++] = ' ';
+    unsigned char glb[2048];
+    size_t total = 12 + 8 + (size_t)n + 8 + 44;
+    memcpy(glb, "glTF", 4);
+    le32(glb + 4, version);
+    le32(glb + 8, (uint32_t)total);
+    le32(glb + 12, (uint32_t)n);
+    memcpy(glb + 16, "JSON", 4);
+    memcpy(glb + 20, json, (size_t)n);
+    le32(glb + 20 + n, (uint32_t)(44 + bin_len_delta));
+    memcpy(glb + 24 + n, bin_type, 4);
+    triangle_bin(glb + 28 + n);
+    put(name, glb, total);
+}
+
+/* A triangle .gltf with the given middle (accessors, meshes, nodes, scenes, ...). */
+static void put_tri(const char *name, const char *middle)
+{
+    char json[4096];
+    snprintf(json, sizeof json, TRI_JSON_HEAD "\"buffers\":[{\"byteLength\":44,\"uri\":\"" TRI_URI "\"}]," TRI_VIEWS "%s}", middle);
+    put_text(name, json);
+}
+
+/* A triangle .gltf whose buffer is the file uri names (byteLength 44). */
+static void put_tri_uri(const char *name, const char *uri, const char *length)
+{
+    char json[4096];
+    snprintf(json, sizeof json, TRI_JSON_HEAD "\"buffers\":[{\"byteLength\":%s,\"uri\":\"%s\"}]," TRI_VIEWS TRI_ACCESSORS TRI_MESH
+             "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}", length, uri);
+    put_text(name, json);
+}
+
+/* A sparse POSITION accessor without a buffer view (all zeros but three
+ * vertices), count elements, drawn as mode with the triangle's 3 indices
+ * (or none). */
+static void put_sparse_positions(const char *name, const char *count, int mode, int indexed)
+{
+    char json[4096];
+    snprintf(json, sizeof json,
+             TRI_JSON_HEAD "\"buffers\":[{\"byteLength\":44,\"uri\":\"" TRI_URI "\"}]," TRI_VIEWS
+             "\"accessors\":[{\"componentType\":5126,\"count\":%s,\"type\":\"VEC3\",\"sparse\":{\"count\":3,"
+             "\"indices\":{\"bufferView\":1,\"componentType\":5123},\"values\":{\"bufferView\":0}}},"
+             "{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}],"
+             "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0}%s,\"mode\":%d}]}],"
+             "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}",
+             count, indexed ? ",\"indices\":1" : "", mode);
+    put_text(name, json);
+}
+
+/* A DAG: a mesh of prims one-triangle primitives under levels of nodes with fan children each. */
+static void put_dag(const char *name, int prims, int levels, int fan)
+{
+    size_t cap = 64 + (size_t)prims * 64 + (size_t)levels * ((size_t)fan * 8 + 32) + 4096;
+    char *j = malloc(cap);
+    size_t n = (size_t)snprintf(j, cap, TRI_JSON_HEAD "\"buffers\":[{\"byteLength\":44,\"uri\":\"" TRI_URI "\"}]," TRI_VIEWS
+                                TRI_ACCESSORS "\"meshes\":[{\"primitives\":[");
+    for (int p = 0; p < prims; p++)
+        n += (size_t)snprintf(j + n, cap - n, "%s{\"attributes\":{\"POSITION\":0},\"indices\":1}", p ? "," : "");
+    n += (size_t)snprintf(j + n, cap - n, "]}],\"nodes\":[");
+    for (int l = 0; l < levels; l++) {
+        n += (size_t)snprintf(j + n, cap - n, "%s{\"children\":[", l ? "," : "");
+        for (int k = 0; k < fan; k++)
+            n += (size_t)snprintf(j + n, cap - n, "%s%d", k ? "," : "", l + 1);
+        n += (size_t)snprintf(j + n, cap - n, "]}");
+    }
+    n += (size_t)snprintf(j + n, cap - n, "%s{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}", levels ? "," : "");
+    put(name, j, n);
+    free(j);
+}
+
+/* One mesh of prims primitives, each the triangle. */
+static void put_many_primitives(const char *name, int prims)
+{
+    put_dag(name, prims, 0, 0);
+}
+
+/* A strip over a u8 index buffer of zeros in an external file: count indices, every triangle degenerate. */
+static void put_zero_strip(const char *name, const char *bin, long count)
+{
+    char json[2048];
+    snprintf(json, sizeof json,
+             TRI_JSON_HEAD "\"buffers\":[{\"byteLength\":44,\"uri\":\"" TRI_URI "\"},{\"byteLength\":%ld,\"uri\":\"%s\"}],"
+             "\"bufferViews\":[{\"buffer\":0,\"byteLength\":36},{\"buffer\":1,\"byteLength\":%ld}],"
+             "\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]},"
+             "{\"bufferView\":1,\"componentType\":5121,\"count\":%ld,\"type\":\"SCALAR\"}],"
+             "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1,\"mode\":5}]}],"
+             "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}",
+             count, bin, count, count);
+    put_text(name, json);
+    put_sparse(bin, count);
+}
+
+/* A square RGBA16 PNG of side n, all zeros, written a row at a time. */
+static void put_png16(const char *name, int n)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "wb");
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png_create_info_struct(png);
+    if (!f || !png || !info || setjmp(png_jmpbuf(png))) {
+        fprintf(stderr, "cannot write %s\n", path);
+        exit(2);
+    }
+    png_init_io(png, f);
+    png_set_compression_level(png, 9);
+    png_set_IHDR(png, info, (png_uint_32)n, (png_uint_32)n, 16, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    unsigned char *row = calloc((size_t)n, 8);
+    for (int y = 0; y < n; y++)
+        png_write_row(png, row);
+    png_write_end(png, NULL);
+    png_destroy_write_struct(&png, &info);
+    free(row);
+    fclose(f);
+}
+
+static void write_inputs(int heavy)
+{
+    mkdir("build", 0755);
+    mkdir(dir, 0755);
+    char sub[512];
+    snprintf(sub, sizeof sub, "%s/models", dir);
+    mkdir(sub, 0755);
+    /* 1: the GLB whose BIN chunk length counts its own 8-byte header, and its kin */
+    put_glb("glb-bin-length-counts-header.glb", 8, 2, "BIN");
+    put_glb("glb-bin-length-short.glb", -4, 2, "BIN");
+    put_glb("glb-bin-length-huge.glb", 0x7fffff00, 2, "BIN");
+    put_glb("glb-bin-type-wrong.glb", 0, 2, "XYZ");
+    put_glb("glb-version-3.glb", 0, 3, "BIN");
+    put_glb("glb-good.glb", 0, 2, "BIN");
+    /* 2: silent acceptance */
+    put_tri("mesh-2e40.gltf", TRI_ACCESSORS TRI_MESH "\"nodes\":[{\"mesh\":1099511627776}],\"scenes\":[{\"nodes\":[0]}]");
+    put_tri("scene-nodes-2e40.gltf", TRI_ACCESSORS TRI_MESH "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0,1099511627776]}]");
+    put_tri("scene-minus-5.gltf", TRI_ACCESSORS TRI_MESH "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}],\"scene\":-5");
+    put_tri("mesh-1.0.gltf", TRI_ACCESSORS TRI_MESH "\"nodes\":[{\"mesh\":0.0}],\"scenes\":[{\"nodes\":[0]}]");
+    put_tri("duplicate-nodes-matrix-3.gltf", TRI_ACCESSORS TRI_MESH "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}],"
+                                             "\"nodes\":[{\"mesh\":0,\"matrix\":[1,0,0]}]");
+    put_tri("duplicate-accessors-byte-offset-half.gltf", TRI_ACCESSORS TRI_MESH "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}],"
+            "\"accessors\":[{\"bufferView\":0,\"byteOffset\":0.5,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"},"
+            "{\"bufferView\":1,\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}]");
+    put_tri("duplicate-key-in-node.gltf", TRI_ACCESSORS TRI_MESH "\"nodes\":[{\"mesh\":0,\"mesh\":1}],\"scenes\":[{\"nodes\":[0]}]");
+    put_tri("nul-in-key.gltf", TRI_ACCESSORS TRI_MESH "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}],\"nodes\\u0000\":[]");
+    put_tri("yfov-1e-30.gltf", TRI_ACCESSORS TRI_MESH "\"cameras\":[{\"type\":\"perspective\",\"perspective\":{\"yfov\":1e-30,"
+            "\"znear\":0.1,\"zfar\":100}}],\"nodes\":[{\"mesh\":0},{\"camera\":0,\"translation\":[0.3,0.3,3]}],\"scenes\":[{\"nodes\":[0,1]}]");
+    /* 3: memory in proportion to what is drawn */
+    put_sparse_positions("sparse-no-view-50M.gltf", "50331648", 4, 1);
+    put_sparse_positions("sparse-no-view-16M.gltf", "16777216", 4, 1);
+    put_sparse_positions("sparse-no-view-4M.gltf", "4194304", 4, 1);
+    put_dag("dag-65536-instances-256-primitives.gltf", 256, 4, 16);
+    put_dag("dag-4096-instances-16-primitives.gltf", 16, 3, 16);
+    put_many_primitives("primitives-65537.gltf", 65537);
+    put_zero_strip("strip-16M-zero-indices.gltf", "zeros-16M.bin", 16777218);
+    put_zero_strip("strip-4M-zero-indices.gltf", "zeros-4M.bin", 4194306);
+    put_tri_uri("external-2GiB-mismatch.gltf", "big-2GiB.bin", "100");
+    put_tri_uri("external-2GiB.gltf", "big-2GiB.bin", "2147483648");
+    put_sparse("big-2GiB.bin", (off_t)1 << 31);
+    put_tri("image-1.5GB.gltf", TRI_ACCESSORS "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1,\"material\":0}]}],"
+            "\"materials\":[{\"pbrMetallicRoughness\":{\"baseColorTexture\":{\"index\":0}}}],\"textures\":[{\"source\":0}],"
+            "\"images\":[{\"uri\":\"big-1.5GB.png\"},{\"uri\":\"fifo.png\"}],\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]");
+    put_sparse("big-1.5GB.png", (off_t)3 << 29);
+    /* 4: the path policy */
+    put_tri_uri("buffer-uri-etc-passwd.gltf", "../../../../../../../etc/passwd", "44");
+    put_tri_uri("buffer-uri-absolute.gltf", "/etc/passwd", "44");
+    put_tri_uri("buffer-uri-symlink-out.gltf", "passwd-link.bin", "44");
+    put_tri_uri("buffer-uri-fifo.gltf", "fifo.bin", "44");
+    put_tri_uri("buffer-uri-directory.gltf", "models", "44");
+    put_tri_uri("buffer-uri-dev-zero.gltf", "/dev/zero", "44");
+    put_tri_uri("buffer-uri-percent-00.gltf", "tri.bin%00.png", "44");
+    put_tri_uri("models/buffer-uri-up-one.gltf", "../tri.bin", "44");
+    put_tri_uri("models/buffer-uri-inside.gltf", "sub/../tri.bin", "44");
+    unsigned char tri[44];
+    triangle_bin(tri);
+    put("tri.bin", tri, 44);
+    snprintf(sub, sizeof sub, "%s/models/sub", dir);
+    mkdir(sub, 0755);
+    put("models/tri.bin", tri, 44);
+    char path[512];
+    snprintf(path, sizeof path, "%s/passwd-link.bin", dir);
+    unlink(path);
+    if (symlink("/etc/passwd", path) != 0) perror(path);
+    snprintf(path, sizeof path, "%s/fifo.bin", dir);
+    unlink(path);
+    if (mkfifo(path, 0644) != 0) perror(path);
+    snprintf(path, sizeof path, "%s/fifo.png", dir);
+    unlink(path);
+    if (mkfifo(path, 0644) != 0) perror(path);
+    /* 5: Draco */
+    put_tri("draco-required.gltf",
+            "\"extensionsUsed\":[\"KHR_draco_mesh_compression\"],\"extensionsRequired\":[\"KHR_draco_mesh_compression\"],"
+            "\"accessors\":[{\"componentType\":5126,\"count\":3,\"type\":\"VEC3\"},{\"componentType\":5123,\"count\":3,\"type\":\"SCALAR\"}],"
+            "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0},\"indices\":1,\"extensions\":{\"KHR_draco_mesh_compression\":"
+            "{\"bufferView\":0,\"attributes\":{\"POSITION\":0}}}}]}],\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]");
+    if (heavy) {
+        put_many_primitives("primitives-65536.gltf", 65536);
+        put_many_primitives("primitives-1M.gltf", 1000000);
+        put_sparse_positions("strip-16M-flat.gltf", "16777218", 5, 0);
+        put_sparse_positions("strip-4M-flat.gltf", "4194304", 5, 0);
+        put_sparse_positions("triangles-4M-flat.gltf", "4194303", 4, 0);
+        put_png16("rgba16-16384.png", 16384);
+    }
+}
+
+/* --- running shellrender --- */
+
+typedef struct run_result {
+    int code;      /* exit code, or 128 + signal */
+    double seconds;
+    double peak_mb;
+    int timed_out;
+    char err[2048];
+} run_result;
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static const char *binary(void) { return getenv("SHELLRENDER") ? getenv("SHELLRENDER") : "./shellrender"; }
+static int sanitized(void) { return strstr(binary(), "san") != NULL; }
+
+/* Run shellrender with args (split at spaces) under limit_s seconds. */
+static run_result run(const char *args, double limit_s)
+{
+    run_result r = {0};
+    char buf[2048], *argv[64];
+    int argc = 0;
+    snprintf(buf, sizeof buf, "%s", args);
+    argv[argc++] = (char *)binary();
+    for (char *p = strtok(buf, " "); p && argc < 63; p = strtok(NULL, " "))
+        argv[argc++] = p;
+    argv[argc] = NULL;
+    char errpath[512];
+    snprintf(errpath, sizeof errpath, "%s/stderr.txt", dir);
+    double t0 = now_s();
+    pid_t pid = fork();
+    if (pid == 0) {
+        int devnull = open("/dev/null", O_RDWR), e = open(errpath, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(devnull, 0);
+        dup2(devnull, 1);
+        dup2(e, 2);
+        setpgid(0, 0);
+        if (!sanitized()) { /* 4 GB of address space: a runaway fails instead of taking the machine */
+            struct rlimit as = {(rlim_t)4 << 30, (rlim_t)4 << 30};
+            setrlimit(RLIMIT_AS, &as);
+        }
+        setenv("ASAN_OPTIONS", "hard_rss_limit_mb=4096:detect_leaks=0", 0);
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    int status = 0;
+    struct rusage ru;
+    for (;;) {
+        pid_t w = wait4(pid, &status, WNOHANG, &ru);
+        if (w == pid)
+            break;
+        if (now_s() - t0 > limit_s && !r.timed_out) {
+            r.timed_out = 1;
+            kill(-pid, SIGKILL);
+            kill(pid, SIGKILL);
+        }
+        struct timespec ts = {0, 20000000};
+        nanosleep(&ts, NULL);
+    }
+    r.seconds = now_s() - t0;
+    r.peak_mb = (double)ru.ru_maxrss / 1024.0;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    FILE *f = fopen(errpath, "r");
+    size_t n = f ? fread(r.err, 1, sizeof r.err - 1, f) : 0;
+    r.err[n] = '\0';
+    if (f) fclose(f);
+    return r;
+}
+
+/* A case: a command line ("%s" the directory), the exit code and the text
+ * its one line must hold (NULL: exit 0 with no error). */
+typedef struct hostile_case {
+    const char *cls, *args;
+    int code;
+    const char *needle;
+    int heavy; /* left to the sweep under a sanitized build */
+} hostile_case;
+
+#define R(f) "render " f " -o %s/out.png --size 320x240"
+#define REF(f) "ref " f " -o %s/out.png --size 320x240"
+#define BAKE(f) "bake " f " -o %s/out.c"
+#define ALL3(cls, f, code, needle, heavy) {cls, R(f), code, needle, heavy}, {cls, REF(f), code, needle, heavy}, {cls, BAKE(f), code, needle, heavy}
+/* drawn by render and ref; too large for the integer pipeline's 65535 vertices */
+#define DRAWN(cls, f, heavy) {cls, R(f), 0, NULL, heavy}, {cls, REF(f), 0, NULL, heavy}, \
+    {cls, BAKE(f), 65, "does not fit the integer pipeline", heavy}
+
+static const hostile_case cases[] = {
+    ALL3("glb-bin-length", "%s/glb-bin-length-counts-header.glb", 65, "GLB chunk 1 (at byte", 0),
+    ALL3("glb-bin-length", "%s/glb-bin-length-short.glb", 65, "GLB chunk 2's header is cut short", 0),
+    ALL3("glb-bin-length", "%s/glb-bin-length-huge.glb", 65, "past the end of the file", 0),
+    {"glb-bin-type", R("%s/glb-bin-type-wrong.glb"), 65, "not BIN", 0},
+    {"glb-version", R("%s/glb-version-3.glb"), 65, "version 3", 0},
+    ALL3("glb-good", "%s/glb-good.glb", 0, NULL, 0),
+    ALL3("index-range", "%s/mesh-2e40.gltf", 65, "nodes[0].mesh is 1099511627776, out of range (1 meshes)", 0),
+    {"index-range", R("%s/scene-nodes-2e40.gltf"), 65, "scenes[0].nodes[1] is 1099511627776, out of range", 0},
+    {"index-range", R("%s/scene-minus-5.gltf"), 65, "scene is -5, out of range", 0},
+    {"index-integer", R("%s/mesh-1.0.gltf"), 65, "nodes[0].mesh is 0 written with a fraction", 0},
+    {"duplicate-key", R("%s/duplicate-nodes-matrix-3.gltf"), 65, "its top-level object has two \"nodes\" keys", 0},
+    {"duplicate-key", R("%s/duplicate-accessors-byte-offset-half.gltf"), 65, "has two \"accessors\" keys", 0},
+    {"duplicate-key", R("%s/duplicate-key-in-node.gltf"), 65, "nodes[0] has two \"mesh\" keys", 0},
+    {"duplicate-key", R("%s/nul-in-key.gltf"), 65, "\\u0000", 0},
+    ALL3("sparse-count", "%s/sparse-no-view-50M.gltf", 65, "has 50331648 vertices (accessors[0].count); the budget is 4194304", 0),
+    ALL3("sparse-count", "%s/sparse-no-view-16M.gltf", 65, "has 16777216 vertices (accessors[0].count); the budget is 4194304", 0),
+    ALL3("sparse-count", "%s/sparse-no-view-4M.gltf", 0, NULL, 1),
+    ALL3("dag-primitives", "%s/dag-65536-instances-256-primitives.gltf", 65, "draws 16777216 primitives", 0),
+    DRAWN("dag-primitives", "%s/dag-4096-instances-16-primitives.gltf", 1),
+    ALL3("primitives", "%s/primitives-65537.gltf", 65, "draws 65537 primitives", 0),
+    ALL3("degenerate-strip", "%s/strip-16M-zero-indices.gltf", 65, "has 16777216 triangles; the budget is 4194304", 0),
+    ALL3("degenerate-strip", "%s/strip-4M-zero-indices.gltf", 65, "no triangles to draw", 1),
+    ALL3("external-size", "%s/external-2GiB-mismatch.gltf", 65, "buffers[0].byteLength is 100 but 'big-2GiB.bin' has 2147483648 bytes", 0),
+    ALL3("external-size", "%s/external-2GiB.gltf", 65, "its buffers declare 2147483648 bytes; the budget is", 0),
+    ALL3("images", "%s/image-1.5GB.gltf", 0, NULL, 0),
+    ALL3("path", "%s/buffer-uri-etc-passwd.gltf", 65, "buffers[0].uri '../../../../../../../etc/passwd' leaves the model's directory", 0),
+    {"path", R("%s/buffer-uri-absolute.gltf"), 65, "'/etc/passwd' is an absolute path", 0},
+    {"path", R("%s/buffer-uri-symlink-out.gltf"), 65, "resolves outside the model's directory", 0},
+    {"path", R("%s/buffer-uri-fifo.gltf"), 65, "'fifo.bin' is a FIFO, not a regular file", 0},
+    {"path", R("%s/buffer-uri-fifo.gltf --allow-outside-paths"), 65, "'fifo.bin' is a FIFO, not a regular file", 0},
+    {"path", R("%s/buffer-uri-directory.gltf"), 65, "'models' is a directory, not a regular file", 0},
+    {"path", R("%s/buffer-uri-dev-zero.gltf --allow-outside-paths"), 65, "'/dev/zero' is a character device", 0},
+    {"path", R("%s/buffer-uri-percent-00.gltf"), 65, "decodes to a NUL byte", 0},
+    {"path", R("%s/models/buffer-uri-up-one.gltf"), 65, "'../tri.bin' leaves the model's directory", 0},
+    {"path", R("%s/models/buffer-uri-up-one.gltf --allow-outside-paths"), 0, NULL, 0},
+    {"path", R("%s/buffer-uri-absolute.gltf --allow-outside-paths"), 65, "buffers[0].byteLength is 44 but '/etc/passwd' has", 0},
+    {"path", R("%s/models/buffer-uri-inside.gltf"), 0, NULL, 0},
+    ALL3("draco", "%s/draco-required.gltf", 65, "Draco-compressed (KHR_draco_mesh_compression)", 0),
+};
+
+/* The sweep's large cases: at and past the budgets. */
+static const hostile_case heavy_cases[] = {
+    DRAWN("primitives", "%s/primitives-65536.gltf", 1),
+    ALL3("primitives", "%s/primitives-1M.gltf", 65, "more than 2097152 values and keys", 1),
+    ALL3("strip-16M", "%s/strip-16M-flat.gltf", 65, "has 16777218 vertices", 1),
+    DRAWN("strip-4M", "%s/strip-4M-flat.gltf", 1),
+    DRAWN("triangles-4M", "%s/triangles-4M-flat.gltf", 1),
+    {"diff-16384", "diff %s/rgba16-16384.png %s/rgba16-16384.png", 0, NULL, 1},
+};
+
+static void format_args(const char *fmt, char *out, size_t n)
+{
+    /* every %s is the directory */
+    size_t at = 0;
+    for (const char *p = fmt; *p && at + 1 < n; p++) {
+        if (p[0] == '%' && p[1] == 's') {
+            at += (size_t)snprintf(out + at, n - at, "%s", dir);
+            p++;
+        } else {
+            out[at++] = *p;
+        }
+    }
+    out[at < n ? at : n - 1] = '\0';
+}
+
+static int check_case(const hostile_case *c, int report)
+{
+    char args[1024], input[512] = "";
+    format_args(c->args, args, sizeof args);
+    sscanf(args, "%*s %511s", input); /* the input: the operand after the command */
+    double limit = 60 * (sanitized() ? 4 : 1);
+    run_result r = run(args, limit + 5);
+    size_t len = strlen(r.err);
+    while (len && r.err[len - 1] == '\n')
+        r.err[--len] = '\0';
+    char *last = strrchr(r.err, '\n'); /* the error is the last line (notes may come before it) */
+    last = last ? last + 1 : r.err;
+    int ok = !r.timed_out && r.code == c->code && (sanitized() || r.peak_mb <= 1536) && r.seconds <= limit &&
+             !strstr(r.err, "Sanitizer") && !strstr(r.err, "runtime error");
+    if (c->code) /* one line, naming the input, saying what is wrong */
+        ok = ok && strstr(last, input) && (!c->needle || strstr(last, c->needle));
+    if (report || !ok)
+        printf("%-16s %6.1f s %7.0f MB  exit %3d%s  %s  [%.300s]\n", c->cls, r.seconds, r.peak_mb, r.code,
+               r.timed_out ? " TIMEOUT" : "", args, last);
+    return ok;
+}
+
+static void test_hostile_inputs(void **state)
+{
+    (void)state;
+    write_inputs(0);
+    int failed = 0;
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        if (cases[i].heavy && sanitized())
+            continue;
+        failed += !check_case(&cases[i], 0);
+    }
+    if (failed)
+        fail_msg("%d hostile runs were not refused as expected, or ran over 60 s or 1.5 GB", failed);
+}
+
+/* --size ' 10x10' (one argument with a space): strtol would skip the space. */
+static void test_size_with_space(void **state)
+{
+    (void)state;
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "%s render --size ' 10x10' -o %s/out.png 2>/dev/null", binary(), dir);
+    int st = system(cmd);
+    assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 64);
+    snprintf(cmd, sizeof cmd, "%s render --size '10x 10' -o %s/out.png 2>/dev/null", binary(), dir);
+    st = system(cmd);
+    assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 64);
+    snprintf(cmd, sizeof cmd, "%s render --size '+10x10' -o %s/out.png 2>/dev/null", binary(), dir);
+    st = system(cmd);
+    assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 64);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc == 3 && strcmp(argv[1], "--write") == 0) {
+        dir = argv[2];
+        write_inputs(1);
+        return 0;
+    }
+    if (argc >= 2 && strcmp(argv[1], "--sweep") == 0) {
+        sweep = 1;
+        write_inputs(1);
+        int failed = 0, n = 0;
+        for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++, n++)
+            failed += !check_case(&cases[i], 1);
+        for (size_t i = 0; i < sizeof heavy_cases / sizeof heavy_cases[0]; i++, n++)
+            failed += !check_case(&heavy_cases[i], 1);
+        printf("hostile sweep: %d passed, %d failed\n", n - failed, failed);
+        return failed != 0;
+    }
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_hostile_inputs),
+        cmocka_unit_test(test_size_with_space),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
