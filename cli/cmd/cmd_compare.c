@@ -106,6 +106,10 @@ int cmd_compare(int argc, char **argv)
     nrm_scene *s;
     if ((rc = scene_open("compare", run.scene, &no, &s)))
         return rc;
+    if ((rc = scene_check_fill("compare", run.scene, s, run.w, run.h))) {
+        nrm_scene_destroy(s);
+        return rc;
+    }
     nrm_raster_options ro;
     if ((rc = render_request_options("compare", &req, s, &ro, &run.plan, &run.tol, &run.length_weight))) {
         nrm_scene_destroy(s);

@@ -86,6 +86,10 @@ int cmd_ref(int argc, char **argv)
     nrm_scene *s;
     if ((rc = scene_open("ref", scene, &no, &s)))
         return rc;
+    if ((rc = scene_check_fill("ref", scene, s, w, h))) {
+        nrm_scene_destroy(s);
+        return rc;
+    }
     char err[300];
     glref *g = glref_create(&gc, w, h, err, sizeof err);
     nrm_framebuffer *fb = g ? nrm_framebuffer_create(w, h) : NULL;

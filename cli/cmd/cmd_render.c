@@ -140,6 +140,10 @@ int cmd_render(int argc, char **argv)
     nrm_scene *s;
     if ((rc = scene_open("render", scene, &no, &s)))
         return rc;
+    if ((rc = scene_check_fill("render", scene, s, req.w, req.h))) {
+        nrm_scene_destroy(s);
+        return rc;
+    }
     nrm_raster_options ro;
     nrm_auto_plan *plan;
     double tol, length_weight;

@@ -12,6 +12,8 @@
 #include "io/gltf_io.h"
 #include "input/scene_shapes.h"
 #include "input/scene_source.h"
+#include "nrm/mat4.h"
+#include "nrm/raster.h"
 
 int scene_parse_normals(const char *cmd, const char *s, normals_opt *out)
 {
@@ -117,5 +119,51 @@ int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_sc
         return cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, cmd, "%s: %s", shown, nrm_strerror(st));
     }
     *out = s;
+    return 0;
+}
+
+int scene_check_fill(const char *cmd, const char *name, const nrm_scene *s, int w, int h)
+{
+    float proj[16], vp[16];
+    nrm_render_projection(s, w, h, proj);
+    nrm_mat4_mul(vp, proj, s->camera.view);
+    double total = 0;
+    for (size_t i = 0; i < s->mesh_count && total <= SCENE_MAX_FILL; i++) {
+        const nrm_mesh *m = &s->meshes[i];
+        float mvp[16], *xy = malloc(2 * m->vertex_count * sizeof *xy);
+        if (!xy)
+            return cli_fail(EXIT_INTERNAL, cmd, "out of memory");
+        nrm_mat4_mul(mvp, vp, m->model);
+        for (size_t v = 0; v < m->vertex_count; v++) { /* column-major (nrm/mat4.h) */
+            const float *p = m->positions + 3 * v;
+            double c[4];
+            for (int r = 0; r < 4; r++)
+                c[r] = (double)mvp[r] * p[0] + (double)mvp[4 + r] * p[1] + (double)mvp[8 + r] * p[2] + mvp[12 + r];
+            xy[2 * v] = c[3] > 0 ? (float)((c[0] / c[3] * 0.5 + 0.5) * w) : NAN; /* NaN: at or behind the eye */
+            xy[2 * v + 1] = c[3] > 0 ? (float)((c[1] / c[3] * 0.5 + 0.5) * h) : NAN;
+        }
+        for (size_t t = 0; t < m->triangle_count; t++) {
+            const uint32_t *ix = m->indices + 3 * t;
+            double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+            int behind = 0;
+            for (int k = 0; k < 3; k++) {
+                double x = xy[2 * ix[k]], y = xy[2 * ix[k] + 1];
+                behind |= !(x == x);
+                x0 = fmin(x0, x); x1 = fmax(x1, x); y0 = fmin(y0, y); y1 = fmax(y1, y);
+            }
+            if (behind) { /* clipped at the near plane: count the whole frame */
+                total += (double)w * h;
+                continue;
+            }
+            x0 = fmax(floor(x0), 0); x1 = fmin(ceil(x1), w); y0 = fmax(floor(y0), 0); y1 = fmin(ceil(y1), h);
+            if (x1 > x0 && y1 > y0)
+                total += (x1 - x0) * (y1 - y0);
+        }
+        free(xy);
+    }
+    if (total > SCENE_MAX_FILL)
+        return cli_fail(EXIT_DATA, cmd, "%s: its triangles' bounding boxes cover %.0f pixels of the %dx%d frame (overdraw); "
+                                        "the budget is %.0f (docs/input-limits.md)",
+                        name ? name : SHAPE_DEFAULT_SCENE, total, w, h, SCENE_MAX_FILL);
     return 0;
 }

@@ -22,6 +22,13 @@ int scene_parse_weight(const char *cmd, const char *s, normals_opt *out);
  * exit code after printing one line that names the input. */
 int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_scene **out);
 
+/* The drawing's budget: the screen bounding boxes of s's triangles in a w x
+ * h frame, added (a triangle at or behind the eye counts the whole frame),
+ * at most SCENE_MAX_FILL, which bounds the pixels either renderer visits.
+ * 0, or EXIT_DATA after one line naming the scene (name: NULL the default). */
+#define SCENE_MAX_FILL 2147483648.0
+int scene_check_fill(const char *cmd, const char *name, const nrm_scene *s, int w, int h);
+
 /* The directory the named scenes live in: $SHELLRENDER_DATA, else data/
  * beside the executable, else ../share/shellrender/data beside it. */
 const char *scene_data_dir(void);

@@ -456,6 +456,36 @@ static void test_kill_leaves_nothing(void **state)
 }
 
 
+/* An output over what is not a regular file is refused (exit 73, one line
+ * naming it, nothing changed) unless --force, which replaces a symbolic link
+ * itself, never its target; a temporary that a KILL left (OUT.tmpPID, that
+ * PID gone) is removed by the next run, another's that still runs is not. */
+static void test_outputs_not_regular(void **state)
+{
+    (void)state;
+    assert_int_equal(system("rm -rf build/outs && mkdir -p build/outs && echo target > build/outs/target.png && "
+                            "ln -s target.png build/outs/link.png && mkfifo build/outs/fifo.png"), 0);
+    assert_int_equal(run("render --size 8x8 -o build/outs/link.png"), 73);
+    assert_non_null(strstr(err, "build/outs/link.png: is a symbolic link"));
+    assert_int_equal(count_lines(err), 1);
+    assert_int_equal(run("render --size 8x8 -o build/outs/fifo.png"), 73);
+    assert_non_null(strstr(err, "is a FIFO"));
+    assert_int_equal(run("normalize --json=/dev/null 1,0,0"), 73);
+    assert_non_null(strstr(err, "/dev/null: is a character device"));
+    assert_int_equal(system("test -L build/outs/link.png && test \"$(cat build/outs/target.png)\" = target"), 0);
+    assert_int_equal(run("render --size 8x8 -q --force -o build/outs/link.png"), 0);
+    assert_int_equal(system("test -f build/outs/link.png && ! test -L build/outs/link.png && "
+                            "test \"$(cat build/outs/target.png)\" = target"), 0);
+    char cmd[256];
+    snprintf(cmd, sizeof cmd, "touch build/outs/out.png build/outs/out.png.tmp99999999 build/outs/out.png.tmp%ld",
+             (long)getpid());
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(run("render --size 8x8 -q -o build/outs/out.png"), 0);
+    snprintf(cmd, sizeof cmd, "! test -e build/outs/out.png.tmp99999999 && test -e build/outs/out.png.tmp%ld", (long)getpid());
+    assert_int_equal(system(cmd), 0);
+}
+
+
 /* The command names, from `shellrender --help`'s Commands section. */
 static int command_names(char names[][32], int cap)
 {
@@ -783,6 +813,7 @@ int main(void)
         cmocka_unit_test(test_gl_backends_and_race),
         cmocka_unit_test(test_normalize_special_inputs),
         cmocka_unit_test(test_kill_leaves_nothing),
+        cmocka_unit_test(test_outputs_not_regular),
         cmocka_unit_test(test_help_on_every_command),
         cmocka_unit_test(test_old_spellings),
         cmocka_unit_test(test_json_and_csv_destinations),

@@ -74,12 +74,15 @@ static void triangle_bin(unsigned char out[44])
 /* the triangle's 44 bytes, base64 */
 #define TRI_URI "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAABAAIAAAA="
 
-/* A GLB of the triangle: JSON chunk, then a BIN chunk whose length field is bin_len_delta off. */
+/* A GLB of the triangle: JSON chunk, then a BIN chunk whose length field is
+ * bin_len_delta off, and the buffer's byteLength with it (as a writer that
+ * counted the chunk's header would write both). */
 static void put_glb(const char *name, int bin_len_delta, uint32_t version, const char *bin_type)
 {
     char json[1024];
-    int n = snprintf(json, sizeof json, TRI_JSON_HEAD "\"buffers\":[{\"byteLength\":44}]," TRI_VIEWS TRI_ACCESSORS TRI_MESH
-                                        "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}");
+    int n = snprintf(json, sizeof json, TRI_JSON_HEAD "\"buffers\":[{\"byteLength\":%d}]," TRI_VIEWS TRI_ACCESSORS TRI_MESH
+                                        "\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}]}",
+                     bin_len_delta > 0 && bin_len_delta < 64 ? 44 + bin_len_delta : 44);
     while (n % 4) json[n++] = ' ';
     unsigned char glb[2048];
     size_t total = 12 + 8 + (size_t)n + 8 + 44;
@@ -232,6 +235,7 @@ static void write_inputs(int heavy)
     put_sparse_positions("sparse-no-view-4M.gltf", "4194304", 4, 1);
     put_dag("dag-65536-instances-256-primitives.gltf", 256, 4, 16);
     put_dag("dag-4096-instances-16-primitives.gltf", 16, 3, 16);
+    put_dag("overdraw-65536.gltf", 64, 2, 32);
     put_many_primitives("primitives-65537.gltf", 65537);
     put_zero_strip("strip-16M-zero-indices.gltf", "zeros-16M.bin", 16777218);
     put_zero_strip("strip-4M-zero-indices.gltf", "zeros-4M.bin", 4194306);
@@ -395,6 +399,10 @@ static const hostile_case cases[] = {
     ALL3("dag-primitives", "%s/dag-65536-instances-256-primitives.gltf", 65, "draws 16777216 primitives", 0),
     DRAWN("dag-primitives", "%s/dag-4096-instances-16-primitives.gltf", 1),
     ALL3("primitives", "%s/primitives-65537.gltf", 65, "draws 65537 primitives", 0),
+    {"overdraw", "render %s/overdraw-65536.gltf -o %s/out.png --size 640x480", 65, "bounding boxes cover", 0},
+    {"overdraw", "ref %s/overdraw-65536.gltf -o %s/out.png --size 640x480", 65, "bounding boxes cover", 0},
+    {"overdraw", R("%s/overdraw-65536.gltf"), 0, NULL, 1},
+    {"overdraw", REF("%s/overdraw-65536.gltf"), 0, NULL, 1},
     ALL3("degenerate-strip", "%s/strip-16M-zero-indices.gltf", 65, "has 16777216 triangles; the budget is 4194304", 0),
     ALL3("degenerate-strip", "%s/strip-4M-zero-indices.gltf", 65, "no triangles to draw", 1),
     ALL3("external-size", "%s/external-2GiB-mismatch.gltf", 65, "buffers[0].byteLength is 100 but 'big-2GiB.bin' has 2147483648 bytes", 0),

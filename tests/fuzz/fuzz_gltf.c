@@ -5,9 +5,10 @@
  * Its mutator knows the GLB layout (a 12-byte header, then chunks of an
  * 8-byte header): one input in three gets a structural change instead of
  * libFuzzer's byte-level ones: a version, the total length, a chunk's length
- * off by 1, 4 or 8 or anything, a chunk's type, a chunk appended or cut, or
- * a .gltf wrapped as a GLB, since byte flips alone took longer than a CI
- * run to make the BIN chunk length that counts its own header. */
+ * off by 1, 4 or 8 or anything, a chunk's type, a chunk appended or cut,
+ * the BIN chunk and its buffer's byteLength grown together, or a .gltf
+ * wrapped as a GLB: byte flips alone did not make, in 10 minutes, the BIN
+ * chunk length that counts its own header with a buffer to match. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -53,6 +54,54 @@ static size_t chunks(const uint8_t *d, size_t size, size_t at[8])
     return n;
 }
 
+/* The BIN chunk's length and the first buffer's byteLength (in the JSON)
+ * grown by the same few bytes, the data kept: a writer that counted the
+ * chunk's own header writes both so, and tinygltf 2.7 then copied the
+ * buffer from past the file.  The JSON is rewritten in place (its chunk
+ * re-padded); 0 where the layout or the JSON is not as expected. */
+static size_t grow_bin_and_buffer(uint8_t *d, size_t size, size_t max, uint32_t *s)
+{
+    size_t at[8], n = chunks(d, size, at);
+    if (n < 2 || at[1] != 20 + (size_t)rd32(d + 12) || at[1] > size)
+        return 0;
+    const char *j = (const char *)d + 20, *end = (const char *)d + at[1];
+    const char *b = NULL, *k = NULL;
+    for (const char *p = j; p + 9 < end && !b; p++)
+        if (memcmp(p, "\"buffers\"", 9) == 0) b = p;
+    for (const char *p = b; p && p + 12 < end && !k; p++)
+        if (memcmp(p, "\"byteLength\"", 12) == 0) k = p + 12;
+    if (!k)
+        return 0;
+    while (k < end && (*k == ' ' || *k == ':')) k++;
+    const char *e = k;
+    while (e < end && *e >= '0' && *e <= '9') e++;
+    if (e == k)
+        return 0;
+    static const uint32_t grow[] = {8, 4, 12, 16};
+    uint32_t g = grow[next(s) % 4], len = rd32(d + at[1]) + g;
+    char num[16];
+    int nl = snprintf(num, sizeof num, "%u", (unsigned)len);
+    size_t head = (size_t)(k - j), tail = (size_t)(end - e), json = head + (size_t)nl + tail;
+    size_t pad = (4 - json % 4) % 4, rest = size - at[1], total = 20 + json + pad + rest;
+    if (total > max)
+        return 0;
+    uint8_t *tmp = malloc(total);
+    if (!tmp)
+        return 0;
+    memcpy(tmp, d, 20);
+    memcpy(tmp + 20, j, head);
+    memcpy(tmp + 20 + head, num, (size_t)nl);
+    memcpy(tmp + 20 + head + nl, e, tail);
+    memset(tmp + 20 + json, ' ', pad);
+    memcpy(tmp + 20 + json + pad, d + at[1], rest);
+    wr32(tmp + 8, (uint32_t)total);
+    wr32(tmp + 12, (uint32_t)(json + pad));
+    wr32(tmp + 20 + json + pad, len);
+    memcpy(d, tmp, total);
+    free(tmp);
+    return total;
+}
+
 static size_t glb_mutate(uint8_t *d, size_t size, size_t max, uint32_t *s)
 {
     if (size < 4 || memcmp(d, "glTF", 4) != 0) { /* a .gltf: wrapped as a GLB's JSON chunk */
@@ -71,7 +120,8 @@ static size_t glb_mutate(uint8_t *d, size_t size, size_t max, uint32_t *s)
     if (size < 12)
         return 0;
     size_t at[8], n = chunks(d, size, at);
-    switch (next(s) % 7) {
+    switch (next(s) % 8) {
+    case 7: return grow_bin_and_buffer(d, size, max, s);
     case 0: wr32(d + 4, next(s) % 4); break; /* version 0 to 3 */
     case 1: wr32(d + 8, next(s) % 2 ? (uint32_t)size : nudge((uint32_t)size, s)); break;
     case 2: /* a chunk's length */
