@@ -110,8 +110,9 @@ static int parse(int argc, char **argv, diff_opts *o, cli_parser *p)
 
 /* -o: the heatmap (PNG colours, or the errors in an EXR), or with --abs
  * |A - B| times --scale itself (8-bit as v*255 in a PNG, float in an EXR),
- * the first three channels. */
-static int write_output(const diff_opts *o, const image_any *a, const image_any *b, const float *heat, int w, int h)
+ * the first three channels; over the compared region, its top-left pixel
+ * the output's first. */
+static int write_output(const diff_opts *o, const float *heat, const double *absd, int w, int h)
 {
     size_t n = (size_t)w * (size_t)h;
     int exr = cli_ends_with(o->out, ".exr"), rc;
@@ -121,10 +122,7 @@ static int write_output(const diff_opts *o, const image_any *a, const image_any 
         return cli_fail(EXIT_INTERNAL, "diff", "out of memory for %s", o->out);
     for (size_t i = 0; (exr || o->abs) && i < n; i++)
         for (int c = 0; c < 3; c++) {
-            int x = (int)(i % (size_t)w), y = (int)(i / (size_t)w);
-            float av = x < a->w && y < a->h && c < a->nch ? a->px[((size_t)y * a->w + x) * a->nch + c] : 0;
-            float bv = x < b->w && y < b->h && c < b->nch ? b->px[((size_t)y * b->w + x) * b->nch + c] : 0;
-            double d = o->abs ? fabs((double)av - bv) * o->scale : heat[i];
+            double d = o->abs ? absd[3 * i + (size_t)c] * o->scale : heat[i];
             if (exr) f[3 * i + c] = (float)d;
             else px[3 * i + c] = (unsigned char)lrint(255 * fmin(1.0, fmax(0.0, d)));
         }
@@ -144,6 +142,9 @@ static int write_output(const diff_opts *o, const image_any *a, const image_any 
 
 static const char *const verdict[3] = {"PASS", "WARNING", "FAILURE"};
 
+/* -o's image: the heatmap and the differences are held whole. */
+#define DIFF_MAX_OUTPUT_PIXELS ((size_t)1 << 25)
+
 /* idiff's verdict (OpenImageIO 2.4): nothing fails past --allowfailures is PASS. */
 static int decide(const diff_opts *o, const idiff_stats *s, size_t npels)
 {
@@ -158,17 +159,43 @@ static int decide(const diff_opts *o, const idiff_stats *s, size_t npels)
 }
 
 /* A float as C++'s fmt prints it: the shortest decimal that reads back as it. */
+/* A float as idiff prints it ({fmt} 9's "{}"): the fewest digits that read
+ * back as v, fixed where the exponent is -4 to 15, else as 1.5e+20. */
 static void shortest(FILE *f, float v)
 {
-    char buf[32];
+    char buf[48], digits[16];
     if (isnan(v)) { fputs("nan", f); return; }
     if (isinf(v)) { fputs(v > 0 ? "inf" : "-inf", f); return; }
-    for (int p = 1; p <= 9; p++) {
-        snprintf(buf, sizeof buf, "%.*g", p, v);
+    int p = 1;
+    for (; p < 9; p++) {
+        snprintf(buf, sizeof buf, "%.*e", p - 1, v);
         if (strtof(buf, NULL) == v)
             break;
     }
-    fputs(buf, f);
+    snprintf(buf, sizeof buf, "%.*e", p - 1, v);
+    const char *m = buf + (buf[0] == '-'), *e = strchr(buf, 'e');
+    int exp = atoi(e + 1), n = 0;
+    if (exp < -4 || exp >= 16) {
+        fputs(buf, f);
+        return;
+    }
+    for (const char *c = m; c < e; c++)
+        if (*c != '.')
+            digits[n++] = *c;
+    if (buf[0] == '-')
+        fputc('-', f);
+    if (exp < 0) {
+        fputs("0.", f);
+        for (int i = -1; i > exp; i--)
+            fputc('0', f);
+        fwrite(digits, 1, (size_t)n, f);
+    } else {
+        for (int i = 0; i <= exp || i < n; i++) {
+            if (i == exp + 1)
+                fputc('.', f);
+            fputc(i < n ? digits[i] : '0', f);
+        }
+    }
 }
 
 static void print_double(const char *label, double v)
@@ -178,7 +205,7 @@ static void print_double(const char *label, double v)
     else printf("  %s = %g\n", label, v);
 }
 
-static const char *channel_name(const image_any *a, const image_any *b, int c, char *buf, size_t len)
+static const char *channel_name(const image_info *a, const image_info *b, int c, char *buf, size_t len)
 {
     if (c < a->nch) return a->names[c];
     if (c < b->nch) return b->names[c];
@@ -186,13 +213,12 @@ static const char *channel_name(const image_any *a, const image_any *b, int c, c
     return buf;
 }
 
-static float pixel_value(const image_any *im, int x, int y, int c)
-{
-    return x < im->w && y < im->h ? im->px[((size_t)y * im->w + x) * im->nch + c] : 0.0f;
-}
+/* The values where the largest error is, as the comparison kept them. */
+typedef struct at_max { float a[IMAGE_MAX_CHANNELS], b[IMAGE_MAX_CHANNELS]; } at_max;
 
 /* idiff's report, figure for figure. */
-static void print_report(const image_any *a, const image_any *b, const diff_opts *o, const idiff_stats *s, size_t npels)
+static void print_report(const image_info *a, const image_info *b, const at_max *m, const diff_opts *o, const idiff_stats *s,
+                         size_t npels)
 {
     print_double("Mean error", s->mean);
     print_double("RMS error", s->rms);
@@ -203,12 +229,12 @@ static void print_report(const image_any *a, const image_any *b, const diff_opts
         printf(" @ (%d, %d, %s)  values are ", s->max_x, s->max_y, channel_name(a, b, s->max_c, buf, sizeof buf));
         for (int c = 0; c < a->nch; c++) {
             fputs(c ? ", " : "", stdout);
-            shortest(stdout, pixel_value(a, s->max_x, s->max_y, c));
+            shortest(stdout, m->a[c]);
         }
         fputs(" vs ", stdout);
         for (int c = 0; c < b->nch; c++) {
             fputs(c ? ", " : "", stdout);
-            shortest(stdout, pixel_value(b, s->max_x, s->max_y, c));
+            shortest(stdout, m->b[c]);
         }
     }
     putchar('\n');
@@ -216,16 +242,16 @@ static void print_report(const image_any *a, const image_any *b, const diff_opts
     printf("  %zu pixels (%.3g%%) over %g\n", s->nfail, 100.0 * (double)s->nfail / (double)npels, (float)o->fail);
 }
 
-static cJSON *values_at(const image_any *im, int x, int y)
+static cJSON *values(const float *v, int n)
 {
-    double v[4];
-    for (int c = 0; c < im->nch; c++)
-        v[c] = pixel_value(im, x, y, c);
-    return json_numbers(v, (size_t)im->nch);
+    double d[IMAGE_MAX_CHANNELS];
+    for (int c = 0; c < n; c++)
+        d[c] = v[c];
+    return json_numbers(d, (size_t)n);
 }
 
-static cJSON *to_json(const char *pa, const char *pb, const image_any *a, const image_any *b, const diff_opts *o,
-                      const idiff_stats *s, size_t npels, int result)
+static cJSON *to_json(const char *pa, const char *pb, const image_info *a, const image_info *b, const at_max *m,
+                      const diff_opts *o, const idiff_stats *s, size_t npels, int result)
 {
     cJSON *j = cJSON_CreateObject(), *at = cJSON_CreateArray();
     char buf[32];
@@ -249,8 +275,8 @@ static cJSON *to_json(const char *pa, const char *pb, const image_any *a, const 
     cJSON_AddItemToArray(at, cJSON_CreateNumber(s->max_y));
     cJSON_AddItemToArray(at, cJSON_CreateString(channel_name(a, b, s->max_c, buf, sizeof buf)));
     cJSON_AddItemToObject(j, "max_at", at);
-    cJSON_AddItemToObject(j, "max_a", values_at(a, s->max_x, s->max_y));
-    cJSON_AddItemToObject(j, "max_b", values_at(b, s->max_x, s->max_y));
+    cJSON_AddItemToObject(j, "max_a", values(m->a, a->nch));
+    cJSON_AddItemToObject(j, "max_b", values(m->b, b->nch));
     json_number(j, "warn", o->warn);
     json_number(j, "fail", o->fail);
     json_number(j, "warnpercent", o->warnpct);
@@ -282,30 +308,67 @@ int cmd_diff(int argc, char **argv)
     if (cli_args_only)
         return 0;
     const char *pa = p.ops[0], *pb = p.ops[1];
-    image_any a = {0}, b = {0};
+    image_info a, b;
+    image_rows *ra = NULL, *rb = NULL;
     char err[256];
-    if (image_read_any(pa, &a, err, sizeof err))
+    if (image_rows_open(pa, &ra, &a, err, sizeof err))
         return cli_fail(EXIT_DIFF_UNREADABLE, "diff", "%s: %s", pa, err);
-    if (image_read_any(pb, &b, err, sizeof err)) {
-        free(a.px);
+    if (image_rows_open(pb, &rb, &b, err, sizeof err)) {
+        image_rows_close(ra);
         return cli_fail(EXIT_DIFF_UNREADABLE, "diff", "%s: %s", pb, err);
     }
-    if (a.w != b.w || a.h != b.h)
+    int x0 = a.x < b.x ? a.x : b.x, y0 = a.y < b.y ? a.y : b.y;
+    int w = (a.x + a.w > b.x + b.w ? a.x + a.w : b.x + b.w) - x0, h = (a.y + a.h > b.y + b.h ? a.y + a.h : b.y + b.h) - y0;
+    if (w > IMAGE_MAX_SIZE || h > IMAGE_MAX_SIZE) { /* placed apart: the union walked would be all black */
+        image_rows_close(ra);
+        image_rows_close(rb);
+        return cli_fail(EXIT_DIFF_UNREADABLE, "diff", "%s at (%d, %d) and %s at (%d, %d) span %dx%d, past %d a side", pa, a.x,
+                        a.y, pb, b.x, b.y, w, h, IMAGE_MAX_SIZE);
+    }
+    size_t npels = (size_t)a.w * (size_t)a.h; /* idiff's percentages are of A's pixels */
+    size_t region = (size_t)w * (size_t)h;
+    float *heat = NULL;
+    double *absd = NULL;
+    if (o.out && region > DIFF_MAX_OUTPUT_PIXELS) {
+        image_rows_close(ra);
+        image_rows_close(rb);
+        return cli_fail(EXIT_CANTCREAT, "diff", "-o %s: %s and %s cover %dx%d, past the %zu pixels -o writes", o.out, pa, pb,
+                        w, h, (size_t)DIFF_MAX_OUTPUT_PIXELS);
+    }
+    if (o.out && (o.abs ? !(absd = malloc(3 * region * sizeof *absd)) : !(heat = malloc(region * sizeof *heat)))) {
+        free(heat);
+        image_rows_close(ra);
+        image_rows_close(rb);
+        return cli_fail(EXIT_INTERNAL, "diff", "out of memory for the heatmap");
+    }
+    idiff_stats s;
+    at_max m;
+    int bad = image_idiff_rows(ra, &a, rb, &b, (float)o.fail, (float)o.warn, (float)o.failrel, (float)o.warnrel, &s, heat,
+                               absd, m.a, m.b, err, sizeof err);
+    image_rows_close(ra);
+    image_rows_close(rb);
+    if (bad) {
+        free(heat);
+        free(absd);
+        if (bad == 3)
+            return cli_fail(EXIT_INTERNAL, "diff", "%s", err);
+        return cli_fail(EXIT_DIFF_UNREADABLE, "diff", "%s: %s", bad == 1 ? pa : pb, err);
+    }
+    /* the notes once both have been read: an image that cannot be read gets its one line alone */
+    if (a.x != b.x || a.y != b.y)
+        cli_note("diff", "%s's data window starts at (%d, %d) but %s's at (%d, %d): compared as placed, over %dx%d from "
+                         "(%d, %d), black where only one has pixels (as idiff)", pa, a.x, a.y, pb, b.x, b.y, w, h, x0, y0);
+    else if (a.w != b.w || a.h != b.h)
         cli_note("diff", "%s is %dx%d but %s is %dx%d: compared over %dx%d, black where only one has pixels (as idiff)", pa,
-                 a.w, a.h, pb, b.w, b.h, a.w > b.w ? a.w : b.w, a.h > b.h ? a.h : b.h);
+                 a.w, a.h, pb, b.w, b.h, w, h);
     if (a.nch != b.nch)
         cli_note("diff", "%s has %d channels but %s has %d: the missing ones read as 0 (as idiff)", pa, a.nch, pb, b.nch);
-    int w = a.w > b.w ? a.w : b.w, h = a.h > b.h ? a.h : b.h;
-    size_t npels = (size_t)a.w * (size_t)a.h; /* idiff's percentages are of A's pixels */
-    float *heat = o.out ? malloc((size_t)w * (size_t)h * sizeof *heat) : NULL;
-    idiff_stats s;
-    image_idiff(&a, &b, (float)o.fail, (float)o.warn, (float)o.failrel, (float)o.warnrel, &s, heat);
     int result = decide(&o, &s, npels);
     if (report_text_wanted(&o.d)) { /* as idiff: -v shows the figures even under -q */
         if (!o.quiet)
             printf("Comparing \"%s\" and \"%s\"\n", pa, pb);
         if (o.verbose || (result && !o.quiet))
-            print_report(&a, &b, &o, &s, npels);
+            print_report(&a, &b, &m, &o, &s, npels);
         if (!o.quiet)
             puts(verdict[result]);
         fflush(stdout);
@@ -313,13 +376,12 @@ int cmd_diff(int argc, char **argv)
     if (o.quiet && result == 2 && report_text_wanted(&o.d))
         fputs("FAILURE\n", stderr);
     if (o.out && (s.max != 0 || !o.od))
-        rc = heat ? write_output(&o, &a, &b, heat, w, h) : cli_fail(EXIT_INTERNAL, "diff", "out of memory for the heatmap");
+        rc = write_output(&o, heat, absd, w, h);
     if (!rc && (o.d.json || o.d.csv))
-        rc = report_write("diff", &o.d, to_json(pa, pb, &a, &b, &o, &s, npels, result), NULL, NULL);
+        rc = report_write("diff", &o.d, to_json(pa, pb, &a, &b, &m, &o, &s, npels, result), NULL, NULL);
     if (!rc)
         rc = result;
-    free(a.px);
-    free(b.px);
     free(heat);
+    free(absd);
     return rc;
 }

@@ -1,5 +1,7 @@
 /* image_compare.c - image difference statistics and heatmaps. */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include "compare/image_compare.h"
 #include "io/image_io.h"
 
@@ -90,42 +92,94 @@ static void idiff_value(idiff_stats *r, int x, int y, int c, float a, float b, d
     }
 }
 
-static float value_at(const image_any *im, int x, int y, int c)
+/* One image's rows as the comparison walks the union top-down: row y's
+ * values, or NULL where y is outside its data window. */
+typedef struct row_source {
+    image_rows *r;
+    const image_info *in;
+    float *row;
+} row_source;
+
+/* which: 1 for A, 2 for B, what *bad becomes when its row cannot be read. */
+static const float *row_at(row_source *s, int which, int y, int *bad, char *err, size_t errlen)
 {
-    return x < im->w && y < im->h && c < im->nch ? im->px[((size_t)y * (size_t)im->w + (size_t)x) * (size_t)im->nch + (size_t)c]
-                                                  : 0.0f;
+    if (y < s->in->y || y >= s->in->y + s->in->h)
+        return NULL;
+    if (!*bad && image_rows_read(s->r, s->row, err, errlen))
+        *bad = which;
+    return s->row;
 }
 
-void image_idiff(const image_any *a, const image_any *b, float failthresh, float warnthresh, float failrelative,
-                 float warnrelative, idiff_stats *out, float *heat)
+static float value_in(const row_source *s, const float *row, int x, int c)
+{
+    return row && x >= s->in->x && x < s->in->x + s->in->w && c < s->in->nch
+               ? row[(size_t)(x - s->in->x) * (size_t)s->in->nch + (size_t)c] : 0.0f;
+}
+
+int image_idiff_rows(image_rows *ra, const image_info *a, image_rows *rb, const image_info *b, float failthresh,
+                     float warnthresh, float failrelative, float warnrelative, idiff_stats *out, float *heat, double *absd,
+                     float *max_a, float *max_b, char *err, size_t errlen)
 {
     idiff_stats r = {0};
-    r.w = a->w > b->w ? a->w : b->w;
-    r.h = a->h > b->h ? a->h : b->h;
+    r.x = a->x < b->x ? a->x : b->x;
+    r.y = a->y < b->y ? a->y : b->y;
+    int x1 = a->x + a->w > b->x + b->w ? a->x + a->w : b->x + b->w, y1 = a->y + a->h > b->y + b->h ? a->y + a->h : b->y + b->h;
+    r.w = x1 - r.x;
+    r.h = y1 - r.y;
     r.nch = a->nch > b->nch ? a->nch : b->nch;
+    r.max_x = r.x;
+    r.max_y = r.y;
     r.peak = 1.0f;
-    double total = 0, total2 = 0;
-    size_t n = (size_t)r.w * (size_t)r.h, i = 0;
-    while (i < n) { /* in batches of 4096 pixels, as OpenImageIO sums them */
-        double err = 0, err2 = 0;
-        for (size_t k = 0; k < 4096 && i < n; k++, i++) {
-            int x = (int)(i % (size_t)r.w), y = (int)(i / (size_t)r.w), warned = 0, failed = 0;
+    row_source sa = {ra, a, malloc((size_t)a->w * (size_t)a->nch * sizeof(float))};
+    row_source sb = {rb, b, malloc((size_t)b->w * (size_t)b->nch * sizeof(float))};
+    int bad = 0;
+    if (!sa.row || !sb.row) {
+        snprintf(err, errlen, "out of memory for a row");
+        bad = 3;
+    }
+    for (int c = 0; c < IMAGE_MAX_CHANNELS; c++)
+        max_a[c] = max_b[c] = 0;
+    double total = 0, total2 = 0, err1 = 0, err2 = 0;
+    size_t in_batch = 0, i = 0;
+    for (int y = r.y; y < y1 && !bad; y++) {
+        const float *pa = row_at(&sa, 1, y, &bad, err, errlen), *pb = row_at(&sb, 2, y, &bad, err, errlen);
+        for (int x = r.x; x < x1 && !bad; x++, i++) {
+            int warned = 0, failed = 0;
             float pm = 0;
             for (int c = 0; c < r.nch; c++) {
-                float av = value_at(a, x, y, c), bv = value_at(b, x, y, c), d = fabsf(av - bv);
-                idiff_value(&r, x, y, c, av, bv, &err, &err2, &warned, &failed, failthresh, warnthresh, failrelative,
+                float av = value_in(&sa, pa, x, c), bv = value_in(&sb, pb, x, c), d = fabsf(av - bv);
+                idiff_value(&r, x, y, c, av, bv, &err1, &err2, &warned, &failed, failthresh, warnthresh, failrelative,
                             warnrelative);
                 pm = d != d ? INFINITY : d > pm ? d : pm; /* NaN on either side: the largest error */
+                if (absd && c < 3)
+                    absd[3 * i + (size_t)c] = fabs((double)av - bv); /* in double, as -o --abs scales it */
             }
+            for (int c = r.nch; absd && c < 3; c++)
+                absd[3 * i + (size_t)c] = 0;
+            if (r.max_x == x && r.max_y == y) /* the largest error is here (or nothing yet: the first pixel) */
+                for (int c = 0; c < IMAGE_MAX_CHANNELS; c++) { /* the values where the largest error is, for the report */
+                    max_a[c] = value_in(&sa, pa, x, c);
+                    max_b[c] = value_in(&sb, pb, x, c);
+                }
             if (heat)
                 heat[i] = pm;
+            if (++in_batch == 4096) { /* in batches of 4096 pixels, as OpenImageIO sums them */
+                total += err1;
+                total2 += err2;
+                err1 = err2 = 0;
+                in_batch = 0;
+            }
         }
-        total += err;
-        total2 += err2;
     }
-    double nvals = (double)n * (double)r.nch;
+    total += err1;
+    total2 += err2;
+    free(sa.row);
+    free(sb.row);
+    double nvals = (double)r.w * (double)r.h * (double)r.nch;
     r.mean = total / nvals;
     r.rms = sqrt(total2 / nvals);
     r.psnr = 20.0 * log10(r.peak / r.rms);
     *out = r;
+    return bad;
 }
+

@@ -31,16 +31,27 @@ void image_diff(const float *a, const float *b, int w, int h, int nch, const uns
  * difference and where (the first value that is non-finite on one side only
  * makes it inf, and is not counted); PSNR 20 log10(peak / RMS), the peak the
  * largest value in either image, at least 1. */
-typedef struct image_any image_any;
 typedef struct idiff_stats {
-    int w, h, nch;                 /* the compared region and channels */
+    int x, y, w, h, nch;           /* the compared region (its top-left pixel, its size) and channels */
     double mean, rms, psnr, max;
     int max_x, max_y, max_c;
     size_t nwarn, nfail;
     float peak;
 } idiff_stats;
-void image_idiff(const image_any *a, const image_any *b, float failthresh, float warnthresh, float failrelative,
-                 float warnrelative, idiff_stats *out, float *heat);
+
+/* That comparison over two images read a row at a time (image_io.h's
+ * image_rows), over the union of their data windows (a pixel outside one's window is
+ * black there), positions as the files place them; heat (NULL: none) gets
+ * each pixel of the union's largest channel error, absd (NULL: none) its
+ * first three channels' |a - b| in double (0 past the channels), and max_a, max_b (IMAGE_MAX_CHANNELS
+ * each) every channel's value where the largest error is.  0, or non-zero
+ * with a one-line message in err when a row cannot be read: 1 when it is
+ * A's, 2 when it is B's, 3 out of memory. */
+typedef struct image_rows image_rows;
+typedef struct image_info image_info;
+int image_idiff_rows(image_rows *ra, const image_info *a, image_rows *rb, const image_info *b, float failthresh,
+                     float warnthresh, float failrelative, float warnrelative, idiff_stats *out, float *heat, double *absd,
+                     float *max_a, float *max_b, char *err, size_t errlen);
 
 /* The heatmap of heat (errors in [0, 1] units): black at 0, then blue, red,
  * yellow and white at `full` (8-bit RGB, 3 bytes a pixel). */

@@ -29,19 +29,31 @@ int image_read_png(const char *path, int *w, int *h, float **rgba, int *alpha, c
 int image_read_exr(const char *path, int *w, int *h, float **rgba, int *alpha, char *err, size_t errlen);
 int image_write_exr(const char *path, const void *image_rgbf_ptr, char *err, size_t errlen);
 
-/* An image as OpenImageIO reads it for idiff, for diff: the channels the
- * file has (PNG: Y, YA, RGB or RGBA, palettes and tRNS expanded; EXR: R, G,
- * B and A), 8- and 16-bit values v as v * (1/255.f) and v * (1/65535.f),
- * and a PNG's colour multiplied by its alpha as OpenImageIO does (in the
- * integers, (v * a) / max; through the file's gamma where it has a gAMA
- * chunk and no sRGB chunk). */
-typedef struct image_any {
-    int w, h, nch;      /* 1 to 4 channels */
-    char names[4][4];   /* "R", "G", "B", "A" or "Y" */
-    int bits;           /* 8 or 16 (PNG), 32 (EXR, read as float) */
-    float *px;          /* malloc'd, nch floats a pixel, top row first */
-} image_any;
-int image_read_any(const char *path, image_any *out, char *err, size_t errlen);
-int image_read_png_any(const char *path, image_any *out, char *err, size_t errlen);
+/* An image as OpenImageIO reads it for idiff, a row at a time
+ * (image_rows.c), for diff: memory in proportion to a row, not the image.
+ * The channels the file has (PNG: Y, YA, RGB or RGBA, palettes and tRNS
+ * expanded; EXR below), 8- and 16-bit values v as v * (1/255.f) and
+ * v * (1/65535.f), and a PNG's colour multiplied by its alpha as
+ * OpenImageIO does (in the integers, (v * a) / max; through the file's
+ * gamma where it has a gAMA chunk and no sRGB chunk).  Every channel of an EXR (half or float; not uint, not subsampled) in
+ * OpenImageIO's order (by layer, then R, G, B, Y, A, Z and the like, then
+ * by name), tiled or scanline, and the data window's origin (a PNG's oFFs)
+ * in x, y.  An interlaced PNG is read whole, up to 256 MiB decoded. */
+#define IMAGE_MAX_CHANNELS 64
+/* The farthest a data window may start from (0, 0), each way: two images'
+ * union stays inside an int. */
+#define IMAGE_MAX_ORIGIN (1 << 29)
+typedef struct image_info {
+    int x, y, w, h;  /* the data window: its top-left pixel and size */
+    int nch;
+    char names[IMAGE_MAX_CHANNELS][32];
+    int bits;        /* 8 or 16 (PNG), 32 (EXR, read as float) */
+} image_info;
+typedef struct image_rows image_rows;
+/* Open path: 0 with *r and *info, or non-zero with a one-line message in err. */
+int image_rows_open(const char *path, image_rows **r, image_info *info, char *err, size_t errlen);
+/* The next row, top first, into row (w * nch floats): 0, or non-zero with err. */
+int image_rows_read(image_rows *r, float *row, char *err, size_t errlen);
+void image_rows_close(image_rows *r);
 
 #endif

@@ -24,39 +24,6 @@ int image_read_rgba(const char *path, int *w, int *h, float **rgba, int *alpha, 
     return 1;
 }
 
-int image_read_any(const char *path, image_any *out, char *err, size_t errlen)
-{
-    unsigned char magic[8] = {0};
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errlen, "cannot open");
-        return 1;
-    }
-    size_t n = fread(magic, 1, sizeof magic, f);
-    fclose(f);
-    if (n >= 8 && png_sig_cmp(magic, 0, 8) == 0)
-        return image_read_png_any(path, out, err, errlen);
-    if (!(n >= 4 && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01)) {
-        snprintf(err, errlen, "neither a PNG nor an OpenEXR file");
-        return 1;
-    }
-    int alpha;
-    float *rgba;
-    if (image_read_exr(path, &out->w, &out->h, &rgba, &alpha, err, errlen))
-        return 1;
-    out->nch = alpha ? 4 : 3;
-    out->bits = 32;
-    static const char *const rgba_names[4] = {"R", "G", "B", "A"};
-    for (int c = 0; c < 4; c++)
-        snprintf(out->names[c], sizeof out->names[c], "%s", rgba_names[c]);
-    size_t np = (size_t)out->w * (size_t)out->h;
-    for (size_t i = 0; !alpha && i < np; i++) /* in place: RGBA to RGB */
-        for (int c = 0; c < 3; c++)
-            rgba[3 * i + c] = rgba[4 * i + c];
-    out->px = rgba;
-    return 0;
-}
-
 int image_read(const char *path, int *w, int *h, float **rgb, char *err, size_t errlen)
 {
     float *px;

@@ -1,6 +1,6 @@
 /* test_hostile.c - hostile inputs, one class a case (issue 37): each is made
  * here (the small ones are also in tests/malformed/), run through
- * $SHELLRENDER's render, ref and bake (default ./shellrender) with a time
+ * $SHELLRENDER's render, ref and bake, or diff for images (default ./shellrender) with a time
  * limit, and must either draw within 1.5 GB and 60 s or be refused with
  * the documented exit code and one line that names the input and what is
  * wrong; the peak RSS is measured by wait4().
@@ -175,8 +175,9 @@ static void put_zero_strip(const char *name, const char *bin, long count)
     put_sparse(bin, count);
 }
 
-/* A square RGBA16 PNG of side n, all zeros, written a row at a time. */
-static void put_png16(const char *name, int n)
+/* A square RGBA PNG of side n and depth 8 or 16, all zeros, written a row at
+ * a time; only its header and `rows` rows when rows < n (a cut-short file). */
+static void put_png_rgba(const char *name, int n, int depth, int rows)
 {
     char path[512];
     snprintf(path, sizeof path, "%s/%s", dir, name);
@@ -189,16 +190,23 @@ static void put_png16(const char *name, int n)
     }
     png_init_io(png, f);
     png_set_compression_level(png, 9);
-    png_set_IHDR(png, info, (png_uint_32)n, (png_uint_32)n, 16, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+    png_set_IHDR(png, info, (png_uint_32)n, (png_uint_32)n, depth, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     png_write_info(png, info);
-    unsigned char *row = calloc((size_t)n, 8);
-    for (int y = 0; y < n; y++)
+    size_t len = (size_t)n * (size_t)depth / 2;
+    unsigned char *row = calloc(len, 1);
+    uint32_t noise = 1;
+    for (size_t i = 0; rows < n && i < len; i++) /* a cut-short file's rows do not compress: its IDATs are written */
+        row[i] = (unsigned char)((noise = noise * 1664525u + 1013904223u) >> 24);
+    for (int y = 0; y < n && y < rows; y++)
         png_write_row(png, row);
-    png_write_end(png, NULL);
-    png_destroy_write_struct(&png, &info);
+    if (rows >= n)
+        png_write_end(png, NULL);
+    else
+        png_write_flush(png); /* the rows so far, then the file ends inside its IDAT */
     free(row);
     fclose(f);
+    png_destroy_write_struct(&png, &info);
 }
 
 static void write_inputs(int heavy)
@@ -284,8 +292,13 @@ static void write_inputs(int heavy)
         put_sparse_positions("strip-16M-flat.gltf", "16777218", 5, 0);
         put_sparse_positions("strip-4M-flat.gltf", "4194304", 5, 0);
         put_sparse_positions("triangles-4M-flat.gltf", "4194303", 4, 0);
-        put_png16("rgba16-16384.png", 16384);
+        put_png_rgba("rgba16-16384.png", 16384, 16, 16384);
     }
+    /* diff reads rows: two 8192x8192 RGBA8 images (1 GiB each as float) compared within 1.5 GB */
+    put_png_rgba("rgba8-8192.png", 8192, 8, 8192);
+    put_png_rgba("rgba8-8192-copy.png", 8192, 8, 8192);
+    put_png_rgba("rgba8-16384-cut.png", 16384, 8, 3);
+    put_png_rgba("header-100000.png", 100000, 8, 1); /* its header and a row */
 }
 
 /* --- running shellrender --- */
@@ -421,6 +434,10 @@ static const hostile_case cases[] = {
     {"path", R("%s/buffer-uri-absolute.gltf --allow-outside-paths"), 65, "buffers[0].byteLength is 44 but '/etc/passwd' has", 0},
     {"path", R("%s/models/buffer-uri-inside.gltf"), 0, NULL, 0},
     ALL3("draco", "%s/draco-required.gltf", 65, "Draco-compressed (KHR_draco_mesh_compression)", 0),
+    {"diff-rows", "diff %s/rgba8-8192.png %s/rgba8-8192-copy.png", 0, NULL, 0},
+    {"diff-cut", "diff %s/rgba8-16384-cut.png %s/rgba8-8192.png", 4, "not a readable PNG", 0},
+    {"diff-header", "diff %s/header-100000.png %s/rgba8-8192.png", 4, "100000x100000 is larger than 16384 a side", 0},
+    {"diff-output", "diff %s/rgba8-8192.png %s/rgba8-8192-copy.png -o %s/out.png", 73, "cover 8192x8192, past the 33554432 pixels -o writes", 0},
 };
 
 /* The sweep's large cases: at and past the budgets. */

@@ -5,8 +5,7 @@
 # of different sizes and channel counts, float EXR with values above 1) and
 # every threshold set below, `diff -v` must print what `idiff -v` prints,
 # line for line, and exit as it exits; -q too.  The differences left
-# (docs/diff.md: an EXR's channels beyond R, G, B and A, -o's image, usage
-# errors) are not compared.  Skipped (and said) where idiff is not
+# (docs/diff.md: -o's image, usage errors) are not compared.  Skipped (and said) where idiff is not
 # installed: it is not among make deps's packages (it brings 170 of its own).
 set -eu
 sr=${SHELLRENDER:-./shellrender}
