@@ -30,6 +30,8 @@ static const cli_opt opts[] = {
     {OPT_METHOD, 0, "methods", CLI_ARG, "LIST", NULL, NULL, "--method LIST"},
     {OPT_FORMAT, 0, "formats", CLI_ARG, "LIST", NULL, NULL, "--format LIST"},
     {OPT_ROUNDS, 0, "repeat", CLI_ARG, "N", NULL, NULL, "--rounds N"},
+    CLI_OPT_ALLOW_OUTSIDE,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_compare = {
@@ -104,6 +106,10 @@ int cmd_compare(int argc, char **argv)
     nrm_scene *s;
     if ((rc = scene_open("compare", run.scene, &no, &s)))
         return rc;
+    if ((rc = scene_check_fill("compare", run.scene, s, run.w, run.h))) {
+        nrm_scene_destroy(s);
+        return rc;
+    }
     nrm_raster_options ro;
     if ((rc = render_request_options("compare", &req, s, &ro, &run.plan, &run.tol, &run.length_weight))) {
         nrm_scene_destroy(s);

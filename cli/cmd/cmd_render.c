@@ -34,6 +34,8 @@ static const cli_opt opts[] = {
     {OPT_COSTS, 0, "costs", CLI_ARG, "FILE", "with --pipeline integer --method auto: the target's instruction counts", NULL, NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
+    CLI_OPT_ALLOW_OUTSIDE,
+    CLI_OPT_FORCE,
     CLI_OPT_END};
 
 const cli_command cli_cmd_render = {
@@ -138,6 +140,10 @@ int cmd_render(int argc, char **argv)
     nrm_scene *s;
     if ((rc = scene_open("render", scene, &no, &s)))
         return rc;
+    if ((rc = scene_check_fill("render", scene, s, req.w, req.h))) {
+        nrm_scene_destroy(s);
+        return rc;
+    }
     nrm_raster_options ro;
     nrm_auto_plan *plan;
     double tol, length_weight;
