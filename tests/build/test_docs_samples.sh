@@ -3,7 +3,8 @@
 # --check fails on a drifted sample, naming the file and the command, and
 # passes on a fresh one; --write rewrites the drifted block in place and no
 # other; timing blocks are --bench's alone, stamped with the date and the
-# machine; a marker without its block is an error naming the line.
+# machine; a command list (" ;; ") runs in turn, each command shown with its
+# output; a marker without its block is an error naming the line.
 set -eu
 tool=tools/gen/docs_samples.sh
 dir=$(mktemp -d build/docs-test.XXXXXX)
@@ -51,6 +52,15 @@ sh "$tool" --bench "$page" >/dev/null
 check "--bench stamps its block" grep -q "^# measured [0-9-]* on $(uname -m), " "$page"
 check "--bench writes it" grep -qx 'timed' "$page"
 check "--check ignores timing blocks" sh "$tool" --check "$page" >/dev/null
+cat >"$dir/multi.md" <<'MD'
+<!-- sample: echo a >"$TMPF" ;; cat "$TMPF" -->
+```text
+```
+MD
+TMPF=$dir/multi.txt sh "$tool" --write "$dir/multi.md" >/dev/null
+check "a command list shows each command and its output in turn" sh -c \
+    'printf "%s\n" "<!-- sample: echo a >\"\$TMPF\" ;; cat \"\$TMPF\" -->" "\`\`\`text" "\$ echo a >\"\$TMPF\"" "\$ cat \"\$TMPF\"" a "\`\`\`" | cmp -s - "$1"' _ "$dir/multi.md"
+check "--check passes on a command list" sh -c 'TMPF=$1 sh "$2" --check "$3" >/dev/null' _ "$dir/multi.txt" "$tool" "$dir/multi.md"
 printf '<!-- sample: echo x -->\nno block\n' >"$dir/bad.md"
 out=$(sh "$tool" --check "$dir/bad.md" 2>&1) && rc=0 || rc=$?
 check "a marker without a block is an error ($out)" sh -c '[ "$1" != 0 ] && printf "%s" "$2" | grep -q "bad.md:1:"' _ "$rc" "$out"

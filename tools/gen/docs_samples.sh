@@ -10,6 +10,9 @@
 #     ...its output (stdout and stderr)...
 #     ```
 #
+# COMMAND may be several, separated by " ;; ": each is shown on a "$ " line
+# of its own, followed by its output, and they run in turn, so that a later
+# one reads the files an earlier one wrote.
 # Each command runs with sh from the repository root (./shellrender is the
 # release build), without a terminal, so that no progress shows.
 #   --write  rewrites every sample block in place (a temporary file beside
@@ -58,9 +61,12 @@ regen() {
             print >out
             if (mine) {
                 print c >cmds
-                print ind "$ " c >out
-                if (kind == "bench") print ind stamp >out
-                run(c)
+                n = split(c, part, / ;; /)
+                for (i = 1; i <= n; i++) {
+                    print ind "$ " part[i] >out
+                    if (kind == "bench" && i == 1) print ind stamp >out
+                    run(part[i])
+                }
             }
             state = 2
         } else {
@@ -92,8 +98,9 @@ for f in "$@"; do
             # name each drifted command: rerun them one by one against the file's blocks
             bad=0
             while IFS= read -r c; do
-                block() { awk -v c="$c" '{ l = $0; sub(/^[ \t]*/, "", l) } l == "$ " c { on = 1; next } on && l ~ /^```/ { exit } on' "$1"; }
-                if [ -z "$(awk -v c="$c" '{ sub(/^[ \t]*/, "") } $0 == "$ " c' "$f")" ]; then
+                first=${c%% ;; *}
+                block() { awk -v c="$first" '{ l = $0; sub(/^[ \t]*/, "", l) } l == "$ " c { on = 1; next } on && l ~ /^```/ { exit } on' "$1"; }
+                if [ -z "$(awk -v c="$first" '{ sub(/^[ \t]*/, "") } $0 == "$ " c' "$f")" ]; then
                     bad=$((bad + 1)); echo "doc samples: $f: no block shows \`$c\` (make docs)"; continue
                 fi
                 want=$(block "$f"); got=$(block "$work.new")
