@@ -39,9 +39,10 @@
 
 #define NRM_NORMALIZER_LIST(X)                                                                                         \
     X(CLASSICAL, classical, "classical", ALL, any, rounded, "nlerp (Phong 1975), 1/sqrt(d) then 3 multiplies",         \
-      "lerp + 1 sqrt, 1 div, 3 mul", "within 2 ulp of exact nlerp")                                                    \
+      "lerp + 1 sqrt, 1 div, 3 mul", "within 2 ulp of exact nlerp to psi ~110 deg")                                    \
     X(CLASSICAL_3DIV, classical_3div, "classical-3div", F32, any, none,                                                \
-      "nlerp, the seed paper's count (eq. 2): sqrt, 3 divides", "lerp + 1 sqrt, 3 div", "within 2 ulp of exact nlerp") \
+      "nlerp, the seed paper's count (eq. 2): sqrt, 3 divides", "lerp + 1 sqrt, 3 div",                                \
+      "within 2 ulp of exact nlerp to psi ~110 deg")                                                                   \
     X(ROBUST, robust, "robust", ALL, any, rounded, "nlerp, double-width N.N (no overflow or underflow)",               \
       "lerp + double sqrt, 3 div", "within 1 ulp per component, any input")                                            \
     X(NEWTON, newton, "newton", ALL, near_unit, newton1,                                                               \
@@ -76,10 +77,10 @@
       "length error up to 2.0e-3 per level (not the 0.004% claimed)")                                                  \
     X(QUADRATIC, quadratic, "quadratic", lanes, quadratic, ALL, PARABOLA, forward_differences, 1,                      \
       "seed eqs. (10), (11) by forward differences", "6 add",                                                          \
-      "parabola model: length error ~ psi^4/1000; rounding grows along the span")                                      \
+      "parabola model: length error ~ psi^4/512; rounding grows along the span")                                       \
     X(QUADRATIC_HORNER, quadratic_horner, "quadratic-horner", quadratic_horner, quadratic, ALL, PARABOLA, rounded, 0,  \
       "seed eqs. (10), (11), Horner per pixel", "6 mul, 6 add",                                                        \
-      "parabola model: length error ~ psi^4/1000; a few ulp of rounding")                                              \
+      "parabola model: length error ~ psi^4/512; a few ulp of rounding")                                               \
     X(ANGULAR, angular, "angular", angular, angular, ALL, SLERP, rounded, 0, "seed eq. (12), direct sinf/cosf",        \
       "sinf, cosf, 6 mul, 3 add", "slerp model; a few ulp at every psi")                                               \
     X(ANGULAR_RECURRENCE, angular_recurrence, "angular-recurrence", lanes, angular_recurrence, ALL, SLERP, recurrence, \
