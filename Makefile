@@ -1,6 +1,7 @@
 # libnormal and shellrender.  `make` builds, `make check` tests (also under
 # ASan+UBSan), `make bench` benchmarks, `make install PREFIX=... DESTDIR=...`,
-# `make docs` regenerates the samples in README.md and docs/*.md.
+# `make docs` regenerates the samples in README.md and docs/*.md (and
+# `make docs-bench` their timings).
 # Only `make deps` installs Debian packages (tools/install-deps.sh); the
 # README's two set-up commands, `make demo` and `make check`, run it first.
 # Builds are quiet: V=1 shows every command (and every test's own output).
@@ -41,7 +42,7 @@ TSAN := -fsanitize=thread -DNRM_CREW_PTHREADS
 
 DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi libtinygltf-dev libpng-dev libcjson-dev \
                 libopenexr-dev openexr libosmesa6-dev gnuplot-nox \
-                libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb clang libclang-rt-14-dev qemu-system-arm \
+                libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb xauth clang libclang-rt-14-dev qemu-system-arm \
                 qemu-system-misc gcc-riscv64-unknown-elf picolibc-arm-none-eabi
 
 LIB_SRC := $(sort $(shell find lib -name '*.c'))
@@ -187,7 +188,7 @@ build/rel/tests/cli/make_diff_pairs: build/rel/tests/cli/make_diff_pairs.o build
 # build/check-summary and lets make run the rest when one fails; the last
 # line totals them (tests/check_summary.sh), and fails if anything failed.
 SUITE = sh tests/suite.sh
-test: all build/rel/tools/trace_cycles $(CYCLES_FW) build/san/shellrender build/rel/tests/cli/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%) build/tsan/tests/raster/test_frame_invariance
+test: all build/rel/tools/trace_cycles $(CYCLES_FW) $(DOC_NEEDS) build/san/shellrender build/rel/tests/cli/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%) build/tsan/tests/raster/test_frame_invariance
 	@rm -f build/check-summary
 	@SHELLRENDER=./shellrender $(SUITE) rel sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
@@ -206,7 +207,9 @@ test: all build/rel/tools/trace_cycles $(CYCLES_FW) build/san/shellrender build/
 	@$(SUITE) version sh tests/build/test_version.sh
 	@$(SUITE) "man page" sh -c 'sh tools/gen/make_man.sh ./shellrender | cmp -s - man/shellrender.1 && echo "man page: 1 passed, 0 failed" || \
 	    { echo "man page: man/shellrender.1 differs from the --help texts (make man)"; echo "man page: 0 passed, 1 failed"; exit 1; }'
-	@$(SUITE) "doc samples" sh tools/gen/docs_samples.sh --check README.md docs/*.md
+	@$(SUITE) "doc samples" sh -c 'for t in $(DOC_FIRMWARE); do sh tools/target/need_tools.sh $$t build >/dev/null 2>&1 && \
+	    $(MAKE) --no-print-directory -s firmware-$$t >/dev/null; done; sh tools/gen/docs_samples.sh --check $(DOC_PAGES)'
+	@$(SUITE) "doc links" sh tests/build/check_doc_links.sh $(DOC_PAGES)
 	@$(SUITE) "c++ headers" sh -c '$(CXX) -std=c++17 $(WARN) $(CPPFLAGS) -Ilib tests/build/cxx_headers.cpp lib/libnormal.a $(LDFLAGS) -lm -o build/cxx_headers && \
 	    build/cxx_headers | grep -q "^$(VERSION) classical 0.600000024 0.800000012" && echo "c++ headers: 1 passed, 0 failed"'
 	@$(SUITE) "bench smoke" sh -c './shellrender bench --pixels 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && \
@@ -383,12 +386,10 @@ demo: deps
 	./shellrender render -o render.png
 	./shellrender table
 
-bench: all build/rel/tools/gl_race_harness
-	@mkdir -p build/bench
-	./shellrender bench --csv build/bench/bench.csv --json build/bench/bench.json --plot build/bench/bench.svg
-	./shellrender bench --frames --csv build/bench/frames.csv
-	sh tools/gen/docs_samples.sh --bench README.md docs/*.md
-	sh tools/bench/race_gl.sh 3
+# Every timing block of README.md and docs/*.md: the span benchmark (also
+# build/bench/bench.csv, bench.json and docs/bench.svg), whole frames
+# (build/bench/frames.csv), the GL race, the figures; then the targets' tables.
+bench: all docs-bench
 	@$(MAKE) --no-print-directory bench-targets
 
 # --- install: the library, headers, pkg-config file, the CLI, its scenes and man page ---
@@ -429,11 +430,18 @@ man: shellrender
 # <!-- sample: COMMAND --> rewritten with COMMAND's output, run from here with
 # the release build (make check fails when one has drifted); `make docs-bench`
 # (and `make bench`) the timing blocks, <!-- bench: COMMAND -->, stamped with
-# the date and the machine (tools/gen/docs_samples.sh).
-docs: shellrender
-	sh tools/gen/docs_samples.sh --write README.md docs/*.md
-docs-bench: shellrender
-	sh tools/gen/docs_samples.sh --bench README.md docs/*.md
+# the date and the machine (tools/gen/docs_samples.sh).  What the samples run
+# besides ./shellrender: DOC_NEEDS, and the firmware of DOC_FIRMWARE (the
+# targets' tables, exact instruction counts); the timing blocks also race GL.
+DOC_FIRMWARE := m0 rv32 m4f
+DOC_NEEDS := shellrender build/rel/tools/trace_cycles build/cycles/m0_loops.elf
+DOC_BENCH_NEEDS := $(DOC_NEEDS) build/rel/tools/gl_race_harness build/rel/tools/verify_rsqrt build/rel/tools/verify_shade
+DOC_PAGES = README.md $(wildcard docs/*.md)
+docs: $(DOC_NEEDS) $(DOC_FIRMWARE:%=firmware-%)
+	sh tools/gen/docs_samples.sh --write $(DOC_PAGES)
+docs-bench: $(DOC_BENCH_NEEDS) $(DOC_FIRMWARE:%=firmware-%)
+	@mkdir -p build/bench
+	sh tools/gen/docs_samples.sh --bench $(DOC_PAGES)
 
 clean:
 	rm -rf build lib/libnormal.a shellrender
