@@ -225,7 +225,7 @@ test: all build/rel/tools/trace_cycles $(CYCLES_FW) build/san/shellrender build/
 # a host twin build/TARGET/host/render-SCENE (the same render.c on
 # host_runtime.c); with an FPU also float_costs.elf (the float methods).
 TARGETS := m0 rv32 m4f
-.PHONY: $(TARGETS:%=firmware-%) $(TARGETS:%=target-env-%)
+.PHONY: $(TARGETS:%=firmware-%) $(TARGETS:%=target-env-%) $(TARGETS:%=target-costs-%) target-costs
 TGT_BOARD_m0 := microbit
 TGT_BOARD_rv32 := sifive_e
 TGT_BOARD_m4f := mps2_an386
@@ -249,6 +249,9 @@ TGT_OBJ = $(patsubst %.c,build/$1/%.o,$(TGT_CORE) $(call TGT_RUNTIME,$1))
 TGT_LD = tools/target/boards/$(TGT_BOARD_$1)/$(TGT_BOARD_$1).ld
 TGT_SCENES := sphere-coarse cube-hard
 TGT_AUTO_SCENE := mixed-curvature
+# auto's plan on the firmware: the target's committed table, in its cycle
+# model's cycles (targets.sh: tgt_plan, which run_render.sh's errors use too)
+TGT_PLAN = --costs data/targets/$1.costs --target $1
 TGT_SIZES := 160x128 240x240
 # a scene's name at a size: 160x128 unsuffixed
 tgt_scene = $1$(if $(filter 160x128,$2),,-$2)
@@ -271,18 +274,21 @@ build/$1/%.o: %.c | build/$1/tools.ok
 	$$(TGT_CC_$1) $$(call TGT_FLAGS,$1) -MMD -MP -c $$< -o $$@
 build/$1/costs.elf: $$(call TGT_OBJ,$1) build/$1/tools/target/common/costs.o $$(call TGT_LD,$1)
 	$$(TGT_CC_$1) $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) -lgcc
-build/$1/costs.txt: build/$1/costs.elf tools/target/run_costs.sh
+build/$1/costs.txt: build/$1/costs.elf $(if $(filter $1,$(TGT_FPU)),build/$1/float_costs.elf) tools/target/run_costs.sh
 	sh tools/target/run_costs.sh $1 --raw > $$@.tmp && mv $$@.tmp $$@
+# the committed table (data/targets/, docs/targets.md): instructions and every model's cycles
+target-costs-$1: build/$1/costs.elf $(if $(filter $1,$(TGT_FPU)),build/$1/float_costs.elf) build/rel/tools/trace_cycles
+	sh tools/target/run_costs.sh $1 --raw --cycles > data/targets/$1.costs.tmp && mv data/targets/$1.costs.tmp data/targets/$1.costs
 build/$1/scene-%.c: data/%.gltf shellrender
 	@mkdir -p $$(dir $$@)
 	./shellrender bake data/$$*.gltf --size 160x128 -o $$@ >/dev/null
 build/$1/scene-%-240x240.c: data/%.gltf shellrender
 	@mkdir -p $$(dir $$@)
 	./shellrender bake data/$$*.gltf --size 240x240 -o $$@ >/dev/null
-build/$1/scene-$(TGT_AUTO_SCENE).c: data/$(TGT_AUTO_SCENE).gltf shellrender build/$1/costs.txt
-	./shellrender bake $$< --size 160x128 --costs build/$1/costs.txt --tolerance 0.5lv -o $$@ >/dev/null
-build/$1/scene-$(TGT_AUTO_SCENE)-240x240.c: data/$(TGT_AUTO_SCENE).gltf shellrender build/$1/costs.txt
-	./shellrender bake $$< --size 240x240 --costs build/$1/costs.txt --tolerance 0.5lv -o $$@ >/dev/null
+build/$1/scene-$(TGT_AUTO_SCENE).c: data/$(TGT_AUTO_SCENE).gltf shellrender data/targets/$1.costs
+	./shellrender bake $$< --size 160x128 $(call TGT_PLAN,$1) --tolerance 0.5lv -o $$@ >/dev/null
+build/$1/scene-$(TGT_AUTO_SCENE)-240x240.c: data/$(TGT_AUTO_SCENE).gltf shellrender data/targets/$1.costs
+	./shellrender bake $$< --size 240x240 $(call TGT_PLAN,$1) --tolerance 0.5lv -o $$@ >/dev/null
 build/$1/scene-%.o: build/$1/scene-%.c | build/$1/tools.ok
 	$$(TGT_CC_$1) $$(call TGT_FLAGS,$1) -c $$< -o $$@
 build/$1/render-%.elf: $$(call TGT_OBJ,$1) build/$1/tools/target/common/render.o build/$1/scene-%.o $$(call TGT_LD,$1)
@@ -313,6 +319,8 @@ build/rel/tools/strips_to_png: build/rel/tools/target/host/strips_to_png.o build
 build/rel/tools/frame_errors: build/rel/tools/target/host/frame_errors.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 firmware: $(TARGETS:%=firmware-%)
+# every target's cost table, measured again (tests/target/test_target.sh holds them to the firmware)
+target-costs: $(TARGETS:%=target-costs-%)
 # Every target whose tools are installed (else the reason it is skipped):
 # $(call tgt_each,COMMANDS) runs COMMANDS with $$t the target, its firmware built.
 tgt_each = for t in $(TARGETS); do \
@@ -407,17 +415,19 @@ INCDIR := $(DESTDIR)$(PREFIX)/include/nrm
 DATADIR := $(DESTDIR)$(PREFIX)/share/shellrender/data
 MANDIR := $(DESTDIR)$(PREFIX)/share/man/man1
 SCENES := $(wildcard data/*.gltf data/*.glb) data/SOURCES.md
+TARGET_TABLES := $(wildcard data/targets/*.costs)
 PC_SED = sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|'
 # The .pc file install writes, on stdout (tests/build/test_version.sh).
 show-pc:
 	@$(PC_SED) lib/libnormal.pc.in
 install: all
-	install -d $(BINDIR) $(LIBDIR)/pkgconfig $(INCDIR) $(DATADIR) $(MANDIR)
+	install -d $(BINDIR) $(LIBDIR)/pkgconfig $(INCDIR) $(DATADIR)/targets $(MANDIR)
 	install -m 755 shellrender $(BINDIR)/
 	install -m 644 lib/libnormal.a $(LIBDIR)/
 	install -m 644 lib/nrm/*.h $(INCDIR)/
 	$(PC_SED) lib/libnormal.pc.in > $(LIBDIR)/pkgconfig/libnormal.pc
 	install -m 644 $(SCENES) $(DATADIR)/
+	install -m 644 $(TARGET_TABLES) $(DATADIR)/targets/
 	install -m 644 man/shellrender.1 $(MANDIR)/
 # Everything install put there, and our own directories (include/nrm,
 # share/shellrender); then, under a prefix of our own (not /usr or

@@ -1,10 +1,12 @@
 /* cmd_bake.c - `shellrender bake [SCENE] -o FILE.c`: the scene as constant
  * fixed-point data for the integer pipeline's firmware
- * (tools/target/common/render.c), and with --costs the plan of --method auto. */
+ * (tools/target/common/render.c), and with --costs or --target the plan of
+ * --method auto. */
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
 #include "fixed/bake_source.h"
+#include "fixed/target_costs.h"
 #include "fixed/target_plan.h"
 #include "input/scene_source.h"
 #include "io/json_out.h"
@@ -12,12 +14,13 @@
 #include "io/report.h"
 #include "opts/cli_opts.h"
 
-enum { OPT_SIZE = 0x200, OPT_COSTS, OPT_TOLERANCE };
+enum { OPT_SIZE = 0x200, OPT_COSTS, OPT_TARGET, OPT_TOLERANCE };
 
 static const cli_opt opts[] = {
     {'o', 'o', "output", CLI_ARG, "FILE.c", "the C source to write; required", NULL, NULL},
     {OPT_SIZE, 0, "size", CLI_ARG, "WxH", "the frame, at most 512x512", "160x128", NULL},
-    {OPT_COSTS, 0, "costs", CLI_ARG, "FILE", "auto's plan too, from the target's counts (tools/target/run_m0.sh --raw)", NULL, NULL},
+    {OPT_COSTS, 0, "costs", CLI_ARG, "FILE", "auto's plan too, from a target's counts (tools/target/run_costs.sh --raw)", NULL, NULL},
+    {OPT_TARGET, 0, "target", CLI_ARG, "NAME", "auto's plan too, in NAME's cycles: its table, or with --costs FILE's", NULL, NULL},
     {OPT_TOLERANCE, 0, "tolerance", CLI_ARG, "T", "the plan's budget: levels or an angle (0.05deg)", CLI_AUTO_DEFAULT_TOLERANCE, NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
@@ -26,8 +29,9 @@ static const cli_opt opts[] = {
 const cli_command cli_cmd_bake = {
     "bake", "[SCENE]", "Bake SCENE as fixed-point C data for the Cortex-M0 target's integer pipeline.",
     "Vertices, normals, materials, pow tables, lights and the camera of a WxH frame (nrm_baked_scene);\n"
-    "with --costs, also the plan of --method auto (nrm_baked_plan), made from the target's instruction\n"
-    "counts.  'shellrender render --pipeline integer' draws the same bytes.\n",
+    "with --costs or --target, also the plan of --method auto (nrm_baked_plan), made from a target's\n"
+    "costs: --costs FILE's instructions, or --target NAME's cycles ('shellrender methods --target all'\n"
+    "names the targets).  'shellrender render --pipeline integer' draws the same bytes.\n",
     opts, CLI_EXITS_SCENE, 0};
 
 /* The command line, for the file's comment. */
@@ -40,7 +44,8 @@ static void command_line(int argc, char **argv, char *buf, size_t len)
 
 int cmd_bake(int argc, char **argv)
 {
-    const char *out = NULL, *costs = NULL, *tolerance = NULL, *arg;
+    const char *out = NULL, *tolerance = NULL, *arg;
+    target_costs_opt co = {NULL, NULL};
     report_dest d = {0};
     cli_parser p;
     int c, rc, w = 160, h = 128;
@@ -49,7 +54,8 @@ int cmd_bake(int argc, char **argv)
         switch (c) {
         case 'o': out = arg; break;
         case OPT_SIZE: if ((rc = cli_parse_image_size("bake", arg, &w, &h))) return rc; break;
-        case OPT_COSTS: costs = arg; break;
+        case OPT_COSTS: co.file = arg; break;
+        case OPT_TARGET: co.target = arg; break;
         case OPT_TOLERANCE: tolerance = arg; break;
         case CLI_ID_JSON: d.json = arg; break;
         case CLI_ID_CSV: d.csv = arg; break;
@@ -64,10 +70,14 @@ int cmd_bake(int argc, char **argv)
     if (w > NRM_FXR_MAX_SIZE || h > NRM_FXR_MAX_SIZE)
         return cli_fail(EXIT_USAGE, "bake", "bad --size %dx%d: the integer pipeline draws at most %dx%d", w, h,
                         NRM_FXR_MAX_SIZE, NRM_FXR_MAX_SIZE);
+    const int costs = co.file || co.target;
     if (tolerance && !costs)
-        return cli_fail(EXIT_USAGE, "bake", "--tolerance goes with --costs");
+        return cli_fail(EXIT_USAGE, "bake", "--tolerance goes with --costs or --target");
     if (costs && !tolerance)
         tolerance = CLI_AUTO_DEFAULT_TOLERANCE;
+    const target_info *t;
+    if (co.target && (rc = target_find("bake", co.target, &t)))
+        return rc;
     if (cli_args_only)
         return 0;
     if ((rc = output_check("bake", out)) || (rc = report_check("bake", &d)))
@@ -77,8 +87,9 @@ int cmd_bake(int argc, char **argv)
     nrm_scene *s;
     if ((rc = scene_open("bake", name, &no, &s)))
         return rc;
+    static target_costs tc;
     static target_plan tp;
-    if (costs && (rc = target_plan_build("bake", costs, tolerance, s, &tp))) {
+    if (costs && ((rc = target_costs_open("bake", &co, &tc)) || (rc = target_plan_build("bake", &tc, tolerance, s, &tp)))) {
         nrm_scene_destroy(s);
         return rc;
     }
@@ -107,8 +118,9 @@ int cmd_bake(int argc, char **argv)
         cJSON_AddNumberToObject(o, "triangles", triangles);
         cJSON_AddNumberToObject(o, "materials", b->scene.material_count);
         cJSON_AddNumberToObject(o, "lights", b->scene.light_count);
-        cJSON_AddBoolToObject(o, "plan", costs != NULL);
+        cJSON_AddBoolToObject(o, "plan", costs);
         json_string(o, "tolerance", costs ? tolerance : NULL);
+        json_string(o, "target", co.target);
         rc = report_write("bake", &d, o, NULL, NULL);
     }
     nrm_baked_destroy(b);

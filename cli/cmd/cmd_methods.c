@@ -1,19 +1,30 @@
 /* cmd_methods.c - `shellrender methods`: every method with its source, its
  * cost per pixel, how its error behaves, and the error model's bound at one
- * operating point (psi = 45 deg, a 64-pixel span); as text, CSV or JSON. */
+ * operating point (psi = 45 deg, a 64-pixel span); as text, CSV or JSON.
+ * With --target, each method's measured cost on named targets instead
+ * (fixed/target_methods.c). */
 #include <stdio.h>
 #include "cli.h"
+#include "fixed/target_methods.h"
 #include "io/json_out.h"
 #include "io/report.h"
 #include "nrm/error_model.h"
 #include "opts/cli_opts.h"
 
-static const cli_opt opts[] = {CLI_OPT_JSON, CLI_OPT_CSV, CLI_OPT_END};
+enum { OPT_TARGET = 0x200 };
+
+static const cli_opt opts[] = {
+    {OPT_TARGET, 0, "target", CLI_ARG, "LIST", "measured costs on a target instead, or side by side: all or m0,rv32,...", NULL, NULL},
+    CLI_OPT_JSON, CLI_OPT_CSV, CLI_OPT_END};
 
 const cli_command cli_cmd_methods = {
     "methods", "", "List every method: model, formats, source, cost, error, and its error bound.",
-    "The bound is at psi = 45 deg on a 64-pixel span: the angle to exact nlerp (deg), the length error.\n",
-    opts, CLI_EXITS_BASE, 0};
+    "The bound is at psi = 45 deg on a 64-pixel span: the angle to exact nlerp (deg), the length error.\n"
+    "--target NAME: each kernel's cost measured on NAME (m0, m0plus, rv32, m4f: docs/targets.md), cycles\n"
+    "in NAME's model a normalize and a pixel on spans of 4, 16 and 64 px, and the instructions beside;\n"
+    "from the table installed with the scenes.  --target all, or a list: cycles a pixel on 16-pixel\n"
+    "spans, a column a target.\n",
+    opts, CLI_EXITS_DATA | CLI_EXITS_INPUT, 0};
 
 static void bound(const nrm_method_info *in, nrm_span_error *b)
 {
@@ -76,17 +87,20 @@ int cmd_methods(int argc, char **argv)
 {
     cli_parser p;
     report_dest d = {0};
-    const char *arg;
+    const char *arg, *targets = NULL;
     int c, rc;
     cli_parse_begin(&p, &cli_cmd_methods, argc, argv);
     while ((c = cli_next(&p, &arg)) > 0) {
-        if (c == CLI_ID_JSON) d.json = arg;
+        if (c == OPT_TARGET) targets = arg;
+        else if (c == CLI_ID_JSON) d.json = arg;
         else if (c == CLI_ID_CSV) d.csv = arg;
     }
     if (c < 0)
         return p.rc;
     if ((rc = cli_operands(&p, 0, 0)) || (rc = report_check("methods", &d)))
         return rc;
+    if (targets)
+        return target_methods_report("methods", targets, &d);
     if (cli_args_only)
         return 0;
     if (report_text_wanted(&d))

@@ -17,7 +17,7 @@
 #include "progress.h"
 #include "timing.h"
 
-enum { OPT_NORMALS_OUT = 0x200, OPT_NORMALS, OPT_WEIGHT, OPT_PIPELINE, OPT_COSTS };
+enum { OPT_NORMALS_OUT = 0x200, OPT_NORMALS, OPT_WEIGHT, OPT_PIPELINE, OPT_COSTS, OPT_TARGET };
 
 static const cli_opt opts[] = {
     {'o', 'o', "output", CLI_ARG, "FILE", "the image: .png (8-bit sRGB) or .exr (float, linear)", "render.png", NULL},
@@ -31,7 +31,8 @@ static const cli_opt opts[] = {
     {OPT_NORMALS, 0, "normals", CLI_ARG, "MODE", "the normals: keep, flat, or smooth[=DEG] (a crease angle)", "keep", NULL},
     {OPT_WEIGHT, 0, "weight", CLI_ARG, "W", "smooth normals' weights: uniform, area, angle or max", "angle", NULL},
     {OPT_PIPELINE, 0, "pipeline", CLI_ARG, "P", "float, or integer: the Cortex-M0 target's (PNG, 1 thread)", "float", NULL},
-    {OPT_COSTS, 0, "costs", CLI_ARG, "FILE", "with --pipeline integer --method auto: the target's instruction counts", NULL, NULL},
+    {OPT_COSTS, 0, "costs", CLI_ARG, "FILE", "with --pipeline integer --method auto: a target's instruction counts", NULL, NULL},
+    {OPT_TARGET, 0, "target", CLI_ARG, "NAME", "with --pipeline integer --method auto: NAME's cycles (methods --target)", NULL, NULL},
     CLI_OPT_JSON,
     CLI_OPT_CSV,
     CLI_OPT_END};
@@ -43,7 +44,8 @@ const cli_command cli_cmd_render = {
     "length error) meets --tolerance, and reports the shares it chose.\n"
     "--pipeline integer draws as the Cortex-M0 firmware does (nrm/fixed_raster.h: the scene baked to\n"
     "fixed point, RGB565 in strips); there --size defaults to 160x128 (at most 512x512), --format to\n"
-    "q2.13, and --method auto plans by --costs FILE, the output of tools/target/run_m0.sh --raw.\n",
+    "q2.13, and --method auto plans by --target NAME's measured table in its cycles, or by --costs FILE\n"
+    "(tools/target/run_costs.sh --raw) in instructions, or in NAME's cycles with both.\n",
     opts, CLI_EXITS_SCENE, 0};
 
 static cJSON *stats_json(const char *scene, const char *out, const render_request *req, const nrm_raster_options *ro,
@@ -80,7 +82,8 @@ static cJSON *stats_json(const char *scene, const char *out, const render_reques
 
 int cmd_render(int argc, char **argv)
 {
-    const char *out = "render.png", *normals_out = NULL, *costs = NULL, *arg;
+    const char *out = "render.png", *normals_out = NULL, *arg;
+    target_costs_opt costs = {NULL, NULL};
     int integer = 0, size_given = 0, c, rc;
     render_request req;
     report_dest d = {0};
@@ -97,7 +100,8 @@ int cmd_render(int argc, char **argv)
         switch (c) {
         case 'o': out = arg; break;
         case OPT_NORMALS_OUT: normals_out = arg; break;
-        case OPT_COSTS: costs = arg; break;
+        case OPT_COSTS: costs.file = arg; break;
+        case OPT_TARGET: costs.target = arg; break;
         case OPT_PIPELINE:
             if (strcmp(arg, "integer") && strcmp(arg, "float"))
                 return cli_fail(EXIT_USAGE, "render", "bad --pipeline '%s': expected float or integer", arg);
@@ -125,9 +129,9 @@ int cmd_render(int argc, char **argv)
         req.h = 128;
     }
     if (integer)
-        return fixed_render_main("render", &req, scene, &no, out, normals_out, costs, &d);
-    if (costs)
-        return cli_fail(EXIT_USAGE, "render", "--costs goes with --pipeline integer");
+        return fixed_render_main("render", &req, scene, &no, out, normals_out, &costs, &d);
+    if (costs.file || costs.target)
+        return cli_fail(EXIT_USAGE, "render", "%s goes with --pipeline integer", costs.target ? "--target" : "--costs");
     if ((rc = render_request_check("render", &req)))
         return rc;
     if (cli_args_only)

@@ -10,9 +10,10 @@
 
 /* The kernel the options ask for: --format f32 (the default) means q2.13 here. */
 static int check_options(const char *cmd, const render_request *req, const char *out, const char *normals_out,
-                         const char *costs, nrm_fxr_kernel *k)
+                         const target_costs_opt *costs, nrm_fxr_kernel *k)
 {
     nrm_format f = req->kernel.format == NRM_FORMAT_F32 ? NRM_FORMAT_Q2_13 : req->kernel.format;
+    int rc;
     if (!cli_ends_with(out, ".png"))
         return cli_fail(EXIT_USAGE, cmd, "bad -o '%s': the integer pipeline writes PNG (RGB565 expanded)", out);
     if (normals_out)
@@ -22,8 +23,12 @@ static int check_options(const char *cmd, const render_request *req, const char 
     if (req->w > NRM_FXR_MAX_SIZE || req->h > NRM_FXR_MAX_SIZE)
         return cli_fail(EXIT_USAGE, cmd, "bad --size %dx%d: the integer pipeline draws at most %dx%d", req->w, req->h,
                         NRM_FXR_MAX_SIZE, NRM_FXR_MAX_SIZE);
-    if (req->is_auto != (costs != NULL))
-        return cli_fail(EXIT_USAGE, cmd, "--method auto with --pipeline integer needs --costs FILE (tools/target/run_m0.sh --raw)");
+    const target_info *t;
+    if (req->is_auto != (costs->file || costs->target))
+        return cli_fail(EXIT_USAGE, cmd, req->is_auto ? "--method auto with --pipeline integer needs --target NAME or --costs FILE"
+                                                      : "--target and --costs go with --method auto");
+    if (costs->target && (rc = target_find(cmd, costs->target, &t)))
+        return rc;
     if (!req->is_auto && !nrm_format_supports(f, req->kernel.method))
         return cli_fail(EXIT_USAGE, cmd, "%s does not run in %s", nrm_method_name(req->kernel.method), nrm_format_name(f));
     *k = (nrm_fxr_kernel){(uint8_t)f, (uint8_t)req->kernel.method.span, (uint8_t)req->kernel.method.norm};
@@ -80,7 +85,7 @@ static cJSON *stats_json(const char *scene, const char *out, const render_reques
 }
 
 int fixed_render_main(const char *cmd, const render_request *req, const char *scene, const normals_opt *no,
-                      const char *out, const char *normals_out, const char *costs, const report_dest *d)
+                      const char *out, const char *normals_out, const target_costs_opt *costs, const report_dest *d)
 {
     nrm_fxr_kernel k;
     int rc = check_options(cmd, req, out, normals_out, costs, &k);
@@ -91,8 +96,9 @@ int fixed_render_main(const char *cmd, const render_request *req, const char *sc
     nrm_scene *s;
     if ((rc = scene_open(cmd, scene, no, &s)))
         return rc;
+    static target_costs tc;
     static target_plan tp;
-    if (req->is_auto && (rc = target_plan_build(cmd, costs, req->tolerance, s, &tp))) {
+    if (req->is_auto && ((rc = target_costs_open(cmd, costs, &tc)) || (rc = target_plan_build(cmd, &tc, req->tolerance, s, &tp)))) {
         nrm_scene_destroy(s);
         return rc;
     }

@@ -3,12 +3,13 @@
 #ifndef SHELLRENDER_FIXED_RENDER_H
 #define SHELLRENDER_FIXED_RENDER_H
 
+#include "fixed/target_costs.h"
 #include "input/scene_source.h"
 #include "io/report.h"
 #include "opts/render_request.h"
 
 /* After render's options: the exit code. */
 int fixed_render_main(const char *cmd, const render_request *req, const char *scene, const normals_opt *no,
-                      const char *out, const char *normals_out, const char *costs, const report_dest *d);
+                      const char *out, const char *normals_out, const target_costs_opt *costs, const report_dest *d);
 
 #endif

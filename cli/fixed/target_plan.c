@@ -1,8 +1,9 @@
-/* target_plan.c - the integer pipeline's plan from the target's counts. */
+/* target_plan.c - the integer pipeline's plan from the target's costs (instructions or a model's cycles). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
+#include "fixed/target_costs.h"
 #include "fixed/target_plan.h"
 #include "nrm/auto.h"
 #include "nrm/methods.h"
@@ -11,40 +12,24 @@ static const double psi_edge_deg[TARGET_PSI_BINS + 1] = {0,  0.5, 2,  5,  10, 15
                                                          45, 50,  55, 60, 65, 70, 75, 80, 85, 90};
 #define D_MARGIN (1.0 / 4096) /* the target's D is computed from Q15 endpoints (plan_pick() in lib/fxraster/fxraster.c) */
 
-/* Instructions a pixel, [candidate][cost span], from run_m0.sh --raw. */
-static int read_costs(const char *cmd, const char *path, nrm_auto_costs *costs, const nrm_kernel *cand)
+/* The plan's costs a pixel, [candidate][cost span]: each fixed kernel's
+ * records in c, in the model's cycles where c has a model, else in
+ * instructions; a float kernel never (the integer pipeline runs none). */
+static void plan_costs(const target_costs *c, nrm_auto_costs *costs, const nrm_kernel *cand)
 {
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return cli_fail(EXIT_NOINPUT, cmd, "cannot read --costs '%s'", path);
-    for (size_t i = 0; i < costs->n; i++)
+    for (size_t i = 0; i < costs->n; i++) {
         for (int k = 0; k < NRM_AUTO_COST_SPANS; k++)
             costs->ns[i][k] = INFINITY;
-    char line[256], kind[32], fmt[32], name[64];
-    double per = 0;
-    unsigned long M, ticks;
-    int spans = 0;
-    while (fgets(line, sizeof line, f)) {
-        if (sscanf(line, "%31s %31s %63s %lu %lu", kind, fmt, name, &M, &ticks) != 5)
-            continue;
-        if (strcmp(kind, "calibrate") == 0 && ticks > 0)
-            per = 2000.0 / (double)ticks;
-        nrm_method m;
-        nrm_format fo;
-        if (strcmp(kind, "span") || nrm_method_parse(name, &m) != NRM_OK || nrm_format_parse(fmt, &fo) != NRM_OK || M == 0)
-            continue;
-        int k = M == 4 ? 0 : M == 16 ? 1 : M == 64 ? 2 : -1;
-        for (size_t i = 0; i < costs->n && k >= 0 && per > 0; i++)
-            if (cand[i].format == fo && nrm_method_index(cand[i].method) == nrm_method_index(m)) {
-                for (int j = k; j < (k == 2 ? NRM_AUTO_COST_SPANS : k + 1); j++)
-                    costs->ns[i][j] = (double)ticks * per / (double)M;
-                spans++;
-            }
+        for (size_t r = 0; r < c->n && cand[i].format != NRM_FORMAT_F32; r++) {
+            const target_cost_row *row = &c->row[r];
+            if (row->format != cand[i].format || nrm_method_index(row->method) != nrm_method_index(cand[i].method))
+                continue;
+            const double *px = c->model ? row->cycles : row->instructions;
+            for (int k = 0; k < NRM_AUTO_COST_SPANS; k++) /* 64-pixel spans stand for longer ones */
+                if (!isnan(px[k < TARGET_PX_64 ? k : TARGET_PX_64]))
+                    costs->ns[i][k] = px[k < TARGET_PX_64 ? k : TARGET_PX_64];
+        }
     }
-    fclose(f);
-    if (per <= 0 || spans == 0)
-        return cli_fail(EXIT_DATA, cmd, "--costs '%s' holds no calibrated span counts (run_m0.sh --raw makes them)", path);
-    return 0;
 }
 
 /* Highlight bins' upper edges on N.H (nrm/fixed_raster.h); the last bin any. */
@@ -89,14 +74,13 @@ static void fill_cells(const nrm_auto_plan *p, nrm_fxr_kernel *cell)
             }
 }
 
-int target_plan_build(const char *cmd, const char *costs_path, const char *tolerance, const nrm_scene *s, target_plan *out)
+int target_plan_build(const char *cmd, const target_costs *tc, const char *tolerance, const nrm_scene *s, target_plan *out)
 {
     nrm_kernel cand[NRM_AUTO_MAX_CANDIDATES];
     nrm_auto_costs costs;
     costs.n = nrm_auto_candidates(cand, NRM_AUTO_MAX_CANDIDATES);
-    int rc = read_costs(cmd, costs_path, &costs, cand);
-    if (!rc)
-        rc = cli_auto_tolerance(cmd, tolerance, s, &out->tol_rad, &out->length_weight);
+    plan_costs(tc, &costs, cand);
+    int rc = cli_auto_tolerance(cmd, tolerance, s, &out->tol_rad, &out->length_weight);
     if (rc)
         return rc;
     for (int i = 0; i < TARGET_PSI_BINS; i++) { /* D <= sin^2(psi / 2) at the bin's upper edge, less the margin */

@@ -1,8 +1,9 @@
 /* target_plan.h - --method auto for the integer pipeline: a plan (nrm_fxr_plan)
- * from the instruction counts measured on the Cortex-M0 target. */
+ * from the costs measured on a target (target_costs.h). */
 #ifndef SHELLRENDER_TARGET_PLAN_H
 #define SHELLRENDER_TARGET_PLAN_H
 
+#include "fixed/target_costs.h"
 #include "nrm/fixed_raster.h"
 #include "nrm/scene.h"
 
@@ -19,11 +20,12 @@ typedef struct target_plan {
     double tol_rad, length_weight; /* cli_auto_tolerance(): the whole scene's, the last highlight bin's */
 } target_plan;
 
-/* costs: what tools/target/run_m0.sh --raw printed (instructions a span by
- * method, format and length); tolerance as render's --tolerance
+/* costs: a target's records (target_costs_read()), a span's cost a pixel by
+ * method, format and length, in costs->model's cycles where it names one,
+ * else in instructions; tolerance as render's --tolerance
  * (cli_auto_tolerance(): a budget in levels bounds the angle and the length
  * error, each by the scene's own level slope).  Costs of 64-pixel spans
  * stand for longer ones.  0, or the exit code after the error. */
-int target_plan_build(const char *cmd, const char *costs, const char *tolerance, const nrm_scene *s, target_plan *out);
+int target_plan_build(const char *cmd, const target_costs *costs, const char *tolerance, const nrm_scene *s, target_plan *out);
 
 #endif

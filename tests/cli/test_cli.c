@@ -747,6 +747,95 @@ static void test_exit_codes(void **state)
     }
 }
 
+/* The kernels a committed table holds: its distinct "span FORMAT METHOD 16" records. */
+static int table_kernels(const char *table)
+{
+    char path[128], line[256], seen[128][64];
+    int n = 0;
+    snprintf(path, sizeof path, "data/targets/%s.costs", table);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    while (fgets(line, sizeof line, f) && n < 128) {
+        char fmt[16], name[40];
+        unsigned m, c;
+        if (sscanf(line, "span %15s %39s %u %u", fmt, name, &m, &c) != 4 || m != 16)
+            continue;
+        snprintf(seen[n], sizeof seen[n], "%s %s", fmt, name);
+        int dup = 0;
+        for (int i = 0; i < n; i++) dup |= strcmp(seen[i], seen[n]) == 0;
+        n += !dup;
+    }
+    fclose(f);
+    return n;
+}
+
+/* What plan a baked file holds: from its plan's table to the end. */
+static char *baked_plan(const char *path)
+{
+    static char buf[2][1 << 18];
+    static int which;
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char *b = buf[which ^= 1];
+    size_t n = fread(b, 1, sizeof buf[0] - 1, f);
+    b[n] = '\0';
+    fclose(f);
+    char *p = strstr(b, "plan_d_upper");
+    assert_non_null(p);
+    return p;
+}
+
+/* methods --target: a row for each kernel of the target's committed table,
+ * every target side by side; bake and render plan from a target's table in
+ * its cycles; a bad target is one line and exit 64. */
+static void test_targets(void **state)
+{
+    (void)state;
+    static const struct { const char *name, *table; } t[] = {{"m0", "m0"}, {"m0plus", "m0"}, {"rv32", "rv32"}, {"m4f", "m4f"}};
+    char args[256];
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        snprintf(args, sizeof args, "methods --target %s --csv", t[i].name);
+        assert_int_equal(run(args), 0);
+        assert_int_equal(count_lines(out), 1 + table_kernels(t[i].table));
+        assert_non_null(strstr(out, ",q2.13,newton,"));
+        snprintf(args, sizeof args, "methods --target %s", t[i].name);
+        assert_int_equal(run(args), 0);
+        assert_int_equal(count_lines(out), 3 + table_kernels(t[i].table));
+    }
+    assert_non_null(strstr(out, "\nf32      fastinv ")); /* the float methods, on the M4F */
+    cJSON *o = json_of("methods --target m0 --json");
+    const cJSON *c = get(get(o, "rows")->child, "cycles");
+    assert_string_equal(get(o, "model")->valuestring, "cortex-m0,muls=1");
+    assert_true(cJSON_IsNumber(get(c, "normalize")) && cJSON_IsNumber(get(c, "pixel_16")));
+    cJSON_Delete(o);
+    assert_int_equal(run("methods --target all"), 0);
+    assert_int_equal(count_lines(out), 2 + table_kernels("m4f")); /* the m4f's kernels are every target's and its float ones */
+    assert_non_null(strstr(out, "m0  m0plus    rv32     m4f\n"));
+    assert_int_equal(run("methods --target m0,m4f --csv"), 0);
+    assert_non_null(strstr(out, "format,method,cycles_pixel_16_m0,cycles_pixel_16_m4f\n"));
+    const char *bad[] = {"methods --target z80", "methods --target m0,z80", "bake sphere-coarse --target z80 -o build/bad.c",
+                         "render --pipeline integer --method auto --target z80 -o build/bad.png"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        int rc = run(bad[i]);
+        if (rc != 64 || count_lines(err) != 1 || out[0] || !strstr(err, "'z80'") || !strstr(err, "m0, m0plus, rv32, m4f"))
+            fail_msg("'%s': exit %d, stderr '%s'", bad[i], rc, err);
+    }
+    assert_int_equal(run("render sphere-coarse --method auto --target m0 -o build/bad.png"), 64); /* the float pipeline */
+    assert_non_null(strstr(err, "--target goes with --pipeline integer"));
+    assert_int_equal(run("render sphere-coarse --pipeline integer --target m0 -o build/bad.png"), 64); /* not auto */
+    assert_int_equal(run("bake mixed-curvature --target m0 -o build/cli-m0.c"), 0);
+    assert_non_null(strstr(out, ", a plan -> "));
+    assert_int_equal(run("bake mixed-curvature --target m4f -o build/cli-m4f.c"), 0);
+    assert_int_equal(run("bake mixed-curvature --costs data/targets/m4f.costs --target m4f -o build/cli-m4f-file.c"), 0);
+    assert_int_equal(run("bake mixed-curvature --costs data/targets/m4f.costs -o build/cli-m4f-ins.c"), 0);
+    assert_string_equal(baked_plan("build/cli-m4f.c"), baked_plan("build/cli-m4f-file.c")); /* the m4f's own table */
+    assert_string_not_equal(baked_plan("build/cli-m0.c"), baked_plan("build/cli-m4f.c")); /* its cycles, not the m0's */
+    assert_string_not_equal(baked_plan("build/cli-m4f.c"), baked_plan("build/cli-m4f-ins.c")); /* cycles, not instructions */
+    assert_int_equal(run("render mixed-curvature --pipeline integer --method auto --target rv32 -o build/cli-rv32.png"), 0);
+    assert_non_null(strstr(out, "\nauto: "));
+    assert_int_equal(run("bake sphere-coarse --costs build/no-such-costs --target m0 -o build/bad.c"), 66);
+}
+
 /* Progress on stderr when it is a terminal (script(1) gives one), after the
  * delay (0 here); none under --quiet, none when stderr is not a terminal. */
 static void test_progress(void **state)
@@ -796,6 +885,7 @@ int main(void)
         cmocka_unit_test(test_json_types),
         cmocka_unit_test(test_defaults),
         cmocka_unit_test(test_exit_codes),
+        cmocka_unit_test(test_targets),
         cmocka_unit_test(test_progress),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

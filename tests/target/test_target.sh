@@ -3,13 +3,15 @@
 # target (m0, rv32 or m4f; make check runs it for every target whose tools
 # are installed, after `make firmware-TARGET`).
 # The costs program runs to its end with its meter exact (the
-# 2000-instruction loop reads 2000; on the M4F the float program too).  For
+# 2000-instruction loop reads 2000; on the M4F the float program too), and
+# the committed table data/targets/TARGET.costs is its output (run_costs.sh
+# --raw --cycles: instructions and every model's cycles, traced in seconds).  For
 # sphere-coarse, cube-hard and mixed-curvature at 160x128, and
 # mixed-curvature at 240x240: the firmware's frames, every method and
 # format, are the host twin's byte for byte (run_render.sh), and its
 # classical q2.13 frame is render --pipeline integer's PNG byte for byte.
 # On mixed-curvature, --method auto at 0.5 levels, planned from this
-# target's costs.txt: every pixel within 0.5 levels of the exact model (and
+# target's table in its cycles (the Makefile's TGT_PLAN): every pixel within 0.5 levels of the exact model (and
 # on five more scenes, drawn by the host build; and at 0.25, 2 and 8 levels
 # on three).  Its frame's instructions over those of the cheapest single
 # method that meets the budget at every pixel are printed, not enforced;
@@ -22,6 +24,9 @@ ok() { pass=$((pass + 1)); }
 bad() { echo "$tgt_label: $*"; fail=$((fail + 1)); }
 mkdir -p "build/$tgt"
 if (sh tools/target/run_costs.sh "$tgt" >"build/$tgt/costs.table" 2>"build/$tgt/costs.err"); then ok; else bad "costs: $(cat "build/$tgt/costs.err")"; fi
+if (sh tools/target/run_costs.sh "$tgt" --raw --cycles >"build/$tgt/costs.measured" 2>"build/$tgt/costs.err") &&
+    cmp -s "build/$tgt/costs.measured" "$tgt_table"; then ok
+else bad "$tgt_table is not this firmware's costs (make target-costs): $(cat "build/$tgt/costs.err")"; fi
 for scene in sphere-coarse cube-hard mixed-curvature mixed-curvature-240x240; do
     dir=build/$tgt/frames-$scene size=160x128 name=$scene
     case $scene in *-240x240) size=240x240 name=${scene%-240x240} ;; esac
@@ -47,10 +52,9 @@ if [ -f "$r" ]; then
         tgt_auto_ratio "$r" "$c" | awk -v l="$tgt_label" '$1 != "instructions" { printf "%s: auto on mixed-curvature, 0.5 lv everywhere, %s of %s %s %s cycles\n", l, $2, $3, $4, $1 }'
     fi
 fi
-# auto's budget on more scenes, from the same counts (frame_errors draws with the host build, byte for byte the target's)
-costs=build/$tgt/costs.txt
+# auto's budget on more scenes, from the same plan (frame_errors draws with the host build, byte for byte the target's)
 for scene in sphere-coarse cube-hard torus sphere-fine big-triangles; do
-    line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$scene" 160x128 0.5 "$costs" 0.5lv | grep '^error auto')
+    line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$scene" 160x128 0.5 "$tgt_table" 0.5lv "$tgt" | grep '^error auto')
     set -- $line
     if [ "${8:-x}" = 0 ] && awk -v w="${4:-9}" 'BEGIN { exit !(w <= 0.5) }'; then ok; else bad "$scene: auto over 0.5 levels: $line"; fi
 done
@@ -58,7 +62,7 @@ done
 # kernel 54 levels off into big-triangles' plan)
 for tol in 0.25 2 8; do
     for scene in big-triangles mixed-curvature sphere-coarse; do
-        line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$scene" 160x128 "$tol" "$costs" "${tol}lv" | grep '^error auto')
+        line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$scene" 160x128 "$tol" "$tgt_table" "${tol}lv" "$tgt" | grep '^error auto')
         set -- $line
         if [ "${8:-x}" = 0 ] && awk -v w="${4:-99}" -v t="$tol" 'BEGIN { exit !(w <= t) }'; then ok; else bad "$scene: auto over $tol levels: $line"; fi
     done

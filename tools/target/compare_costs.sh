@@ -2,11 +2,10 @@
 # compare_costs.sh [--cycles] TARGET... - the targets' costs side by side
 # (make bench): for every method and format, instructions a pixel on 16-
 # and 64-pixel spans and for one normalize, a column set a target, from
-# build/TARGET/costs.txt (run_costs.sh --raw) and, on a target with an FPU,
-# its float program's run (build/TARGET/float_costs.elf).  --cycles adds
-# the same in cycles, a column set a cycle model (targets.sh: tgt_models),
-# from costs.txt's "cycles" records (run_costs.sh --cycles adds them where
-# they are missing) and the float program traced.
+# build/TARGET/costs.txt (run_costs.sh --raw: on a target with an FPU, the
+# float program's records too).  --cycles adds the same in cycles, a column
+# set a cycle model (targets.sh: tgt_models), from costs.txt's "cycles"
+# records (run_costs.sh --cycles adds them where they are missing).
 set -eu
 . tools/target/targets.sh
 cycles=0
@@ -21,16 +20,6 @@ for t; do
             { echo "compare_costs: build/$t/costs.txt is not costs.elf's (make firmware-$t)" >&2; exit 70; }
     fi
     cp "build/$t/costs.txt" "$tmp/$t.txt"
-    if [ -f "build/$t/float_costs.elf" ]; then
-        tgt_need_run compare_costs
-        if [ "$cycles" = 1 ]; then
-            tgt_trace compare_costs "build/$t/float_costs.elf" "$tmp/$t.float"
-            cat "$tmp/$t.float.cycles" >>"$tmp/$t.float"
-        else
-            tgt_run compare_costs "build/$t/float_costs.elf" "$tmp/$t.float"
-        fi
-        cat "$tmp/$t.float" >>"$tmp/$t.txt"
-    fi
     echo "$t: $tgt_title"
     models="${models:+$models+}$tgt_models"
 done

@@ -10,10 +10,11 @@
 # (build/m4f/float_costs.elf, common/float_costs.c).  Every figure is a
 # take of the board's meter, in instructions (common/target.h); the run
 # fails unless the meter reads 2000 for the firmware's 2000-instruction
-# loop.  --raw prints costs.elf's lines as they came (what bake --costs
-# reads).
+# loop.  --raw prints the programs' lines as they came, costs.elf's then
+# float_costs.elf's (what bake --costs reads; data/targets/TARGET.costs is
+# --raw --cycles, make target-costs).
 # --cycles runs the same firmware traced instead (targets.sh: tgt_trace,
-# minutes), and adds each of the target's cycle models (tgt_models) in the
+# seconds), and adds each of the target's cycle models (tgt_models) in the
 # same columns, in cycles; the 48 MHz column goes.  Its --raw output is the
 # instruction records followed by the "cycles MODEL RECORD" ones
 # (docs/targets.md), and it adds those to build/TARGET/costs.txt where that
@@ -35,18 +36,17 @@ tgt_need_run run_costs
 out=$(mktemp)
 trap 'rm -f "$out" "$out".*' EXIT
 if [ "$cycles" = 1 ]; then run=tgt_trace; else run=tgt_run; fi
+: >"$out.cycles" && : >"$out.float.cycles"
 $run run_costs "build/$tgt/costs.elf" "$out"
+if [ -f "build/$tgt/float_costs.elf" ]; then $run run_costs "build/$tgt/float_costs.elf" "$out.float"; else : >"$out.float"; fi
 if [ "$cycles" = 1 ]; then
     costs=build/$tgt/costs.txt
-    if [ -f "$costs" ] && grep -v '^cycles ' "$costs" | cmp -s - "$out"; then
-        cat "$out" "$out.cycles" >"$out.costs" && touch -r "$costs" "$out.costs" && mv "$out.costs" "$costs"
+    cat "$out" "$out.float" >"$out.ins"
+    if [ -f "$costs" ] && grep -v '^cycles ' "$costs" | cmp -s - "$out.ins"; then
+        cat "$out.ins" "$out.cycles" "$out.float.cycles" >"$out.costs" && touch -r "$costs" "$out.costs" && mv "$out.costs" "$costs"
     fi
-else
-    : >"$out.cycles"
 fi
-if [ "$raw" = 1 ]; then cat "$out" "$out.cycles"; exit 0; fi
-: >"$out.float.cycles"
-if [ -f "build/$tgt/float_costs.elf" ]; then $run run_costs "build/$tgt/float_costs.elf" "$out.float"; else : >"$out.float"; fi
+if [ "$raw" = 1 ]; then cat "$out" "$out.float" "$out.cycles" "$out.float.cycles"; exit 0; fi
 if [ "$cycles" = 1 ]; then
     echo "$tgt_title: instructions, counted exactly (the 2000-instruction loop read 2000), and cycles as modelled (docs/cycle-models.md)"
 else

@@ -52,7 +52,7 @@ cmp -s "$dir/target.frames" "$dir/host.frames" ||
     { echo "run_render: $tgt $scene: the target's frames differ from the host twin's" >&2; exit 1; }
 build/rel/tools/strips_to_png "$dir" <"$dir/target.txt"
 plan=
-if grep -q '^frame auto' "$dir/target.txt"; then plan="build/$tgt/costs.txt 0.5lv"; fi
+if grep -q '^frame auto' "$dir/target.txt"; then plan="$tgt_table 0.5lv $tgt"; fi # the firmware's plan (Makefile: TGT_PLAN)
 # shellcheck disable=SC2086
 SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$name" "$size" 0.5 $plan >"$dir/errors.txt"
 awk '

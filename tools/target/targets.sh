@@ -1,7 +1,10 @@
 # targets.sh - sourced by the runners: what each target is.
 #   tgt_select TARGET PROGRAM   m0 (the micro:bit's Cortex-M0), rv32 (the sifive_e's
 #                               RV32IMAC) or m4f (the mps2-an386's Cortex-M4F); sets
-#                               tgt_board, tgt_label, tgt_models and tgt_clocks, and
+#                               tgt_board, tgt_label, tgt_models, tgt_clocks and
+#                               tgt_table (data/targets/TARGET.costs, which auto's
+#                               firmware plan is made from, in the first model: the
+#                               Makefile's TGT_PLAN), and
 #                               sources the board's qemu.sh (tgt_title, tgt_qemu_tool,
 #                               tgt_qemu_args, tgt_qemu ELF)
 #   tgt_need_build PROGRAM      exit 69 naming the first build tool missing
@@ -36,6 +39,7 @@ tgt_select() {
          tgt_models="cortex-m4f" tgt_clocks= ;;
     *) echo "$2: unknown target '$tgt' (one of: $tgt_targets)" >&2; exit 64 ;;
     esac
+    tgt_table=data/targets/$tgt.costs
     . tools/target/boards/$tgt_board/qemu.sh
 }
 

@@ -3,11 +3,14 @@
  * model (fixed_compare.h), on the host: the firmware draws the same bytes
  * (run_render.sh checks it).  One line a kernel:
  *   error FORMAT METHOD MAX_LEVELS MEAN_LEVELS MAX_DEG PIXELS OVER_BUDGET
- * Usage: frame_errors SCENE WxH BUDGET_LEVELS [COSTS TOLERANCE] */
+ * Usage: frame_errors SCENE WxH BUDGET_LEVELS [COSTS TOLERANCE [TARGET]]:
+ * the plan from the costs file COSTS, in TARGET's cycles where named
+ * (target_costs.h), as bake --costs COSTS [--target TARGET] makes it. */
 #include <stdio.h>
 #include <stdlib.h>
 #include "cli.h"
 #include "fixed/fixed_compare.h"
+#include "fixed/target_costs.h"
 #include "fixed/target_plan.h"
 #include "input/scene_source.h"
 #include "nrm/methods.h"
@@ -28,8 +31,8 @@ static int report(const nrm_baked *b, const char *fmt, const char *name, nrm_fxr
 int main(int argc, char **argv)
 {
     int w, h, rc;
-    if (argc != 4 && argc != 6)
-        return cli_fail(EXIT_USAGE, "frame_errors", "usage: frame_errors SCENE WxH BUDGET_LEVELS [COSTS TOLERANCE]");
+    if (argc != 4 && argc != 6 && argc != 7)
+        return cli_fail(EXIT_USAGE, "frame_errors", "usage: frame_errors SCENE WxH BUDGET_LEVELS [COSTS TOLERANCE [TARGET]]");
     if ((rc = cli_parse_image_size("frame_errors", argv[2], &w, &h)))
         return rc;
     double budget = atof(argv[3]);
@@ -37,9 +40,11 @@ int main(int argc, char **argv)
     nrm_scene *s;
     if ((rc = scene_open("frame_errors", argv[1], &no, &s)))
         return rc;
+    static target_costs tc;
     static target_plan tp;
     nrm_baked *b = NULL;
-    if (argc == 6 && (rc = target_plan_build("frame_errors", argv[4], argv[5], s, &tp))) {
+    target_costs_opt co = {argc > 4 ? argv[4] : NULL, argc > 6 ? argv[6] : NULL};
+    if (argc > 4 && ((rc = target_costs_open("frame_errors", &co, &tc)) || (rc = target_plan_build("frame_errors", &tc, argv[5], s, &tp)))) {
         nrm_scene_destroy(s);
         return rc;
     }
@@ -60,7 +65,7 @@ int main(int argc, char **argv)
             nrm_fxr_kernel k = {(uint8_t)f, (uint8_t)m.span, (uint8_t)m.norm};
             rc = report(b, nrm_format_name((nrm_format)f), nrm_method_name(m), k, NULL, &exact, budget);
         }
-    if (!rc && argc == 6)
+    if (!rc && argc > 4)
         rc = report(b, "auto", "auto", FIXED_EXACT_KERNEL, &tp.plan, &exact, budget);
     fixed_frame_free(&exact);
     nrm_baked_destroy(b);
