@@ -13,6 +13,11 @@ typedef struct image_rgbf { int w, h; const float *rgb; } image_rgbf;        /* 
 
 int image_write_png(const char *path, const void *image_rgb8_ptr, char *err, size_t errlen);
 
+/* Which reader a file needs, by its magic number; IMAGE_UNREADABLE with
+ * err set where it cannot be opened or is neither. */
+typedef enum image_kind { IMAGE_UNREADABLE, IMAGE_PNG, IMAGE_EXR } image_kind;
+image_kind image_sniff(const char *path, char *err, size_t errlen);
+
 /* Read an image as float RGBA, at full precision and as stored: PNG of 8 or
  * 16 bits as v/255 or v/65535 (no transfer function undone, no compositing:
  * palettes and gray expanded, tRNS to alpha), EXR channels R, G, B and A

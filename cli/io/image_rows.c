@@ -361,26 +361,15 @@ static int exr_row(image_rows *r, float *out, char *err, size_t errlen)
 int image_rows_open(const char *path, image_rows **out, image_info *info, char *err, size_t errlen)
 {
     *out = NULL;
-    unsigned char magic[8] = {0};
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, errlen, "cannot open");
+    image_kind kind = image_sniff(path, err, errlen);
+    if (kind == IMAGE_UNREADABLE)
         return 1;
-    }
-    size_t n = fread(magic, 1, sizeof magic, f);
-    fclose(f);
-    int png = n >= 8 && png_sig_cmp(magic, 0, 8) == 0;
-    int exr = n >= 4 && magic[0] == 0x76 && magic[1] == 0x2f && magic[2] == 0x31 && magic[3] == 0x01;
-    if (!png && !exr) {
-        snprintf(err, errlen, "neither a PNG nor an OpenEXR file");
-        return 1;
-    }
     image_rows *r = calloc(1, sizeof *r);
     if (!r) {
         snprintf(err, errlen, "out of memory");
         return 1;
     }
-    if (png ? png_open(r, path, err, errlen) : exr_open(r, path, err, errlen)) {
+    if (kind == IMAGE_PNG ? png_open(r, path, err, errlen) : exr_open(r, path, err, errlen)) {
         image_rows_close(r);
         return 1;
     }

@@ -1,7 +1,7 @@
 /* error_model_fixed.c - nrm_fx_error_bound(): see nrm/fixed_error_model.h. */
 #include <math.h>
 #include <threads.h>
-#include "fixed/fixed_internal.h"
+#include "fixed/fixed_span_internal.h"
 #include "fixed/fixed_tables.h"
 #include "error/fixed_bounds.h"
 #include "nrm/fixed_error_model.h"
@@ -135,22 +135,6 @@ double nrm_fx_bound_recurrence_(nrm_format f, nrm_method m, double psi, size_t M
            plane_lsb(f, psi);
 }
 
-/* fixed_span_dichotomy.c's r_L = reciprocal(z_L), the same integer steps. */
-static int64_t dichotomy_reciprocal(nrm_span_kind kind, int F, int64_t z)
-{
-    static const int64_t c13[3][3] = {NRM_FX13_CHEB1, NRM_FX13_CHEB2, NRM_FX13_PAPER2};
-    static const int64_t c16[3][3] = {NRM_FX16_CHEB1, NRM_FX16_CHEB2, NRM_FX16_PAPER2};
-    int64_t zmin = F == 13 ? NRM_FX13_ZMIN : NRM_FX16_ZMIN;
-    if (kind == NRM_SPAN_DICHOTOMY || z < zmin) {
-        uint64_t v30 = (uint64_t)(((int64_t)2 << F) + z) << (30 - F);
-        uint64_t s30 = nrm_fx_isqrt64_(v30 << 30);
-        return (int64_t)((((uint64_t)1 << (30 + F)) + s30 / 2) / s30);
-    }
-    int p = kind == NRM_SPAN_DICHOTOMY_CHEB1 ? 0 : kind == NRM_SPAN_DICHOTOMY_CHEB2 ? 1 : 2;
-    const int64_t *c = F == 13 ? c13[p] : c16[p];
-    return c[0] + nrm_fx_round_shift_((c[1] + nrm_fx_round_shift_(c[2] * z, F)) * z, F);
-}
-
 /* Each bisection out = round((N_lo + N_hi) r_L) against the model's
  * (M_lo + M_hi) rho_L, rho_L = 1/sqrt(2 + 2 cos(psi/2^L)), unit M: a
  * component's error e_L <= 2 r_L e_(L-1) + |r_L/rho_L - 1| 2^F + 0.5 LSB
@@ -172,7 +156,7 @@ double nrm_fx_bound_dichotomy_(nrm_format f, nrm_method m, double psi, size_t M)
             int64_t z = z0 < 0 ? 0 : z0 > (2 << F) ? (2 << F) : z0;
             double e = e0;
             for (int l = 1; l <= L; l++) {
-                int64_t r = dichotomy_reciprocal(m.span, F, z);
+                int64_t r = nrm_fx_dichotomy_reciprocal_(m.span, F, z);
                 double rr = (double)r / one, rho = 1.0 / sqrt(2.0 + 2.0 * cos(ldexp(psi, -l)));
                 e = 2.0 * rr * e + fabs(rr / rho - 1.0) * one + 0.5;
                 z = nrm_fx_round_shift_((((int64_t)2 << F) + z) * r, F);

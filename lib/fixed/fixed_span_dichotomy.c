@@ -10,7 +10,7 @@
 
 #define MAX_DEPTH 24
 
-static int64_t reciprocal(nrm_span_kind kind, int F, int64_t z)
+int64_t nrm_fx_dichotomy_reciprocal_(nrm_span_kind kind, int F, int64_t z)
 {
     static const int64_t c13[3][3] = {NRM_FX13_CHEB1, NRM_FX13_CHEB2, NRM_FX13_PAPER2};
     static const int64_t c16[3][3] = {NRM_FX16_CHEB1, NRM_FX16_CHEB2, NRM_FX16_PAPER2};
@@ -56,7 +56,7 @@ void nrm_fx_span_dichotomy_(nrm_span_kind kind, const nrm_fx_arc_ *arc, size_t M
     while (depth < MAX_DEPTH && ((size_t)1 << depth) < M - 1)
         depth++;
     for (int L = 1; L <= depth; L++) {
-        r[L] = reciprocal(kind, F, zl);
+        r[L] = nrm_fx_dichotomy_reciprocal_(kind, F, zl);
         zl = nrm_fx_round_shift_((((int64_t)2 << F) + zl) * r[L], F);
     }
     nrm_fx_put30_(o, 0, arc->a);

@@ -34,6 +34,11 @@ static inline nrm_fq3_ nrm_fx_comb30_(nrm_fq3_ a, int64_t ca, nrm_fq3_ k, int64_
 }
 
 nrm_fx3 nrm_fx_normalize_checked_(nrm_format f, nrm_normalizer m, nrm_fx3 v);
+/* The dichotomy kernels' 1/|N_lo + N_hi| for N_lo.N_hi = z (format F): the
+ * exact 1/sqrt(2 + z), or the variant's quantized polynomial (seed eqs. (8),
+ * (9), fixed/fixed_tables.h) where z is at least its domain's floor; the
+ * error model replays the same steps (error/error_model_fixed.c). */
+int64_t nrm_fx_dichotomy_reciprocal_(nrm_span_kind kind, int F, int64_t z);
 /* The kernels, nrm_fx_span_<fixed_kernel>_ of nrm/method_list.h's rows. */
 #define NRM_FX_SPAN_KERNEL_(ID, token, name, kernel, fixed_kernel, ...) \
     void nrm_fx_span_##fixed_kernel##_(nrm_span_kind kind, const nrm_fx_arc_ *arc, size_t M, const nrm_fx_out_ *o);
