@@ -10,22 +10,6 @@
 
 #define MAX_DEPTH 24
 
-int64_t nrm_fx_dichotomy_reciprocal_(nrm_span_kind kind, int F, int64_t z)
-{
-    static const int64_t c13[3][3] = {NRM_FX13_CHEB1, NRM_FX13_CHEB2, NRM_FX13_PAPER2};
-    static const int64_t c16[3][3] = {NRM_FX16_CHEB1, NRM_FX16_CHEB2, NRM_FX16_PAPER2};
-    int64_t zmin = F == 13 ? NRM_FX13_ZMIN : NRM_FX16_ZMIN;
-    if (kind == NRM_SPAN_DICHOTOMY || z < zmin) {
-        /* 1/sqrt(v), v = 2 + z: sqrt in Q30 from v in Q30, reciprocal in F bits */
-        uint64_t v30 = (uint64_t)(((int64_t)2 << F) + z) << (30 - F);
-        uint64_t s30 = nrm_fx_isqrt64_(v30 << 30);
-        return (int64_t)((((uint64_t)1 << (30 + F)) + s30 / 2) / s30);
-    }
-    int p = kind == NRM_SPAN_DICHOTOMY_CHEB1 ? 0 : kind == NRM_SPAN_DICHOTOMY_CHEB2 ? 1 : 2;
-    const int64_t *c = F == 13 ? c13[p] : c16[p];
-    return c[0] + nrm_fx_round_shift_((c[1] + nrm_fx_round_shift_(c[2] * z, F)) * z, F);
-}
-
 static void bisect(const nrm_fx_out_ *o, size_t lo, size_t hi, const int64_t *r, int depth)
 {
     while (hi - lo >= 2) {

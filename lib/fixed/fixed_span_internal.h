@@ -3,6 +3,7 @@
 #define NRM_FIXED_SPAN_INTERNAL_H
 
 #include "fixed/fixed_internal.h"
+#include "fixed/fixed_tables.h"
 
 /* The pair's plane and angle, Q30 unit vectors (as nrm_arc_ in span_internal.h). */
 typedef struct nrm_fx_arc_ {
@@ -38,7 +39,21 @@ nrm_fx3 nrm_fx_normalize_checked_(nrm_format f, nrm_normalizer m, nrm_fx3 v);
  * exact 1/sqrt(2 + z), or the variant's quantized polynomial (seed eqs. (8),
  * (9), fixed/fixed_tables.h) where z is at least its domain's floor; the
  * error model replays the same steps (error/error_model_fixed.c). */
-int64_t nrm_fx_dichotomy_reciprocal_(nrm_span_kind kind, int F, int64_t z);
+static inline int64_t nrm_fx_dichotomy_reciprocal_(nrm_span_kind kind, int F, int64_t z)
+{
+    static const int64_t c13[3][3] = {NRM_FX13_CHEB1, NRM_FX13_CHEB2, NRM_FX13_PAPER2};
+    static const int64_t c16[3][3] = {NRM_FX16_CHEB1, NRM_FX16_CHEB2, NRM_FX16_PAPER2};
+    int64_t zmin = F == 13 ? NRM_FX13_ZMIN : NRM_FX16_ZMIN;
+    if (kind == NRM_SPAN_DICHOTOMY || z < zmin) {
+        /* 1/sqrt(v), v = 2 + z: sqrt in Q30 from v in Q30, reciprocal in F bits */
+        uint64_t v30 = (uint64_t)(((int64_t)2 << F) + z) << (30 - F);
+        uint64_t s30 = nrm_fx_isqrt64_(v30 << 30);
+        return (int64_t)((((uint64_t)1 << (30 + F)) + s30 / 2) / s30);
+    }
+    int p = kind == NRM_SPAN_DICHOTOMY_CHEB1 ? 0 : kind == NRM_SPAN_DICHOTOMY_CHEB2 ? 1 : 2;
+    const int64_t *c = F == 13 ? c13[p] : c16[p];
+    return c[0] + nrm_fx_round_shift_((c[1] + nrm_fx_round_shift_(c[2] * z, F)) * z, F);
+}
 /* The kernels, nrm_fx_span_<fixed_kernel>_ of nrm/method_list.h's rows. */
 #define NRM_FX_SPAN_KERNEL_(ID, token, name, kernel, fixed_kernel, ...) \
     void nrm_fx_span_##fixed_kernel##_(nrm_span_kind kind, const nrm_fx_arc_ *arc, size_t M, const nrm_fx_out_ *o);

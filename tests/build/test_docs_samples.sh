@@ -52,6 +52,15 @@ sh "$tool" --bench "$page" >/dev/null
 check "--bench stamps its block" grep -q "^# measured [0-9-]* on $(uname -m), " "$page"
 check "--bench writes it" grep -qx 'timed' "$page"
 check "--check ignores timing blocks" sh "$tool" --check "$page" >/dev/null
+cat >"$dir/escape.md" <<'MD'
+<!-- sample: printf 'y\n' -->
+```text
+$ printf 'y\n'
+z
+```
+MD
+out=$(sh "$tool" --check "$dir/escape.md" 2>&1) || :
+check "--check finds a command with a backslash escape in its block ($out)" sh -c 'printf "%s" "$1" | grep -q "has drifted"' _ "$out"
 cat >"$dir/multi.md" <<'MD'
 <!-- sample: echo a >"$TMPF" ;; cat "$TMPF" -->
 ```text

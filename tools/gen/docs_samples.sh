@@ -99,8 +99,9 @@ for f in "$@"; do
             bad=0
             while IFS= read -r c; do
                 first=${c%% ;; *}
-                block() { awk -v c="$first" '{ l = $0; sub(/^[ \t]*/, "", l) } l == "$ " c { on = 1; next } on && l ~ /^```/ { exit } on' "$1"; }
-                if [ -z "$(awk -v c="$first" '{ sub(/^[ \t]*/, "") } $0 == "$ " c' "$f")" ]; then
+                # the command through the environment: awk -v would turn its \n into a newline
+                block() { C=$first awk '{ l = $0; sub(/^[ \t]*/, "", l) } l == "$ " ENVIRON["C"] { on = 1; next } on && l ~ /^```/ { exit } on' "$1"; }
+                if [ -z "$(C=$first awk '{ sub(/^[ \t]*/, "") } $0 == "$ " ENVIRON["C"]' "$f")" ]; then
                     bad=$((bad + 1)); echo "doc samples: $f: no block shows \`$c\` (make docs)"; continue
                 fi
                 want=$(block "$f"); got=$(block "$work.new")
