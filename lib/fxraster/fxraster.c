@@ -276,17 +276,19 @@ static uint32_t highlight_bin(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh, 
     if (D > (1u << 29))
         return p->highlight_bins - 1;
     int32_t top = 0; /* max over lights and ends of N.H before the scale, Q28 */
-    for (uint32_t l = 0; l < sh->n; l++) {
-        const int32_t *h = sh->light[l].h;
-        int32_t da = (na[0] >> 13) * h[0] + (na[1] >> 13) * h[1] + (na[2] >> 13) * h[2];
-        int32_t db = (nb[0] >> 13) * h[0] + (nb[1] >> 13) * h[1] + (nb[2] >> 13) * h[2];
+    for (const nrm_fxr_light_term_ *t = sh->light, *end = t + sh->n; t < end; t++) {
+        int32_t da = (na[0] >> 13) * t->h[0], db = (nb[0] >> 13) * t->h[0];
+        da += (na[1] >> 13) * t->h[1];
+        db += (nb[1] >> 13) * t->h[1];
+        da += (na[2] >> 13) * t->h[2];
+        db += (nb[2] >> 13) * t->h[2];
         top = da > top ? da : top;
         top = db > top ? db : top;
     }
     uint32_t q = (((uint32_t)top >> 13) * s15) >> 15;        /* Q15 */
     uint32_t bound = q + ((q * (D >> 15)) >> 15) + 2;        /* rounded up past the truncations */
-    uint32_t hb = 0;
-    while (hb + 1 < p->highlight_bins && bound > p->h_upper[hb])
+    uint32_t hb = 0, n = p->highlight_bins - 1;
+    while (hb < n && bound > p->h_upper[hb])
         hb++;
     return hb;
 }
@@ -303,28 +305,37 @@ static uint32_t scaled_sq(uint32_t v, uint32_t s15)
  * truncations move |a|^2 by under 1.1e-4, the scale's roundings by under
  * 0.8e-4, within the plan's margin (cli/fixed/target_plan.c). */
 static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh, const int32_t na[3],
-                                const int32_t nb[3], uint32_t sqa, uint32_t sqb, uint32_t s, uint32_t M)
+                                const int32_t nb[3], uint32_t sqa, uint32_t sqb, uint32_t s, uint32_t M, int halves)
 {
+    /* each bin as soon as its inputs are: la and lb, then D, die early (the M0's eight low registers) */
     uint32_t s15 = s >> 15, la = scaled_sq(sqa, s15), lb = scaled_sq(sqb, s15), half = 0;
+    uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
+    uint32_t t = gap <= (1u << 19) ? 0 : gap <= 429496729u && gap * 10 <= big ? 1 : 2; /* gap <= big / 10: no divide, no 64 bits */
+    uint32_t ea = dist1(la), eb = dist1(lb), e = ea > eb ? ea : eb;
     NRM_FX_UNROLL3_
     for (int k = 0; k < 3; k++) {
         int32_t d = (na[k] - nb[k] + (1 << 13)) >> 14; /* (a - b) / 2 before the scale, Q15 */
         half += (uint32_t)(d * d);
     }
-    uint32_t ea = dist1(la), eb = dist1(lb), e = ea > eb ? ea : eb;
     uint32_t D = half >= (1u << 30) ? UINT32_MAX : e + scaled_sq(half, s15); /* beyond 90 deg: the last bin */
     if (D < e)
         D = UINT32_MAX;
-    uint32_t i = 0;
-    while (i < p->psi_bins && D > p->d_upper[i])
-        i++;
+    uint32_t hb = p->highlight_bins < 2 || !sh->pow ? 0 : highlight_bin(p, sh, na, nb, s15, D);
+    uint32_t i = 0, n = p->psi_bins;
+    if (halves) { /* ascending and n <= 31: the count of edges below D, as the search below */
+        i = n > 15 && D > p->d_upper[15] ? 16 : 0;
+        i += i + 7 < n && D > p->d_upper[i + 7] ? 8 : 0;
+        i += i + 3 < n && D > p->d_upper[i + 3] ? 4 : 0;
+        i += i + 1 < n && D > p->d_upper[i + 1] ? 2 : 0;
+        i += i < n && D > p->d_upper[i];
+    } else {
+        while (i < n && D > p->d_upper[i])
+            i++;
+    }
     uint32_t j = 0; /* the least j with M <= 2^(j+1) */
     while (j + 1 < p->length_bins && M > (2u << j))
         j++;
-    uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
-    uint32_t t = gap <= (1u << 19) ? 0 : gap <= 429496729u && gap * 10 <= big ? 1 : 2; /* gap <= big / 10: no divide, no 64 bits */
-    uint32_t hb = p->highlight_bins < 2 || !sh->pow ? 0 : highlight_bin(p, sh, na, nb, s15, D);
-    return p->cell[((hb * NRM_FXR_PLAN_RATIOS + t) * (p->psi_bins + 1) + i) * p->length_bins + j];
+    return p->cell[((hb * NRM_FXR_PLAN_RATIOS + t) * (n + 1) + i) * p->length_bins + j];
 }
 
 /* Q28 n scaled by s (Q30) into format f's raw value, round(|n| s / 2^k)
@@ -355,12 +366,23 @@ NRM_FX_NOINLINE_ static void ends_to_format(nrm_format f, const int32_t na[3], c
     }
 }
 
+/* Whether the angle bin's search may go by halves (plan_pick()): d_upper
+ * ascends, as nrm/fixed_raster.h has it, and psi_bins <= 31. */
+static int plan_halves(const nrm_fxr_plan *p)
+{
+    int d = p->psi_bins <= 31;
+    for (uint32_t i = 1; d && i < p->psi_bins; i++)
+        d = p->d_upper[i - 1] <= p->d_upper[i];
+    return d;
+}
+
 typedef struct strip_ctx {
     const nrm_fxr_scene *s;
     const nrm_fxr_strip *buf;
     const nrm_fxr_plan *plan;
     nrm_fxr_kernel k;
     uint32_t checked[4]; /* the plan's kernels checked so far (packed; 0: none) */
+    int halves;          /* plan_halves(plan) */
     nrm_fxr_shader_ sh;
     nrm_fxr_stats *st;
     int y0;
@@ -437,7 +459,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     view_at(cx, t, k, x0 + (M - 1) / 2); /* V, L, H: the shader's, and the plan's highlight */
     nrm_fxr_kernel kk = cx->k;
     if (cx->plan) {
-        kk = plan_pick(cx->plan, &cx->sh, na, nb, sqa, sqb, s, (uint32_t)M);
+        kk = plan_pick(cx->plan, &cx->sh, na, nb, sqa, sqb, s, (uint32_t)M, cx->halves);
         uint32_t key = 1u << 24 | (uint32_t)kk.format << 16 | (uint32_t)kk.span << 8 | kk.norm;
         if (key != cx->checked[0] && key != cx->checked[1] && key != cx->checked[2] && key != cx->checked[3]) {
             if (!supported(kk)) /* a plan's cells are checked where a span picks them */
@@ -538,6 +560,7 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     strip_ctx cx; /* the shader's terms are set by nrm_fxr_shader_material_ before a triangle is drawn */
     cx.s = s; cx.buf = buf; cx.plan = plan; cx.k = k; cx.st = st; cx.y0 = y0;
     cx.checked[0] = cx.checked[1] = cx.checked[2] = cx.checked[3] = 0;
+    cx.halves = plan ? plan_halves(plan) : 0;
     cx.sh.n = 0;
     cx.sh.pow = NULL;
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
