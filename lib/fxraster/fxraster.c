@@ -332,8 +332,8 @@ static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh
         while (i < n && D > p->d_upper[i])
             i++;
     }
-    uint32_t j = 0; /* the least j with M <= 2^(j+1) */
-    while (j + 1 < p->length_bins && M > (2u << j))
+    uint32_t j = 0; /* the least j with M <= 2^(j+1): (M - 1) >> (j + 1) = 0 */
+    for (uint32_t m = (M - 1) >> 1, L = p->length_bins - 1; m && j < L; m >>= 1)
         j++;
     return p->cell[((hb * NRM_FXR_PLAN_RATIOS + t) * (n + 1) + i) * p->length_bins + j];
 }
