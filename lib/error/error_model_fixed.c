@@ -87,14 +87,23 @@ double nrm_fx_bound_rounded_(nrm_format f, nrm_method m, double psi, size_t M)
 
 /* newton in k steps and taylor: 2 LSB (the lerp, e for taylor, and the
  * formula each round) plus the length error of the formula at the span's
- * midpoint, d = cos^2(psi/2), where |1 - d| is largest on unit endpoints. */
+ * midpoint, where |1 - d| is largest: d = u^2, u = cos(psi/2) for unit
+ * endpoints, and for endpoints rounded to the format (each within
+ * NRM_FX_UNIT_SLACK of unit length) down to cos(psi/2) - that slack.  Each
+ * formula's length grows with u on [0, 1], so the shortest u is its worst;
+ * near psi = pi the slack is amplified 1.5^k times by newton's k steps. */
 static double near_unit_bound(nrm_format f, double len)
 {
     return 2.0 + fabs(len - 1.0) * ldexp(1.0, nrm_format_frac_bits(f));
 }
-static double newton_length(int k, double psi)
+static double shortest_midpoint(nrm_format f, double psi)
 {
-    double u = cos(psi / 2); /* y0 sqrt(d) with y0 = 1 */
+    double u = cos(psi / 2) - NRM_FX_UNIT_SLACK * ldexp(1.0, -nrm_format_frac_bits(f));
+    return u > 0 ? u : 0;
+}
+static double newton_length(nrm_format f, int k, double psi)
+{
+    double u = shortest_midpoint(f, psi); /* y0 sqrt(d) with y0 = 1 */
     for (int j = 0; j < k; j++)
         u = u * (3 - u * u) / 2;
     return u;
@@ -103,7 +112,7 @@ static double newton_length(int k, double psi)
     double nrm_fx_bound_newton##k##_(nrm_format f, nrm_method m, double psi, size_t M)                                \
     {                                                                                                                  \
         (void)m; (void)M;                                                                                              \
-        return near_unit_bound(f, newton_length(k, psi));                                                              \
+        return near_unit_bound(f, newton_length(f, k, psi));                                                           \
     }
 NEWTON_BOUND_(1)
 NEWTON_BOUND_(2)
@@ -112,8 +121,8 @@ NEWTON_BOUND_(3)
 double nrm_fx_bound_taylor_(nrm_format f, nrm_method m, double psi, size_t M)
 {
     (void)m; (void)M;
-    double d = cos(psi / 2) * cos(psi / 2), e = d - 1;
-    return near_unit_bound(f, sqrt(d) * (1 - e / 2 + 3 * e * e / 8));
+    double u = shortest_midpoint(f, psi), e = u * u - 1;
+    return near_unit_bound(f, u * (1 - e / 2 + 3 * e * e / 8));
 }
 
 double nrm_fx_bound_re_anchored_(nrm_format f, nrm_method m, double psi, size_t M)

@@ -2,7 +2,8 @@
  * method, in LSBs of its format: the largest difference of any output
  * component from the method's exact model (nrm/reference.h) evaluated on the
  * same quantized endpoints, for every psi in [0, pi] and M <= 2^20; nlerp's
- * for unit endpoints (rounded to the format), the slerp-type methods' for any
+ * for unit endpoints rounded to the format (within NRM_FX_UNIT_SLACK LSB of
+ * unit length: a unit vector's three roundings), the slerp-type methods' for any
  * non-zero ones (they normalize them first).  lib/error/error_model_fixed.c
  * derives each; tests/fixed/test_fixed.c enforces them on a grid, `make
  * verify` (tools/verify/span_bounds.c) searches for inputs that break them.
@@ -10,7 +11,8 @@
  *   classical, robust (nlerp)                       0.51 + lerp(psi, M)
  *   angular, quadratic-horner                       0.51 + plane(psi)
  *   angular-stable                                  1 + plane(psi)
- *   newton, taylor                                  2 + their closed-form length error at cos^2(psi/2)
+ *   newton, newton-2, -3, taylor                    2 + their closed-form length error at the
+ *                                                   shortest midpoint, cos(psi/2) - the slack
  *   dichotomy, -cheb1/-cheb2/-paper                 per bisection level e_L <= 2 r_L e_(L-1)
  *                                                   + |r_L/rho_L - 1| 2^F + 0.5, from the kernel's own
  *                                                   r_L (exact or polynomial) at this psi; + plane(psi)
@@ -27,6 +29,10 @@
 
 #include <stddef.h>
 #include "nrm/fixed.h"
+
+/* How far, in LSB, a unit endpoint rounded to a format may be from unit
+ * length: sqrt(3)/2 (each component within half an LSB), rounded up. */
+#define NRM_FX_UNIT_SLACK 0.87
 
 #ifdef __cplusplus
 extern "C" {

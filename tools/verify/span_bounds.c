@@ -533,7 +533,7 @@ static int valid_input(const job *j, const input *in)
         for (int e = 0; e < 2; e++) {
             const int32_t *v = e ? in->qb : in->qa;
             double l = sqrt((double)v[0] * v[0] + (double)v[1] * v[1] + (double)v[2] * v[2]) / one;
-            if (fabs(l - 1) > 4 / one)
+            if (fabs(l - 1) > NRM_FX_UNIT_SLACK / one)
                 return 0;
         }
     }
