@@ -29,7 +29,7 @@ static const cli_opt opts[] = {
     CLI_OPT_END};
 
 const cli_command cli_cmd_bake = {
-    "bake", "[SCENE]", "Bake SCENE as fixed-point C data for the Cortex-M0 target's integer pipeline.",
+    "bake", "[SCENE]", "Bake SCENE as fixed-point C data for the targets' integer pipeline (m0, rv32, m4f).",
     "Vertices, normals, materials, pow tables, lights and the camera of a WxH frame (nrm_baked_scene);\n"
     "with --costs or --target, also the plan of --method auto (nrm_baked_plan), made from a target's\n"
     "costs: --costs FILE's instructions, or --target NAME's cycles ('shellrender methods --target all'\n"

@@ -1,6 +1,6 @@
 /* cmd_render.c - `shellrender render [SCENE]`: the software rasterizer to
  * PNG (8-bit sRGB) or EXR (float linear RGB), chosen by the extension, or
- * with --pipeline integer the Cortex-M0 target's integer pipeline; the
+ * with --pipeline integer the targets' integer pipeline (nrm/fixed_raster.h); the
  * summary line, or its JSON or CSV. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,7 +30,7 @@ static const cli_opt opts[] = {
     REQ_OPT_NOPERSPECTIVE,
     {OPT_NORMALS, 0, "normals", CLI_ARG, "MODE", "the normals: keep, flat, or smooth[=DEG] (a crease angle)", "keep", NULL},
     {OPT_WEIGHT, 0, "weight", CLI_ARG, "W", "smooth normals' weights: uniform, area, angle or max", "angle", NULL},
-    {OPT_PIPELINE, 0, "pipeline", CLI_ARG, "P", "float, or integer: the Cortex-M0 target's (PNG, 1 thread)", "float", NULL},
+    {OPT_PIPELINE, 0, "pipeline", CLI_ARG, "P", "float, or integer: the targets' firmware (PNG, 1 thread)", "float", NULL},
     {OPT_COSTS, 0, "costs", CLI_ARG, "FILE", "with --pipeline integer --method auto: a target's instruction counts", NULL, NULL},
     {OPT_TARGET, 0, "target", CLI_ARG, "NAME", "with --pipeline integer --method auto: NAME's cycles (methods --target)", NULL, NULL},
     CLI_OPT_JSON,
@@ -44,7 +44,7 @@ const cli_command cli_cmd_render = {
     "SCENE: a name from data/ (shellrender scene --list), a .gltf or .glb file; default: a sphere.\n"
     "--method auto picks, per span, the cheapest method and format whose error bound (angle to nlerp plus\n"
     "length error) meets --tolerance, and reports the shares it chose.\n"
-    "--pipeline integer draws as the Cortex-M0 firmware does (nrm/fixed_raster.h: the scene baked to\n"
+    "--pipeline integer draws as the targets' firmware does (nrm/fixed_raster.h: the scene baked to\n"
     "fixed point, RGB565 in strips); there --size defaults to 160x128 (at most 512x512), --format to\n"
     "q2.13, and --method auto plans by --target NAME's measured table in its cycles, or by --costs FILE\n"
     "(tools/target/run_costs.sh --raw) in instructions, or in NAME's cycles with both.\n",

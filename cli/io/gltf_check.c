@@ -830,6 +830,10 @@ nrm_status gltf_check(const char *path, const unsigned char *bytes, size_t n, co
         bad(&c, NRM_E_RANGE, "it has %zu bytes; the budget is %zu (docs/input-limits.md)", n, GLTF_MAX_FILE_BYTES);
         return c.st;
     }
+    if (n == 0) { /* nothing to scan (and bytes may be NULL) */
+        bad(&c, NRM_E_ARG, "not a valid glTF file: it is empty");
+        return c.st;
+    }
     if (binary ? !check_glb(&c, bytes, n) : 0)
         return c.st;
     if (!binary) {

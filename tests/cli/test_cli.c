@@ -758,6 +758,7 @@ static void test_exit_codes(void **state)
         {"render --size 0x10 -o build/cli-x.png", 64, "0x10"},
         {"render no-such-scene -o build/cli-x.png", 66, "no-such-scene"},
         {"render tests/malformed/invalid-primitive-indices.gltf -o build/cli-x.png", 65, "invalid-primitive-indices"},
+        {"render tests/malformed/empty.gltf -o build/cli-x.png", 65, "empty.gltf"},
         {"render sphere-coarse --size 8x8 -o /nonexistent/cli-x.png", 73, "/nonexistent/cli-x.png"},
         {"render sphere-coarse -o build/cli-x.png extra", 64, "extra"},
         {"diff build/cli-x.png", 64, "A B"},
