@@ -6,7 +6,8 @@
 #                               firmware plan is made from, in the first model: the
 #                               Makefile's TGT_PLAN), and
 #                               sources the board's qemu.sh (tgt_title, tgt_qemu_tool,
-#                               tgt_qemu_args, tgt_qemu ELF)
+#                               tgt_qemu_args)
+#   tgt_qemu ELF [OPTIONS...]   ELF on the board's qemu, killed after 10 minutes
 #   tgt_need_build PROGRAM      exit 69 naming the first build tool missing
 #   tgt_need_run PROGRAM        the same for qemu
 #   tgt_run PROGRAM ELF OUT     ELF's output into OUT (qemu prints semihosting on
@@ -41,6 +42,15 @@ tgt_select() {
     esac
     tgt_table=data/targets/$tgt.costs
     . tools/target/boards/$tgt_board/qemu.sh
+}
+
+# tgt_qemu ELF [QEMU OPTIONS...]: ELF on the board's qemu (its qemu.sh:
+# tgt_qemu_tool, tgt_qemu_args), killed after 10 minutes.
+tgt_qemu() {
+    elf=$1
+    shift
+    # shellcheck disable=SC2086
+    timeout 600 $tgt_qemu_tool $tgt_qemu_args -kernel "$elf" "$@"
 }
 
 tgt_need_build() {

@@ -1,4 +1,4 @@
-# qemu.sh - sourced by the runners: tgt_qemu ELF [QEMU OPTIONS...] runs ELF
+# qemu.sh - sourced by targets.sh: how tgt_qemu ELF [QEMU OPTIONS...] runs ELF
 # on qemu's micro:bit: -semihosting for text and exit (on stderr), -icount
 # shift=6,sleep=off so that an instruction is 64 ns of virtual time, the
 # same on every run (counter.h turns TIMER0's ticks into instructions);
@@ -7,9 +7,3 @@
 tgt_qemu_tool=qemu-system-arm
 tgt_qemu_args="-M microbit -nographic -semihosting -icount shift=6,sleep=off"
 tgt_title="Cortex-M0 (qemu -M microbit, -icount shift=6)"
-tgt_qemu() {
-    elf=$1
-    shift
-    # shellcheck disable=SC2086
-    timeout 600 $tgt_qemu_tool $tgt_qemu_args -kernel "$elf" "$@"
-}

@@ -1,4 +1,4 @@
-# qemu.sh - sourced by the runners: tgt_qemu ELF [QEMU OPTIONS...] runs ELF
+# qemu.sh - sourced by targets.sh: how tgt_qemu ELF [QEMU OPTIONS...] runs ELF
 # on qemu's mps2-an386: -semihosting for text and exit (on stderr), -icount
 # shift=8,sleep=off so that an instruction is 256 ns of virtual time, the
 # same on every run (counter.h turns TIMER0's ticks into instructions);
@@ -7,9 +7,3 @@
 tgt_qemu_tool=qemu-system-arm
 tgt_qemu_args="-M mps2-an386 -nographic -semihosting -icount shift=8,sleep=off"
 tgt_title="Cortex-M4F (qemu -M mps2-an386, -icount shift=8)"
-tgt_qemu() {
-    elf=$1
-    shift
-    # shellcheck disable=SC2086
-    timeout 600 $tgt_qemu_tool $tgt_qemu_args -kernel "$elf" "$@"
-}
