@@ -267,7 +267,12 @@ TGT_ALL_SCENES := $(foreach z,$(TGT_SIZES),$(foreach s,$(TGT_SCENES) $(TGT_AUTO_
 # -fno-math-errno: a hardware square root, no errno (results unchanged).
 TGT_FPU := m4f
 TGT_FLOAT_FLAGS = -std=c11 -Os $(WARN) $(FP) -fno-math-errno --specs=picolibc.specs $(TGT_ARCH_$1) -Ilib -Itools/target/common
-TGT_FLOAT_SRC := $(wildcard lib/span/*.c lib/span/*/*.c lib/normalize/*.c lib/simd/*.c) lib/methods/method_names.c lib/fixed/fixed_format.c
+TGT_FLOAT_SRC := $(wildcard lib/span/*.c lib/span/*/*.c lib/normalize/*.c lib/simd/*.c lib/flraster/*.c) \
+                 lib/methods/method_names.c lib/fixed/fixed_format.c
+# the float pipeline's firmware (render.c -DTGT_FLOAT_FRAMES: nrm/float_raster.h) on the same
+# scenes, render-float-SCENE.elf, and its host twin
+TGT_FLOAT_FW = $(if $(filter $1,$(TGT_FPU)),$(TGT_ALL_SCENES:%=build/$1/render-float-%.elf) \
+                 $(TGT_ALL_SCENES:%=build/$1/host/render-float-%))
 
 # One target's rules: $1 the target.
 define TARGET_RULES
@@ -320,6 +325,11 @@ build/race/$1/host/scene-%.o: build/race/$1/scene-%.c
 build/race/$1/host/render-%: build/rel/tools/target/common/render.o build/rel/tools/target/common/host_runtime.o \
                              build/rel/tools/target/common/text.o build/race/$1/host/scene-%.o lib/libnormal.a
 	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^
+build/race/$1/render-float-%.elf: build/$1/float/render_float.o $$(call TGT_OBJ,$1) build/race/$1/scene-%.o build/$1/float/libfloat.a $$(call TGT_LD,$1)
+	$$(TGT_CC_$1) --specs=picolibc.specs $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) build/$1/float/libfloat.a -lc -lgcc
+build/race/$1/host/render-float-%: build/rel/tools/target/common/render_float.o build/rel/tools/target/common/host_runtime.o \
+                                   build/rel/tools/target/common/text.o build/race/$1/host/scene-%.o lib/libnormal.a
+	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^ -lm
 build/$1/float/%.o: %.c | build/$1/tools.ok
 	@mkdir -p $$(dir $$@)
 	$$(TGT_CC_$1) $$(call TGT_FLOAT_FLAGS,$1) -MMD -MP -c $$< -o $$@
@@ -327,14 +337,26 @@ build/$1/float/libfloat.a: $$(patsubst %.c,build/$1/float/%.o,$(TGT_FLOAT_SRC))
 	rm -f $$@ && $$(TGT_CC_$1:gcc=ar) rcs $$@ $$^
 build/$1/float_costs.elf: build/$1/float/tools/target/common/float_costs.o $$(call TGT_OBJ,$1) build/$1/float/libfloat.a $$(call TGT_LD,$1)
 	$$(TGT_CC_$1) --specs=picolibc.specs $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) build/$1/float/libfloat.a -lc -lgcc
+build/$1/float/render_float.o: tools/target/common/render.c | build/$1/tools.ok
+	@mkdir -p $$(dir $$@)
+	$$(TGT_CC_$1) $$(call TGT_FLOAT_FLAGS,$1) -DTGT_FLOAT_FRAMES -MMD -MP -c $$< -o $$@
+build/$1/render-float-%.elf: build/$1/float/render_float.o $$(call TGT_OBJ,$1) build/$1/scene-%.o build/$1/float/libfloat.a $$(call TGT_LD,$1)
+	$$(TGT_CC_$1) --specs=picolibc.specs $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) build/$1/float/libfloat.a -lc -lgcc
+build/$1/host/render-float-%: build/rel/tools/target/common/render_float.o build/rel/tools/target/common/host_runtime.o \
+                              build/rel/tools/target/common/text.o build/$1/host/scene-%.o lib/libnormal.a
+	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^ -lm
 firmware-$1: build/$1/costs.elf build/$1/costs.txt $(if $(filter $1,$(TGT_FPU)),build/$1/float_costs.elf) \
-             $(TGT_ALL_SCENES:%=build/$1/render-%.elf) $(TGT_ALL_SCENES:%=build/$1/host/render-%) \
+             $(TGT_ALL_SCENES:%=build/$1/render-%.elf) $(TGT_ALL_SCENES:%=build/$1/host/render-%) $(call TGT_FLOAT_FW,$1) \
              build/rel/tools/strips_to_png build/rel/tools/frame_errors
 # for tools/target/profile.sh: how this target's firmware is built
 target-env-$1:
-	@printf "cc='%s'\nflags='%s'\nldflags='%s'\nobjs='%s'\n" "$$(TGT_CC_$1)" "$$(call TGT_FLAGS,$1)" "$$(call TGT_LDFLAGS,$1)" "$$(call TGT_OBJ,$1)"
+	@printf "cc='%s'\nflags='%s'\nldflags='%s'\nobjs='%s'\nfflags='%s'\n" "$$(TGT_CC_$1)" "$$(call TGT_FLAGS,$1)" \
+	    "$$(call TGT_LDFLAGS,$1)" "$$(call TGT_OBJ,$1)" "$$(call TGT_FLOAT_FLAGS,$1)"
 endef
 $(foreach t,$(TARGETS),$(eval $(call TARGET_RULES,$t)))
+build/rel/tools/target/common/render_float.o: tools/target/common/render.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) -DTGT_FLOAT_FRAMES -c $< -o $@
 build/rel/tools/strips_to_png: build/rel/tools/target/host/strips_to_png.o build/rel/libcli.a lib/libnormal.a
 	$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 build/rel/tools/frame_errors: build/rel/tools/target/host/frame_errors.o build/rel/libcli.a lib/libnormal.a

@@ -6,6 +6,7 @@
 #include "fixed/fixed_frame.h"
 #include "io/image_io.h"
 #include "io/output_file.h"
+#include "nrm/float_raster.h"
 
 nrm_status fixed_frame_draw(const nrm_baked *b, nrm_fxr_kernel k, const nrm_fxr_plan *plan, int want_linear,
                             fixed_frame *out)
@@ -18,20 +19,25 @@ nrm_status fixed_frame_draw(const nrm_baked *b, nrm_fxr_kernel k, const nrm_fxr_
     out->rgb565 = malloc(n * sizeof *out->rgb565);
     out->linear = want_linear ? malloc(3 * n * sizeof *out->linear) : NULL;
     out->normal = want_linear ? malloc(3 * n * sizeof *out->normal) : NULL;
+    int fl = k.format == NRM_FORMAT_F32 && !plan; /* the float pipeline, k.norm per pixel */
     nrm_fxr_screen_vertex *sv = malloc((s->vertex_count + 1) * sizeof *sv);
+    nrm_flr_vertex *fv = fl ? malloc((s->vertex_count + 1) * sizeof *fv) : NULL;
     uint16_t *depth = malloc(strip * sizeof *depth);
     int32_t *xyz = malloc(3 * (size_t)s->width * sizeof *xyz);
     nrm_status st = NRM_E_NOMEM;
-    if (out->rgb565 && ((out->linear && out->normal) || !want_linear) && sv && depth && xyz && (st = nrm_fxr_transform(s, sv)) == NRM_OK) {
+    if (out->rgb565 && ((out->linear && out->normal) || !want_linear) && sv && (fv || !fl) && depth && xyz &&
+        (st = nrm_fxr_transform(s, sv)) == NRM_OK && (!fl || (st = nrm_flr_vertices(s, sv, fv)) == NRM_OK)) {
         out->stats.triangles_undrawable = nrm_fxr_undrawable(s, sv);
         for (int y0 = 0; y0 < s->height && st == NRM_OK; y0 += FIXED_STRIP_ROWS) {
             size_t at = (size_t)y0 * (size_t)s->width;
             nrm_fxr_strip buf = {out->rgb565 + at, depth, xyz, xyz + s->width, xyz + 2 * s->width,
                                  out->linear ? out->linear + 3 * at : NULL, out->normal ? out->normal + 3 * at : NULL};
-            st = nrm_fxr_draw_strip(s, sv, k, plan, y0, FIXED_STRIP_ROWS, &buf, &out->stats);
+            st = fl ? nrm_flr_draw_strip(s, sv, fv, (nrm_normalizer)k.norm, y0, FIXED_STRIP_ROWS, &buf, &out->stats)
+                    : nrm_fxr_draw_strip(s, sv, k, plan, y0, FIXED_STRIP_ROWS, &buf, &out->stats);
         }
     }
     free(sv);
+    free(fv);
     free(depth);
     free(xyz);
     if (st != NRM_OK)

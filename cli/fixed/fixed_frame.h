@@ -16,7 +16,8 @@ typedef struct fixed_frame {
 } fixed_frame;
 
 /* Draw b with kernel k (or plan's picks) into a new frame *out (linear and
- * normal too when want_linear).  NRM_OK, NRM_E_NOMEM, or the pipeline's status. */
+ * normal too when want_linear); a kernel of format f32 (and no plan) draws
+ * the float pipeline (nrm/float_raster.h) with k.norm.  NRM_OK, NRM_E_NOMEM, or the pipeline's status. */
 nrm_status fixed_frame_draw(const nrm_baked *b, nrm_fxr_kernel k, const nrm_fxr_plan *plan, int want_linear,
                             fixed_frame *out);
 void fixed_frame_free(fixed_frame *f);

@@ -3,6 +3,7 @@
  * spans: perspective-correct endpoint normals, the kernel's normals
  * (nrm_fx_span), the depth test, and the pixel shader (fxraster_shade.c). */
 #include "fixed/fixed_internal.h"
+#include "fxraster/strip_clear.h"
 #include "fxraster/fxraster_shade.h"
 #include "nrm/fixed_raster.h"
 
@@ -234,31 +235,6 @@ NRM_FX_NOINLINE_ static uint32_t next_in_strip(const uint16_t *indices, const nr
             break;
     }
     return ti;
-}
-
-/* p[0..n) = v, by whole words eight at a time where the compiler allows an
- * aliasing word (the clear: most of a strip's stores on the M0). */
-#if defined(__GNUC__)
-typedef uint32_t __attribute__((may_alias)) fill_word;
-#endif
-static void fill16(uint16_t *p, uint16_t v, size_t n)
-{
-#if defined(__GNUC__)
-    if (n && ((uintptr_t)p & 2u)) {
-        *p++ = v;
-        n--;
-    }
-    uint32_t w = v * 0x10001u;
-    fill_word *q = (fill_word *)(void *)p;
-    for (; n >= 16; n -= 16, q += 8) {
-        q[0] = w; q[1] = w; q[2] = w; q[3] = w; q[4] = w; q[5] = w; q[6] = w; q[7] = w;
-    }
-    for (; n >= 2; n -= 2)
-        *q++ = w;
-    p = (uint16_t *)(void *)q;
-#endif
-    for (size_t i = 0; i < n; i++)
-        p[i] = v;
 }
 
 static int supported(nrm_fxr_kernel k)
@@ -551,12 +527,7 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     if (rows > s->height - y0)
         rows = s->height - y0;
     size_t n = (size_t)rows * (size_t)s->width;
-    fill16(buf->color, NRM_FXR_BACKGROUND, n);
-    fill16(buf->depth, 0xFFFF, n);
-    for (size_t i = 0; buf->linear && i < 3 * n; i++)
-        buf->linear[i] = 0;
-    for (size_t i = 0; buf->normal && i < 3 * n; i++)
-        buf->normal[i] = 0;
+    nrm_fxr_clear_strip_(buf, n);
     strip_ctx cx; /* the shader's terms are set by nrm_fxr_shader_material_ before a triangle is drawn */
     cx.s = s; cx.buf = buf; cx.plan = plan; cx.k = k; cx.st = st; cx.y0 = y0;
     cx.checked[0] = cx.checked[1] = cx.checked[2] = cx.checked[3] = 0;

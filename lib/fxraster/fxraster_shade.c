@@ -49,20 +49,6 @@ void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32
     }
 }
 
-/* round(n srgb(c / 65536)) for c < 65536: the level at c's cell of 64, and
- * one more past the cell's threshold (srgb565.h). */
-NRM_FX_INLINE_ uint32_t level(const uint8_t *lv, const uint16_t *up, uint32_t c)
-{
-    uint32_t j = c >> 6;
-    return lv[j] + (c > up[j]);
-}
-NRM_FX_INLINE_ uint16_t rgb565(uint32_t r, uint32_t g, uint32_t b)
-{
-    return (uint16_t)(level(nrm_fxr_srgb5_lv_, nrm_fxr_srgb5_up_, r) << 11 |
-                      level(nrm_fxr_srgb6_lv_, nrm_fxr_srgb6_up_, g) << 5 |
-                      level(nrm_fxr_srgb5_lv_, nrm_fxr_srgb5_up_, b));
-}
-
 /* Q29: |n| < 2 (Q16), |a| <= 1 (Q13) */
 #define DOT29(a, nx, ny, nz) ((a)[0] * (nx) + (a)[1] * (ny) + (a)[2] * (nz))
 
@@ -95,7 +81,7 @@ NRM_FX_INLINE_ uint16_t shade(const nrm_fxr_shader_ *sh, uint32_t lights, int32_
     if (linear) {
         linear[0] = (uint16_t)r; linear[1] = (uint16_t)g; linear[2] = (uint16_t)b;
     }
-    return rgb565(r, g, b);
+    return nrm_fxr_rgb565_(r, g, b);
 }
 
 uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear)
@@ -146,7 +132,7 @@ NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *p
     r = r > 65535 ? 65535 : r;
     g = g > 65535 ? 65535 : g;
     b = b > 65535 ? 65535 : b;
-    return rgb565(r, g, b);
+    return nrm_fxr_rgb565_(r, g, b);
 }
 #define PIXEL1_(name, up, bounded)                                                                    \
     NRM_FX_NOINLINE_ static uint16_t name(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i) \

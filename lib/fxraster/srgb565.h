@@ -12,6 +12,7 @@
 #define NRM_FIXED_SRGB565_H
 
 #include <stdint.h>
+#include "fixed/fixed_internal.h"
 
 static const uint16_t nrm_fxr_srgb5_[31] = {
     82, 249, 477, 796, 1214, 1737, 2373, 3127, 4005, 5012, 6154, 7434,
@@ -227,5 +228,20 @@ static const uint16_t nrm_fxr_srgb6_up_[1024] = {
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 64358, 65535, 65535,
     65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535, 65535,
 };
+
+/* round(n srgb(c / 65536)) for c < 65536: the level at c's cell of 64, and
+ * one more past the cell's threshold. */
+NRM_FX_INLINE_ uint32_t nrm_fxr_srgb_level_(const uint8_t *lv, const uint16_t *up, uint32_t c)
+{
+    uint32_t j = c >> 6;
+    return lv[j] + (c > up[j]);
+}
+/* Linear Q16 channels (each below 65536) to RGB565. */
+NRM_FX_INLINE_ uint16_t nrm_fxr_rgb565_(uint32_t r, uint32_t g, uint32_t b)
+{
+    return (uint16_t)(nrm_fxr_srgb_level_(nrm_fxr_srgb5_lv_, nrm_fxr_srgb5_up_, r) << 11 |
+                      nrm_fxr_srgb_level_(nrm_fxr_srgb6_lv_, nrm_fxr_srgb6_up_, g) << 5 |
+                      nrm_fxr_srgb_level_(nrm_fxr_srgb5_lv_, nrm_fxr_srgb5_up_, b));
+}
 
 #endif

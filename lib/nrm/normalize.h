@@ -82,12 +82,13 @@ static inline nrm_vec3 nrm_normalize_classical_3div(nrm_vec3 v)
 /* newton: one Newton-Raphson step for 1/sqrt(d) from y0 = 1 (Barrera, Hast &
  * Bengtsson 2006; the seed's eq. (4) misprints /2 as /3).  Length becomes
  * sqrt(d)(3 - d)/2: error (3/8)(d-1)^2 near d = 1. */
+static inline float nrm_rsqrt_newton(float d) { return 0.5f * (3.0f - d); }
 static inline nrm_vec3 nrm_normalize_newton(nrm_vec3 v)
 {
     float d = nrm_v3_dot(v, v);
     if (!(d >= FLT_MIN && d < 3.0f))
         return nrm_normalize_robust(v);
-    return nrm_v3_scale(v, 0.5f * (3.0f - d));
+    return nrm_v3_scale(v, nrm_rsqrt_newton(d));
 }
 
 /* newton-2, newton-3: 2 and 3 Newton steps for 1/sqrt(d) from y0 = 1, the
@@ -95,35 +96,44 @@ static inline nrm_vec3 nrm_normalize_newton(nrm_vec3 v)
  * error delta = 1 - y sqrt(d) squares each step (delta' = 3/2 delta^2 -
  * 1/2 delta^3), so the length error is ~(3/2)^(2^k - 1) ((1 - d)/2)^(2^k)
  * after k steps.  Domain FLT_MIN <= d < 3, as newton's. */
+static inline float nrm_rsqrt_newton2(float d)
+{
+    float y = 0.5f * (3.0f - d);
+    return y * (1.5f - 0.5f * d * y * y);
+}
+static inline float nrm_rsqrt_newton3(float d)
+{
+    float y = nrm_rsqrt_newton2(d);
+    return y * (1.5f - 0.5f * d * y * y);
+}
 static inline nrm_vec3 nrm_normalize_newton2(nrm_vec3 v)
 {
     float d = nrm_v3_dot(v, v);
     if (!(d >= FLT_MIN && d < 3.0f))
         return nrm_normalize_robust(v);
-    float y = 0.5f * (3.0f - d);
-    y = y * (1.5f - 0.5f * d * y * y);
-    return nrm_v3_scale(v, y);
+    return nrm_v3_scale(v, nrm_rsqrt_newton2(d));
 }
 static inline nrm_vec3 nrm_normalize_newton3(nrm_vec3 v)
 {
     float d = nrm_v3_dot(v, v);
     if (!(d >= FLT_MIN && d < 3.0f))
         return nrm_normalize_robust(v);
-    float y = 0.5f * (3.0f - d);
-    y = y * (1.5f - 0.5f * d * y * y);
-    y = y * (1.5f - 0.5f * d * y * y);
-    return nrm_v3_scale(v, y);
+    return nrm_v3_scale(v, nrm_rsqrt_newton3(d));
 }
 
 /* taylor: seed eq. (5), Lyon 1993: 1/sqrt(d) ~ 1 - e/2 + 3e^2/8, e = d - 1.
  * Length error (5/16)|e|^3 near d = 1. */
+static inline float nrm_rsqrt_taylor(float d)
+{
+    float e = d - 1.0f;
+    return 1.0f - 0.5f * e + 0.375f * e * e;
+}
 static inline nrm_vec3 nrm_normalize_taylor(nrm_vec3 v)
 {
     float d = nrm_v3_dot(v, v);
     if (!(d >= FLT_MIN && d < 3.0f))
         return nrm_normalize_robust(v);
-    float e = d - 1.0f;
-    return nrm_v3_scale(v, 1.0f - 0.5f * e + 0.375f * e * e);
+    return nrm_v3_scale(v, nrm_rsqrt_taylor(d));
 }
 
 /* The 1/sqrt(d) kernels of fastinv, fastinv-wm and portable rsqrt, for d in

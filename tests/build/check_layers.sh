@@ -4,7 +4,7 @@
 #    name ending in '_' (the internal mark) unless they #undef it again;
 #  - a module includes another's internal headers only if that one is lower
 #    in the order simd, normalize, span, fixed, reference, error, methods,
-#    plan, fxraster, scene, raster (lib/status.c and nrm/ are below all);
+#    plan, fxraster, flraster, scene, raster (lib/status.c and nrm/ are below all);
 #  - inside lib/raster the stages run crew, 1_setup, 2_bin, 3_pass1,
 #    4_pass2, 5_shade, 6_output: a stage includes only its own and earlier
 #    stages' headers, and the frame's (raster_internal.h, at the root, which
@@ -12,7 +12,7 @@
 # Prints "layers: N passed, M failed".
 set -u
 cd "$(dirname "$0")/../.."
-modules="simd normalize span fixed reference error methods plan fxraster scene raster"
+modules="simd normalize span fixed reference error methods plan fxraster flraster scene raster"
 stages="crew 1_setup 2_bin 3_pass1 4_pass2 5_shade 6_output"
 rank() { # WORDLIST NAME: NAME's place in WORDLIST (1..), 0 if absent
     i=0; for w in $1; do i=$((i + 1)); [ "$w" = "$2" ] && { echo $i; return; }; done; echo 0

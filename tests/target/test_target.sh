@@ -38,8 +38,8 @@ r=build/$tgt/frames-mixed-curvature/report.txt
 if [ -f "$r" ]; then
     verdict=$(awk '
         $2 == "auto" { auto = $4; over = $9; worst = $6 }
-        $2 != "auto" && $9 > 0 { seen_over = 1 }
-        $2 != "auto" && $9 == 0 && (best == "" || $4 < best) { best = $4; name = $2 " " $3 }
+        $2 != "auto" && $2 != "f32" && $9 > 0 { seen_over = 1 }
+        $2 != "auto" && $2 != "f32" && $9 == 0 && (best == "" || $4 < best) { best = $4; name = $2 " " $3 }
         END { if (auto == "") print "no auto frame";
               else if (over != 0 || worst > 0.5) print "auto: " over " pixels over 0.5 levels (worst " worst ")";
               else if (!seen_over) print "no method shows an error over 0.5 levels: the measure sees nothing";

@@ -1,5 +1,5 @@
 #!/bin/sh
-# tgx_race.sh TGX_SRC [SCENE] - our integer per-pixel Phong pipeline against
+# tgx_race.sh TGX_SRC [SCENE] - our per-pixel Phong pipelines against
 # vindar/tgx's per-vertex (Gouraud) renderer on the same emulated chips
 # (m4f: the mps2-an386's Cortex-M4F; m0: the micro:bit's Cortex-M0, 16 KB),
 # the same scene (default torus-1k), at 160x128 and 240x240 RGB565 with a
@@ -10,7 +10,9 @@
 #   ours   the firmware of common/render.c on the scene baked with auto's
 #          plan (build/race/TARGET/), through run_render.sh (frames equal to
 #          the host twin's, and their errors): the cheapest method with no
-#          pixel over 0.5 levels, and auto at 0.5 levels;
+#          pixel over 0.5 levels, and auto at 0.5 levels; on the M4F also
+#          the float pipeline's (render.c -DTGT_FLOAT_FRAMES, format f32)
+#          normalizers with no pixel over 0.5 levels, each;
 #   tgx    tools/bench/tgx_race.cpp at -O2 and -Os, drawTriangles ("tri",
 #          the like-for-like) and drawMesh on Mesh3D chains ("mesh3d"); the
 #          M4F draws the whole frame, the M0 strips of the most rows that
@@ -41,7 +43,7 @@ fi
 if [ "${1:-}" = --print-table ]; then
     read -r version commit scene tgx <"$out/about.txt"
     echo "The race against tgx $version (github:vindar/tgx, commit $commit), scene $scene; build/race/"
-    printf '%-4s %-8s %-16s %-22s %12s %12s %8s %8s\n' chip size renderer shading instr/frame cycles/frame "ours/tgx" "(cyc)"
+    printf '%-4s %-8s %-16s %-27s %12s %12s %8s %8s\n' chip size renderer shading instr/frame cycles/frame "ours/tgx" "(cyc)"
     while read -r t z who what _ elf; do
         # the frame: ours, the two takes after calibrate (vertices, strips); tgx's, its one take; and
         # the meter's count from the same ELF's run (ours: vertices + strips; tgx: 0 + the frame)
@@ -60,7 +62,7 @@ if [ "${1:-}" = --print-table ]; then
             b = best[t[i] " " z[i]]
             if (who[i] == "ours") { sh = "Phong/px " what[i]; r = b ? sprintf("%8.2f %8.2f", ins[i] / ins[b], cyc[i] / cyc[b]) : "" }
             else { sh = "Gouraud, " what[i]; r = (i == b ? "    best" : "") }
-            printf "%-4s %-8s %-16s %-22s %12d %12s %s\n", (t[i] == "m4f" ? "M4F" : "M0"), z[i], who[i], sh, ins[i], cyc[i], r } }' "$out/cycles.txt"
+            printf "%-4s %-8s %-16s %-27s %12d %12s %s\n", (t[i] == "m4f" ? "M4F" : "M0"), z[i], who[i], sh, ins[i], cyc[i], r } }' "$out/cycles.txt"
     echo "(instructions: the meter, exact; cycles: trace_cycles cortex-m4f (M4F) and cortex-m0, MULS 1 (M0), on the same frames; ours/tgx: against tgx's build with the fewest cycles on that chip and size; tgx from $tgx)"
     exit 0
 fi
@@ -89,6 +91,7 @@ need=""
 for t in $targets; do for z in $sizes; do
     s=$scene; [ "$z" = 160x128 ] || s=$scene-$z
     need="$need $out/$t/render-$s.elf $out/$t/host/render-$s"
+    [ "$t" != m4f ] || need="$need $out/$t/render-float-$s.elf $out/$t/host/render-float-$s"
 done; done
 # shellcheck disable=SC2086
 make -s --no-print-directory build/rel/tools/tgx_scene build/rel/tools/trace_cycles build/rel/tools/trace_log_buffer.so \
@@ -99,29 +102,27 @@ jobfile=$out/jobs.txt
 : >"$jobfile"
 rows=$out/rows.txt
 : >"$rows"
+. tools/target/targets.sh
 for t in $targets; do
-    eval "$(make -s --no-print-directory "target-env-$t")" # cc flags ldflags objs: the firmware's build
     for z in $sizes; do
         s=$scene; [ "$z" = 160x128 ] || s=$scene-$z
         dir=$out/$t/frames-$s
         TGT_FIRMWARE=$out/$t sh tools/target/run_render.sh "$t" "$s" "$dir" >"$dir.table"
-        # the cheapest method with no pixel over 0.5 levels, and auto
-        best=$(awk '$2 != "auto" && $9 == 0 && (b == "" || $4 < n) { b = $2 " " $3; n = $4 } END { print b }' "$dir/report.txt")
+        # the cheapest integer method with no pixel over 0.5 levels, auto, and on the M4F the
+        # float pipeline's (its firmware: render.c -DTGT_FLOAT_FRAMES)
+        best=$(awk '$2 != "auto" && $2 != "f32" && $9 == 0 && (b == "" || $4 < n) { b = $2 " " $3; n = $4 } END { print b }' "$dir/report.txt")
         [ -n "$best" ] || die 70 "$t $s: no method keeps every pixel within 0.5 levels"
-        for k in "$best" "auto auto"; do
+        # every float normalizer within the budget: their order in cycles is not their order in
+        # instructions (VSQRT and VDIV take 14 cycles each), and the trace below counts both
+        fl_all=
+        [ ! -f "$out/$t/render-float-$s.elf" ] ||
+            fl_all=$(awk '$2 == "f32" && $9 == 0 { printf "%s%s-%s", sep, $2, $3; sep = " " }' "$dir/report.txt")
+        for k in "$best" "auto auto" $fl_all; do
+            case $k in f32-*) k="f32 ${k#f32-}" ;; esac
             set -- $k
             f=$1 m=$2
-            if [ "$f" = auto ]; then one="-DTGT_ONE_KERNEL=-1,-1,-1 -DTGT_AUTO_ONLY"; else
-                case $f in q2.13) fi=1 ;; q16.16) fi=2 ;; esac
-                ids=$(printf '#include "nrm/methods.h"\n#include <stdio.h>\nint main(void){nrm_method m; if (nrm_method_parse("%s", &m)) return 1; printf("%%d,%%d", m.span, m.norm); return 0;}\n' "$m" |
-                      cc -std=c11 -Ilib -x c - -x none lib/libnormal.a -lm -o "$out/method_ids" && "$out/method_ids")
-                one="-DTGT_ONE_KERNEL=$fi,$ids"
-            fi
             elf=$out/$t/one-$s-$f-$m.elf
-            # shellcheck disable=SC2086
-            $cc $flags $one -c tools/target/common/render.c -o "$elf.o"
-            # shellcheck disable=SC2086
-            $cc $ldflags -o "$elf" $objs "$elf.o" "$out/$t/scene-$s.o" -lgcc
+            (tgt_select "$t" tgx_race && tgt_one_frame tgx_race "$s" "$f" "$m" "$elf" "$out/$t") || exit 70
             instr=$(awk -v f="$f" -v m="$m" '$2 == f && $3 == m { print $4 }' "$dir/report.txt")
             printf '%s %s ours %s-%s %s %s\n' "$t" "$z" "$f" "$m" "$instr" "$elf" >>"$rows"
             echo "$t $elf" >>"$jobfile"

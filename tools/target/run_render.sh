@@ -12,7 +12,10 @@
 # meter) and a shaded pixel, what a 48 MHz core at one instruction a cycle
 # would make of it (a model), and the image error against the exact model
 # (host/frame_errors.c: max and mean 8-bit levels, max degrees, pixels over
-# 0.5 levels).
+# 0.5 levels).  On a board with an FPU (the M4F), the float pipeline's
+# firmware (build/TARGET/render-float-SCENE.elf, nrm/float_raster.h) runs
+# too, its twin checked the same way: its frames are the rows of format f32,
+# one a float normalizer, against the same exact model.
 # --cycles runs the firmware traced instead (targets.sh: tgt_trace, minutes)
 # and writes DIR/cycles.txt ("cycles MODEL count ..." records): the table
 # gains each of the target's cycle models, cycles a frame and a pixel, and
@@ -49,6 +52,21 @@ else
     tgt_run run_render "$elf" "$dir/target.txt"
 fi
 "$host" >"$dir/host.txt"
+# the float pipeline's firmware, on a board with an FPU (render.c -DTGT_FLOAT_FRAMES): its
+# frames (format f32) join the table, after the integer ones, checked against its own twin
+felf=$fw/render-float-$scene.elf
+if [ -f "$felf" ]; then
+    if [ "$cycles" = 1 ]; then
+        tgt_trace run_render "$felf" "$dir/float.txt"
+        cat "$dir/float.txt.cycles" >>"$dir/cycles.txt"
+        rm -f "$dir/float.txt.cycles" "$dir/float.txt.takes" "$dir/float.txt.err"
+    else
+        tgt_run run_render "$felf" "$dir/float.txt"
+    fi
+    "$fw/host/render-float-$scene" >"$dir/float-host.txt"
+    grep -v '^scene\|^calibrate\|^done' "$dir/float.txt" >>"$dir/target.txt"
+    grep -v '^scene\|^calibrate\|^done' "$dir/float-host.txt" >>"$dir/host.txt"
+fi
 grep -v '^count\|^calibrate' "$dir/target.txt" >"$dir/target.frames"
 grep -v '^count\|^calibrate' "$dir/host.txt" >"$dir/host.frames"
 cmp -s "$dir/target.frames" "$dir/host.frames" ||
@@ -64,7 +82,12 @@ $1 == "count" { k = $2 " " $3; fr = $4 + $5
                 printf "row %s %s %d %.0f %s\n", $2, $3, fr, fr / $7, err[k] > (dir "/report.txt") }
 ' dir="$dir" "$dir/errors.txt" "$dir/target.txt"
 rows=$(awk '$1 == "scene" { print $5; exit }' "$dir/target.txt")
-echo "$tgt_title: $name at $size, the integer pipeline, strips of $rows rows"
+also= frows=
+if [ -f "$felf" ]; then
+    frows=$(awk -v h="${size#*x}" '$1 == "scene" { print ($5 < h ? $5 : h); exit }' "$dir/float.txt")
+    also=", and the float pipeline (f32), strips of $frows rows"
+fi
+echo "$tgt_title: $name at $size, the integer pipeline, strips of $rows rows$also"
 if [ "$cycles" = 0 ]; then
 printf "%-8s %-19s %12s %9s %9s %9s %9s %9s %8s\n" format method instr/frame instr/px "48MHz fps" "max lv" "mean lv" "max deg" "px>0.5lv"
 awk '{ printf "%-8s %-19s %12d %9.0f %9.2f %9.3f %9.4f %9.4f %8d\n", $2, $3, $4, $5, 48e6 / $4, $6, $7, $8, $9 }' "$dir/report.txt"
@@ -95,4 +118,4 @@ END { for (i = 1; i <= nc; i++) { r = reach[i]; sub(/,$/, "", r)
 if grep -q '^row auto' "$dir/report.txt"; then
     tgt_auto_ratio "$dir/report.txt" "$dir/cycles.txt" | awk '{ printf "auto, 0.5 lv everywhere: %s of %s %s, in %s\n", $2, $3, $4, $1 }'
 fi
-echo "(instructions counted exactly on the emulated target; cycles from the executed instructions by each model (docs/cycle-models.md): zero wait states, no stalls but the model's; a frame is the vertex stage and the strips as this firmware draws them, $rows rows at a time, without sending them to a panel; fps is the clock over the cycles a frame; errors against the exact model: the same pipeline with Phong's nlerp normal normalized exactly, q16.16 classical; host twin byte-identical)"
+echo "(instructions counted exactly on the emulated target; cycles from the executed instructions by each model (docs/cycle-models.md): zero wait states, no stalls but the model's; a frame is the vertex stage and the strips as this firmware draws them, $rows rows at a time${frows:+ (the float pipeline: $frows)}, without sending them to a panel; fps is the clock over the cycles a frame; errors against the exact model: the same pipeline with Phong's nlerp normal normalized exactly, q16.16 classical; host twin byte-identical)"

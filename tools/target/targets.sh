@@ -112,34 +112,46 @@ tgt_cycles_records() {
 }
 
 # tgt_auto_ratio REPORT [CYCLES]: auto's frame over the cheapest single
-# kernel's that keeps every pixel within the budget (run_render.sh's
-# report.txt: no pixel over it), "instructions RATIO FORMAT METHOD", then
+# integer kernel's that keeps every pixel within the budget (run_render.sh's
+# report.txt: no pixel over it; auto plans the integer pipeline, so the
+# float pipeline's f32 rows are not among them), "instructions RATIO FORMAT METHOD", then
 # the same in each model's cycles from CYCLES (run_render.sh --cycles'
 # cycles.txt), "MODEL RATIO FORMAT METHOD"; nothing for a kind without an
 # auto frame or a kernel within the budget.
 tgt_auto_ratio() {
-    awk 'FNR == NR { k = $2 " " $3; if ($2 == "auto") a["instructions"] = $4; else if ($9 == 0) ok[k] = 1
-                     if ($2 != "auto" && $9 == 0 && (!("instructions" in best) || $4 < best["instructions"])) { best["instructions"] = $4; bn["instructions"] = k }
+    awk 'FNR == NR { k = $2 " " $3; if ($2 == "auto") a["instructions"] = $4; else if ($9 == 0 && $2 != "f32") ok[k] = 1
+                     if ($2 != "auto" && $2 != "f32" && $9 == 0 && (!("instructions" in best) || $4 < best["instructions"])) { best["instructions"] = $4; bn["instructions"] = k }
                      if (!n) order[n++] = "instructions"; next }
          $1 == "cycles" && $3 == "count" { m = $2; k = $4 " " $5; c = $6 + $7; if (!(m in seen)) { seen[m] = 1; order[n++] = m }
                      if ($4 == "auto") a[m] = c; else if ((k in ok) && (!(m in best) || c < best[m])) { best[m] = c; bn[m] = k } }
          END { for (i = 0; i < n; i++) { m = order[i]; if ((m in a) && (m in best)) printf "%s %.3f %s\n", m, a[m] / best[m], bn[m] } }' "$1" "${2:-/dev/null}"
 }
 
-# tgt_one_frame PROGRAM SCENE FORMAT METHOD ELF: common/render.c built for
+# tgt_one_frame PROGRAM SCENE FORMAT METHOD ELF [DIR]: common/render.c built for
 # that one kernel's frame (-DTGT_ONE_KERNEL; FORMAT auto: the plan's frame
-# alone, -DTGT_AUTO_ONLY), with the target's compiler, flags and objects as
-# the Makefile builds them (make target-env-TARGET), into ELF.
+# alone, -DTGT_AUTO_ONLY; f32: the float pipeline's, -DTGT_FLOAT_FRAMES, on a
+# board with an FPU), with the target's compiler, flags and objects as the
+# Makefile builds them (make target-env-TARGET), on the scene object
+# DIR/scene-SCENE.o (default build/TARGET; the race's: build/race/TARGET), into ELF.
 tgt_one_frame() {
-    case $3 in q2.13) fi=1;; q16.16) fi=2;; auto) fi=auto;; *) echo "$1: bad format '$3'" >&2; exit 64;; esac
+    case $3 in f32) fi=0;; q2.13) fi=1;; q16.16) fi=2;; auto) fi=auto;; *) echo "$1: bad format '$3'" >&2; exit 64;; esac
     if [ "$fi" = auto ]; then one="-DTGT_ONE_KERNEL=-1,-1,-1 -DTGT_AUTO_ONLY"; else
     ids=$(printf '#include "nrm/methods.h"\n#include <stdio.h>\nint main(void){nrm_method m; if (nrm_method_parse("%s", &m)) return 1; printf("%%d,%%d", m.span, m.norm); return 0;}\n' "$4" |
           cc -std=c11 -Ilib -x c - -x none lib/libnormal.a -lm -o "build/$tgt/method_ids" && "build/$tgt/method_ids") ||
         { echo "$1: unknown method '$4'" >&2; exit 64; }
     one="-DTGT_ONE_KERNEL=$fi,$ids"; fi
     eval "$(make -s --no-print-directory "target-env-$tgt")"
+    scene_o=${6:-build/$tgt}/scene-$2.o
+    if [ "$fi" = 0 ]; then
+        [ -n "$tgt_libc" ] || { echo "$1: $tgt has no FPU: no float pipeline" >&2; exit 64; }
+        # shellcheck disable=SC2086
+        $cc $fflags -DTGT_FLOAT_FRAMES $one -c tools/target/common/render.c -o "$5.o" &&
+            $cc --specs=picolibc.specs $ldflags -o "$5" "$5.o" $objs "$scene_o" "build/$tgt/float/libfloat.a" -lc -lgcc &&
+            rm -f "$5.o" || { echo "$1: cannot build $2's $3 $4 frame" >&2; exit 70; }
+        return
+    fi
     # shellcheck disable=SC2086
     $cc $flags $one -c tools/target/common/render.c -o "$5.o" &&
-        $cc $ldflags -o "$5" $objs "$5.o" "build/$tgt/scene-$2.o" -lgcc && rm -f "$5.o" ||
+        $cc $ldflags -o "$5" $objs "$5.o" "$scene_o" -lgcc && rm -f "$5.o" ||
         { echo "$1: cannot build $2's $3 $4 frame" >&2; exit 70; }
 }

@@ -20,25 +20,41 @@
  * -DTGT_ONE_KERNEL=F,S,N (format, span kind, normalizer numbers) it draws
  * that kernel's frame alone and sends no strips: what
  * tools/target/profile.sh profiles (with -DTGT_AUTO_ONLY and no kernel's
- * numbers, the plan's frame alone). */
+ * numbers, the plan's frame alone).
+ * Built with -DTGT_FLOAT_FRAMES (a board with an FPU, and libm's sqrtf) it
+ * draws the float pipeline's frames instead (nrm/float_raster.h), format
+ * f32 and every float normalizer, each frame whole (240x240 at most, as
+ * tgx's harness holds it on the same board: tools/bench/tgx_race.cpp):
+ * 230 KB of buffers.  A float frame's vertex take includes nrm_flr_vertices(). */
 #include <stddef.h>
 #include "target.h"
 #include "nrm/fixed_raster.h"
 #include "fixed/fixed_internal.h"
+#ifdef TGT_FLOAT_FRAMES
+#include "nrm/float_raster.h"
+#endif
 
 extern const nrm_fxr_scene nrm_baked_scene;
 extern const nrm_fxr_plan *const nrm_baked_plan;
 extern const char nrm_baked_name[];
 
 #define MAX_WIDTH 240
+#ifdef TGT_FLOAT_FRAMES
+#define MAX_ROWS NRM_FXR_MAX_SIZE
+#define STRIP_PIXELS (240 * 240)
+#else
 #define MAX_ROWS 4
 #define STRIP_PIXELS 720
+#endif
 #define MAX_VERTICES 512
 #define TEXT_PIXELS 16 /* pixels a write: a row goes out in pieces, in a small buffer */
 
 static uint16_t color[STRIP_PIXELS], depth[STRIP_PIXELS];
 static int32_t span_x[MAX_WIDTH], span_y[MAX_WIDTH], span_z[MAX_WIDTH];
 static nrm_fxr_screen_vertex screen[MAX_VERTICES];
+#ifdef TGT_FLOAT_FRAMES
+static nrm_flr_vertex terms[MAX_VERTICES];
+#endif
 
 static int strip_rows(int width)
 {
@@ -80,13 +96,22 @@ static int frame(const char *fmt, const char *name, nrm_fxr_kernel k, const nrm_
     nrm_fxr_stats st = {0, 0, 0, {{0}}};
     tgt_meter_start();
     nrm_status r = nrm_fxr_transform(s, screen);
+#ifdef TGT_FLOAT_FRAMES
+    if (r == NRM_OK)
+        r = nrm_flr_vertices(s, screen, terms);
+#endif
     tgt_meter_stop();
     uint32_t vertices = tgt_meter_take();
     if (r != NRM_OK)
         return 0;
     for (int y0 = 0; y0 < s->height; y0 += rows) {
         tgt_meter_start();
+#ifdef TGT_FLOAT_FRAMES
+        (void)plan;
+        r = nrm_flr_draw_strip(s, screen, terms, (nrm_normalizer)k.norm, y0, rows, &buf, &st);
+#else
         r = nrm_fxr_draw_strip(s, screen, k, plan, y0, rows, &buf, &st);
+#endif
         tgt_meter_stop();
         if (r != NRM_OK)
             return 0;
@@ -112,6 +137,18 @@ int main(void)
     const char *cal[5] = {"calibrate", "-", "-", NULL, NULL};
     uint32_t cn[5] = {0, 0, 0, 1000, tgt_calibrate()};
     tgt_line(cal, cn, 5);
+#ifdef TGT_FLOAT_FRAMES
+    for (int nz = 0; nz < NRM_NORMALIZER_COUNT; nz++) {
+        nrm_method m = {NRM_SPAN_NLERP, (nrm_normalizer)nz};
+#ifdef TGT_ONE_KERNEL
+        static const int one[3] = {TGT_ONE_KERNEL};
+        if (one[0] != NRM_FORMAT_F32 || nz != one[2])
+            continue;
+#endif
+        if (!frame("f32", nrm_method_name(m), (nrm_fxr_kernel){NRM_FORMAT_F32, NRM_SPAN_NLERP, (uint8_t)nz}, NULL))
+            return 1;
+    }
+#else
     for (int f = NRM_FORMAT_Q2_13; f <= NRM_FORMAT_Q16_16; f++)
         for (int sp = 0; sp < NRM_SPAN_KIND_COUNT; sp++)
             for (int nz = 0; nz < (sp == NRM_SPAN_NLERP ? NRM_NORMALIZER_COUNT : 1); nz++) {
@@ -130,6 +167,7 @@ int main(void)
 #if !defined(TGT_ONE_KERNEL) || defined(TGT_AUTO_ONLY)
     if (nrm_baked_plan && !frame("auto", "auto", (nrm_fxr_kernel){0, 0, 0}, nrm_baked_plan))
         return 1;
+#endif
 #endif
     tgt_write("done\n");
     return 0;

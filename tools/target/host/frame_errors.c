@@ -1,7 +1,8 @@
 /* frame_errors.c - the image error of every fixed method and format in the
  * integer pipeline (and of --method auto with a plan), against the exact
  * model (fixed_compare.h), on the host: the firmware draws the same bytes
- * (run_render.sh checks it).  One line a kernel:
+ * (run_render.sh checks it); then the float pipeline (nrm/float_raster.h)
+ * with every float normalizer, format f32, against the same model.  One line a kernel:
  *   error FORMAT METHOD MAX_LEVELS MEAN_LEVELS MAX_DEG PIXELS OVER_BUDGET
  * Usage: frame_errors SCENE WxH BUDGET_LEVELS [COSTS TOLERANCE [TARGET]]:
  * the plan from the costs file COSTS, in TARGET's cycles where named
@@ -65,6 +66,9 @@ int main(int argc, char **argv)
             nrm_fxr_kernel k = {(uint8_t)f, (uint8_t)m.span, (uint8_t)m.norm};
             rc = report(b, nrm_format_name((nrm_format)f), nrm_method_name(m), k, NULL, &exact, budget);
         }
+    for (int n = 0; n < NRM_NORMALIZER_COUNT && !rc; n++) /* the float pipeline, against the same exact model */
+        rc = report(b, "f32", nrm_method_name((nrm_method){NRM_SPAN_NLERP, (nrm_normalizer)n}),
+                    (nrm_fxr_kernel){NRM_FORMAT_F32, NRM_SPAN_NLERP, (uint8_t)n}, NULL, &exact, budget);
     if (!rc && argc > 4)
         rc = report(b, "auto", "auto", FIXED_EXACT_KERNEL, &tp.plan, &exact, budget);
     fixed_frame_free(&exact);

@@ -1,0 +1,466 @@
+/* flraster.c - the float pipeline (nrm/float_raster.h): each vertex's 1/w,
+ * N/w and P/w, coverage by the integer pipeline's edge functions (Pineda
+ * 1988, its tie rule), and spans whose N/w and dot products step by one add
+ * a pixel, normalized per pixel by the chosen normalizer's 1/sqrt. */
+#include <float.h>
+#include <math.h>
+#include "fxraster/strip_clear.h"
+#include "fxraster/srgb565.h"
+#include "nrm/float_raster.h"
+#include "nrm/normalize.h"
+
+#define Q12 (1.0f / 4096.0f)
+#define Q14 (1.0f / 16384.0f)
+
+nrm_status nrm_flr_vertices(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, nrm_flr_vertex *fv)
+{
+    if (!s || !sv || !fv)
+        return NRM_E_ARG;
+    for (uint32_t i = 0; i < s->vertex_count; i++) {
+        const nrm_fxr_vertex *v = &s->vertices[i];
+        float iw = sv[i].drawable ? (float)sv[i].iw * (1.0f / 1073741824.0f) : 0.0f; /* iw = 2^30 / w */
+        nrm_flr_vertex o = {iw, {0, 0, 0}, {0, 0, 0}};
+        for (int k = 0; k < 3; k++) {
+            o.nw[k] = (float)v->n[k] * Q14 * iw;
+            o.pw[k] = (float)v->p[k] * Q12 * iw;
+        }
+        fv[i] = o;
+    }
+    return NRM_OK;
+}
+
+/* x / |x|, or x where |x| = 0: the span's V, L and H (classical's formula). */
+NRM_FX_INLINE_ void unit3(float x[3])
+{
+    float d = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+    if (!(d >= FLT_MIN))
+        return;
+    float r = 1.0f / sqrtf(d);
+    x[0] *= r; x[1] *= r; x[2] *= r;
+}
+
+/* A light's terms for a material: colour times diffuse and specular, in Q16
+ * units of linear light; L (directional) or its position (point). */
+typedef struct light_term {
+    float kd[3], ks[3], v[3];
+    int point;
+    float l[3], h[3]; /* the span's unit L and H */
+} light_term;
+
+typedef struct shader {
+    float ambient[3]; /* Q16 units, plus the 1/2 that rounds */
+    const uint16_t *pow; /* NULL: no specular */
+    float pow_cut;       /* N.H at or below which the table reads 0: no specular work */
+    uint32_t n;
+    light_term light[NRM_FXR_MAX_LIGHTS];
+} shader;
+
+static void shader_material(shader *sh, const nrm_fxr_scene *s, const nrm_fxr_material *mt)
+{
+    int spec = mt->pow && (mt->specular[0] | mt->specular[1] | mt->specular[2]);
+    sh->pow = spec ? mt->pow : NULL;
+    uint32_t i0 = 0; /* the first entry that is not 0: below entry i0 - 1 the lerp reads 0 */
+    while (sh->pow && i0 < NRM_FXR_POW_N && sh->pow[i0] == 0)
+        i0++;
+    sh->pow_cut = i0 > 1 ? (float)(i0 - 1) / (float)NRM_FXR_POW_N : 0.0f;
+    sh->n = s->light_count;
+    for (int k = 0; k < 3; k++)
+        sh->ambient[k] = (float)mt->ambient[k] * 16.0f + 0.5f;
+    for (uint32_t i = 0; i < sh->n; i++) {
+        const nrm_fxr_light *L = &s->lights[i];
+        light_term *t = &sh->light[i];
+        t->point = L->point != 0;
+        for (int k = 0; k < 3; k++) {
+            /* Q12 x Q12 colours in Q16 units: / 2^8; the pow table's Q16 once more for ks */
+            t->kd[k] = (float)L->color[k] * (float)mt->diffuse[k] * (1.0f / 256.0f);
+            t->ks[k] = (float)L->color[k] * (float)mt->specular[k] * (1.0f / 256.0f / 65536.0f);
+            t->v[k] = (float)L->v[k] * (L->point ? Q12 : Q14);
+        }
+    }
+}
+
+/* V, each point light's L, and H = unit(L + V) at world point p, for the
+ * shader's `lights` lights (a constant 1 where the caller makes it one). */
+NRM_FX_INLINE_ void shader_at(shader *sh, const nrm_fxr_scene *s, const float p[3], uint32_t lights)
+{
+    float v[3] = {(float)s->eye[0] * Q12 - p[0], (float)s->eye[1] * Q12 - p[1], (float)s->eye[2] * Q12 - p[2]};
+    unit3(v);
+    for (uint32_t i = 0; i < lights; i++) {
+        light_term *t = &sh->light[i];
+        for (int k = 0; k < 3; k++)
+            t->l[k] = t->point ? t->v[k] - p[k] : t->v[k];
+        if (t->point)
+            unit3(t->l);
+        for (int k = 0; k < 3; k++)
+            t->h[k] = t->l[k] + v[k];
+        unit3(t->h);
+    }
+}
+
+/* x^s for x = nh in (0, 1] from the material's Q16 table (NRM_FXR_POW_N
+ * intervals, linear between), in Q16 units. */
+NRM_FX_INLINE_ float pow_lookup(const uint16_t *T, float nh)
+{
+    if (nh >= 1.0f)
+        return (float)T[NRM_FXR_POW_N];
+    float x = nh * (float)NRM_FXR_POW_N;
+    int i = (int)x;
+    float a = (float)T[i];
+    return a + (x - (float)i) * ((float)T[i + 1] - a);
+}
+
+/* c in [0, 2^31): its Q16 channel, truncated and clamped (in integers: the cheaper compare) */
+NRM_FX_INLINE_ uint32_t q16(float c)
+{
+    uint32_t u = (uint32_t)c;
+    return u < 65535u ? u : 65535u;
+}
+
+/* 1/|N| for d = N.N by normalizer m (nrm/normalize.h's formulas; classical's
+ * where a near-unit method leaves its domain, 0 for a zero normal). */
+NRM_FX_INLINE_ float rsqrt_by(nrm_normalizer m, float d)
+{
+    if (!(d >= FLT_MIN))
+        return 0.0f;
+    switch (m) {
+    case NRM_NEWTON: return d < 3.0f ? nrm_rsqrt_newton(d) : 1.0f / sqrtf(d);
+    case NRM_NEWTON2: return d < 3.0f ? nrm_rsqrt_newton2(d) : 1.0f / sqrtf(d);
+    case NRM_NEWTON3: return d < 3.0f ? nrm_rsqrt_newton3(d) : 1.0f / sqrtf(d);
+    case NRM_TAYLOR: return d < 3.0f ? nrm_rsqrt_taylor(d) : 1.0f / sqrtf(d);
+    case NRM_FASTINV: return nrm_rsqrt_fastinv(d);
+    case NRM_FASTINV_WM: return nrm_rsqrt_fastinv_wm(d);
+    case NRM_RSQRT: return nrm_rsqrt_portable(d);
+    case NRM_ROBUST: return (float)(1.0 / sqrt((double)d));
+    case NRM_CLASSICAL_3DIV: /* the seed's eq. (2): a square root, then divides (diffuse and specular below) */
+    case NRM_CLASSICAL:
+    case NRM_NORMALIZER_COUNT: break;
+    }
+    return 1.0f / sqrtf(d);
+}
+
+/* A span's pixels from its first: N/w scaled (n, dn a pixel), each light's
+ * N.L and N.H before the 1/|N| (nl, dnl, nh, dnh), depth (z, dz). */
+typedef struct span {
+    float n[3], dn[3], nl[NRM_FXR_MAX_LIGHTS], dnl[NRM_FXR_MAX_LIGHTS], nh[NRM_FXR_MAX_LIGHTS], dnh[NRM_FXR_MAX_LIGHTS];
+    float z, dz;
+    int32_t M;
+    uint16_t *depth, *color, *lin;
+    int32_t *nrm;
+} span;
+
+/* The span's M pixels for `lights` lights by normalizer m, with the linear
+ * colours and normals out where `outputs` (each a constant in the calls
+ * span_draw() makes); how many were shaded. */
+NRM_FX_INLINE_ uint32_t span_pixels(const shader *sh, span *q, nrm_normalizer m, uint32_t lights, int outputs)
+{
+    uint32_t shaded = 0;
+    float nx = q->n[0], ny = q->n[1], nz = q->n[2], z = q->z, dx = q->dn[0], dy = q->dn[1], dzn = q->dn[2];
+    float nl0 = q->nl[0], nh0 = q->nh[0], dnl0 = q->dnl[0], dnh0 = q->dnh[0], dz = q->dz;
+    const uint16_t *pw_table = sh->pow;
+    for (int32_t i = 0; i < q->M; i++) {
+        int32_t zi = (int32_t)z;
+        if (zi < q->depth[i]) {
+            q->depth[i] = (uint16_t)zi;
+            float d = nx * nx + ny * ny + nz * nz, r = rsqrt_by(m, d), len = 0.0f;
+            if (m == NRM_CLASSICAL_3DIV && r != 0.0f)
+                len = sqrtf(d);
+            float c[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
+            for (uint32_t j = 0; j < lights; j++) {
+                const light_term *t = &sh->light[j];
+                float nl = lights == 1 ? nl0 : q->nl[j], nh = lights == 1 ? nh0 : q->nh[j];
+                nl = m == NRM_CLASSICAL_3DIV ? (r != 0.0f ? nl / len : 0.0f) : nl * r;
+                if (!(nl > 0.0f))
+                    continue;
+                nl = nl < 1.0f ? nl : 1.0f;
+                c[0] += t->kd[0] * nl; c[1] += t->kd[1] * nl; c[2] += t->kd[2] * nl;
+                if (!pw_table)
+                    continue;
+                nh = m == NRM_CLASSICAL_3DIV ? nh / len : nh * r;
+                if (nh > sh->pow_cut) {
+                    float pw = pow_lookup(pw_table, nh);
+                    c[0] += t->ks[0] * pw; c[1] += t->ks[1] * pw; c[2] += t->ks[2] * pw;
+                }
+            }
+            uint32_t r16 = q16(c[0]), g16 = q16(c[1]), b16 = q16(c[2]);
+            q->color[i] = nrm_fxr_rgb565_(r16, g16, b16);
+            if (outputs && q->lin) {
+                q->lin[3 * i] = (uint16_t)r16; q->lin[3 * i + 1] = (uint16_t)g16; q->lin[3 * i + 2] = (uint16_t)b16;
+            }
+            if (outputs && q->nrm) {
+                float sc = (m == NRM_CLASSICAL_3DIV && r != 0.0f ? 1.0f / len : r) * 65536.0f;
+                q->nrm[3 * i] = (int32_t)(nx * sc); q->nrm[3 * i + 1] = (int32_t)(ny * sc); q->nrm[3 * i + 2] = (int32_t)(nz * sc);
+            }
+            shaded++;
+        }
+        nx += dx; ny += dy; nz += dzn; z += dz;
+        if (lights == 1) {
+            nl0 += dnl0; nh0 += dnh0;
+        } else {
+            for (uint32_t j = 0; j < lights; j++) { q->nl[j] += q->dnl[j]; q->nh[j] += q->dnh[j]; }
+        }
+    }
+    return shaded;
+}
+
+/* A triangle on screen: the integer pipeline's edge functions E_i = a X + b Y
+ * + c >= t_i inside (E_i opposite vertex i, 1/16 pixel, relative to the
+ * frame's centre), and its float terms as planes over the barycentrics
+ * E_1 / E and E_2 / E (E twice the area): value at vertex 0 and the
+ * differences to vertices 1 and 2. */
+enum { A_IW, A_NW, A_PW = A_NW + 3, A_Z = A_PW + 3, A_COUNT };
+typedef struct tri {
+    int32_t a[3], b[3], c[3], t[3];
+    float inv_area;
+    float f0[A_COUNT], f1[A_COUNT], f2[A_COUNT]; /* at vertex 0; vertex 1, 2 less it */
+    float fx[A_COUNT];                           /* a pixel to the right */
+} tri;
+
+/* A vertex's float terms in tri's order. */
+NRM_FX_INLINE_ void terms_of(const nrm_fxr_screen_vertex *v, const nrm_flr_vertex *f, float at[A_COUNT])
+{
+    at[A_IW] = f->iw;
+    NRM_FX_UNROLL3_
+    for (int j = 0; j < 3; j++) {
+        at[A_NW + j] = f->nw[j];
+        at[A_PW + j] = f->pw[j];
+    }
+    at[A_Z] = (float)v->z;
+}
+
+/* The edge p -> q, opposite vertex i: E(P) = (qx - px)(Py - py) - (qy - py)(Px - px). */
+NRM_FX_INLINE_ void edge_of(tri *t, int i, const nrm_fxr_screen_vertex *p, const nrm_fxr_screen_vertex *q)
+{
+    t->a[i] = p->y - q->y;
+    t->b[i] = q->x - p->x;
+    t->c[i] = -t->b[i] * p->y - t->a[i] * p->x;
+}
+
+/* 0 for no area, or a back face where back (nrm_fxr_mesh) says which. */
+static int tri_setup(tri *t, const nrm_fxr_screen_vertex *const v[3], const nrm_flr_vertex *const f[3], int32_t back)
+{
+    /* twice the signed area first, E_0 at v0 (the integer pipeline's), so that a culled face costs no edges */
+    int32_t area2 = (v[2]->x - v[1]->x) * (v[0]->y - v[1]->y) - (v[2]->y - v[1]->y) * (v[0]->x - v[1]->x);
+    if (area2 == 0 || (back && (area2 < 0 ? -1 : 1) == back))
+        return 0;
+    edge_of(t, 0, v[1], v[2]);
+    edge_of(t, 1, v[2], v[0]);
+    edge_of(t, 2, v[0], v[1]);
+    int32_t sg = area2 < 0 ? -1 : 1;
+    NRM_FX_UNROLL3_
+    for (int i = 0; i < 3; i++) {
+        t->a[i] *= sg; t->b[i] *= sg; t->c[i] *= sg;
+        t->t[i] = t->a[i] > 0 || (t->a[i] == 0 && t->b[i] > 0) ? 0 : 1; /* a shared edge's pixel: one side */
+    }
+    t->inv_area = 1.0f / (float)(area2 * sg);
+    float g1[A_COUNT], g2[A_COUNT];
+    terms_of(v[0], f[0], t->f0);
+    terms_of(v[1], f[1], g1);
+    terms_of(v[2], f[2], g2);
+    float s1 = 16.0f * (float)t->a[1] * t->inv_area, s2 = 16.0f * (float)t->a[2] * t->inv_area;
+    for (int k = 0; k < A_COUNT; k++) {
+        t->f1[k] = g1[k] - t->f0[k];
+        t->f2[k] = g2[k] - t->f0[k];
+        t->fx[k] = t->f1[k] * s1 + t->f2[k] * s2;
+    }
+    return 1;
+}
+
+NRM_FX_INLINE_ float plane(const tri *t, int k, float e1, float e2) { return t->f0[k] + t->f1[k] * e1 + t->f2[k] * e2; }
+
+typedef struct strip {
+    const nrm_fxr_scene *s;
+    const nrm_fxr_strip *buf;
+    nrm_normalizer m;
+    shader sh;
+    nrm_fxr_stats *st;
+    int y0;
+} strip;
+
+/* Pixels x0..x1 of a row whose edge functions at pixel 0 are k: the span's
+ * terms, then its pixels (span_pixels: m, lights and outputs as there). */
+NRM_FX_INLINE_ uint32_t span_draw(strip *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1,
+                                  nrm_normalizer m, uint32_t lights, int outputs)
+{
+    int32_t M = x1 - x0 + 1;
+    float h = (float)((M - 1) / 2); /* the middle pixel, from the first */
+    float e1 = (float)(k[1] + 16 * t->a[1] * x0) * t->inv_area, e2 = (float)(k[2] + 16 * t->a[2] * x0) * t->inv_area;
+    float iw = plane(t, A_IW, e1, e2) + h * t->fx[A_IW];
+    if (!(iw > 0.0f))
+        return 0;
+    float w = 1.0f / iw, P[3], n[3], dn[3];
+    NRM_FX_UNROLL3_
+    for (int j = 0; j < 3; j++) {
+        P[j] = (plane(t, A_PW + j, e1, e2) + h * t->fx[A_PW + j]) * w;
+        dn[j] = t->fx[A_NW + j] * w;
+        n[j] = plane(t, A_NW + j, e1, e2) * w;
+    }
+    /* toward unit length: one Newton step for 1/sqrt of the ends' mean square (seed eq. (4) corrected) */
+    float L1 = (float)(M - 1), nb[3] = {n[0] + L1 * dn[0], n[1] + L1 * dn[1], n[2] + L1 * dn[2]};
+    float ms = 0.5f * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2] + nb[0] * nb[0] + nb[1] * nb[1] + nb[2] * nb[2]);
+    float u = ms < 3.0f ? 0.5f * (3.0f - ms) : 1.0f;
+    shader_at(&cx->sh, cx->s, P, lights);
+    size_t at = (size_t)(row - cx->y0) * (size_t)cx->s->width + (size_t)x0;
+    span q;
+    NRM_FX_UNROLL3_
+    for (int j = 0; j < 3; j++) { q.n[j] = n[j] * u; q.dn[j] = dn[j] * u; }
+    for (uint32_t i = 0; i < lights; i++) {
+        const light_term *lt = &cx->sh.light[i];
+        q.nl[i] = q.n[0] * lt->l[0] + q.n[1] * lt->l[1] + q.n[2] * lt->l[2];
+        q.dnl[i] = q.dn[0] * lt->l[0] + q.dn[1] * lt->l[1] + q.dn[2] * lt->l[2];
+        q.nh[i] = q.n[0] * lt->h[0] + q.n[1] * lt->h[1] + q.n[2] * lt->h[2];
+        q.dnh[i] = q.dn[0] * lt->h[0] + q.dn[1] * lt->h[1] + q.dn[2] * lt->h[2];
+    }
+    q.z = plane(t, A_Z, e1, e2);
+    q.dz = t->fx[A_Z];
+    q.M = M;
+    q.depth = cx->buf->depth + at;
+    q.color = cx->buf->color + at;
+    q.lin = outputs && cx->buf->linear ? cx->buf->linear + 3 * at : NULL;
+    q.nrm = outputs && cx->buf->normal ? cx->buf->normal + 3 * at : NULL;
+    return span_pixels(&cx->sh, &q, m, lights, outputs);
+}
+
+/* One light and no outputs, a function a normalizer: the firmware's spans. */
+#define SPAN_ONE_(ID, token, ...)                                                                                     \
+    static uint32_t span_one_##token(strip *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1) \
+    {                                                                                                              \
+        return span_draw(cx, t, k, row, x0, x1, NRM_##ID, 1, 0);                                                   \
+    }
+NRM_NORMALIZER_LIST(SPAN_ONE_)
+#undef SPAN_ONE_
+
+static void draw_span(strip *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1)
+{
+    uint32_t shaded = 0;
+    if (cx->sh.n == 1 && !cx->buf->linear && !cx->buf->normal) {
+        switch (cx->m) {
+#define CASE_(ID, token, ...) case NRM_##ID: shaded = span_one_##token(cx, t, k, row, x0, x1); break;
+        NRM_NORMALIZER_LIST(CASE_)
+#undef CASE_
+        case NRM_NORMALIZER_COUNT: break;
+        }
+    } else {
+        shaded = span_draw(cx, t, k, row, x0, x1, cx->m, cx->sh.n, 1);
+    }
+    if (cx->st) {
+        cx->st->spans++;
+        cx->st->pixels += shaded;
+        cx->st->kernel_spans[NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + cx->m]++;
+    }
+}
+
+/* floor(n / d), ceil(n / d) for d > 0 */
+static int32_t div_down(int32_t n, int32_t d) { return n >= 0 ? n / d : -((d - 1 - n) / d); }
+static int32_t div_up(int32_t n, int32_t d) { return -div_down(-n, d); }
+
+/* An edge's bound on a row's pixels, walked down the rows without a divide:
+ * inside is 16 a x + k - t >= 0 for the row's k, so with n = k - t and
+ * d = 16 |a|, x >= -floor(n / d) for a > 0 and x <= floor(n / d) for a < 0
+ * (a = 0: every pixel where n >= 0, none else).  A row down adds 16 b to n:
+ * q = floor(n / d) and its remainder step by floor(16 b / d) and its own. */
+typedef struct edge_walk { int32_t n, q, rem, d, dq, drem, dn; int lo; } edge_walk;
+
+static void walk_start(edge_walk *e, const tri *t, int i, int32_t k)
+{
+    e->n = k - t->t[i];
+    e->dn = 16 * t->b[i];
+    e->lo = t->a[i] > 0;
+    e->d = 16 * (t->a[i] < 0 ? -t->a[i] : t->a[i]);
+    e->q = e->rem = e->dq = e->drem = 0;
+    if (e->d) {
+        e->q = div_down(e->n, e->d);
+        e->rem = e->n - e->q * e->d;
+        e->dq = div_down(e->dn, e->d);
+        e->drem = e->dn - e->dq * e->d;
+    }
+}
+
+/* Rows ylo..yhi: on each, the pixels whose centres every edge keeps inside. */
+static void draw_rows(strip *cx, const tri *t, int ylo, int yhi)
+{
+    const nrm_fxr_scene *s = cx->s;
+    int32_t Y = 16 * ylo + 8 - 8 * s->height, X0 = 8 - 8 * s->width; /* pixel 0's centre */
+    int32_t k[3];
+    edge_walk e[3];
+    NRM_FX_UNROLL3_
+    for (int i = 0; i < 3; i++) {
+        k[i] = t->a[i] * X0 + t->b[i] * Y + t->c[i];
+        walk_start(&e[i], t, i, k[i]);
+    }
+    for (int row = ylo; row <= yhi; row++) {
+        int32_t lo = 0, hi = s->width - 1;
+        NRM_FX_UNROLL3_
+        for (int i = 0; i < 3; i++) {
+            edge_walk *w = &e[i];
+            if (!w->d) {
+                hi = w->n < 0 ? -1 : hi;
+                w->n += w->dn;
+                continue;
+            }
+            if (w->lo)
+                lo = -w->q > lo ? -w->q : lo;
+            else
+                hi = w->q < hi ? w->q : hi;
+            w->q += w->dq;
+            w->rem += w->drem;
+            if (w->rem >= w->d) {
+                w->rem -= w->d;
+                w->q++;
+            }
+        }
+        if (lo <= hi)
+            draw_span(cx, t, k, row, lo, hi);
+        k[1] += 16 * t->b[1]; /* the span's barycentrics read k[1] and k[2] */
+        k[2] += 16 * t->b[2];
+    }
+}
+
+nrm_status nrm_flr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, const nrm_flr_vertex *fv,
+                              nrm_normalizer norm, int y0, int rows, const nrm_fxr_strip *buf, nrm_fxr_stats *st)
+{
+    if (!s || !sv || !fv || !buf || !buf->color || !buf->depth || s->width < 1 || s->height < 1 ||
+        s->width > NRM_FXR_MAX_SIZE || s->height > NRM_FXR_MAX_SIZE || rows < 1 || y0 < 0 || y0 >= s->height ||
+        (unsigned)norm >= NRM_NORMALIZER_COUNT)
+        return NRM_E_ARG;
+    if (s->light_count > NRM_FXR_MAX_LIGHTS)
+        return NRM_E_RANGE;
+    if (rows > s->height - y0)
+        rows = s->height - y0;
+    size_t n = (size_t)rows * (size_t)s->width;
+    nrm_fxr_clear_strip_(buf, n);
+    strip cx; /* the shader's terms are set by shader_material() before a triangle is drawn */
+    cx.s = s; cx.buf = buf; cx.m = norm; cx.st = st; cx.y0 = y0;
+    cx.sh.n = 0;
+    cx.sh.pow = NULL;
+    for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
+        const nrm_fxr_mesh *me = &s->meshes[mi];
+        int ready = 0;
+        for (uint32_t ti = me->first; ti < me->first + me->count; ti++) {
+            const uint16_t *ix = s->indices + 3 * ti;
+            const nrm_fxr_screen_vertex *v[3] = {&sv[ix[0]], &sv[ix[1]], &sv[ix[2]]};
+            if (!(v[0]->drawable && v[1]->drawable && v[2]->drawable))
+                continue;
+            int32_t ymin = v[0]->y, ymax = v[0]->y;
+            for (int i = 1; i < 3; i++) {
+                ymin = v[i]->y < ymin ? v[i]->y : ymin;
+                ymax = v[i]->y > ymax ? v[i]->y : ymax;
+            }
+            /* rows whose centres 16 row + 8 - 8 H lie in [ymin, ymax], within the strip */
+            int ylo = (int)div_up(ymin - 8 + 8 * s->height, 16), yhi = (int)div_down(ymax - 8 + 8 * s->height, 16);
+            ylo = ylo < y0 ? y0 : ylo;
+            yhi = yhi > y0 + rows - 1 ? y0 + rows - 1 : yhi;
+            if (ylo > yhi)
+                continue;
+            const nrm_flr_vertex *f[3] = {&fv[ix[0]], &fv[ix[1]], &fv[ix[2]]};
+            tri t;
+            if (!tri_setup(&t, v, f, me->back))
+                continue;
+            if (!ready) {
+                shader_material(&cx.sh, s, &s->materials[me->material]);
+                ready = 1;
+            }
+            draw_rows(&cx, &t, ylo, yhi);
+        }
+    }
+    return NRM_OK;
+}
