@@ -20,18 +20,22 @@ static inline nrm_scene *load_scene(const char *path)
     return s;
 }
 
-/* The next scene file of data/ (.gltf or .glb) as a path in path[300]; 0 at the end. */
-static inline int next_data_scene(DIR *d, char path[300])
+/* The next scene file (.gltf or .glb) of the folder dir, open as d, as a
+ * path in path[300]; 0 at the end. */
+static inline int next_scene_in(DIR *d, const char *dir, char path[300])
 {
     struct dirent *e;
     while ((e = readdir(d)) != NULL) {
         size_t n = strlen(e->d_name);
         if ((n > 5 && strcmp(e->d_name + n - 5, ".gltf") == 0) || (n > 4 && strcmp(e->d_name + n - 4, ".glb") == 0)) {
-            snprintf(path, 300, "data/%s", e->d_name);
+            snprintf(path, 300, "%s/%s", dir, e->d_name);
             return 1;
         }
     }
     return 0;
 }
+
+/* The next scene file of data/. */
+static inline int next_data_scene(DIR *d, char path[300]) { return next_scene_in(d, "data", path); }
 
 #endif

@@ -406,9 +406,15 @@ struct loader {
             if ((size_t)n.camera >= m.cameras.size())
                 fail("node " + std::to_string(index) + " refers to a missing camera");
             const tinygltf::Camera &c = m.cameras[n.camera];
-            if (c.type == "perspective" && !(c.perspective.yfov > 0 && c.perspective.yfov < 3.14159))
-                fail("camera " + std::to_string(n.camera) + " has yfov " + std::to_string(c.perspective.yfov) +
-                     " rad; a perspective camera needs 0 < yfov < pi");
+            // below 1e-4 rad a 1080-row frame's pixels are finer than float resolves a view a unit
+            // away from an eye a few units out (2^-23 of its distance): refused, not drawn as noise
+            if (c.type == "perspective" && !(c.perspective.yfov >= 1e-4 && c.perspective.yfov < 3.14159))
+            {
+                char yfov[32];
+                snprintf(yfov, sizeof yfov, "%g", c.perspective.yfov);
+                fail("camera " + std::to_string(n.camera) + " has yfov " + yfov +
+                     " rad; a perspective camera needs 1e-4 <= yfov < pi");
+            }
             if (c.type == "perspective" && c.perspective.yfov > 0 && c.perspective.znear > 0 &&
                 nrm_mat4_invert(s->camera.view, world)) {
                 s->camera.yfov = (float)c.perspective.yfov;

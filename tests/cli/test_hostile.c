@@ -406,6 +406,7 @@ static const hostile_case cases[] = {
     {"duplicate-key", R("%s/duplicate-accessors-byte-offset-half.gltf"), 65, "has two \"accessors\" keys", 0},
     {"duplicate-key", R("%s/duplicate-key-in-node.gltf"), 65, "nodes[0] has two \"mesh\" keys", 0},
     {"duplicate-key", R("%s/nul-in-key.gltf"), 65, "\\u0000", 0},
+    ALL3("degenerate-camera", "%s/yfov-1e-30.gltf", 65, "has yfov 1e-30 rad; a perspective camera needs 1e-4 <= yfov < pi", 0),
     ALL3("sparse-count", "%s/sparse-no-view-50M.gltf", 65, "has 50331648 vertices (accessors[0].count); the budget is 4194304", 0),
     ALL3("sparse-count", "%s/sparse-no-view-16M.gltf", 65, "has 16777216 vertices (accessors[0].count); the budget is 4194304", 0),
     ALL3("sparse-count", "%s/sparse-no-view-4M.gltf", 0, NULL, 1),

@@ -192,6 +192,53 @@ static void test_timed_path_matches_error_path(void **state)
     free_check(&c);
 }
 
+/* The real models (issue 37's target): every Khronos sample model the
+ * project holds (tests/models/, and data/'s BoxVertexColors and
+ * RiggedSimple, SOURCES.md) and the models made for it beside them, at 512x512,
+ * 333x777 and 1920x1080: software classical and GL's nlerp differ by more
+ * than one 8-bit level on at most 1e-5 of the pixels. */
+static void test_real_models_match_gl_at_three_sizes(void **state)
+{
+    (void)state;
+    static const int sizes[3][2] = {{512, 512}, {333, 777}, {1920, 1080}};
+    char paths[16][300], err[300];
+    int n = 0;
+    DIR *d = opendir("tests/models");
+    assert_non_null(d);
+    while (n < 14 && next_scene_in(d, "tests/models", paths[n]))
+        n++;
+    closedir(d);
+    assert_true(n >= 7);
+    snprintf(paths[n++], 300, "data/BoxVertexColors.gltf");
+    snprintf(paths[n++], 300, "data/RiggedSimple.gltf");
+    for (int z = 0; z < 3; z++) {
+        int w = sizes[z][0], h = sizes[z][1];
+        glref *g = glref_create(&osmesa, w, h, err, sizeof err);
+        if (!g) fail_msg("no GL: %s", err);
+        float *rc = malloc(3 * sizeof(float) * (size_t)w * h), *rn = malloc(3 * sizeof(float) * (size_t)w * h);
+        for (int i = 0; i < n; i++) {
+            nrm_scene *s = load_scene(paths[i]);
+            assert_int_equal(glref_load(g, s), NRM_OK);
+            assert_int_equal(glref_draw(g, NRM_MODEL_NLERP, 1, NULL), NRM_OK);
+            glref_read(g, rc, rn);
+            nrm_framebuffer *fb = nrm_framebuffer_create(w, h);
+            nrm_raster_options o = {.kernel = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, .perspective = 1, .threads = 2, .plan = NULL};
+            assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+            size_t covered;
+            int worst;
+            size_t off = levels_off(nrm_framebuffer_color(fb), nrm_framebuffer_normals(fb), rc, rn, w * h, &covered, &worst);
+            print_message("%-34s %4dx%-4d %8zu covered, %zu more than 1 level off (worst %d)\n", paths[i], w, h, covered, off, worst);
+            if (covered == 0 || off * 100000 > (size_t)w * h)
+                fail_msg("%s at %dx%d: %zu pixels more than 1 level off GL", paths[i], w, h, off);
+            nrm_framebuffer_destroy(fb);
+            nrm_scene_destroy(s);
+        }
+        free(rc);
+        free(rn);
+        glref_destroy(g);
+    }
+}
+
 /* EGL's surfaceless platform gives OSMesa's images bit for bit on llvmpipe:
  * both paths, nlerp and a span model; skipped, and said, where EGL has no
  * surfaceless platform. */
@@ -256,6 +303,7 @@ int main(void)
         cmocka_unit_test(test_models_and_errors),
         cmocka_unit_test(test_timed_path_matches_error_path),
         cmocka_unit_test(test_egl_matches_osmesa),
+        cmocka_unit_test(test_real_models_match_gl_at_three_sizes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -163,6 +163,7 @@ static void test_malformed_files_rejected(void **state)
     expect_rejected("tests/malformed/matrix-15.gltf", "nodes[0].matrix has 15 elements");
     expect_rejected("tests/malformed/misaligned-accessor.gltf", "not aligned");
     expect_rejected("tests/malformed/yfov-10-rad.gltf", "yfov");
+    expect_rejected("tests/malformed/yfov-1e-30-rad.gltf", "yfov"); /* degenerate: GL draws noise from it */
     /* issue 37: read past the GLB, silent acceptance, memory out of proportion, a path escape, Draco */
     expect_rejected("tests/malformed/glb-bin-length-counts-header.glb", "GLB chunk 1 (at byte 452) says 52 bytes, 8 past the end");
     expect_rejected("tests/malformed/glb-bin-type-wrong.glb", "not BIN");
