@@ -1,6 +1,7 @@
 /* cmd_render.c - `shellrender render [SCENE]`: the software rasterizer to
  * PNG (8-bit sRGB) or EXR (float linear RGB), chosen by the extension, or
- * with --pipeline integer the targets' integer pipeline (nrm/fixed_raster.h); the
+ * with --pipeline integer the targets' integer pipeline (nrm/fixed_raster.h), with
+ * --pipeline fpu the FPU targets' float pipeline on the same scene (nrm/float_raster.h); the
  * summary line, or its JSON or CSV. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,7 +31,7 @@ static const cli_opt opts[] = {
     REQ_OPT_NOPERSPECTIVE,
     {OPT_NORMALS, 0, "normals", CLI_ARG, "MODE", "the normals: keep, flat, or smooth[=DEG] (a crease angle)", "keep", NULL},
     {OPT_WEIGHT, 0, "weight", CLI_ARG, "W", "smooth normals' weights: uniform, area, angle or max", "angle", NULL},
-    {OPT_PIPELINE, 0, "pipeline", CLI_ARG, "P", "float, or integer: the targets' firmware (PNG, 1 thread)", "float", NULL},
+    {OPT_PIPELINE, 0, "pipeline", CLI_ARG, "P", "float; integer, fpu: the firmware's (PNG, 1 thread)", "float", NULL},
     {OPT_COSTS, 0, "costs", CLI_ARG, "FILE", "with --pipeline integer --method auto: a target's instruction counts", NULL, NULL},
     {OPT_TARGET, 0, "target", CLI_ARG, "NAME", "with --pipeline integer --method auto: NAME's cycles (methods --target)", NULL, NULL},
     CLI_OPT_JSON,
@@ -47,7 +48,9 @@ const cli_command cli_cmd_render = {
     "--pipeline integer draws as the targets' firmware does (nrm/fixed_raster.h: the scene baked to\n"
     "fixed point, RGB565 in strips); there --size defaults to 160x128 (at most 512x512), --format to\n"
     "q2.13, and --method auto plans by --target NAME's measured table in its cycles, or by --costs FILE\n"
-    "(tools/target/run_costs.sh --raw) in instructions, or in NAME's cycles with both.\n",
+    "(tools/target/run_costs.sh --raw) in instructions, or in NAME's cycles with both.\n"
+    "--pipeline fpu draws as the M4F's float firmware does (nrm/float_raster.h: the same baked scene and\n"
+    "coverage, the spans and pixels in float), with --method's normalizer per pixel (format f32).\n",
     opts, CLI_EXITS_SCENE, 0};
 
 static cJSON *stats_json(const char *scene, const char *out, const render_request *req, const nrm_raster_options *ro,
@@ -86,7 +89,7 @@ int cmd_render(int argc, char **argv)
 {
     const char *out = "render.png", *normals_out = NULL, *arg;
     target_costs_opt costs = {NULL, NULL};
-    int integer = 0, size_given = 0, c, rc;
+    int integer = 0, fpu = 0, size_given = 0, c, rc;
     render_request req;
     report_dest d = {0};
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
@@ -105,9 +108,10 @@ int cmd_render(int argc, char **argv)
         case OPT_COSTS: costs.file = arg; break;
         case OPT_TARGET: costs.target = arg; break;
         case OPT_PIPELINE:
-            if (strcmp(arg, "integer") && strcmp(arg, "float"))
-                return cli_fail(EXIT_USAGE, "render", "bad --pipeline '%s': expected float or integer", arg);
-            integer = strcmp(arg, "integer") == 0;
+            if (strcmp(arg, "integer") && strcmp(arg, "float") && strcmp(arg, "fpu"))
+                return cli_fail(EXIT_USAGE, "render", "bad --pipeline '%s': expected float, integer or fpu", arg);
+            fpu = strcmp(arg, "fpu") == 0;
+            integer = strcmp(arg, "integer") == 0 || fpu;
             break;
         case OPT_NORMALS: if ((rc = scene_parse_normals("render", arg, &no))) return rc; break;
         case OPT_WEIGHT: if ((rc = scene_parse_weight("render", arg, &no))) return rc; break;
@@ -131,7 +135,7 @@ int cmd_render(int argc, char **argv)
         req.h = 128;
     }
     if (integer)
-        return fixed_render_main("render", &req, scene, &no, out, normals_out, &costs, &d);
+        return fixed_render_main("render", &req, fpu, scene, &no, out, normals_out, &costs, &d);
     if (costs.file || costs.target)
         return cli_fail(EXIT_USAGE, "render", "%s goes with --pipeline integer", costs.target ? "--target" : "--costs");
     if ((rc = render_request_check("render", &req)))

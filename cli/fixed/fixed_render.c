@@ -1,4 +1,4 @@
-/* fixed_render.c - `shellrender render --pipeline integer`. */
+/* fixed_render.c - `shellrender render --pipeline integer` and `--pipeline fpu`. */
 #include <stdio.h>
 #include "cli.h"
 #include "fixed/fixed_frame.h"
@@ -8,12 +8,16 @@
 #include "io/output_file.h"
 #include "nrm/methods.h"
 
-/* The kernel the options ask for: --format f32 (the default) means q2.13 here. */
-static int check_options(const char *cmd, const render_request *req, const char *out, const char *normals_out,
+/* The kernel the options ask for: --format f32 (the default) means q2.13 in
+ * the integer pipeline; the fpu pipeline's kernel is f32, nlerp by --method's normalizer. */
+static int check_options(const char *cmd, const render_request *req, int fpu, const char *out, const char *normals_out,
                          const target_costs_opt *costs, nrm_fxr_kernel *k)
 {
-    nrm_format f = req->kernel.format == NRM_FORMAT_F32 ? NRM_FORMAT_Q2_13 : req->kernel.format;
+    nrm_format f = req->kernel.format == NRM_FORMAT_F32 && !fpu ? NRM_FORMAT_Q2_13 : req->kernel.format;
     int rc;
+    if (fpu && (req->is_auto || f != NRM_FORMAT_F32 || req->kernel.method.span != NRM_SPAN_NLERP))
+        return cli_fail(EXIT_USAGE, cmd, "--pipeline fpu takes a normalizer (nlerp's: classical, newton, taylor, fastinv...) in f32, "
+                        "not %s", req->is_auto ? "auto" : f != NRM_FORMAT_F32 ? nrm_format_name(f) : nrm_method_name(req->kernel.method));
     if (!cli_ends_with(out, ".png"))
         return cli_fail(EXIT_USAGE, cmd, "bad -o '%s': the integer pipeline writes PNG (RGB565 expanded)", out);
     if (normals_out)
@@ -29,7 +33,7 @@ static int check_options(const char *cmd, const render_request *req, const char 
                                                       : "--target and --costs go with --method auto");
     if (costs->target && (rc = target_find(cmd, costs->target, &t)))
         return rc;
-    if (!req->is_auto && !nrm_format_supports(f, req->kernel.method))
+    if (!req->is_auto && !fpu && !nrm_format_supports(f, req->kernel.method))
         return cli_fail(EXIT_USAGE, cmd, "%s does not run in %s", nrm_method_name(req->kernel.method), nrm_format_name(f));
     *k = (nrm_fxr_kernel){(uint8_t)f, (uint8_t)req->kernel.method.span, (uint8_t)req->kernel.method.norm};
     return 0;
@@ -51,14 +55,14 @@ static void report_plan(const nrm_fxr_stats *st)
 }
 
 /* The run as JSON (docs/json.md: render, integer pipeline). */
-static cJSON *stats_json(const char *scene, const char *out, const render_request *req, nrm_fxr_kernel k,
+static cJSON *stats_json(const char *scene, const char *out, const render_request *req, int fpu, nrm_fxr_kernel k,
                          const fixed_frame *fr)
 {
     cJSON *o = cJSON_CreateObject();
     nrm_method m = {(nrm_span_kind)k.span, (nrm_normalizer)k.norm};
     json_string(o, "scene", scene);
     cJSON_AddStringToObject(o, "output", out);
-    cJSON_AddStringToObject(o, "pipeline", "integer");
+    cJSON_AddStringToObject(o, "pipeline", fpu ? "fpu" : "integer");
     cJSON_AddNumberToObject(o, "width", fr->w);
     cJSON_AddNumberToObject(o, "height", fr->h);
     cJSON_AddStringToObject(o, "method", req->is_auto ? "auto" : nrm_method_name(m));
@@ -84,11 +88,11 @@ static cJSON *stats_json(const char *scene, const char *out, const render_reques
     return o;
 }
 
-int fixed_render_main(const char *cmd, const render_request *req, const char *scene, const normals_opt *no,
+int fixed_render_main(const char *cmd, const render_request *req, int fpu, const char *scene, const normals_opt *no,
                       const char *out, const char *normals_out, const target_costs_opt *costs, const report_dest *d)
 {
     nrm_fxr_kernel k;
-    int rc = check_options(cmd, req, out, normals_out, costs, &k);
+    int rc = check_options(cmd, req, fpu, out, normals_out, costs, &k);
     if (rc || cli_args_only)
         return rc;
     if ((rc = output_check(cmd, out)) || (rc = report_check(cmd, d)))
@@ -116,15 +120,15 @@ int fixed_render_main(const char *cmd, const render_request *req, const char *sc
     rc = fixed_frame_write_png(cmd, out, &fr);
     if (!rc && report_text_wanted(d)) {
         nrm_method m = {(nrm_span_kind)k.span, (nrm_normalizer)k.norm};
-        printf("%dx%d, integer pipeline, %u spans, %u pixels shaded, %u triangles not drawable (%s, %s%s) -> %s\n", fr.w,
-               fr.h, fr.stats.spans, fr.stats.pixels, fr.stats.triangles_undrawable,
+        printf("%dx%d, %s pipeline, %u spans, %u pixels shaded, %u triangles not drawable (%s, %s%s) -> %s\n", fr.w,
+               fr.h, fpu ? "fpu" : "integer", fr.stats.spans, fr.stats.pixels, fr.stats.triangles_undrawable,
                req->is_auto ? "auto" : nrm_method_name(m), req->is_auto ? "tolerance " : "",
                req->is_auto ? req->tolerance : nrm_format_name((nrm_format)k.format), out);
         if (req->is_auto)
             report_plan(&fr.stats);
     }
     if (!rc && (d->json || d->csv))
-        rc = report_write(cmd, d, stats_json(scene, out, req, k, &fr), NULL, NULL);
+        rc = report_write(cmd, d, stats_json(scene, out, req, fpu, k, &fr), NULL, NULL);
     fixed_frame_free(&fr);
     return rc;
 }

@@ -210,7 +210,8 @@ static void test_render_command(void **state)
     assert_int_equal(system("ls build/no-such-dir 2>/dev/null | grep -q ."), 256);
 }
 
-/* The integer pipeline: render --pipeline integer and bake, their bad input. */
+/* The integer pipeline: render --pipeline integer and bake, their bad input;
+ * and render --pipeline fpu, the float pipeline on the same baked scene. */
 static void test_integer_pipeline_commands(void **state)
 {
     (void)state;
@@ -222,7 +223,13 @@ static void test_integer_pipeline_commands(void **state)
     assert_int_equal(run("bake sphere-coarse --size 96x64 -o build/cli-bake.c"), 0);
     assert_non_null(strstr(out, "96x64, 45 vertices, 48 triangles"));
     assert_int_equal(system("cc -std=c11 -Wall -Wextra -Wpedantic -Werror -Ilib -c build/cli-bake.c -o build/cli-bake.o"), 0);
+    assert_int_equal(run("render sphere-coarse --pipeline fpu --method fastinv -o build/cli-fx.png"), 0);
+    assert_non_null(strstr(out, "160x128, fpu pipeline, "));
+    assert_non_null(strstr(out, "0 triangles not drawable (fastinv, f32)"));
     const char *bad[] = {"render --pipeline integer -o build/bad.exr", "render --pipeline fast -o build/bad.png",
+                         "render --pipeline fpu --method quadratic -o build/bad.png",
+                         "render --pipeline fpu --format q2.13 -o build/bad.png",
+                         "render --pipeline fpu --method auto --tolerance 0.5lv --target m4f -o build/bad.png",
                          "render --pipeline integer --size 640x480 -o build/bad.png",
                          "render --pipeline integer --method rsqrt -o build/bad.png",
                          "render --pipeline integer --method auto --tolerance 0.5lv -o build/bad.png",

@@ -9,7 +9,8 @@
 # sphere-coarse, cube-hard and mixed-curvature at 160x128, and
 # mixed-curvature at 240x240: the firmware's frames, every method and
 # format, are the host twin's byte for byte (run_render.sh), and its
-# classical q2.13 frame is render --pipeline integer's PNG byte for byte.
+# classical q2.13 frame is render --pipeline integer's PNG byte for byte
+# (on the M4F also the float firmware's taylor frame render --pipeline fpu's).
 # On mixed-curvature, --method auto at 0.5 levels, planned from this
 # target's table in its cycles (the Makefile's TGT_PLAN): every pixel within 0.5 levels of the exact model (and
 # on five more scenes, drawn by the host build; and at 0.25, 2 and 8 levels
@@ -33,6 +34,10 @@ for scene in sphere-coarse cube-hard mixed-curvature mixed-curvature-240x240; do
     if (sh tools/target/run_render.sh "$tgt" "$scene" "$dir" >"$dir.table" 2>"$dir.err"); then ok; else bad "$scene: $(cat "$dir.err")"; continue; fi
     ./shellrender render "$name" --pipeline integer --size "$size" -o "$dir/render.png" >/dev/null &&
         cmp -s "$dir/render.png" "$dir/q2.13-classical.png" && ok || bad "$scene: render --pipeline integer --size $size differs from the firmware"
+    if [ -f "$dir/f32-taylor.png" ]; then # the float firmware (a board with an FPU)
+        ./shellrender render "$name" --pipeline fpu --method taylor --size "$size" -o "$dir/render-fpu.png" >/dev/null &&
+            cmp -s "$dir/render-fpu.png" "$dir/f32-taylor.png" && ok || bad "$scene: render --pipeline fpu --size $size differs from the firmware"
+    fi
 done
 r=build/$tgt/frames-mixed-curvature/report.txt
 if [ -f "$r" ]; then
