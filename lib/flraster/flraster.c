@@ -75,24 +75,30 @@ static void shader_material(shader *sh, const nrm_fxr_scene *s, const nrm_fxr_ma
             t->kd[k] = (float)L->color[k] * (float)mt->diffuse[k] * (1.0f / 256.0f);
             t->ks[k] = (float)L->color[k] * (float)mt->specular[k] * (1.0f / 256.0f / 65536.0f);
             t->v[k] = (float)L->v[k] * (L->point ? Q12 : Q14);
+            t->l[k] = t->v[k]; /* a directional light's L; a point light's, each span (shader_at) */
         }
     }
 }
 
-/* V, each point light's L, and H = unit(L + V) at world point p, for the
- * shader's `lights` lights (a constant 1 where the caller makes it one). */
+/* Each point light's L, and H = unit(L + V) at world point p, for the
+ * shader's `lights` lights (a constant 1 where the caller makes it one), as
+ * unit(L |V| + V): one square root for V, none of its divides.  Where p is
+ * the eye (|V| = 0), H = L. */
 NRM_FX_INLINE_ void shader_at(shader *sh, const nrm_fxr_scene *s, const float p[3], uint32_t lights)
 {
     float v[3] = {(float)s->eye[0] * Q12 - p[0], (float)s->eye[1] * Q12 - p[1], (float)s->eye[2] * Q12 - p[2]};
-    unit3(v);
+    float vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2], lv = vv >= FLT_MIN ? sqrtf(vv) : 0.0f;
     for (uint32_t i = 0; i < lights; i++) {
         light_term *t = &sh->light[i];
-        for (int k = 0; k < 3; k++)
-            t->l[k] = t->point ? t->v[k] - p[k] : t->v[k];
-        if (t->point)
+        if (t->point) {
+            NRM_FX_UNROLL3_
+            for (int k = 0; k < 3; k++)
+                t->l[k] = t->v[k] - p[k];
             unit3(t->l);
+        }
+        NRM_FX_UNROLL3_
         for (int k = 0; k < 3; k++)
-            t->h[k] = t->l[k] + v[k];
+            t->h[k] = lv > 0.0f ? t->l[k] * lv + v[k] : t->l[k];
         unit3(t->h);
     }
 }
