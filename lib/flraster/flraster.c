@@ -123,8 +123,11 @@ NRM_FX_INLINE_ uint32_t q16(float c)
 }
 
 /* 1/|N| for d = N.N by normalizer m (nrm/normalize.h's formulas; classical's
- * where a near-unit method leaves its domain, 0 for a zero normal). */
-NRM_FX_INLINE_ float rsqrt_by(nrm_normalizer m, float d)
+ * where a near-unit method leaves its domain, 0 for a zero normal).  A
+ * normalizer without a case here (a row added to nrm/method_list.h) runs its
+ * vector form, nrm_normalize(), which scales N: its scale is read back from
+ * N's largest component. */
+NRM_FX_INLINE_ float rsqrt_by(nrm_normalizer m, float d, float nx, float ny, float nz)
 {
     if (!(d >= FLT_MIN))
         return 0.0f;
@@ -138,10 +141,12 @@ NRM_FX_INLINE_ float rsqrt_by(nrm_normalizer m, float d)
     case NRM_RSQRT: return nrm_rsqrt_portable(d);
     case NRM_ROBUST: return (float)(1.0 / sqrt((double)d));
     case NRM_CLASSICAL_3DIV: /* the seed's eq. (2): a square root, then divides (diffuse and specular below) */
-    case NRM_CLASSICAL:
-    case NRM_NORMALIZER_COUNT: break;
+    case NRM_CLASSICAL: return 1.0f / sqrtf(d);
+    default: break;
     }
-    return 1.0f / sqrtf(d);
+    nrm_vec3 u = nrm_normalize(m, nrm_v3(nx, ny, nz));
+    float ax = fabsf(nx), ay = fabsf(ny), az = fabsf(nz);
+    return ax >= ay && ax >= az ? u.x / nx : ay >= az ? u.y / ny : u.z / nz;
 }
 
 /* A span's pixels from its first: N/w scaled (n, dn a pixel), each light's
@@ -167,7 +172,7 @@ NRM_FX_INLINE_ uint32_t span_pixels(const shader *sh, span *q, nrm_normalizer m,
         int32_t zi = (int32_t)z;
         if (zi < q->depth[i]) {
             q->depth[i] = (uint16_t)zi;
-            float d = nx * nx + ny * ny + nz * nz, r = rsqrt_by(m, d), len = 0.0f;
+            float d = nx * nx + ny * ny + nz * nz, r = rsqrt_by(m, d, nx, ny, nz), len = 0.0f;
             if (m == NRM_CLASSICAL_3DIV && r != 0.0f)
                 len = sqrtf(d);
             float c[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
