@@ -74,6 +74,10 @@ int cli_parse_image_sizes(const char *cmd, const char *s, int *w, int *h, size_t
 /* A colour framebuffer to path: 8-bit sRGB PNG or float EXR by extension, via a temporary file (io/color_output.c). */
 struct nrm_framebuffer;
 int cli_write_color(const char *cmd, const char *path, const struct nrm_framebuffer *fb);
+/* The names of a frame's outputs (cli_write_color's, and --normals-out's,
+ * which may be NULL): 0, or EXIT_USAGE after one line unless -o ends in .png
+ * or .exr and --normals-out in .exr. */
+int cli_check_color_names(const char *cmd, const char *out, const char *normals_out);
 
 /* --gl osmesa|egl, the OpenGL reference's backend (cli_args.c); its getopt entry. */
 #include "glref.h"

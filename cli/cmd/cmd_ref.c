@@ -74,10 +74,8 @@ int cmd_ref(int argc, char **argv)
     if ((rc = cli_operands(&p, 0, 1)))
         return rc;
     const char *scene = p.nops ? p.ops[0] : NULL;
-    if (!cli_ends_with(out, ".png") && !cli_ends_with(out, ".exr"))
-        return cli_fail(EXIT_USAGE, "ref", "bad -o '%s': the name must end in .png or .exr", out);
-    if (normals_out && !cli_ends_with(normals_out, ".exr"))
-        return cli_fail(EXIT_USAGE, "ref", "bad --normals-out '%s': the name must end in .exr", normals_out);
+    if ((rc = cli_check_color_names("ref", out, normals_out)))
+        return rc;
     if (cli_args_only)
         return 0;
     if ((rc = output_check("ref", out)) || (normals_out && (rc = output_check("ref", normals_out))) ||

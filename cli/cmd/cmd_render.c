@@ -124,10 +124,8 @@ int cmd_render(int argc, char **argv)
     if ((rc = cli_operands(&p, 0, 1)))
         return rc;
     const char *scene = p.nops ? p.ops[0] : NULL;
-    if (!cli_ends_with(out, ".png") && !cli_ends_with(out, ".exr"))
-        return cli_fail(EXIT_USAGE, "render", "bad -o '%s': the name must end in .png or .exr", out);
-    if (normals_out && !cli_ends_with(normals_out, ".exr"))
-        return cli_fail(EXIT_USAGE, "render", "bad --normals-out '%s': the name must end in .exr", normals_out);
+    if ((rc = cli_check_color_names("render", out, normals_out)))
+        return rc;
     if ((rc = render_request_tolerance("render", &req)))
         return rc;
     if (integer && !size_given) { /* the target's screen, an ST7735's */

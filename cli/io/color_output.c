@@ -31,3 +31,12 @@ int cli_write_color(const char *cmd, const char *path, const nrm_framebuffer *fb
     free(rgb);
     return rc;
 }
+
+int cli_check_color_names(const char *cmd, const char *out, const char *normals_out)
+{
+    if (!cli_ends_with(out, ".png") && !cli_ends_with(out, ".exr"))
+        return cli_fail(EXIT_USAGE, cmd, "bad -o '%s': the name must end in .png or .exr", out);
+    if (normals_out && !cli_ends_with(normals_out, ".exr"))
+        return cli_fail(EXIT_USAGE, cmd, "bad --normals-out '%s': the name must end in .exr", normals_out);
+    return 0;
+}
