@@ -769,18 +769,15 @@ static int check_budgets(ctx *c)
                 all.nodes += g.node[k].nodes; all.prims += g.node[k].prims; all.verts += g.node[k].verts; all.tris += g.node[k].tris;
             }
     }
-    if (ok && all.prims > GLTF_MAX_PRIMITIVES)
-        ok = bad(c, NRM_E_RANGE, "its scene draws %.0f primitives (a shared mesh once a node); the budget is %.0f "
-                 "(docs/input-limits.md)", all.prims, GLTF_MAX_PRIMITIVES);
-    if (ok && all.verts > GLTF_MAX_VERTICES)
-        ok = bad(c, NRM_E_RANGE, "its scene draws %.0f vertices (a shared mesh once a node); the budget is %.0f "
-                 "(docs/input-limits.md)", all.verts, GLTF_MAX_VERTICES);
-    if (ok && all.tris > GLTF_MAX_TRIANGLES)
-        ok = bad(c, NRM_E_RANGE, "its scene draws %.0f triangles (a shared mesh once a node); the budget is %.0f "
-                 "(docs/input-limits.md)", all.tris, GLTF_MAX_TRIANGLES);
-    if (ok && all.nodes > GLTF_MAX_NODE_INSTANCES)
-        ok = bad(c, NRM_E_RANGE, "its scene visits %.0f nodes (a shared node once a parent); the budget is %.0f "
-                 "(docs/input-limits.md)", all.nodes, GLTF_MAX_NODE_INSTANCES);
+    const struct { double n, budget; const char *verb, *what, *counted; } scene_budget[] = {
+        {all.prims, GLTF_MAX_PRIMITIVES, "draws", "primitives", "a shared mesh once a node"},
+        {all.verts, GLTF_MAX_VERTICES, "draws", "vertices", "a shared mesh once a node"},
+        {all.tris, GLTF_MAX_TRIANGLES, "draws", "triangles", "a shared mesh once a node"},
+        {all.nodes, GLTF_MAX_NODE_INSTANCES, "visits", "nodes", "a shared node once a parent"}};
+    for (size_t i = 0; ok && i < sizeof scene_budget / sizeof scene_budget[0]; i++)
+        if (scene_budget[i].n > scene_budget[i].budget)
+            ok = bad(c, NRM_E_RANGE, "its scene %s %.0f %s (%s); the budget is %.0f (docs/input-limits.md)", scene_budget[i].verb,
+                     scene_budget[i].n, scene_budget[i].what, scene_budget[i].counted, scene_budget[i].budget);
     c->out->node_instances = all.nodes;
     c->out->primitives = all.prims;
     c->out->vertices = all.verts;

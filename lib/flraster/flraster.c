@@ -1,9 +1,9 @@
 /* flraster.c - the float pipeline (nrm/float_raster.h): each vertex's 1/w,
- * N/w and P/w, coverage by the integer pipeline's edge functions (Pineda
- * 1988, its tie rule), and spans whose N/w and dot products step by one add
+ * N/w and P/w, the integer pipeline's coverage (fxraster/edges.h), and spans whose N/w and dot products step by one add
  * a pixel, normalized per pixel by the chosen normalizer's 1/sqrt. */
 #include <float.h>
 #include <math.h>
+#include "fxraster/edges.h"
 #include "fxraster/strip_clear.h"
 #include "fxraster/srgb565.h"
 #include "nrm/float_raster.h"
@@ -213,14 +213,14 @@ NRM_FX_INLINE_ uint32_t span_pixels(const shader *sh, span *q, nrm_normalizer m,
     return shaded;
 }
 
-/* A triangle on screen: the integer pipeline's edge functions E_i = a X + b Y
- * + c >= t_i inside (E_i opposite vertex i, 1/16 pixel, relative to the
- * frame's centre), and its float terms as planes over the barycentrics
+/* A triangle on screen: the integer pipeline's edge functions (edges.h:
+ * 1/16 pixel, relative to the frame's centre), and its float terms as
+ * planes over the barycentrics
  * E_1 / E and E_2 / E (E twice the area): value at vertex 0 and the
  * differences to vertices 1 and 2. */
 enum { A_IW, A_NW, A_PW = A_NW + 3, A_Z = A_PW + 3, A_COUNT };
 typedef struct tri {
-    int32_t a[3], b[3], c[3], t[3];
+    nrm_fxr_edges_ e;
     float inv_area;
     float f0[A_COUNT], f1[A_COUNT], f2[A_COUNT]; /* at vertex 0; vertex 1, 2 less it */
     float fx[A_COUNT];                           /* a pixel to the right */
@@ -238,36 +238,18 @@ NRM_FX_INLINE_ void terms_of(const nrm_fxr_screen_vertex *v, const nrm_flr_verte
     at[A_Z] = (float)v->z;
 }
 
-/* The edge p -> q, opposite vertex i: E(P) = (qx - px)(Py - py) - (qy - py)(Px - px). */
-NRM_FX_INLINE_ void edge_of(tri *t, int i, const nrm_fxr_screen_vertex *p, const nrm_fxr_screen_vertex *q)
-{
-    t->a[i] = p->y - q->y;
-    t->b[i] = q->x - p->x;
-    t->c[i] = -t->b[i] * p->y - t->a[i] * p->x;
-}
-
 /* 0 for no area, or a back face where back (nrm_fxr_mesh) says which. */
 static int tri_setup(tri *t, const nrm_fxr_screen_vertex *const v[3], const nrm_flr_vertex *const f[3], int32_t back)
 {
-    /* twice the signed area first, E_0 at v0 (the integer pipeline's), so that a culled face costs no edges */
-    int32_t area2 = (v[2]->x - v[1]->x) * (v[0]->y - v[1]->y) - (v[2]->y - v[1]->y) * (v[0]->x - v[1]->x);
-    if (area2 == 0 || (back && (area2 < 0 ? -1 : 1) == back))
+    uint32_t area2 = nrm_fxr_edges_set_(&t->e, v, back);
+    if (!area2)
         return 0;
-    edge_of(t, 0, v[1], v[2]);
-    edge_of(t, 1, v[2], v[0]);
-    edge_of(t, 2, v[0], v[1]);
-    int32_t sg = area2 < 0 ? -1 : 1;
-    NRM_FX_UNROLL3_
-    for (int i = 0; i < 3; i++) {
-        t->a[i] *= sg; t->b[i] *= sg; t->c[i] *= sg;
-        t->t[i] = t->a[i] > 0 || (t->a[i] == 0 && t->b[i] > 0) ? 0 : 1; /* a shared edge's pixel: one side */
-    }
-    t->inv_area = 1.0f / (float)(area2 * sg);
+    t->inv_area = 1.0f / (float)area2;
     float g1[A_COUNT], g2[A_COUNT];
     terms_of(v[0], f[0], t->f0);
     terms_of(v[1], f[1], g1);
     terms_of(v[2], f[2], g2);
-    float s1 = 16.0f * (float)t->a[1] * t->inv_area, s2 = 16.0f * (float)t->a[2] * t->inv_area;
+    float s1 = 16.0f * (float)t->e.a[1] * t->inv_area, s2 = 16.0f * (float)t->e.a[2] * t->inv_area;
     for (int k = 0; k < A_COUNT; k++) {
         t->f1[k] = g1[k] - t->f0[k];
         t->f2[k] = g2[k] - t->f0[k];
@@ -294,7 +276,7 @@ NRM_FX_INLINE_ uint32_t span_draw(strip *cx, const tri *t, const int32_t k[3], i
 {
     int32_t M = x1 - x0 + 1;
     float h = (float)((M - 1) / 2); /* the middle pixel, from the first */
-    float e1 = (float)(k[1] + 16 * t->a[1] * x0) * t->inv_area, e2 = (float)(k[2] + 16 * t->a[2] * x0) * t->inv_area;
+    float e1 = (float)(k[1] + 16 * t->e.a[1] * x0) * t->inv_area, e2 = (float)(k[2] + 16 * t->e.a[2] * x0) * t->inv_area;
     float iw = plane(t, A_IW, e1, e2) + h * t->fx[A_IW];
     if (!(iw > 0.0f))
         return 0;
@@ -360,9 +342,8 @@ static void draw_span(strip *cx, const tri *t, const int32_t k[3], int row, int3
     }
 }
 
-/* floor(n / d), ceil(n / d) for d > 0 */
+/* floor(n / d) for d > 0 */
 static int32_t div_down(int32_t n, int32_t d) { return n >= 0 ? n / d : -((d - 1 - n) / d); }
-static int32_t div_up(int32_t n, int32_t d) { return -div_down(-n, d); }
 
 /* An edge's bound on a row's pixels, walked down the rows without a divide:
  * inside is 16 a x + k - t >= 0 for the row's k, so with n = k - t and
@@ -373,10 +354,10 @@ typedef struct edge_walk { int32_t n, q, rem, d, dq, drem, dn; int lo; } edge_wa
 
 static void walk_start(edge_walk *e, const tri *t, int i, int32_t k)
 {
-    e->n = k - t->t[i];
-    e->dn = 16 * t->b[i];
-    e->lo = t->a[i] > 0;
-    e->d = 16 * (t->a[i] < 0 ? -t->a[i] : t->a[i]);
+    e->n = k - t->e.t[i];
+    e->dn = 16 * t->e.b[i];
+    e->lo = t->e.a[i] > 0;
+    e->d = 16 * (t->e.a[i] < 0 ? -t->e.a[i] : t->e.a[i]);
     e->q = e->rem = e->dq = e->drem = 0;
     if (e->d) {
         e->q = div_down(e->n, e->d);
@@ -395,7 +376,7 @@ static void draw_rows(strip *cx, const tri *t, int ylo, int yhi)
     edge_walk e[3];
     NRM_FX_UNROLL3_
     for (int i = 0; i < 3; i++) {
-        k[i] = t->a[i] * X0 + t->b[i] * Y + t->c[i];
+        k[i] = t->e.a[i] * X0 + t->e.b[i] * Y + t->e.c[i];
         walk_start(&e[i], t, i, k[i]);
     }
     for (int row = ylo; row <= yhi; row++) {
@@ -421,8 +402,8 @@ static void draw_rows(strip *cx, const tri *t, int ylo, int yhi)
         }
         if (lo <= hi)
             draw_span(cx, t, k, row, lo, hi);
-        k[1] += 16 * t->b[1]; /* the span's barycentrics read k[1] and k[2] */
-        k[2] += 16 * t->b[2];
+        k[1] += 16 * t->e.b[1]; /* the span's barycentrics read k[1] and k[2] */
+        k[2] += 16 * t->e.b[2];
     }
 }
 
@@ -449,18 +430,8 @@ nrm_status nrm_flr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         for (uint32_t ti = me->first; ti < me->first + me->count; ti++) {
             const uint16_t *ix = s->indices + 3 * ti;
             const nrm_fxr_screen_vertex *v[3] = {&sv[ix[0]], &sv[ix[1]], &sv[ix[2]]};
-            if (!(v[0]->drawable && v[1]->drawable && v[2]->drawable))
-                continue;
-            int32_t ymin = v[0]->y, ymax = v[0]->y;
-            for (int i = 1; i < 3; i++) {
-                ymin = v[i]->y < ymin ? v[i]->y : ymin;
-                ymax = v[i]->y > ymax ? v[i]->y : ymax;
-            }
-            /* rows whose centres 16 row + 8 - 8 H lie in [ymin, ymax], within the strip */
-            int ylo = (int)div_up(ymin - 8 + 8 * s->height, 16), yhi = (int)div_down(ymax - 8 + 8 * s->height, 16);
-            ylo = ylo < y0 ? y0 : ylo;
-            yhi = yhi > y0 + rows - 1 ? y0 + rows - 1 : yhi;
-            if (ylo > yhi)
+            int ylo, yhi;
+            if (!(v[0]->drawable && v[1]->drawable && v[2]->drawable) || !nrm_fxr_rows_(v, s->height, y0, rows, &ylo, &yhi))
                 continue;
             const nrm_flr_vertex *f[3] = {&fv[ix[0]], &fv[ix[1]], &fv[ix[2]]};
             tri t;

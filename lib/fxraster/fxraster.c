@@ -3,6 +3,7 @@
  * spans: perspective-correct endpoint normals, the kernel's normals
  * (nrm_fx_span), the depth test, and the pixel shader (fxraster_shade.c). */
 #include "fixed/fixed_internal.h"
+#include "fxraster/edges.h"
 #include "fxraster/strip_clear.h"
 #include "fxraster/fxraster_shade.h"
 #include "nrm/fixed_raster.h"
@@ -54,7 +55,6 @@ static int32_t floor_div(int32_t n, int32_t d) /* d > 0 */
     return n >= 0 ? n / d : -((-n + d - 1) / d);
 }
 
-static int32_t floor_div16(int32_t n) { return n >= 0 ? n >> 4 : -((-n + 15) >> 4); }
 
 nrm_status nrm_fxr_transform(const nrm_fxr_scene *s, nrm_fxr_screen_vertex *sv)
 {
@@ -106,7 +106,7 @@ uint32_t nrm_fxr_undrawable(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex 
 
 /* One triangle, set up for a strip. */
 typedef struct tri {
-    int32_t a[3], b[3], c[3], t[3]; /* E_i = a X + b Y + c >= t_i inside */
+    nrm_fxr_edges_ e;               /* coverage: edges.h */
     int esh;                        /* e_i = E_i >> esh <= 2^15 */
     uint32_t area;                  /* 2 area >> esh */
     uint32_t area_recip;            /* floor((2^32 - 1) / area): depth without a divide a span end (nrm_fx_div_recip_) */
@@ -114,14 +114,6 @@ typedef struct tri {
     const nrm_fxr_vertex *v[3];
     uint32_t z[3];
 } tri;
-
-/* The edge v1 -> v2, opposite v0: E(P) = (x2 - x1)(Py - y1) - (y2 - y1)(Px - x1). */
-static void edge(tri *t, int i, const nrm_fxr_screen_vertex *v1, const nrm_fxr_screen_vertex *v2)
-{
-    t->a[i] = v1->y - v2->y;
-    t->b[i] = v2->x - v1->x;
-    t->c[i] = -t->b[i] * v1->y - t->a[i] * v1->x;
-}
 
 /* floor(2^15 a / m) for a < m, 2^15 <= m < 2^16, from R = floor(2^30 / m):
  * a R / 2^15 is at most 2 below it (a (2^30 / m - R) < 2^16), and the
@@ -133,29 +125,20 @@ static uint32_t quotient15(uint32_t a, uint32_t m, uint32_t R)
     return q;
 }
 
-/* 0 for no area, or a back face where back (nrm_fxr_mesh) says which.
+/* 0 for no area, or a back face where back (nrm_fxr_mesh) says which (edges.h).
  * Window coordinates below 2^13 keep every E within 2^29. */
 static int setup(tri *t, const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, const uint16_t *ix, int32_t back)
 {
     const nrm_fxr_screen_vertex *v[3] = {&sv[ix[0]], &sv[ix[1]], &sv[ix[2]]};
-    edge(t, 0, v[1], v[2]);
-    edge(t, 1, v[2], v[0]);
-    edge(t, 2, v[0], v[1]);
-    int32_t area2 = t->a[0] * v[0]->x + t->b[0] * v[0]->y + t->c[0];
-    if (area2 == 0 || (back && (area2 < 0 ? -1 : 1) == back))
+    uint32_t ar = nrm_fxr_edges_set_(&t->e, v, back);
+    if (!ar)
         return 0;
-    int32_t sg = area2 < 0 ? -1 : 1; /* inside is E >= 0 for both windings */
     uint32_t iwmax = 0;
     for (int i = 0; i < 3; i++) {
-        t->a[i] *= sg; t->b[i] *= sg; t->c[i] *= sg;
-        /* a pixel centre on an edge belongs to one side: the edge's functions
-         * on its two triangles are negatives of each other */
-        t->t[i] = t->a[i] > 0 || (t->a[i] == 0 && t->b[i] > 0) ? 0 : 1;
         t->v[i] = &s->vertices[ix[i]];
         t->z[i] = v[i]->z;
         iwmax = v[i]->iw > iwmax ? v[i]->iw : iwmax;
     }
-    uint32_t ar = (uint32_t)(area2 * sg);
     t->esh = nrm_fx_bits32_(ar) > 15 ? nrm_fx_bits32_(ar) - 15 : 0;
     t->area = ar >> t->esh;
     t->area_recip = 0xffffffffu / t->area;
@@ -173,7 +156,7 @@ static void at_pixel(const tri *t, const int32_t k[3], int32_t x, uint32_t e[3])
 {
     NRM_FX_UNROLL3_
     for (int i = 0; i < 3; i++)
-        e[i] = (uint32_t)(k[i] + 16 * t->a[i] * x) >> t->esh;
+        e[i] = (uint32_t)(k[i] + 16 * t->e.a[i] * x) >> t->esh;
 }
 
 /* Perspective-correct weights: p_i = e_i (1/w_i), their sum. */
@@ -482,9 +465,9 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
         int32_t Y = 16 * row + 8 - 8 * s->height, k[3];
         int32_t lo = 0, hi = s->width - 1;
         for (int i = 0; i < 3 && lo <= hi; i++) {
-            k[i] = t->b[i] * Y + t->c[i] + t->a[i] * X0; /* E_i at pixel 0 */
-            int32_t a16 = 16 * t->a[i];
-            int32_t n = k[i] - t->t[i];
+            k[i] = t->e.b[i] * Y + t->e.c[i] + t->e.a[i] * X0; /* E_i at pixel 0 */
+            int32_t a16 = 16 * t->e.a[i];
+            int32_t n = k[i] - t->e.t[i];
             if (a16 > 0) { /* x >= (t - k) / 16a; no divide where that is at most lo */
                 if (n < -lo * a16) {
                     int32_t x = -floor_div(n, a16);
@@ -495,7 +478,7 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
                     int32_t x = floor_div(n, -a16);
                     hi = x < hi ? x : hi;
                 }
-            } else if (k[i] < t->t[i]) {
+            } else if (k[i] < t->e.t[i]) {
                 lo = hi + 1;
             }
         }
@@ -541,17 +524,9 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         uint32_t end = me->first + me->count;
         for (uint32_t ti = me->first; (ti = next_in_strip(s->indices, sv, ti, end, c0, c1)) < end; ti++) {
             const uint16_t *ix = s->indices + 3 * ti;
-            const nrm_fxr_screen_vertex *a = &sv[ix[0]], *b = &sv[ix[1]], *c = &sv[ix[2]];
-            if (!(a->drawable && b->drawable && c->drawable))
-                continue;
-            int32_t ymin = a->y < b->y ? a->y : b->y, ymax = a->y > b->y ? a->y : b->y;
-            ymin = c->y < ymin ? c->y : ymin;
-            ymax = c->y > ymax ? c->y : ymax;
-            /* rows whose centres 16 row + 8 - 8 H lie in [ymin, ymax] */
-            int ylo = -floor_div16(-(ymin - 8 + 8 * s->height)), yhi = floor_div16(ymax - 8 + 8 * s->height);
-            if (ylo < y0) ylo = y0;
-            if (yhi > y0 + rows - 1) yhi = y0 + rows - 1;
-            if (ylo > yhi)
+            const nrm_fxr_screen_vertex *v[3] = {&sv[ix[0]], &sv[ix[1]], &sv[ix[2]]};
+            int ylo, yhi;
+            if (!(v[0]->drawable && v[1]->drawable && v[2]->drawable) || !nrm_fxr_rows_(v, s->height, y0, rows, &ylo, &yhi))
                 continue;
             tri t;
             if (!setup(&t, s, sv, ix, me->back))

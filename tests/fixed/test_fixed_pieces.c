@@ -304,44 +304,59 @@ static void test_newton_steps_forms(void **state)
     }
 }
 
-/* A span's nlerp against the 64-bit lerp and oracle, both formats. */
+/* A vector of components in [-lim, lim), from r. */
+static nrm_fx3 random_fx3(uint64_t *r, int32_t lim)
+{
+    int32_t x = (int32_t)(rand32(r) % (2u * lim)) - lim, y = (int32_t)(rand32(r) % (2u * lim)) - lim;
+    return (nrm_fx3){x, y, (int32_t)(rand32(r) % (2u * lim)) - lim};
+}
+
+/* An oracle's normalized value of the lerp l (format f, the method's parameter
+ * p): 0 where it declines the pixel (left to the exact normalizer's test). */
+typedef int (*lerp_oracle)(nrm_format f, int p, nrm_fx3 l, nrm_fx3 *out);
+static int newton_k_oracle(nrm_format f, int k, nrm_fx3 l, nrm_fx3 *out)
+{
+    (void)f; /* q2.13 */
+    return newton_steps_oracle(k, l, out);
+}
+
+/* One random span of m in format f, ends within [-1, 1): every pixel the
+ * oracle gives is the span's, on the 64-bit lerp at that pixel's t. */
+static void check_near_unit_span(uint64_t *r, nrm_format f, nrm_method m, lerp_oracle oracle, int p)
+{
+    int32_t x[64], y[64], z[64], one = 1 << nrm_format_frac_bits(f);
+    nrm_fx3 a = random_fx3(r, one), b = random_fx3(r, one);
+    size_t M = 2 + rand32(r) % 63;
+    assert_int_equal(nrm_fx_span(f, m, a, b, M, x, y, z), NRM_OK);
+    nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
+    const int64_t ea[3] = {a.x, a.y, a.z}, eb[3] = {b.x, b.y, b.z};
+    for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
+        int32_t l[3];
+        for (int j = 0; j < 3; j++)
+            l[j] = (int32_t)(ea[j] + nrm_fx_round_shift_((eb[j] - ea[j]) * (int64_t)t.t, 30));
+        nrm_fx3 want;
+        if (!oracle(f, p, (nrm_fx3){l[0], l[1], l[2]}, &want))
+            continue;
+        if (x[i] != want.x || y[i] != want.y || z[i] != want.z)
+            fail_msg("%s %s M %zu pixel %zu", nrm_method_name(m), nrm_format_name(f), M, i);
+    }
+}
+
+/* A span's nlerp against the 64-bit lerp and oracle: newton and taylor in
+ * both formats, classical, newton-2 and newton-3 in q2.13. */
 static void test_nlerp_spans(void **state)
 {
     (void)state;
     uint64_t r = 11;
     int32_t x[64], y[64], z[64];
-    for (int fi = 0; fi < 2; fi++) {
-        nrm_format f = fi ? NRM_FORMAT_Q16_16 : NRM_FORMAT_Q2_13;
-        int32_t one = 1 << nrm_format_frac_bits(f);
+    for (int fi = 0; fi < 2; fi++)
         for (int taylor = 0; taylor < 2; taylor++)
-            for (int k = 0; k < 4000; k++) {
-                nrm_fx3 a = {(int32_t)(rand32(&r) % (2u * one)) - one, (int32_t)(rand32(&r) % (2u * one)) - one,
-                             (int32_t)(rand32(&r) % (2u * one)) - one};
-                nrm_fx3 b = {(int32_t)(rand32(&r) % (2u * one)) - one, (int32_t)(rand32(&r) % (2u * one)) - one,
-                             (int32_t)(rand32(&r) % (2u * one)) - one};
-                size_t M = 2 + rand32(&r) % 63;
-                nrm_method m = {NRM_SPAN_NLERP, taylor ? NRM_TAYLOR : NRM_NEWTON};
-                assert_int_equal(nrm_fx_span(f, m, a, b, M, x, y, z), NRM_OK);
-                nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
-                const int64_t ea[3] = {a.x, a.y, a.z}, eb[3] = {b.x, b.y, b.z};
-                for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
-                    int32_t l[3];
-                    for (int j = 0; j < 3; j++)
-                        l[j] = (int32_t)(ea[j] + nrm_fx_round_shift_((eb[j] - ea[j]) * (int64_t)t.t, 30));
-                    nrm_fx3 want;
-                    if (!near_unit_oracle(f, taylor, (nrm_fx3){l[0], l[1], l[2]}, &want))
-                        continue; /* the exact normalizer's: test_fixed.c */
-                    if (x[i] != want.x || y[i] != want.y || z[i] != want.z)
-                        fail_msg("%s M %zu pixel %zu", nrm_format_name(f), M, i);
-                }
-            }
-    }
+            for (int k = 0; k < 4000; k++)
+                check_near_unit_span(&r, fi ? NRM_FORMAT_Q16_16 : NRM_FORMAT_Q2_13,
+                                     (nrm_method){NRM_SPAN_NLERP, taylor ? NRM_TAYLOR : NRM_NEWTON}, near_unit_oracle, taylor);
     for (int n = 0; n < 4000; n++) { /* classical, q2.13: the Q27 lerp in 32 bits and nrm_fx_unit13_ */
         const int32_t lim = n & 1 ? 32768 : 1 << 13;
-        nrm_fx3 a = {(int32_t)(rand32(&r) % (2u * lim)) - lim, (int32_t)(rand32(&r) % (2u * lim)) - lim,
-                     (int32_t)(rand32(&r) % (2u * lim)) - lim};
-        nrm_fx3 b = {(int32_t)(rand32(&r) % (2u * lim)) - lim, (int32_t)(rand32(&r) % (2u * lim)) - lim,
-                     (int32_t)(rand32(&r) % (2u * lim)) - lim};
+        nrm_fx3 a = random_fx3(&r, lim), b = random_fx3(&r, lim);
         size_t M = 2 + rand32(&r) % 63;
         assert_int_equal(nrm_fx_span(NRM_FORMAT_Q2_13, (nrm_method){NRM_SPAN_NLERP, NRM_CLASSICAL}, a, b, M, x, y, z),
                          NRM_OK);
@@ -358,28 +373,9 @@ static void test_nlerp_spans(void **state)
         }
     }
     for (int k = 2; k <= 3; k++) /* newton-2 and newton-3, q2.13 */
-        for (int n = 0; n < 4000; n++) {
-            const int32_t one = 1 << 13;
-            nrm_fx3 a = {(int32_t)(rand32(&r) % (2u * one)) - one, (int32_t)(rand32(&r) % (2u * one)) - one,
-                         (int32_t)(rand32(&r) % (2u * one)) - one};
-            nrm_fx3 b = {(int32_t)(rand32(&r) % (2u * one)) - one, (int32_t)(rand32(&r) % (2u * one)) - one,
-                         (int32_t)(rand32(&r) % (2u * one)) - one};
-            size_t M = 2 + rand32(&r) % 63;
-            nrm_method m = {NRM_SPAN_NLERP, k == 2 ? NRM_NEWTON2 : NRM_NEWTON3};
-            assert_int_equal(nrm_fx_span(NRM_FORMAT_Q2_13, m, a, b, M, x, y, z), NRM_OK);
-            nrm_fx_tstep_ t = nrm_fx_tstep_start_(M);
-            const int64_t ea[3] = {a.x, a.y, a.z}, eb[3] = {b.x, b.y, b.z};
-            for (size_t i = 0; i < M; i++, nrm_fx_tstep_next_(&t)) {
-                int32_t l[3];
-                for (int j = 0; j < 3; j++)
-                    l[j] = (int32_t)(ea[j] + nrm_fx_round_shift_((eb[j] - ea[j]) * (int64_t)t.t, 30));
-                nrm_fx3 want;
-                if (!newton_steps_oracle(k, (nrm_fx3){l[0], l[1], l[2]}, &want))
-                    continue;
-                if (x[i] != want.x || y[i] != want.y || z[i] != want.z)
-                    fail_msg("newton-%d M %zu pixel %zu", k, M, i);
-            }
-        }
+        for (int n = 0; n < 4000; n++)
+            check_near_unit_span(&r, NRM_FORMAT_Q2_13, (nrm_method){NRM_SPAN_NLERP, k == 2 ? NRM_NEWTON2 : NRM_NEWTON3},
+                                 newton_k_oracle, k);
 }
 
 int main(void)
