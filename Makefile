@@ -85,8 +85,11 @@ SIMD_FLAGS_rgb8_scatter_avx2 := -mavx2
 SIMD_FLAGS_vertex_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx512 := -mavx512f
+# the pixel floor's paths (tools/bench/)
+SIMD_FLAGS_pixel_floor_avx2 := -mavx2 -mfma
+SIMD_FLAGS_pixel_floor_avx512 := -mavx512f
 
-.PHONY: all deps check test verify bench bench-targets install uninstall clean calibrate derive demo data fuzz man firmware docs docs-bench race-tgx \
+.PHONY: all deps check test verify bench bench-targets install uninstall clean calibrate derive demo data fuzz man firmware docs docs-bench race-tgx race-peers \
         show-pc
 all: lib/libnormal.a shellrender
 
@@ -126,7 +129,10 @@ build/tsan/libnormal.a: $(LIB_SRC:%.c=build/tsan/%.o)
 	$(Q)rm -f $@ && ar rcs $@ $^
 build/tsan/libcli.a: $(CLI_PARTS:%=build/tsan/%)
 	$(Q)rm -f $@ && ar rcs $@ $^
-build/%/libtools.a: build/%/tools/gen/minimax.o
+# the pixel floor (tools/bench/pixel_floor.h): its kernels and inputs, for
+# its benchmark and tests/bench/test_pixel_floor.c
+build/%/libtools.a: build/%/tools/gen/minimax.o build/%/tools/bench/pixel_floor_portable.o build/%/tools/bench/pixel_floor_avx2.o \
+                    build/%/tools/bench/pixel_floor_avx512.o build/%/tools/bench/pixel_floor_frame.o
 	$(Q)rm -f $@ && ar rcs $@ $^
 
 shellrender: build/rel/cli/main.o build/rel/libcli.a lib/libnormal.a
@@ -428,6 +434,8 @@ calibrate: build/rel/tools/calibrate_error_model
 # The skeptic's GL race (tools/bench/race_gl.sh): its own OSMesa context, linked.
 build/rel/tools/gl_race_harness: build/rel/tools/bench/gl_race_harness.o build/rel/libcli.a lib/libnormal.a
 	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS) -lOSMesa
+build/rel/tools/pixel_floor: build/rel/tools/bench/pixel_floor.o build/rel/libtools.a build/rel/libcli.a lib/libnormal.a
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
 # The race against tgx (tools/bench/tgx_race.sh): the scene as a header for its harness.
 build/rel/tools/tgx_scene: build/rel/tools/bench/tgx_scene.o build/rel/libcli.a lib/libnormal.a
 	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS)
@@ -436,6 +444,11 @@ build/rel/tools/tgx_scene: build/rel/tools/bench/tgx_scene.o build/rel/libcli.a 
 RACE_SCENE ?= torus-1k
 race-tgx: shellrender
 	sh tools/bench/tgx_race.sh "$(TGX)" $(RACE_SCENE)
+# The race against TinyGL and PortableGL (docs/race-peers.md): `make race-peers TINYGL=PATH PORTABLEGL=PATH`,
+# each PATH a copy of that project's source (either may be left out).
+race-peers: shellrender build/rel/libcli.a
+	CC="$(CC)" LINK_LIBS="$(LINK_LIBS)" sh tools/bench/race_peers.sh $(if $(TINYGL),--tinygl "$(TINYGL)") \
+	    $(if $(PORTABLEGL),--portablegl "$(PORTABLEGL)")
 # The vertex stage against GL's, by transform feedback (tools/verify/gl_vertex_check.c).
 build/rel/tools/gl_vertex_check: build/rel/tools/verify/gl_vertex_check.o build/rel/libcli.a lib/libnormal.a
 	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LINK_LIBS) -lOSMesa
@@ -502,7 +515,7 @@ man: shellrender
 # targets' tables, exact instruction counts); the timing blocks also race GL.
 DOC_FIRMWARE := m0 rv32 m4f
 DOC_NEEDS := shellrender build/rel/tools/trace_cycles build/cycles/m0_loops.elf
-DOC_BENCH_NEEDS := $(DOC_NEEDS) build/rel/tools/gl_race_harness build/rel/tools/verify_rsqrt build/rel/tools/verify_shade
+DOC_BENCH_NEEDS := $(DOC_NEEDS) build/rel/tools/gl_race_harness build/rel/tools/pixel_floor build/rel/tools/verify_rsqrt build/rel/tools/verify_shade
 DOC_PAGES = README.md $(wildcard docs/*.md)
 docs: $(DOC_NEEDS) $(DOC_FIRMWARE:%=firmware-%)
 	sh tools/gen/docs_samples.sh --write $(DOC_PAGES)
