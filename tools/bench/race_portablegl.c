@@ -88,53 +88,48 @@ int main(int argc, char **argv)
     int rc = race_peer_open(&r, "portablegl", argc, argv);
     if (rc)
         return rc;
-    const nrm_scene *s = r.s;
-    const nrm_mesh *m = r.m;
-    const nrm_light *l = r.l;
-    const nrm_material *mt = r.mt;
-    int w = r.w, h = r.h;
     glContext ctx;
     pix_t *back = NULL;
-    if (!init_glContext(&ctx, &back, w, h))
+    if (!init_glContext(&ctx, &back, r.w, r.h))
         return EXIT_INTERNAL;
     uniforms u;
     float proj[16], vp[16], inv[16];
-    nrm_render_projection(s, w, h, proj);
-    nrm_mat4_mul(vp, proj, s->camera.view);
-    nrm_mat4_mul(u.mvp, vp, m->model);
-    memcpy(u.model, m->model, sizeof u.model);
-    nrm_mat4_normal_matrix(u.nm, m->model);
-    nrm_mat4_invert(inv, s->camera.view);
+    nrm_render_projection(r.s, r.w, r.h, proj);
+    nrm_mat4_mul(vp, proj, r.s->camera.view);
+    nrm_mat4_mul(u.mvp, vp, r.m->model);
+    memcpy(u.model, r.m->model, sizeof u.model);
+    nrm_mat4_normal_matrix(u.nm, r.m->model);
+    nrm_mat4_invert(inv, r.s->camera.view);
     nrm_vec3 eye = nrm_mat4_point(inv, nrm_v3(0, 0, 0));
-    const float e[3] = {eye.x, eye.y, eye.z}, ld[3] = {-l->direction.x, -l->direction.y, -l->direction.z};
+    const float e[3] = {eye.x, eye.y, eye.z}, ld[3] = {-r.l->direction.x, -r.l->direction.y, -r.l->direction.z};
     for (int k = 0; k < 3; k++) {
-        u.eye[k] = e[k]; u.l[k] = ld[k]; u.lc[k] = l->color[k];
-        u.ka[k] = mt->ambient[k]; u.kd[k] = mt->diffuse[k]; u.ks[k] = mt->specular[k];
+        u.eye[k] = e[k]; u.l[k] = ld[k]; u.lc[k] = r.l->color[k];
+        u.ka[k] = r.mt->ambient[k]; u.kd[k] = r.mt->diffuse[k]; u.ks[k] = r.mt->specular[k];
     }
-    u.shininess = mt->shininess;
+    u.shininess = r.mt->shininess;
     GLuint buf[3];
     glGenBuffers(3, buf);
     glBindBuffer(GL_ARRAY_BUFFER, buf[0]);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizei)(12 * m->vertex_count), m->positions, GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizei)(12 * r.m->vertex_count), r.m->positions, GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, 0);
     glBindBuffer(GL_ARRAY_BUFFER, buf[1]);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizei)(12 * m->vertex_count), m->normals, GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizei)(12 * r.m->vertex_count), r.m->normals, GL_STATIC_DRAW);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, 0);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buf[2]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizei)(12 * m->triangle_count), m->indices, GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizei)(12 * r.m->triangle_count), r.m->indices, GL_STATIC_DRAW);
     GLenum smooth[6] = {PGL_SMOOTH3, PGL_SMOOTH3};
     GLuint prog = pglCreateProgram(vs, fs, 6, smooth, GL_FALSE);
     glUseProgram(prog);
     pglSetUniform(&u);
-    glViewport(0, 0, w, h);
+    glViewport(0, 0, r.w, r.h);
     glClearColor(0, 0, 0, 1);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
 
-    portablegl p = {back, (size_t)w * (size_t)h, 3 * m->triangle_count};
+    portablegl p = {back, (size_t)r.w * (size_t)r.h, 3 * r.m->triangle_count};
     rc = race_peer_run(&r, draw, drawn, &p);
     free_glContext(&ctx);
     race_peer_close(&r);

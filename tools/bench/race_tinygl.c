@@ -37,31 +37,26 @@ int main(int argc, char **argv)
     int rc = race_peer_open(&r, "tinygl", argc, argv);
     if (rc)
         return rc;
-    const nrm_scene *s = r.s;
-    const nrm_mesh *m = r.m;
-    const nrm_light *l = r.l;
-    const nrm_material *mt = r.mt;
-    int w = r.w, h = r.h;
 
-    ZBuffer *zb = ZB_open(w, h, ZB_MODE_RGBA, 0);
+    ZBuffer *zb = ZB_open(r.w, r.h, ZB_MODE_RGBA, 0);
     if (!zb)
         return EXIT_INTERNAL;
     glInit(zb);
-    glViewport(0, 0, w, h);
+    glViewport(0, 0, r.w, r.h);
     glClearColor(0, 0, 0, 0);
     glEnable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glShadeModel(GL_SMOOTH);
     float proj[16], mv[16];
-    nrm_render_projection(s, w, h, proj);
-    nrm_mat4_mul(mv, s->camera.view, m->model);
+    nrm_render_projection(r.s, r.w, r.h, proj);
+    nrm_mat4_mul(mv, r.s->camera.view, r.m->model);
     glMatrixMode(GL_PROJECTION);
     glLoadMatrixf(proj);
     glMatrixMode(GL_MODELVIEW);
-    glLoadMatrixf(s->camera.view); /* the light's direction in eye space, as GL transforms it */
-    GLfloat dir[4] = {-l->direction.x, -l->direction.y, -l->direction.z, 0}, zero[4] = {0, 0, 0, 1};
-    GLfloat col[4] = {l->color[0], l->color[1], l->color[2], 1}, one[4] = {1, 1, 1, 1};
+    glLoadMatrixf(r.s->camera.view); /* the light's direction in eye space, as GL transforms it */
+    GLfloat dir[4] = {-r.l->direction.x, -r.l->direction.y, -r.l->direction.z, 0}, zero[4] = {0, 0, 0, 1};
+    GLfloat col[4] = {r.l->color[0], r.l->color[1], r.l->color[2], 1}, one[4] = {1, 1, 1, 1};
     glLightfv(GL_LIGHT0, GL_POSITION, dir);
     glLightfv(GL_LIGHT0, GL_AMBIENT, zero);
     glLightfv(GL_LIGHT0, GL_DIFFUSE, col);
@@ -71,26 +66,26 @@ int main(int argc, char **argv)
     glEnable(GL_LIGHT0);
     glEnable(GL_LIGHTING);
     glSetEnableSpecular(GL_TRUE);
-    GLfloat ka[4] = {mt->ambient[0], mt->ambient[1], mt->ambient[2], 1}, kd[4] = {mt->diffuse[0], mt->diffuse[1], mt->diffuse[2], 1};
-    GLfloat ks[4] = {mt->specular[0], mt->specular[1], mt->specular[2], 1};
+    GLfloat ka[4] = {r.mt->ambient[0], r.mt->ambient[1], r.mt->ambient[2], 1}, kd[4] = {r.mt->diffuse[0], r.mt->diffuse[1], r.mt->diffuse[2], 1};
+    GLfloat ks[4] = {r.mt->specular[0], r.mt->specular[1], r.mt->specular[2], 1};
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ka);
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, kd);
     glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, ks);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, mt->shininess > 128 ? 128 : mt->shininess);
+    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, r.mt->shininess > 128 ? 128 : r.mt->shininess);
     glLoadMatrixf(mv);
     glEnableClientState(GL_VERTEX_ARRAY);
     glEnableClientState(GL_NORMAL_ARRAY);
-    glVertexPointer(3, GL_FLOAT, 0, m->positions);
-    glNormalPointer(GL_FLOAT, 0, m->normals);
+    glVertexPointer(3, GL_FLOAT, 0, r.m->positions);
+    glNormalPointer(GL_FLOAT, 0, r.m->normals);
     GLuint list = glGenLists(1);
     glNewList(list, GL_COMPILE);
     glBegin(GL_TRIANGLES);
-    for (size_t i = 0; i < 3 * m->triangle_count; i++)
-        glArrayElement((GLint)m->indices[i]);
+    for (size_t i = 0; i < 3 * r.m->triangle_count; i++)
+        glArrayElement((GLint)r.m->indices[i]);
     glEnd();
     glEndList();
 
-    tinygl t = {zb, list, (size_t)w * (size_t)h};
+    tinygl t = {zb, list, (size_t)r.w * (size_t)r.h};
     rc = race_peer_run(&r, draw, drawn, &t);
     glClose();
     ZB_close(zb);
