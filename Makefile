@@ -195,7 +195,7 @@ build/rel/tests/cli/make_diff_pairs: build/rel/tests/cli/make_diff_pairs.o build
 # build/check-summary and lets make run the rest when one fails; the last
 # line totals them (tests/check_summary.sh), and fails if anything failed.
 SUITE = sh tests/suite.sh
-test: all build/rel/tools/trace_cycles $(CYCLES_FW) $(DOC_NEEDS) build/san/shellrender build/rel/tests/cli/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%) build/tsan/tests/raster/test_frame_invariance
+test: all build/rel/tools/trace_cycles build/rel/tools/pixel_floor $(CYCLES_FW) $(DOC_NEEDS) build/san/shellrender build/rel/tests/cli/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%) build/tsan/tests/raster/test_frame_invariance
 	@rm -f build/check-summary
 	@SHELLRENDER=./shellrender $(SUITE) rel sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
@@ -222,6 +222,7 @@ test: all build/rel/tools/trace_cycles $(CYCLES_FW) $(DOC_NEEDS) build/san/shell
 	@$(SUITE) "bench smoke" sh -c './shellrender bench --pixels 8,16 --angles 30 --rounds 1 --csv build/bench-smoke.csv --plot build/bench-smoke.svg >/dev/null && \
 	    ./shellrender bench --frames sphere-coarse --size 64x48 --threads 1,2 --rounds 1 --csv build/frames-smoke.csv >/dev/null && \
 	    test "$$(wc -l < build/frames-smoke.csv)" -eq 27 && echo "bench smoke: 2 passed, 0 failed"'
+	@$(SUITE) "bench tools" sh tests/build/test_bench_tools.sh
 	@$(call tgt_each,$(SUITE) "$$t target" sh tests/target/test_target.sh $$t)
 	@$(SUITE) "cycle models" sh tests/target/test_cycles.sh
 	@sh tests/check_summary.sh build/check-summary

@@ -15,32 +15,38 @@
 # TinyGL without OpenMP: one thread).  TINYGL_COMMIT and PORTABLEGL_COMMIT
 # name the commits where DIR is not a git checkout.  `make race-peers
 # TINYGL=DIR PORTABLEGL=DIR` builds our side first.  Exit 69, with one line,
-# when a DIR lacks its files.
+# when a DIR lacks its files; 64 for a bad option.
 set -eu
 tinygl="" pgl="" rounds=21 sizes="640x480,1024x1024" scenes=""
+usage="usage: race_peers.sh [--tinygl DIR] [--portablegl DIR] [--rounds N] [--size LIST] [SCENE...]"
 while [ $# -gt 0 ]; do
     case "$1" in
-    --tinygl) tinygl=$2; shift 2 ;;
-    --portablegl) pgl=$2; shift 2 ;;
-    --rounds) rounds=$2; shift 2 ;;
-    --size) sizes=$2; shift 2 ;;
-    -*) echo "race_peers: $1: usage: race_peers.sh [--tinygl DIR] [--portablegl DIR] [--rounds N] [--size LIST] [SCENE...]" >&2; exit 64 ;;
+    --tinygl|--portablegl|--rounds|--size)
+        [ $# -ge 2 ] || { echo "race_peers: $1 needs a value: $usage" >&2; exit 64; }
+        case "$1" in --tinygl) tinygl=$2 ;; --portablegl) pgl=$2 ;; --rounds) rounds=$2 ;; --size) sizes=$2 ;; esac
+        shift 2 ;;
+    -*) echo "race_peers: $1: $usage" >&2; exit 64 ;;
     *) scenes="$scenes $1"; shift ;;
     esac
 done
 scenes=${scenes:-sphere-16k big-triangles}
-[ -n "$tinygl$pgl" ] || { echo "race_peers: give --tinygl DIR and/or --portablegl DIR" >&2; exit 64; }
-[ -z "$tinygl" ] || [ -f "$tinygl/include/GL/gl.h" ] && [ -f "$tinygl/src/ztriangle.c" ] 2>/dev/null || [ -z "$tinygl" ] ||
-    { echo "race_peers: $tinygl: not TinyGL's source (include/GL/gl.h, src/ztriangle.c)" >&2; exit 69; }
-[ -z "$pgl" ] || [ -f "$pgl/portablegl.h" ] || { echo "race_peers: $pgl: not PortableGL's source (portablegl.h)" >&2; exit 69; }
+[ -n "$tinygl$pgl" ] || { echo "race_peers: give --tinygl DIR, --portablegl DIR or both: $usage" >&2; exit 64; }
+if [ -n "$tinygl" ] && ! { [ -f "$tinygl/include/GL/gl.h" ] && [ -f "$tinygl/src/ztriangle.c" ]; }; then
+    echo "race_peers: $tinygl: not TinyGL's source (include/GL/gl.h, src/ztriangle.c)" >&2
+    exit 69
+fi
+if [ -n "$pgl" ] && [ ! -f "$pgl/portablegl.h" ]; then
+    echo "race_peers: $pgl: not PortableGL's source (portablegl.h)" >&2
+    exit 69
+fi
 [ -f lib/libnormal.a ] && [ -f build/rel/libcli.a ] || { echo "race_peers: build our side first (make race-peers)" >&2; exit 69; }
 cc=${CC:-cc}
 libs=${LINK_LIBS:--Wl,--as-needed -ltinygltf -lstdc++ -lpng -lOpenEXRCore -lcjson -lm}
 ours="-std=c11 -D_DEFAULT_SOURCE -O2 -Wall -Wextra -Wpedantic -Werror -Ilib -Icli -Itools" # the peers' headers as -isystem: their warnings are not ours
 out=build/peers
 mkdir -p "$out/tinygl"
-commit() { # DIR VAR: the checkout's commit, else $VAR, else "unknown"
-    git -C "$1" rev-parse --short=12 HEAD 2>/dev/null || eval "echo \${$2:-unknown}"
+commit() { # DIR VAR: DIR's own checkout's commit, else $VAR, else "unknown"
+    { [ -e "$1/.git" ] && git -C "$1" rev-parse --short=12 HEAD 2>/dev/null; } || eval "echo \${$2:-unknown}"
 }
 if [ -n "$tinygl" ]; then
     for f in "$tinygl"/src/*.c; do # its src/Makefile's objects, its config.mk's flags less -fopenmp
