@@ -55,7 +55,6 @@ static int32_t floor_div(int32_t n, int32_t d) /* d > 0 */
     return n >= 0 ? n / d : -((-n + d - 1) / d);
 }
 
-
 nrm_status nrm_fxr_transform(const nrm_fxr_scene *s, nrm_fxr_screen_vertex *sv)
 {
     if (!s || !sv || s->width < 1 || s->height < 1 || s->width > NRM_FXR_MAX_SIZE || s->height > NRM_FXR_MAX_SIZE)

@@ -59,17 +59,8 @@ static void check_scene(const char *path, int w, int h)
     assert_non_null(rgb);
     for (int p = 0; p <= floor_best_path(); p++) {
         floor_run(p, &f.prm, &f.px, rgb);
-        size_t equal = 0;
-        int worst = 0;
-        for (size_t i = 0; i < 3 * f.covered; i += 3) {
-            int same = 1;
-            for (int k = 0; k < 3; k++) {
-                int d = abs((int)rgb[i + k] - (int)f.ref[i + k]);
-                worst = d > worst ? d : worst;
-                same = same && d == 0;
-            }
-            equal += same;
-        }
+        int worst;
+        size_t equal = floor_frame_equal(&f, rgb, &worst);
         if (worst > 1 || (double)equal < 0.995 * (double)f.covered)
             fail_msg("%s at %dx%d, %s: %zu of %zu pixels equal to the frame's, %d levels off at most", path, w, h,
                      floor_path_name(p), equal, f.covered, worst);

@@ -61,16 +61,9 @@ static void check(const floor_frame *f, int best, char *out, size_t len)
     at += (size_t)snprintf(out, len, "equal");
     for (int p = best; p >= 0 && rgb && at < len; p--) {
         floor_run(p, &f->prm, &f->px, rgb);
-        size_t equal = 0;
-        for (size_t i = 0; i < 3 * f->covered; i += 3) {
-            int same = 1;
-            for (int k = 0; k < 3; k++) {
-                int d = abs((int)rgb[i + k] - (int)f->ref[i + k]);
-                worst = d > worst ? d : worst;
-                same = same && d == 0;
-            }
-            equal += same;
-        }
+        int off;
+        size_t equal = floor_frame_equal(f, rgb, &off);
+        worst = off > worst ? off : worst;
         at += (size_t)snprintf(out + at, len - at, " %.2f%%", f->covered ? 100.0 * (double)equal / (double)f->covered : 100.0);
     }
     if (at < len)

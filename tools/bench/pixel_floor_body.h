@@ -65,7 +65,7 @@ static inline vi floor_srgb(const floor_params *p, vf c)
     if (M_ANY(near)) { /* r or r - 1, by the threshold of level r */
         vi L = I_MIN(I_MAX(F2I(r), I_SET(0)), I_SET(255));
         vi exact = I_SUB(L, I_SEL(F_LT(v, F_GATHER(p->threshold, L)), I_SET(1), I_SET(0)));
-        level = I_SEL(near, I_MAX(exact, I_SET(0)), level);
+        level = I_SEL(near, exact, level); /* L = 0 stays 0: v >= 0 = threshold[0] */
     }
     return level;
 }

@@ -27,34 +27,6 @@ void floor_levels(int path, const floor_params *p, const float *v, int32_t *out,
     pixel_floor_levels_portable(p, v, out, n);
 }
 
-/* 4x4 inverse in double, column-major (cofactors); 0 if singular. */
-static int invert4(double o[16], const float m[16])
-{
-    double a[16], inv[16];
-    for (int i = 0; i < 16; i++) a[i] = m[i];
-    inv[0] = a[5] * a[10] * a[15] - a[5] * a[11] * a[14] - a[9] * a[6] * a[15] + a[9] * a[7] * a[14] + a[13] * a[6] * a[11] - a[13] * a[7] * a[10];
-    inv[4] = -a[4] * a[10] * a[15] + a[4] * a[11] * a[14] + a[8] * a[6] * a[15] - a[8] * a[7] * a[14] - a[12] * a[6] * a[11] + a[12] * a[7] * a[10];
-    inv[8] = a[4] * a[9] * a[15] - a[4] * a[11] * a[13] - a[8] * a[5] * a[15] + a[8] * a[7] * a[13] + a[12] * a[5] * a[11] - a[12] * a[7] * a[9];
-    inv[12] = -a[4] * a[9] * a[14] + a[4] * a[10] * a[13] + a[8] * a[5] * a[14] - a[8] * a[6] * a[13] - a[12] * a[5] * a[10] + a[12] * a[6] * a[9];
-    inv[1] = -a[1] * a[10] * a[15] + a[1] * a[11] * a[14] + a[9] * a[2] * a[15] - a[9] * a[3] * a[14] - a[13] * a[2] * a[11] + a[13] * a[3] * a[10];
-    inv[5] = a[0] * a[10] * a[15] - a[0] * a[11] * a[14] - a[8] * a[2] * a[15] + a[8] * a[3] * a[14] + a[12] * a[2] * a[11] - a[12] * a[3] * a[10];
-    inv[9] = -a[0] * a[9] * a[15] + a[0] * a[11] * a[13] + a[8] * a[1] * a[15] - a[8] * a[3] * a[13] - a[12] * a[1] * a[11] + a[12] * a[3] * a[9];
-    inv[13] = a[0] * a[9] * a[14] - a[0] * a[10] * a[13] - a[8] * a[1] * a[14] + a[8] * a[2] * a[13] + a[12] * a[1] * a[10] - a[12] * a[2] * a[9];
-    inv[2] = a[1] * a[6] * a[15] - a[1] * a[7] * a[14] - a[5] * a[2] * a[15] + a[5] * a[3] * a[14] + a[13] * a[2] * a[7] - a[13] * a[3] * a[6];
-    inv[6] = -a[0] * a[6] * a[15] + a[0] * a[7] * a[14] + a[4] * a[2] * a[15] - a[4] * a[3] * a[14] - a[12] * a[2] * a[7] + a[12] * a[3] * a[6];
-    inv[10] = a[0] * a[5] * a[15] - a[0] * a[7] * a[13] - a[4] * a[1] * a[15] + a[4] * a[3] * a[13] + a[12] * a[1] * a[7] - a[12] * a[3] * a[5];
-    inv[14] = -a[0] * a[5] * a[14] + a[0] * a[6] * a[13] + a[4] * a[1] * a[14] - a[4] * a[2] * a[13] - a[12] * a[1] * a[6] + a[12] * a[2] * a[5];
-    inv[3] = -a[1] * a[6] * a[11] + a[1] * a[7] * a[10] + a[5] * a[2] * a[11] - a[5] * a[3] * a[10] - a[9] * a[2] * a[7] + a[9] * a[3] * a[6];
-    inv[7] = a[0] * a[6] * a[11] - a[0] * a[7] * a[10] - a[4] * a[2] * a[11] + a[4] * a[3] * a[10] + a[8] * a[2] * a[7] - a[8] * a[3] * a[6];
-    inv[11] = -a[0] * a[5] * a[11] + a[0] * a[7] * a[9] + a[4] * a[1] * a[11] - a[4] * a[3] * a[9] - a[8] * a[1] * a[7] + a[8] * a[3] * a[5];
-    inv[15] = a[0] * a[5] * a[10] - a[0] * a[6] * a[9] - a[4] * a[1] * a[10] + a[4] * a[2] * a[9] + a[8] * a[1] * a[6] - a[8] * a[2] * a[5];
-    double det = a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12];
-    if (det == 0)
-        return 0;
-    for (int i = 0; i < 16; i++) o[i] = inv[i] / det;
-    return 1;
-}
-
 static int params_of(const char *name, const nrm_scene *s, floor_params *p)
 {
     for (size_t i = 1; i < s->mesh_count; i++)
@@ -108,11 +80,10 @@ int floor_frame_make(const char *name, const nrm_scene *s, int w, int h, floor_f
     o.unnormalized = 1;
     if (cls)
         lerp = draw(s, w, h, NRM_FB_COLOR_FLOAT | NRM_FB_NORMALS, &o, NULL);
-    float proj[16], vp[16];
-    double inv[16];
+    float proj[16], vp[16], inv[16];
     nrm_render_projection(s, w, h, proj);
     nrm_mat4_mul(vp, proj, s->camera.view);
-    int ok = lerp && invert4(inv, vp);
+    int ok = lerp && nrm_mat4_invert(inv, vp);
     const float *depth = ok ? nrm_framebuffer_depth(lerp) : NULL, *nrm = ok ? nrm_framebuffer_normals(lerp) : NULL;
     size_t npx = (size_t)w * (size_t)h, n = 0;
     for (size_t i = 0; ok && i < npx; i++)
@@ -135,14 +106,12 @@ int floor_frame_make(const char *name, const nrm_scene *s, int w, int h, floor_f
             size_t i = (size_t)y * (size_t)w + (size_t)x;
             if (!(depth[i] < 1.0f))
                 continue;
-            double c[4] = {2.0 * (x + 0.5) / w - 1.0, 1.0 - 2.0 * (y + 0.5) / h, 2.0 * depth[i] - 1.0, 1.0}, P[4];
+            /* q = inv (ndc, 1) is (P/w, 1/w) itself: (P, 1) = w q and (ndc, 1) = VP (P, 1) / w */
+            const double c[4] = {2.0 * (x + 0.5) / w - 1.0, 1.0 - 2.0 * (y + 0.5) / h, 2.0 * depth[i] - 1.0, 1.0};
+            for (int k = 0; k < 3; k++)
+                f->a[k][j] = nrm[3 * i + k];
             for (int r = 0; r < 4; r++)
-                P[r] = inv[r] * c[0] + inv[4 + r] * c[1] + inv[8 + r] * c[2] + inv[12 + r] * c[3];
-            double X = P[0] / P[3], Y = P[1] / P[3], Z = P[2] / P[3];
-            double cw = vp[3] * X + vp[7] * Y + vp[11] * Z + vp[15], iw = 1.0 / cw; /* clip w */
-            const double v[7] = {nrm[3 * i], nrm[3 * i + 1], nrm[3 * i + 2], X * iw, Y * iw, Z * iw, iw};
-            for (int k = 0; k < 7; k++)
-                f->a[k][j] = (float)v[k];
+                f->a[3 + r][j] = (float)(inv[r] * c[0] + inv[4 + r] * c[1] + inv[8 + r] * c[2] + inv[12 + r] * c[3]);
             memcpy(f->ref + 3 * j, srgb + 3 * i, 3);
             j++;
         }
@@ -163,4 +132,20 @@ void floor_frame_free(floor_frame *f)
         free(f->a[k]);
     free(f->ref);
     memset(f, 0, sizeof *f);
+}
+
+size_t floor_frame_equal(const floor_frame *f, const uint8_t *rgb, int *worst)
+{
+    size_t equal = 0;
+    *worst = 0;
+    for (size_t i = 0; i < 3 * f->covered; i += 3) {
+        int same = 1;
+        for (int k = 0; k < 3; k++) {
+            int d = abs((int)rgb[i + k] - (int)f->ref[i + k]);
+            *worst = d > *worst ? d : *worst;
+            same = same && d == 0;
+        }
+        equal += same;
+    }
+    return equal;
 }

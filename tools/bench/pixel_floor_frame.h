@@ -1,8 +1,8 @@
 /* pixel_floor_frame.h - the floor's inputs from a real frame: the pixels
  * the rasterizer covers, each with its interpolated normal n (the frame
  * drawn with its normalization left out, nrm_raster_options.unnormalized)
- * and P/w, 1/w (P from the pixel's centre and window depth through the
- * inverse of the frame's projection and view, in double), and the classical
+ * and P/w, 1/w (the inverse of the frame's projection and view applied,
+ * in double, to the pixel's centre and window depth), and the classical
  * frame's sRGB8 colour to check the floor against. */
 #ifndef PIXEL_FLOOR_FRAME_H
 #define PIXEL_FLOOR_FRAME_H
@@ -25,6 +25,10 @@ typedef struct floor_frame {
  * one directional one, or out of memory. */
 int floor_frame_make(const char *name, const nrm_scene *s, int w, int h, floor_frame *f);
 void floor_frame_free(floor_frame *f);
+
+/* The covered pixels whose colour rgb (3 bytes each, in f's order) equals
+ * the frame's, and into *worst the largest difference of a channel, in levels. */
+size_t floor_frame_equal(const floor_frame *f, const uint8_t *rgb, int *worst);
 
 /* The best path this CPU runs (2 AVX-512F, 1 AVX2 and FMA, 0 portable), and a path's kernels. */
 int floor_best_path(void);

@@ -10,11 +10,6 @@
 #define SHADE_SQRT2 1.41421356f
 #define SHADE_2_OVER_LN2 2.88539008f /* 2 / ln 2 */
 #define SHADE_LN2 0.693147181f
-#if defined(__GNUC__) && !defined(__clang__)
-#define SHADE_UNROLL3 _Pragma("GCC unroll 3")
-#else
-#define SHADE_UNROLL3
-#endif
 
 /* x^s: see nrm_shade_pow_() in shade_kernels.h for the method and its bound. */
 static inline v_f v_pow01(v_f x, float s)
@@ -107,7 +102,7 @@ static inline __attribute__((always_inline)) void light_colour(const nrm_shade_p
         if (v_any(up))
             sp = v_sel(up, v_pow01(v_sel(up, nh, v_set(0.0f)), mt->shininess), v_set(0.0f));
     }
-    SHADE_UNROLL3 /* the channels in registers, not a loop over an array in memory */
+#pragma GCC unroll 3 /* the channels in registers, not a loop over an array in memory */
     for (int k = 0; k < 3; k++) {
         v_f term = v_mul(v_set(L->color[k]), v_add(v_mul(v_set(mt->diffuse[k]), d), v_mul(v_set(mt->specular[k]), sp)));
         c[k] = v_add(c[k], v_sel(lit, term, v_set(0.0f)));
