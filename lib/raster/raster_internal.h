@@ -82,8 +82,11 @@ typedef struct nrm_rtri_ {
     const nrm_material *mat;
 } nrm_rtri_;
 
-/* ceil(n / d) for d > 0, any sign of n. */
-static inline int64_t nrm_ceil_div_(int64_t n, int64_t d) { return n >= 0 ? (n + d - 1) / d : -((-n) / d); }
+/* ceil(n / d) for d > 0, any sign of n: C's quotient rounds toward zero,
+ * so it is the ceiling already for n <= 0 and one below it where n > 0
+ * leaves a remainder.  One division, no branch on n's sign, which is as
+ * good as random from edge to edge. */
+static inline int64_t nrm_ceil_div_(int64_t n, int64_t d) { return n / d + (n % d > 0); }
 
 /* The pixel rows a triangle covers: centres at 256 r + 128 in (top, bottom].
  * A horizontal edge through pixel centres belongs to the triangle above it,

@@ -15,7 +15,11 @@
  * quotient and the remainder e = x dd - num in [0, dd) step by integers. */
 typedef struct edge_walk { int64_t x, e, dd, k, rem; } edge_walk;
 
-static void edge_start(edge_walk *w, const nrm_rvert_ *a, const nrm_rvert_ *b, int64_t yc)
+/* Inline, as edge_step(): a walk's state stays in registers from its start
+ * (stored out of line, a row's paired load of x and e would wait for the
+ * separate stores to reach the cache). */
+static inline __attribute__((always_inline)) void edge_start(edge_walk *w, const nrm_rvert_ *a, const nrm_rvert_ *b,
+                                                             int64_t yc)
 {
     int64_t D = b->y - a->y, num = a->x * D + (b->x - a->x) * (yc - a->y) - 128 * D, S = 256 * (b->x - a->x);
     w->dd = 256 * D;

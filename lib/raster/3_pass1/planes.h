@@ -13,8 +13,11 @@
  * the window), N, 1 and P without; z always.  In double, over the
  * vertices' positions before the snap, as llvmpipe's setup (make_tri).
  * Structure of arrays, so that the compiler's vectorizer takes the loops
- * over k (the same operations on each element: the same bits). */
-enum { A_Z, A_W, A_NX, A_NY, A_NZ, A_PX, A_PY, A_PZ, A_COUNT };
+ * over k (the same operations on each element: the same bits).  In the
+ * order the queue reads them (nrm_planes_queue_span_: P/w and 1/w, then
+ * N/w), so that the vectorizer's pairs of loads from at[] meet its pairs of
+ * stores: a load across two stores waits for both to reach the cache. */
+enum { A_PX, A_PY, A_PZ, A_W, A_NX, A_NY, A_NZ, A_Z, A_COUNT };
 typedef struct nrm_planes_ {
     double x0, y0;
     double c0[A_COUNT], c1[A_COUNT], c2[A_COUNT];

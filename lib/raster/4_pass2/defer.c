@@ -51,13 +51,14 @@ static void use_material(nrm_band_ *b, const nrm_material *mt, int normalize)
     b->prm.specular = nrm_material_has_specular(mt);
 }
 
-/* Non-zero when span r still owns one of its pixels. */
+/* Non-zero when span r still owns one of its pixels: most often its first
+ * in front, which no later span took. */
 static int owns_a_pixel(const nrm_span_rec_ *r)
 {
-    int owns = 0;
     for (size_t i = r->first; i < r->q.M; i++)
-        owns |= r->q.owner[i] == r->q.id;
-    return owns;
+        if (r->q.owner[i] == r->q.id)
+            return 1;
+    return 0;
 }
 
 /* A fused span's numerators and ends, from its triangle's planes (made

@@ -18,12 +18,14 @@ static inline void lane_normals(const nrm_queue_span_ *s, size_t i, v_i iv, v_f 
     v_f u = v_sub(v_set(1.0f), t);
     if (i < s->fma_end) {
         v_m fused = v_i_lt(iv, (int32_t)s->fma_end);
+#pragma GCC unroll 3 /* n[] in registers, not in memory */
         for (int k = 0; k < 3; k++) {
             v_f ua = v_mul(u, v_set(s->a[k]));
             n[k] = v_sel(fused, v_fma(t, v_set(s->e[k]), ua), v_add(ua, v_mul(t, v_set(s->e[k]))));
         }
         return;
     }
+#pragma GCC unroll 3
     for (int k = 0; k < 3; k++)
         n[k] = v_add(v_mul(u, v_set(s->a[k])), v_mul(t, v_set(s->e[k])));
 }
