@@ -85,6 +85,8 @@ SIMD_FLAGS_rgb8_scatter_avx2 := -mavx2
 SIMD_FLAGS_vertex_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx512 := -mavx512f
+SIMD_FLAGS_planes_avx2 := -mavx2
+SIMD_FLAGS_planes_avx512 := -mavx512f
 # the pixel floor's paths (tools/bench/)
 SIMD_FLAGS_pixel_floor_avx2 := -mavx2 -mfma
 SIMD_FLAGS_pixel_floor_avx512 := -mavx512f

@@ -3,11 +3,14 @@
  * every span length, start and end, both sources of normals, with and
  * without rsqrt's fused lanes, and any pattern of ownership, the queue
  * filled to its room; an rsqrt span queued and shaded on a path is
- * nrm_span()'s on that path. */
+ * nrm_span()'s on that path; and every path completes a deferred span
+ * from its triangle's planes (nrm_planes_span_kernel_()) with the twin's
+ * bits. */
 #include <math.h>
 #include <string.h>
 #include "nrm/reference.h"
 #include "nrm/span.h"
+#include "raster/3_pass1/planes.h"
 #include "raster/4_pass2/queue_kernels.h"
 #include "raster/5_shade/shade_kernels.h"
 #include "testing.h"
@@ -93,6 +96,44 @@ static void test_every_path_matches_the_portable_twin(void **state)
 }
 
 /* The portable twin itself: the pixels it owns, in order, each with the lerp nrm_span() would give. */
+/* A double over many magnitudes and both signs, zeros (of either sign) now and then. */
+static double wide(uint64_t *r)
+{
+    double u = nrm_rand01(r), m = pow(10.0, -30.0 + 60.0 * nrm_rand01(r));
+    return u < 0.05 ? 0.0 : u < 0.1 ? -0.0 : u < 0.55 ? m : -m;
+}
+
+static void test_every_path_completes_spans_as_the_twin(void **state)
+{
+    (void)state;
+    uint64_t r = 23;
+    size_t checked = 0;
+    for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
+        nrm_planes_span_fn_ f = nrm_planes_span_kernel_((nrm_simd)p);
+        for (int trial = 0; trial < 4000; trial++) {
+            nrm_planes_ pl = {0};
+            int mild = trial % 2; /* a triangle's usual planes, or any magnitudes */
+            for (int k = 0; k < A_COUNT; k++) {
+                pl.c0[k] = mild ? rand_range(&r, -4, 4) : wide(&r);
+                pl.c1[k] = mild ? rand_range(&r, -1e-3f, 1e-3f) : wide(&r);
+                pl.c2[k] = mild ? rand_range(&r, -1e-3f, 1e-3f) : wide(&r);
+                pl.step[k] = 256.0 * pl.c1[k];
+            }
+            double dx = mild ? rand_range(&r, -2e5f, 2e5f) : wide(&r), dy = mild ? rand_range(&r, -2e5f, 2e5f) : wide(&r);
+            nrm_queue_span_ want = {.M = 1 + (size_t)(nrm_rand01(&r) * 300)}, got = want;
+            nrm_planes_span_portable_(&pl, dx, dy, &want);
+            assert_int_equal(f(&pl, dx, dy, &got), 1);
+            assert_memory_equal(want.q0, got.q0, sizeof want.q0);
+            assert_memory_equal(want.dq, got.dq, sizeof want.dq);
+            assert_memory_equal(want.a, got.a, sizeof want.a);
+            assert_memory_equal(want.e, got.e, sizeof want.e);
+            assert_memory_equal(&want.h, &got.h, sizeof want.h);
+            checked++;
+        }
+    }
+    assert_true(checked == 4000 * (NRM_SIMD_COUNT - NRM_SIMD_SSE2));
+}
+
 static void test_portable_queues_the_owned_pixels(void **state)
 {
     (void)state;
@@ -175,6 +216,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_path_matches_the_portable_twin),
         cmocka_unit_test(test_portable_queues_the_owned_pixels),
+        cmocka_unit_test(test_every_path_completes_spans_as_the_twin),
         cmocka_unit_test(test_rsqrt_spans_shade_to_nrm_span),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -59,3 +59,31 @@ void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
     for (int k = 0; k < A_COUNT; k++)
         plane(&e, k, a[0][k], a[1][k], a[2][k], pl);
 }
+
+int nrm_planes_span_portable_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
+{
+    double at[A_COUNT];
+    nrm_planes_at_(pl, dx, dy, at);
+    nrm_vec3 ends[2];
+    nrm_planes_ends_(at, pl->step, q->M, ends);
+    nrm_planes_queue_span_(q, at, pl->step, ends);
+    return 1;
+}
+
+nrm_planes_span_fn_ nrm_planes_span_kernel_(nrm_simd p)
+{
+    nrm_planes_span_fn_ f = NULL;
+    if (nrm_simd_supported(p))
+        switch (p) {
+        case NRM_SIMD_AVX2: f = nrm_planes_span_avx2_; break;
+        case NRM_SIMD_AVX512: f = nrm_planes_span_avx512_; break;
+        case NRM_SIMD_PORTABLE:
+        case NRM_SIMD_SSE2: /* two doubles a vector: the twin's code as the compiler makes it */
+        case NRM_SIMD_COUNT: break;
+        }
+    nrm_queue_span_ one = {.M = 1};
+    nrm_planes_ zero = {0};
+    if (f && !f(&zero, 0, 0, &one)) /* 1 where this build has the kernel */
+        f = NULL;
+    return f ? f : nrm_planes_span_portable_;
+}

@@ -18,6 +18,8 @@
  * N/w), so that the vectorizer's pairs of loads from at[] meet its pairs of
  * stores: a load across two stores waits for both to reach the cache. */
 enum { A_PX, A_PY, A_PZ, A_W, A_NX, A_NY, A_NZ, A_Z, A_COUNT };
+_Static_assert(A_PX == 0 && A_W == 3 && A_NX == 4 && A_NZ == 6 && A_COUNT == 8,
+               "the SIMD span kernels take P/w and 1/w as the first four attributes, N/w as the next three");
 typedef struct nrm_planes_ {
     double x0, y0;
     double c0[A_COUNT], c1[A_COUNT], c2[A_COUNT];
@@ -82,5 +84,19 @@ static inline void nrm_planes_fused_scale_(const nrm_band_ *b, nrm_vec3 ends[2])
     if (b->scale_fused_ends)
         nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
 }
+
+/* A fused span's queue entry: q's numerators (P/w, 1/w and their steps),
+ * its lerp ends and h, from the planes at (dx, dy), its first pixel centre,
+ * for q->M pixels: nrm_planes_at_(), nrm_planes_ends_() and
+ * nrm_planes_queue_span_() with the ends, as pass 2 completes a span it
+ * deferred.  The portable twin, and AVX2 and AVX-512, which take the
+ * attributes in vectors of doubles with the same operations: every path
+ * gives the twin's bits (tests/raster/test_queue.c); each returns 1, or 0
+ * where this build has no code for its path (and does nothing).  The
+ * path's kernel, the twin where the CPU lacks it or this build has none. */
+nrm_planes_span_fn_ nrm_planes_span_kernel_(nrm_simd p);
+int nrm_planes_span_portable_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
+int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
+int nrm_planes_span_avx512_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
 
 #endif

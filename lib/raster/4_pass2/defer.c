@@ -63,18 +63,15 @@ static int owns_a_pixel(const nrm_span_rec_ *r)
 
 /* A fused span's numerators and ends, from its triangle's planes (made
  * again, once for a run of its spans: the batch has a triangle's rows in
- * turn); the ends as they come, N/w, which scale_ends() then scales. */
+ * turn) by the path's kernel (nrm_planes_span_kernel_()); the ends as they
+ * come, N/w, which scale_ends() then scales. */
 static void complete(nrm_band_ *b, nrm_span_rec_ *r, const nrm_rtri_ **made, nrm_planes_ *pl)
 {
     if (*made != r->tri) {
         nrm_planes_make_(r->tri, b->opt->perspective, pl);
         *made = r->tri;
     }
-    double at[A_COUNT];
-    nrm_planes_at_(pl, r->dx, r->dy, at);
-    nrm_vec3 ends[2];
-    nrm_planes_ends_(at, pl->step, r->q.M, ends);
-    nrm_planes_queue_span_(&r->q, at, pl->step, ends);
+    b->span_entry(pl, r->dx, r->dy, &r->q);
 }
 
 /* Span r's lerp ends (q.a, and q.e: ends[1], or ends[0] for one pixel,
