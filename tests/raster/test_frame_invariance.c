@@ -352,7 +352,7 @@ static void test_pixel_loop_normals_are_nrm_span(void **state)
             }
         nrm_scene_destroy(s);
     }
-    /* spans past NRM_FUSE_MAX_PX_, which classical and rsqrt take to the span stage, and rsqrt's fused blocks */
+    /* spans of hundreds of pixels: fused, but rsqrt's past NRM_FUSE_RSQRT_MAX_PX_ (the span stage's) */
     nrm_scene *s = load_scene("data/big-triangles.gltf");
     for (int m = 0; m < 2; m++) {
         nrm_kernel k = {{NRM_SPAN_NLERP, m ? NRM_RSQRT : NRM_CLASSICAL}, NRM_FORMAT_F32};

@@ -58,16 +58,18 @@ static inline size_t nrm_shade_lanes_(nrm_simd p)
  * FMA) as its fused span kernel computes them on spans of at least
  * NRM_SPAN_SIMD_MIN_ pixels (span/nlerp/span_nlerp_body.h; shorter ones run
  * the portable loop, whose three Newton steps the unflagged pixels take);
- * NRM_FUSE_NONE_, the span stage's, made in pass 1.  On a SIMD path a span
- * over NRM_FUSE_MAX_PX_ pixels takes the span stage, whose fused kernel
- * makes long spans' normals at vector speed without the queue's per-pixel
- * traffic; shorter ones are normalized in the shading kernel, which saves
- * the span stage's per-span setup. */
-#define NRM_FUSE_MAX_PX_ 128
+ * NRM_FUSE_NONE_, the span stage's, made in pass 1 (also the route of the
+ * methods that are not fused, and of a fused frame's spans whose normals
+ * are not finite).  Every length fuses but rsqrt's over
+ * NRM_FUSE_RSQRT_MAX_PX_ pixels on a SIMD path, where its span kernel's
+ * blocks are not the shading kernel's: a long span's normals made in the
+ * shading kernel save the span stage's pass over them, its normals
+ * written and read back. */
+#define NRM_FUSE_RSQRT_MAX_PX_ 128
 enum { NRM_FUSE_NONE_, NRM_FUSE_ALL_, NRM_FUSE_BLOCK_ };
 static inline int nrm_shade_fuse_(nrm_simd p, nrm_normalizer m, size_t M)
 {
-    if (M > NRM_FUSE_MAX_PX_ && p != NRM_SIMD_PORTABLE)
+    if (m == NRM_RSQRT && M > NRM_FUSE_RSQRT_MAX_PX_ && p != NRM_SIMD_PORTABLE)
         return NRM_FUSE_NONE_;
     if (m != NRM_RSQRT || M < NRM_SPAN_SIMD_MIN_ || p == NRM_SIMD_PORTABLE) /* the portable loop's, at any M */
         return NRM_FUSE_ALL_;
