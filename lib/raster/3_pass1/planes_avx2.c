@@ -21,13 +21,11 @@ int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue
     /* the ends at pixels 0 and M - 1 as nrm_planes_vec_() takes them, n + step i (-0 + 0 is +0) */
     __m256d sn = _mm256_loadu_pd(pl->step + A_NX), first = _mm256_add_pd(n, _mm256_mul_pd(sn, _mm256_setzero_pd()));
     __m256d last = M > 1 ? _mm256_add_pd(n, _mm256_mul_pd(sn, _mm256_set1_pd((double)(M - 1)))) : first;
-    float a[4], e[4];
     _mm_storeu_ps(q->q0, _mm256_cvtpd_ps(p));
     _mm_storeu_ps(q->dq, _mm256_cvtpd_ps(_mm256_loadu_pd(pl->step + A_PX)));
-    _mm_storeu_ps(a, _mm256_cvtpd_ps(first));
-    _mm_storeu_ps(e, _mm256_cvtpd_ps(last));
-    q->a[0] = a[0]; q->a[1] = a[1]; q->a[2] = a[2];
-    q->e[0] = e[0]; q->e[1] = e[1]; q->e[2] = e[2];
+    /* N/w (and z) at each end, each store's fourth lane overwritten by the next */
+    _mm_storeu_ps(q->a, _mm256_cvtpd_ps(first));
+    _mm_storeu_ps(q->e, _mm256_cvtpd_ps(last));
     q->h = 1.0f / (float)(M > 1 ? M - 1 : 1);
     _mm256_zeroupper();
     return 1;

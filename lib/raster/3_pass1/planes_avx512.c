@@ -16,13 +16,11 @@ int nrm_planes_span_avx512_(const nrm_planes_ *pl, double dx, double dy, nrm_que
     /* the ends at pixels 0 and M - 1 as nrm_planes_vec_() takes them, at + step i (-0 + 0 is +0) */
     __m512d first = _mm512_add_pd(at, _mm512_mul_pd(step, _mm512_setzero_pd()));
     __m512d last = M > 1 ? _mm512_add_pd(at, _mm512_mul_pd(step, _mm512_set1_pd((double)(M - 1)))) : first;
-    float a[A_COUNT], e[A_COUNT];
-    _mm256_storeu_ps(a, _mm512_cvtpd_ps(first));
-    _mm256_storeu_ps(e, _mm512_cvtpd_ps(last));
     _mm_storeu_ps(q->q0, _mm256_castps256_ps128(_mm512_cvtpd_ps(at))); /* P/w, 1/w: A_PX .. A_W */
     _mm_storeu_ps(q->dq, _mm256_castps256_ps128(_mm512_cvtpd_ps(step)));
-    q->a[0] = a[A_NX]; q->a[1] = a[A_NY]; q->a[2] = a[A_NZ];
-    q->e[0] = e[A_NX]; q->e[1] = e[A_NY]; q->e[2] = e[A_NZ];
+    /* N/w (A_NX .. A_NZ, and z) at each end, each store's fourth lane overwritten by the next */
+    _mm_storeu_ps(q->a, _mm256_extractf128_ps(_mm512_cvtpd_ps(first), 1));
+    _mm_storeu_ps(q->e, _mm256_extractf128_ps(_mm512_cvtpd_ps(last), 1));
     q->h = 1.0f / (float)(M > 1 ? M - 1 : 1);
     return 1;
 }

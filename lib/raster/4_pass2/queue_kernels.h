@@ -48,6 +48,10 @@ typedef struct nrm_queue_span_ {
     const float *nx, *ny, *nz;    /* the span stage's normals, or NULL: the lerp below */
     float a[3], e[3], h;          /* the lerp's ends and h = 1/(M - 1) (unused for M = 1) */
 } nrm_queue_span_;
+/* a, e and h one after another: the SIMD kernels store a and e four floats at a time (3_pass1/planes.h) */
+_Static_assert(offsetof(nrm_queue_span_, e) == offsetof(nrm_queue_span_, a) + 3 * sizeof(float) &&
+                   offsetof(nrm_queue_span_, h) == offsetof(nrm_queue_span_, e) + 3 * sizeof(float),
+               "nrm_queue_span_'s a, e and h are contiguous");
 
 /* The most pixels one kernel call may take when the queue holds n: every
  * path stores whole vectors, so it needs room for whole ones. */
