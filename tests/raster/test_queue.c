@@ -3,9 +3,9 @@
  * every span length, start and end, both sources of normals, with and
  * without rsqrt's fused lanes, and any pattern of ownership, the queue
  * filled to its room; an rsqrt span queued and shaded on a path is
- * nrm_span()'s on that path; and every path completes a deferred span
- * from its triangle's planes (nrm_planes_span_kernel_()) with the twin's
- * bits. */
+ * nrm_span()'s on that path; and every path makes a triangle's planes
+ * (nrm_planes_make_kernel_()) and completes a deferred span from them
+ * (nrm_planes_span_kernel_()) with the twin's bits. */
 #include <math.h>
 #include <string.h>
 #include "nrm/reference.h"
@@ -134,6 +134,47 @@ static void test_every_path_completes_spans_as_the_twin(void **state)
     assert_true(checked == 4000 * (NRM_SIMD_COUNT - NRM_SIMD_SSE2));
 }
 
+/* Every path makes a triangle's planes (nrm_planes_make_kernel_()) with
+ * nrm_planes_make_()'s bits, perspective or not, for triangles of any shape. */
+static void test_every_path_makes_the_twins_planes(void **state)
+{
+    (void)state;
+    uint64_t r = 31;
+    size_t checked = 0;
+    for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
+        nrm_planes_make_fn_ f = nrm_planes_make_kernel_((nrm_simd)p);
+        for (int trial = 0; trial < 3000; trial++) {
+            nrm_rtri_ t = {0};
+            int mild = trial % 2;
+            for (int i = 0; i < 3; i++) {
+                nrm_rvert_ *v = &t.v[i];
+                v->fx = mild ? rand_range(&r, 0, 4e5f) : wide(&r);
+                v->fy = mild ? rand_range(&r, 0, 4e5f) : wide(&r);
+                v->z = mild ? rand_range(&r, 0, 1) : wide(&r);
+                v->inv_w = mild ? rand_range(&r, 0.01f, 2) : wide(&r);
+                v->n = nrm_v3(rand_range(&r, -1, 1), rand_range(&r, -1, 1), mild ? rand_range(&r, -1, 1) : (float)wide(&r));
+                v->p = nrm_v3(rand_range(&r, -9, 9), rand_range(&r, -9, 9), mild ? rand_range(&r, -9, 9) : (float)wide(&r));
+            }
+            t.inv_area2 = mild ? 1.0 / rand_range(&r, 1e3f, 1e9f) : wide(&r);
+            for (int persp = 0; persp < 2; persp++) {
+                nrm_planes_ want, got;
+                memset(&want, 0, sizeof want);
+                memset(&got, 0, sizeof got);
+                nrm_planes_make_(&t, persp, &want);
+                assert_int_equal(f(&t, persp, &got), 1);
+                assert_memory_equal(&want.x0, &got.x0, sizeof want.x0);
+                assert_memory_equal(&want.y0, &got.y0, sizeof want.y0);
+                assert_memory_equal(want.c0, got.c0, sizeof want.c0);
+                assert_memory_equal(want.c1, got.c1, sizeof want.c1);
+                assert_memory_equal(want.c2, got.c2, sizeof want.c2);
+                assert_memory_equal(want.step, got.step, sizeof want.step);
+                checked++;
+            }
+        }
+    }
+    assert_true(checked == 6000 * (NRM_SIMD_COUNT - NRM_SIMD_SSE2));
+}
+
 static void test_portable_queues_the_owned_pixels(void **state)
 {
     (void)state;
@@ -217,6 +258,7 @@ int main(void)
         cmocka_unit_test(test_every_path_matches_the_portable_twin),
         cmocka_unit_test(test_portable_queues_the_owned_pixels),
         cmocka_unit_test(test_every_path_completes_spans_as_the_twin),
+        cmocka_unit_test(test_every_path_makes_the_twins_planes),
         cmocka_unit_test(test_rsqrt_spans_shade_to_nrm_span),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

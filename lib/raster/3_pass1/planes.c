@@ -60,6 +60,12 @@ void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
         plane(&e, k, a[0][k], a[1][k], a[2][k], pl);
 }
 
+int nrm_planes_make_portable_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+{
+    nrm_planes_make_(t, persp, pl);
+    return 1;
+}
+
 int nrm_planes_span_portable_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
 {
     double at[A_COUNT];
@@ -86,4 +92,15 @@ nrm_planes_span_fn_ nrm_planes_span_kernel_(nrm_simd p)
     if (f && !f(&zero, 0, 0, &one)) /* 1 where this build has the kernel */
         f = NULL;
     return f ? f : nrm_planes_span_portable_;
+}
+
+nrm_planes_make_fn_ nrm_planes_make_kernel_(nrm_simd p)
+{
+    nrm_planes_span_fn_ span = nrm_planes_span_kernel_(p);
+    nrm_planes_make_fn_ f = span == nrm_planes_span_avx512_ ? nrm_planes_make_avx512_
+                            : span == nrm_planes_span_avx2_ ? nrm_planes_make_avx2_
+                                                            : nrm_planes_make_portable_;
+    nrm_rtri_ zero = {0};
+    nrm_planes_ pl;
+    return f(&zero, 0, &pl) ? f : nrm_planes_make_portable_;
 }

@@ -95,6 +95,14 @@ static inline void nrm_planes_fused_scale_(const nrm_band_ *b, nrm_vec3 ends[2])
  * where this build has no code for its path (and does nothing).  The
  * path's kernel, the twin where the CPU lacks it or this build has none. */
 nrm_planes_span_fn_ nrm_planes_span_kernel_(nrm_simd p);
+/* nrm_planes_make_() on the path that nrm_planes_span_kernel_(p) takes,
+ * the same bits, its planes stored in the span kernel's vectors (whose
+ * loads, across the twin's narrower stores, would wait for them to reach
+ * the cache): the kernel pass 2 makes its triangles' planes with. */
+nrm_planes_make_fn_ nrm_planes_make_kernel_(nrm_simd p);
+int nrm_planes_make_portable_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
+int nrm_planes_make_avx2_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
+int nrm_planes_make_avx512_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
 int nrm_planes_span_portable_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
 int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
 int nrm_planes_span_avx512_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);

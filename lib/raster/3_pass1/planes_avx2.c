@@ -1,7 +1,9 @@
-/* planes_avx2.c - nrm_planes_span_avx2_() (planes.h): a fused span's
- * attributes as two vectors of four doubles (P/w and 1/w; N/w and z), the
- * portable twin's operations in its order; built with -mavx2 (no FMA: the
- * twin's roundings) and run only where the CPU has it. */
+/* planes_avx2.c - nrm_planes_make_avx2_() and nrm_planes_span_avx2_()
+ * (planes.h): a triangle's planes and a fused span's attributes as two
+ * vectors of four doubles (P/w and 1/w; N/w and z), kept in registers from
+ * the vertices to whole-vector stores, the portable twin's operations in
+ * its order; built with -mavx2 (no FMA: the twin's roundings) and run only
+ * where the CPU has it. */
 #include "raster/3_pass1/planes.h"
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -30,7 +32,39 @@ int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue
     _mm256_zeroupper();
     return 1;
 }
+
+int nrm_planes_make_avx2_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+{
+    const nrm_rvert_ *v = t->v;
+    __m256d a[2][3]; /* A_PX .. A_W, then A_NX .. A_Z, the last first */
+    for (int i = 0; i < 3; i++) {
+        double w = persp ? v[i].inv_w : 1.0;
+        a[0][i] = _mm256_set_pd(w, v[i].p.z * w, v[i].p.y * w, v[i].p.x * w);
+        a[1][i] = _mm256_set_pd(v[i].z, v[i].n.z * w, v[i].n.y * w, v[i].n.x * w);
+    }
+    pl->x0 = v[0].fx;
+    pl->y0 = v[0].fy;
+    __m256d dx1 = _mm256_set1_pd(v[1].fx - v[0].fx), dy1 = _mm256_set1_pd(v[1].fy - v[0].fy);
+    __m256d dx2 = _mm256_set1_pd(v[2].fx - v[0].fx), dy2 = _mm256_set1_pd(v[2].fy - v[0].fy);
+    __m256d inv = _mm256_set1_pd(t->inv_area2);
+    for (int h = 0; h < 2; h++) {
+        __m256d d1 = _mm256_sub_pd(a[h][1], a[h][0]), d2 = _mm256_sub_pd(a[h][2], a[h][0]);
+        __m256d c1 = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(d1, dy2), _mm256_mul_pd(d2, dy1)), inv);
+        __m256d c2 = _mm256_mul_pd(_mm256_sub_pd(_mm256_mul_pd(dx1, d2), _mm256_mul_pd(dx2, d1)), inv);
+        _mm256_storeu_pd(pl->c0 + 4 * h, a[h][0]);
+        _mm256_storeu_pd(pl->c1 + 4 * h, c1);
+        _mm256_storeu_pd(pl->c2 + 4 * h, c2);
+        _mm256_storeu_pd(pl->step + 4 * h, _mm256_mul_pd(_mm256_set1_pd(256.0), c1));
+    }
+    _mm256_zeroupper();
+    return 1;
+}
 #else
+int nrm_planes_make_avx2_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+{
+    (void)t; (void)persp; (void)pl;
+    return 0;
+}
 int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
 {
     (void)pl; (void)dx; (void)dy; (void)q;

@@ -68,7 +68,7 @@ static int owns_a_pixel(const nrm_span_rec_ *r)
 static void complete(nrm_band_ *b, nrm_span_rec_ *r, const nrm_rtri_ **made, nrm_planes_ *pl)
 {
     if (*made != r->tri) {
-        nrm_planes_make_(r->tri, b->opt->perspective, pl);
+        b->planes_make(r->tri, b->opt->perspective, pl);
         *made = r->tri;
     }
     b->span_entry(pl, r->dx, r->dy, &r->q);
