@@ -11,40 +11,66 @@
 #define SHADE_2_OVER_LN2 2.88539008f /* 2 / ln 2 */
 #define SHADE_LN2 0.693147181f
 
-/* x^s: see nrm_shade_pow_() in shade_kernels.h for the method and its bound. */
+/* x[j]^s into r[j] for j < K, the K vectors' steps interleaved (each
+ * vector's own operations in order: the same bits, its latency chain
+ * overlapping the others'): see nrm_shade_pow_() in shade_kernels.h for the
+ * method and its bound. */
+#define SHADE_POW_MAX_K 2
+static inline __attribute__((always_inline)) void v_pow01_k(const v_f *x, v_f *r, int K, float s)
+{
+    v_m zero[SHADE_POW_MAX_K], under[SHADE_POW_MAX_K];
+    v_f e[SHADE_POW_MAX_K], u[SHADE_POW_MAX_K], u2[SHADE_POW_MAX_K], p[SHADE_POW_MAX_K], t[SHADE_POW_MAX_K];
+    v_f y[SHADE_POW_MAX_K], q[SHADE_POW_MAX_K];
+    v_i ni[SHADE_POW_MAX_K];
+#pragma GCC unroll 2
+    for (int j = 0; j < K; j++) {
+        zero[j] = v_le(x[j], v_set(0.0f));
+        v_m sub = v_lt(x[j], v_set(FLT_MIN)); /* subnormals: scaled by 2^24 first */
+        v_i bits = v_as_i(v_sel(sub, v_mul(x[j], v_set(16777216.0f)), x[j]));
+        e[j] = v_sub(v_i2f(v_i_sub(v_i_srl23(bits), 127)), v_sel(sub, v_set(24.0f), v_set(0.0f)));
+        v_f m = v_as_f(v_i_or(v_i_and(bits, 0x007fffff), 0x3f800000)); /* [1, 2) */
+        v_m big = v_gt(m, v_set(SHADE_SQRT2));
+        m = v_sel(big, v_mul(m, v_set(0.5f)), m);
+        e[j] = v_sel(big, v_add(e[j], v_set(1.0f)), e[j]);
+        v_f f = v_sub(m, v_set(1.0f));
+        u[j] = v_div(f, v_add(v_set(2.0f), f));
+        u2[j] = v_mul(u[j], u[j]);
+        p[j] = v_set(1.0f / 9);
+    }
+    static const float atanh_c[4] = {1.0f / 7, 1.0f / 5, 1.0f / 3, 1.0f};
+    for (int c = 0; c < 4; c++)
+#pragma GCC unroll 2
+        for (int j = 0; j < K; j++)
+            p[j] = v_add(v_mul(p[j], u2[j]), v_set(atanh_c[c]));
+#pragma GCC unroll 2
+    for (int j = 0; j < K; j++) {
+        v_f l2 = v_add(e[j], v_mul(v_mul(u[j], p[j]), v_set(SHADE_2_OVER_LN2)));
+        t[j] = v_mul(v_set(s), l2);
+        under[j] = v_lt(t[j], v_set(-126.0f));
+        t[j] = v_sel(under[j], v_set(-126.0f), t[j]);
+        ni[j] = v_f2i(v_sub(t[j], v_set(0.5f))); /* round(t), toward +inf on ties; t - 0.5 < 0 unless t > 0.5 */
+        y[j] = v_mul(v_sub(t[j], v_i2f(ni[j])), v_set(SHADE_LN2));
+        q[j] = v_set(1.0f / 5040);
+    }
+    static const float exp_c[7] = {1.0f / 720, 1.0f / 120, 1.0f / 24, 1.0f / 6, 0.5f, 1.0f, 1.0f};
+    for (int c = 0; c < 7; c++)
+#pragma GCC unroll 2
+        for (int j = 0; j < K; j++)
+            q[j] = v_add(v_mul(q[j], y[j]), v_set(exp_c[c]));
+#pragma GCC unroll 2
+    for (int j = 0; j < K; j++) {
+        v_f scale = v_as_f(v_i_sll23(v_i_add(ni[j], 127)));
+        v_f v = v_sel(under[j], v_set(0.0f), v_mul(q[j], scale));
+        r[j] = v_sel(zero[j], v_set(s == 0.0f ? 1.0f : 0.0f), v); /* 0^0 = 1, as C's pow */
+    }
+}
+
+/* x^s for one vector (nrm_shade_pow_()). */
 static inline v_f v_pow01(v_f x, float s)
 {
-    v_m zero = v_le(x, v_set(0.0f)), sub = v_lt(x, v_set(FLT_MIN)); /* subnormals: scaled by 2^24 first */
-    v_i bits = v_as_i(v_sel(sub, v_mul(x, v_set(16777216.0f)), x));
-    v_f e = v_sub(v_i2f(v_i_sub(v_i_srl23(bits), 127)), v_sel(sub, v_set(24.0f), v_set(0.0f)));
-    v_f m = v_as_f(v_i_or(v_i_and(bits, 0x007fffff), 0x3f800000)); /* [1, 2) */
-    v_m big = v_gt(m, v_set(SHADE_SQRT2));
-    m = v_sel(big, v_mul(m, v_set(0.5f)), m);
-    e = v_sel(big, v_add(e, v_set(1.0f)), e);
-    v_f f = v_sub(m, v_set(1.0f));
-    v_f u = v_div(f, v_add(v_set(2.0f), f)), u2 = v_mul(u, u);
-    v_f p = v_set(1.0f / 9);
-    p = v_add(v_mul(p, u2), v_set(1.0f / 7));
-    p = v_add(v_mul(p, u2), v_set(1.0f / 5));
-    p = v_add(v_mul(p, u2), v_set(1.0f / 3));
-    p = v_add(v_mul(p, u2), v_set(1.0f));
-    v_f l2 = v_add(e, v_mul(v_mul(u, p), v_set(SHADE_2_OVER_LN2)));
-    v_f t = v_mul(v_set(s), l2);
-    v_m under = v_lt(t, v_set(-126.0f));
-    t = v_sel(under, v_set(-126.0f), t);
-    v_i ni = v_f2i(v_sub(t, v_set(0.5f))); /* round(t), toward +inf on ties; t - 0.5 < 0 unless t > 0.5 */
-    v_f y = v_mul(v_sub(t, v_i2f(ni)), v_set(SHADE_LN2));
-    v_f q = v_set(1.0f / 5040);
-    q = v_add(v_mul(q, y), v_set(1.0f / 720));
-    q = v_add(v_mul(q, y), v_set(1.0f / 120));
-    q = v_add(v_mul(q, y), v_set(1.0f / 24));
-    q = v_add(v_mul(q, y), v_set(1.0f / 6));
-    q = v_add(v_mul(q, y), v_set(0.5f));
-    q = v_add(v_mul(q, y), v_set(1.0f));
-    q = v_add(v_mul(q, y), v_set(1.0f));
-    v_f scale = v_as_f(v_i_sll23(v_i_add(ni, 127)));
-    v_f r = v_sel(under, v_set(0.0f), v_mul(q, scale));
-    return v_sel(zero, v_set(s == 0.0f ? 1.0f : 0.0f), r); /* 0^0 = 1, as C's pow */
+    v_f r;
+    v_pow01_k(&x, &r, 1, s);
+    return r;
 }
 
 /* The normals of the block of V_W pixels at entry i, normalized in place. */
@@ -88,25 +114,50 @@ static inline __attribute__((always_inline)) void light_terms(const nrm_shade_pa
     }
 }
 
-/* Light L's colour from N.L = d and N.H = nh added to c where d > 0: its
- * diffuse, and its specular pow(nh, s) where nh > 0 too. */
+/* Light L's colour from N.L = d[j] and N.H = nh[j] added to c[j] where
+ * d[j] > 0, for K blocks (their pows interleaved: v_pow01_k()): its
+ * diffuse, and its specular pow(nh, s) where nh > 0 too; a block with no
+ * lit lane is left as it is. */
+static inline __attribute__((always_inline)) void light_colour_k(const nrm_shade_params_ *prm, const nrm_material *mt,
+                                                                 const nrm_shade_light_ *L, const v_f *d,
+                                                                 const v_f *nh, v_f (*c)[3], int K)
+{
+    v_m lit[SHADE_POW_MAX_K], up[SHADE_POW_MAX_K];
+    int any_lit = 0, any_up = 0;
+    for (int j = 0; j < K; j++) {
+        lit[j] = v_gt(d[j], v_set(0.0f));
+        up[j] = v_and(lit[j], v_gt(nh[j], v_set(0.0f)));
+        any_lit |= v_any(lit[j]);
+        any_up |= v_any(up[j]);
+    }
+    if (!any_lit)
+        return;
+    v_f sp[SHADE_POW_MAX_K], x[SHADE_POW_MAX_K];
+    for (int j = 0; j < K; j++) {
+        sp[j] = v_set(0.0f);
+        x[j] = v_sel(up[j], nh[j], v_set(0.0f));
+    }
+    if (prm->specular && any_up) {
+        v_pow01_k(x, sp, K, mt->shininess);
+        for (int j = 0; j < K; j++)
+            sp[j] = v_sel(up[j], sp[j], v_set(0.0f));
+    }
+    for (int j = 0; j < K; j++) {
+        if (!v_any(lit[j]))
+            continue;
+#pragma GCC unroll 3 /* the channels in registers, not a loop over an array in memory */
+        for (int k = 0; k < 3; k++) {
+            v_f term = v_mul(v_set(L->color[k]), v_add(v_mul(v_set(mt->diffuse[k]), d[j]), v_mul(v_set(mt->specular[k]), sp[j])));
+            c[j][k] = v_add(c[j][k], v_sel(lit[j], term, v_set(0.0f)));
+        }
+    }
+}
+
+/* One block's. */
 static inline __attribute__((always_inline)) void light_colour(const nrm_shade_params_ *prm, const nrm_material *mt,
                                                                const nrm_shade_light_ *L, v_f d, v_f nh, v_f c[3])
 {
-    v_m lit = v_gt(d, v_set(0.0f));
-    if (!v_any(lit))
-        return;
-    v_f sp = v_set(0.0f);
-    if (prm->specular) {
-        v_m up = v_and(lit, v_gt(nh, v_set(0.0f)));
-        if (v_any(up))
-            sp = v_sel(up, v_pow01(v_sel(up, nh, v_set(0.0f)), mt->shininess), v_set(0.0f));
-    }
-#pragma GCC unroll 3 /* the channels in registers, not a loop over an array in memory */
-    for (int k = 0; k < 3; k++) {
-        v_f term = v_mul(v_set(L->color[k]), v_add(v_mul(v_set(mt->diffuse[k]), d), v_mul(v_set(mt->specular[k]), sp)));
-        c[k] = v_add(c[k], v_sel(lit, term, v_set(0.0f)));
-    }
+    light_colour_k(prm, mt, L, &d, &nh, (v_f(*)[3])c, 1);
 }
 
 static inline void store_colour(nrm_shade_batch_ *b, size_t i, const v_f c[3])
@@ -135,9 +186,11 @@ static inline __attribute__((always_inline)) void shade_block(const nrm_shade_pa
 
 /* One light: shade_block()'s operations on each pixel in two passes over
  * the batch, the blocks' dot products N.L and N.H first (kept in b->r and
- * b->g), then their pow and colours.  Each pass is a short loop whose
- * blocks the core overlaps, where one pass would chain each block's
- * latencies (the normalizations, then the pow) block after block. */
+ * b->g), then their pow and colours, two blocks at a time with the pows'
+ * steps interleaved.  Each pass is a short loop whose blocks the core
+ * overlaps, where one pass would chain each block's latencies (the
+ * normalizations, then the pow) block after block; the pow's chain is
+ * long enough that the core overlaps two only when they are side by side. */
 static inline __attribute__((always_inline)) void shade_one_light(const nrm_shade_params_ *prm, const nrm_material *mt,
                                                                   const nrm_shade_light_ *L, nrm_shade_batch_ *b)
 {
@@ -149,7 +202,17 @@ static inline __attribute__((always_inline)) void shade_one_light(const nrm_shad
         v_store(b->r + i, d);
         v_store(b->g + i, nh);
     }
-    for (size_t i = 0; i < b->n; i += V_W) {
+    size_t i = 0;
+    for (; i + V_W < b->n; i += 2 * V_W) { /* two blocks at a time: their pows side by side */
+        v_f c[2][3], d[2] = {v_load(b->r + i), v_load(b->r + i + V_W)}, nh[2] = {v_load(b->g + i), v_load(b->g + i + V_W)};
+        for (int j = 0; j < 2; j++)
+            for (int k = 0; k < 3; k++)
+                c[j][k] = v_set(mt->ambient[k]);
+        light_colour_k(prm, mt, L, d, nh, c, 2);
+        store_colour(b, i, c[0]);
+        store_colour(b, i + V_W, c[1]);
+    }
+    for (; i < b->n; i += V_W) {
         v_f c[3] = {v_set(mt->ambient[0]), v_set(mt->ambient[1]), v_set(mt->ambient[2])};
         light_colour(prm, mt, L, v_load(b->r + i), v_load(b->g + i), c);
         store_colour(b, i, c);
