@@ -16,6 +16,14 @@
  * overlapping the others'): see nrm_shade_pow_() in shade_kernels.h for the
  * method and its bound. */
 #define SHADE_POW_MAX_K 2
+/* Horner's steps acc[j] = acc[j] x[j] + c[i], i = 0 .. n - 1, for each of K vectors, step by step. */
+static inline __attribute__((always_inline)) void horner_k(v_f *acc, const v_f *x, const float *c, int n, int K)
+{
+    for (int i = 0; i < n; i++)
+#pragma GCC unroll 2
+        for (int j = 0; j < K; j++)
+            acc[j] = v_add(v_mul(acc[j], x[j]), v_set(c[i]));
+}
 static inline __attribute__((always_inline)) void v_pow01_k(const v_f *x, v_f *r, int K, float s)
 {
     v_m zero[SHADE_POW_MAX_K], under[SHADE_POW_MAX_K];
@@ -38,10 +46,7 @@ static inline __attribute__((always_inline)) void v_pow01_k(const v_f *x, v_f *r
         p[j] = v_set(1.0f / 9);
     }
     static const float atanh_c[4] = {1.0f / 7, 1.0f / 5, 1.0f / 3, 1.0f};
-    for (int c = 0; c < 4; c++)
-#pragma GCC unroll 2
-        for (int j = 0; j < K; j++)
-            p[j] = v_add(v_mul(p[j], u2[j]), v_set(atanh_c[c]));
+    horner_k(p, u2, atanh_c, 4, K);
 #pragma GCC unroll 2
     for (int j = 0; j < K; j++) {
         v_f l2 = v_add(e[j], v_mul(v_mul(u[j], p[j]), v_set(SHADE_2_OVER_LN2)));
@@ -53,10 +58,7 @@ static inline __attribute__((always_inline)) void v_pow01_k(const v_f *x, v_f *r
         q[j] = v_set(1.0f / 5040);
     }
     static const float exp_c[7] = {1.0f / 720, 1.0f / 120, 1.0f / 24, 1.0f / 6, 0.5f, 1.0f, 1.0f};
-    for (int c = 0; c < 7; c++)
-#pragma GCC unroll 2
-        for (int j = 0; j < K; j++)
-            q[j] = v_add(v_mul(q[j], y[j]), v_set(exp_c[c]));
+    horner_k(q, y, exp_c, 7, K);
 #pragma GCC unroll 2
     for (int j = 0; j < K; j++) {
         v_f scale = v_as_f(v_i_sll23(v_i_add(ni[j], 127)));
