@@ -4,10 +4,11 @@
 # pixel pipeline), in alternating rounds (default 5) at 640x480 and
 # 1024x1024, so that the machine's drift falls on both alike.  Both time the
 # same frame: sphere-16k, classical, one thread, float colour and normals,
-# the clear outside the timing, the median of 11.  BASE times it as its own
-# `compare --json` did (before commit 8b57d1b, compare timed that frame);
-# this tree as `bench --frames --buffers float`.  Prints each round's
-# medians and, per size, the median ratio new/old.
+# the clear outside the timing, the median of 11: by `bench --frames
+# --buffers float`, or where BASE has no `bench --frames`, as its own
+# `compare --json` timed it (before commit 8b57d1b, compare timed that
+# frame).  Prints each round's medians and, per size, the median ratio
+# new/old.
 # Both run on the same core (RACE_CPU, default the last; taskset), since the
 # cores of a shared machine need not run at one speed: on the 2-core VM the
 # README's figures come from, one ran a frame in 0.75 of the other's time.
@@ -26,14 +27,19 @@ pin=""
 if command -v taskset >/dev/null 2>&1; then
     pin="taskset -c ${RACE_CPU:-$(($(nproc) - 1))}"
 fi
-old_ms() { # SIZE: BASE's software classical row
+frames_ms() { # PROGRAM SIZE: its `bench --frames` classical row
+    $pin "$1" bench --frames sphere-16k --size "$2" --threads 1 --rounds 11 --buffers float 2>/dev/null |
+        awk '$4 == "classical" { print $5 }'
+}
+old_ms() { # SIZE: BASE's software classical row, by `bench --frames` where BASE has it
+    if "$old" bench --frames --help >/dev/null 2>&1; then
+        frames_ms "$old" "$1"
+        return
+    fi
     $pin "$old" compare sphere-16k --methods classical --threads 1 --size "$1" --repeat 11 --json 2>/dev/null |
         sed -n 's/.*"rows": *\[{[^}]*"ms": *\([0-9.e+-]*\).*/\1/p'
 }
-new_ms() { # SIZE: this tree's classical row
-    $pin "$new" bench --frames sphere-16k --size "$1" --threads 1 --rounds 11 --buffers float 2>/dev/null |
-        awk '$4 == "classical" { print $5 }'
-}
+new_ms() { frames_ms "$new" "$1"; } # SIZE: this tree's classical row
 for size in 640x480 1024x1024; do
     ratios=""
     for r in $(seq "$rounds"); do
