@@ -49,8 +49,7 @@ typedef struct nrm_frame_ {
     int scale_fused_ends;
     nrm_simd path;
     nrm_queue_fn_ queue_kernel;
-    nrm_planes_make_fn_ planes_make;
-    nrm_planes_span_fn_ span_entry;
+    nrm_planes_kernels_ planes;
     nrm_depth_kernels_ depth;
     int strips;
     nrm_setup_cursor_ start; /* the setup's cursor at the frame's start, each setup's copy to run on */
@@ -76,7 +75,7 @@ static void band_begin(frame *f, int i, int workers, const nrm_rtri_ *tris, cons
     f->bands[i] = (nrm_band_){.opt = f->o, .tuning = &f->tuning, .fused = f->fused, .fused_norm = f->fused_norm,
                               .scale_fused_ends = f->scale_fused_ends, .fb = f->fb, .tris = tris, .bins = bins,
                               .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel,
-                              .planes_make = f->planes_make, .span_entry = f->span_entry, .depth = f->depth,
+                              .planes = f->planes, .depth = f->depth,
                               .strip_rows = NRM_STRIP_ROWS_, .clear = clear, .index = i, .lists = f->lists,
                               .workers = workers, .chunk_no = chunk_no, .status = NRM_OK};
     f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count,
@@ -244,8 +243,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     f->tuning = o->tuning ? *o->tuning : nrm_raster_tuning_default();
     f->path = nrm_raster_simd_(&f->tuning);
     f->queue_kernel = nrm_queue_kernel_(f->path);
-    f->span_entry = nrm_planes_span_kernel_(f->path);
-    f->planes_make = nrm_planes_make_kernel_(f->path);
+    f->planes = nrm_planes_kernels_on_(f->path);
     f->depth = nrm_depth_kernels_on_(f->path);
     f->strips = (fb->h + NRM_STRIP_ROWS_ - 1) / NRM_STRIP_ROWS_;
     int nt = nrm_crew_ready_(&fb->crew, o->threads < f->strips ? o->threads : f->strips); /* any count draws every strip */

@@ -123,10 +123,13 @@ int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c);
 nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *scr, size_t chunk_max,
                                 nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *n);
 
-/* A fused span's queue entry from its triangle's planes (3_pass1/planes.h). */
+/* A triangle's planes, and a fused span's queue entry from them, on one
+ * path (3_pass1/planes.h: nrm_planes_kernels_on_()). */
 struct nrm_planes_;
-typedef int (*nrm_planes_span_fn_)(const struct nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
-typedef int (*nrm_planes_make_fn_)(const struct nrm_rtri_ *t, int persp, struct nrm_planes_ *pl);
+typedef struct nrm_planes_kernels_ {
+    void (*make)(const struct nrm_rtri_ *t, int persp, struct nrm_planes_ *pl);
+    void (*span)(const struct nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
+} nrm_planes_kernels_;
 
 /* Deferred shading (4_pass2/defer.c).  Pass 1 depth-tests each span and
  * marks the pixels in front as its own (owner[] holds the last span that
@@ -182,8 +185,7 @@ typedef struct nrm_band_ {
     const size_t *bin_start;  /* strip s's are bins[bin_start[s] .. bin_start[s + 1]) */
     nrm_simd path;                  /* the shading kernels' */
     nrm_queue_fn_ queue_kernel;     /* pass 2's, for path */
-    nrm_planes_make_fn_ planes_make; /* pass 2's triangles' planes, for path (3_pass1/planes.h) */
-    nrm_planes_span_fn_ span_entry; /* pass 2's fused spans' numerators and ends, for path */
+    nrm_planes_kernels_ planes;     /* pass 2's triangles' planes and fused spans, for path */
     nrm_depth_kernels_ depth;       /* pass 1's depth test, for path */
     int strip_rows;                 /* rows a strip */
     int clear;                      /* clear each strip before drawing it (the frame's first chunk, opt->clear) */

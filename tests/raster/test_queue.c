@@ -3,9 +3,9 @@
  * every span length, start and end, both sources of normals, with and
  * without rsqrt's fused lanes, and any pattern of ownership, the queue
  * filled to its room; an rsqrt span queued and shaded on a path is
- * nrm_span()'s on that path; and every path makes a triangle's planes
- * (nrm_planes_make_kernel_()) and completes a deferred span from them
- * (nrm_planes_span_kernel_()) with the twin's bits. */
+ * nrm_span()'s on that path; and every path makes a triangle's planes and
+ * completes a deferred span from them (nrm_planes_kernels_on_()) with the
+ * twins' bits. */
 #include <math.h>
 #include <string.h>
 #include "nrm/reference.h"
@@ -103,13 +103,32 @@ static double wide(uint64_t *r)
     return u < 0.05 ? 0.0 : u < 0.1 ? -0.0 : u < 0.55 ? m : -m;
 }
 
+/* Path p's planes kernels (nrm_planes_kernels_on_()), which are the path's
+ * own wherever the CPU has it and this build has code for it: the tests
+ * below compare that code with the twin, not the twin with itself. */
+static nrm_planes_kernels_ path_planes(nrm_simd p)
+{
+    nrm_planes_kernels_ k = nrm_planes_kernels_on_(p);
+    nrm_planes_kernels_ own = p == NRM_SIMD_AVX512 ? nrm_planes_avx512_()
+                              : p == NRM_SIMD_AVX2  ? nrm_planes_avx2_()
+                                                    : (nrm_planes_kernels_){NULL, NULL};
+    if (own.make && nrm_simd_supported(p)) {
+        assert_true(k.make == own.make);
+        assert_true(k.span == own.span);
+    } else {
+        assert_true(k.make == nrm_planes_make_);
+        assert_true(k.span == nrm_planes_span_portable_);
+    }
+    return k;
+}
+
 static void test_every_path_completes_spans_as_the_twin(void **state)
 {
     (void)state;
     uint64_t r = 23;
     size_t checked = 0;
     for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
-        nrm_planes_span_fn_ f = nrm_planes_span_kernel_((nrm_simd)p);
+        nrm_planes_kernels_ k = path_planes((nrm_simd)p);
         for (int trial = 0; trial < 4000; trial++) {
             nrm_planes_ pl = {0};
             int mild = trial % 2; /* a triangle's usual planes, or any magnitudes */
@@ -122,7 +141,7 @@ static void test_every_path_completes_spans_as_the_twin(void **state)
             double dx = mild ? rand_range(&r, -2e5f, 2e5f) : wide(&r), dy = mild ? rand_range(&r, -2e5f, 2e5f) : wide(&r);
             nrm_queue_span_ want = {.M = 1 + (size_t)(nrm_rand01(&r) * 300)}, got = want;
             nrm_planes_span_portable_(&pl, dx, dy, &want);
-            assert_int_equal(f(&pl, dx, dy, &got), 1);
+            k.span(&pl, dx, dy, &got);
             assert_memory_equal(want.q0, got.q0, sizeof want.q0);
             assert_memory_equal(want.dq, got.dq, sizeof want.dq);
             assert_memory_equal(want.a, got.a, sizeof want.a);
@@ -134,7 +153,7 @@ static void test_every_path_completes_spans_as_the_twin(void **state)
     assert_true(checked == 4000 * (NRM_SIMD_COUNT - NRM_SIMD_SSE2));
 }
 
-/* Every path makes a triangle's planes (nrm_planes_make_kernel_()) with
+/* Every path makes a triangle's planes (nrm_planes_kernels_on_()) with
  * nrm_planes_make_()'s bits, perspective or not, for triangles of any shape. */
 static void test_every_path_makes_the_twins_planes(void **state)
 {
@@ -142,7 +161,7 @@ static void test_every_path_makes_the_twins_planes(void **state)
     uint64_t r = 31;
     size_t checked = 0;
     for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
-        nrm_planes_make_fn_ f = nrm_planes_make_kernel_((nrm_simd)p);
+        nrm_planes_kernels_ k = path_planes((nrm_simd)p);
         for (int trial = 0; trial < 3000; trial++) {
             nrm_rtri_ t = {0};
             int mild = trial % 2;
@@ -161,7 +180,7 @@ static void test_every_path_makes_the_twins_planes(void **state)
                 memset(&want, 0, sizeof want);
                 memset(&got, 0, sizeof got);
                 nrm_planes_make_(&t, persp, &want);
-                assert_int_equal(f(&t, persp, &got), 1);
+                k.make(&t, persp, &got);
                 assert_memory_equal(&want.x0, &got.x0, sizeof want.x0);
                 assert_memory_equal(&want.y0, &got.y0, sizeof want.y0);
                 assert_memory_equal(want.c0, got.c0, sizeof want.c0);

@@ -60,47 +60,21 @@ void nrm_planes_make_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
         plane(&e, k, a[0][k], a[1][k], a[2][k], pl);
 }
 
-int nrm_planes_make_portable_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
-{
-    nrm_planes_make_(t, persp, pl);
-    return 1;
-}
-
-int nrm_planes_span_portable_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
+void nrm_planes_span_portable_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
 {
     double at[A_COUNT];
     nrm_planes_at_(pl, dx, dy, at);
     nrm_vec3 ends[2];
     nrm_planes_ends_(at, pl->step, q->M, ends);
     nrm_planes_queue_span_(q, at, pl->step, ends);
-    return 1;
 }
 
-nrm_planes_span_fn_ nrm_planes_span_kernel_(nrm_simd p)
+nrm_planes_kernels_ nrm_planes_kernels_on_(nrm_simd p)
 {
-    nrm_planes_span_fn_ f = NULL;
-    if (nrm_simd_supported(p))
-        switch (p) {
-        case NRM_SIMD_AVX2: f = nrm_planes_span_avx2_; break;
-        case NRM_SIMD_AVX512: f = nrm_planes_span_avx512_; break;
-        case NRM_SIMD_PORTABLE:
-        case NRM_SIMD_SSE2: /* two doubles a vector: the twin's code as the compiler makes it */
-        case NRM_SIMD_COUNT: break;
-        }
-    nrm_queue_span_ one = {.M = 1};
-    nrm_planes_ zero = {0};
-    if (f && !f(&zero, 0, 0, &one)) /* 1 where this build has the kernel */
-        f = NULL;
-    return f ? f : nrm_planes_span_portable_;
-}
-
-nrm_planes_make_fn_ nrm_planes_make_kernel_(nrm_simd p)
-{
-    nrm_planes_span_fn_ span = nrm_planes_span_kernel_(p);
-    nrm_planes_make_fn_ f = span == nrm_planes_span_avx512_ ? nrm_planes_make_avx512_
-                            : span == nrm_planes_span_avx2_ ? nrm_planes_make_avx2_
-                                                            : nrm_planes_make_portable_;
-    nrm_rtri_ zero = {0};
-    nrm_planes_ pl;
-    return f(&zero, 0, &pl) ? f : nrm_planes_make_portable_;
+    nrm_planes_kernels_ k = {NULL, NULL};
+    if (p == NRM_SIMD_AVX512 && nrm_simd_supported(p))
+        k = nrm_planes_avx512_();
+    else if (p == NRM_SIMD_AVX2 && nrm_simd_supported(p))
+        k = nrm_planes_avx2_();
+    return k.make ? k : (nrm_planes_kernels_){nrm_planes_make_, nrm_planes_span_portable_};
 }

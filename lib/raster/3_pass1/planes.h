@@ -51,6 +51,9 @@ static inline nrm_vec3 nrm_planes_vec_(const double *at, const double *step, int
     return nrm_v3((float)(at[k] + step[k] * f), (float)(at[k + 1] + step[k + 1] * f), (float)(at[k + 2] + step[k + 2] * f));
 }
 
+/* The lerp's h = 1/(M - 1) for an M-pixel span (1 for M = 1, where it is unused: nrm_span_t_). */
+static inline float nrm_planes_h_(size_t M) { return 1.0f / (float)(M > 1 ? M - 1 : 1); }
+
 /* The queue's numerators for a span whose first pixel has at[] (P/w and 1/w
  * and their steps) and, with ends, nlerp's lerp ends and h = 1/(M - 1). */
 static inline void nrm_planes_queue_span_(nrm_queue_span_ *q, const double *at, const double *step,
@@ -63,7 +66,7 @@ static inline void nrm_planes_queue_span_(nrm_queue_span_ *q, const double *at, 
         nrm_vec3 a = ends[0], e = M > 1 ? ends[1] : a;
         q->a[0] = a.x; q->a[1] = a.y; q->a[2] = a.z;
         q->e[0] = e.x; q->e[1] = e.y; q->e[2] = e.z;
-        q->h = 1.0f / (float)(M > 1 ? M - 1 : 1); /* unused for M = 1 (nrm_span_t_) */
+        q->h = nrm_planes_h_(M);
     }
 }
 
@@ -85,26 +88,21 @@ static inline void nrm_planes_fused_scale_(const nrm_band_ *b, nrm_vec3 ends[2])
         nrm_raster_span_scale_(&ends[0], &ends[1], sqrtf(nrm_v3_dot(ends[0], ends[0])), sqrtf(nrm_v3_dot(ends[1], ends[1])));
 }
 
-/* A fused span's queue entry: q's numerators (P/w, 1/w and their steps),
- * its lerp ends and h, from the planes at (dx, dy), its first pixel centre,
- * for q->M pixels: nrm_planes_at_(), nrm_planes_ends_() and
- * nrm_planes_queue_span_() with the ends, as pass 2 completes a span it
- * deferred.  The portable twin, and AVX2 and AVX-512, which take the
- * attributes in vectors of doubles with the same operations: every path
- * gives the twin's bits (tests/raster/test_queue.c); each returns 1, or 0
- * where this build has no code for its path (and does nothing).  The
- * path's kernel, the twin where the CPU lacks it or this build has none. */
-nrm_planes_span_fn_ nrm_planes_span_kernel_(nrm_simd p);
-/* nrm_planes_make_() on the path that nrm_planes_span_kernel_(p) takes,
- * the same bits, its planes stored in the span kernel's vectors (whose
- * loads, across the twin's narrower stores, would wait for them to reach
- * the cache): the kernel pass 2 makes its triangles' planes with. */
-nrm_planes_make_fn_ nrm_planes_make_kernel_(nrm_simd p);
-int nrm_planes_make_portable_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
-int nrm_planes_make_avx2_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
-int nrm_planes_make_avx512_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl);
-int nrm_planes_span_portable_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
-int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
-int nrm_planes_span_avx512_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
+/* Pass 2's kernels on path p (nrm_planes_kernels_): make, nrm_planes_make_();
+ * span, a fused span's queue entry, q's numerators (P/w, 1/w and their
+ * steps), its lerp ends and h, from the planes at (dx, dy), its first pixel
+ * centre, for q->M pixels (nrm_planes_span_portable_()).  The portable
+ * twins, and AVX2 and AVX-512, which take the attributes in vectors of
+ * doubles with the same operations: every path gives the twins' bits
+ * (tests/raster/test_queue.c).  The SIMD make stores the planes in the span
+ * kernel's vectors, which the twin's narrower stores would make its loads
+ * wait for.  The twins where the CPU lacks p, p has none, or this build has
+ * none for it. */
+nrm_planes_kernels_ nrm_planes_kernels_on_(nrm_simd p);
+/* nrm_planes_at_(), nrm_planes_ends_() and nrm_planes_queue_span_() with the ends. */
+void nrm_planes_span_portable_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q);
+/* Each SIMD path's kernels: NULLs where this build has no code for it. */
+nrm_planes_kernels_ nrm_planes_avx2_(void);
+nrm_planes_kernels_ nrm_planes_avx512_(void);
 
 #endif

@@ -1,4 +1,4 @@
-/* planes_avx2.c - nrm_planes_make_avx2_() and nrm_planes_span_avx2_()
+/* planes_avx2.c - nrm_planes_avx2_(), pass 2's kernels on AVX2
  * (planes.h): a triangle's planes and a fused span's attributes as two
  * vectors of four doubles (P/w and 1/w; N/w and z), kept in registers from
  * the vertices to whole-vector stores, the portable twin's operations in
@@ -15,7 +15,7 @@ static inline __m256d at4(const nrm_planes_ *pl, int k, __m256d dx, __m256d dy)
                          _mm256_mul_pd(_mm256_loadu_pd(pl->c2 + k), dy));
 }
 
-int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
+static void span(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
 {
     size_t M = q->M;
     __m256d vx = _mm256_set1_pd(dx), vy = _mm256_set1_pd(dy);
@@ -28,12 +28,11 @@ int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue
     /* N/w (and z) at each end, each store's fourth lane overwritten by the next */
     _mm_storeu_ps(q->a, _mm256_cvtpd_ps(first));
     _mm_storeu_ps(q->e, _mm256_cvtpd_ps(last));
-    q->h = 1.0f / (float)(M > 1 ? M - 1 : 1);
+    q->h = nrm_planes_h_(M);
     _mm256_zeroupper();
-    return 1;
 }
 
-int nrm_planes_make_avx2_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+static void make(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
 {
     const nrm_rvert_ *v = t->v;
     __m256d a[2][3]; /* A_PX .. A_W, then A_NX .. A_Z, the last first */
@@ -57,17 +56,9 @@ int nrm_planes_make_avx2_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
         _mm256_storeu_pd(pl->step + 4 * h, _mm256_mul_pd(_mm256_set1_pd(256.0), c1));
     }
     _mm256_zeroupper();
-    return 1;
 }
+
+nrm_planes_kernels_ nrm_planes_avx2_(void) { return (nrm_planes_kernels_){make, span}; }
 #else
-int nrm_planes_make_avx2_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
-{
-    (void)t; (void)persp; (void)pl;
-    return 0;
-}
-int nrm_planes_span_avx2_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
-{
-    (void)pl; (void)dx; (void)dy; (void)q;
-    return 0;
-}
+nrm_planes_kernels_ nrm_planes_avx2_(void) { return (nrm_planes_kernels_){NULL, NULL}; }
 #endif

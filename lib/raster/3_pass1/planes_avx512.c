@@ -1,4 +1,4 @@
-/* planes_avx512.c - nrm_planes_make_avx512_() and nrm_planes_span_avx512_()
+/* planes_avx512.c - nrm_planes_avx512_(), pass 2's kernels on AVX-512F
  * (planes.h): a triangle's planes and a fused span's attributes as vectors
  * of eight doubles, kept in registers from the vertices to whole-vector
  * stores (which the span kernel's loads then meet), the portable twin's
@@ -9,7 +9,7 @@
 #if defined(__AVX512F__)
 #include <immintrin.h>
 
-int nrm_planes_span_avx512_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
+static void span(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
 {
     size_t M = q->M;
     __m512d at = _mm512_add_pd(_mm512_add_pd(_mm512_loadu_pd(pl->c0), _mm512_mul_pd(_mm512_loadu_pd(pl->c1), _mm512_set1_pd(dx))),
@@ -23,11 +23,10 @@ int nrm_planes_span_avx512_(const nrm_planes_ *pl, double dx, double dy, nrm_que
     /* N/w (A_NX .. A_NZ, and z) at each end, each store's fourth lane overwritten by the next */
     _mm_storeu_ps(q->a, _mm256_extractf128_ps(_mm512_cvtpd_ps(first), 1));
     _mm_storeu_ps(q->e, _mm256_extractf128_ps(_mm512_cvtpd_ps(last), 1));
-    q->h = 1.0f / (float)(M > 1 ? M - 1 : 1);
-    return 1;
+    q->h = nrm_planes_h_(M);
 }
 
-int nrm_planes_make_avx512_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
+static void make(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
 {
     const nrm_rvert_ *v = t->v;
     __m512d a[3];
@@ -46,17 +45,9 @@ int nrm_planes_make_avx512_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
     _mm512_storeu_pd(pl->c1, c1);
     _mm512_storeu_pd(pl->c2, c2);
     _mm512_storeu_pd(pl->step, _mm512_mul_pd(_mm512_set1_pd(256.0), c1));
-    return 1;
 }
+
+nrm_planes_kernels_ nrm_planes_avx512_(void) { return (nrm_planes_kernels_){make, span}; }
 #else
-int nrm_planes_make_avx512_(const nrm_rtri_ *t, int persp, nrm_planes_ *pl)
-{
-    (void)t; (void)persp; (void)pl;
-    return 0;
-}
-int nrm_planes_span_avx512_(const nrm_planes_ *pl, double dx, double dy, nrm_queue_span_ *q)
-{
-    (void)pl; (void)dx; (void)dy; (void)q;
-    return 0;
-}
+nrm_planes_kernels_ nrm_planes_avx512_(void) { return (nrm_planes_kernels_){NULL, NULL}; }
 #endif

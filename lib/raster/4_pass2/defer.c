@@ -63,15 +63,15 @@ static int owns_a_pixel(const nrm_span_rec_ *r)
 
 /* A fused span's numerators and ends, from its triangle's planes (made
  * again, once for a run of its spans: the batch has a triangle's rows in
- * turn) by the path's kernel (nrm_planes_span_kernel_()); the ends as they
+ * turn) by the path's kernels (nrm_planes_kernels_on_()); the ends as they
  * come, N/w, which scale_ends() then scales. */
 static void complete(nrm_band_ *b, nrm_span_rec_ *r, const nrm_rtri_ **made, nrm_planes_ *pl)
 {
     if (*made != r->tri) {
-        b->planes_make(r->tri, b->opt->perspective, pl);
+        b->planes.make(r->tri, b->opt->perspective, pl);
         *made = r->tri;
     }
-    b->span_entry(pl, r->dx, r->dy, &r->q);
+    b->planes.span(pl, r->dx, r->dy, &r->q);
 }
 
 /* Span r's lerp ends (q.a, and q.e: ends[1], or ends[0] for one pixel,
