@@ -27,13 +27,14 @@ void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out,
 {
     const __m256 scale = _mm256_loadu_ps(t->scale + 1), scale_9 = _mm256_set1_ps(t->scale[0]);
     const __m256 near = _mm256_set1_ps(NRM_SRGB_NEAR), far = _mm256_set1_ps(1.0f - NRM_SRGB_NEAR);
-    const __m256i zero = _mm256_setzero_si256();
     __m256 c[NRM_SRGB_POLY_DEG + 1];
     for (int j = 0; j <= NRM_SRGB_POLY_DEG; j++)
         c[j] = _mm256_set1_ps(t->poly[j]);
     size_t i = 0;
     for (; i + 8 <= n; i += 8) {
-        __m256 x = _mm256_loadu_ps(v + i);
+        /* clamped to [0, 1 - 2^-24], whose levels are those of [0, 1] and beyond (the table's exponents end at -1):
+         * NaN and negatives to +0 (max takes its second operand on NaN and on zeros) */
+        __m256 x = _mm256_min_ps(_mm256_max_ps(_mm256_loadu_ps(v + i), _mm256_setzero_ps()), _mm256_set1_ps(0x1.fffffep-1f));
         __m256i bits = _mm256_castps_si256(x);
         /* x = m 2^e: m in [1, 2), 2^(e/2.4) for e = -8 .. -1 at e + 8, e = -9 apart */
         __m256 m = _mm256_castsi256_ps(_mm256_or_si256(_mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)),
@@ -52,15 +53,10 @@ void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out,
         p = _mm256_blendv_ps(p, _mm256_fmadd_ps(x, _mm256_set1_ps(255.0f * 12.92f), _mm256_set1_ps(0.5f)), linear);
         __m256i level = _mm256_cvttps_epi32(p);
         __m256 frac = _mm256_sub_ps(p, _mm256_cvtepi32_ps(level));
-        /* as signed words: 1 and above (+inf too) are those over 1's predecessor; NaN and negatives the rest */
-        __m256i one = _mm256_cmpgt_epi32(bits, _mm256_set1_epi32(0x3f7fffff));
-        __m256i nan_or_neg = _mm256_or_si256(_mm256_cmpgt_epi32(bits, _mm256_set1_epi32(0x7f800000)), _mm256_cmpgt_epi32(zero, bits));
+        /* 0 and 1 - 2^-24 end at p = 0.5 and near 255.5, far from a threshold */
         __m256i close = _mm256_castps_si256(_mm256_or_ps(_mm256_cmp_ps(frac, near, _CMP_LT_OQ), _mm256_cmp_ps(frac, far, _CMP_GT_OQ)));
-        close = _mm256_andnot_si256(_mm256_or_si256(one, nan_or_neg), close);
         if (!_mm256_testz_si256(close, close))
             level = _mm256_blendv_epi8(level, table_levels(t, bits, close), close);
-        level = _mm256_blendv_epi8(level, _mm256_set1_epi32(255), one);
-        level = _mm256_andnot_si256(nan_or_neg, level);
         __m128i w = _mm_packus_epi32(_mm256_castsi256_si128(level), _mm256_extracti128_si256(level, 1));
         _mm_storel_epi64((__m128i *)(void *)(out + i), _mm_packus_epi16(w, w));
     }

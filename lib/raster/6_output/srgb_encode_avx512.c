@@ -30,7 +30,8 @@ void nrm_srgb_encode_avx512_(const nrm_srgb_lut_ *t, const float *v, uint8_t *ou
         c[j] = _mm512_set1_ps(t->poly[j]);
     size_t i = 0;
     for (; i + 16 <= n; i += 16) {
-        __m512 x = _mm512_loadu_ps(v + i);
+        /* clamped to [0, 1]: NaN and negatives to +0 (max takes its second operand on NaN and on zeros), 1 and above to 1 */
+        __m512 x = _mm512_min_ps(_mm512_max_ps(_mm512_loadu_ps(v + i), _mm512_setzero_ps()), _mm512_set1_ps(1.0f));
         __m512i bits = _mm512_castps_si512(x);
         /* x = m 2^e: m in [1, 2), 2^(e/2.4) for e = -9 .. 0 at e + 9 (other lanes take the linear part or a mask) */
         __m512 m = _mm512_castsi512_ps(_mm512_or_si512(_mm512_and_si512(bits, _mm512_set1_epi32(0x007fffff)),
@@ -47,14 +48,10 @@ void nrm_srgb_encode_avx512_(const nrm_srgb_lut_ *t, const float *v, uint8_t *ou
         p = _mm512_mask_mov_ps(p, linear, _mm512_fmadd_ps(x, _mm512_set1_ps(255.0f * 12.92f), _mm512_set1_ps(0.5f)));
         __m512i level = _mm512_cvttps_epi32(p);
         __m512 frac = _mm512_sub_ps(p, _mm512_cvtepi32_ps(level));
-        __mmask16 one = _mm512_cmpge_epu32_mask(bits, _mm512_set1_epi32(0x3f800000));
-        __mmask16 nan_or_neg = _mm512_cmpgt_epu32_mask(bits, _mm512_set1_epi32(0x7f800000));
-        __mmask16 in = (__mmask16)~(one | nan_or_neg);
-        __mmask16 close = _mm512_mask_cmp_ps_mask(in, frac, near, _CMP_LT_OQ) | _mm512_mask_cmp_ps_mask(in, frac, far, _CMP_GT_OQ);
+        /* 0 and 1 end at p = 0.5 and 255.5, far from a threshold */
+        __mmask16 close = _mm512_cmp_ps_mask(frac, near, _CMP_LT_OQ) | _mm512_cmp_ps_mask(frac, far, _CMP_GT_OQ);
         if (close)
             level = _mm512_mask_mov_epi32(level, close, table_levels(t, bits, close));
-        level = _mm512_mask_mov_epi32(level, one, _mm512_set1_epi32(255));
-        level = _mm512_mask_mov_epi32(level, nan_or_neg, _mm512_setzero_si512());
         _mm_storeu_si128((__m128i *)(void *)(out + i), _mm512_cvtepi32_epi8(level));
     }
     nrm_srgb_encode_portable_(t, v + i, out + i, n - i);
