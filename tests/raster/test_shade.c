@@ -275,35 +275,54 @@ static void test_srgb_batch_paths(void **state)
     }
 }
 
+/* n entries (1 to a batch) of spans of 1 to 60 pixels among `pixels`, from
+ * random places, now and then right after the last: runs of consecutive
+ * pixels at every offset and length, gaps, a pixel twice; flags in the
+ * indices' top bits (NRM_PX_BLOCK_, NRM_PX_FMA_) unless flags is 0. */
+static size_t random_entries(uint64_t *rs, uint32_t pixels, int flags, uint32_t *px)
+{
+    size_t n = 1 + (size_t)(rand_range(rs, 0, 1) * (NRM_SHADE_BATCH - 1)), i = 0;
+    uint32_t at = (uint32_t)(rand_range(rs, 0, 1) * (float)(pixels - 1));
+    while (i < n) {
+        size_t len = 1 + (size_t)(rand_range(rs, 0, 1) * 59);
+        if (rand_range(rs, 0, 1) < 0.7f)
+            at = (uint32_t)(rand_range(rs, 0, 1) * (float)(pixels - 1));
+        for (size_t k = 0; k < len && i < n; k++, i++)
+            px[i] = (at++ % pixels) | (flags ? (uint32_t)(i % 4) << 30 : 0);
+    }
+    for (; i % 16; i++) /* past the end, the last run goes on: no kernel may store these */
+        px[i] = at++ % pixels;
+    return n;
+}
+
+/* Each pixel's last entry's colour (3 channels of one byte each a pixel), the others untouched. */
+static void last_entries(const uint8_t *r, const uint8_t *g, const uint8_t *b, const uint32_t *px, size_t n,
+                         uint8_t *want)
+{
+    for (size_t e = 0; e < n; e++) {
+        uint32_t at_px = px[e] & NRM_PX_INDEX_;
+        want[3 * at_px] = r[e]; want[3 * at_px + 1] = g[e]; want[3 * at_px + 2] = b[e];
+    }
+}
+
+enum { SCATTER_PIXELS = 1024 };
+
 /* Every path's scatter of a batch's bytes, the portable twin's too, leaves
- * each pixel its last entry's colour and the others untouched: runs of consecutive pixels at every offset and length, gaps,
- * a pixel twice (the later entry wins), flags in the indices' top bits. */
+ * each pixel its last entry's colour and the others untouched (random_entries()). */
 static void test_rgb8_scatter_paths(void **state)
 {
     (void)state;
-    enum { PIXELS = 1024 };
-    static uint8_t want[3 * PIXELS], got[3 * PIXELS];
+    static uint8_t want[3 * SCATTER_PIXELS], got[3 * SCATTER_PIXELS];
     uint8_t r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
     uint32_t px[NRM_SHADE_BATCH];
     uint64_t rs = 5;
     for (int round = 0; round < 400; round++) {
-        size_t n = 1 + (size_t)(rand_range(&rs, 0, 1) * (NRM_SHADE_BATCH - 1)), i = 0;
-        uint32_t at = (uint32_t)(rand_range(&rs, 0, 1) * (PIXELS - 1));
-        while (i < n) { /* spans of 1 to 60 pixels from random places, now and then right after the last */
-            size_t len = 1 + (size_t)(rand_range(&rs, 0, 1) * 59);
-            if (rand_range(&rs, 0, 1) < 0.7f)
-                at = (uint32_t)(rand_range(&rs, 0, 1) * (PIXELS - 1));
-            for (size_t k = 0; k < len && i < n; k++, i++) {
-                uint32_t flag = round % 3 == 0 ? 0 : (uint32_t)(i % 4) << 30; /* NRM_PX_BLOCK_, NRM_PX_FMA_ */
-                px[i] = (at++ % PIXELS) | flag;
-                r[i] = (uint8_t)(rand_range(&rs, 0, 255)); g[i] = (uint8_t)(rand_range(&rs, 0, 255)); b[i] = (uint8_t)(rand_range(&rs, 0, 255));
-            }
+        size_t n = random_entries(&rs, SCATTER_PIXELS, round % 3 != 0, px);
+        for (size_t i = 0; i < n; i++) {
+            r[i] = (uint8_t)(rand_range(&rs, 0, 255)); g[i] = (uint8_t)(rand_range(&rs, 0, 255)); b[i] = (uint8_t)(rand_range(&rs, 0, 255));
         }
-        memset(want, 0x5A, sizeof want); /* each pixel's last entry, or untouched */
-        for (size_t e = 0; e < n; e++) {
-            uint32_t at_px = px[e] & NRM_PX_INDEX_;
-            want[3 * at_px] = r[e]; want[3 * at_px + 1] = g[e]; want[3 * at_px + 2] = b[e];
-        }
+        memset(want, 0x5A, sizeof want);
+        last_entries(r, g, b, px, n, want);
         for (int p = 0; p < NRM_SIMD_COUNT; p++) {
             if (!nrm_simd_supported((nrm_simd)p))
                 continue;
@@ -311,6 +330,48 @@ static void test_rgb8_scatter_paths(void **state)
             nrm_rgb8_scatter_((nrm_simd)p, r, g, b, px, n, got);
             if (memcmp(got, want, sizeof want))
                 fail_msg("%s, round %d (%zu entries): not each pixel's last entry", nrm_simd_name((nrm_simd)p), round, n);
+        }
+    }
+}
+
+/* Every path's encode and scatter of a batch's linear colours (AVX-512's
+ * in registers) gives each pixel the table's levels of its last entry and
+ * leaves the others untouched: values near every level's threshold, in
+ * [0, 1], and NaN, negatives, 1 and above. */
+static void test_srgb_rgb8_paths(void **state)
+{
+    (void)state;
+    static nrm_srgb_lut_ t;
+    static uint8_t want[3 * SCATTER_PIXELS], got[3 * SCATTER_PIXELS];
+    float c[3][NRM_SHADE_BATCH];
+    uint8_t level[3][NRM_SHADE_BATCH];
+    uint32_t px[NRM_SHADE_BATCH];
+    uint64_t rs = 11;
+    assert_true(nrm_srgb_lut_init_(&t));
+    const float odd[] = {NAN, -NAN, INFINITY, -INFINITY, -0.0f, 0.0f, -1.0f, 1.0f, 1.5f, 0x1p-140f, 0.0031308f};
+    for (int round = 0; round < 400; round++) {
+        size_t n = random_entries(&rs, SCATTER_PIXELS, round % 2, px);
+        for (int k = 0; k < 3; k++)
+            for (size_t i = 0; i < NRM_SHADE_BATCH; i++) { /* the padding too: read, never stored */
+                float u = rand_range(&rs, 0, 1), v = rand_range(&rs, 0, 1);
+                uint32_t bits;
+                memcpy(&bits, &t.threshold[1 + (int)(v * 254.99f)], sizeof bits);
+                bits += (uint32_t)(int32_t)(rand_range(&rs, -1.5f, 1.5f));
+                float near;
+                memcpy(&near, &bits, sizeof near);
+                c[k][i] = u < 0.4f ? near : u < 0.5f ? odd[(size_t)(v * 10.99f)] : v;
+                level[k][i] = nrm_srgb_lut_encode_(&t, c[k][i]);
+            }
+        memset(want, 0x5A, sizeof want);
+        last_entries(level[0], level[1], level[2], px, n, want);
+        for (int p = 0; p < NRM_SIMD_COUNT; p++) {
+            if (!nrm_simd_supported((nrm_simd)p))
+                continue;
+            memset(got, 0x5A, sizeof got);
+            nrm_srgb_rgb8_((nrm_simd)p, &t, c[0], c[1], c[2], px, n, got);
+            if (memcmp(got, want, sizeof want))
+                fail_msg("%s, round %d (%zu entries): not each pixel's last entry's levels", nrm_simd_name((nrm_simd)p),
+                         round, n);
         }
     }
 }
@@ -326,6 +387,7 @@ int main(void)
         cmocka_unit_test(test_srgb_table_is_exact),
         cmocka_unit_test(test_srgb_batch_paths),
         cmocka_unit_test(test_rgb8_scatter_paths),
+        cmocka_unit_test(test_srgb_rgb8_paths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -27,12 +27,7 @@ void nrm_defer_flush_(nrm_band_ *b)
             float *c = fb->color + 3 * (size_t)(q->px[i] & NRM_PX_INDEX_);
             c[0] = q->r[i]; c[1] = q->g[i]; c[2] = q->b[i];
         }
-    if (fb->srgb) {
-        uint8_t e[3][NRM_SHADE_BATCH];
-        nrm_srgb_encode_(b->path, fb->lut, q->r, e[0], n);
-        nrm_srgb_encode_(b->path, fb->lut, q->g, e[1], n);
-        nrm_srgb_encode_(b->path, fb->lut, q->b, e[2], n);
-        nrm_rgb8_scatter_(b->path, e[0], e[1], e[2], q->px, n, fb->srgb);
-    }
+    if (fb->srgb)
+        nrm_srgb_rgb8_(b->path, fb->lut, q->r, q->g, q->b, q->px, n, fb->srgb);
     q->n = 0;
 }

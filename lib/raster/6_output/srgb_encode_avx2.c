@@ -28,6 +28,7 @@ void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out,
     const __m256 scale = _mm256_loadu_ps(t->scale + 1), scale_9 = _mm256_set1_ps(t->scale[0]);
     const __m256 near = _mm256_set1_ps(NRM_SRGB_NEAR), far = _mm256_set1_ps(1.0f - NRM_SRGB_NEAR);
     __m256 c[NRM_SRGB_POLY_DEG + 1];
+#pragma GCC unroll 8 /* in registers, not on the stack */
     for (int j = 0; j <= NRM_SRGB_POLY_DEG; j++)
         c[j] = _mm256_set1_ps(t->poly[j]);
     size_t i = 0;
