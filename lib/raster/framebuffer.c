@@ -89,6 +89,12 @@ void *nrm_scratch_reserve_(nrm_scratch_ *s, size_t n)
     return p;
 }
 
+void *nrm_scratch_reserve64_(nrm_scratch_ *s, size_t n)
+{
+    unsigned char *p = nrm_scratch_reserve_(s, n + 63);
+    return p ? p + (-(uintptr_t)p & 63) : NULL;
+}
+
 int nrm_framebuffer_width(const nrm_framebuffer *fb) { return fb->w; }
 int nrm_framebuffer_height(const nrm_framebuffer *fb) { return fb->h; }
 const float *nrm_framebuffer_color(const nrm_framebuffer *fb) { return fb->color; }

@@ -41,6 +41,9 @@ typedef struct nrm_scratch_ { void *p; size_t cap; } nrm_scratch_;
 /* At least n bytes of s, contents kept as realloc keeps them; NULL when out
  * of memory (s as it was). */
 void *nrm_scratch_reserve_(nrm_scratch_ *s, size_t n);
+/* The same, at a 64-byte boundary (a cache line, AVX-512's width), for
+ * types with _Alignas(64); the offset may change when s moves. */
+void *nrm_scratch_reserve64_(nrm_scratch_ *s, size_t n);
 /* The frame's blocks (nrm_render, nrm_raster_setup_), and each band's. */
 enum { NRM_SCR_TRIS_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_SCR_BIN_SPAN_, NRM_SCR_BINS_,
        NRM_SCR_BIN_CUR_, NRM_SCR_LIGHTS_, NRM_SCR_COUNT_ };

@@ -9,7 +9,7 @@ nrm_status nrm_defer_begin_(nrm_band_ *b)
     int W = b->fb->w;
     size_t cells = (size_t)b->strip_rows * (size_t)W;
     nrm_scratch_ *scr = b->fb->band_scratch[b->index];
-    b->queue = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_QUEUE_], sizeof *b->queue);
+    b->queue = nrm_scratch_reserve64_(&scr[NRM_BAND_SCR_QUEUE_], sizeof *b->queue);
     b->spans = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_SPANS_], NRM_DEFER_SPANS_ * sizeof *b->spans);
     b->owner = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_OWNER_], cells * sizeof *b->owner);
     b->pool_cap = NRM_DEFER_POOL_ROWS_ * (size_t)W;

@@ -27,7 +27,9 @@ typedef struct nrm_shade_batch_ {
     size_t n;
     int normalize;   /* 1: the normals are nlerp's lerps, to normalize by norm first */
     nrm_normalizer norm;
-    uint32_t px[NRM_SHADE_BATCH];  /* each pixel's index, and NRM_PX_BLOCK_ or NRM_PX_FMA_ (nrm_shade_fuse_()) */
+    /* each pixel's index, and NRM_PX_BLOCK_ or NRM_PX_FMA_ (nrm_shade_fuse_()); it and the arrays after it
+     * (each a multiple of 64 bytes) start on cache lines, so that no vector of a block spans two */
+    _Alignas(64) uint32_t px[NRM_SHADE_BATCH];
     float nx[NRM_SHADE_BATCH], ny[NRM_SHADE_BATCH], nz[NRM_SHADE_BATCH];
     float qx[NRM_SHADE_BATCH], qy[NRM_SHADE_BATCH], qz[NRM_SHADE_BATCH], qw[NRM_SHADE_BATCH];
     float r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
