@@ -17,7 +17,7 @@ void nrm_rgb8_scatter_(nrm_simd p, const uint8_t *r, const uint8_t *g, const uin
         nrm_rgb8_scatter_portable_(r, g, b, px, n, dst);
 }
 
-/* The three channels' levels, then their scatter, on path p (AVX2 and SSE2 as well as the twin). */
+/* The three channels' levels, then their scatter, on path p (SSE2 as well as the twin). */
 static void encode_then_scatter(nrm_simd p, const nrm_srgb_lut_ *t, const float *r, const float *g, const float *b,
                                 const uint32_t *px, size_t n, uint8_t *dst)
 {
@@ -40,6 +40,8 @@ void nrm_srgb_rgb8_(nrm_simd p, const nrm_srgb_lut_ *t, const float *r, const fl
 {
     if (p == NRM_SIMD_AVX512)
         nrm_srgb_rgb8_avx512_(t, r, g, b, px, n, dst);
+    else if (p == NRM_SIMD_AVX2)
+        nrm_srgb_rgb8_avx2_(t, r, g, b, px, n, dst);
     else
         encode_then_scatter(p, t, r, g, b, px, n, dst);
 }

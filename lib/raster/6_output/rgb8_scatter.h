@@ -35,12 +35,15 @@ void nrm_rgb8_scatter_avx2_(const uint8_t *r, const uint8_t *g, const uint8_t *b
 /* A shaded batch's linear colours encoded (nrm_srgb_encode_()) and
  * scattered as above: n <= NRM_SHADE_BATCH entries, and r, g, b readable up
  * to n rounded up to 16 (the queue's padding).  The twin encodes the three
- * channels, then scatters; AVX-512 does both 16 entries at a time in
- * registers (srgb_encode_avx512.c), the same bytes. */
+ * channels, then scatters; AVX-512 and AVX2 do both 16 or 8 entries at a
+ * time in registers (srgb_encode_avx512.c, srgb_encode_avx2.c), the same
+ * bytes; SSE2 takes the twin's route. */
 void nrm_srgb_rgb8_(nrm_simd p, const nrm_srgb_lut_ *t, const float *r, const float *g, const float *b,
                     const uint32_t *px, size_t n, uint8_t *dst);
 void nrm_srgb_rgb8_portable_(const nrm_srgb_lut_ *t, const float *r, const float *g, const float *b, const uint32_t *px,
                              size_t n, uint8_t *dst);
+void nrm_srgb_rgb8_avx2_(const nrm_srgb_lut_ *t, const float *r, const float *g, const float *b, const uint32_t *px,
+                         size_t n, uint8_t *dst);
 void nrm_srgb_rgb8_avx512_(const nrm_srgb_lut_ *t, const float *r, const float *g, const float *b, const uint32_t *px,
                            size_t n, uint8_t *dst);
 
