@@ -150,6 +150,50 @@ static void test_kept_threads_any_count(void **state)
     nrm_scene_destroy(s);
 }
 
+/* Threads that split the setup (raster.c) draw the shares in scene order:
+ * two coplanar quads, a red mesh then a green one, draw red where they
+ * overlap (the depth test passes the nearer only, and neither is), at 1 to
+ * 4 threads, in one chunk and in chunks of 1 and 3 triangles, so that the
+ * quads fall in different threads' shares. */
+static void test_split_setup_keeps_scene_order(void **state)
+{
+    (void)state;
+    nrm_scene *s = nrm_scene_create();
+    const float pos[12] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0}, nrm[12] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const float id[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    const uint32_t ix[6] = {0, 1, 2, 0, 2, 3};
+    const nrm_material red = {{1, 0, 0}, {0, 0, 0}, {0, 0, 0}, 1, 0}, green = {{0, 1, 0}, {0, 0, 0}, {0, 0, 0}, 1, 0};
+    assert_int_equal(nrm_scene_add_material(s, &red), NRM_OK);
+    assert_int_equal(nrm_scene_add_material(s, &green), NRM_OK);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 4, ix, 2, id, 0), NRM_OK);
+    assert_int_equal(nrm_scene_add_mesh(s, pos, nrm, 4, ix, 2, id, 1), NRM_OK);
+    assert_int_equal(nrm_scene_frame_camera(s), NRM_OK);
+    assert_int_equal(nrm_scene_add_default_light(s), NRM_OK);
+    const int W = 64, H = 64;
+    const size_t chunks[3] = {NRM_SETUP_CHUNK_, 1, 3};
+    nrm_framebuffer *fb = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
+    for (int c = 0; c < 3; c++)
+        for (int threads = 1; threads <= 4; threads++) {
+            nrm_raster_tuning t = nrm_raster_tuning_default();
+            t.setup_chunk = chunks[c];
+            nrm_raster_options o = nrm_raster_defaults();
+            o.threads = threads;
+            o.tuning = &t;
+            o.clear = 1;
+            assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+            const uint8_t *px = nrm_framebuffer_srgb8(fb);
+            size_t covered = 0;
+            for (int i = 0; i < W * H; i++) {
+                if (px[3 * i + 1] != 0)
+                    fail_msg("threads %d, chunks of %zu: pixel %d is green", threads, chunks[c], i);
+                covered += px[3 * i] != 0;
+            }
+            assert_true(covered > (size_t)(W * H / 8));
+        }
+    nrm_framebuffer_destroy(fb);
+    nrm_scene_destroy(s);
+}
+
 /* The setup runs in chunks (raster_internal.h): the images do not depend on
  * the chunk size (sphere-16k's 15.9k triangles in one chunk, or in chunks of
  * 1000 and 7), and the triangles' scratch is the chunk's, not the scene's. */
@@ -401,6 +445,7 @@ int main(void)
         cmocka_unit_test(test_thread_count_invariance),
         cmocka_unit_test(test_kept_threads_any_count),
         cmocka_unit_test(test_every_path_draws_the_portable_frame),
+        cmocka_unit_test(test_split_setup_keeps_scene_order),
         cmocka_unit_test(test_chunks_change_nothing),
         cmocka_unit_test(test_band_clear_is_a_clear),
         cmocka_unit_test(test_deferral_changes_nothing),
