@@ -33,10 +33,10 @@
  * The colour buffer holds linear RGB; nrm/color.h encodes it.  Rendering runs
  * in strips of rows, each thread its own (every n-th) and then those the
  * others have not taken; the result is bit-identical whatever the thread
- * count.  Up to 8 threads split the setup (transforms, clips, bins): each
- * takes its share of the frame's triangles, in memory of its own, while
- * their vertex stages (73 bytes a vertex of the largest mesh each) take at
- * most 256 MiB; beyond, one thread sets up for all.  A framebuffer keeps the threads a render
+ * count.  Up to 8 threads, each sets up (transforms, clips, bins) the
+ * frame's triangles itself, in memory of its own, while those copies of the
+ * vertex stage (73 bytes a vertex of the largest mesh) take at most
+ * 256 MiB; beyond, one does.  A framebuffer keeps the threads a render
  * asked for (asleep) and their memory until it is destroyed, and a
  * framebuffer is drawn by one nrm_render() at a time. */
 #ifndef NRM_RASTER_H
@@ -100,8 +100,8 @@ typedef void nrm_span_probe(void *ctx, int row, int x0, size_t M, nrm_kernel k, 
 typedef struct nrm_raster_tuning {
     nrm_simd simd;             /* the pixel pipeline's path; NRM_SIMD_COUNT (the default), or one this CPU lacks: the best */
     size_t setup_chunk;        /* triangles set up at a time, >= 1 (0 is taken as 1); default 65536 */
-    size_t setup_copies_bytes; /* the most that the threads' own setups may take (each sets up its share of the
-                                  frame, up to 8 threads); default 256 MiB; 0: one setup for every thread */
+    size_t setup_copies_bytes; /* the most that the threads' own setups may take (each sets up the frame itself,
+                                  up to 8 threads); default 256 MiB; 0: one setup for every thread */
     size_t defer_spans;        /* spans pass 2 takes at a time, 1 to 32768 (clamped); default 32768; 1 shades
                                   every pixel that passes the depth test, as a forward renderer */
     uint32_t defer_ids;        /* span ids before the owner array is cleared, >= 1; default UINT32_MAX */

@@ -8,10 +8,9 @@
  * taken yet, so that the threads share the work evenly whatever the
  * scene's layout and however fast each core runs.  A strip's pixels depend
  * on nothing but its triangles, in scene order: the image is the same
- * whichever band draws it.  Up to NRM_RASTER_SETUP_COPIES_ threads split
- * the setup and binning of each chunk, each its share in memory of its own
- * (frame_split_job()), and draw from all the shares; beyond, one thread
- * sets up for all (frame_shared()). */
+ * whichever band draws it.  Up to NRM_RASTER_SETUP_COPIES_ threads, each
+ * sets up and bins every chunk itself, so that none waits for the setup
+ * and none writes triangles another core has read. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,14 +34,6 @@ void nrm_render_projection(const nrm_scene *s, int w, int h, float proj[16])
     nrm_mat4_perspective(proj, s->camera.yfov, (float)w / (float)h, s->camera.znear, s->camera.zfar);
 }
 
-/* A worker's share of a chunk, set up and binned (frame_split_job()). */
-typedef struct frame_share {
-    const nrm_rtri_ *tris;
-    const uint32_t *bins;
-    const size_t *bin_start;
-    size_t n;
-} frame_share;
-
 /* What a frame's bands share: kept by the framebuffer (fb->frame), since
  * its bands for up to MAX_THREADS threads take 360 KB, too much for the
  * caller's stack. */
@@ -64,10 +55,7 @@ typedef struct nrm_frame_ {
     nrm_setup_cursor_ start; /* the setup's cursor at the frame's start, each setup's copy to run on */
     nrm_strip_list_ lists[MAX_THREADS]; /* each band's own strips (take_strip(), 3_pass1/band.c) */
     nrm_barrier_ barrier;
-    /* each worker's, at a chunk's two barriers: [0] its share set up, [1] its
-     * strips drawn (each read between the barriers that follow its writes) */
-    nrm_status status[2][NRM_RASTER_SETUP_COPIES_];
-    frame_share shares[NRM_RASTER_SETUP_COPIES_]; /* each worker's share of the chunk (frame_split_job()) */
+    nrm_status status[2][NRM_RASTER_SETUP_COPIES_]; /* each worker's, at the end of a chunk (two, alternately) */
     nrm_render_stats out[NRM_RASTER_SETUP_COPIES_];
     nrm_band_ bands[MAX_THREADS];
 } frame;
@@ -80,21 +68,16 @@ static frame *frame_of(nrm_framebuffer *fb)
     return fb->frame;
 }
 
-/* Band i, to draw a chunk's triangles from `sources` setups (nrm_band_). */
-static void band_begin(frame *f, int i, int workers, int sources, const nrm_rtri_ *const *tris,
-                       const uint32_t *const *bins, const size_t *const *bin_start, int clear, int chunk_no)
+/* Band i, to draw a chunk's triangles tris, binned as bins and bin_start. */
+static void band_begin(frame *f, int i, int workers, const nrm_rtri_ *tris, const uint32_t *bins, const size_t *bin_start,
+                       int clear, int chunk_no)
 {
     f->bands[i] = (nrm_band_){.opt = f->o, .tuning = &f->tuning, .fused = f->fused, .fused_norm = f->fused_norm,
-                              .scale_fused_ends = f->scale_fused_ends, .fb = f->fb, .sources = sources,
-                              .path = f->path, .queue_kernel = f->queue_kernel,
+                              .scale_fused_ends = f->scale_fused_ends, .fb = f->fb, .tris = tris, .bins = bins,
+                              .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel,
                               .planes = f->planes, .depth = f->depth,
                               .strip_rows = NRM_STRIP_ROWS_, .clear = clear, .index = i, .lists = f->lists,
                               .workers = workers, .chunk_no = chunk_no, .status = NRM_OK};
-    for (int k = 0; k < sources; k++) {
-        f->bands[i].tris[k] = tris[k];
-        f->bands[i].bins[k] = bins[k];
-        f->bands[i].bin_start[k] = bin_start[k];
-    }
     f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count,
                                           f->o->unnormalized < 2};
 }
@@ -147,8 +130,7 @@ static nrm_status frame_shared(frame *f, int nt, nrm_render_stats *out)
             break;
         for (int i = 0; i < nt; i++) {
             atomic_store(&f->lists[i].taken, 0);
-            band_begin(f, i, nt, 1, (const nrm_rtri_ *const *)&tris, (const uint32_t *const *)&bins,
-                       (const size_t *const *)&bin_start, clear, 0);
+            band_begin(f, i, nt, tris, bins, bin_start, clear, 0);
         }
         nrm_crew_run_(fb->crew, nt, band_job, f);
         for (int i = 0; i < nt; i++) {
@@ -161,76 +143,53 @@ static nrm_status frame_shared(frame *f, int nt, nrm_render_stats *out)
     return st;
 }
 
-/* The frame as one worker of `workers` draws it when the workers split the
- * setup: each chunk's triangles in `workers` shares in scene order, worker
- * k's the k-th, each set up and binned by its worker in its own scratch
- * (the vertex stage of each mesh its share touches too), then, past a
- * barrier, every worker draws the strips it takes from all the shares, in
- * their order (nrm_band_.sources): a strip gets the scene's triangles in
- * the scene's order, as from one setup.  The lists of strips count on from
- * chunk to chunk (take_strip(), 3_pass1/band.c).  The chunks end at a
- * barrier, so that no worker sets up the next one while another still
- * reads its triangles; at both, every worker learns whether one failed.  A
- * worker's share is its part of the tuning's setup_chunk triangles, but
- * at least 16384 (or setup_chunk), so that the shares take the memory one
- * setup's chunk would, and few chunks end in a barrier. */
-static void frame_split_job(void *ctx, int worker, int workers)
+/* The frame as one worker of `workers` draws it when each sets up every
+ * chunk itself, in its own scratch (the same triangles: the setup is
+ * deterministic), then draws the strips it takes: no worker waits for
+ * another's setup, nor writes what another core reads.  The lists of strips
+ * count on from chunk to chunk (take_strip(), 3_pass1/band.c).  The chunks
+ * meet at a barrier, where every worker learns whether one failed.  A
+ * worker's chunks are its share of the tuning's setup_chunk triangles, so
+ * that the workers' triangles take the memory one setup's would, but at
+ * least 16384 (or setup_chunk), so that few chunks end in a barrier. */
+static void frame_copy_job(void *ctx, int worker, int workers)
 {
     frame *f = ctx;
     nrm_framebuffer *fb = f->fb;
     nrm_scratch_ *scr = fb->setup_scratch[worker];
     nrm_render_stats *out = &f->out[worker];
     size_t want = f->tuning.setup_chunk > 0 ? f->tuning.setup_chunk : 1;
-    size_t share = (want + (size_t)workers - 1) / (size_t)workers;
-    share = share > 16384 ? share : want < 16384 ? want : 16384;
-    size_t chunk = share * (size_t)workers, done = 0, total = f->start.left;
+    size_t chunk = (want + (size_t)workers - 1) / (size_t)workers;
+    chunk = chunk > 16384 ? chunk : want < 16384 ? want : 16384;
     nrm_setup_cursor_ cur = f->start;
     int clear = f->o->clear, chunk_no = 0;
-    while (done < total) {
-        size_t g = total - done < chunk ? total - done : chunk;
-        size_t a = g * (size_t)worker / (size_t)workers, b = g * (size_t)(worker + 1) / (size_t)workers;
-        nrm_raster_setup_share_(f->s, &f->start, done + a, b - a, &cur);
-        nrm_rtri_ *tris = NULL;
-        size_t n = 0, drawn = 0, *bin_start = NULL;
-        uint32_t *bins = NULL;
-        nrm_status st = nrm_raster_setup_in_(f->s, fb->w, fb->h, scr, 0, &cur, &tris, &n);
-        if (st == NRM_OK)
-            st = nrm_bin_triangles_(scr, fb->h, tris, n, f->strips, &bin_start, &bins, &drawn);
-        out->triangles_drawn += drawn;
-        f->shares[worker] = (frame_share){tris, bins, bin_start, n};
-        f->status[0][worker] = st;
-        nrm_barrier_wait_(&f->barrier); /* every share set up */
-        size_t made = 0;
-        const nrm_rtri_ *t[NRM_RASTER_SETUP_COPIES_];
-        const uint32_t *bn[NRM_RASTER_SETUP_COPIES_];
-        const size_t *bs[NRM_RASTER_SETUP_COPIES_];
-        for (int k = 0; k < workers; k++) {
-            if (f->status[0][k] != NRM_OK)
-                return;
-            t[k] = f->shares[k].tris;
-            bn[k] = f->shares[k].bins;
-            bs[k] = f->shares[k].bin_start;
-            made += f->shares[k].n;
-        }
-        done += g;
-        if (made > 0) { /* the same count for every worker */
-            band_begin(f, worker, workers, workers, t, bn, bs, clear, chunk_no);
+    for (int parity = 0; !nrm_raster_setup_done_(f->s, &cur); parity ^= 1) {
+        nrm_rtri_ *tris;
+        size_t n = 0, drawn = 0, *bin_start;
+        uint32_t *bins;
+        nrm_status st = nrm_raster_setup_in_(f->s, fb->w, fb->h, scr, chunk, &cur, &tris, &n);
+        if (st == NRM_OK && n > 0 && (st = nrm_bin_triangles_(scr, fb->h, tris, n, f->strips, &bin_start, &bins, &drawn)) == NRM_OK) {
+            band_begin(f, worker, workers, tris, bins, bin_start, clear, chunk_no);
             nrm_raster_band_(&f->bands[worker]);
             band_counts(&f->bands[worker], out);
             st = f->bands[worker].status;
+        }
+        if (worker == 0)
+            out->triangles_drawn += drawn;
+        if (n > 0) { /* n is every worker's, unless one failed: then all stop below */
             chunk_no++;
             clear = 0;
         }
-        f->status[1][worker] = st;
-        nrm_barrier_wait_(&f->barrier); /* every strip drawn */
+        f->status[parity][worker] = st;
+        nrm_barrier_wait_(&f->barrier);
         for (int k = 0; k < workers; k++)
-            if (f->status[1][k] != NRM_OK)
+            if (f->status[parity][k] != NRM_OK)
                 return;
     }
 }
 
-/* The frame with the setup split between the workers (frame_split_job()); its status. */
-static nrm_status frame_split(frame *f, int nt, nrm_render_stats *out)
+/* The frame with a setup a worker (frame_copy_job()); its status. */
+static nrm_status frame_copies(frame *f, int nt, nrm_render_stats *out)
 {
     nrm_barrier_init_(&f->barrier, nt);
     for (int k = 0; k < nt; k++) {
@@ -239,7 +198,7 @@ static nrm_status frame_split(frame *f, int nt, nrm_render_stats *out)
     }
     for (int k = 0; k < nt; k++)
         atomic_init(&f->lists[k].taken, 0);
-    nrm_crew_run_(f->fb->crew, nt, frame_split_job, f);
+    nrm_crew_run_(f->fb->crew, nt, frame_copy_job, f);
     nrm_status st = NRM_OK;
     for (int k = 0; k < nt; k++) {
         stats_add(out, &f->out[k]);
@@ -291,8 +250,8 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     nrm_render_stats out = {0};
     nrm_raster_setup_begin_(s, fb->w, fb->h, f->path, &f->start);
     size_t copies_bytes = (size_t)nt * f->start.max_vertices * (sizeof(nrm_rvert_) + 1); /* each thread's vertex stage */
-    int split = nt > 1 && nt <= NRM_RASTER_SETUP_COPIES_ && copies_bytes <= f->tuning.setup_copies_bytes;
-    nrm_status st = split ? frame_split(f, nt, &out) : frame_shared(f, nt, &out);
+    int copies = nt > 1 && nt <= NRM_RASTER_SETUP_COPIES_ && copies_bytes <= f->tuning.setup_copies_bytes;
+    nrm_status st = copies ? frame_copies(f, nt, &out) : frame_shared(f, nt, &out);
     if (o->clear && out.triangles_drawn == 0 && st == NRM_OK) /* nothing drawn: no band may have cleared */
         nrm_framebuffer_clear(fb);
     if (stats)

@@ -17,8 +17,8 @@
  * crossing pays its planes and edge walks again), short enough that a
  * frame has strips to share out among the threads (docs/architecture.md). */
 #define NRM_STRIP_ROWS_ 32
-/* Up to this many threads, each sets up its share of the frame itself
- * (raster.c), while their vertex stages (73 bytes a vertex of the largest mesh each)
+/* Up to this many threads, each sets up the whole frame itself (raster.c),
+ * while their vertex stages (73 bytes a vertex of the largest mesh each)
  * take at most the tuning's setup_copies_bytes (default
  * NRM_SETUP_COPIES_BYTES_, 256 MiB: two threads on a mesh of 2.3M vertices). */
 #define NRM_RASTER_SETUP_COPIES_ 8
@@ -122,15 +122,9 @@ void nrm_raster_setup_begin_(const nrm_scene *s, int w, int h, nrm_simd path, nr
 int nrm_raster_setup_done_(const nrm_scene *s, const nrm_setup_cursor_ *c);
 /* Transform, clip and snap the next chunk of at most chunk_max of s's
  * triangles for a w x h target into the scratch scr (NRM_SCR_COUNT_
- * blocks): *out (valid until the next chunk or render) and *n.  chunk_max
- * 0: all of c's triangles left, however many the clipping makes. */
+ * blocks): *out (valid until the next chunk or render) and *n. */
 nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *scr, size_t chunk_max,
                                 nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *n);
-/* c as a thread's share of the scene: from's cursor moved on by skip
- * triangles, with take of them left; c's ready_mesh is kept (the same
- * scratch, the vertex stage's of that mesh still in it). */
-void nrm_raster_setup_share_(const nrm_scene *s, const nrm_setup_cursor_ *from, size_t skip, size_t take,
-                             nrm_setup_cursor_ *c);
 
 /* A triangle's planes, and a fused span's queue entry from them, on one
  * path (3_pass1/planes.h: nrm_planes_kernels_on_()). */
@@ -189,14 +183,9 @@ typedef struct nrm_band_ {
     nrm_normalizer fused_norm;
     int scale_fused_ends;
     nrm_framebuffer *fb;
-    /* The chunk's triangles, from `sources` setups that each took a share of
-     * it in scene order (1_setup): source k's triangles, its bins (their
-     * indices by strip, in scene order; strip s's at bins[k][bin_start[k][s]
-     * .. bin_start[k][s + 1])) */
-    int sources;
-    const nrm_rtri_ *tris[NRM_RASTER_SETUP_COPIES_];
-    const uint32_t *bins[NRM_RASTER_SETUP_COPIES_];
-    const size_t *bin_start[NRM_RASTER_SETUP_COPIES_];
+    const nrm_rtri_ *tris;
+    const uint32_t *bins;     /* triangle indices by strip, in scene order */
+    const size_t *bin_start;  /* strip s's are bins[bin_start[s] .. bin_start[s + 1]) */
     nrm_simd path;                  /* the shading kernels' */
     nrm_queue_fn_ queue_kernel;     /* pass 2's, for path */
     nrm_planes_kernels_ planes;     /* pass 2's triangles' planes and fused spans, for path */

@@ -150,12 +150,11 @@ static void test_kept_threads_any_count(void **state)
     nrm_scene_destroy(s);
 }
 
-/* Threads that split the setup (raster.c) draw the shares in scene order:
- * two coplanar quads, a red mesh then a green one, draw red where they
- * overlap (the depth test passes the nearer only, and neither is), at 1 to
- * 4 threads, in one chunk and in chunks of 1 and 3 triangles, so that the
- * quads fall in different threads' shares. */
-static void test_split_setup_keeps_scene_order(void **state)
+/* Every thread count draws a strip's triangles in scene order: two
+ * coplanar quads, a red mesh then a green one, draw red where they overlap
+ * (the depth test passes the nearer only, and neither is), at 1 to 4
+ * threads, in one chunk and in chunks of 1 and 3 triangles. */
+static void test_threads_keep_scene_order(void **state)
 {
     (void)state;
     nrm_scene *s = nrm_scene_create();
@@ -445,7 +444,7 @@ int main(void)
         cmocka_unit_test(test_thread_count_invariance),
         cmocka_unit_test(test_kept_threads_any_count),
         cmocka_unit_test(test_every_path_draws_the_portable_frame),
-        cmocka_unit_test(test_split_setup_keeps_scene_order),
+        cmocka_unit_test(test_threads_keep_scene_order),
         cmocka_unit_test(test_chunks_change_nothing),
         cmocka_unit_test(test_band_clear_is_a_clear),
         cmocka_unit_test(test_deferral_changes_nothing),

@@ -160,41 +160,21 @@ static size_t clipped_triangle(const nrm_mesh *m, const uint32_t *ix, unsigned p
 }
 
 
-void nrm_raster_setup_share_(const nrm_scene *s, const nrm_setup_cursor_ *from, size_t skip, size_t take,
-                             nrm_setup_cursor_ *c)
-{
-    size_t ready = c->ready_mesh;
-    *c = *from;
-    c->ready_mesh = ready;
-    while (c->mesh < s->mesh_count && skip >= s->meshes[c->mesh].triangle_count - c->tri) {
-        skip -= s->meshes[c->mesh].triangle_count - c->tri;
-        c->mesh++;
-        c->tri = 0;
-    }
-    c->tri += skip;
-    c->left = take;
-}
-
 nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *scr, size_t chunk_max,
                                 nrm_setup_cursor_ *c, nrm_rtri_ **out, size_t *count)
 {
-    int whole = chunk_max == 0; /* every triangle left, the buffer grown as it fills */
-    size_t want = whole ? c->left : chunk_max, chunk = c->left < want ? c->left : want, n = 0;
-    size_t maxv = c->max_vertices > 0 ? c->max_vertices : 1, cap = chunk + MAXV; /* + one clipped fan */
-    nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], cap * sizeof *tris);
+    size_t want = chunk_max > 0 ? chunk_max : 1, chunk = c->left < want ? c->left : want, n = 0;
+    size_t maxv = c->max_vertices > 0 ? c->max_vertices : 1;
+    nrm_rtri_ *tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], (chunk + MAXV) * sizeof *tris); /* + one clipped fan */
     uint8_t *oc = nrm_scratch_reserve_(&scr[NRM_SCR_OUTCODE_], maxv * sizeof *oc);
     nrm_rvert_ *wv = nrm_scratch_reserve_(&scr[NRM_SCR_WVERT_], maxv * sizeof *wv);
     if (!tris || !oc || !wv)
         return NRM_E_NOMEM;
-    for (; c->mesh < s->mesh_count && c->left > 0 && (whole || n < chunk); c->mesh++, c->tri = 0) {
+    for (; c->mesh < s->mesh_count && n < chunk; c->mesh++, c->tri = 0) {
         const nrm_mesh *m = &s->meshes[c->mesh];
         float nm[9];
         if (!nrm_mat4_normal_matrix(nm, m->model)) { /* a singular transform draws nothing */
-            size_t rest = m->triangle_count - c->tri, skip = rest < c->left ? rest : c->left;
-            c->left -= skip;
-            c->tri += skip;
-            if (c->tri < m->triangle_count)
-                break; /* the share ends in this mesh */
+            c->left -= m->triangle_count - c->tri;
             continue;
         }
         if (c->ready_mesh != c->mesh) {
@@ -203,12 +183,7 @@ nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *
         }
         const nrm_material *mat = &s->materials[m->material];
         int back = nrm_mesh_back_sign(s, m);
-        for (; c->tri < m->triangle_count && c->left > 0 && (whole || n < chunk); c->tri++, c->left--) {
-            if (whole && n + MAXV > cap) { /* room for a clipped fan: double it */
-                cap *= 2;
-                if (!(tris = nrm_scratch_reserve_(&scr[NRM_SCR_TRIS_], cap * sizeof *tris)))
-                    return NRM_E_NOMEM;
-            }
+        for (; c->tri < m->triangle_count && n < chunk; c->tri++, c->left--) {
             const uint32_t *ix = m->indices + 3 * c->tri;
             unsigned o0 = oc[ix[0]], o1 = oc[ix[1]], o2 = oc[ix[2]];
             if (o0 & o1 & o2 & NRM_OUTCODES_)
@@ -227,7 +202,7 @@ nrm_status nrm_raster_setup_in_(const nrm_scene *s, int w, int h, nrm_scratch_ *
             n += clipped_triangle(m, ix, (o0 | o1 | o2) & NRM_OUTCODES_, c->vp, nm, w, h, tris + n, mat, back);
         }
         if (c->tri < m->triangle_count)
-            break; /* the chunk is full, or the share ends: this mesh goes on next time */
+            break; /* the chunk is full: this mesh goes on next time */
     }
     *out = tris;
     *count = n;

@@ -217,12 +217,11 @@ int nrm_raster_band_(void *arg)
         b->strip_top = (int)top;
         if (b->clear)
             nrm_framebuffer_clear_rows_(b->fb, (int)top, (int)bottom);
-        for (int k = 0; k < b->sources; k++) /* the sources in scene order, each's triangles in it */
-            for (size_t j = b->bin_start[k][strip]; j < b->bin_start[k][strip + 1] && b->status == NRM_OK; j++) {
-                const nrm_rtri_ *t = &b->tris[k][b->bins[k][j]];
-                int64_t r0 = t->row0, r1 = t->row1;
-                b->status = draw_rows(b, t, r0 > top ? r0 : top, r1 < bottom ? r1 : bottom, raw);
-            }
+        for (size_t j = b->bin_start[strip]; j < b->bin_start[strip + 1] && b->status == NRM_OK; j++) {
+            const nrm_rtri_ *t = &b->tris[b->bins[j]];
+            int64_t r0 = t->row0, r1 = t->row1;
+            b->status = draw_rows(b, t, r0 > top ? r0 : top, r1 < bottom ? r1 : bottom, raw);
+        }
         if (b->status == NRM_OK)
             nrm_defer_resolve_(b);
     }
