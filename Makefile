@@ -81,7 +81,6 @@ SIMD_FLAGS_queue_avx512 := -mavx512f
 SIMD_FLAGS_srgb_encode_portable := -fno-tree-vectorize
 SIMD_FLAGS_srgb_encode_avx2 := -mavx2 -mfma
 SIMD_FLAGS_srgb_encode_avx512 := -mavx512f
-SIMD_FLAGS_rgb8_scatter_avx2 := -mavx2
 SIMD_FLAGS_vertex_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx512 := -mavx512f

@@ -8,7 +8,7 @@
 #include "nrm/methods.h"
 #include "nrm/reference.h"
 #include "raster/5_shade/shade_kernels.h"
-#include "raster/6_output/rgb8_scatter.h"
+#include "raster/6_output/srgb_rgb8.h"
 #include "raster/6_output/srgb_lut.h"
 #include "testing.h"
 
@@ -305,44 +305,17 @@ static void last_entries(const uint8_t *r, const uint8_t *g, const uint8_t *b, c
     }
 }
 
-enum { SCATTER_PIXELS = 1024 };
+enum { RGB8_PIXELS = 1024 };
 
-/* Every path's scatter of a batch's bytes, the portable twin's too, leaves
- * each pixel its last entry's colour and the others untouched (random_entries()). */
-static void test_rgb8_scatter_paths(void **state)
-{
-    (void)state;
-    static uint8_t want[3 * SCATTER_PIXELS], got[3 * SCATTER_PIXELS];
-    uint8_t r[NRM_SHADE_BATCH], g[NRM_SHADE_BATCH], b[NRM_SHADE_BATCH];
-    uint32_t px[NRM_SHADE_BATCH];
-    uint64_t rs = 5;
-    for (int round = 0; round < 400; round++) {
-        size_t n = random_entries(&rs, SCATTER_PIXELS, round % 3 != 0, px);
-        for (size_t i = 0; i < n; i++) {
-            r[i] = (uint8_t)(rand_range(&rs, 0, 255)); g[i] = (uint8_t)(rand_range(&rs, 0, 255)); b[i] = (uint8_t)(rand_range(&rs, 0, 255));
-        }
-        memset(want, 0x5A, sizeof want);
-        last_entries(r, g, b, px, n, want);
-        for (int p = 0; p < NRM_SIMD_COUNT; p++) {
-            if (!nrm_simd_supported((nrm_simd)p))
-                continue;
-            memset(got, 0x5A, sizeof got);
-            nrm_rgb8_scatter_((nrm_simd)p, r, g, b, px, n, got);
-            if (memcmp(got, want, sizeof want))
-                fail_msg("%s, round %d (%zu entries): not each pixel's last entry", nrm_simd_name((nrm_simd)p), round, n);
-        }
-    }
-}
-
-/* Every path's encode and scatter of a batch's linear colours (AVX-512's
- * in registers) gives each pixel the table's levels of its last entry and
- * leaves the others untouched: values near every level's threshold, in
- * [0, 1], and NaN, negatives, 1 and above. */
+/* Every path's encode and store of a batch's linear colours (AVX-512's and
+ * AVX2's in registers) gives each pixel the table's levels of its last
+ * entry and leaves the others untouched (random_entries()): values near
+ * every level's threshold, in [0, 1], and NaN, negatives, 1 and above. */
 static void test_srgb_rgb8_paths(void **state)
 {
     (void)state;
     static nrm_srgb_lut_ t;
-    static uint8_t want[3 * SCATTER_PIXELS], got[3 * SCATTER_PIXELS];
+    static uint8_t want[3 * RGB8_PIXELS], got[3 * RGB8_PIXELS];
     float c[3][NRM_SHADE_BATCH];
     uint8_t level[3][NRM_SHADE_BATCH];
     uint32_t px[NRM_SHADE_BATCH];
@@ -350,7 +323,7 @@ static void test_srgb_rgb8_paths(void **state)
     assert_true(nrm_srgb_lut_init_(&t));
     const float odd[] = {NAN, -NAN, INFINITY, -INFINITY, -0.0f, 0.0f, -1.0f, 1.0f, 1.5f, 0x1p-140f, 0.0031308f};
     for (int round = 0; round < 400; round++) {
-        size_t n = random_entries(&rs, SCATTER_PIXELS, round % 2, px);
+        size_t n = random_entries(&rs, RGB8_PIXELS, round % 2, px);
         for (int k = 0; k < 3; k++)
             for (size_t i = 0; i < NRM_SHADE_BATCH; i++) { /* the padding too: read, never stored */
                 float u = rand_range(&rs, 0, 1), v = rand_range(&rs, 0, 1);
@@ -386,7 +359,6 @@ int main(void)
         cmocka_unit_test(test_pow_bound),
         cmocka_unit_test(test_srgb_table_is_exact),
         cmocka_unit_test(test_srgb_batch_paths),
-        cmocka_unit_test(test_rgb8_scatter_paths),
         cmocka_unit_test(test_srgb_rgb8_paths),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,7 +1,7 @@
 /* flush.c - the output stage for one band: its queue shaded (5_shade, in
  * SIMD blocks), then each pixel's normal, linear colour and sRGB bytes
  * stored where the framebuffer keeps them, in the order the pixels came. */
-#include "raster/6_output/rgb8_scatter.h"
+#include "raster/6_output/srgb_rgb8.h"
 #include "raster/raster_internal.h"
 
 void nrm_defer_flush_(nrm_band_ *b)

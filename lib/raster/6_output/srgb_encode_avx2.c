@@ -1,10 +1,10 @@
 /* srgb_encode_avx2.c - nrm_srgb_encode_() on AVX2 with FMA, 8 values at a
  * time: the estimate of srgb_lut.h, and for the lanes near a threshold the
  * portable loop's operations (srgb_encode_body.h) with one gather; and
- * nrm_srgb_rgb8_() (rgb8_scatter.h), the same levels stored as RGB8 pixels
+ * nrm_srgb_rgb8_() (srgb_rgb8.h), the same levels stored as RGB8 pixels
  * from registers.  Built with -mavx2 -mfma and called only where the CPU
  * has them. */
-#include "raster/6_output/rgb8_scatter.h"
+#include "raster/6_output/srgb_rgb8.h"
 #if defined(__AVX2__) && defined(__FMA__)
 #include <immintrin.h>
 
@@ -85,7 +85,7 @@ void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out,
     nrm_srgb_encode_portable_(t, v + i, out + i, n - i);
 }
 
-/* Entries i .. i + 7 are pixels p, p + 1, ..., p + 7 (rgb8_scatter.h). */
+/* Entries i .. i + 7 are pixels p, p + 1, ..., p + 7 (srgb_rgb8.h). */
 static inline int consecutive8(const uint32_t *px)
 {
     __m256i at = _mm256_and_si256(_mm256_loadu_si256((const __m256i *)(const void *)px), _mm256_set1_epi32((int)NRM_PX_INDEX_));

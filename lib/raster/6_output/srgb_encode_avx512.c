@@ -1,9 +1,9 @@
 /* srgb_encode_avx512.c - nrm_srgb_encode_() on AVX-512F, 16 values at a
  * time: the estimate of srgb_lut.h, and for the lanes near a threshold the
  * portable loop's operations (srgb_encode_body.h) with one gather; and
- * nrm_srgb_rgb8_() (rgb8_scatter.h), the same levels stored as RGB8 pixels
+ * nrm_srgb_rgb8_() (srgb_rgb8.h), the same levels stored as RGB8 pixels
  * from registers.  Built with -mavx512f and called only where the CPU has it. */
-#include "raster/6_output/rgb8_scatter.h"
+#include "raster/6_output/srgb_rgb8.h"
 #if defined(__AVX512F__)
 #include <immintrin.h>
 
@@ -75,7 +75,7 @@ void nrm_srgb_encode_avx512_(const nrm_srgb_lut_ *t, const float *v, uint8_t *ou
     nrm_srgb_encode_portable_(t, v + i, out + i, n - i);
 }
 
-/* Entries i .. i + 15 are pixels p, p + 1, ..., p + 15 (rgb8_scatter.h). */
+/* Entries i .. i + 15 are pixels p, p + 1, ..., p + 15 (srgb_rgb8.h). */
 static inline int consecutive16(const uint32_t *px)
 {
     const __m512i index = _mm512_set1_epi32((int)NRM_PX_INDEX_);

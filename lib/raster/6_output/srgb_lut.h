@@ -47,7 +47,9 @@ int nrm_srgb_lut_init_(nrm_srgb_lut_ *t);
  * (6_output/srgb_encode_body.h), the portable twin's; on AVX2 and AVX-512 8 or
  * 16 at a time by the estimate above, and that loop's operations with a
  * gather for the lanes near a level's threshold; SSE2 runs the portable
- * loop. */
+ * loop.  The frame stores its levels through nrm_srgb_rgb8_() (srgb_rgb8.h),
+ * whose vector kernels share these paths' levels; this entry gives them as
+ * bytes, for `make verify` (every float) and the tests. */
 void nrm_srgb_encode_(nrm_simd p, const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);
 void nrm_srgb_encode_portable_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);
 void nrm_srgb_encode_avx2_(const nrm_srgb_lut_ *t, const float *v, uint8_t *out, size_t n);
