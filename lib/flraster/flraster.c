@@ -342,9 +342,6 @@ static void draw_span(strip *cx, const tri *t, const int32_t k[3], int row, int3
     }
 }
 
-/* floor(n / d) for d > 0 */
-static int32_t div_down(int32_t n, int32_t d) { return n >= 0 ? n / d : -((d - 1 - n) / d); }
-
 /* An edge's bound on a row's pixels, walked down the rows without a divide:
  * inside is 16 a x + k - t >= 0 for the row's k, so with n = k - t and
  * d = 16 |a|, x >= -floor(n / d) for a > 0 and x <= floor(n / d) for a < 0
@@ -360,9 +357,9 @@ static void walk_start(edge_walk *e, const tri *t, int i, int32_t k)
     e->d = 16 * (t->e.a[i] < 0 ? -t->e.a[i] : t->e.a[i]);
     e->q = e->rem = e->dq = e->drem = 0;
     if (e->d) {
-        e->q = div_down(e->n, e->d);
+        e->q = nrm_fxr_floor_div_(e->n, e->d);
         e->rem = e->n - e->q * e->d;
-        e->dq = div_down(e->dn, e->d);
+        e->dq = nrm_fxr_floor_div_(e->dn, e->d);
         e->drem = e->dn - e->dq * e->d;
     }
 }

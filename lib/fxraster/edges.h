@@ -55,4 +55,12 @@ NRM_FX_INLINE_ int nrm_fxr_rows_(const nrm_fxr_screen_vertex *const v[3], int32_
     return *lo <= *hi;
 }
 
+/* floor(n / d) for any n and d >= 2 (the callers' d = 16 |a|), by an
+ * unsigned divide (in software on the M0 and the cheaper there: no signs to fix). */
+NRM_FX_INLINE_ int32_t nrm_fxr_floor_div_(int32_t n, int32_t d)
+{
+    uint32_t q = n >= 0 ? (uint32_t)n / (uint32_t)d : ((uint32_t)(d - 1) - (uint32_t)n) / (uint32_t)d;
+    return n >= 0 ? (int32_t)q : -(int32_t)q;
+}
+
 #endif

@@ -50,11 +50,6 @@ static int32_t div_w(int64_t n, uint32_t w, uint32_t iw)
     return n < 0 ? -(int32_t)q : (int32_t)q;
 }
 
-static int32_t floor_div(int32_t n, int32_t d) /* d > 0 */
-{
-    return n >= 0 ? n / d : -((-n + d - 1) / d);
-}
-
 nrm_status nrm_fxr_transform(const nrm_fxr_scene *s, nrm_fxr_screen_vertex *sv)
 {
     if (!s || !sv || s->width < 1 || s->height < 1 || s->width > NRM_FXR_MAX_SIZE || s->height > NRM_FXR_MAX_SIZE)
@@ -469,12 +464,12 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
             int32_t n = k[i] - t->e.t[i];
             if (a16 > 0) { /* x >= (t - k) / 16a; no divide where that is at most lo */
                 if (n < -lo * a16) {
-                    int32_t x = -floor_div(n, a16);
+                    int32_t x = -nrm_fxr_floor_div_(n, a16);
                     lo = x > lo ? x : lo;
                 }
             } else if (a16 < 0) { /* x <= (k - t) / 16|a|; no divide where that is at least hi */
                 if (n < hi * -a16) {
-                    int32_t x = floor_div(n, -a16);
+                    int32_t x = nrm_fxr_floor_div_(n, -a16);
                     hi = x < hi ? x : hi;
                 }
             } else if (k[i] < t->e.t[i]) {

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include "fixed/fixed_frame.h"
+#include "fxraster/edges.h"
 #include "fxraster/srgb565.h"
 #include "nrm/bake.h"
 #include "nrm/color.h"
@@ -209,6 +210,29 @@ static void test_transform_divides(void **state)
     }
 }
 
+/* The edges' floor division (edges.h) against 64-bit floors, at and beside
+ * the multiples of d and at the ends of the 32-bit range. */
+static int64_t ref_floor(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+static void test_floor_div(void **state)
+{
+    (void)state;
+    static const int32_t ds[] = {2, 3, 16, 17, 240, 4096, 65535, 1 << 20, INT32_MAX};
+    uint64_t r = 7;
+    for (size_t i = 0; i < sizeof ds / sizeof ds[0]; i++) {
+        int32_t d = ds[i];
+        int64_t ns[] = {0, 1, -1, d - 1, d, d + 1, -(int64_t)d + 1, -(int64_t)d, -(int64_t)d - 1, INT32_MAX, INT32_MIN,
+                        INT32_MIN + 1, 7 * (int64_t)d, -7 * (int64_t)d - 1};
+        for (size_t j = 0; j < sizeof ns / sizeof ns[0]; j++) {
+            int64_t n = ns[j] < INT32_MIN ? INT32_MIN : ns[j] > INT32_MAX ? INT32_MAX : ns[j];
+            assert_int_equal(nrm_fxr_floor_div_((int32_t)n, d), ref_floor(n, d));
+        }
+        for (int k = 0; k < 10000; k++) {
+            int64_t n = (int64_t)((nrm_rand01(&r) * 2 - 1) * 2147483647.0);
+            assert_int_equal(nrm_fxr_floor_div_((int32_t)n, d), ref_floor(n, d));
+        }
+    }
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -267,7 +291,7 @@ int main(void)
         cmocka_unit_test(test_srgb565_thresholds),
         cmocka_unit_test(test_pow_table_bound),    cmocka_unit_test(test_against_float),
         cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_transform_divides),
-        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_floor_div),           cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -2,11 +2,15 @@
  * (nrm_baked_scene, from `shellrender bake`) with every method and format
  * that has a fixed-point kernel, then with the baked plan's --method auto
  * where there is one, strip by strip, in the RAM of the smallest boards
- * (16 KB on the micro:bit and the sifive_e): buffers of 11.6 KB, strips of
- * STRIP_PIXELS (4 rows of 160 pixels, 3 of 240) and up to 512 vertices
- * (mixed-curvature has 435), leave 4.4 KB, and the linker scripts refuse a
- * build that leaves under 4 KB of stack (the deepest run, cube-hard at
- * 240x240 on the M0, used 3.7 KB).  One line a record (run by
+ * (16 KB on the micro:bit and the sifive_e): buffers of 11.6 KB leave
+ * 4.4 KB, and the linker scripts refuse a build that leaves under 4 KB of
+ * stack (the deepest run, cube-hard at 240x240 on the M0, used 3.7 KB).
+ * Of the buffers, 8.8 KB are an arena for up to 512 screen vertices
+ * (mixed-curvature has 435) and a strip's colour and depth: the scene's
+ * vertices take what they need, and the strips as many rows as the rest
+ * holds (sphere-coarse: 13 rows of 160 pixels; mixed-curvature: 5; 720
+ * pixels at least, 3 rows of 240), so that every strip costs its walk over
+ * the triangles once.  One line a record (run by
  * tools/target/run_render.sh):
  *   scene NAME WIDTH HEIGHT ROWS      the scene and the rows a strip
  *   calibrate - - 1000 INSTRUCTIONS   a loop of 2000 instructions
@@ -39,33 +43,53 @@ extern const nrm_fxr_plan *const nrm_baked_plan;
 extern const char nrm_baked_name[];
 
 #define MAX_WIDTH 240
-#ifdef TGT_FLOAT_FRAMES
-#define MAX_ROWS NRM_FXR_MAX_SIZE
-#define STRIP_PIXELS (240 * 240)
-#else
-#define MAX_ROWS 4
-#define STRIP_PIXELS 720
-#endif
 #define MAX_VERTICES 512
 #define TEXT_PIXELS 16 /* pixels a write: a row goes out in pieces, in a small buffer */
 
-static uint16_t color[STRIP_PIXELS], depth[STRIP_PIXELS];
 static int32_t span_x[MAX_WIDTH], span_y[MAX_WIDTH], span_z[MAX_WIDTH];
-static nrm_fxr_screen_vertex screen[MAX_VERTICES];
 #ifdef TGT_FLOAT_FRAMES
+#define STRIP_PIXELS (240 * 240)
+static uint16_t color_buf[STRIP_PIXELS], depth_buf[STRIP_PIXELS];
+static nrm_fxr_screen_vertex screen_buf[MAX_VERTICES];
 static nrm_flr_vertex terms[MAX_VERTICES];
+#else
+/* The arena: the scene's screen vertices first, then colour and depth (4
+ * bytes a pixel); it is reached only through those two types. */
+#define ARENA_BYTES (MAX_VERTICES * sizeof(nrm_fxr_screen_vertex) + 720 * 2 * sizeof(uint16_t))
+static uint32_t arena[ARENA_BYTES / sizeof(uint32_t)];
 #endif
 
-static int strip_rows(int width)
+/* The scene's screen vertices, and its strips' rows, colour and depth. */
+typedef struct buffers {
+    nrm_fxr_screen_vertex *screen;
+    uint16_t *color, *depth;
+    int rows;
+} buffers;
+
+static buffers buffers_for(const nrm_fxr_scene *s)
 {
-    int rows = STRIP_PIXELS / width;
-    return rows < MAX_ROWS ? rows : MAX_ROWS;
+    buffers b;
+#ifdef TGT_FLOAT_FRAMES
+    b.screen = screen_buf;
+    b.color = color_buf;
+    b.depth = depth_buf;
+    b.rows = STRIP_PIXELS / s->width;
+#else
+    size_t used = s->vertex_count * sizeof(nrm_fxr_screen_vertex); /* a multiple of 4 */
+    size_t strip_pixels = (ARENA_BYTES - used) / (2 * sizeof(uint16_t));
+    b.screen = (nrm_fxr_screen_vertex *)(void *)arena;
+    b.color = (uint16_t *)(void *)((char *)arena + used);
+    b.depth = b.color + strip_pixels;
+    b.rows = (int)(strip_pixels / (size_t)s->width);
+#endif
+    b.rows = b.rows < s->height ? b.rows : s->height;
+    return b;
 }
 
-static void send_strip(int y0, int rows, int width)
+static void send_strip(const uint16_t *color, int y0, int rows, int width)
 {
 #ifdef TGT_ONE_KERNEL
-    (void)y0; (void)rows; (void)width;
+    (void)color; (void)y0; (void)rows; (void)width;
     return;
 #endif
     char text[16 + 4 * TEXT_PIXELS];
@@ -89,10 +113,12 @@ static void send_strip(int y0, int rows, int width)
 static int frame(const char *fmt, const char *name, nrm_fxr_kernel k, const nrm_fxr_plan *plan)
 {
     const nrm_fxr_scene *s = &nrm_baked_scene;
-    const int rows = strip_rows(s->width);
+    const buffers b = buffers_for(s);
+    const int rows = b.rows;
+    nrm_fxr_screen_vertex *screen = b.screen;
     const char *head[3] = {"frame", fmt, name};
     tgt_line(head, NULL, 3);
-    nrm_fxr_strip buf = {color, depth, span_x, span_y, span_z, NULL, NULL};
+    nrm_fxr_strip buf = {b.color, b.depth, span_x, span_y, span_z, NULL, NULL};
     nrm_fxr_stats st = {0, 0, 0, {{0}}};
     tgt_meter_start();
     nrm_status r = nrm_fxr_transform(s, screen);
@@ -115,7 +141,7 @@ static int frame(const char *fmt, const char *name, nrm_fxr_kernel k, const nrm_
         tgt_meter_stop();
         if (r != NRM_OK)
             return 0;
-        send_strip(y0, s->height - y0 < rows ? s->height - y0 : rows, s->width);
+        send_strip(b.color, y0, s->height - y0 < rows ? s->height - y0 : rows, s->width);
     }
     const char *w[7] = {"count", fmt, name, NULL, NULL, NULL, NULL};
     uint32_t n[7] = {0, 0, 0, vertices, tgt_meter_take(), st.spans, st.pixels};
@@ -131,7 +157,7 @@ int main(void)
         return 1;
     }
     const char *sw[5] = {"scene", nrm_baked_name, NULL, NULL, NULL};
-    uint32_t sn[5] = {0, 0, (uint32_t)s->width, (uint32_t)s->height, (uint32_t)strip_rows(s->width)};
+    uint32_t sn[5] = {0, 0, (uint32_t)s->width, (uint32_t)s->height, (uint32_t)buffers_for(s).rows};
     tgt_line(sw, sn, 5);
     tgt_meter_init();
     const char *cal[5] = {"calibrate", "-", "-", NULL, NULL};
