@@ -220,8 +220,8 @@ static void test_floor_div(void **state)
     uint64_t r = 7;
     for (size_t i = 0; i < sizeof ds / sizeof ds[0]; i++) {
         int32_t d = ds[i];
-        int64_t ns[] = {0, 1, -1, d - 1, d, d + 1, -(int64_t)d + 1, -(int64_t)d, -(int64_t)d - 1, INT32_MAX, INT32_MIN,
-                        INT32_MIN + 1, 7 * (int64_t)d, -7 * (int64_t)d - 1};
+        int64_t D = d, ns[] = {0, 1, -1, D - 1, D, D + 1, -D + 1, -D, -D - 1, INT32_MAX, INT32_MIN, INT32_MIN + 1,
+                               7 * D, -7 * D - 1};
         for (size_t j = 0; j < sizeof ns / sizeof ns[0]; j++) {
             int64_t n = ns[j] < INT32_MIN ? INT32_MIN : ns[j] > INT32_MAX ? INT32_MAX : ns[j];
             assert_int_equal(nrm_fxr_floor_div_((int32_t)n, d), ref_floor(n, d));
