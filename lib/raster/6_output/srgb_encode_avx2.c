@@ -115,10 +115,7 @@ void nrm_srgb_rgb8_avx2_(const nrm_srgb_lut_ *t, const float *r, const float *g,
         } else {
             uint32_t lane[8];
             _mm256_storeu_si256((__m256i *)(void *)lane, pix);
-            for (size_t j = 0; j < 8 && i + j < n; j++) {
-                uint8_t *c = dst + 3 * (size_t)(px[i + j] & NRM_PX_INDEX_);
-                c[0] = (uint8_t)lane[j]; c[1] = (uint8_t)(lane[j] >> 8); c[2] = (uint8_t)(lane[j] >> 16);
-            }
+            nrm_rgb8_store_packed_(lane, px + i, n - i < 8 ? n - i : 8, dst);
         }
     }
 }

@@ -16,6 +16,17 @@
 #include "raster/5_shade/shade_kernels.h"
 #include "raster/6_output/srgb_lut.h"
 
+/* m pixels packed r | g << 8 | b << 16 in lane[0 .. m - 1] to entries
+ * px[0 .. m - 1], byte by byte, in entry order: the vector kernels' store
+ * where a run is not consecutive. */
+static inline void nrm_rgb8_store_packed_(const uint32_t *lane, const uint32_t *px, size_t m, uint8_t *dst)
+{
+    for (size_t j = 0; j < m; j++) {
+        uint8_t *c = dst + 3 * (size_t)(px[j] & NRM_PX_INDEX_);
+        c[0] = (uint8_t)lane[j]; c[1] = (uint8_t)(lane[j] >> 8); c[2] = (uint8_t)(lane[j] >> 16);
+    }
+}
+
 /* n <= NRM_SHADE_BATCH entries; r, g, b readable up to n rounded up to 16
  * (the queue's padding), which the vector paths read and never store. */
 void nrm_srgb_rgb8_(nrm_simd p, const nrm_srgb_lut_ *t, const float *r, const float *g, const float *b,
