@@ -101,6 +101,8 @@ int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, do
  * integer pipeline's plan by highlight, cli/fixed/target_plan.c). */
 int cli_auto_tolerance_below(const char *cmd, const char *text, const nrm_scene *s, double h_max, double *tol_rad,
                              double *length_weight);
+/* 1 with the budget into *levels where text is one in levels ("0.5lv"), else 0. */
+int cli_tolerance_levels(const char *text, double *levels);
 int cli_auto_plan(const char *cmd, double tol_rad, double length_weight, struct nrm_auto_plan **out);
 void cli_auto_report(FILE *f, const struct nrm_auto_plan *p, const struct nrm_render_stats *st);
 

@@ -101,6 +101,18 @@ int cmd_bake(int argc, char **argv)
     if (st != NRM_OK)
         return cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, "bake", "%s: the scene does not fit the integer pipeline: %s",
                         name ? name : "the built-in sphere", nrm_strerror(st));
+    target_choice ch = {0, {0, 0, 0}, 0, 0};
+    if (costs && (rc = target_plan_settle("bake", &tc, tolerance, b, &tp, &ch))) {
+        nrm_baked_destroy(b);
+        return rc;
+    }
+    nrm_method single = {(nrm_span_kind)ch.kernel.span, (nrm_normalizer)ch.kernel.norm};
+    char plan_text[160] = "";
+    if (costs && ch.single)
+        snprintf(plan_text, sizeof plan_text, ", a plan of one method: %s %s (its spans %.3f of the plan's with its picks, in the target's costs)",
+                 nrm_format_name((nrm_format)ch.kernel.format), nrm_method_name(single), ch.single_cost / ch.plan_cost);
+    else if (costs)
+        snprintf(plan_text, sizeof plan_text, ", a plan");
     char cmdline[1024];
     command_line(argc, argv, cmdline, sizeof cmdline);
     bake_source bs = {b, costs ? &tp.plan : NULL, name ? name : "sphere", cmdline};
@@ -109,7 +121,7 @@ int cmd_bake(int argc, char **argv)
                                                    b->scene.meshes[b->scene.mesh_count - 1].count : 0;
     if (!rc && report_text_wanted(&d))
         printf("%dx%d, %u vertices, %u triangles, %u materials, %u lights%s -> %s\n", w, h, b->scene.vertex_count,
-               triangles, b->scene.material_count, b->scene.light_count, costs ? ", a plan" : "", out);
+               triangles, b->scene.material_count, b->scene.light_count, plan_text, out);
     if (!rc && (d.json || d.csv)) {
         cJSON *o = cJSON_CreateObject();
         json_string(o, "scene", name);
@@ -121,6 +133,8 @@ int cmd_bake(int argc, char **argv)
         cJSON_AddNumberToObject(o, "materials", b->scene.material_count);
         cJSON_AddNumberToObject(o, "lights", b->scene.light_count);
         cJSON_AddBoolToObject(o, "plan", costs);
+        json_string(o, "plan_method", ch.single ? nrm_method_name(single) : NULL);
+        json_string(o, "plan_format", ch.single ? nrm_format_name((nrm_format)ch.kernel.format) : NULL);
         json_string(o, "tolerance", costs ? tolerance : NULL);
         json_string(o, "target", co.target);
         rc = report_write("bake", &d, o, NULL, NULL);

@@ -55,6 +55,12 @@ void fixed_frame_free(fixed_frame *f)
     f->normal = NULL;
 }
 
+nrm_method fixed_stats_method(int j)
+{
+    return j < NRM_SPAN_KIND_COUNT ? (nrm_method){(nrm_span_kind)j, NRM_CLASSICAL}
+                                   : (nrm_method){NRM_SPAN_NLERP, (nrm_normalizer)(j - NRM_SPAN_KIND_COUNT)};
+}
+
 void fixed_frame_rgb8(const fixed_frame *f, uint8_t *rgb)
 {
     for (size_t i = 0; i < (size_t)f->w * (size_t)f->h; i++) {

@@ -4,6 +4,7 @@
 #define SHELLRENDER_FIXED_FRAME_H
 
 #include "nrm/bake.h"
+#include "nrm/methods.h"
 
 #define FIXED_STRIP_ROWS 8 /* rows a strip on the host; the firmware's are 4 or 3 (tools/target/common/render.c), the same bytes (test_fixed_raster's test_strips_change_nothing) */
 
@@ -21,6 +22,8 @@ typedef struct fixed_frame {
 nrm_status fixed_frame_draw(const nrm_baked *b, nrm_fxr_kernel k, const nrm_fxr_plan *plan, int want_linear,
                             fixed_frame *out);
 void fixed_frame_free(fixed_frame *f);
+/* The method of a stats entry kernel_spans[f][j] (nrm/fixed_raster.h). */
+nrm_method fixed_stats_method(int j);
 
 /* RGB565 to 8 bits a channel, v * 255 / 31 (or 63) rounded: 3 bytes a pixel. */
 void fixed_frame_rgb8(const fixed_frame *f, uint8_t *rgb);

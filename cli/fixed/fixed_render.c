@@ -46,8 +46,7 @@ static void report_plan(const nrm_fxr_stats *st)
     for (int f = 0; f < NRM_FORMAT_COUNT; f++)
         for (int j = 0; j < NRM_SPAN_KIND_COUNT + NRM_NORMALIZER_COUNT; j++)
             if (st->kernel_spans[f][j]) {
-                nrm_method m = j < NRM_SPAN_KIND_COUNT ? (nrm_method){(nrm_span_kind)j, NRM_CLASSICAL}
-                                                       : (nrm_method){NRM_SPAN_NLERP, (nrm_normalizer)(j - NRM_SPAN_KIND_COUNT)};
+                nrm_method m = fixed_stats_method(j);
                 printf(" %s/%s %.1f%%;", nrm_method_name(m), nrm_format_name((nrm_format)f),
                        100.0 * st->kernel_spans[f][j] / (st->spans ? st->spans : 1));
             }
@@ -77,8 +76,7 @@ static cJSON *stats_json(const char *scene, const char *out, const render_reques
     for (int f = 0; req->is_auto && f < NRM_FORMAT_COUNT; f++)
         for (int j = 0; j < NRM_SPAN_KIND_COUNT + NRM_NORMALIZER_COUNT; j++)
             if (fr->stats.kernel_spans[f][j]) {
-                nrm_method mj = j < NRM_SPAN_KIND_COUNT ? (nrm_method){(nrm_span_kind)j, NRM_CLASSICAL}
-                                                        : (nrm_method){NRM_SPAN_NLERP, (nrm_normalizer)(j - NRM_SPAN_KIND_COUNT)};
+                nrm_method mj = fixed_stats_method(j);
                 cJSON *c = cJSON_CreateObject();
                 cJSON_AddStringToObject(c, "method", nrm_method_name(mj));
                 cJSON_AddStringToObject(c, "format", nrm_format_name((nrm_format)f));
@@ -112,6 +110,11 @@ int fixed_render_main(const char *cmd, const render_request *req, int fpu, const
     if (st != NRM_OK)
         return cli_fail(st == NRM_E_NOMEM ? EXIT_INTERNAL : EXIT_DATA, cmd, "%s: the scene does not fit the integer pipeline: %s",
                         scene ? scene : "the built-in sphere", nrm_strerror(st));
+    target_choice ch;
+    if (req->is_auto && (rc = target_plan_settle(cmd, &tc, req->tolerance, b, &tp, &ch))) {
+        nrm_baked_destroy(b);
+        return rc;
+    }
     fixed_frame fr;
     st = fixed_frame_draw(b, k, req->is_auto ? &tp.plan : NULL, 0, &fr);
     nrm_baked_destroy(b);
@@ -124,6 +127,9 @@ int fixed_render_main(const char *cmd, const render_request *req, int fpu, const
                fr.h, fpu ? "fpu" : "integer", fr.stats.spans, fr.stats.pixels, fr.stats.triangles_undrawable,
                req->is_auto ? "auto" : nrm_method_name(m), req->is_auto ? "tolerance " : "",
                req->is_auto ? req->tolerance : nrm_format_name((nrm_format)k.format), out);
+        if (req->is_auto && ch.single)
+            printf("auto: one method, its spans %.3f of the plan's with its picks in the target's costs\n",
+                   ch.single_cost / ch.plan_cost);
         if (req->is_auto)
             report_plan(&fr.stats);
     }

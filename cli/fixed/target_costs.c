@@ -57,6 +57,8 @@ static target_cost_row *row_of(target_costs *c, const char *fmt, const char *nam
     r->method = m;
     for (int k = 0; k < TARGET_COST_KINDS; k++)
         r->instructions[k] = r->cycles[k] = NAN;
+    for (int k = 0; k <= TARGET_PX_64; k++)
+        r->shade_instructions[k] = r->shade_cycles[k] = NAN;
     return r;
 }
 
@@ -68,8 +70,9 @@ static int span_kind(unsigned long M)
     return -1;
 }
 
-/* One record (without its "cycles MODEL" prefix) into c: span and normalize
- * carry a take; calibrate sets *per, the instructions a meter unit. */
+/* One record (without its "cycles MODEL" prefix) into c: span, shade and
+ * normalize carry a take, pick one; calibrate sets *per, the instructions a
+ * meter unit. */
 static void read_record(target_costs *c, const char *rec, int is_cycles, double *per)
 {
     char kind[32], fmt[32], name[64];
@@ -77,18 +80,26 @@ static void read_record(target_costs *c, const char *rec, int is_cycles, double 
     int n = sscanf(rec, "%31s %31s %63s %lu %lu", kind, fmt, name, &a, &b);
     if (n == 5 && strcmp(kind, "calibrate") == 0 && b > 0)
         *per = 2000.0 / (double)b;
-    int k = n == 5 && strcmp(kind, "span") == 0 ? span_kind(a) : n == 4 && strcmp(kind, "normalize") == 0 ? TARGET_NORMALIZE : -1;
-    if (k < 0 || (!is_cycles && *per <= 0))
+    if (!is_cycles && *per <= 0)
+        return;
+    double scale = is_cycles ? 1 : *per;
+    if (n == 5 && strcmp(kind, "pick") == 0 && a == 1) {
+        *(is_cycles ? &c->pick_cycles : &c->pick_instructions) = (double)b * scale;
+        return;
+    }
+    int shade = n == 5 && strcmp(kind, "shade") == 0;
+    int k = n == 5 && (shade || strcmp(kind, "span") == 0) ? span_kind(a) : n == 4 && strcmp(kind, "normalize") == 0 ? TARGET_NORMALIZE : -1;
+    if (k < 0)
         return;
     target_cost_row *r = row_of(c, fmt, name);
     if (!r)
         return;
-    double v = k == TARGET_NORMALIZE ? (double)a : (double)b / (double)a;
-    if (is_cycles)
-        r->cycles[k] = v;
+    double v = (k == TARGET_NORMALIZE ? (double)a : (double)b / (double)a) * scale;
+    if (shade)
+        *(is_cycles ? &r->shade_cycles[k] : &r->shade_instructions[k]) = v;
     else
-        r->instructions[k] = v * *per;
-    if (k != TARGET_NORMALIZE)
+        *(is_cycles ? &r->cycles[k] : &r->instructions[k]) = v;
+    if (k != TARGET_NORMALIZE && !shade)
         ++*(is_cycles ? &c->cycle_spans : &c->spans);
 }
 
@@ -99,6 +110,7 @@ int target_costs_read(const char *cmd, const char *path, const char *model, targ
         return cli_fail(EXIT_NOINPUT, cmd, "cannot read the costs '%s'", path);
     out->model = model;
     out->n = out->spans = out->cycle_spans = 0;
+    out->pick_instructions = out->pick_cycles = NAN;
     char line[256], prefix[96];
     double per = 0;
     size_t plen = model ? (size_t)snprintf(prefix, sizeof prefix, "cycles %s ", model) : 0;

@@ -24,12 +24,15 @@ typedef struct target_cost_row {
     nrm_method method;
     double instructions[TARGET_COST_KINDS]; /* NAN where the file has no such record */
     double cycles[TARGET_COST_KINDS];       /* in the model read; NAN where none */
+    /* the integer pipeline's normals and shading, a pixel on spans of 4, 16, 64 (shade records): NAN where none */
+    double shade_instructions[TARGET_PX_64 + 1], shade_cycles[TARGET_PX_64 + 1];
 } target_cost_row;
 
 #define TARGET_MAX_ROWS 128
 typedef struct target_costs {
     const char *model; /* the cycles read (NULL: none): a plan is in these, else in instructions */
     size_t n, spans, cycle_spans; /* rows; span records read, in instructions and in the model's cycles */
+    double pick_instructions, pick_cycles; /* a span's pick from a plan (the pick record); NAN where none */
     target_cost_row row[TARGET_MAX_ROWS]; /* in the file's order */
 } target_costs;
 

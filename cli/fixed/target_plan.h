@@ -4,6 +4,7 @@
 #define SHELLRENDER_TARGET_PLAN_H
 
 #include "fixed/target_costs.h"
+#include "nrm/bake.h"
 #include "nrm/fixed_raster.h"
 #include "nrm/scene.h"
 
@@ -27,5 +28,23 @@ typedef struct target_plan {
  * error, each by the scene's own level slope).  Costs of 64-pixel spans
  * stand for longer ones.  0, or the exit code after the error. */
 int target_plan_build(const char *cmd, const target_costs *costs, const char *tolerance, const nrm_scene *s, target_plan *out);
+
+/* What target_plan_settle() chose, and the frame's modelled costs (the
+ * target's shade and pick records over the frame's spans and pixels). */
+typedef struct target_choice {
+    int single;            /* the plan became one kernel */
+    nrm_fxr_kernel kernel; /* that kernel */
+    double plan_cost, single_cost; /* the frame's, with the plan's picks; with the kernel alone (0: none cheaper) */
+} target_choice;
+
+/* The plan for the view b bakes, where the budget is in levels and the
+ * costs have shade and pick records: the frame's cost with the plan (each
+ * span's kernel, and a pick a span) against each single kernel's; where
+ * one costs less and keeps every pixel of b within the budget against the
+ * exact model (fixed_compare.h), the plan becomes that kernel alone
+ * (nrm_fxr_plan: a plan of one kernel draws with no pick).  Else, and for
+ * an angle budget, the plan stays.  0, or the exit code after the error. */
+int target_plan_settle(const char *cmd, const target_costs *costs, const char *tolerance, const nrm_baked *b,
+                       target_plan *tp, target_choice *out);
 
 #endif

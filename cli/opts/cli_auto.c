@@ -97,6 +97,16 @@ int cli_auto_tolerance_below(const char *cmd, const char *text, const nrm_scene 
     return cli_fail(EXIT_USAGE, cmd, "bad --tolerance '%s': expected an angle such as 0.05deg or 8-bit levels such as 0.5lv", text);
 }
 
+int cli_tolerance_levels(const char *text, double *levels)
+{
+    char *end;
+    double v = isspace((unsigned char)text[0]) ? 0 : strtod(text, &end);
+    if (isspace((unsigned char)text[0]) || end == text || !(v > 0) || !isfinite(v) || strcmp(end, "lv") != 0)
+        return 0;
+    *levels = v;
+    return 1;
+}
+
 int cli_auto_plan(const char *cmd, double tol_rad, double length_weight, nrm_auto_plan **out)
 {
     static nrm_auto_costs costs; /* measured once a run */

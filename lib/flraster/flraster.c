@@ -339,6 +339,7 @@ static void draw_span(strip *cx, const tri *t, const int32_t k[3], int row, int3
         cx->st->spans++;
         cx->st->pixels += shaded;
         cx->st->kernel_spans[NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + cx->m]++;
+        cx->st->kernel_pixels[NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + cx->m] += shaded;
     }
 }
 

@@ -5,7 +5,7 @@
 #include "fixed/fixed_internal.h"
 #include "fxraster/edges.h"
 #include "fxraster/strip_clear.h"
-#include "fxraster/fxraster_shade.h"
+#include "fxraster/fxraster_span.h"
 #include "nrm/fixed_raster.h"
 
 #define ONE28 ((int64_t)1 << 28)
@@ -190,16 +190,6 @@ static void normals_at(const tri *t, const uint32_t ba[3], const uint32_t bb[3],
     }
 }
 
-static uint32_t sq30(const int32_t n[3]) /* |n|^2 in Q30 for Q28 n, |n| <= 1 */
-{
-    uint32_t s = 0;
-    NRM_FX_UNROLL3_
-    for (int k = 0; k < 3; k++) { int32_t q = n[k] >> 13; s += (uint32_t)(q * q); }
-    return s;
-}
-
-static uint32_t dist1(uint32_t l) { return l > (1u << 30) ? l - (1u << 30) : (1u << 30) - l; }
-
 /* The first triangle from ti on (or end) not wholly above row centre c0 or
  * below c1: most of a strip's triangles, skipped in a loop of their own (in
  * the strip's loop, its registers spill on the M0). */
@@ -219,76 +209,6 @@ static int supported(nrm_fxr_kernel k)
     nrm_method m = {(nrm_span_kind)k.span, (nrm_normalizer)k.norm};
     return k.format != NRM_FORMAT_F32 && k.format < NRM_FORMAT_COUNT && k.span < NRM_SPAN_KIND_COUNT &&
            k.norm < NRM_NORMALIZER_COUNT && nrm_fx_has_kernel_(m);
-}
-
-/* The highlight bin (nrm/fixed_raster.h) of a span with Q28 ends na, nb
- * scaled by s15 (Q15), for D (Q30). */
-static uint32_t highlight_bin(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh, const int32_t na[3],
-                              const int32_t nb[3], uint32_t s15, uint32_t D)
-{
-    if (D > (1u << 29))
-        return p->highlight_bins - 1;
-    int32_t top = 0; /* max over lights and ends of N.H before the scale, Q28 */
-    for (const nrm_fxr_light_term_ *t = sh->light, *end = t + sh->n; t < end; t++) {
-        int32_t da = (na[0] >> 13) * t->h[0], db = (nb[0] >> 13) * t->h[0];
-        da += (na[1] >> 13) * t->h[1];
-        db += (nb[1] >> 13) * t->h[1];
-        da += (na[2] >> 13) * t->h[2];
-        db += (nb[2] >> 13) * t->h[2];
-        top = da > top ? da : top;
-        top = db > top ? db : top;
-    }
-    uint32_t q = (((uint32_t)top >> 13) * s15) >> 15;        /* Q15 */
-    uint32_t bound = q + ((q * (D >> 15)) >> 15) + 2;        /* rounded up past the truncations */
-    uint32_t hb = 0, n = p->highlight_bins - 1;
-    while (hb < n && bound > p->h_upper[hb])
-        hb++;
-    return hb;
-}
-
-/* v s^2 for a Q30 v below 2^31 and the scale s in Q15 (s15 < 1.5 2^15): Q30, by two rounded steps. */
-static uint32_t scaled_sq(uint32_t v, uint32_t s15)
-{
-    return (((((v + (1u << 14)) >> 15) * s15 + (1u << 14)) >> 15) * s15);
-}
-
-/* The plan's cell for the span of M pixels with Q28 ends na, nb, |n|^2 in
- * Q30 sqa, sqb (sq30()), scaled by s (Q30) toward unit length.  D from
- * |a|^2 = s^2 sqa and |a - b|^2 / 4 = s^2 |(na - nb) / 2|^2: sq30()'s
- * truncations move |a|^2 by under 1.1e-4, the scale's roundings by under
- * 0.8e-4, within the plan's margin (cli/fixed/target_plan.c). */
-static nrm_fxr_kernel plan_pick(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh, const int32_t na[3],
-                                const int32_t nb[3], uint32_t sqa, uint32_t sqb, uint32_t s, uint32_t M, int halves)
-{
-    /* each bin as soon as its inputs are: la and lb, then D, die early (the M0's eight low registers) */
-    uint32_t s15 = s >> 15, la = scaled_sq(sqa, s15), lb = scaled_sq(sqb, s15), half = 0;
-    uint32_t gap = la > lb ? la - lb : lb - la, big = la > lb ? la : lb;
-    uint32_t t = gap <= (1u << 19) ? 0 : gap <= 429496729u && gap * 10 <= big ? 1 : 2; /* gap <= big / 10: no divide, no 64 bits */
-    uint32_t ea = dist1(la), eb = dist1(lb), e = ea > eb ? ea : eb;
-    NRM_FX_UNROLL3_
-    for (int k = 0; k < 3; k++) {
-        int32_t d = (na[k] - nb[k] + (1 << 13)) >> 14; /* (a - b) / 2 before the scale, Q15 */
-        half += (uint32_t)(d * d);
-    }
-    uint32_t D = half >= (1u << 30) ? UINT32_MAX : e + scaled_sq(half, s15); /* beyond 90 deg: the last bin */
-    if (D < e)
-        D = UINT32_MAX;
-    uint32_t hb = p->highlight_bins < 2 || !sh->pow ? 0 : highlight_bin(p, sh, na, nb, s15, D);
-    uint32_t i = 0, n = p->psi_bins;
-    if (halves) { /* ascending and n <= 31: the count of edges below D, as the search below */
-        i = n > 15 && D > p->d_upper[15] ? 16 : 0;
-        i += i + 7 < n && D > p->d_upper[i + 7] ? 8 : 0;
-        i += i + 3 < n && D > p->d_upper[i + 3] ? 4 : 0;
-        i += i + 1 < n && D > p->d_upper[i + 1] ? 2 : 0;
-        i += i < n && D > p->d_upper[i];
-    } else {
-        while (i < n && D > p->d_upper[i])
-            i++;
-    }
-    uint32_t j = 0; /* the least j with M <= 2^(j+1): (M - 1) >> (j + 1) = 0 */
-    for (uint32_t m = (M - 1) >> 1, L = p->length_bins - 1; m && j < L; m >>= 1)
-        j++;
-    return p->cell[((hb * NRM_FXR_PLAN_RATIOS + t) * (n + 1) + i) * p->length_bins + j];
 }
 
 /* Q28 n scaled by s (Q30) into format f's raw value, round(|n| s / 2^k)
@@ -319,23 +239,13 @@ NRM_FX_NOINLINE_ static void ends_to_format(nrm_format f, const int32_t na[3], c
     }
 }
 
-/* Whether the angle bin's search may go by halves (plan_pick()): d_upper
- * ascends, as nrm/fixed_raster.h has it, and psi_bins <= 31. */
-static int plan_halves(const nrm_fxr_plan *p)
-{
-    int d = p->psi_bins <= 31;
-    for (uint32_t i = 1; d && i < p->psi_bins; i++)
-        d = p->d_upper[i - 1] <= p->d_upper[i];
-    return d;
-}
-
 typedef struct strip_ctx {
     const nrm_fxr_scene *s;
     const nrm_fxr_strip *buf;
     const nrm_fxr_plan *plan;
     nrm_fxr_kernel k;
     uint32_t checked[4]; /* the plan's kernels checked so far (packed; 0: none) */
-    int halves;          /* plan_halves(plan) */
+    int halves;          /* nrm_fxr_plan_halves_(plan) */
     nrm_fxr_shader_ sh;
     nrm_fxr_stats *st;
     int y0;
@@ -405,14 +315,11 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     weights(pb, ws, bb);
     int32_t na[3], nb[3];
     normals_at(t, ba, bb, na, nb);
-    /* the pair's rescale toward unit length: one Newton step for 1/sqrt of the
-     * mean square, s = (3 - m) / 2 (seed eq. (4) corrected); the same s for both */
-    uint32_t sqa = sq30(na), sqb = sq30(nb), m = (sqa >> 1) + (sqb >> 1) + (sqa & sqb & 1u);
-    uint32_t dm = (3u << 30) - m, s = m <= 3u << 30 ? dm >> 1 : dm >> 1 | 1u << 31; /* the 64-bit halves' low words */
+    uint32_t sqa, sqb, s = nrm_fxr_pair_scale_(na, nb, &sqa, &sqb); /* the pair's rescale toward unit length */
     view_at(cx, t, k, x0 + (M - 1) / 2); /* V, L, H: the shader's, and the plan's highlight */
     nrm_fxr_kernel kk = cx->k;
     if (cx->plan) {
-        kk = plan_pick(cx->plan, &cx->sh, na, nb, sqa, sqb, s, (uint32_t)M, cx->halves);
+        kk = nrm_fxr_plan_pick_(cx->plan, &cx->sh, na, nb, sqa, sqb, s, (uint32_t)M, cx->halves);
         uint32_t key = 1u << 24 | (uint32_t)kk.format << 16 | (uint32_t)kk.span << 8 | kk.norm;
         if (key != cx->checked[0] && key != cx->checked[1] && key != cx->checked[2] && key != cx->checked[3]) {
             if (!supported(kk)) /* a plan's cells are checked where a span picks them */
@@ -426,27 +333,23 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     ends_to_format(f, na, nb, s, &A, &B);
     nrm_method mm = {(nrm_span_kind)kk.span, (nrm_normalizer)kk.norm};
     int32_t *X = cx->buf->x, *Y = cx->buf->y, *Z = cx->buf->z;
-    /* kk is supported(), to_format() saturates into f, and 1 <= M <= NRM_FXR_MAX_SIZE */
-    nrm_status r = nrm_fx_span_checked_(f, mm, A, B, (size_t)M, X, Y, Z);
-    if (r == NRM_E_ARG) { /* a zero endpoint: Phong's value, as the float rasterizer */
-        mm = (nrm_method){NRM_SPAN_NLERP, NRM_CLASSICAL};
-        r = nrm_fx_span_checked_(f, mm, A, B, (size_t)M, X, Y, Z);
-    }
-    if (r != NRM_OK)
-        return r;
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
     uint16_t *lin = cx->buf->linear ? cx->buf->linear + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
     int32_t *nrm = cx->buf->normal ? cx->buf->normal + 3 * (size_t)(row - cx->y0) * (size_t)cx->s->width : NULL;
-    /* nlerp by the exact normalizer or newton's steps: components within 2^F (1 + 2^-13), below 1.125 */
-    int bounded = mm.span == NRM_SPAN_NLERP && (mm.norm == NRM_CLASSICAL || mm.norm == NRM_ROBUST ||
-                                                mm.norm == NRM_NEWTON || mm.norm == NRM_NEWTON2 || mm.norm == NRM_NEWTON3);
-    nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), bounded, depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
-                        nrm ? nrm + 3 * x0 : NULL};
-    uint32_t shaded = nrm_fxr_shade_span_(&cx->sh, &px, &z0, M);
+    nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), 0, depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
+                        nrm ? nrm + 3 * x0 : NULL, {0, 0, 0, 0, 0, 0, 0}};
+    uint32_t shaded;
+    /* kk is supported(), to_format() saturates into f, and 1 <= M <= NRM_FXR_MAX_SIZE; the ends' components
+     * and lengths lie within 1.5 (|na|, |nb| <= 1 and s^2 |na|^2 <= |na|^2 (3 - |na|^2 / 2)^2 / 4 <= 1.5625) */
+    nrm_status r = nrm_fxr_span_shade_(&cx->sh, f, &mm, A, B, &px, &z0, M, &shaded);
+    if (r != NRM_OK)
+        return r;
     if (cx->st) {
         cx->st->spans++;
         cx->st->pixels += shaded;
-        cx->st->kernel_spans[f][mm.span == NRM_SPAN_NLERP ? NRM_SPAN_KIND_COUNT + mm.norm : mm.span]++;
+        int j = mm.span == NRM_SPAN_NLERP ? NRM_SPAN_KIND_COUNT + mm.norm : mm.span;
+        cx->st->kernel_spans[f][j]++;
+        cx->st->kernel_pixels[f][j] += shaded;
     }
     return NRM_OK;
 }
@@ -485,6 +388,19 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
     return NRM_OK;
 }
 
+/* The kernel every cell of plan p holds, into *k; 0 where two differ (the
+ * first difference ends the search). */
+static int plan_single(const nrm_fxr_plan *p, nrm_fxr_kernel *k)
+{
+    size_t n = (size_t)p->highlight_bins * NRM_FXR_PLAN_RATIOS * (p->psi_bins + 1) * p->length_bins;
+    for (size_t i = 1; i < n; i++)
+        if (p->cell[i].format != p->cell[0].format || p->cell[i].span != p->cell[0].span ||
+            p->cell[i].norm != p->cell[0].norm)
+            return 0;
+    *k = p->cell[0];
+    return 1;
+}
+
 nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, nrm_fxr_kernel k,
                               const nrm_fxr_plan *plan, int y0, int rows, const nrm_fxr_strip *buf, nrm_fxr_stats *st)
 {
@@ -498,9 +414,11 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         if (!plan->psi_bins || !plan->length_bins || !plan->highlight_bins || !plan->d_upper || !plan->cell ||
             (plan->highlight_bins > 1 && !plan->h_upper))
             return NRM_E_ARG;
-    } else if (!supported(k)) {
-        return NRM_E_UNSUPPORTED;
+        if (plan_single(plan, &k))
+            plan = NULL;
     }
+    if (!plan && !supported(k))
+        return NRM_E_UNSUPPORTED;
     if (rows > s->height - y0)
         rows = s->height - y0;
     size_t n = (size_t)rows * (size_t)s->width;
@@ -508,7 +426,7 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     strip_ctx cx; /* the shader's terms are set by nrm_fxr_shader_material_ before a triangle is drawn */
     cx.s = s; cx.buf = buf; cx.plan = plan; cx.k = k; cx.st = st; cx.y0 = y0;
     cx.checked[0] = cx.checked[1] = cx.checked[2] = cx.checked[3] = 0;
-    cx.halves = plan ? plan_halves(plan) : 0;
+    cx.halves = plan ? nrm_fxr_plan_halves_(plan) : 0;
     cx.sh.n = 0;
     cx.sh.pow = NULL;
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */

@@ -11,7 +11,6 @@
  * table; test_fixed_raster measures it as the shader reads it). */
 #include "fixed/fixed_internal.h"
 #include "fxraster/fxraster_shade.h"
-#include "fxraster/srgb565.h"
 
 static int32_t q14_to_q13(int32_t v) { return (int32_t)nrm_fx_round_shift_(v, 1); }
 
@@ -56,32 +55,16 @@ void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32
 NRM_FX_INLINE_ uint16_t shade(const nrm_fxr_shader_ *sh, uint32_t lights, int32_t nx, int32_t ny, int32_t nz,
                               uint16_t *linear)
 {
-    uint32_t r = sh->ambient[0], g = sh->ambient[1], b = sh->ambient[2];
+    uint32_t rgb[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
     for (uint32_t i = 0; i < lights; i++) {
         const nrm_fxr_light_term_ *t = &sh->light[i];
         int32_t d = DOT29(t->l, nx, ny, nz);
         if (d <= 0)
             continue;
-        uint32_t nl = ((uint32_t)d + 8192) >> 14; /* Q15 */
-        if (nl > 32768) nl = 32768;
-        r += (t->kd[0] * nl + 1024) >> 11;
-        g += (t->kd[1] * nl + 1024) >> 11;
-        b += (t->kd[2] * nl + 1024) >> 11;
         int32_t e = sh->pow ? DOT29(t->h, nx, ny, nz) : 0;
-        if (e > 0) {
-            uint32_t pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + 4096) >> 13) >> 2; /* Q14 */
-            r += (t->ks[0] * pw + 512) >> 10; /* 0 for pw = 0 */
-            g += (t->ks[1] * pw + 512) >> 10;
-            b += (t->ks[2] * pw + 512) >> 10;
-        }
+        nrm_fxr_add_light_(sh, t, ((uint32_t)d + 8192) >> 14, e > 0, ((uint32_t)e + 4096) >> 13, rgb);
     }
-    r = r > 65535 ? 65535 : r;
-    g = g > 65535 ? 65535 : g;
-    b = b > 65535 ? 65535 : b;
-    if (linear) {
-        linear[0] = (uint16_t)r; linear[1] = (uint16_t)g; linear[2] = (uint16_t)b;
-    }
-    return nrm_fxr_rgb565_(r, g, b);
+    return nrm_fxr_pack_(rgb, linear);
 }
 
 uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear)
@@ -114,25 +97,14 @@ NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *p
     }
     const nrm_fxr_light_term_ *t = &sh->light[0];
     int32_t d = DOT29(t->l, nx, ny, nz);
-    uint32_t r = sh->ambient[0], g = sh->ambient[1], b = sh->ambient[2];
+    uint32_t rgb[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
     if (d > 0) {
         int32_t e = sh->pow ? DOT29(t->h, nx, ny, nz) : 0;
         uint32_t nl = ((uint32_t)d + (8192u >> up)) >> (14 - up); /* Q15 */
-        if (nl > 32768) nl = 32768;
-        r += (t->kd[0] * nl + 1024) >> 11;
-        g += (t->kd[1] * nl + 1024) >> 11;
-        b += (t->kd[2] * nl + 1024) >> 11;
-        if (e > 0) {
-            uint32_t pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + (4096u >> up)) >> (13 - up)) >> 2; /* Q14 */
-            r += (t->ks[0] * pw + 512) >> 10;
-            g += (t->ks[1] * pw + 512) >> 10;
-            b += (t->ks[2] * pw + 512) >> 10;
-        }
+        uint32_t nh = ((uint32_t)e + (4096u >> up)) >> (13 - up); /* Q16 */
+        nrm_fxr_add_light_(sh, t, nl, e > 0, nh, rgb);
     }
-    r = r > 65535 ? 65535 : r;
-    g = g > 65535 ? 65535 : g;
-    b = b > 65535 ? 65535 : b;
-    return nrm_fxr_rgb565_(r, g, b);
+    return nrm_fxr_pack_(rgb, NULL);
 }
 #define PIXEL1_(name, up, bounded)                                                                    \
     NRM_FX_NOINLINE_ static uint16_t name(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i) \
@@ -145,35 +117,18 @@ PIXEL1_(pixel1_q13_bounded, 3, 1)
 PIXEL1_(pixel1_q16_bounded, 0, 1)
 #undef PIXEL1_
 
-/* The span's loop for one light (q2.13's shift up of 3, q16.16's of 0). */
-NRM_FX_INLINE_ uint32_t span1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, nrm_fxr_zdda_ z, int32_t M,
-                              uint16_t (*pixel)(const nrm_fxr_shader_ *, const nrm_fxr_span_ *, int32_t))
-{
-    uint32_t shaded = 0;
-    uint16_t *depth = px->depth;
-    for (int32_t i = 0; i < M; i++, z.z += z.dz) {
-        int32_t zi = (int32_t)(z.z >> 32);
-        if (zi >= depth[i])
-            continue;
-        depth[i] = (uint16_t)zi;
-        px->color[i] = pixel(sh, px, i);
-        shaded++;
-    }
-    return shaded;
-}
-
 uint32_t nrm_fxr_shade_span_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z0, int32_t M)
 {
     nrm_fxr_zdda_ z = *z0;
     if (sh->n == 1 && !px->lin && !px->nrm && (px->up == 3 || px->up == 0))
     {
         if (px->up == 3 && px->bounded)
-            return span1(sh, px, z, M, pixel1_q13_bounded);
+            return nrm_fxr_span_loop_(sh, px, z, M, pixel1_q13_bounded);
         if (px->up == 3)
-            return span1(sh, px, z, M, pixel1_q13);
+            return nrm_fxr_span_loop_(sh, px, z, M, pixel1_q13);
         if (px->bounded)
-            return span1(sh, px, z, M, pixel1_q16_bounded);
-        return span1(sh, px, z, M, pixel1_q16);
+            return nrm_fxr_span_loop_(sh, px, z, M, pixel1_q16_bounded);
+        return nrm_fxr_span_loop_(sh, px, z, M, pixel1_q16);
     }
     uint32_t shaded = 0;
     int up = px->up;

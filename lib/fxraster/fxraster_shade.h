@@ -4,6 +4,7 @@
 
 #include "fixed/fixed_internal.h"
 #include "nrm/fixed_raster.h"
+#include "fxraster/srgb565.h"
 
 /* One light for one material and span: L and H unit in Q13, colour times
  * diffuse and specular in Q12; spec = 0 when the material has none. */
@@ -29,21 +30,78 @@ NRM_FX_INLINE_ uint32_t nrm_fxr_pow_lookup_(const uint16_t *T, uint32_t nh)
     return T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 32) >> 6);
 }
 
+/* One light's diffuse and specular added to rgb (Q16): N.L as nl in Q15
+ * (clamped to 1), the specular where spec (N.H > 0) from N.H as nh in Q16. */
+NRM_FX_INLINE_ void nrm_fxr_add_light_(const nrm_fxr_shader_ *sh, const nrm_fxr_light_term_ *t, uint32_t nl, int spec,
+                                       uint32_t nh, uint32_t rgb[3])
+{
+    if (nl > 32768)
+        nl = 32768;
+    rgb[0] += (t->kd[0] * nl + 1024) >> 11;
+    rgb[1] += (t->kd[1] * nl + 1024) >> 11;
+    rgb[2] += (t->kd[2] * nl + 1024) >> 11;
+    if (spec) {
+        uint32_t pw = nrm_fxr_pow_lookup_(sh->pow, nh) >> 2; /* Q14 */
+        rgb[0] += (t->ks[0] * pw + 512) >> 10; /* 0 for pw = 0 */
+        rgb[1] += (t->ks[1] * pw + 512) >> 10;
+        rgb[2] += (t->ks[2] * pw + 512) >> 10;
+    }
+}
+
+/* rgb (Q16) clamped to 65535 a channel: RGB565, and into linear[0..2]
+ * where linear is not NULL. */
+NRM_FX_INLINE_ uint16_t nrm_fxr_pack_(const uint32_t rgb[3], uint16_t *linear)
+{
+    uint32_t r = rgb[0] > 65535 ? 65535 : rgb[0], g = rgb[1] > 65535 ? 65535 : rgb[1], b = rgb[2] > 65535 ? 65535 : rgb[2];
+    if (linear) {
+        linear[0] = (uint16_t)r; linear[1] = (uint16_t)g; linear[2] = (uint16_t)b;
+    }
+    return nrm_fxr_rgb565_(r, g, b);
+}
+
 /* Depth along a span of M pixels, z_a + (z_b - z_a) i / (M - 1) truncated
  * toward zero: the high word of z after i steps of dz (mod 2^64). */
 typedef struct nrm_fxr_zdda_ {
     uint64_t z, dz;
 } nrm_fxr_zdda_;
 
+/* An nlerp span's dots at pixel i, stepped mod 2^32 (shade_dots.c): N.L is
+ * l + i dl, N.H h + i dh (Q29), |N|^2 s + i ds + i (i - 1) / 2 dds (Q29). */
+typedef struct nrm_fxr_dots_ {
+    uint32_t l, dl, h, dh, s, ds, dds;
+} nrm_fxr_dots_;
+
 /* A span's pixels from its first: the kernel's normals (shifted up by up
- * to Q16; bounded: its kernel keeps them within 1.125), depth, outputs (lin
- * and nrm may be NULL). */
+ * to Q16; bounded: its kernel keeps them within 1.125), or the dots where
+ * the span is shaded in dot-product space; depth, outputs (lin and nrm may
+ * be NULL). */
 typedef struct nrm_fxr_span_ {
-    const int32_t *X, *Y, *Z;
+    int32_t *X, *Y, *Z;
     int up, bounded;
     uint16_t *depth, *color, *lin;
     int32_t *nrm;
+    nrm_fxr_dots_ dots;
 } nrm_fxr_span_;
+
+/* The span's loop for one light and no outputs but colour: pixel i's colour
+ * from pixel() where it passes the depth test; how many did.  pixel() is
+ * out of line, so that the loop keeps its registers. */
+NRM_FX_INLINE_ uint32_t nrm_fxr_span_loop_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, nrm_fxr_zdda_ z,
+                                           int32_t M,
+                                           uint16_t (*pixel)(const nrm_fxr_shader_ *, const nrm_fxr_span_ *, int32_t))
+{
+    uint32_t shaded = 0;
+    uint16_t *depth = px->depth;
+    for (int32_t i = 0; i < M; i++, z.z += z.dz) {
+        int32_t zi = (int32_t)(z.z >> 32);
+        if (zi >= depth[i])
+            continue;
+        depth[i] = (uint16_t)zi;
+        px->color[i] = pixel(sh, px, i);
+        shaded++;
+    }
+    return shaded;
+}
 
 /* The material's terms, once a triangle: colours and, for directional
  * lights, L (and H once the span's V is known). */
@@ -57,5 +115,15 @@ uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny,
 /* The span's M pixels in front of the depth: each one's depth, colour (and
  * linear colour and normal where asked); how many. */
 uint32_t nrm_fxr_shade_span_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M);
+/* Whether nrm_fxr_shade_dots_() shades nlerp spans of normalizer m: newton,
+ * newton-2, newton-3 and taylor. */
+int nrm_fxr_dots_normalizer_(nrm_normalizer m);
+/* nrm_fxr_shade_span_() for an nlerp span of such a normalizer with one
+ * light and q2.13 ends whose components and lengths lie within 1.5 (so
+ * every |N|^2 along it is below 2.25), its normals not computed but shaded
+ * in dot-product space (shade_dots.c); px's X, Y, Z, up and bounded are not
+ * read, its dots written. */
+uint32_t nrm_fxr_shade_dots_(const nrm_fxr_shader_ *sh, nrm_normalizer m, nrm_fx3 A, nrm_fx3 B,
+                             nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M);
 
 #endif

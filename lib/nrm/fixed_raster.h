@@ -107,7 +107,9 @@ typedef struct nrm_fxr_kernel { uint8_t format, span, norm; } nrm_fxr_kernel;
  * every light's H, bounded by max(Na.H, Nb.H) (1 + D) for D <= 1/2;
  * highlight bin h < highlight_bins - 1 holds a bound at most h_upper[h] (Q15,
  * ascending), the last bin every larger one, and bin 0 every span of a
- * material without specular.  One highlight bin: h_upper unread.
+ * material without specular.  One highlight bin: h_upper unread.  A plan
+ * whose cells all hold one kernel draws as that kernel alone, with no pick
+ * a span (the plan bake makes where one method costs less than picking).
  * cell[((h * NRM_FXR_PLAN_RATIOS + t) * (psi_bins + 1) + i) * length_bins + j]. */
 #define NRM_FXR_PLAN_RATIOS 3
 typedef struct nrm_fxr_plan {
@@ -134,6 +136,7 @@ typedef struct nrm_fxr_stats {
     uint32_t spans, pixels;        /* span pixels, and pixels shaded (won depth) */
     /* spans each kernel drew: [format][span kind], nlerp at [format][NRM_SPAN_KIND_COUNT + normalizer] */
     uint32_t kernel_spans[NRM_FORMAT_COUNT][NRM_SPAN_KIND_COUNT + NRM_NORMALIZER_COUNT];
+    uint32_t kernel_pixels[NRM_FORMAT_COUNT][NRM_SPAN_KIND_COUNT + NRM_NORMALIZER_COUNT]; /* and the pixels it shaded */
 } nrm_fxr_stats;
 
 /* The background, RGB565 of black. */

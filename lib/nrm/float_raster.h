@@ -49,7 +49,8 @@ nrm_status nrm_flr_vertices(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex 
  * norm.  buf->linear and buf->normal as nrm_fxr_draw_strip() fills them
  * (normal: N r in Q16).  NRM_E_ARG for a bad strip, NULL buffers or an
  * unknown normalizer, NRM_E_RANGE for over NRM_FXR_MAX_LIGHTS lights.  Adds
- * to *st when st is not NULL (kernel_spans[NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + norm]). */
+ * to *st when st is not NULL (kernel_spans and kernel_pixels at
+ * [NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + norm]). */
 nrm_status nrm_flr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, const nrm_flr_vertex *fv,
                               nrm_normalizer norm, int y0, int rows, const nrm_fxr_strip *buf, nrm_fxr_stats *st);
 

@@ -861,14 +861,25 @@ static void test_targets(void **state)
     assert_int_equal(run("render sphere-coarse --method auto --target m0 -o build/bad.png"), 64); /* the float pipeline */
     assert_non_null(strstr(err, "--target goes with --pipeline integer"));
     assert_int_equal(run("render sphere-coarse --pipeline integer --target m0 -o build/bad.png"), 64); /* not auto */
-    assert_int_equal(run("bake mixed-curvature --target m0 -o build/cli-m0.c"), 0);
+    /* at 0.5 levels bake settles mixed-curvature's plan on one method, and says at what modelled cost against
+     * the picks: each target's own, in its cycles (an angle budget keeps the picking plan, the same on each) */
+    static char settled[4][200];
+    const char *bakes[4] = {"bake mixed-curvature --target m0 -o build/cli-m0.c", "bake mixed-curvature --target m4f -o build/cli-m4f.c",
+                            "bake mixed-curvature --costs data/targets/m4f.costs --target m4f -o build/cli-m4f-file.c",
+                            "bake mixed-curvature --costs data/targets/m4f.costs -o build/cli-m4f-ins.c"};
+    for (int i = 0; i < 4; i++) {
+        assert_int_equal(run(bakes[i]), 0);
+        const char *a = strstr(out, ", a plan of one method: q2.13 newton-3 (its spans 0."), *e = a ? strstr(a, " -> ") : NULL;
+        if (!a || !e || e - a >= (ptrdiff_t)sizeof settled[i])
+            fail_msg("'%s': %s", bakes[i], out);
+        memcpy(settled[i], a, (size_t)(e - a));
+    }
+    assert_string_equal(baked_plan("build/cli-m4f.c"), baked_plan("build/cli-m4f-file.c"));
+    assert_string_equal(settled[1], settled[2]);     /* the m4f's own table */
+    assert_string_not_equal(settled[0], settled[1]); /* its cycles, not the m0's */
+    assert_string_not_equal(settled[1], settled[3]); /* cycles, not instructions */
+    assert_int_equal(run("bake mixed-curvature --target m0 --tolerance 0.3deg -o build/cli-m0-deg.c"), 0);
     assert_non_null(strstr(out, ", a plan -> "));
-    assert_int_equal(run("bake mixed-curvature --target m4f -o build/cli-m4f.c"), 0);
-    assert_int_equal(run("bake mixed-curvature --costs data/targets/m4f.costs --target m4f -o build/cli-m4f-file.c"), 0);
-    assert_int_equal(run("bake mixed-curvature --costs data/targets/m4f.costs -o build/cli-m4f-ins.c"), 0);
-    assert_string_equal(baked_plan("build/cli-m4f.c"), baked_plan("build/cli-m4f-file.c")); /* the m4f's own table */
-    assert_string_not_equal(baked_plan("build/cli-m0.c"), baked_plan("build/cli-m4f.c")); /* its cycles, not the m0's */
-    assert_string_not_equal(baked_plan("build/cli-m4f.c"), baked_plan("build/cli-m4f-ins.c")); /* cycles, not instructions */
     assert_int_equal(run("render mixed-curvature --pipeline integer --method auto --target rv32 -o build/cli-rv32.png"), 0);
     assert_non_null(strstr(out, "\nauto: "));
     assert_int_equal(run("bake sphere-coarse --costs build/no-such-costs --target m0 -o build/bad.c"), 66);

@@ -14,7 +14,8 @@
 # On mixed-curvature, --method auto at 0.5 levels, planned from this
 # target's table in its cycles (the Makefile's TGT_PLAN): every pixel within 0.5 levels of the exact model (and
 # on five more scenes, drawn by the host build; and at 0.25, 2 and 8 levels
-# on three).  Its frame's instructions over those of the cheapest single
+# on three; the plan as it picks a span's kernel and as bake settles it).
+# Its frame's instructions over those of the cheapest single
 # method that meets the budget at every pixel are printed, not enforced;
 # where make bench-targets measured cycles, the same in each model's cycles.
 set -u
@@ -57,19 +58,26 @@ if [ -f "$r" ]; then
         tgt_auto_ratio "$r" "$c" | awk -v l="$tgt_label" '$1 != "instructions" { printf "%s: auto on mixed-curvature, 0.5 lv everywhere, %s of %s %s %s cycles\n", l, $2, $3, $4, $1 }'
     fi
 fi
-# auto's budget on more scenes, from the same plan (frame_errors draws with the host build, byte for byte the target's)
+# auto's budget on more scenes, from the same plan (frame_errors draws with the host build, byte for byte the
+# target's): the plan as it picks a span's kernel (its bounds) and as bake settles it
 for scene in sphere-coarse cube-hard torus sphere-fine big-triangles; do
-    line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$scene" 160x128 0.5 "$tgt_table" 0.5lv "$tgt" | grep '^error auto')
-    set -- $line
-    if [ "${8:-x}" = 0 ] && awk -v w="${4:-9}" 'BEGIN { exit !(w <= 0.5) }'; then ok; else bad "$scene: auto over 0.5 levels: $line"; fi
+    SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$scene" 160x128 0.5 "$tgt_table" 0.5lv "$tgt" >"build/$tgt/errors.txt"
+    for kind in plan auto; do
+        line=$(grep "^error $kind" "build/$tgt/errors.txt")
+        set -- $line
+        if [ "${8:-x}" = 0 ] && awk -v w="${4:-9}" 'BEGIN { exit !(w <= 0.5) }'; then ok; else bad "$scene: $kind over 0.5 levels: $line"; fi
+    done
 done
 # other budgets: the plan's bounds must hold at each (a bound that went wrong once let a
 # kernel 54 levels off into big-triangles' plan)
 for tol in 0.25 2 8; do
     for scene in big-triangles mixed-curvature sphere-coarse; do
-        line=$(SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$scene" 160x128 "$tol" "$tgt_table" "${tol}lv" "$tgt" | grep '^error auto')
-        set -- $line
-        if [ "${8:-x}" = 0 ] && awk -v w="${4:-99}" -v t="$tol" 'BEGIN { exit !(w <= t) }'; then ok; else bad "$scene: auto over $tol levels: $line"; fi
+        SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$scene" 160x128 "$tol" "$tgt_table" "${tol}lv" "$tgt" >"build/$tgt/errors.txt"
+        for kind in plan auto; do
+            line=$(grep "^error $kind" "build/$tgt/errors.txt")
+            set -- $line
+            if [ "${8:-x}" = 0 ] && awk -v w="${4:-99}" -v t="$tol" 'BEGIN { exit !(w <= t) }'; then ok; else bad "$scene: $kind over $tol levels: $line"; fi
+        done
     done
 done
 echo "$tgt_label: $pass passed, $fail failed"

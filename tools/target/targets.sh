@@ -87,7 +87,7 @@ tgt_trace() {
 }
 
 # tgt_cycles_records PROGRAM OUT TAKES: the records of OUT that carry takes
-# (common/*.c: calibrate, span, normalize, rsqrt but its difference, count's
+# (common/*.c: calibrate, span, shade, pick, normalize, rsqrt but its difference, count's
 # vertices and strips), each take checked against TAKES (traced.sh's lines)
 # and then, a model at a time, printed again as "cycles MODEL RECORD" with
 # its takes in that model's cycles; calibrate's is left out (a cycle count is
@@ -97,7 +97,7 @@ tgt_cycles_records() {
     BEGIN { nm = split(models, mn, "+") }
     NR == FNR { if ($1 == "take" && $2 > 0) { nt++; ins[nt] = $3; for (j = 1; j <= nm; j++) cyc[nt, j] = $(3 + j) } next }
     { f1 = f2 = 0
-      if ($1 == "calibrate" || $1 == "span" || ($1 == "rsqrt" && $2 != "difference")) f1 = 5
+      if ($1 == "calibrate" || $1 == "span" || $1 == "shade" || $1 == "pick" || ($1 == "rsqrt" && $2 != "difference")) f1 = 5
       else if ($1 == "normalize") f1 = 4
       else if ($1 == "count") { f1 = 4; f2 = 5 }
       if (!f1) next

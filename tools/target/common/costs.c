@@ -3,19 +3,81 @@
  * method with a fixed-point kernel, in q2.13 and q16.16, the instructions
  * one nrm_fx_span() of M pixels takes (M = 4, 16, 64; endpoints 45 degrees
  * apart), one nrm_fx_normalize() of a vector of length 0.92 for each
- * normalizer, and the exact normalizer's core two ways (rsqrt_race below).
+ * normalizer, the integer pipeline's normals and shading of the same spans
+ * (nrm_fxr_span_shade_: every pixel in front, lit, with a highlight), the
+ * pick of a span's kernel from a plan of bake's size (nrm_fxr_plan_pick_),
+ * and the exact normalizer's core two ways (rsqrt_race below).
  * Each number is one take of the board's meter (target.h), in the order
  * printed; one line a record:
  *   calibrate - - 1000 INSTRUCTIONS   (a loop of 2000 instructions: 2000)
  *   span FORMAT METHOD M INSTRUCTIONS
  *   normalize FORMAT METHOD INSTRUCTIONS
+ *   shade FORMAT METHOD M INSTRUCTIONS
+ *   pick - - 1 INSTRUCTIONS           (one span of 16 pixels)
  *   rsqrt WAY - 8 INSTRUCTIONS        (8 inputs; "difference", not a take: the largest gap between the ways, of 2^31)
  * Run by tools/target/run_costs.sh. */
 #include "fixed/fixed_internal.h"
+#include "fxraster/fxraster_span.h"
 #include "target.h"
 #include "nrm/fixed.h"
 
 static int32_t X[64], Y[64], Z[64];
+static uint16_t depth[64], color[64], pow_table[NRM_FXR_POW_N + 1];
+
+/* One light along the spans' middle, H the same, a grey material: every
+ * pixel of the spans below lit with a highlight (the most work a pixel). */
+static void shader_for(nrm_fxr_shader_ *sh)
+{
+    for (uint32_t i = 0; i <= NRM_FXR_POW_N; i++)
+        pow_table[i] = (uint16_t)(i * 63); /* any ascending table: the lookup's work is the same */
+    sh->n = 1;
+    sh->pow = pow_table;
+    for (int k = 0; k < 3; k++) {
+        sh->ambient[k] = 1024;
+        sh->light[0].kd[k] = 2048;
+        sh->light[0].ks[k] = 1024;
+    }
+    const int32_t mid[3] = {3135, 0, 7568}; /* 22.5 deg from z, Q13 */
+    for (int k = 0; k < 3; k++)
+        sh->light[0].l[k] = sh->light[0].h[k] = mid[k];
+}
+
+/* The shading of a span of M pixels from a to b by method m in format f. */
+static uint32_t shade_take(const nrm_fxr_shader_ *sh, nrm_format f, nrm_method m, nrm_fx3 a, nrm_fx3 b, int32_t M)
+{
+    for (int32_t i = 0; i < M; i++)
+        depth[i] = 0xffff;
+    nrm_fxr_zdda_ z = {0, 0};
+    nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_format_frac_bits(f), 0, depth, color, NULL, NULL, {0, 0, 0, 0, 0, 0, 0}};
+    uint32_t shaded = 0;
+    tgt_meter_start();
+    nrm_status st = nrm_fxr_span_shade_(sh, f, &m, a, b, &px, &z, M, &shaded);
+    tgt_meter_stop();
+    return st == NRM_OK && shaded == (uint32_t)M ? tgt_meter_take() : 0;
+}
+
+/* A plan of bake's dimensions (cli/fixed/target_plan.h): 20 angle bins, 9
+ * lengths, 7 highlights; its cells are not read by the pick. */
+#define PICK_CELLS (7 * 3 * 21 * 9)
+static const nrm_fxr_kernel pick_cells[PICK_CELLS];
+static uint32_t pick_take(const nrm_fxr_shader_ *sh)
+{
+    static uint32_t d_upper[20];
+    static uint16_t h_upper[6];
+    for (uint32_t i = 0; i < 20; i++)
+        d_upper[i] = (i + 1) * 26843545u; /* ascending, to 0.5 (Q30) */
+    for (uint32_t i = 0; i < 6; i++)
+        h_upper[i] = (uint16_t)(16384 + 2048 * i);
+    const nrm_fxr_plan p = {20, 9, 7, d_upper, h_upper, pick_cells};
+    const int32_t na[3] = {0, 0, 1 << 28}, nb[3] = {189812531, 0, 189812531}; /* Q28, 45 deg apart */
+    uint32_t sqa, sqb, s = nrm_fxr_pair_scale_(na, nb, &sqa, &sqb);
+    int halves = nrm_fxr_plan_halves_(&p);
+    tgt_meter_start();
+    volatile nrm_fxr_kernel k = nrm_fxr_plan_pick_(&p, sh, na, nb, sqa, sqb, s, 16, halves);
+    tgt_meter_stop();
+    (void)k;
+    return tgt_meter_take();
+}
 
 static nrm_fx3 raw(nrm_format f, int32_t q16x, int32_t q16y, int32_t q16z) /* from 16.16 constants */
 {
@@ -91,6 +153,8 @@ static void rsqrt_race(void)
 int main(void)
 {
     static const int sizes[3] = {4, 16, 64};
+    nrm_fxr_shader_ sh;
+    shader_for(&sh);
     tgt_meter_init();
     line("calibrate", "-", "-", 1000, tgt_calibrate());
     for (int f = NRM_FORMAT_Q2_13; f <= NRM_FORMAT_Q16_16; f++) {
@@ -111,6 +175,12 @@ int main(void)
                         return 1;
                     line("span", nrm_format_name(fmt), name, sizes[k], count);
                 }
+                for (int k = 0; k < 3; k++) {
+                    uint32_t count = shade_take(&sh, fmt, m, a, b, sizes[k]);
+                    if (!count)
+                        return 1;
+                    line("shade", nrm_format_name(fmt), name, sizes[k], count);
+                }
                 if (s == NRM_SPAN_NLERP) {
                     nrm_fx3 r;
                     tgt_meter_start();
@@ -123,6 +193,7 @@ int main(void)
                 }
             }
     }
+    line("pick", "-", "-", 1, pick_take(&sh));
     rsqrt_race();
     tgt_write("done\n");
     return 0;

@@ -6,7 +6,9 @@
  *   error FORMAT METHOD MAX_LEVELS MEAN_LEVELS MAX_DEG PIXELS OVER_BUDGET
  * Usage: frame_errors SCENE WxH BUDGET_LEVELS [COSTS TOLERANCE [TARGET]]:
  * the plan from the costs file COSTS, in TARGET's cycles where named
- * (target_costs.h), as bake --costs COSTS [--target TARGET] makes it. */
+ * (target_costs.h), as bake --costs COSTS [--target TARGET] makes it:
+ * "plan" as it picks a span's kernel, "auto" as bake settles it
+ * (target_plan_settle()). */
 #include <stdio.h>
 #include <stdlib.h>
 #include "cli.h"
@@ -53,6 +55,7 @@ int main(int argc, char **argv)
     nrm_scene_destroy(s);
     if (st != NRM_OK)
         return cli_fail(EXIT_DATA, "frame_errors", "%s: %s", argv[1], nrm_strerror(st));
+
     fixed_frame exact;
     if (fixed_frame_draw(b, FIXED_EXACT_KERNEL, NULL, 1, &exact) != NRM_OK) {
         nrm_baked_destroy(b);
@@ -69,7 +72,10 @@ int main(int argc, char **argv)
     for (int n = 0; n < NRM_NORMALIZER_COUNT && !rc; n++) /* the float pipeline, against the same exact model */
         rc = report(b, "f32", nrm_method_name((nrm_method){NRM_SPAN_NLERP, (nrm_normalizer)n}),
                     (nrm_fxr_kernel){NRM_FORMAT_F32, NRM_SPAN_NLERP, (uint8_t)n}, NULL, &exact, budget);
-    if (!rc && argc > 4)
+    target_choice ch;
+    if (!rc && argc > 4) /* the plan as it picks (its bounds), then as bake settles it (target_plan_settle()) */
+        rc = report(b, "plan", "plan", FIXED_EXACT_KERNEL, &tp.plan, &exact, budget);
+    if (!rc && argc > 4 && !(rc = target_plan_settle("frame_errors", &tc, argv[5], b, &tp, &ch)))
         rc = report(b, "auto", "auto", FIXED_EXACT_KERNEL, &tp.plan, &exact, budget);
     fixed_frame_free(&exact);
     nrm_baked_destroy(b);

@@ -1,0 +1,28 @@
+/* fxraster_span.h - internal: the integer pipeline's steps for one span once
+ * its ends' normals are known (fxraster.c draws with them; the targets'
+ * costs.c counts them one by one). */
+#ifndef NRM_FXRASTER_SPAN_H
+#define NRM_FXRASTER_SPAN_H
+
+#include "fxraster/fxraster_shade.h"
+
+/* |na|^2 and |nb|^2 (Q30, from Q28 ends) into *sqa, *sqb, and the pair's
+ * scale toward unit length, Q30: one Newton step for 1/sqrt of their mean. */
+uint32_t nrm_fxr_pair_scale_(const int32_t na[3], const int32_t nb[3], uint32_t *sqa, uint32_t *sqb);
+/* Whether nrm_fxr_plan_pick_() may search the angle bins by halves. */
+int nrm_fxr_plan_halves_(const nrm_fxr_plan *p);
+/* The plan's cell for the span of M pixels with Q28 ends na, nb, their
+ * squares and scale s from nrm_fxr_pair_scale_(), sh's H (the highlight). */
+nrm_fxr_kernel nrm_fxr_plan_pick_(const nrm_fxr_plan *p, const nrm_fxr_shader_ *sh, const int32_t na[3],
+                                  const int32_t nb[3], uint32_t sqa, uint32_t sqb, uint32_t s, uint32_t M, int halves);
+/* The span's colours (and linear colours and normals where px asks) from
+ * its ends A, B in format f by method *m: in dot-product space where
+ * nrm_fxr_shade_dots_() takes it (q2.13 nlerp by nrm_fxr_dots_normalizer_(),
+ * one light; A and B then within its bounds), else the kernel's
+ * normals into px's X, Y, Z, then the shader.  A zero end that the kernel
+ * refuses takes Phong's nlerp, classical, into *m.  The pixels shaded into
+ * *shaded; the kernel's status. */
+nrm_status nrm_fxr_span_shade_(const nrm_fxr_shader_ *sh, nrm_format f, nrm_method *m, nrm_fx3 A, nrm_fx3 B,
+                               nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M, uint32_t *shaded);
+
+#endif
