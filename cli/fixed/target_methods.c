@@ -66,9 +66,10 @@ static int report_one(const char *cmd, const targets_read *r, const report_dest 
     if (report_text_wanted(d)) {
         printf("%s: %s; cycles in the %s model (data/targets/%s.costs, docs/targets.md)\n", t->name, t->core, t->model,
                t->table);
-        printf("%-28s %-30s | %s\n", "", " cycles: normalize, a pixel", "instructions: normalize, a pixel");
-        printf("%-8s %-19s %9s %6s %6s %6s | %9s %6s %6s %6s\n", "format", "method", "normalize", "4 px", "16 px", "64 px",
-               "normalize", "4 px", "16 px", "64 px");
+        printf("%-28s %-30s | %-30s | %s\n", "", " cycles: normalize, a pixel", "instructions: normalize, pixel",
+               "cycles a pixel shaded");
+        printf("%-8s %-19s %9s %6s %6s %6s | %9s %6s %6s %6s | %6s %6s %6s\n", "format", "method", "normalize", "4 px",
+               "16 px", "64 px", "normalize", "4 px", "16 px", "64 px", "4 px", "16 px", "64 px");
         for (size_t i = 0; i < c->n; i++) {
             const target_cost_row *row = &c->row[i];
             printf("%-8s %-19s", nrm_format_name(row->format), nrm_method_name(row->method));
@@ -79,6 +80,9 @@ static int report_one(const char *cmd, const targets_read *r, const report_dest 
             print_value(row->instructions[TARGET_NORMALIZE], 9);
             for (int k = TARGET_PX_4; k <= TARGET_PX_64; k++)
                 print_value(row->instructions[k], 6);
+            printf(" |");
+            for (int k = TARGET_PX_4; k <= TARGET_PX_64; k++)
+                print_value(row->shade_cycles[k], 6);
             putchar('\n');
         }
     }
@@ -95,6 +99,10 @@ static int report_one(const char *cmd, const targets_read *r, const report_dest 
         cJSON_AddStringToObject(m, "method", nrm_method_name(c->row[i].method));
         cJSON_AddItemToObject(m, "cycles", costs_json(c->row[i].cycles));
         cJSON_AddItemToObject(m, "instructions", costs_json(c->row[i].instructions));
+        cJSON *sh = cJSON_CreateObject(); /* the pipeline's normals and shading a pixel (shade records) */
+        for (int k = TARGET_PX_4; k <= TARGET_PX_64; k++)
+            json_number(sh, kind_key[k], c->row[i].shade_cycles[k]);
+        cJSON_AddItemToObject(m, "shaded_cycles", sh);
         cJSON_AddItemToArray(rows, m);
     }
     return report_write(cmd, d, o, NULL, NULL);

@@ -823,9 +823,10 @@ static char *baked_plan(const char *path)
     return p;
 }
 
-/* methods --target: a row for each kernel of the target's committed table,
- * every target side by side; bake and render plan from a target's table in
- * its cycles; a bad target is one line and exit 64. */
+/* methods --target: a row for each kernel of the target's committed table
+ * (its kernel's cycles and instructions, and its spans' as the pipeline
+ * shades them), every target side by side; bake and render plan from a
+ * target's table in its cycles; a bad target is one line and exit 64. */
 static void test_targets(void **state)
 {
     (void)state;
@@ -845,6 +846,8 @@ static void test_targets(void **state)
     const cJSON *c = get(get(o, "rows")->child, "cycles");
     assert_string_equal(get(o, "model")->valuestring, "cortex-m0,muls=1");
     assert_true(cJSON_IsNumber(get(c, "normalize")) && cJSON_IsNumber(get(c, "pixel_16")));
+    const cJSON *sc = get(get(o, "rows")->child, "shaded_cycles"); /* q2.13 classical: its kernel, then the shader */
+    assert_true(cJSON_IsNumber(get(sc, "pixel_16")) && get(sc, "pixel_16")->valuedouble > get(c, "pixel_16")->valuedouble);
     cJSON_Delete(o);
     assert_int_equal(run("methods --target all"), 0);
     assert_int_equal(count_lines(out), 2 + table_kernels("m4f")); /* the m4f's kernels are every target's and its float ones */
