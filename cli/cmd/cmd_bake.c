@@ -33,7 +33,9 @@ const cli_command cli_cmd_bake = {
     "Vertices, normals, materials, pow tables, lights and the camera of a WxH frame (nrm_baked_scene);\n"
     "with --costs or --target, also the plan of --method auto (nrm_baked_plan), made from a target's\n"
     "costs: --costs FILE's instructions, or --target NAME's cycles ('shellrender methods --target all'\n"
-    "names the targets).  'shellrender render --pipeline integer' draws the same bytes.\n",
+    "names the targets); at a budget in levels, one method for every span where that costs the baked\n"
+    "frame less than the plan's picks and keeps it within the budget (docs/auto.md).  'shellrender\n"
+    "render --pipeline integer' draws the same bytes.\n",
     opts, CLI_EXITS_SCENE, 0};
 
 /* The command line, for the file's comment. */

@@ -1,7 +1,8 @@
 /* fxraster.c - the integer pipeline (nrm/fixed_raster.h): the vertex
  * stage, coverage by edge functions (Pineda 1988) with a tie rule, and the
- * spans: perspective-correct endpoint normals, the kernel's normals
- * (nrm_fx_span), the depth test, and the pixel shader (fxraster_shade.c). */
+ * spans: perspective-correct endpoint normals, the plan's pick
+ * (plan_pick.c), then the normals and shading (span_shade.c: in
+ * dot-product space, or the kernel's normals and the pixel shader). */
 #include "fixed/fixed_internal.h"
 #include "fxraster/edges.h"
 #include "fxraster/strip_clear.h"
