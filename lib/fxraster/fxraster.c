@@ -389,19 +389,6 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
     return NRM_OK;
 }
 
-/* The kernel every cell of plan p holds, into *k; 0 where two differ (the
- * first difference ends the search). */
-static int plan_single(const nrm_fxr_plan *p, nrm_fxr_kernel *k)
-{
-    size_t n = (size_t)p->highlight_bins * NRM_FXR_PLAN_RATIOS * (p->psi_bins + 1) * p->length_bins;
-    for (size_t i = 1; i < n; i++)
-        if (p->cell[i].format != p->cell[0].format || p->cell[i].span != p->cell[0].span ||
-            p->cell[i].norm != p->cell[0].norm)
-            return 0;
-    *k = p->cell[0];
-    return 1;
-}
-
 nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv, nrm_fxr_kernel k,
                               const nrm_fxr_plan *plan, int y0, int rows, const nrm_fxr_strip *buf, nrm_fxr_stats *st)
 {
@@ -415,7 +402,7 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         if (!plan->psi_bins || !plan->length_bins || !plan->highlight_bins || !plan->d_upper || !plan->cell ||
             (plan->highlight_bins > 1 && !plan->h_upper))
             return NRM_E_ARG;
-        if (plan_single(plan, &k))
+        if (nrm_fxr_plan_single_(plan, &k))
             plan = NULL;
     }
     if (!plan && !supported(k))

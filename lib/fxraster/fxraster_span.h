@@ -4,11 +4,24 @@
 #ifndef NRM_FXRASTER_SPAN_H
 #define NRM_FXRASTER_SPAN_H
 
+#include "fixed/fixed_internal.h"
 #include "fxraster/fxraster_shade.h"
 
 /* |na|^2 and |nb|^2 (Q30, from Q28 ends) into *sqa, *sqb, and the pair's
  * scale toward unit length, Q30: one Newton step for 1/sqrt of their mean. */
 uint32_t nrm_fxr_pair_scale_(const int32_t na[3], const int32_t nb[3], uint32_t *sqa, uint32_t *sqb);
+/* The kernel every cell of plan p holds, into *k; 0 where two differ (the
+ * first difference ends the search).  p's dimensions and cells are set. */
+static inline int nrm_fxr_plan_single_(const nrm_fxr_plan *p, nrm_fxr_kernel *k)
+{
+    size_t n = (size_t)p->highlight_bins * NRM_FXR_PLAN_RATIOS * (p->psi_bins + 1) * p->length_bins;
+    for (size_t i = 1; i < n; i++)
+        if (p->cell[i].format != p->cell[0].format || p->cell[i].span != p->cell[0].span ||
+            p->cell[i].norm != p->cell[0].norm)
+            return 0;
+    *k = p->cell[0];
+    return 1;
+}
 /* Whether nrm_fxr_plan_pick_() may search the angle bins by halves. */
 int nrm_fxr_plan_halves_(const nrm_fxr_plan *p);
 /* The plan's cell for the span of M pixels with Q28 ends na, nb, their

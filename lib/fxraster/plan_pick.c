@@ -104,3 +104,7 @@ int nrm_fxr_plan_halves_(const nrm_fxr_plan *p)
     return d;
 }
 
+int nrm_fxr_plan_kernel(const nrm_fxr_plan *p, nrm_fxr_kernel *k)
+{
+    return p && k && p->cell && p->psi_bins && p->length_bins && p->highlight_bins && nrm_fxr_plan_single_(p, k);
+}

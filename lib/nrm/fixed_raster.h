@@ -149,6 +149,12 @@ nrm_status nrm_fxr_transform(const nrm_fxr_scene *s, nrm_fxr_screen_vertex *sv);
 /* Triangles with a vertex that nrm_fxr_transform() found undrawable. */
 uint32_t nrm_fxr_undrawable(const nrm_fxr_scene *s, const nrm_fxr_screen_vertex *sv);
 
+/* 1, and that kernel into *k, where every cell of plan holds one kernel (a
+ * plan bake settled on one method: nrm_fxr_draw_strip() draws it as that
+ * kernel, checking each strip; a caller that draws many strips can check
+ * once, and draw the kernel); 0 where two cells differ, or for NULL. */
+int nrm_fxr_plan_kernel(const nrm_fxr_plan *plan, nrm_fxr_kernel *k);
+
 /* Rows [y0, y0 + rows) of the frame into buf (cleared here to the background
  * and far depth), normals from kernel k in every span, or from plan's pick
  * where plan is not NULL.  NRM_E_ARG for a bad strip or NULL buffers,

@@ -253,7 +253,7 @@ static void test_bad_input(void **state)
     assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_RSQRT}, NULL, 0, 1, &buf, NULL),
                      NRM_E_UNSUPPORTED);
     assert_int_equal(nrm_fxr_draw_strip(s, sv, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, 200, 0}, NULL, 0, 1, &buf, NULL), NRM_E_UNSUPPORTED);
-    /* a plan whose cells have no kernel: refused where a span picks one (the middle rows have spans) */
+    /* a plan whose cells have no kernel: refused (one kernel in every cell: at the strip's start) */
     static const uint32_t d_upper[1] = {1u << 20};
     nrm_fxr_kernel cells[NRM_FXR_PLAN_RATIOS * 2 * 1];
     for (size_t i = 0; i < sizeof cells / sizeof cells[0]; i++)
@@ -263,6 +263,14 @@ static void test_bad_input(void **state)
     for (size_t i = 0; i < sizeof cells / sizeof cells[0]; i++)
         cells[i] = ok;
     assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, &bad_plan, H / 2, 1, &buf, NULL), NRM_OK);
+    nrm_fxr_kernel one = {0, 0, 0}; /* a plan of one kernel says which; one that differs, or none, says none */
+    assert_int_equal(nrm_fxr_plan_kernel(&bad_plan, &one), 1);
+    assert_true(one.format == ok.format && one.span == ok.span && one.norm == ok.norm);
+    cells[sizeof cells / sizeof cells[0] - 1].norm = NRM_NEWTON;
+    assert_int_equal(nrm_fxr_plan_kernel(&bad_plan, &one), 0);
+    assert_int_equal(nrm_fxr_plan_kernel(NULL, &one), 0);
+    assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, &bad_plan, H / 2, 1, &buf, NULL), NRM_OK); /* two kernels: picked */
+    cells[sizeof cells / sizeof cells[0] - 1].norm = NRM_CLASSICAL;
     nrm_fxr_plan no_edges = {1, 1, 2, d_upper, NULL, cells}; /* two highlight bins need their edge */
     assert_int_equal(nrm_fxr_draw_strip(s, sv, ok, &no_edges, H / 2, 1, &buf, NULL), NRM_E_ARG);
     nrm_fxr_scene many = *s;
