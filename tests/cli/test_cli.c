@@ -807,6 +807,32 @@ static int table_kernels(const char *table)
     return n;
 }
 
+/* A copy of a costs file at out where every shade record but newton's and
+ * taylor's counts 100 times over and the pick costs nothing: there no single
+ * method within the budget costs a frame less than the plan's picks. */
+static void write_cheap_picks(const char *in, const char *out)
+{
+    FILE *f = fopen(in, "r"), *g = fopen(out, "w");
+    assert_non_null(f);
+    assert_non_null(g);
+    char line[256];
+    while (fgets(line, sizeof line, f)) {
+        char pre[160] = "", fmt[32], name[64];
+        unsigned long m, n;
+        const char *rec = strncmp(line, "cycles ", 7) == 0 ? strchr(line + 7, ' ') + 1 : line;
+        memcpy(pre, line, (size_t)(rec - line));
+        pre[rec - line] = '\0';
+        if (sscanf(rec, "shade %31s %63s %lu %lu", fmt, name, &m, &n) == 4 && strcmp(name, "newton") && strcmp(name, "taylor"))
+            fprintf(g, "%sshade %s %s %lu %lu\n", pre, fmt, name, m, 100 * n);
+        else if (strncmp(rec, "pick ", 5) == 0)
+            fprintf(g, "%spick - - 1 0\n", pre);
+        else
+            fputs(line, g);
+    }
+    fclose(f);
+    fclose(g);
+}
+
 /* What plan a baked file holds: from its plan's table to the end. */
 static char *baked_plan(const char *path)
 {
@@ -882,6 +908,9 @@ static void test_targets(void **state)
     assert_string_not_equal(settled[0], settled[1]); /* its cycles, not the m0's */
     assert_string_not_equal(settled[1], settled[3]); /* cycles, not instructions */
     assert_int_equal(run("bake mixed-curvature --target m0 --tolerance 0.3deg -o build/cli-m0-deg.c"), 0);
+    assert_non_null(strstr(out, ", a plan -> "));
+    write_cheap_picks("data/targets/m0.costs", "build/cli-cheap-picks.costs"); /* and where the picks pay, the plan stays */
+    assert_int_equal(run("bake mixed-curvature --costs build/cli-cheap-picks.costs --target m0 -o build/cli-m0-picks.c"), 0);
     assert_non_null(strstr(out, ", a plan -> "));
     assert_int_equal(run("render mixed-curvature --pipeline integer --method auto --target rv32 -o build/cli-rv32.png"), 0);
     assert_non_null(strstr(out, "\nauto: "));
