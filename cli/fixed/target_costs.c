@@ -39,6 +39,14 @@ int target_find(const char *cmd, const char *name, const target_info **out)
     return cli_fail(EXIT_USAGE, cmd, "unknown target '%s' (one of: %s)", name, valid);
 }
 
+const target_cost_row *target_cost_find(const target_costs *c, nrm_format f, nrm_method m)
+{
+    for (size_t i = 0; i < c->n; i++)
+        if (c->row[i].format == f && nrm_method_index(c->row[i].method) == nrm_method_index(m))
+            return &c->row[i];
+    return NULL;
+}
+
 /* The row of format fmt and method name, added where new; NULL for names
  * this build does not know (or a full table). */
 static target_cost_row *row_of(target_costs *c, const char *fmt, const char *name)
@@ -47,9 +55,9 @@ static target_cost_row *row_of(target_costs *c, const char *fmt, const char *nam
     nrm_format f;
     if (nrm_method_parse(name, &m) != NRM_OK || nrm_format_parse(fmt, &f) != NRM_OK)
         return NULL;
-    for (size_t i = 0; i < c->n; i++)
-        if (c->row[i].format == f && nrm_method_index(c->row[i].method) == nrm_method_index(m))
-            return &c->row[i];
+    const target_cost_row *found = target_cost_find(c, f, m);
+    if (found)
+        return &c->row[found - c->row];
     if (c->n == TARGET_MAX_ROWS)
         return NULL;
     target_cost_row *r = &c->row[c->n++];

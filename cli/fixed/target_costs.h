@@ -36,6 +36,9 @@ typedef struct target_costs {
     target_cost_row row[TARGET_MAX_ROWS]; /* in the file's order */
 } target_costs;
 
+/* The row of format f and method m in c; NULL where c has none. */
+const target_cost_row *target_cost_find(const target_costs *c, nrm_format f, nrm_method m);
+
 size_t target_count(void);
 const target_info *target_at(size_t i);
 /* The target called name; else a usage error (one line) naming it and the valid ones. */

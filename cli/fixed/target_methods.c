@@ -111,10 +111,8 @@ static int report_one(const char *cmd, const targets_read *r, const report_dest 
 /* Target j's cycles a pixel on 16-pixel spans of kernel (format f, method m); NAN where it has none. */
 static double px16(const target_costs *c, nrm_format f, nrm_method m)
 {
-    for (size_t i = 0; i < c->n; i++)
-        if (c->row[i].format == f && nrm_method_index(c->row[i].method) == nrm_method_index(m))
-            return c->row[i].cycles[TARGET_PX_16];
-    return NAN;
+    const target_cost_row *row = target_cost_find(c, f, m);
+    return row ? row->cycles[TARGET_PX_16] : NAN;
 }
 
 /* Several targets side by side: every kernel any of them has, in the order met. */

@@ -32,15 +32,11 @@ static void plan_costs(const target_costs *c, nrm_auto_costs *costs, const nrm_k
     for (size_t i = 0; i < costs->n; i++) {
         for (int k = 0; k < NRM_AUTO_COST_SPANS; k++)
             costs->ns[i][k] = INFINITY;
-        for (size_t r = 0; r < c->n && cand[i].format != NRM_FORMAT_F32; r++) {
-            const target_cost_row *row = &c->row[r];
-            if (row->format != cand[i].format || nrm_method_index(row->method) != nrm_method_index(cand[i].method))
-                continue;
-            for (int k = 0; k < NRM_AUTO_COST_SPANS; k++) { /* 64-pixel spans stand for longer ones */
-                double v = pixel_cost(c, row, k < TARGET_PX_64 ? k : TARGET_PX_64);
-                if (!isnan(v))
-                    costs->ns[i][k] = v;
-            }
+        const target_cost_row *row = cand[i].format != NRM_FORMAT_F32 ? target_cost_find(c, cand[i].format, cand[i].method) : NULL;
+        for (int k = 0; row && k < NRM_AUTO_COST_SPANS; k++) { /* 64-pixel spans stand for longer ones */
+            double v = pixel_cost(c, row, k < TARGET_PX_64 ? k : TARGET_PX_64);
+            if (!isnan(v))
+                costs->ns[i][k] = v;
         }
     }
 }
@@ -128,14 +124,6 @@ static int span_line(const target_costs *c, const target_cost_row *r, double *al
     return 1;
 }
 
-static const target_cost_row *row_for(const target_costs *c, nrm_format f, nrm_method m)
-{
-    for (size_t r = 0; r < c->n; r++)
-        if (c->row[r].format == f && nrm_method_index(c->row[r].method) == nrm_method_index(m))
-            return &c->row[r];
-    return NULL;
-}
-
 /* The plan frame's modelled cost: each kernel's spans and pixels on its line, and a pick a span. */
 static int plan_frame_cost(const target_costs *c, const nrm_fxr_stats *st, double pick, double *cost)
 {
@@ -144,7 +132,7 @@ static int plan_frame_cost(const target_costs *c, const nrm_fxr_stats *st, doubl
         for (int j = 0; j < NRM_SPAN_KIND_COUNT + NRM_NORMALIZER_COUNT; j++) {
             if (!st->kernel_spans[f][j])
                 continue;
-            const target_cost_row *r = row_for(c, (nrm_format)f, fixed_stats_method(j));
+            const target_cost_row *r = target_cost_find(c, (nrm_format)f, fixed_stats_method(j));
             double alpha, beta;
             if (!r || !span_line(c, r, &alpha, &beta))
                 return 0;
@@ -161,7 +149,7 @@ int target_plan_settle(const char *cmd, const target_costs *costs, const char *t
     if (!cli_tolerance_levels(tolerance, &levels) || isnan(pick))
         return 0;
     fixed_frame plan, exact;
-    if (fixed_frame_draw(b, FIXED_EXACT_KERNEL, &tp->plan, 0, &plan) != NRM_OK)
+    if (fixed_frame_draw(b, FIXED_EXACT_KERNEL, &tp->plan, 0, &plan) != NRM_OK) /* the kernel: unread beside a plan */
         return cli_fail(EXIT_INTERNAL, cmd, "the integer pipeline failed on the plan");
     int known = plan_frame_cost(costs, &plan.stats, pick, &out->plan_cost);
     nrm_fxr_stats st = plan.stats;

@@ -73,19 +73,27 @@ int cli_auto_tolerance(const char *cmd, const char *text, const nrm_scene *s, do
     return cli_auto_tolerance_below(cmd, text, s, 1.0, tol_rad, length_weight);
 }
 
+/* 1 with the value into *v where text is a finite positive number followed
+ * by unit, else 0. */
+static int budget_in(const char *text, const char *unit, double *v)
+{
+    char *end;
+    if (isspace((unsigned char)text[0])) /* strtod would skip a space */
+        return 0;
+    *v = strtod(text, &end);
+    return end != text && *v > 0 && isfinite(*v) && strcmp(end, unit) == 0;
+}
+
 int cli_auto_tolerance_below(const char *cmd, const char *text, const nrm_scene *s, double h_max, double *tol_rad,
                              double *length_weight)
 {
-    char *end;
-    double v = isspace((unsigned char)text[0]) ? 0 : strtod(text, &end); /* strtod would skip a space */
-    if (isspace((unsigned char)text[0]))
-        end = (char *)text;
+    double v;
     *length_weight = 1;
-    if (end != text && v > 0 && isfinite(v) && strcmp(end, "deg") == 0) {
+    if (budget_in(text, "deg", &v)) {
         *tol_rad = v * M_PI / 180;
         return 0;
     }
-    if (end != text && v > 0 && isfinite(v) && strcmp(end, "lv") == 0) {
+    if (budget_in(text, "lv", &v)) {
         double ang, len;
         level_slopes(s, h_max, &ang, &len);
         if (!(ang > 0) || !isfinite(ang) || !isfinite(len)) /* a black scene: no normal moves a level */
@@ -99,12 +107,7 @@ int cli_auto_tolerance_below(const char *cmd, const char *text, const nrm_scene 
 
 int cli_tolerance_levels(const char *text, double *levels)
 {
-    char *end;
-    double v = isspace((unsigned char)text[0]) ? 0 : strtod(text, &end);
-    if (isspace((unsigned char)text[0]) || end == text || !(v > 0) || !isfinite(v) || strcmp(end, "lv") != 0)
-        return 0;
-    *levels = v;
-    return 1;
+    return budget_in(text, "lv", levels);
 }
 
 int cli_auto_plan(const char *cmd, double tol_rad, double length_weight, nrm_auto_plan **out)
