@@ -97,14 +97,14 @@ NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *p
     }
     const nrm_fxr_light_term_ *t = &sh->light[0];
     int32_t d = DOT29(t->l, nx, ny, nz);
-    uint32_t rgb[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
+    uint32_t nl = 0, pw = 0;
     if (d > 0) {
         int32_t e = sh->pow ? DOT29(t->h, nx, ny, nz) : 0;
-        uint32_t nl = ((uint32_t)d + (8192u >> up)) >> (14 - up); /* Q15 */
-        uint32_t nh = ((uint32_t)e + (4096u >> up)) >> (13 - up); /* Q16 */
-        nrm_fxr_add_light_(sh, t, nl, e > 0, nh, rgb);
+        nl = ((uint32_t)d + (8192u >> up)) >> (14 - up); /* Q15 */
+        if (e > 0) /* N.H in Q16 */
+            pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + (4096u >> up)) >> (13 - up)) >> 2;
     }
-    return nrm_fxr_pack_(rgb, NULL);
+    return nrm_fxr_light565_(sh, t, nl, pw);
 }
 #define PIXEL1_(name, up, bounded)                                                                    \
     NRM_FX_NOINLINE_ static uint16_t name(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i) \

@@ -59,6 +59,24 @@ NRM_FX_INLINE_ uint16_t nrm_fxr_pack_(const uint32_t rgb[3], uint16_t *linear)
     return nrm_fxr_rgb565_(r, g, b);
 }
 
+/* One light's pixel for N.L as nl (Q15, clamped to 1; 0 where the light
+ * does not reach) and the specular's power pw (Q14, 0 for none): ambient +
+ * kd nl + ks pw a channel, clamped, into RGB565, a channel at a time (so that
+ * the M0 keeps its registers).  The same bits as nrm_fxr_add_light_() then
+ * nrm_fxr_pack_(): both terms are 0 for nl = 0 and pw = 0. */
+NRM_FX_INLINE_ uint16_t nrm_fxr_light565_(const nrm_fxr_shader_ *sh, const nrm_fxr_light_term_ *t, uint32_t nl,
+                                          uint32_t pw)
+{
+    if (nl > 32768)
+        nl = 32768;
+    uint32_t r = sh->ambient[0] + ((t->kd[0] * nl + 1024) >> 11) + ((t->ks[0] * pw + 512) >> 10);
+    uint32_t c = nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, r > 65535 ? 65535 : r) << 11;
+    uint32_t g = sh->ambient[1] + ((t->kd[1] * nl + 1024) >> 11) + ((t->ks[1] * pw + 512) >> 10);
+    c |= nrm_fxr_srgb_level_(nrm_fxr_srgb6_cell_, g > 65535 ? 65535 : g) << 5;
+    uint32_t b = sh->ambient[2] + ((t->kd[2] * nl + 1024) >> 11) + ((t->ks[2] * pw + 512) >> 10);
+    return (uint16_t)(c | nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, b > 65535 ? 65535 : b));
+}
+
 /* Depth along a span of M pixels, z_a + (z_b - z_a) i / (M - 1) truncated
  * toward zero: the high word of z after i steps of dz (mod 2^64). */
 typedef struct nrm_fxr_zdda_ {

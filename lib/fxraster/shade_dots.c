@@ -81,18 +81,25 @@ NRM_FX_INLINE_ uint16_t dots_pixel(const nrm_fxr_shader_ *sh, const nrm_fxr_span
                                    nrm_fx3 A, const int32_t ad[3], uint32_t t)
 {
     const nrm_fxr_dots_ *d = &px->dots;
-    uint32_t ui = (uint32_t)i, rgb[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
+    uint32_t ui = (uint32_t)i;
     int32_t l = (int32_t)(d->l + ui * d->dl) >> 14; /* Q15 */
-    uint32_t y = 0;
-    if (l > 0 || out) {
-        y = scale_of_s(k, d->s + ui * d->ds + ((ui * (ui - 1)) >> 1) * d->dds);
+    if (!out) {
+        uint32_t nl = 0, pw = 0;
+        if (l > 0) {
+            uint32_t y = scale_of_s(k, d->s + ui * d->ds + ((ui * (ui - 1)) >> 1) * d->dds);
+            int32_t h = (int32_t)(d->h + ui * d->dh) >> 13; /* Q16 */
+            nl = ((uint32_t)l * y) >> 15;
+            if (sh->pow && h > 0)
+                pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)h * y) >> 15) >> 2;
+        }
+        return nrm_fxr_light565_(sh, &sh->light[0], nl, pw);
     }
+    uint32_t rgb[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
+    uint32_t y = scale_of_s(k, d->s + ui * d->ds + ((ui * (ui - 1)) >> 1) * d->dds);
     if (l > 0) {
         int32_t h = (int32_t)(d->h + ui * d->dh) >> 13; /* Q16 */
         nrm_fxr_add_light_(sh, &sh->light[0], ((uint32_t)l * y) >> 15, sh->pow && h > 0, ((uint32_t)h * y) >> 15, rgb);
     }
-    if (!out)
-        return nrm_fxr_pack_(rgb, NULL);
     const int32_t a[3] = {A.x, A.y, A.z};
     for (int j = 0; j < 3; j++) {
         int32_t q = (int32_t)nrm_fx_mul_round_(nrm_fx_mag32_(ad[j]), t, 30), c = a[j] + (ad[j] < 0 ? -q : q);

@@ -26,7 +26,7 @@ static void test_srgb565_thresholds(void **state)
         assert_int_equal(nrm_fxr_srgb5_[k - 1], (int)ceil(65536 * lin((k - 0.5) / 31)));
     for (int k = 1; k <= 63; k++)
         assert_int_equal(nrm_fxr_srgb6_[k - 1], (int)ceil(65536 * lin((k - 0.5) / 63)));
-    for (unsigned j = 0; j < 1024; j++) { /* a cell's level at 64 j, and its threshold less 1 (65535: none) */
+    for (unsigned j = 0; j < 1024; j++) { /* from a cell's level at 64 j and its threshold less 1 (65535: none) */
         unsigned c = 64 * j, l5 = 0, l6 = 0, u5 = 65535, u6 = 65535;
         while (l5 < 31 && c >= nrm_fxr_srgb5_[l5]) l5++;
         while (l6 < 63 && c >= nrm_fxr_srgb6_[l6]) l6++;
@@ -34,16 +34,14 @@ static void test_srgb565_thresholds(void **state)
             if (nrm_fxr_srgb5_[k] > c && nrm_fxr_srgb5_[k] < c + 64) u5 = nrm_fxr_srgb5_[k] - 1u;
         for (int k = 0; k < 63; k++)
             if (nrm_fxr_srgb6_[k] > c && nrm_fxr_srgb6_[k] < c + 64) u6 = nrm_fxr_srgb6_[k] - 1u;
-        assert_int_equal(nrm_fxr_srgb5_lv_[j], l5);
-        assert_int_equal(nrm_fxr_srgb6_lv_[j], l6);
-        assert_int_equal(nrm_fxr_srgb5_up_[j], u5);
-        assert_int_equal(nrm_fxr_srgb6_up_[j], u6);
+        assert_int_equal(nrm_fxr_srgb5_cell_[j], 65536 * (l5 + 1) - u5 - 1);
+        assert_int_equal(nrm_fxr_srgb6_cell_[j], 65536 * (l6 + 1) - u6 - 1);
     }
     for (unsigned c = 0, l5 = 0, l6 = 0; c < 65536; c++) { /* every value: one threshold a cell at most */
         while (l5 < 31 && c >= nrm_fxr_srgb5_[l5]) l5++;
         while (l6 < 63 && c >= nrm_fxr_srgb6_[l6]) l6++;
-        assert_int_equal(nrm_fxr_srgb5_lv_[c >> 6] + (c > nrm_fxr_srgb5_up_[c >> 6]), l5);
-        assert_int_equal(nrm_fxr_srgb6_lv_[c >> 6] + (c > nrm_fxr_srgb6_up_[c >> 6]), l6);
+        assert_int_equal(nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, c), l5);
+        assert_int_equal(nrm_fxr_srgb_level_(nrm_fxr_srgb6_cell_, c), l6);
     }
 }
 
