@@ -28,20 +28,26 @@ uint32_t nrm_fx_isqrt64_(uint64_t n)
     return (uint32_t)res;
 }
 
-/* The reciprocal square root of x = d >> 30, Q30 in [1, 4): all of d that
- * nrm_fx_rsqrt_q31_() reads. */
-static uint32_t rsqrt_of_q30(uint32_t x)
+/* The reciprocal square root of x = d >> 30, Q30 in [1, 4), to one Newton
+ * step: y (3 - x y^2) / 2 (seed eq. (4), corrected) from the table's seed
+ * y = s 2^15 (Q31, within 2^-8), so within 1.5 2^-16 + 2^-24 of it,
+ * relatively (the error squares, times 3/2).  The step's products with
+ * y = s 2^15 are the same bits in 32-bit pieces: y^2 rounded is
+ * (s^2 + 1) / 2, and y w rounded is s w / 2^16. */
+NRM_FX_INLINE_ uint32_t rsqrt1_of_q30(uint32_t x)
 {
-    uint32_t s = nrm_fx_rsqrt_seed_[(x >> 24) - 64]; /* y = s 2^15, Q31, within 2^-8 */
-    /* Newton for 1/sqrt: y (3 - x y^2) / 2 (seed eq. (4), corrected), twice.
-     * The first step's products with y = s 2^15 are the same bits in 32-bit
-     * pieces: y^2 rounded is (s^2 + 1) / 2, and y w rounded is s w / 2^16. */
-    /* Each rounded product is below 2^32 (x y^2 and y (3 - x y^2) near 1 in
-     * Q30 and Q31, y^2 <= 2^62): nrm_fx_mul_rs_'s 32-bit pieces on the M0. */
+    uint32_t s = nrm_fx_rsqrt_seed_[(x >> 24) - 64];
     uint32_t y2 = (s * s + 1) >> 1;                           /* Q31 */
     uint32_t w = (3u << 30) - nrm_fx_mul_rs_(x, y2, 31);       /* 3 - x y^2, Q30 */
-    uint32_t y = s * (w >> 16) + ((s * (w & 0xffffu) + (1u << 15)) >> 16); /* Q31 */
-    y2 = nrm_fx_mul_rs_(y, y, 31);
+    return s * (w >> 16) + ((s * (w & 0xffffu) + (1u << 15)) >> 16); /* Q31 */
+}
+
+/* The same, to two Newton steps: all of d that nrm_fx_rsqrt_q31_() reads.
+ * Each rounded product is below 2^32 (x y^2 and y (3 - x y^2) near 1 in
+ * Q30 and Q31, y^2 <= 2^62): nrm_fx_mul_rs_'s 32-bit pieces on the M0. */
+static uint32_t rsqrt_of_q30(uint32_t x)
+{
+    uint32_t y = rsqrt1_of_q30(x), y2 = nrm_fx_mul_rs_(y, y, 31);
     uint32_t xy2 = nrm_fx_mul_rs_(x, y2, 31); /* Q30, near 1 */
     return nrm_fx_mul_rs_(y, (3u << 30) - xy2, 31);
 }
@@ -81,7 +87,7 @@ NRM_FX_INLINE_ uint32_t hi28(uint32_t c, uint32_t Rh, uint32_t Rl)
  * With c = 2^14 h + l, N.N = 2^28 A + 2^15 B + C, each sum of three below
  * 2^30, into two words; then nrm_fx_unit_'s shifts (sh in [2, 15], so the
  * rounding by 2^(48 - sh) reads the product's high word alone). */
-static int unit28(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
+NRM_FX_INLINE_ int unit28(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3], int near)
 {
     uint32_t hx = ax >> 14, hy = ay >> 14, hz = az >> 14, lx = ax & 0x3fffu, ly = ay & 0x3fffu, lz = az & 0x3fffu;
     uint32_t A = hx * hx + hy * hy + hz * hz, B = hx * lx + hy * ly + hz * lz, C = lx * lx + ly * ly + lz * lz;
@@ -89,7 +95,8 @@ static int unit28(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
     lo += C;
     hi += lo < C;
     int bd = hi ? 32 + nrm_fx_bits32_(hi) : nrm_fx_bits32_(lo), sh = (62 - bd) >> 1, rs = 30 - 2 * sh;
-    uint32_t R = rsqrt_of_q30(rs ? lo >> rs | hi << (32 - rs) : lo); /* d < 2^32 where rs = 0 */
+    uint32_t xq = rs ? lo >> rs | hi << (32 - rs) : lo; /* d < 2^32 where rs = 0 */
+    uint32_t R = near ? rsqrt1_of_q30(xq) : rsqrt_of_q30(xq);
     int k = 16 - sh;                                                   /* the shift 48 - sh, less 32 */
     uint32_t Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
     out[0] = (hi28(ax, Rh, Rl) + h) >> k;
@@ -99,23 +106,24 @@ static int unit28(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
 }
 
 /* unit_small() at frac 13, where the shift 48 - sh is in [18, 33]: unrolled. */
-NRM_FX_INLINE_ void unit_small13(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3])
+NRM_FX_INLINE_ void unit_small13(uint32_t ax, uint32_t ay, uint32_t az, uint32_t out[3], int near)
 {
     uint32_t d = ax * ax + ay * ay + az * az;
     int sh = (62 - nrm_fx_bits32_(d)) >> 1, k = 32 - sh; /* the shift less 16 */
-    uint32_t R = rsqrt_of_q30(d << (2 * sh - 30)), Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
+    uint32_t R = near ? rsqrt1_of_q30(d << (2 * sh - 30)) : rsqrt_of_q30(d << (2 * sh - 30)), Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
     out[0] = (ax * Rh + h + ((ax * Rl) >> 16)) >> k;
     out[1] = (ay * Rh + h + ((ay * Rl) >> 16)) >> k;
     out[2] = (az * Rh + h + ((az * Rl) >> 16)) >> k;
 }
 
-void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3])
+/* nrm_fx_unit13_() (near = 0) and nrm_fx_unit13_near_() (near = 1). */
+NRM_FX_INLINE_ void unit13(int32_t x, int32_t y, int32_t z, int32_t out[3], int near)
 {
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z), q[3], m = ax | ay | az;
     if (m && !(m >> 15)) {
-        unit_small13(ax, ay, az, q);
+        unit_small13(ax, ay, az, q, near);
     } else if (m >> 15 && !(m >> 28)) {
-        unit28(ax, ay, az, q);
+        unit28(ax, ay, az, q, near);
     } else {
         nrm_fq3_ u = nrm_fx_unit_(x, y, z, 13);
         out[0] = (int32_t)u.x; out[1] = (int32_t)u.y; out[2] = (int32_t)u.z;
@@ -125,6 +133,9 @@ void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3])
     out[1] = y < 0 ? -(int32_t)q[1] : (int32_t)q[1];
     out[2] = z < 0 ? -(int32_t)q[2] : (int32_t)q[2];
 }
+
+void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3]) { unit13(x, y, z, out, 0); }
+void nrm_fx_unit13_near_(int32_t x, int32_t y, int32_t z, int32_t out[3]) { unit13(x, y, z, out, 1); }
 
 nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
 {
@@ -143,7 +154,7 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac)
     uint32_t ax = nrm_fx_mag32_(x), ay = nrm_fx_mag32_(y), az = nrm_fx_mag32_(z); /* now <= 2^31 */
     uint32_t q[3];
     if ((m < (1u << 15) && unit_small(ax, ay, az, frac, q)) ||
-        (frac == 13 && m >> 15 && m < (1u << 28) && unit28(ax, ay, az, q))) {
+        (frac == 13 && m >> 15 && m < (1u << 28) && unit28(ax, ay, az, q, 0))) {
         r.x = x < 0 ? -(int64_t)q[0] : (int64_t)q[0];
         r.y = y < 0 ? -(int64_t)q[1] : (int64_t)q[1];
         r.z = z < 0 ? -(int64_t)q[2] : (int64_t)q[2];

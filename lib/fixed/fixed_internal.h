@@ -155,6 +155,11 @@ nrm_fq3_ nrm_fx_unit_(int64_t x, int64_t y, int64_t z, int frac);
 /* nrm_fx_unit_(x, y, z, 13) for 32-bit components, the same bits: in 32-bit
  * arithmetic throughout where every |component| < 2^15 (V, L and H, once a span). */
 void nrm_fx_unit13_(int32_t x, int32_t y, int32_t z, int32_t out[3]);
+/* nrm_fx_unit13_() with the reciprocal square root to one Newton step
+ * (within 2.4e-5 of it, relatively) where every |component| < 2^28: each
+ * component within 0.7 of a unit of q2.13 of the exact unit vector's (0.5
+ * where exact), zero gives zero. */
+void nrm_fx_unit13_near_(int32_t x, int32_t y, int32_t z, int32_t out[3]);
 /* The fixed perpendicular of a unit Q30 vector (as nrm_perpendicular()). */
 nrm_fq3_ nrm_fx_perpendicular_(nrm_fq3_ n);
 /* CORDIC (Volder 1959): cos and sin of a Q3.29 angle in [-pi, pi], as Q30. */

@@ -37,14 +37,14 @@ void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32
 {
     int32_t v[3] = {0, 0, 0};
     if (sh->pow)
-        nrm_fx_unit13_(s->eye[0] - p[0], s->eye[1] - p[1], s->eye[2] - p[2], v);
+        nrm_fx_unit13_near_(s->eye[0] - p[0], s->eye[1] - p[1], s->eye[2] - p[2], v);
     for (uint32_t i = 0; i < sh->n; i++) {
         const nrm_fxr_light *L = &s->lights[i];
         nrm_fxr_light_term_ *t = &sh->light[i];
         if (L->point)
-            nrm_fx_unit13_(L->v[0] - p[0], L->v[1] - p[1], L->v[2] - p[2], t->l);
+            nrm_fx_unit13_near_(L->v[0] - p[0], L->v[1] - p[1], L->v[2] - p[2], t->l);
         if (sh->pow)
-            nrm_fx_unit13_(t->l[0] + v[0], t->l[1] + v[1], t->l[2] + v[2], t->h);
+            nrm_fx_unit13_near_(t->l[0] + v[0], t->l[1] + v[1], t->l[2] + v[2], t->h);
     }
 }
 

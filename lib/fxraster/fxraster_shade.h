@@ -125,7 +125,7 @@ NRM_FX_INLINE_ uint32_t nrm_fxr_span_loop_(const nrm_fxr_shader_ *sh, const nrm_
  * lights, L (and H once the span's V is known). */
 void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const nrm_fxr_material *mt);
 /* V, and each point light's L, at world point p (Q12), and H = unit(L + V):
- * exact unit vectors (nrm_fx_unit_), once a span. */
+ * unit vectors within 0.7 of a unit of Q13 (nrm_fx_unit13_near_), once a span. */
 void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t p[3]);
 /* The pixel with normal n (Q16, components within 1.125): RGB565; its linear colour (Q16, each
  * channel clamped to 65535) into linear[0..2] when linear is not NULL. */

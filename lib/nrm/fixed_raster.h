@@ -20,9 +20,10 @@
  *   shading    Blinn-Phong per pixel in integers: N (Q16) . L, and (N.H)^s
  *              from the material's table (NRM_FXR_POW_N intervals, linear
  *              between);
- *              V, H and a point light's L are exact unit vectors at each
- *              span's middle pixel (not per pixel: a stated approximation,
- *              a small angle on the small screens this is for);
+ *              V, H and a point light's L are unit vectors (each
+ *              component within 0.7 of a unit of Q13) at each span's
+ *              middle pixel (not per pixel: a stated approximation, a
+ *              small angle on the small screens this is for);
  *   output     linear Q16 colour, sRGB-encoded and rounded to RGB565 by
  *              exact thresholds (fxraster/srgb565.h).
  * Triangles are drawn from both sides, as the float rasterizer does. */

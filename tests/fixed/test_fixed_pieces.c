@@ -155,6 +155,35 @@ static void test_unit_forms(void **state)
     }
 }
 
+/* nrm_fx_unit13_near_ (V, L and H in the integer pipeline): every component
+ * within 0.7 of a unit of q2.13 of the exact unit vector's, at every size
+ * of input (below 2^15, 2^28, and beyond: there exact), and zero for zero. */
+static void test_unit13_near(void **state)
+{
+    (void)state;
+    uint64_t r = 29;
+    double worst = 0;
+    for (int k = 0; k < 1 << 19; k++) {
+        int bits = 1 + k % 31;
+        int64_t lim = (int64_t)1 << bits;
+        int32_t v[3], u[3];
+        for (int j = 0; j < 3; j++)
+            v[j] = (int32_t)((int64_t)(nrm_rand01(&r) * 2.0 * (double)lim) - lim);
+        nrm_fx_unit13_near_(v[0], v[1], v[2], u);
+        double n = sqrt((double)v[0] * v[0] + (double)v[1] * v[1] + (double)v[2] * v[2]);
+        for (int j = 0; j < 3; j++) {
+            double e = fabs(u[j] - (n > 0 ? 8192.0 * v[j] / n : 0));
+            worst = e > worst ? e : worst;
+            if (e > 0.7)
+                fail_msg("nrm_fx_unit13_near_(%d, %d, %d): component %d off by %.3f", v[0], v[1], v[2], j, e);
+        }
+    }
+    int32_t z[3] = {1, 1, 1};
+    nrm_fx_unit13_near_(0, 0, 0, z);
+    assert_true(z[0] == 0 && z[1] == 0 && z[2] == 0);
+    assert_true(worst > 0.5); /* one step: not always the exact rounding */
+}
+
 /* fixed_normalize.c's newton and taylor in 64-bit arithmetic; 0 outside (0, 3). */
 static int near_unit_oracle(nrm_format f, int taylor, nrm_fx3 v, nrm_fx3 *out)
 {
@@ -388,6 +417,7 @@ int main(void)
         cmocka_unit_test(test_tstep),
         cmocka_unit_test(test_rsqrt_first_step),
         cmocka_unit_test(test_unit_forms),
+        cmocka_unit_test(test_unit13_near),
         cmocka_unit_test(test_near_unit_forms),
         cmocka_unit_test(test_bits),
         cmocka_unit_test(test_mul_rs),
