@@ -221,26 +221,14 @@ NRM_FX_INLINE_ int32_t to_q16(int32_t n, uint32_t s)
     uint32_t q = (nrm_fx_umulhi32_(nrm_fx_mag32_(n), s) + (1u << 9)) >> 10;
     return n < 0 ? -(int32_t)q : (int32_t)q;
 }
-/* Q28 n scaled by t = round(s / 2^15) (s Q30, at most 1.5 2^30:
- * nrm_fxr_pair_scale_) into q2.13, round(|n| t / 2^30) with its sign, from
- * two 32-bit products: |n| = 2^16 h + l, |n| t / 2^16 = h t + l t / 2^16
- * (h t below 2^27 and l t below 2^32 for |n| < 2^29 and t <= 49152), l t's
- * fraction dropped.  t's rounding moves |n| t / 2^30 by at most 2^-3 of a
- * unit from |n| s / 2^45 for |n| <= 1, so the result is within 0.63 of a
- * unit of it (exact rounding: 0.5), and at most 1.5 (2^13 1.5). */
-NRM_FX_INLINE_ int32_t to_q13(int32_t n, uint32_t t)
-{
-    uint32_t m = nrm_fx_mag32_(n), q = ((m >> 16) * t + (((m & 0xffffu) * t) >> 16) + (1u << 13)) >> 14;
-    return n < 0 ? -(int32_t)q : (int32_t)q;
-}
 /* Both ends into format f, one call a span. */
 NRM_FX_NOINLINE_ static void ends_to_format(nrm_format f, const int32_t na[3], const int32_t nb[3], uint32_t s,
                                             nrm_fx3 *A, nrm_fx3 *B)
 {
     if (f == NRM_FORMAT_Q2_13) {
         uint32_t t = (s + (1u << 14)) >> 15;
-        *A = (nrm_fx3){to_q13(na[0], t), to_q13(na[1], t), to_q13(na[2], t)};
-        *B = (nrm_fx3){to_q13(nb[0], t), to_q13(nb[1], t), to_q13(nb[2], t)};
+        *A = (nrm_fx3){nrm_fxr_to_q13_(na[0], t), nrm_fxr_to_q13_(na[1], t), nrm_fxr_to_q13_(na[2], t)};
+        *B = (nrm_fx3){nrm_fxr_to_q13_(nb[0], t), nrm_fxr_to_q13_(nb[1], t), nrm_fxr_to_q13_(nb[2], t)};
     } else {
         *A = (nrm_fx3){to_q16(na[0], s), to_q16(na[1], s), to_q16(na[2], s)};
         *B = (nrm_fx3){to_q16(nb[0], s), to_q16(nb[1], s), to_q16(nb[2], s)};
@@ -347,7 +335,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), 0, depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
                         nrm ? nrm + 3 * x0 : NULL, {0, 0, 0, 0, 0, 0, 0}};
     uint32_t shaded;
-    /* kk is supported(), to_q13() and to_q16() stay within f, and 1 <= M <= NRM_FXR_MAX_SIZE; the ends' components
+    /* kk is supported(), nrm_fxr_to_q13_() and to_q16() stay within f, and 1 <= M <= NRM_FXR_MAX_SIZE; the ends' components
      * and lengths lie within 1.5 (|na|, |nb| <= 1 and s^2 |na|^2 <= |na|^2 (3 - |na|^2 / 2)^2 / 4 <= 1.5625) */
     nrm_status r = nrm_fxr_span_shade_(&cx->sh, f, &mm, A, B, &px, &z0, M, &shaded);
     if (r != NRM_OK)

@@ -7,6 +7,18 @@
 #include "fixed/fixed_internal.h"
 #include "fxraster/fxraster_shade.h"
 
+/* Q28 n scaled by t = round(s / 2^15) (s Q30, at most 1.5 2^30:
+ * nrm_fxr_pair_scale_) into q2.13, round(|n| t / 2^30) with its sign, from
+ * two 32-bit products: |n| = 2^16 h + l, |n| t / 2^16 = h t + l t / 2^16
+ * (h t below 2^27 and l t below 2^32 for |n| < 2^29 and t <= 49152), l t's
+ * fraction dropped.  t's rounding moves |n| t / 2^30 by at most 2^-3 of a
+ * unit from |n| s / 2^45 for |n| <= 1, so the result is within 0.63 of a
+ * unit of it (exact rounding: 0.5), and at most 1.5 (2^13 1.5). */
+NRM_FX_INLINE_ int32_t nrm_fxr_to_q13_(int32_t n, uint32_t t)
+{
+    uint32_t m = nrm_fx_mag32_(n), q = ((m >> 16) * t + (((m & 0xffffu) * t) >> 16) + (1u << 13)) >> 14;
+    return n < 0 ? -(int32_t)q : (int32_t)q;
+}
 /* |na|^2 and |nb|^2 (Q30, from Q28 ends) into *sqa, *sqb, and the pair's
  * scale toward unit length, Q30: one Newton step for 1/sqrt of their mean. */
 uint32_t nrm_fxr_pair_scale_(const int32_t na[3], const int32_t nb[3], uint32_t *sqa, uint32_t *sqb);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include "fixed/fixed_frame.h"
 #include "fxraster/edges.h"
+#include "fxraster/fxraster_span.h"
 #include "fxraster/srgb565.h"
 #include "nrm/bake.h"
 #include "nrm/color.h"
@@ -231,6 +232,27 @@ static void test_floor_div(void **state)
     }
 }
 
+/* A span's q2.13 end (nrm_fxr_to_q13_, fxraster_span.h): within 0.63 of a
+ * unit of |n| s / 2^45 with its sign, for Q28 ends within 1 and every
+ * scale nrm_fxr_pair_scale_() gives, [1, 1.5] in Q30, the extremes
+ * included. */
+static void test_end_to_q13(void **state)
+{
+    (void)state;
+    uint64_t r = 11;
+    double worst = 0;
+    for (int k = 0; k < 1 << 20; k++) {
+        int32_t n = k < 4 ? (k & 1 ? -(1 << 28) : 1 << 28) : (int32_t)((nrm_rand01(&r) * 2 - 1) * (double)(1 << 28));
+        uint32_t s = k < 4 ? (k & 2 ? 3u << 29 : 1u << 30) : (1u << 30) + (uint32_t)(nrm_rand01(&r) * (double)(1u << 29));
+        uint32_t t = (s + (1u << 14)) >> 15;
+        double e = fabs(nrm_fxr_to_q13_(n, t) - (double)n * (double)s / 35184372088832.0); /* 2^45 */
+        worst = e > worst ? e : worst;
+        if (e > 0.63)
+            fail_msg("nrm_fxr_to_q13_(%d, round(%u / 2^15)) off by %.4f", n, s, e);
+    }
+    assert_true(worst > 0.5); /* two products: not always the exact rounding */
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -297,7 +319,8 @@ int main(void)
         cmocka_unit_test(test_srgb565_thresholds),
         cmocka_unit_test(test_pow_table_bound),    cmocka_unit_test(test_against_float),
         cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_transform_divides),
-        cmocka_unit_test(test_floor_div),           cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_floor_div),           cmocka_unit_test(test_end_to_q13),
+        cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
