@@ -110,7 +110,8 @@ NRM_FX_INLINE_ void unit_small13(uint32_t ax, uint32_t ay, uint32_t az, uint32_t
 {
     uint32_t d = ax * ax + ay * ay + az * az;
     int sh = (62 - nrm_fx_bits32_(d)) >> 1, k = 32 - sh; /* the shift less 16 */
-    uint32_t R = near ? rsqrt1_of_q30(d << (2 * sh - 30)) : rsqrt_of_q30(d << (2 * sh - 30)), Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
+    uint32_t xq = d << (2 * sh - 30), R = near ? rsqrt1_of_q30(xq) : rsqrt_of_q30(xq);
+    uint32_t Rh = R >> 16, Rl = R & 0xffffu, h = 1u << (k - 1);
     out[0] = (ax * Rh + h + ((ax * Rl) >> 16)) >> k;
     out[1] = (ay * Rh + h + ((ay * Rl) >> 16)) >> k;
     out[2] = (az * Rh + h + ((az * Rl) >> 16)) >> k;

@@ -62,9 +62,18 @@ NRM_FX_INLINE_ uint16_t shade(const nrm_fxr_shader_ *sh, uint32_t lights, int32_
         if (d <= 0)
             continue;
         int32_t e = sh->pow ? DOT29(t->h, nx, ny, nz) : 0;
-        nrm_fxr_add_light_(sh, t, ((uint32_t)d + 8192) >> 14, e > 0, ((uint32_t)e + 4096) >> 13, rgb);
+        uint32_t nl = ((uint32_t)d + 8192) >> 14; /* Q15, clamped to 1 */
+        nl = nl > 32768 ? 32768 : nl;
+        uint32_t pw = e > 0 ? nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + 4096) >> 13) >> 2 : 0; /* Q14 */
+        for (int k = 0; k < 3; k++)
+            rgb[k] = nrm_fxr_lit_(rgb[k], t->kd[k], t->ks[k], nl, pw);
     }
-    return nrm_fxr_pack_(rgb, linear);
+    for (int k = 0; k < 3; k++)
+        rgb[k] = rgb[k] > 65535 ? 65535 : rgb[k];
+    if (linear) {
+        linear[0] = (uint16_t)rgb[0]; linear[1] = (uint16_t)rgb[1]; linear[2] = (uint16_t)rgb[2];
+    }
+    return nrm_fxr_rgb565_(rgb[0], rgb[1], rgb[2]);
 }
 
 uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear)
@@ -104,7 +113,7 @@ NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *p
         if (e > 0) /* N.H in Q16 */
             pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + (4096u >> up)) >> (13 - up)) >> 2;
     }
-    return nrm_fxr_light565_(sh, t, nl, pw);
+    return nrm_fxr_light565_(sh, t, nl, pw, NULL);
 }
 #define PIXEL1_(name, up, bounded)                                                                    \
     NRM_FX_NOINLINE_ static uint16_t name(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i) \

@@ -30,51 +30,37 @@ NRM_FX_INLINE_ uint32_t nrm_fxr_pow_lookup_(const uint16_t *T, uint32_t nh)
     return T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 32) >> 6);
 }
 
-/* One light's diffuse and specular added to rgb (Q16): N.L as nl in Q15
- * (clamped to 1), the specular where spec (N.H > 0) from N.H as nh in Q16. */
-NRM_FX_INLINE_ void nrm_fxr_add_light_(const nrm_fxr_shader_ *sh, const nrm_fxr_light_term_ *t, uint32_t nl, int spec,
-                                       uint32_t nh, uint32_t rgb[3])
+/* v (Q16) plus one light's diffuse and specular for one channel: kd (N.L)
+ * for N.L as nl in Q15, ks pow for the specular's power pw in Q14 (0 for
+ * none). */
+NRM_FX_INLINE_ uint32_t nrm_fxr_lit_(uint32_t v, uint32_t kd, uint32_t ks, uint32_t nl, uint32_t pw)
 {
-    if (nl > 32768)
-        nl = 32768;
-    rgb[0] += (t->kd[0] * nl + 1024) >> 11;
-    rgb[1] += (t->kd[1] * nl + 1024) >> 11;
-    rgb[2] += (t->kd[2] * nl + 1024) >> 11;
-    if (spec) {
-        uint32_t pw = nrm_fxr_pow_lookup_(sh->pow, nh) >> 2; /* Q14 */
-        rgb[0] += (t->ks[0] * pw + 512) >> 10; /* 0 for pw = 0 */
-        rgb[1] += (t->ks[1] * pw + 512) >> 10;
-        rgb[2] += (t->ks[2] * pw + 512) >> 10;
-    }
-}
-
-/* rgb (Q16) clamped to 65535 a channel: RGB565, and into linear[0..2]
- * where linear is not NULL. */
-NRM_FX_INLINE_ uint16_t nrm_fxr_pack_(const uint32_t rgb[3], uint16_t *linear)
-{
-    uint32_t r = rgb[0] > 65535 ? 65535 : rgb[0], g = rgb[1] > 65535 ? 65535 : rgb[1], b = rgb[2] > 65535 ? 65535 : rgb[2];
-    if (linear) {
-        linear[0] = (uint16_t)r; linear[1] = (uint16_t)g; linear[2] = (uint16_t)b;
-    }
-    return nrm_fxr_rgb565_(r, g, b);
+    return v + ((kd * nl + 1024) >> 11) + ((ks * pw + 512) >> 10);
 }
 
 /* One light's pixel for N.L as nl (Q15, clamped to 1; 0 where the light
  * does not reach) and the specular's power pw (Q14, 0 for none): ambient +
- * kd nl + ks pw a channel, clamped, into RGB565, a channel at a time (so that
- * the M0 keeps its registers).  The same bits as nrm_fxr_add_light_() then
- * nrm_fxr_pack_(): both terms are 0 for nl = 0 and pw = 0. */
+ * the light's term a channel, clamped to 65535, into RGB565 (and into
+ * linear[0..2] where linear is not NULL), a channel at a time, so that the
+ * M0 keeps its registers.  nrm_fxr_shade_pixel_()'s bits for one light:
+ * its terms are 0 for nl = 0 and pw = 0. */
 NRM_FX_INLINE_ uint16_t nrm_fxr_light565_(const nrm_fxr_shader_ *sh, const nrm_fxr_light_term_ *t, uint32_t nl,
-                                          uint32_t pw)
+                                          uint32_t pw, uint16_t *linear)
 {
     if (nl > 32768)
         nl = 32768;
-    uint32_t r = sh->ambient[0] + ((t->kd[0] * nl + 1024) >> 11) + ((t->ks[0] * pw + 512) >> 10);
+    uint32_t r = nrm_fxr_lit_(sh->ambient[0], t->kd[0], t->ks[0], nl, pw);
     uint32_t c = nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, r > 65535 ? 65535 : r) << 11;
-    uint32_t g = sh->ambient[1] + ((t->kd[1] * nl + 1024) >> 11) + ((t->ks[1] * pw + 512) >> 10);
+    uint32_t g = nrm_fxr_lit_(sh->ambient[1], t->kd[1], t->ks[1], nl, pw);
     c |= nrm_fxr_srgb_level_(nrm_fxr_srgb6_cell_, g > 65535 ? 65535 : g) << 5;
-    uint32_t b = sh->ambient[2] + ((t->kd[2] * nl + 1024) >> 11) + ((t->ks[2] * pw + 512) >> 10);
-    return (uint16_t)(c | nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, b > 65535 ? 65535 : b));
+    uint32_t b = nrm_fxr_lit_(sh->ambient[2], t->kd[2], t->ks[2], nl, pw);
+    c |= nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, b > 65535 ? 65535 : b);
+    if (linear) { /* the host's error measures: the same clamps */
+        linear[0] = (uint16_t)(r > 65535 ? 65535 : r);
+        linear[1] = (uint16_t)(g > 65535 ? 65535 : g);
+        linear[2] = (uint16_t)(b > 65535 ? 65535 : b);
+    }
+    return (uint16_t)c;
 }
 
 /* Depth along a span of M pixels, z_a + (z_b - z_a) i / (M - 1) truncated

@@ -81,33 +81,25 @@ NRM_FX_INLINE_ uint16_t dots_pixel(const nrm_fxr_shader_ *sh, const nrm_fxr_span
                                    nrm_fx3 A, const int32_t ad[3], uint32_t t)
 {
     const nrm_fxr_dots_ *d = &px->dots;
-    uint32_t ui = (uint32_t)i;
+    uint32_t ui = (uint32_t)i, y = 0, nl = 0, pw = 0;
     int32_t l = (int32_t)(d->l + ui * d->dl) >> 14; /* Q15 */
-    if (!out) {
-        uint32_t nl = 0, pw = 0;
-        if (l > 0) {
-            uint32_t y = scale_of_s(k, d->s + ui * d->ds + ((ui * (ui - 1)) >> 1) * d->dds);
-            int32_t h = (int32_t)(d->h + ui * d->dh) >> 13; /* Q16 */
-            nl = ((uint32_t)l * y) >> 15;
-            if (sh->pow && h > 0)
-                pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)h * y) >> 15) >> 2;
-        }
-        return nrm_fxr_light565_(sh, &sh->light[0], nl, pw);
-    }
-    uint32_t rgb[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
-    uint32_t y = scale_of_s(k, d->s + ui * d->ds + ((ui * (ui - 1)) >> 1) * d->dds);
+    if (l > 0 || out) /* the normals out need the scale where the light does not reach too */
+        y = scale_of_s(k, d->s + ui * d->ds + ((ui * (ui - 1)) >> 1) * d->dds);
     if (l > 0) {
         int32_t h = (int32_t)(d->h + ui * d->dh) >> 13; /* Q16 */
-        nrm_fxr_add_light_(sh, &sh->light[0], ((uint32_t)l * y) >> 15, sh->pow && h > 0, ((uint32_t)h * y) >> 15, rgb);
+        nl = ((uint32_t)l * y) >> 15;
+        if (sh->pow && h > 0)
+            pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)h * y) >> 15) >> 2;
     }
-    const int32_t a[3] = {A.x, A.y, A.z};
-    for (int j = 0; j < 3; j++) {
-        int32_t q = (int32_t)nrm_fx_mul_round_(nrm_fx_mag32_(ad[j]), t, 30), c = a[j] + (ad[j] < 0 ? -q : q);
-        int32_t n = (int32_t)((nrm_fx_mag32_(c) * y + (1u << 11)) >> 12); /* Q16 */
-        if (px->nrm)
+    if (out && px->nrm) {
+        const int32_t a[3] = {A.x, A.y, A.z};
+        for (int j = 0; j < 3; j++) {
+            int32_t q = (int32_t)nrm_fx_mul_round_(nrm_fx_mag32_(ad[j]), t, 30), c = a[j] + (ad[j] < 0 ? -q : q);
+            int32_t n = (int32_t)((nrm_fx_mag32_(c) * y + (1u << 11)) >> 12); /* Q16 */
             px->nrm[3 * i + j] = c < 0 ? -n : n;
+        }
     }
-    return nrm_fxr_pack_(rgb, px->lin ? px->lin + 3 * i : NULL);
+    return nrm_fxr_light565_(sh, &sh->light[0], nl, pw, out && px->lin ? px->lin + 3 * i : NULL);
 }
 
 #define DOTS_PIXEL_(name, k)                                                                        \
@@ -122,9 +114,10 @@ DOTS_PIXEL_(dots_newton3, 3)
 #undef DOTS_PIXEL_
 
 /* With linear colours or normals out (the host's error measures): the same
- * colours, and t = i / (M - 1) stepped for the normals as the kernels step it. */
-static uint32_t dots_span_out(const nrm_fxr_shader_ *sh, int k, nrm_fx3 A, nrm_fx3 B, const nrm_fxr_span_ *px,
-                              nrm_fxr_zdda_ z, int32_t M)
+ * colours, and t = i / (M - 1) stepped for the normals as the kernels step it.
+ * Out of line, so that the firmware's loop keeps its registers. */
+NRM_FX_NOINLINE_ static uint32_t dots_span_out(const nrm_fxr_shader_ *sh, int k, nrm_fx3 A, nrm_fx3 B,
+                                               const nrm_fxr_span_ *px, nrm_fxr_zdda_ z, int32_t M)
 {
     const int32_t ad[3] = {B.x - A.x, B.y - A.y, B.z - A.z};
     nrm_fx_tstep_ t = nrm_fx_tstep_start_((size_t)M);
