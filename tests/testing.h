@@ -33,6 +33,19 @@ static inline double ulps_off(float got, double exact)
 /* A uniform float in [lo, hi) from the fixed-seed generator r. */
 static inline float rand_range(uint64_t *r, float lo, float hi) { return lo + (hi - lo) * (float)nrm_rand01(r); }
 
+/* A uniform random unit vector (rejection from the cube) from the fixed-seed generator r. */
+static inline void rand_unit3(uint64_t *r, double v[3])
+{
+    double n;
+    do {
+        for (int k = 0; k < 3; k++)
+            v[k] = 2 * nrm_rand01(r) - 1;
+        n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    } while (n < 0.1 || n > 1);
+    for (int k = 0; k < 3; k++)
+        v[k] /= n;
+}
+
 static inline int has_nan3(nrm_vec3 v) { return isnan(v.x) || isnan(v.y) || isnan(v.z); }
 static inline double len3(nrm_vec3 v) { return sqrt((double)v.x * v.x + (double)v.y * v.y + (double)v.z * v.z); }
 

@@ -1,12 +1,14 @@
 /* fxraster.c - the integer pipeline (nrm/fixed_raster.h): the vertex
  * stage, coverage by edge functions (Pineda 1988) with a tie rule, and the
  * spans: perspective-correct endpoint normals, the plan's pick
- * (plan_pick.c), then the normals and shading (span_shade.c: in
- * dot-product space, or the kernel's normals and the pixel shader). */
+ * (plan_pick.c), whether the span can take a highlight (highlight_bound.c),
+ * then the normals and shading (span_shade.c: in dot-product space, or the
+ * kernel's normals and the pixel shader). */
 #include "fixed/fixed_internal.h"
 #include "fxraster/edges.h"
 #include "fxraster/strip_clear.h"
 #include "fxraster/fxraster_span.h"
+#include "fxraster/highlight_bound.h"
 #include "nrm/fixed_raster.h"
 
 #define ONE28 ((int64_t)1 << 28)
@@ -108,6 +110,8 @@ typedef struct tri {
     uint32_t wq[3];                 /* (1/w_i) / max (1/w), Q15 */
     const nrm_fxr_vertex *v[3];
     uint32_t z[3];
+    int32_t vc[3][3];               /* (1/w_i) (E - p_i) toward the eye, scaled below 2^15: view_plane() */
+    int vsh;                        /* sum e_i vc_i >> vsh is below 2^15 */
 } tri;
 
 /* floor(2^15 a / m) for a < m, 2^15 <= m < 2^16, from R = floor(2^30 / m):
@@ -235,6 +239,8 @@ NRM_FX_NOINLINE_ static void ends_to_format(nrm_format f, const int32_t na[3], c
     }
 }
 
+#define CULL_ROWS 3
+
 typedef struct strip_ctx {
     const nrm_fxr_scene *s;
     const nrm_fxr_strip *buf;
@@ -242,6 +248,10 @@ typedef struct strip_ctx {
     nrm_fxr_kernel k;
     uint32_t checked[4]; /* the plan's kernels checked so far (packed; 0: none) */
     int halves;          /* nrm_fxr_plan_halves_(plan) */
+    int cull;            /* whether a triangle may skip its specular: nrm_fxr_culls_() */
+    nrm_fxr_hbound_ hl;  /* the triangle's, where cull: hl.x > 0 lets its spans skip theirs */
+    int dark;            /* whether no pixel of the triangle takes a specular term (nrm_fxr_tri_highlight_) */
+    int points;          /* whether a light is a point (its L a span) */
     nrm_fxr_shader_ sh;
     nrm_fxr_stats *st;
     int y0;
@@ -271,21 +281,53 @@ static int32_t depth_at(const tri *t, const uint32_t e[3])
     return (int32_t)nrm_fx_div_recip_(e[0] * t->z[0] + e[1] * t->z[1] + e[2] * t->z[2], t->area, t->area_recip);
 }
 
-/* V, L and H at pixel x of the row whose edge functions at x = 0 are k.  Out
- * of line: in draw_span() its registers spill on the M0. */
+/* The view direction's terms: E - P for the eye E and a pixel's world
+ * point P = sum p_i w_i / sum w_i (w_i = e_i (1/w_i), perspective-correct)
+ * is sum w_i (E - p_i) / sum w_i, so sum e_i c_i with c_i = wq_i (E - p_i)
+ * points from P to the eye (a positive multiple): affine on the screen, no
+ * divide a span.  Each c_i shifted below 2^15 (|E - p_i| < 2^16, wq_i <=
+ * 2^15; within 2^-15 of the largest), and the sum by vsh below 2^15 too (at
+ * a covered pixel sum e_i <= area, as the E_i sum to 2 area), so that
+ * nrm_fx_unit13_near_ takes its short way. */
+static void view_plane(const nrm_fxr_scene *s, tri *t)
+{
+    int32_t c[3][3];
+    uint32_t m = 0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            c[i][j] = (int32_t)t->wq[i] * (s->eye[j] - t->v[i]->p[j]); /* |.| < 2^31 */
+            m |= nrm_fx_mag32_(c[i][j]);
+        }
+    int sh = nrm_fx_bits32_(m) > 15 ? nrm_fx_bits32_(m) - 15 : 0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            t->vc[i][j] = c[i][j] >> sh;
+    t->vsh = nrm_fx_bits32_(t->area); /* sum e_i vc_i < 2^(bits(area) + 15) */
+}
+
+/* V, L and H at pixel x of the row whose edge functions at x = 0 are k:
+ * V from the view plane (view_plane(): sum e_i c_i below 2^30, as e_i,
+ * c_i < 2^15 and sum e_i <= 2^15), P for point lights.  Out of line: in draw_span() its
+ * registers spill on the M0. */
 NRM_FX_NOINLINE_ static void view_at(strip_ctx *cx, const tri *t, const int32_t k[3], int32_t x)
 {
-    uint32_t ec[3], pc[3], bc[3];
+    uint32_t ec[3];
     at_pixel(t, k, x, ec);
-    weights(pc, scale_of(persp(t, ec, pc)), bc);
-    int32_t P[3];
+    int32_t v[3], P[3] = {0, 0, 0};
     NRM_FX_UNROLL3_
-    for (int j = 0; j < 3; j++) /* Q14 weights summing to 2^14 times |p| < 2^15: within 2^29 */
-    {
-        int32_t v = (int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] + (int32_t)bc[2] * t->v[2]->p[j];
-        P[j] = v >= 0 ? (v + (1 << 13)) >> 14 : -((-v + (1 << 13)) >> 14); /* nrm_fx_round_shift_ in 32 bits */
+    for (int j = 0; j < 3; j++)
+        v[j] = ((int32_t)ec[0] * t->vc[0][j] + (int32_t)ec[1] * t->vc[1][j] + (int32_t)ec[2] * t->vc[2][j]) >> t->vsh;
+    if (cx->points) {
+        uint32_t pc[3], bc[3];
+        weights(pc, scale_of(persp(t, ec, pc)), bc);
+        NRM_FX_UNROLL3_
+        for (int j = 0; j < 3; j++) /* Q14 weights summing to 2^14 times |p| < 2^15: within 2^29 */
+        {
+            int32_t u = (int32_t)bc[0] * t->v[0]->p[j] + (int32_t)bc[1] * t->v[1]->p[j] + (int32_t)bc[2] * t->v[2]->p[j];
+            P[j] = u >= 0 ? (u + (1 << 13)) >> 14 : -((-u + (1 << 13)) >> 14); /* nrm_fx_round_shift_ in 32 bits */
+        }
     }
-    nrm_fxr_shader_at_(&cx->sh, cx->s, P);
+    nrm_fxr_shader_at_(&cx->sh, cx->s, v, P);
 }
 
 static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1)
@@ -312,9 +354,9 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     int32_t na[3], nb[3];
     normals_at(t, ba, bb, na, nb);
     uint32_t sqa, sqb, s = nrm_fxr_pair_scale_(na, nb, &sqa, &sqb); /* the pair's rescale toward unit length */
-    view_at(cx, t, k, x0 + (M - 1) / 2); /* V, L, H: the shader's, and the plan's highlight */
     nrm_fxr_kernel kk = cx->k;
     if (cx->plan) {
+        view_at(cx, t, k, x0 + (M - 1) / 2); /* V, L, H: the shader's, and the plan's highlight */
         kk = nrm_fxr_plan_pick_(cx->plan, &cx->sh, na, nb, sqa, sqb, s, (uint32_t)M, cx->halves);
         uint32_t key = 1u << 24 | (uint32_t)kk.format << 16 | (uint32_t)kk.span << 8 | kk.norm;
         if (key != cx->checked[0] && key != cx->checked[1] && key != cx->checked[2] && key != cx->checked[3]) {
@@ -327,6 +369,16 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     nrm_format f = (nrm_format)kk.format;
     nrm_fx3 A, B;
     ends_to_format(f, na, nb, s, &A, &B);
+    const uint16_t *pow = cx->sh.pow;
+    if (!cx->plan) {
+        if (pow && (cx->dark || (cx->hl.x > 0 && nrm_fxr_span_dark_(&cx->hl, f, A, B)))) {
+            cx->sh.pow = NULL; /* the span's pixels as they would be with its H */
+            if (cx->st)
+                cx->st->specular_skipped++;
+        }
+        if (cx->sh.pow || cx->points)
+            view_at(cx, t, k, x0 + (M - 1) / 2); /* V, L, H: the shader's */
+    }
     nrm_method mm = {(nrm_span_kind)kk.span, (nrm_normalizer)kk.norm};
     int32_t *X = cx->buf->x, *Y = cx->buf->y, *Z = cx->buf->z;
     uint16_t *color = cx->buf->color + (size_t)(row - cx->y0) * (size_t)cx->s->width;
@@ -338,6 +390,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     /* kk is supported(), nrm_fxr_to_q13_() and to_q16() stay within f, and 1 <= M <= NRM_FXR_MAX_SIZE; the ends' components
      * and lengths lie within 1.5 (|na|, |nb| <= 1 and s^2 |na|^2 <= |na|^2 (3 - |na|^2 / 2)^2 / 4 <= 1.5625) */
     nrm_status r = nrm_fxr_span_shade_(&cx->sh, f, &mm, A, B, &px, &z0, M, &shaded);
+    cx->sh.pow = pow;
     if (r != NRM_OK)
         return r;
     if (cx->st) {
@@ -350,36 +403,58 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     return NRM_OK;
 }
 
+/* An edge's bound on pixel x in a row, q = floor((E_i at pixel 0 - t_i) / D)
+ * for D = 16 |a_i| (x >= -q where a_i > 0, x <= q where a_i < 0), stepped
+ * a row at a time without a divide: E_i - t_i = q D + r with 0 <= r < D,
+ * and the row's step 16 b_i = dq D + dr likewise. */
+typedef struct edge_walk { int32_t q, r, D, dq, dr; } edge_walk;
+
+static edge_walk walk_start(int32_t n, int32_t a, int32_t b)
+{
+    edge_walk w = {0, 0, 16 * (a < 0 ? -a : a), 0, 0};
+    if (a) {
+        w.q = nrm_fxr_floor_div_(n, w.D);
+        w.r = n - w.q * w.D;
+        int32_t step = 16 * b; /* most edges step by less than D: no divide */
+        w.dq = step >= 0 && step < w.D ? 0 : step < 0 && step >= -w.D ? -1 : nrm_fxr_floor_div_(step, w.D);
+        w.dr = step - w.dq * w.D;
+    }
+    return w;
+}
+
 static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
 {
     const nrm_fxr_scene *s = cx->s;
-    int32_t X0 = 8 - 8 * s->width; /* pixel 0's centre, relative to the frame's centre */
+    int32_t X0 = 8 - 8 * s->width, Y = 16 * ylo + 8 - 8 * s->height, k[3]; /* pixel 0's centre, relative to the frame's */
+    edge_walk w[3];
+    for (int i = 0; i < 3; i++) {
+        k[i] = t->e.b[i] * Y + t->e.c[i] + t->e.a[i] * X0; /* E_i at pixel 0 of row ylo */
+        w[i] = walk_start(k[i] - t->e.t[i], t->e.a[i], t->e.b[i]);
+    }
     for (int row = ylo; row <= yhi; row++) {
-        int32_t Y = 16 * row + 8 - 8 * s->height, k[3];
         int32_t lo = 0, hi = s->width - 1;
-        for (int i = 0; i < 3 && lo <= hi; i++) {
-            k[i] = t->e.b[i] * Y + t->e.c[i] + t->e.a[i] * X0; /* E_i at pixel 0 */
-            int32_t a16 = 16 * t->e.a[i];
-            int32_t n = k[i] - t->e.t[i];
-            if (a16 > 0) { /* x >= (t - k) / 16a; no divide where that is at most lo */
-                if (n < -lo * a16) {
-                    int32_t x = -nrm_fxr_floor_div_(n, a16);
-                    lo = x > lo ? x : lo;
-                }
-            } else if (a16 < 0) { /* x <= (k - t) / 16|a|; no divide where that is at least hi */
-                if (n < hi * -a16) {
-                    int32_t x = nrm_fxr_floor_div_(n, -a16);
-                    hi = x < hi ? x : hi;
-                }
-            } else if (k[i] < t->e.t[i]) {
+        for (int i = 0; i < 3; i++) {
+            if (t->e.a[i] > 0)
+                lo = -w[i].q > lo ? -w[i].q : lo;
+            else if (t->e.a[i] < 0)
+                hi = w[i].q < hi ? w[i].q : hi;
+            else if (k[i] < t->e.t[i])
                 lo = hi + 1;
+        }
+        if (lo <= hi) {
+            nrm_status r = draw_span(cx, t, k, row, lo, hi);
+            if (r != NRM_OK)
+                return r;
+        }
+        for (int i = 0; i < 3; i++) {
+            k[i] += 16 * t->e.b[i];
+            w[i].q += w[i].dq;
+            w[i].r += w[i].dr;
+            if (w[i].r >= w[i].D) {
+                w[i].q++;
+                w[i].r -= w[i].D;
             }
         }
-        if (lo > hi)
-            continue;
-        nrm_status r = draw_span(cx, t, k, row, lo, hi);
-        if (r != NRM_OK)
-            return r;
     }
     return NRM_OK;
 }
@@ -412,6 +487,12 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     cx.halves = plan ? nrm_fxr_plan_halves_(plan) : 0;
     cx.sh.n = 0;
     cx.sh.pow = NULL;
+    int points = 0;
+    for (uint32_t i = 0; i < s->light_count; i++)
+        points |= s->lights[i].point != 0;
+    cx.points = points;
+    cx.dark = 0;
+    cx.cull = !plan && s->light_count == 1 && !points ? nrm_fxr_culls_(k) : 0;
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];
@@ -430,6 +511,11 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
                 nrm_fxr_shader_material_(&cx.sh, s, &s->materials[me->material]);
                 ready = 1;
             }
+            cx.hl.x = 0; /* the bound, for a triangle of CULL_ROWS rows or more in the strip: below, it costs more than it saves */
+            cx.dark = cx.cull && cx.sh.pow && yhi - ylo + 1 >= CULL_ROWS &&
+                      nrm_fxr_tri_highlight_(s->eye, t.v, cx.sh.light[0].l, cx.sh.pow_zero, cx.cull, &cx.hl);
+            if ((cx.sh.pow && !cx.dark) || points || plan)
+                view_plane(s, &t);
             nrm_status r = draw_triangle(&cx, &t, ylo, yhi);
             if (r != NRM_OK)
                 return r;

@@ -14,30 +14,43 @@
 
 static int32_t q14_to_q13(int32_t v) { return (int32_t)nrm_fx_round_shift_(v, 1); }
 
+/* A light's colour times a material's (Q12 each, below 16) in Q12, at most
+ * 15: then a light's two terms (kd, ks at most 15 times N.L, pow at most
+ * 1) and the ambient (clamped to 1) sum below 2^32 in Q27 (nrm_fxr_lit_).
+ * The cap moves a channel only where a product above 15 lights a pixel by
+ * less than 1 (N.L or the pow below 1/15); from 1 the channel clamps. */
+#define KCAP 61440u
+static uint32_t term_q12(uint32_t a, uint32_t b)
+{
+    uint32_t p = (a * b + 2048) >> 12;
+    return p > KCAP ? KCAP : p;
+}
+
 void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const nrm_fxr_material *mt)
 {
     int spec = mt->pow && (mt->specular[0] | mt->specular[1] | mt->specular[2]);
     sh->pow = spec ? mt->pow : NULL;
+    sh->pow_zero = spec ? nrm_fxr_pow_zero_(mt->pow) : 0;
     sh->n = s->light_count; /* at most NRM_FXR_MAX_LIGHTS: nrm_fxr_draw_strip() checks */
     for (int k = 0; k < 3; k++)
-        sh->ambient[k] = (uint32_t)mt->ambient[k] << 4;
+        sh->ambient[k] = ((mt->ambient[k] < 4096 ? (uint32_t)mt->ambient[k] : 4096u) << 15) + 1024; /* Q12 to Q27; above 1 the channel clamps */
     for (uint32_t i = 0; i < sh->n; i++) {
         const nrm_fxr_light *L = &s->lights[i];
         nrm_fxr_light_term_ *t = &sh->light[i];
         for (int k = 0; k < 3; k++) {
-            t->kd[k] = ((uint32_t)L->color[k] * mt->diffuse[k] + 2048) >> 12;
-            t->ks[k] = ((uint32_t)L->color[k] * mt->specular[k] + 2048) >> 12;
+            t->kd[k] = term_q12(L->color[k], mt->diffuse[k]);
+            t->ks[k] = term_q12(L->color[k], mt->specular[k]);
             if (!L->point)
                 t->l[k] = q14_to_q13(L->v[k]);
         }
     }
 }
 
-void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t p[3])
+void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t vd[3], const int32_t p[3])
 {
     int32_t v[3] = {0, 0, 0};
     if (sh->pow)
-        nrm_fx_unit13_near_(s->eye[0] - p[0], s->eye[1] - p[1], s->eye[2] - p[2], v);
+        nrm_fx_unit13_near_(vd[0], vd[1], vd[2], v);
     for (uint32_t i = 0; i < sh->n; i++) {
         const nrm_fxr_light *L = &s->lights[i];
         nrm_fxr_light_term_ *t = &sh->light[i];
@@ -64,12 +77,14 @@ NRM_FX_INLINE_ uint16_t shade(const nrm_fxr_shader_ *sh, uint32_t lights, int32_
         int32_t e = sh->pow ? DOT29(t->h, nx, ny, nz) : 0;
         uint32_t nl = ((uint32_t)d + 8192) >> 14; /* Q15, clamped to 1 */
         nl = nl > 32768 ? 32768 : nl;
-        uint32_t pw = e > 0 ? nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + 4096) >> 13) >> 2 : 0; /* Q14 */
-        for (int k = 0; k < 3; k++)
+        uint32_t pw = e > 0 ? nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + 4096) >> 13) >> 1 : 0; /* Q15 */
+        for (int k = 0; k < 3; k++) { /* at 2^27 a channel has clamped: then the next light's terms stay within 2^32 */
             rgb[k] = nrm_fxr_lit_(rgb[k], t->kd[k], t->ks[k], nl, pw);
+            rgb[k] = rgb[k] > 1u << 27 ? 1u << 27 : rgb[k];
+        }
     }
     for (int k = 0; k < 3; k++)
-        rgb[k] = rgb[k] > 65535 ? 65535 : rgb[k];
+        rgb[k] = rgb[k] >> 11 > 65535 ? 65535 : rgb[k] >> 11;
     if (linear) {
         linear[0] = (uint16_t)rgb[0]; linear[1] = (uint16_t)rgb[1]; linear[2] = (uint16_t)rgb[2];
     }
@@ -111,7 +126,7 @@ NRM_FX_INLINE_ uint16_t pixel1(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *p
         int32_t e = sh->pow ? DOT29(t->h, nx, ny, nz) : 0;
         nl = ((uint32_t)d + (8192u >> up)) >> (14 - up); /* Q15 */
         if (e > 0) /* N.H in Q16 */
-            pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + (4096u >> up)) >> (13 - up)) >> 2;
+            pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)e + (4096u >> up)) >> (13 - up)) >> 1;
     }
     return nrm_fxr_light565_(sh, t, nl, pw, NULL);
 }

@@ -14,8 +14,9 @@ typedef struct nrm_fxr_light_term_ {
 } nrm_fxr_light_term_;
 
 typedef struct nrm_fxr_shader_ {
-    uint32_t ambient[3]; /* Q16 */
+    uint32_t ambient[3]; /* Q27 (Q16 shifted up by 11), plus the half that rounds to Q16 */
     const uint16_t *pow; /* NULL: no specular */
+    uint32_t pow_zero;   /* N.H (Q16) below which pow's term is 0 (nrm_fxr_pow_zero_) */
     uint32_t n;
     nrm_fxr_light_term_ light[NRM_FXR_MAX_LIGHTS];
 } nrm_fxr_shader_;
@@ -30,16 +31,34 @@ NRM_FX_INLINE_ uint32_t nrm_fxr_pow_lookup_(const uint16_t *T, uint32_t nh)
     return T[i] + (((uint32_t)(T[i + 1] - T[i]) * f + 32) >> 6);
 }
 
-/* v (Q16) plus one light's diffuse and specular for one channel: kd (N.L)
- * for N.L as nl in Q15, ks pow for the specular's power pw in Q14 (0 for
- * none). */
-NRM_FX_INLINE_ uint32_t nrm_fxr_lit_(uint32_t v, uint32_t kd, uint32_t ks, uint32_t nl, uint32_t pw)
+/* The N.H (Q16) below which a pixel's power, nrm_fxr_pow_lookup_() >> 1,
+ * is 0: 64 (j - 1) for the first j where T[j] > 1 (below it the lookup
+ * interpolates between entries of at most 1), 0 where T[0] > 1, 65536 where
+ * no entry is over 1.  T ascends, as x^s does: a binary search. */
+NRM_FX_INLINE_ uint32_t nrm_fxr_pow_zero_(const uint16_t *T)
 {
-    return v + ((kd * nl + 1024) >> 11) + ((ks * pw + 512) >> 10);
+    uint32_t lo = 0, hi = NRM_FXR_POW_N + 1; /* the first j in [lo, hi) with T[j] > 1, or hi */
+    while (lo < hi) {
+        uint32_t mid = (lo + hi) >> 1;
+        if (T[mid] > 1)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return lo > NRM_FXR_POW_N ? 65536 : lo ? 64 * (lo - 1) : 0;
+}
+
+/* acc (Q27: nrm_fxr_shader_'s ambient, then the lights' terms) plus one
+ * light's diffuse and specular for one channel: kd (N.L) for N.L as nl in
+ * Q15, ks pow for the specular's power pw in Q15 (0 for none), kd and ks
+ * Q12.  A pixel's Q16 channel is the sum's >> 11, rounded once. */
+NRM_FX_INLINE_ uint32_t nrm_fxr_lit_(uint32_t acc, uint32_t kd, uint32_t ks, uint32_t nl, uint32_t pw)
+{
+    return acc + kd * nl + ks * pw;
 }
 
 /* One light's pixel for N.L as nl (Q15, clamped to 1; 0 where the light
- * does not reach) and the specular's power pw (Q14, 0 for none): ambient +
+ * does not reach) and the specular's power pw (Q15, 0 for none): ambient +
  * the light's term a channel, clamped to 65535, into RGB565 (and into
  * linear[0..2] where linear is not NULL), a channel at a time, so that the
  * M0 keeps its registers.  nrm_fxr_shade_pixel_()'s bits for one light:
@@ -49,11 +68,11 @@ NRM_FX_INLINE_ uint16_t nrm_fxr_light565_(const nrm_fxr_shader_ *sh, const nrm_f
 {
     if (nl > 32768)
         nl = 32768;
-    uint32_t r = nrm_fxr_lit_(sh->ambient[0], t->kd[0], t->ks[0], nl, pw);
+    uint32_t r = nrm_fxr_lit_(sh->ambient[0], t->kd[0], t->ks[0], nl, pw) >> 11;
     uint32_t c = nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, r > 65535 ? 65535 : r) << 11;
-    uint32_t g = nrm_fxr_lit_(sh->ambient[1], t->kd[1], t->ks[1], nl, pw);
+    uint32_t g = nrm_fxr_lit_(sh->ambient[1], t->kd[1], t->ks[1], nl, pw) >> 11;
     c |= nrm_fxr_srgb_level_(nrm_fxr_srgb6_cell_, g > 65535 ? 65535 : g) << 5;
-    uint32_t b = nrm_fxr_lit_(sh->ambient[2], t->kd[2], t->ks[2], nl, pw);
+    uint32_t b = nrm_fxr_lit_(sh->ambient[2], t->kd[2], t->ks[2], nl, pw) >> 11;
     c |= nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, b > 65535 ? 65535 : b);
     if (linear) { /* the host's error measures: the same clamps */
         linear[0] = (uint16_t)(r > 65535 ? 65535 : r);
@@ -110,9 +129,11 @@ NRM_FX_INLINE_ uint32_t nrm_fxr_span_loop_(const nrm_fxr_shader_ *sh, const nrm_
 /* The material's terms, once a triangle: colours and, for directional
  * lights, L (and H once the span's V is known). */
 void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const nrm_fxr_material *mt);
-/* V, and each point light's L, at world point p (Q12), and H = unit(L + V):
- * unit vectors within 0.7 of a unit of Q13 (nrm_fx_unit13_near_), once a span. */
-void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t p[3]);
+/* V = unit(vd) (vd toward the eye, components below 2^28), each point
+ * light's L at world point p (Q12; read only for those), and H = unit(L +
+ * V): unit vectors within 0.7 of a unit of Q13 (nrm_fx_unit13_near_), once
+ * a span. */
+void nrm_fxr_shader_at_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const int32_t vd[3], const int32_t p[3]);
 /* The pixel with normal n (Q16, components within 1.125): RGB565; its linear colour (Q16, each
  * channel clamped to 65535) into linear[0..2] when linear is not NULL. */
 uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny, int32_t nz, uint16_t *linear);

@@ -89,7 +89,7 @@ NRM_FX_INLINE_ uint16_t dots_pixel(const nrm_fxr_shader_ *sh, const nrm_fxr_span
         int32_t h = (int32_t)(d->h + ui * d->dh) >> 13; /* Q16 */
         nl = ((uint32_t)l * y) >> 15;
         if (sh->pow && h > 0)
-            pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)h * y) >> 15) >> 2;
+            pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)h * y) >> 15) >> 1;
     }
     if (out && px->nrm) {
         const int32_t a[3] = {A.x, A.y, A.z};

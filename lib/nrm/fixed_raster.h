@@ -57,7 +57,10 @@ typedef struct nrm_fxr_vertex { int16_t p[3], n[3]; } nrm_fxr_vertex;
 typedef struct nrm_fxr_mesh { uint32_t first, count; uint32_t material; int32_t back; } nrm_fxr_mesh;
 
 /* Linear colours in Q12 (0..16); pow: x^shininess in Q16 at x = i / NRM_FXR_POW_N,
- * NRM_FXR_POW_N + 1 entries; specular 0 everywhere: no specular work. */
+ * NRM_FXR_POW_N + 1 entries, ascending as x^shininess is (a triangle whose
+ * normals lie where the table is at most 1 gets no specular work);
+ * specular 0 everywhere: no specular work.  A product of a light's and a
+ * material's colour counts up to 15. */
 typedef struct nrm_fxr_material {
     uint16_t ambient[3], diffuse[3], specular[3];
     const uint16_t *pow;
@@ -138,6 +141,7 @@ typedef struct nrm_fxr_stats {
     /* spans each kernel drew: [format][span kind], nlerp at [format][NRM_SPAN_KIND_COUNT + normalizer] */
     uint32_t kernel_spans[NRM_FORMAT_COUNT][NRM_SPAN_KIND_COUNT + NRM_NORMALIZER_COUNT];
     uint32_t kernel_pixels[NRM_FORMAT_COUNT][NRM_SPAN_KIND_COUNT + NRM_NORMALIZER_COUNT]; /* and the pixels it shaded */
+    uint32_t specular_skipped; /* spans shiny but shaded without V, H and the pow: no pixel of theirs takes a highlight */
 } nrm_fxr_stats;
 
 /* The background, RGB565 of black. */

@@ -23,14 +23,11 @@ static double uniform(void) { return (double)rand() / RAND_MAX; }
 /* A unit vector in Q13 times len, rounded. */
 static void random_q13(double len, int32_t out[3])
 {
-    double v[3], n;
-    do {
-        for (int k = 0; k < 3; k++)
-            v[k] = 2 * uniform() - 1;
-        n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    } while (n < 0.1 || n > 1);
+    static uint64_t rng = 7;
+    double v[3];
+    rand_unit3(&rng, v);
     for (int k = 0; k < 3; k++)
-        out[k] = (int32_t)lround(8192 * len * v[k] / n);
+        out[k] = (int32_t)lround(8192 * len * v[k]);
 }
 
 static void random_shader(nrm_fxr_shader_ *sh, int spec)
@@ -38,7 +35,7 @@ static void random_shader(nrm_fxr_shader_ *sh, int spec)
     sh->n = 1;
     sh->pow = spec ? pow_table : NULL;
     for (int k = 0; k < 3; k++)
-        sh->ambient[k] = (uint32_t)(uniform() * 4096);
+        sh->ambient[k] = ((uint32_t)(uniform() * 4096) << 11) + 1024; /* Q27, its half */
     nrm_fxr_light_term_ *t = &sh->light[0];
     random_q13(1, t->l);
     random_q13(1, t->h);

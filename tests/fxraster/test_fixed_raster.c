@@ -158,6 +158,47 @@ static void test_strips_change_nothing(void **state)
     nrm_baked_destroy(b);
 }
 
+/* The highlight bound skips V, H and the pow only where no pixel takes a
+ * highlight: each kernel it holds for draws the same frame in strips of 1
+ * row (where no triangle has the CULL_ROWS rows that the bound takes) as
+ * in one strip, which skips most spans' highlights. */
+static void test_highlight_skip_changes_nothing(void **state)
+{
+    (void)state;
+    static const char *scenes[] = {"data/sphere-coarse.gltf", "data/mixed-curvature.gltf", "data/cube-hard.gltf",
+                                   "data/torus-1k.gltf"};
+    static const nrm_fxr_kernel kernels[] = {
+        {NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_NEWTON2}, {NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_TAYLOR},
+        {NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_NEWTON},  {NRM_FORMAT_Q16_16, NRM_SPAN_NLERP, NRM_CLASSICAL},
+        {NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_CLASSICAL}};
+    uint16_t *one = malloc((size_t)W * H * 2), *rows = malloc((size_t)W * H * 2), *depth = malloc((size_t)W * H * 2);
+    int32_t xyz[3 * W];
+    for (size_t n = 0; n < sizeof scenes / sizeof *scenes; n++) {
+        nrm_baked *b = bake(scenes[n]);
+        const nrm_fxr_scene *s = &b->scene;
+        nrm_fxr_screen_vertex *sv = malloc(s->vertex_count * sizeof *sv);
+        assert_int_equal(nrm_fxr_transform(s, sv), NRM_OK);
+        for (size_t k = 0; k < sizeof kernels / sizeof *kernels; k++) {
+            nrm_fxr_stats st = {0, 0, 0, {{0}}, {{0}}, 0};
+            nrm_fxr_strip whole = {one, depth, xyz, xyz + W, xyz + 2 * W, NULL, NULL};
+            assert_int_equal(nrm_fxr_draw_strip(s, sv, kernels[k], NULL, 0, H, &whole, &st), NRM_OK);
+            for (int y0 = 0; y0 < H; y0++) {
+                nrm_fxr_strip buf = {rows + (size_t)y0 * W, depth, xyz, xyz + W, xyz + 2 * W, NULL, NULL};
+                nrm_fxr_stats st1 = {0, 0, 0, {{0}}, {{0}}, 0};
+                assert_int_equal(nrm_fxr_draw_strip(s, sv, kernels[k], NULL, y0, 1, &buf, &st1), NRM_OK);
+                assert_int_equal(st1.specular_skipped, 0);
+            }
+            if (st.specular_skipped * 4 < st.spans) /* every scene has most of its surface past the highlight */
+                fail_msg("%s, kernel %zu: %u of %u spans skipped their highlight", scenes[n], k, st.specular_skipped, st.spans);
+            if (memcmp(one, rows, (size_t)W * H * 2) != 0)
+                fail_msg("%s, kernel %zu: the frame changes where the highlight is skipped", scenes[n], k);
+        }
+        free(sv);
+        nrm_baked_destroy(b);
+    }
+    free(one); free(rows); free(depth);
+}
+
 /* The vertex stage against its 64-bit divides (the code as it was), for
  * rows that put w from 1 to past 16 (the 32-bit path's end) and points
  * from the centre to far off screen. */
@@ -318,7 +359,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_srgb565_thresholds),
         cmocka_unit_test(test_pow_table_bound),    cmocka_unit_test(test_against_float),
-        cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_transform_divides),
+        cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_highlight_skip_changes_nothing),
+        cmocka_unit_test(test_transform_divides),
         cmocka_unit_test(test_floor_div),           cmocka_unit_test(test_end_to_q13),
         cmocka_unit_test(test_bad_input),
     };

@@ -149,7 +149,7 @@ static void test_zero_normals(void **state)
     const nrm_fxr_material *m = &s.materials[0];
     for (int n = 0; n < NRM_NORMALIZER_COUNT; n++) {
         nrm_fxr_strip buf = {img, depth, NULL, NULL, NULL, lin, nrm};
-        nrm_fxr_stats st = {0, 0, 0, {{0}}, {{0}}};
+        nrm_fxr_stats st = {0, 0, 0, {{0}}, {{0}}, 0};
         assert_int_equal(nrm_flr_draw_strip(&s, sv, fv, (nrm_normalizer)n, 0, H, &buf, &st), NRM_OK);
         assert_true(st.pixels > 1000);
         for (size_t i = 0; i < (size_t)W * H; i++) {

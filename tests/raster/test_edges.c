@@ -97,7 +97,7 @@ static void test_back_faces(void **state)
                 uint16_t color[64 * 48], depth[64 * 48];
                 int32_t x[64], y[64], z[64];
                 nrm_fxr_strip buf = {color, depth, x, y, z, NULL, NULL};
-                nrm_fxr_stats fst = {0, 0, 0, {{0}}, {{0}}};
+                nrm_fxr_stats fst = {0, 0, 0, {{0}}, {{0}}, 0};
                 nrm_fxr_kernel k = {NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_CLASSICAL};
                 assert_int_equal(nrm_fxr_draw_strip(&b->scene, sv, k, NULL, 0, H, &buf, &fst), NRM_OK);
                 if ((fst.pixels > 0) != want)

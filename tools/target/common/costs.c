@@ -33,7 +33,7 @@ static void shader_for(nrm_fxr_shader_ *sh)
     sh->n = 1;
     sh->pow = pow_table;
     for (int k = 0; k < 3; k++) {
-        sh->ambient[k] = 1024;
+        sh->ambient[k] = (1024u << 11) + 1024; /* Q27, its half */
         sh->light[0].kd[k] = 2048;
         sh->light[0].ks[k] = 1024;
     }

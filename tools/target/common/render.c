@@ -121,7 +121,7 @@ static int frame(const char *fmt, const char *name, nrm_fxr_kernel k, const nrm_
     nrm_fxr_strip buf = {b.color, b.depth, span_x, span_y, span_z, NULL, NULL};
     if (nrm_fxr_plan_kernel(plan, &k)) /* a plan of one method, settled by bake: that method, seen once */
         plan = NULL;
-    nrm_fxr_stats st = {0, 0, 0, {{0}}, {{0}}};
+    nrm_fxr_stats st = {0, 0, 0, {{0}}, {{0}}, 0};
     tgt_meter_start();
     nrm_status r = nrm_fxr_transform(s, screen);
 #ifdef TGT_FLOAT_FRAMES
