@@ -251,6 +251,7 @@ typedef struct strip_ctx {
     int cull;            /* whether a triangle may skip its specular: nrm_fxr_culls_() */
     nrm_fxr_hbound_ hl;  /* the triangle's, where cull: hl.x > 0 lets its spans skip theirs */
     int dark;            /* whether no pixel of the triangle takes a specular term (nrm_fxr_tri_highlight_) */
+    uint32_t bounds, skips; /* the strip's triangle bounds, and the spans they skipped */
     int points;          /* whether a light is a point (its L a span) */
     nrm_fxr_shader_ sh;
     nrm_fxr_stats *st;
@@ -373,6 +374,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     if (!cx->plan) {
         if (pow && (cx->dark || (cx->hl.x > 0 && nrm_fxr_span_dark_(&cx->hl, f, A, B)))) {
             cx->sh.pow = NULL; /* the span's pixels as they would be with its H */
+            cx->skips++;
             if (cx->st)
                 cx->st->specular_skipped++;
         }
@@ -492,6 +494,7 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
         points |= s->lights[i].point != 0;
     cx.points = points;
     cx.dark = 0;
+    cx.bounds = cx.skips = 0;
     cx.cull = !plan && s->light_count == 1 && !points ? nrm_fxr_culls_(k) : 0;
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
@@ -511,8 +514,12 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
                 nrm_fxr_shader_material_(&cx.sh, s, &s->materials[me->material]);
                 ready = 1;
             }
-            cx.hl.x = 0; /* the bound, for a triangle of CULL_ROWS rows or more in the strip: below, it costs more than it saves */
-            cx.dark = cx.cull && cx.sh.pow && yhi - ylo + 1 >= CULL_ROWS &&
+            /* the bound, for a triangle of CULL_ROWS rows or more in the strip (below, it costs more than it saves),
+             * while the strip's bounds skip two spans each (after the first 4): it costs about what two spans' V and H do */
+            cx.hl.x = 0;
+            int tried = cx.cull && cx.sh.pow && yhi - ylo + 1 >= CULL_ROWS && (cx.bounds < 4 || cx.skips >= 2 * cx.bounds);
+            cx.bounds += (uint32_t)tried;
+            cx.dark = tried &&
                       nrm_fxr_tri_highlight_(s->eye, t.v, cx.sh.light[0].l, cx.sh.pow_zero, cx.cull, &cx.hl);
             if ((cx.sh.pow && !cx.dark) || points || plan)
                 view_plane(s, &t);
