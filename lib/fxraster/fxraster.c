@@ -308,8 +308,8 @@ static void view_plane(const nrm_fxr_scene *s, tri *t)
 
 /* V, L and H at pixel x of the row whose edge functions at x = 0 are k:
  * V from the view plane (view_plane(): sum e_i c_i below 2^30, as e_i,
- * c_i < 2^15 and sum e_i <= 2^15), P for point lights.  Out of line: in draw_span() its
- * registers spill on the M0. */
+ * c_i < 2^15 and sum e_i <= 2^15), P for point lights.  Out of line: in
+ * draw_span() its registers spill on the M0. */
 NRM_FX_NOINLINE_ static void view_at(strip_ctx *cx, const tri *t, const int32_t k[3], int32_t x)
 {
     uint32_t ec[3];
@@ -413,7 +413,7 @@ typedef struct edge_walk { int32_t q, r, D, dq, dr; } edge_walk;
 
 static edge_walk walk_start(int32_t n, int32_t a, int32_t b)
 {
-    edge_walk w = {0, 0, 16 * (a < 0 ? -a : a), 0, 0};
+    edge_walk w = {0, 0, a ? 16 * (a < 0 ? -a : a) : 1, 0, 0}; /* a = 0: nothing to step (E's own sign decides) */
     if (a) {
         w.q = nrm_fxr_floor_div_(n, w.D);
         w.r = n - w.q * w.D;
@@ -489,13 +489,12 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
     cx.halves = plan ? nrm_fxr_plan_halves_(plan) : 0;
     cx.sh.n = 0;
     cx.sh.pow = NULL;
-    int points = 0;
+    cx.points = 0;
     for (uint32_t i = 0; i < s->light_count; i++)
-        points |= s->lights[i].point != 0;
-    cx.points = points;
+        cx.points |= s->lights[i].point != 0;
     cx.dark = 0;
     cx.bounds = cx.skips = 0;
-    cx.cull = !plan && s->light_count == 1 && !points ? nrm_fxr_culls_(k) : 0;
+    cx.cull = !plan && s->light_count == 1 && !cx.points ? nrm_fxr_culls_(k) : 0;
     int32_t c0 = 16 * y0 + 8 - 8 * s->height, c1 = c0 + 16 * (rows - 1); /* the strip's row centres */
     for (uint32_t mi = 0; mi < s->mesh_count; mi++) {
         const nrm_fxr_mesh *me = &s->meshes[mi];
@@ -521,7 +520,7 @@ nrm_status nrm_fxr_draw_strip(const nrm_fxr_scene *s, const nrm_fxr_screen_verte
             cx.bounds += (uint32_t)tried;
             cx.dark = tried &&
                       nrm_fxr_tri_highlight_(s->eye, t.v, cx.sh.light[0].l, cx.sh.pow_zero, cx.cull, &cx.hl);
-            if ((cx.sh.pow && !cx.dark) || points || plan)
+            if ((cx.sh.pow && !cx.dark) || cx.points || plan)
                 view_plane(s, &t);
             nrm_status r = draw_triangle(&cx, &t, ylo, yhi);
             if (r != NRM_OK)

@@ -32,8 +32,8 @@ void nrm_fxr_shader_material_(nrm_fxr_shader_ *sh, const nrm_fxr_scene *s, const
     sh->pow = spec ? mt->pow : NULL;
     sh->pow_zero = spec ? nrm_fxr_pow_zero_(mt->pow) : 0;
     sh->n = s->light_count; /* at most NRM_FXR_MAX_LIGHTS: nrm_fxr_draw_strip() checks */
-    for (int k = 0; k < 3; k++)
-        sh->ambient[k] = ((mt->ambient[k] < 4096 ? (uint32_t)mt->ambient[k] : 4096u) << 15) + 1024; /* Q12 to Q27; above 1 the channel clamps */
+    for (int k = 0; k < 3; k++) /* Q12 to Q27, at most 1: above it the channel clamps */
+        sh->ambient[k] = ((mt->ambient[k] < 4096 ? (uint32_t)mt->ambient[k] : 4096u) << 15) + 1024;
     for (uint32_t i = 0; i < sh->n; i++) {
         const nrm_fxr_light *L = &s->lights[i];
         nrm_fxr_light_term_ *t = &sh->light[i];

@@ -203,8 +203,9 @@ static void test_taylor_lengths(void **state)
     assert_true((1 - e / 2 + 3 * e * e / 8) * 1.25 > 1 + 1.0 / 256);
 }
 
-/* Below pow_zero every lookup's power (>> 1, Q15) is 0; at it, one is not,
- * for tables whose entries rise past 1. */
+/* Below pow_zero every lookup's power (>> 1, Q15) is 0, and 64 past it
+ * (the next entry) it is not: pow_zero is the largest such N.H to the
+ * table's step, for every shininess (each table ends at 65535). */
 static void test_pow_zero(void **state)
 {
     (void)state;
@@ -218,11 +219,9 @@ static void test_pow_zero(void **state)
         for (uint32_t nh = 0; nh < z && nh < 65536; nh++)
             if (nrm_fxr_pow_lookup_(T, nh) >> 1)
                 fail_msg("shininess %g: the power at N.H = %u, below %u, is %u", s, nh, z, nrm_fxr_pow_lookup_(T, nh) >> 1);
-        if (z > 64 && z < 65536) { /* the first entry over 1 is 64 past z: a nonzero power by then */
-            uint32_t nh = z + 64;
-            if (!(nrm_fxr_pow_lookup_(T, nh) >> 1))
-                fail_msg("shininess %g: the power at N.H = %u, past %u, is 0", s, nh, z);
-        }
+        assert_true(z < 65536);
+        if (!(nrm_fxr_pow_lookup_(T, z + 64) >> 1)) /* the first entry over 1 */
+            fail_msg("shininess %g: the power at N.H = %u, past %u, is 0", s, z + 64, z);
     }
 }
 
