@@ -253,6 +253,11 @@ TGT_ARCH_m4f := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb
 TGT_SEMIHOSTING_m0 := tools/target/boards/arm_semihosting.c
 TGT_SEMIHOSTING_m4f := tools/target/boards/arm_semihosting.c
 TGT_FLAGS = -std=c11 -Os $(WARN) -ffreestanding $(TGT_ARCH_$1) -Ilib -Itools/target/common -Itools/target/boards/$(TGT_BOARD_$1)
+# The raster core (lib/fxraster/: a frame's spans and pixels) for speed,
+# everything else for size: -O3 there keeps the stack of the deepest
+# frame (a kernel of lib/fixed/ under the strip's loop) within the 4 KB the
+# M0's 16 KB leave it, which -O3 everywhere does not.
+TGT_OPT = $(if $(filter lib/fxraster/%,$1),-O3 -funroll-loops)
 TGT_LDFLAGS = $(TGT_ARCH_$1) -nostdlib -T tools/target/boards/$(TGT_BOARD_$1)/$(TGT_BOARD_$1).ld
 TGT_CORE := $(wildcard lib/fixed/*.c lib/fxraster/*.c) lib/methods/method_names.c
 TGT_RUNTIME = tools/target/common/meter.c tools/target/common/text.c tools/target/common/freestanding.c \
@@ -288,7 +293,7 @@ build/$1/tools.ok:
 	@sh tools/target/need_tools.sh $1 build && mkdir -p $$(dir $$@) && touch $$@
 build/$1/%.o: %.c | build/$1/tools.ok
 	@mkdir -p $$(dir $$@)
-	$$(TGT_CC_$1) $$(call TGT_FLAGS,$1) -MMD -MP -c $$< -o $$@
+	$$(TGT_CC_$1) $$(call TGT_FLAGS,$1) $$(call TGT_OPT,$$<) -MMD -MP -c $$< -o $$@
 build/$1/costs.elf: $$(call TGT_OBJ,$1) build/$1/tools/target/common/costs.o $$(call TGT_LD,$1)
 	$$(TGT_CC_$1) $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) -lgcc
 build/$1/costs.txt: build/$1/costs.elf $(if $(filter $1,$(TGT_FPU)),build/$1/float_costs.elf) tools/target/run_costs.sh

@@ -169,7 +169,7 @@ static uint32_t persp(const tri *t, const uint32_t e[3], uint32_t p[3])
 
 /* Weights b_i = p_i / S in Q14 (S the reference sum): below 2^16 after sh, R = 2^30 / S. */
 typedef struct wscale { int sh; uint32_t R; } wscale;
-static wscale scale_of(uint32_t S)
+NRM_FX_INLINE_ wscale scale_of(uint32_t S)
 {
     wscale w;
     w.sh = nrm_fx_bits32_(S) > 16 ? nrm_fx_bits32_(S) - 16 : 0;
@@ -196,10 +196,9 @@ static void normals_at(const tri *t, const uint32_t ba[3], const uint32_t bb[3],
 }
 
 /* The first triangle from ti on (or end) not wholly above row centre c0 or
- * below c1: most of a strip's triangles, skipped in a loop of their own (in
- * the strip's loop, its registers spill on the M0). */
-NRM_FX_NOINLINE_ static uint32_t next_in_strip(const uint16_t *indices, const nrm_fxr_screen_vertex *sv, uint32_t ti,
-                                               uint32_t end, int32_t c0, int32_t c1)
+ * below c1: most of a strip's triangles, skipped in a loop of their own. */
+static uint32_t next_in_strip(const uint16_t *indices, const nrm_fxr_screen_vertex *sv, uint32_t ti, uint32_t end,
+                              int32_t c0, int32_t c1)
 {
     for (const uint16_t *ix = indices + 3 * ti; ti < end; ti++, ix += 3) {
         int32_t ya = sv[ix[0]].y, yb = sv[ix[1]].y, yc = sv[ix[2]].y;
@@ -225,9 +224,8 @@ NRM_FX_INLINE_ int32_t to_q16(int32_t n, uint32_t s)
     uint32_t q = (nrm_fx_umulhi32_(nrm_fx_mag32_(n), s) + (1u << 9)) >> 10;
     return n < 0 ? -(int32_t)q : (int32_t)q;
 }
-/* Both ends into format f, one call a span. */
-NRM_FX_NOINLINE_ static void ends_to_format(nrm_format f, const int32_t na[3], const int32_t nb[3], uint32_t s,
-                                            nrm_fx3 *A, nrm_fx3 *B)
+/* Both ends into format f. */
+static void ends_to_format(nrm_format f, const int32_t na[3], const int32_t nb[3], uint32_t s, nrm_fx3 *A, nrm_fx3 *B)
 {
     if (f == NRM_FORMAT_Q2_13) {
         uint32_t t = (s + (1u << 14)) >> 15;
@@ -258,26 +256,7 @@ typedef struct strip_ctx {
     int y0;
 } strip_ctx;
 
-/* The depth DDA (fxraster_shade.h) from z_a to z_b over M pixels: with
- * den = M - 1 and |z_b - z_a| = q den + r, the step is 2^32 q + r R, R =
- * 4 floor(2^30 / den) + 4 >= 2^32 / den; its excess over 2^32 |z_b - z_a| / den
- * is under 4 den / 2^32, so i steps stay below the next multiple of 2^32 / den
- * (i <= den < 2^10): the high word is z_a + floor(i |z_b - z_a| / den).  A
- * descent starts at 2^32 z_a + 2^32 - 1 and subtracts: z_a - floor(...). */
-static nrm_fxr_zdda_ zdda_start(int32_t za, int32_t zb, int32_t M)
-{
-    uint32_t den = M > 1 ? (uint32_t)(M - 1) : 1, mag = nrm_fx_mag32_(zb - za);
-    uint32_t q = nrm_fx_div_small_(mag, den), r = mag - q * den; /* |zb - za| < 2^16, M <= 512 */
-    uint64_t step = (uint64_t)q << 32 | r * ((nrm_fx_recip30_[den] << 2) + 4); /* r = 0 for den = 1 */
-    nrm_fxr_zdda_ d = {(uint64_t)(uint32_t)za << 32, step};
-    if (zb < za) {
-        d.z |= 0xffffffffu;
-        d.dz = 0 - step;
-    }
-    return d;
-}
-
-static int32_t depth_at(const tri *t, const uint32_t e[3])
+NRM_FX_INLINE_ int32_t depth_at(const tri *t, const uint32_t e[3])
 {
     return (int32_t)nrm_fx_div_recip_(e[0] * t->z[0] + e[1] * t->z[1] + e[2] * t->z[2], t->area, t->area_recip);
 }
@@ -339,11 +318,11 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     at_pixel(t, k, x1, eb);
     /* the depth test first: a span wholly behind costs no normals */
     uint16_t *depth = cx->buf->depth + (size_t)(row - cx->y0) * (size_t)cx->s->width;
-    const nrm_fxr_zdda_ z0 = zdda_start(depth_at(t, ea), depth_at(t, eb), M);
+    const nrm_fxr_zdda_ z0 = nrm_fxr_zdda_start_(depth_at(t, ea), depth_at(t, eb), M);
     nrm_fxr_zdda_ z = z0;
     int any = 0;
     for (int32_t i = 0; i < M && !any; i++, z.z += z.dz)
-        any = (int32_t)(z.z >> 32) < depth[x0 + i];
+        any = (int32_t)(z.z >> 16) < depth[x0 + i];
     if (!any)
         return NRM_OK;
     /* endpoint normals: both scaled by the larger sum, so N/w lerps on screen */
@@ -389,9 +368,9 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_fx_frac_bits_(f), 0, depth + x0, color + x0, lin ? lin + 3 * x0 : NULL,
                         nrm ? nrm + 3 * x0 : NULL, {0, 0, 0, 0, 0, 0, 0}};
     uint32_t shaded;
-    /* kk is supported(), nrm_fxr_to_q13_() and to_q16() stay within f, and 1 <= M <= NRM_FXR_MAX_SIZE; the ends' components
+    /* kk is supported(), nrm_fxr_to_q13_() and to_q16() stay within f, and 1 <= M <= NRM_FXR_SPAN_MAX; the ends' components
      * and lengths lie within 1.5 (|na|, |nb| <= 1 and s^2 |na|^2 <= |na|^2 (3 - |na|^2 / 2)^2 / 4 <= 1.5625) */
-    nrm_status r = nrm_fxr_span_shade_(&cx->sh, f, &mm, A, B, &px, &z0, M, &shaded);
+    nrm_status r = nrm_fxr_span_shade_(&cx->sh, f, &mm, &A, &B, &px, &z0, M, &shaded);
     cx->sh.pow = pow;
     if (r != NRM_OK)
         return r;
@@ -443,8 +422,8 @@ static nrm_status draw_triangle(strip_ctx *cx, const tri *t, int ylo, int yhi)
             else if (k[i] < t->e.t[i])
                 lo = hi + 1;
         }
-        if (lo <= hi) {
-            nrm_status r = draw_span(cx, t, k, row, lo, hi);
+        for (int32_t x = lo; x <= hi; x += NRM_FXR_SPAN_MAX) { /* pieces of at most NRM_FXR_SPAN_MAX */
+            nrm_status r = draw_span(cx, t, k, row, x, hi - x < NRM_FXR_SPAN_MAX ? hi : x + NRM_FXR_SPAN_MAX - 1);
             if (r != NRM_OK)
                 return r;
         }

@@ -83,11 +83,35 @@ NRM_FX_INLINE_ uint16_t nrm_fxr_light565_(const nrm_fxr_shader_ *sh, const nrm_f
     return (uint16_t)c;
 }
 
-/* Depth along a span of M pixels, z_a + (z_b - z_a) i / (M - 1) truncated
- * toward zero: the high word of z after i steps of dz (mod 2^64). */
+/* Depth along a span of M <= NRM_FXR_SPAN_MAX pixels, z_a + (z_b - z_a) i /
+ * (M - 1) truncated toward zero: the high half of z after i steps of dz
+ * (nrm_fxr_zdda_start_). */
 typedef struct nrm_fxr_zdda_ {
-    uint64_t z, dz;
+    uint32_t z, dz;
 } nrm_fxr_zdda_;
+
+/* The depth DDA from z_a to z_b (each below 2^16) over M pixels, in 16.16:
+ * with den = M - 1 <= 255 and D = |z_b - z_a| < 2^16, the step is f =
+ * floor(2^16 D / den) + 1, its excess d over 2^16 D / den in (0, 1].  After
+ * i <= den steps the excess i d <= den < 2^16 / den is below the distance from
+ * 2^16 i D / den up to the next multiple of 2^16 (at least 2^16 / den), so
+ * the high half is z_a + floor(i D / den), exactly.  A descent starts at
+ * 2^16 z_a + 2^16 - 1 and subtracts: z_a - floor(i D / den).  Neither
+ * leaves [0, 2^32). */
+NRM_FX_INLINE_ nrm_fxr_zdda_ nrm_fxr_zdda_start_(int32_t za, int32_t zb, int32_t M)
+{
+    uint32_t den = M > 1 ? (uint32_t)(M - 1) : 1, mag = nrm_fx_mag32_(zb - za);
+    uint32_t q = nrm_fx_div_small_(mag, den), r = mag - q * den;
+    /* floor(2^16 r / den) from floor(2^24 / den), at most 1 short (r < 2^8), and its remainder */
+    uint32_t g = (r * (nrm_fx_recip30_[den] >> 6)) >> 8;
+    g += (r << 16) - g * den >= den;
+    nrm_fxr_zdda_ d = {(uint32_t)za << 16, (q << 16) + g + 1};
+    if (zb < za) {
+        d.z |= 0xffffu;
+        d.dz = 0 - d.dz;
+    }
+    return d;
+}
 
 /* An nlerp span's dots at pixel i, stepped mod 2^32 (shade_dots.c): N.L is
  * l + i dl, N.H h + i dh (Q29), |N|^2 s + i ds + i (i - 1) / 2 dds (Q29). */
@@ -117,7 +141,7 @@ NRM_FX_INLINE_ uint32_t nrm_fxr_span_loop_(const nrm_fxr_shader_ *sh, const nrm_
     uint32_t shaded = 0;
     uint16_t *depth = px->depth;
     for (int32_t i = 0; i < M; i++, z.z += z.dz) {
-        int32_t zi = (int32_t)(z.z >> 32);
+        int32_t zi = (int32_t)(z.z >> 16);
         if (zi >= depth[i])
             continue;
         depth[i] = (uint16_t)zi;
@@ -143,13 +167,16 @@ uint16_t nrm_fxr_shade_pixel_(const nrm_fxr_shader_ *sh, int32_t nx, int32_t ny,
 uint32_t nrm_fxr_shade_span_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M);
 /* Whether nrm_fxr_shade_dots_() shades nlerp spans of normalizer m: newton,
  * newton-2, newton-3 and taylor. */
-int nrm_fxr_dots_normalizer_(nrm_normalizer m);
+static inline int nrm_fxr_dots_normalizer_(nrm_normalizer m)
+{
+    return m == NRM_NEWTON || m == NRM_NEWTON2 || m == NRM_NEWTON3 || m == NRM_TAYLOR;
+}
 /* nrm_fxr_shade_span_() for an nlerp span of such a normalizer with one
  * light and q2.13 ends whose components and lengths lie within 1.5 (so
  * every |N|^2 along it is below 2.25), its normals not computed but shaded
  * in dot-product space (shade_dots.c); px's X, Y, Z, up and bounded are not
  * read, its dots written. */
-uint32_t nrm_fxr_shade_dots_(const nrm_fxr_shader_ *sh, nrm_normalizer m, nrm_fx3 A, nrm_fx3 B,
+uint32_t nrm_fxr_shade_dots_(const nrm_fxr_shader_ *sh, nrm_normalizer m, const nrm_fx3 *A, const nrm_fx3 *B,
                              nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M);
 
 #endif

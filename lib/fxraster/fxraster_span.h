@@ -46,8 +46,20 @@ nrm_fxr_kernel nrm_fxr_plan_pick_(const nrm_fxr_plan *p, const nrm_fxr_shader_ *
  * one light; A and B then within its bounds), else the kernel's
  * normals into px's X, Y, Z, then the shader.  A zero end that the kernel
  * refuses takes Phong's nlerp, classical, into *m.  The pixels shaded into
- * *shaded; the kernel's status. */
-nrm_status nrm_fxr_span_shade_(const nrm_fxr_shader_ *sh, nrm_format f, nrm_method *m, nrm_fx3 A, nrm_fx3 B,
-                               nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M, uint32_t *shaded);
+ * *shaded; the kernel's status.  The dots' test inline, the kernel's way
+ * out of line (span_shade.c: nrm_fxr_span_kernel_). */
+nrm_status nrm_fxr_span_kernel_(const nrm_fxr_shader_ *sh, nrm_format f, nrm_method *m, const nrm_fx3 *A,
+                                const nrm_fx3 *B, nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M,
+                                uint32_t *shaded);
+static inline nrm_status nrm_fxr_span_shade_(const nrm_fxr_shader_ *sh, nrm_format f, nrm_method *m, const nrm_fx3 *A,
+                                             const nrm_fx3 *B, nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M,
+                                             uint32_t *shaded)
+{
+    if (f == NRM_FORMAT_Q2_13 && m->span == NRM_SPAN_NLERP && sh->n == 1 && nrm_fxr_dots_normalizer_(m->norm)) {
+        *shaded = nrm_fxr_shade_dots_(sh, m->norm, A, B, px, z, M);
+        return NRM_OK;
+    }
+    return nrm_fxr_span_kernel_(sh, f, m, A, B, px, z, M, shaded);
+}
 
 #endif

@@ -12,11 +12,6 @@
 #include "fixed/fixed_internal.h"
 #include "fxraster/fxraster_shade.h"
 
-int nrm_fxr_dots_normalizer_(nrm_normalizer m)
-{
-    return m == NRM_NEWTON || m == NRM_NEWTON2 || m == NRM_NEWTON3 || m == NRM_TAYLOR;
-}
-
 /* round(v r / 2^S) with v's sign, |v| < 2^31, mod 2^32 (nrm_fx_mul_rs_). */
 NRM_FX_INLINE_ uint32_t scaled_by(int32_t v, uint32_t r, int S)
 {
@@ -37,7 +32,7 @@ NRM_FX_INLINE_ uint32_t scaled_by(int32_t v, uint32_t r, int S)
 static void dots_start(const nrm_fxr_shader_ *sh, nrm_fx3 A, nrm_fx3 B, int32_t M, nrm_fxr_dots_ *d)
 {
     const nrm_fxr_light_term_ *t = &sh->light[0];
-    uint32_t r = nrm_fx_recip30_[M - 1]; /* M <= NRM_FXR_MAX_SIZE = 512 */
+    uint32_t r = nrm_fx_recip30_[M - 1]; /* M <= NRM_FXR_SPAN_MAX */
     nrm_fx3 D = {B.x - A.x, B.y - A.y, B.z - A.z};
     int32_t al = DOT26(A, t->l), bl = DOT26(B, t->l), ah = 0, bh = 0; /* H only with a specular */
     if (sh->pow) {
@@ -123,7 +118,7 @@ NRM_FX_NOINLINE_ static uint32_t dots_span_out(const nrm_fxr_shader_ *sh, int k,
     nrm_fx_tstep_ t = nrm_fx_tstep_start_((size_t)M);
     uint32_t shaded = 0;
     for (int32_t i = 0; i < M; i++, z.z += z.dz, nrm_fx_tstep_next_(&t)) {
-        int32_t zi = (int32_t)(z.z >> 32);
+        int32_t zi = (int32_t)(z.z >> 16);
         if (zi >= px->depth[i])
             continue;
         px->depth[i] = (uint16_t)zi;
@@ -133,13 +128,13 @@ NRM_FX_NOINLINE_ static uint32_t dots_span_out(const nrm_fxr_shader_ *sh, int k,
     return shaded;
 }
 
-uint32_t nrm_fxr_shade_dots_(const nrm_fxr_shader_ *sh, nrm_normalizer m, nrm_fx3 A, nrm_fx3 B, nrm_fxr_span_ *px,
-                             const nrm_fxr_zdda_ *z, int32_t M)
+uint32_t nrm_fxr_shade_dots_(const nrm_fxr_shader_ *sh, nrm_normalizer m, const nrm_fx3 *A, const nrm_fx3 *B,
+                             nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M)
 {
     int k = m == NRM_TAYLOR ? 0 : m == NRM_NEWTON ? 1 : m == NRM_NEWTON2 ? 2 : 3;
-    dots_start(sh, A, B, M, &px->dots);
+    dots_start(sh, *A, *B, M, &px->dots);
     if (px->lin || px->nrm)
-        return dots_span_out(sh, k, A, B, px, *z, M);
+        return dots_span_out(sh, k, *A, *B, px, *z, M);
     uint16_t (*const pixel[4])(const nrm_fxr_shader_ *, const nrm_fxr_span_ *, int32_t) = {
         dots_taylor, dots_newton1, dots_newton2, dots_newton3};
     return nrm_fxr_span_loop_(sh, px, *z, M, pixel[k]);

@@ -1,20 +1,17 @@
-/* span_shade.c - a span's colours from its ends: shaded in dot-product
- * space (shade_dots.c) where that takes the span, else from the kernel's
- * normals (nrm_fx_span) by the shader (fxraster_shade.c). */
+/* span_shade.c - a span's colours from its kernel's normals (nrm_fx_span)
+ * by the shader (fxraster_shade.c), where nrm_fxr_span_shade_() does not
+ * shade it in dot-product space (shade_dots.c). */
 #include "fixed/fixed_internal.h"
 #include "fxraster/fxraster_span.h"
 
-nrm_status nrm_fxr_span_shade_(const nrm_fxr_shader_ *sh, nrm_format f, nrm_method *m, nrm_fx3 A, nrm_fx3 B,
-                               nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M, uint32_t *shaded)
+nrm_status nrm_fxr_span_kernel_(const nrm_fxr_shader_ *sh, nrm_format f, nrm_method *m, const nrm_fx3 *A,
+                                const nrm_fx3 *B, nrm_fxr_span_ *px, const nrm_fxr_zdda_ *z, int32_t M,
+                                uint32_t *shaded)
 {
-    if (f == NRM_FORMAT_Q2_13 && m->span == NRM_SPAN_NLERP && sh->n == 1 && nrm_fxr_dots_normalizer_(m->norm)) {
-        *shaded = nrm_fxr_shade_dots_(sh, m->norm, A, B, px, z, M);
-        return NRM_OK;
-    }
-    nrm_status r = nrm_fx_span_checked_(f, *m, A, B, (size_t)M, px->X, px->Y, px->Z);
+    nrm_status r = nrm_fx_span_checked_(f, *m, *A, *B, (size_t)M, px->X, px->Y, px->Z);
     if (r == NRM_E_ARG) { /* a zero endpoint: Phong's value, as the float rasterizer */
         *m = (nrm_method){NRM_SPAN_NLERP, NRM_CLASSICAL};
-        r = nrm_fx_span_checked_(f, *m, A, B, (size_t)M, px->X, px->Y, px->Z);
+        r = nrm_fx_span_checked_(f, *m, *A, *B, (size_t)M, px->X, px->Y, px->Z);
     }
     if (r != NRM_OK)
         return r;

@@ -10,7 +10,8 @@
  *              frame into the caller's array (nrm_fxr_transform);
  *   coverage   edge functions in integers, pixel centres, a tie rule that
  *              gives a pixel on a shared edge to exactly one triangle;
- *   spans      per row of a triangle, the perspective-correct normal at both
+ *   spans      per row of a triangle (in pieces of at most 256 pixels,
+ *              NRM_FXR_SPAN_MAX), the perspective-correct normal at both
  *              ends (N/w interpolates linearly on screen: the pair is scaled
  *              by the first end's 1/w, so the span's lerp is Phong's
  *              perspective-correct one), then nrm_fx_span() in the chosen
@@ -43,6 +44,8 @@ extern "C" {
  * the edge functions then fit 32 bits.  Frames are at most 512 pixels a side. */
 #define NRM_FXR_GUARD (1 << 14)
 #define NRM_FXR_MAX_SIZE 512
+/* The most pixels a span holds: a longer row of a triangle is drawn as pieces. */
+#define NRM_FXR_SPAN_MAX 256
 #define NRM_FXR_POW_N 1024 /* intervals of a material's pow table */
 #define NRM_FXR_MAX_LIGHTS 8
 

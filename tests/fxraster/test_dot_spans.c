@@ -55,7 +55,7 @@ static uint32_t draw_dots(const nrm_fxr_shader_ *sh, nrm_normalizer m, nrm_fx3 A
         depth[i] = 0xffff;
     nrm_fxr_zdda_ z = {0, 0};
     nrm_fxr_span_ px = {NULL, NULL, NULL, 3, 0, depth, color, lin, lin ? nrm : NULL, {0, 0, 0, 0, 0, 0, 0}};
-    return nrm_fxr_shade_dots_(sh, m, A, B, &px, &z, M);
+    return nrm_fxr_shade_dots_(sh, m, &A, &B, &px, &z, M);
 }
 
 static void test_dots_match_kernel(void **state)

@@ -67,63 +67,88 @@ static void test_pow_table_bound(void **state)
     nrm_baked_destroy(b);
 }
 
-/* Against the float rasterizer (classical, f32) on every scene in data/, in
- * RGB565 levels (the float's 8 bits rounded to 5 and 6).  Where both cover
- * a pixel, more than 1 level apart on at most 0.5% of them (z-fights and
- * crease pixels, where the two pick different faces, make the few large
- * ones); coverage differs on at most 1% (edges: 1/16 pixel snapping here,
- * 1/256 there).  The one exception is stated in nrm/fixed_raster.h: V and H
- * come from each span's middle pixel, and big-triangles (one quad at 90
- * degrees of view filling the frame) moves its highlights by up to 12
- * levels on 14% of its pixels; it is held to 16 levels and 15%. */
+/* Against the float rasterizer (classical, f32), the scene at path drawn
+ * w x h, in RGB565 levels (the float's 8 bits rounded to 5 and 6).  Where
+ * both cover a pixel, more than 1 level apart on at most 0.5% of them
+ * (z-fights and crease pixels, where the two pick different faces, make the
+ * few large ones); coverage differs on at most 1% (edges: 1/16 pixel
+ * snapping here, 1/256 there).  The one exception is stated in
+ * nrm/fixed_raster.h: V and H come from each span's middle pixel, and
+ * big-triangles (one quad at 90 degrees of view filling the frame) moves its
+ * highlights by up to 12 levels on 14% of its pixels at 160 x 128; it is
+ * held to wide_worst levels and 15%.  0 where the scene is too big for
+ * 16-bit indices (stated, not drawn); else its spans. */
+static uint32_t against_float(const char *path, int w, int h, int wide_worst)
+{
+    nrm_scene *s = load_scene(path);
+    nrm_baked *b;
+    nrm_status st = nrm_bake(s, w, h, &b);
+    if (st == NRM_E_RANGE) {
+        nrm_scene_destroy(s);
+        return 0;
+    }
+    assert_int_equal(st, NRM_OK);
+    nrm_framebuffer *fb = nrm_framebuffer_create_with(w, h, NRM_FB_COLOR_SRGB8);
+    nrm_raster_options o = nrm_raster_defaults();
+    assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+    fixed_frame f;
+    assert_int_equal(fixed_frame_draw(b, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_CLASSICAL}, NULL, 0, &f), NRM_OK);
+    const uint8_t *ref = nrm_framebuffer_srgb8(fb);
+    size_t both = 0, over1 = 0, differ = 0;
+    int worst = 0;
+    for (size_t i = 0; i < (size_t)w * h; i++) {
+        unsigned v = f.rgb565[i], got[3] = {v >> 11, (v >> 5) & 63, v & 31}, n[3] = {31, 63, 31};
+        int a = ref[3 * i] | ref[3 * i + 1] | ref[3 * i + 2], bgot = v != NRM_FXR_BACKGROUND;
+        if (a && bgot) {
+            int m = 0;
+            for (int k = 0; k < 3; k++) {
+                int want = (int)((ref[3 * i + k] * n[k] + 127) / 255);
+                m = abs(want - (int)got[k]) > m ? abs(want - (int)got[k]) : m;
+            }
+            both++;
+            over1 += m > 1;
+            worst = m > worst ? m : worst;
+        } else {
+            differ += (a != 0) != bgot;
+        }
+    }
+    int wide = strstr(path, "big-triangles") != NULL;
+    if ((wide && (worst > wide_worst || over1 * 100 > 15 * both)) || (!wide && over1 * 200 > both) || differ * 100 > both + 100)
+        fail_msg("%s at %dx%d: worst %d levels, %zu of %zu pixels over 1, coverage differs on %zu", path, w, h, worst,
+                 over1, both, differ);
+    uint32_t spans = f.stats.spans;
+    fixed_frame_free(&f);
+    nrm_framebuffer_destroy(fb);
+    nrm_baked_destroy(b);
+    nrm_scene_destroy(s);
+    return spans;
+}
+
+/* Every scene in data/ at W x H. */
 static void test_against_float(void **state)
 {
     (void)state;
     DIR *d = opendir("data");
     assert_non_null(d);
     char path[300];
-    while (next_data_scene(d, path)) {
-        nrm_scene *s = load_scene(path);
-        nrm_baked *b;
-        nrm_status st = nrm_bake(s, W, H, &b);
-        if (st == NRM_E_RANGE) { /* too big for 16-bit indices: stated, not drawn */
-            nrm_scene_destroy(s);
-            continue;
-        }
-        assert_int_equal(st, NRM_OK);
-        nrm_framebuffer *fb = nrm_framebuffer_create_with(W, H, NRM_FB_COLOR_SRGB8);
-        nrm_raster_options o = nrm_raster_defaults();
-        assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
-        fixed_frame f;
-        assert_int_equal(fixed_frame_draw(b, (nrm_fxr_kernel){NRM_FORMAT_Q2_13, NRM_SPAN_NLERP, NRM_CLASSICAL}, NULL, 0, &f), NRM_OK);
-        const uint8_t *ref = nrm_framebuffer_srgb8(fb);
-        size_t both = 0, over1 = 0, differ = 0;
-        int worst = 0;
-        for (size_t i = 0; i < (size_t)W * H; i++) {
-            unsigned v = f.rgb565[i], got[3] = {v >> 11, (v >> 5) & 63, v & 31}, n[3] = {31, 63, 31};
-            int a = ref[3 * i] | ref[3 * i + 1] | ref[3 * i + 2], bgot = v != NRM_FXR_BACKGROUND;
-            if (a && bgot) {
-                int m = 0;
-                for (int k = 0; k < 3; k++) {
-                    int want = (int)((ref[3 * i + k] * n[k] + 127) / 255);
-                    m = abs(want - (int)got[k]) > m ? abs(want - (int)got[k]) : m;
-                }
-                both++;
-                over1 += m > 1;
-                worst = m > worst ? m : worst;
-            } else {
-                differ += (a != 0) != bgot;
-            }
-        }
-        int wide = strstr(path, "big-triangles") != NULL;
-        if ((wide && (worst > 16 || over1 * 100 > 15 * both)) || (!wide && over1 * 200 > both) || differ * 100 > both + 100)
-            fail_msg("%s: worst %d levels, %zu of %zu pixels over 1, coverage differs on %zu", path, worst, over1, both, differ);
-        fixed_frame_free(&f);
-        nrm_framebuffer_destroy(fb);
-        nrm_baked_destroy(b);
-        nrm_scene_destroy(s);
-    }
+    while (next_data_scene(d, path))
+        against_float(path, W, H, 16);
     closedir(d);
+}
+
+/* Rows longer than NRM_FXR_SPAN_MAX are drawn as pieces (each within the
+ * depth DDA's exact range) and still hold to the float rasterizer, in the
+ * widest frame: mixed-curvature's floor to the bounds of every scene;
+ * big-triangles, whose two triangles' rows are a span or two of up to 512
+ * pixels each, to 15% and 24 levels (20 measured): a piece's H is its
+ * middle pixel's, up to 128 pixels from a highlight that in the unsplit
+ * span of 512 lay nearer its middle (12 levels, on 14% of the pixels). */
+static void test_wide_rows(void **state)
+{
+    (void)state;
+    const int w = NRM_FXR_MAX_SIZE, h = NRM_FXR_MAX_SIZE;
+    assert_true(against_float("data/big-triangles.gltf", w, h, 24) > 2 * (uint32_t)h); /* more than a span a triangle a row */
+    assert_true(against_float("data/mixed-curvature.gltf", w, h, 16) > 0);
 }
 
 /* Strips of any height draw the same frame. */
@@ -358,10 +383,14 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_srgb565_thresholds),
-        cmocka_unit_test(test_pow_table_bound),    cmocka_unit_test(test_against_float),
-        cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_highlight_skip_changes_nothing),
+        cmocka_unit_test(test_pow_table_bound),
+        cmocka_unit_test(test_against_float),
+        cmocka_unit_test(test_wide_rows),
+        cmocka_unit_test(test_strips_change_nothing),
+        cmocka_unit_test(test_highlight_skip_changes_nothing),
         cmocka_unit_test(test_transform_divides),
-        cmocka_unit_test(test_floor_div),           cmocka_unit_test(test_end_to_q13),
+        cmocka_unit_test(test_floor_div),
+        cmocka_unit_test(test_end_to_q13),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

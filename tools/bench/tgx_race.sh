@@ -13,7 +13,8 @@
 #          pixel over 0.5 levels, and auto at 0.5 levels; on the M4F also
 #          the float pipeline's (render.c -DTGT_FLOAT_FRAMES, format f32)
 #          normalizers with no pixel over 0.5 levels, each;
-#   tgx    tools/bench/tgx_race.cpp at -O2 and -Os, drawTriangles ("tri",
+#   tgx    tools/bench/tgx_race.cpp at -O3 -funroll-loops (as our raster
+#          core is built), -O2 and -Os, drawTriangles ("tri",
 #          the like-for-like) and drawMesh on Mesh3D chains ("mesh3d"); the
 #          M4F draws the whole frame, the M0 strips of the most rows that
 #          leave the 4 KB of stack our linker scripts ask of every firmware.
@@ -140,7 +141,8 @@ for t in $targets; do
         build/$t/tools/target/boards/$board/runtime.o build/$t/tools/target/boards/arm_semihosting.o"
     for z in $sizes; do
         w=${z%x*} h=${z#*x}
-        for opt in -O2 -Os; do for path in tri mesh3d; do
+        for opt in -O3 -O2 -Os; do for path in tri mesh3d; do
+            copt=$opt; [ "$opt" != -O3 ] || copt="-O3 -funroll-loops" # as our raster core (Makefile: TGT_OPT)
             m3=0; [ "$path" = tri ] || m3=1
             name=tgx-$z$opt-$path
             dir=$out/$t/$name
@@ -150,7 +152,7 @@ for t in $targets; do
             built=
             for th in $tiles; do
                 # shellcheck disable=SC2086
-                arm-none-eabi-g++ $arch $opt $cxx_common -DFB_W="$w" -DFB_H="$h" -DTILE_H="$th" -DRACE_MESH3D=$m3 \
+                arm-none-eabi-g++ $arch $copt $cxx_common -DFB_W="$w" -DFB_H="$h" -DTILE_H="$th" -DRACE_MESH3D=$m3 \
                     -c tools/bench/tgx_race.cpp -o "$dir/tgx_race.o"
                 # shellcheck disable=SC2086
                 if arm-none-eabi-g++ $arch --specs=picolibc.specs -nostdlib -Wl,--gc-sections \

@@ -51,7 +51,7 @@ static uint32_t shade_take(const nrm_fxr_shader_ *sh, nrm_format f, nrm_method m
     nrm_fxr_span_ px = {X, Y, Z, 16 - nrm_format_frac_bits(f), 0, depth, color, NULL, NULL, {0, 0, 0, 0, 0, 0, 0}};
     uint32_t shaded = 0;
     tgt_meter_start();
-    nrm_status st = nrm_fxr_span_shade_(sh, f, &m, a, b, &px, &z, M, &shaded);
+    nrm_status st = nrm_fxr_span_shade_(sh, f, &m, &a, &b, &px, &z, M, &shaded);
     tgt_meter_stop();
     return st == NRM_OK && shaded == (uint32_t)M ? tgt_meter_take() : 0;
 }
