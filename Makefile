@@ -253,11 +253,11 @@ TGT_ARCH_m4f := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb
 TGT_SEMIHOSTING_m0 := tools/target/boards/arm_semihosting.c
 TGT_SEMIHOSTING_m4f := tools/target/boards/arm_semihosting.c
 TGT_FLAGS = -std=c11 -Os $(WARN) -ffreestanding $(TGT_ARCH_$1) -Ilib -Itools/target/common -Itools/target/boards/$(TGT_BOARD_$1)
-# The raster core (lib/fxraster/: a frame's spans and pixels) for speed,
-# everything else for size: -O3 there keeps the stack of the deepest
-# frame (a kernel of lib/fixed/ under the strip's loop) within the 4 KB the
-# M0's 16 KB leave it, which -O3 everywhere does not.
-TGT_OPT = $(if $(filter lib/fxraster/%,$1),-O3 -funroll-loops)
+# The raster cores (lib/fxraster/, lib/flraster/: a frame's spans and
+# pixels) for speed, everything else for size: -O3 there alone keeps the
+# stack of the deepest frame (a kernel of lib/fixed/ under the strip's loop)
+# within the 4 KB the M0's 16 KB leave it, which -O3 everywhere does not.
+TGT_OPT = $(if $(filter lib/fxraster/% lib/flraster/%,$1),-O3 -funroll-loops)
 TGT_LDFLAGS = $(TGT_ARCH_$1) -nostdlib -T tools/target/boards/$(TGT_BOARD_$1)/$(TGT_BOARD_$1).ld
 TGT_CORE := $(wildcard lib/fixed/*.c lib/fxraster/*.c) lib/methods/method_names.c
 TGT_RUNTIME = tools/target/common/meter.c tools/target/common/text.c tools/target/common/freestanding.c \
@@ -345,7 +345,7 @@ build/race/$1/host/render-float-%: build/rel/tools/target/common/render_float.o 
 	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^ -lm
 build/$1/float/%.o: %.c | build/$1/tools.ok
 	@mkdir -p $$(dir $$@)
-	$$(TGT_CC_$1) $$(call TGT_FLOAT_FLAGS,$1) -MMD -MP -c $$< -o $$@
+	$$(TGT_CC_$1) $$(call TGT_FLOAT_FLAGS,$1) $$(call TGT_OPT,$$<) -MMD -MP -c $$< -o $$@
 build/$1/float/libfloat.a: $$(patsubst %.c,build/$1/float/%.o,$(TGT_FLOAT_SRC))
 	rm -f $$@ && $$(TGT_CC_$1:gcc=ar) rcs $$@ $$^
 build/$1/float_costs.elf: build/$1/float/tools/target/common/float_costs.o $$(call TGT_OBJ,$1) build/$1/float/libfloat.a $$(call TGT_LD,$1)

@@ -70,6 +70,7 @@ static cJSON *stats_json(const char *scene, const char *out, const render_reques
     cJSON_AddNumberToObject(o, "threads", 1);
     cJSON_AddBoolToObject(o, "perspective", 1);
     json_count(o, "spans", fr->stats.spans);
+    json_count(o, "spans_specular_skipped", fr->stats.specular_skipped);
     json_count(o, "pixels_shaded", fr->stats.pixels);
     json_count(o, "triangles_undrawable", fr->stats.triangles_undrawable);
     cJSON *shares = cJSON_AddArrayToObject(o, "auto");
@@ -123,8 +124,10 @@ int fixed_render_main(const char *cmd, const render_request *req, int fpu, const
     rc = fixed_frame_write_png(cmd, out, &fr);
     if (!rc && report_text_wanted(d)) {
         nrm_method m = {(nrm_span_kind)k.span, (nrm_normalizer)k.norm};
-        printf("%dx%d, %s pipeline, %u spans, %u pixels shaded, %u triangles not drawable (%s, %s%s) -> %s\n", fr.w,
-               fr.h, fpu ? "fpu" : "integer", fr.stats.spans, fr.stats.pixels, fr.stats.triangles_undrawable,
+        printf("%dx%d, %s pipeline, %u spans (%u skipped the specular), %u pixels shaded, %u triangles not drawable "
+               "(%s, %s%s) -> %s\n",
+               fr.w, fr.h, fpu ? "fpu" : "integer", fr.stats.spans, fr.stats.specular_skipped, fr.stats.pixels,
+               fr.stats.triangles_undrawable,
                req->is_auto ? "auto" : nrm_method_name(m), req->is_auto ? "tolerance " : "",
                req->is_auto ? req->tolerance : nrm_format_name((nrm_format)k.format), out);
         if (req->is_auto && ch.single)

@@ -220,12 +220,17 @@ static void test_integer_pipeline_commands(void **state)
     assert_int_equal(run("render sphere-coarse --pipeline integer -o build/cli-fx.png"), 0);
     assert_non_null(strstr(out, "160x128, integer pipeline, "));
     assert_non_null(strstr(out, "0 triangles not drawable (classical, q2.13)"));
+    unsigned spans = 0, skipped = 0; /* the highlight bound: sphere-coarse's lit side away from its highlight */
+    const char *sp = strstr(out, "pipeline, ");
+    assert_true(sp && sscanf(sp, "pipeline, %u spans (%u skipped the specular)", &spans, &skipped) == 2);
+    assert_true(skipped > spans / 4 && skipped < spans);
     assert_int_equal(run("bake sphere-coarse --size 96x64 -o build/cli-bake.c"), 0);
     assert_non_null(strstr(out, "96x64, 45 vertices, 48 triangles"));
     assert_int_equal(system("cc -std=c11 -Wall -Wextra -Wpedantic -Werror -Ilib -c build/cli-bake.c -o build/cli-bake.o"), 0);
     assert_int_equal(run("render sphere-coarse --pipeline fpu --method fastinv -o build/cli-fx.png"), 0);
     assert_non_null(strstr(out, "160x128, fpu pipeline, "));
     assert_non_null(strstr(out, "0 triangles not drawable (fastinv, f32)"));
+    assert_non_null(strstr(out, " spans (0 skipped the specular), ")); /* the float pipeline takes every highlight */
     const char *bad[] = {"render --pipeline integer -o build/bad.exr", "render --pipeline fast -o build/bad.png",
                          "render --pipeline fpu --method quadratic -o build/bad.png",
                          "render --pipeline fpu --format q2.13 -o build/bad.png",

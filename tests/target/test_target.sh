@@ -8,7 +8,8 @@
 # --raw --cycles: instructions and every model's cycles, traced in seconds).  For
 # sphere-coarse, cube-hard and mixed-curvature at 160x128, and
 # mixed-curvature at 240x240: the firmware's frames, every method and
-# format, are the host twin's byte for byte (run_render.sh), and its
+# format, are the host twin's byte for byte (run_render.sh), its stack
+# stays short of .bss (and its deepest is printed), and its
 # classical q2.13 frame is render --pipeline integer's PNG byte for byte
 # (on the M4F also the float firmware's taylor frame render --pipeline fpu's).
 # On mixed-curvature, --method auto at 0.5 levels, planned from this
@@ -40,6 +41,12 @@ for scene in sphere-coarse cube-hard mixed-curvature mixed-curvature-240x240; do
             cmp -s "$dir/render-fpu.png" "$dir/f32-taylor.png" && ok || bad "$scene: render --pipeline fpu --size $size differs from the firmware"
     fi
 done
+# the stack's peak (render.c's stack records, which run_render.sh holds below their room): seen, and the deepest printed
+deep=$(cat build/"$tgt"/frames-sphere-coarse/target.txt build/"$tgt"/frames-cube-hard/target.txt \
+    build/"$tgt"/frames-mixed-curvature/target.txt build/"$tgt"/frames-mixed-curvature-240x240/target.txt 2>/dev/null |
+    awk '$1 == "stack" { n++; if ($4 < 1024) low = 1; if ($4 > p) { p = $4; r = $5 } } END { if (n && !low) print p, r }')
+if [ -n "$deep" ]; then ok; echo "$tgt_label: the frames' stack reached ${deep% *} of its ${deep#* } bytes"
+else bad "no stack record, or one under 1 KB: the stack's paint sees nothing"; fi
 r=build/$tgt/frames-mixed-curvature/report.txt
 if [ -f "$r" ]; then
     verdict=$(awk '

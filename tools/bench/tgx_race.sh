@@ -142,7 +142,7 @@ for t in $targets; do
     for z in $sizes; do
         w=${z%x*} h=${z#*x}
         for opt in -O3 -O2 -Os; do for path in tri mesh3d; do
-            copt=$opt; [ "$opt" != -O3 ] || copt="-O3 -funroll-loops" # as our raster core (Makefile: TGT_OPT)
+            copt=$opt; [ "$opt" != -O3 ] || copt="-O3 -funroll-loops" # as our raster cores (Makefile: TGT_OPT)
             m3=0; [ "$path" = tri ] || m3=1
             name=tgx-$z$opt-$path
             dir=$out/$t/$name

@@ -67,8 +67,11 @@ if [ -f "$felf" ]; then
     grep -v '^scene\|^calibrate\|^done' "$dir/float.txt" >>"$dir/target.txt"
     grep -v '^scene\|^calibrate\|^done' "$dir/float-host.txt" >>"$dir/host.txt"
 fi
-grep -v '^count\|^calibrate' "$dir/target.txt" >"$dir/target.frames"
-grep -v '^count\|^calibrate' "$dir/host.txt" >"$dir/host.frames"
+# each firmware's stack (render.c's "stack - - PEAK ROOM" record, stack_paint.h): within its room, short of .bss
+awk -v t="$tgt" -v s="$scene" '$1 == "stack" { n++; if ($4 >= $5) { printf "run_render: %s %s: the stack reached all %d of its %d bytes\n", t, s, $4, $5 > "/dev/stderr"; bad = 1 } }
+    END { if (n == 0) { printf "run_render: %s %s: no stack record\n", t, s > "/dev/stderr"; bad = 1 } exit bad }' "$dir/target.txt" || exit 1
+grep -v '^count\|^calibrate\|^stack' "$dir/target.txt" >"$dir/target.frames"
+grep -v '^count\|^calibrate\|^stack' "$dir/host.txt" >"$dir/host.frames"
 cmp -s "$dir/target.frames" "$dir/host.frames" ||
     { echo "run_render: $tgt $scene: the target's frames differ from the host twin's" >&2; exit 1; }
 build/rel/tools/strips_to_png "$dir" <"$dir/target.txt"

@@ -11,3 +11,4 @@ void tgt_meter_start(void) {}
 void tgt_meter_stop(void) {}
 uint32_t tgt_meter_take(void) { return 0; }
 uint32_t tgt_calibrate(void) { return 0; }
+void tgt_stack(uint32_t *peak, uint32_t *room) { *peak = *room = 0; }

@@ -197,6 +197,10 @@ int main(void)
         return 1;
 #endif
 #endif
+    const char *stw[5] = {"stack", "-", "-", NULL, NULL};
+    uint32_t stn[5] = {0, 0, 0, 0, 0};
+    tgt_stack(&stn[3], &stn[4]); /* how deep the frames' stack went, and its room: run_render.sh checks */
+    tgt_line(stw, stn, 5);
     tgt_write("done\n");
     return 0;
 }

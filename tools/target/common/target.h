@@ -34,6 +34,10 @@ __attribute__((noinline)) uint32_t tgt_meter_take(void);
  * right (the runners check it; shellrender bake --costs reads the record). */
 uint32_t tgt_calibrate(void);
 
+/* How deep the stack went, in bytes below the top of RAM, and the room it
+ * had (stack_paint.h); both 0 on the host twin. */
+void tgt_stack(uint32_t *peak, uint32_t *room);
+
 /* s with t appended; returns the new end (no libc on the target). */
 char *tgt_append(char *s, const char *t);
 /* s with the decimal digits of v appended. */
