@@ -71,9 +71,12 @@ NRM_FX_INLINE_ uint32_t scale_of_s(int k, uint32_t s29)
 }
 
 /* Pixel i's colour from the span's dots (px->dots); its linear colour and
- * normal (Q16, the lerp's q2.13 components times the scale) where out is set. */
-NRM_FX_INLINE_ uint16_t dots_pixel(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i, int k, int out,
-                                   nrm_fx3 A, const int32_t ad[3], uint32_t t)
+ * normal (Q16, the lerp's q2.13 components times the scale) where out is set.
+ * spec 0: sh->pow is NULL (no specular, or none this span: the highlight
+ * bound), known where the pixel is compiled, so that it reads no N.H and
+ * no specular colour. */
+NRM_FX_INLINE_ uint16_t dots_pixel(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i, int k, int spec,
+                                   int out, nrm_fx3 A, const int32_t ad[3], uint32_t t)
 {
     const nrm_fxr_dots_ *d = &px->dots;
     uint32_t ui = (uint32_t)i, y = 0, nl = 0, pw = 0;
@@ -83,7 +86,7 @@ NRM_FX_INLINE_ uint16_t dots_pixel(const nrm_fxr_shader_ *sh, const nrm_fxr_span
     if (l > 0) {
         int32_t h = (int32_t)(d->h + ui * d->dh) >> 13; /* Q16 */
         nl = ((uint32_t)l * y) >> 15;
-        if (sh->pow && h > 0)
+        if (spec && sh->pow && h > 0)
             pw = nrm_fxr_pow_lookup_(sh->pow, ((uint32_t)h * y) >> 15) >> 1;
     }
     if (out && px->nrm) {
@@ -97,15 +100,19 @@ NRM_FX_INLINE_ uint16_t dots_pixel(const nrm_fxr_shader_ *sh, const nrm_fxr_span
     return nrm_fxr_light565_(sh, &sh->light[0], nl, pw, out && px->lin ? px->lin + 3 * i : NULL);
 }
 
-#define DOTS_PIXEL_(name, k)                                                                        \
+#define DOTS_PIXEL_(name, k, spec)                                                                  \
     NRM_FX_NOINLINE_ static uint16_t name(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px, int32_t i) \
     {                                                                                               \
-        return dots_pixel(sh, px, i, k, 0, (nrm_fx3){0, 0, 0}, NULL, 0);                            \
+        return dots_pixel(sh, px, i, k, spec, 0, (nrm_fx3){0, 0, 0}, NULL, 0);                      \
     }
-DOTS_PIXEL_(dots_taylor, 0)
-DOTS_PIXEL_(dots_newton1, 1)
-DOTS_PIXEL_(dots_newton2, 2)
-DOTS_PIXEL_(dots_newton3, 3)
+DOTS_PIXEL_(dots_taylor, 0, 1)
+DOTS_PIXEL_(dots_newton1, 1, 1)
+DOTS_PIXEL_(dots_newton2, 2, 1)
+DOTS_PIXEL_(dots_newton3, 3, 1)
+DOTS_PIXEL_(dots_taylor_matte, 0, 0)
+DOTS_PIXEL_(dots_newton1_matte, 1, 0)
+DOTS_PIXEL_(dots_newton2_matte, 2, 0)
+DOTS_PIXEL_(dots_newton3_matte, 3, 0)
 #undef DOTS_PIXEL_
 
 /* With linear colours or normals out (the host's error measures): the same
@@ -122,7 +129,7 @@ NRM_FX_NOINLINE_ static uint32_t dots_span_out(const nrm_fxr_shader_ *sh, int k,
         if (zi >= px->depth[i])
             continue;
         px->depth[i] = (uint16_t)zi;
-        px->color[i] = dots_pixel(sh, px, i, k, 1, A, ad, t.t);
+        px->color[i] = dots_pixel(sh, px, i, k, 1, 1, A, ad, t.t);
         shaded++;
     }
     return shaded;
@@ -135,7 +142,8 @@ uint32_t nrm_fxr_shade_dots_(const nrm_fxr_shader_ *sh, nrm_normalizer m, const 
     dots_start(sh, *A, *B, M, &px->dots);
     if (px->lin || px->nrm)
         return dots_span_out(sh, k, *A, *B, px, *z, M);
-    uint16_t (*const pixel[4])(const nrm_fxr_shader_ *, const nrm_fxr_span_ *, int32_t) = {
-        dots_taylor, dots_newton1, dots_newton2, dots_newton3};
-    return nrm_fxr_span_loop_(sh, px, *z, M, pixel[k]);
+    uint16_t (*const pixel[2][4])(const nrm_fxr_shader_ *, const nrm_fxr_span_ *, int32_t) = {
+        {dots_taylor_matte, dots_newton1_matte, dots_newton2_matte, dots_newton3_matte},
+        {dots_taylor, dots_newton1, dots_newton2, dots_newton3}};
+    return nrm_fxr_span_loop_(sh, px, *z, M, pixel[sh->pow != NULL][k]);
 }

@@ -12,7 +12,7 @@
 #define TGT_STACK_PAINT 0x5ca1ab1eu
 /* At most this much of RAM below its top is painted and read (the M4F's
  * board has 4 MiB): a deeper stack reads as the whole window. */
-#define TGT_STACK_WINDOW (64u << 10)
+#define TGT_STACK_WINDOW (16u << 10)
 
 extern uint32_t _ebss, _stack_top;
 
