@@ -230,8 +230,8 @@ test: all build/rel/tools/trace_cycles build/rel/tools/pixel_floor $(CYCLES_FW) 
 
 # --- the targets: the fixed-point core and tools/target/ on qemu's boards (docs/targets.md) ---
 # m0: the micro:bit's Cortex-M0; rv32: the sifive_e's RV32IMAC; m4f: the
-# mps2-an386's Cortex-M4F.  Each builds the same core, -Os, freestanding,
-# with libgcc alone, into build/TARGET/: costs.elf and costs.txt (the
+# mps2-an386's Cortex-M4F.  Each builds the same core, freestanding (-Os,
+# the raster cores -O3: TGT_OPT), with libgcc alone, into build/TARGET/: costs.elf and costs.txt (the
 # kernels' counts, run_costs.sh), render-SCENE.elf (the pipeline at 160x128,
 # an ST7735's panel) and render-SCENE-240x240.elf (an ST7789's), each with
 # a host twin build/TARGET/host/render-SCENE (the same render.c on

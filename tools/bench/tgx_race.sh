@@ -14,7 +14,7 @@
 #          the float pipeline's (render.c -DTGT_FLOAT_FRAMES, format f32)
 #          normalizers with no pixel over 0.5 levels, each;
 #   tgx    tools/bench/tgx_race.cpp at -O3 -funroll-loops (as our raster
-#          core is built), -O2 and -Os, drawTriangles ("tri",
+#          cores are built), -O2 and -Os, drawTriangles ("tri",
 #          the like-for-like) and drawMesh on Mesh3D chains ("mesh3d"); the
 #          M4F draws the whole frame, the M0 strips of the most rows that
 #          leave the 4 KB of stack our linker scripts ask of every firmware.
