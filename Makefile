@@ -261,7 +261,7 @@ TGT_OPT = $(if $(filter lib/fxraster/% lib/flraster/%,$1),-O3 -funroll-loops)
 TGT_LDFLAGS = $(TGT_ARCH_$1) -nostdlib -T tools/target/boards/$(TGT_BOARD_$1)/$(TGT_BOARD_$1).ld
 TGT_CORE := $(wildcard lib/fixed/*.c lib/fxraster/*.c) lib/methods/method_names.c
 TGT_RUNTIME = tools/target/common/meter.c tools/target/common/text.c tools/target/common/freestanding.c \
-              tools/target/boards/$(TGT_BOARD_$1)/runtime.c $(TGT_SEMIHOSTING_$1)
+              tools/target/common/stack.c tools/target/boards/$(TGT_BOARD_$1)/runtime.c $(TGT_SEMIHOSTING_$1)
 TGT_OBJ = $(patsubst %.c,build/$1/%.o,$(TGT_CORE) $(call TGT_RUNTIME,$1))
 TGT_LD = tools/target/boards/$(TGT_BOARD_$1)/$(TGT_BOARD_$1).ld
 TGT_SCENES := sphere-coarse cube-hard

@@ -322,7 +322,7 @@ static nrm_status draw_span(strip_ctx *cx, const tri *t, const int32_t k[3], int
     nrm_fxr_zdda_ z = z0;
     int any = 0;
     for (int32_t i = 0; i < M && !any; i++, z.z += z.dz)
-        any = (int32_t)(z.z >> 16) < depth[x0 + i];
+        any = nrm_fxr_zdda_depth_(z) < depth[x0 + i];
     if (!any)
         return NRM_OK;
     /* endpoint normals: both scaled by the larger sum, so N/w lerps on screen */

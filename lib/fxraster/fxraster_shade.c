@@ -157,7 +157,7 @@ uint32_t nrm_fxr_shade_span_(const nrm_fxr_shader_ *sh, const nrm_fxr_span_ *px,
     uint32_t shaded = 0;
     int up = px->up;
     for (int32_t i = 0; i < M; i++, z.z += z.dz) {
-        int32_t zi = (int32_t)(z.z >> 16);
+        int32_t zi = nrm_fxr_zdda_depth_(z);
         if (zi >= px->depth[i])
             continue;
         px->depth[i] = (uint16_t)zi;

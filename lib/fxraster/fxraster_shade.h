@@ -89,6 +89,8 @@ NRM_FX_INLINE_ uint16_t nrm_fxr_light565_(const nrm_fxr_shader_ *sh, const nrm_f
 typedef struct nrm_fxr_zdda_ {
     uint32_t z, dz;
 } nrm_fxr_zdda_;
+/* The depth z stands at. */
+NRM_FX_INLINE_ int32_t nrm_fxr_zdda_depth_(nrm_fxr_zdda_ z) { return (int32_t)(z.z >> 16); }
 
 /* The depth DDA from z_a to z_b (each below 2^16) over M pixels, in 16.16:
  * with den = M - 1 <= 255 and D = |z_b - z_a| < 2^16, the step is f =
@@ -141,7 +143,7 @@ NRM_FX_INLINE_ uint32_t nrm_fxr_span_loop_(const nrm_fxr_shader_ *sh, const nrm_
     uint32_t shaded = 0;
     uint16_t *depth = px->depth;
     for (int32_t i = 0; i < M; i++, z.z += z.dz) {
-        int32_t zi = (int32_t)(z.z >> 16);
+        int32_t zi = nrm_fxr_zdda_depth_(z);
         if (zi >= depth[i])
             continue;
         depth[i] = (uint16_t)zi;

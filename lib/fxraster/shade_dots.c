@@ -125,7 +125,7 @@ NRM_FX_NOINLINE_ static uint32_t dots_span_out(const nrm_fxr_shader_ *sh, int k,
     nrm_fx_tstep_ t = nrm_fx_tstep_start_((size_t)M);
     uint32_t shaded = 0;
     for (int32_t i = 0; i < M; i++, z.z += z.dz, nrm_fx_tstep_next_(&t)) {
-        int32_t zi = (int32_t)(z.z >> 16);
+        int32_t zi = nrm_fxr_zdda_depth_(z);
         if (zi >= px->depth[i])
             continue;
         px->depth[i] = (uint16_t)zi;

@@ -19,9 +19,9 @@ static int span_exact(int32_t za, int32_t zb, int32_t M)
     int64_t den = M > 1 ? M - 1 : 1, d = (int64_t)zb - za;
     for (int32_t i = 0; i < M; i++, z.z += z.dz) {
         int64_t q = (d < 0 ? -d : d) * i / den, want = d < 0 ? za - q : za + q;
-        if ((int64_t)(z.z >> 16) != want) {
-            print_error("M %d, %d to %d: pixel %d's depth %u, not %lld\n", (int)M, (int)za, (int)zb, (int)i,
-                        (unsigned)(z.z >> 16), (long long)want);
+        if (nrm_fxr_zdda_depth_(z) != want) {
+            print_error("M %d, %d to %d: pixel %d's depth %d, not %lld\n", (int)M, (int)za, (int)zb, (int)i,
+                        (int)nrm_fxr_zdda_depth_(z), (long long)want);
             return 0;
         }
     }

@@ -41,12 +41,15 @@ for scene in sphere-coarse cube-hard mixed-curvature mixed-curvature-240x240; do
             cmp -s "$dir/render-fpu.png" "$dir/f32-taylor.png" && ok || bad "$scene: render --pipeline fpu --size $size differs from the firmware"
     fi
 done
-# the stack's peak (render.c's stack records, which run_render.sh holds below their room): seen, and the deepest printed
+# the stack's peak (render.c's stack records, which run_render.sh holds below their room): a record a firmware,
+# each over 1 KB, not all the same (the scenes' kernels go to different depths), and the deepest printed
 deep=$(cat build/"$tgt"/frames-sphere-coarse/target.txt build/"$tgt"/frames-cube-hard/target.txt \
     build/"$tgt"/frames-mixed-curvature/target.txt build/"$tgt"/frames-mixed-curvature-240x240/target.txt 2>/dev/null |
-    awk '$1 == "stack" { n++; if ($4 < 1024) low = 1; if ($4 > p) { p = $4; r = $5 } } END { if (n && !low) print p, r }')
+    awk '$1 == "stack" { n++; if ($4 < 1024) low = 1; if (n > 1 && $4 != p0) varied = 1; if (n == 1) p0 = $4
+                         if ($4 > p) { p = $4; r = $5 } }
+         END { if (n >= 4 && !low && varied) print p, r }')
 if [ -n "$deep" ]; then ok; echo "$tgt_label: the frames' stack reached ${deep% *} of its ${deep#* } bytes"
-else bad "no stack record, or one under 1 KB: the stack's paint sees nothing"; fi
+else bad "a stack record missing, under 1 KB, or all of them the same: the stack's paint sees nothing"; fi
 r=build/$tgt/frames-mixed-curvature/report.txt
 if [ -f "$r" ]; then
     verdict=$(awk '

@@ -137,7 +137,7 @@ cxx_common="-std=gnu++17 --specs=picolibc.specs -fno-exceptions -fno-rtti -fno-t
  -isystem $tgx/src -Itools/target/common -DRACE_HEADER=\"$PWD/$out/$scene.h\""
 for t in $targets; do
     eval_t "$t"
-    rt="build/$t/tools/target/common/meter.o build/$t/tools/target/common/text.o build/$t/tools/target/common/freestanding.o
+    rt="build/$t/tools/target/common/meter.o build/$t/tools/target/common/text.o build/$t/tools/target/common/freestanding.o build/$t/tools/target/common/stack.o
         build/$t/tools/target/boards/$board/runtime.o build/$t/tools/target/boards/arm_semihosting.o"
     for z in $sizes; do
         w=${z%x*} h=${z#*x}

@@ -67,7 +67,7 @@ if [ -f "$felf" ]; then
     grep -v '^scene\|^calibrate\|^done' "$dir/float.txt" >>"$dir/target.txt"
     grep -v '^scene\|^calibrate\|^done' "$dir/float-host.txt" >>"$dir/host.txt"
 fi
-# each firmware's stack (render.c's "stack - - PEAK ROOM" record, stack_paint.h): within its room, short of .bss
+# each firmware's stack (render.c's "stack - - PEAK ROOM" record, common/stack.c): within its room, short of .bss
 awk -v t="$tgt" -v s="$scene" '$1 == "stack" { n++; if ($4 >= $5) { printf "run_render: %s %s: the stack reached all %d of its %d bytes\n", t, s, $4, $5 > "/dev/stderr"; bad = 1 } }
     END { if (n == 0) { printf "run_render: %s %s: no stack record\n", t, s > "/dev/stderr"; bad = 1 } exit bad }' "$dir/target.txt" || exit 1
 grep -v '^count\|^calibrate\|^stack' "$dir/target.txt" >"$dir/target.frames"

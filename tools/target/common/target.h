@@ -34,8 +34,11 @@ __attribute__((noinline)) uint32_t tgt_meter_take(void);
  * right (the runners check it; shellrender bake --costs reads the record). */
 uint32_t tgt_calibrate(void);
 
-/* How deep the stack went, in bytes below the top of RAM, and the room it
- * had (stack_paint.h); both 0 on the host twin. */
+/* The board's runtime, at reset before main: paints the free RAM below the
+ * stack (stack.c). */
+void tgt_stack_paint(void);
+/* How deep the stack went since, in bytes below the top of RAM, and the
+ * room it had (stack.c); both 0 on the host twin. */
 void tgt_stack(uint32_t *peak, uint32_t *room);
 
 /* s with t appended; returns the new end (no libc on the target). */

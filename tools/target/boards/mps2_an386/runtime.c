@@ -9,7 +9,6 @@
  * ARM B3.2.20).  Text and exit: ../arm_semihosting.c; the counter: CMSDK
  * TIMER0 (counter.h).  A fault prints "fault" and exits 70. */
 #include "target.h"
-#include "stack_paint.h"
 
 extern int main(void);
 extern uint32_t _data, _edata, _data_load, _bss, _ebss, _stack_top;
@@ -45,11 +44,9 @@ void board_start(void)
     uint32_t *src = &_data_load, *dst = &_data;
     while (dst < &_edata) *dst++ = *src++;
     for (dst = &_bss; dst < &_ebss; dst++) *dst = 0;
-    tgt_stack_paint_();
+    tgt_stack_paint();
     tgt_exit(main());
 }
-
-void tgt_stack(uint32_t *peak, uint32_t *room) { tgt_stack_peak_(peak, room); }
 
 void board_fault(void)
 {

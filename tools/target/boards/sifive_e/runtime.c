@@ -8,7 +8,6 @@
  * is not used (:116-118).  Text and exit by RISC-V semihosting; the
  * counter is minstret (counter.h).  Any trap prints its cause and exits 70. */
 #include "target.h"
-#include "stack_paint.h"
 
 extern int main(void);
 extern uint32_t _data, _edata, _data_load, _bss, _ebss;
@@ -38,11 +37,9 @@ void board_start(void)
     uint32_t *src = &_data_load, *dst = &_data;
     while (dst < &_edata) *dst++ = *src++;
     for (dst = &_bss; dst < &_ebss; dst++) *dst = 0;
-    tgt_stack_paint_();
+    tgt_stack_paint();
     tgt_exit(main());
 }
-
-void tgt_stack(uint32_t *peak, uint32_t *room) { tgt_stack_peak_(peak, room); }
 
 /* RISC-V semihosting: a0 = operation, a1 = argument, and the three
  * uncompressed instructions slli x0,x0,0x1f; ebreak; srai x0,x0,7 in one
