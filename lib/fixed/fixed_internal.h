@@ -201,6 +201,34 @@ NRM_FX_INLINE_ uint32_t nrm_fx_div_recip_(uint32_t n, uint32_t d, uint32_t r)
     while (rem >= d) { q++; rem -= d; }
     return q;
 }
+/* floor(2^58 / w) for 2^28 <= w < 2^32, exactly, with two 32-bit divides
+ * in place of a 64-bit one (a libgcc call on every target): long division
+ * in base 2^16 (Knuth, TAOCP vol. 2, 4.3.1, algorithm D) of 2^(58 + s) by
+ * v = w 2^s >= 2^31.  Each quotient digit comes from v's top half vh and is
+ * corrected by its low half vl until it is exact (with a two-digit divisor
+ * the test is exact: no add-back).  The dividend's high word 2^(26 + s) is
+ * below v, so the quotient has two digits; checked against the divide by
+ * test_fixed_pieces. */
+NRM_FX_INLINE_ uint32_t nrm_fx_recip58_(uint32_t w)
+{
+    int s = 32 - nrm_fx_bits32_(w); /* 0 .. 3 */
+    uint32_t v = w << s, vh = v >> 16, vl = v & 0xffffu, u1 = 1u << (26 + s);
+    uint32_t q1 = u1 / vh, rh = u1 - q1 * vh; /* q1 <= 2^14: no overflow below */
+    while (q1 * vl > rh << 16) {
+        q1--;
+        if ((rh += vh) >> 16)
+            break;
+    }
+    uint32_t r = (u1 << 16) - q1 * v; /* u1 2^16 - q1 v, below v: exact mod 2^32 */
+    uint32_t q0 = r / vh;
+    rh = r - q0 * vh;
+    while (q0 >> 16 || q0 * vl > rh << 16) { /* q0 < 2^16 before its product */
+        q0--;
+        if ((rh += vh) >> 16)
+            break;
+    }
+    return q1 << 16 | q0;
+}
 /* floor(2^30 / d) for 2^15 <= d < 2^16, exactly: between the table's
  * neighbours at d / 2^7 linearly (1/x is convex, and the chord with the
  * entries' floors is within 1 of it: checked for every d by

@@ -44,10 +44,10 @@ NRM_FX_INLINE_ void unit3(float x[3])
 typedef struct light_term {
     float kd[3], ks[3], v[3];
     int point;
-    float l[3], h[3]; /* the span's unit L and H */
 } light_term;
 
 typedef struct shader {
+    float eye[3];     /* the scene's, in world units */
     float ambient[3]; /* Q16 units, plus the 1/2 that rounds */
     const uint16_t *pow; /* NULL: no specular */
     float pow_cut;       /* N.H at or below which the table reads 0: no specular work */
@@ -64,8 +64,10 @@ static void shader_material(shader *sh, const nrm_fxr_scene *s, const nrm_fxr_ma
         i0++;
     sh->pow_cut = i0 > 1 ? (float)(i0 - 1) / (float)NRM_FXR_POW_N : 0.0f;
     sh->n = s->light_count;
-    for (int k = 0; k < 3; k++)
+    for (int k = 0; k < 3; k++) {
+        sh->eye[k] = (float)s->eye[k] * Q12;
         sh->ambient[k] = (float)mt->ambient[k] * 16.0f + 0.5f;
+    }
     for (uint32_t i = 0; i < sh->n; i++) {
         const nrm_fxr_light *L = &s->lights[i];
         light_term *t = &sh->light[i];
@@ -74,32 +76,31 @@ static void shader_material(shader *sh, const nrm_fxr_scene *s, const nrm_fxr_ma
             /* Q12 x Q12 colours in Q16 units: / 2^8; the pow table's Q16 once more for ks */
             t->kd[k] = (float)L->color[k] * (float)mt->diffuse[k] * (1.0f / 256.0f);
             t->ks[k] = (float)L->color[k] * (float)mt->specular[k] * (1.0f / 256.0f / 65536.0f);
-            t->v[k] = (float)L->v[k] * (L->point ? Q12 : Q14);
-            t->l[k] = t->v[k]; /* a directional light's L; a point light's, each span (shader_at) */
+            t->v[k] = (float)L->v[k] * (L->point ? Q12 : Q14); /* a directional light's L */
         }
     }
 }
 
-/* Each point light's L, and H = unit(L + V) at world point p, for the
- * shader's `lights` lights (a constant 1 where the caller makes it one), as
+/* Each light's L (a point light's from p, a directional light's as it is)
+ * and H = unit(L + V) at world point p into l and h, for the shader's
+ * `lights` lights (a constant 1 where the caller makes it one), as
  * unit(L |V| + V): one square root for V, none of its divides.  Where p is
  * the eye (|V| = 0), H = L. */
-NRM_FX_INLINE_ void shader_at(shader *sh, const nrm_fxr_scene *s, const float p[3], uint32_t lights)
+NRM_FX_INLINE_ void shader_at(const shader *sh, const float p[3], uint32_t lights, float l[][3], float h[][3])
 {
-    float v[3] = {(float)s->eye[0] * Q12 - p[0], (float)s->eye[1] * Q12 - p[1], (float)s->eye[2] * Q12 - p[2]};
+    float v[3] = {sh->eye[0] - p[0], sh->eye[1] - p[1], sh->eye[2] - p[2]};
     float vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2], lv = vv >= FLT_MIN ? sqrtf(vv) : 0.0f;
     for (uint32_t i = 0; i < lights; i++) {
-        light_term *t = &sh->light[i];
-        if (t->point) {
-            NRM_FX_UNROLL3_
-            for (int k = 0; k < 3; k++)
-                t->l[k] = t->v[k] - p[k];
-            unit3(t->l);
-        }
+        const light_term *t = &sh->light[i];
         NRM_FX_UNROLL3_
         for (int k = 0; k < 3; k++)
-            t->h[k] = lv > 0.0f ? t->l[k] * lv + v[k] : t->l[k];
-        unit3(t->h);
+            l[i][k] = t->point ? t->v[k] - p[k] : t->v[k];
+        if (t->point)
+            unit3(l[i]);
+        NRM_FX_UNROLL3_
+        for (int k = 0; k < 3; k++)
+            h[i][k] = lv > 0.0f ? l[i][k] * lv + v[k] : l[i][k];
+        unit3(h[i]);
     }
 }
 
@@ -291,17 +292,17 @@ NRM_FX_INLINE_ uint32_t span_draw(strip *cx, const tri *t, const int32_t k[3], i
     float L1 = (float)(M - 1), nb[3] = {n[0] + L1 * dn[0], n[1] + L1 * dn[1], n[2] + L1 * dn[2]};
     float ms = 0.5f * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2] + nb[0] * nb[0] + nb[1] * nb[1] + nb[2] * nb[2]);
     float u = ms < 3.0f ? 0.5f * (3.0f - ms) : 1.0f;
-    shader_at(&cx->sh, cx->s, P, lights);
+    float l[NRM_FXR_MAX_LIGHTS][3], hv[NRM_FXR_MAX_LIGHTS][3];
+    shader_at(&cx->sh, P, lights, l, hv);
     size_t at = (size_t)(row - cx->y0) * (size_t)cx->s->width + (size_t)x0;
     span q;
     NRM_FX_UNROLL3_
     for (int j = 0; j < 3; j++) { q.n[j] = n[j] * u; q.dn[j] = dn[j] * u; }
     for (uint32_t i = 0; i < lights; i++) {
-        const light_term *lt = &cx->sh.light[i];
-        q.nl[i] = q.n[0] * lt->l[0] + q.n[1] * lt->l[1] + q.n[2] * lt->l[2];
-        q.dnl[i] = q.dn[0] * lt->l[0] + q.dn[1] * lt->l[1] + q.dn[2] * lt->l[2];
-        q.nh[i] = q.n[0] * lt->h[0] + q.n[1] * lt->h[1] + q.n[2] * lt->h[2];
-        q.dnh[i] = q.dn[0] * lt->h[0] + q.dn[1] * lt->h[1] + q.dn[2] * lt->h[2];
+        q.nl[i] = q.n[0] * l[i][0] + q.n[1] * l[i][1] + q.n[2] * l[i][2];
+        q.dnl[i] = q.dn[0] * l[i][0] + q.dn[1] * l[i][1] + q.dn[2] * l[i][2];
+        q.nh[i] = q.n[0] * hv[i][0] + q.n[1] * hv[i][1] + q.n[2] * hv[i][2];
+        q.dnh[i] = q.dn[0] * hv[i][0] + q.dn[1] * hv[i][1] + q.dn[2] * hv[i][2];
     }
     q.z = plane(t, A_Z, e1, e2);
     q.dz = t->fx[A_Z];
@@ -313,36 +314,6 @@ NRM_FX_INLINE_ uint32_t span_draw(strip *cx, const tri *t, const int32_t k[3], i
     return span_pixels(&cx->sh, &q, m, lights, outputs);
 }
 
-/* One light and no outputs, a function a normalizer: the firmware's spans. */
-#define SPAN_ONE_(ID, token, ...)                                                                                     \
-    static uint32_t span_one_##token(strip *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1) \
-    {                                                                                                              \
-        return span_draw(cx, t, k, row, x0, x1, NRM_##ID, 1, 0);                                                   \
-    }
-NRM_NORMALIZER_LIST(SPAN_ONE_)
-#undef SPAN_ONE_
-
-static void draw_span(strip *cx, const tri *t, const int32_t k[3], int row, int32_t x0, int32_t x1)
-{
-    uint32_t shaded = 0;
-    if (cx->sh.n == 1 && !cx->buf->linear && !cx->buf->normal) {
-        switch (cx->m) {
-#define CASE_(ID, token, ...) case NRM_##ID: shaded = span_one_##token(cx, t, k, row, x0, x1); break;
-        NRM_NORMALIZER_LIST(CASE_)
-#undef CASE_
-        case NRM_NORMALIZER_COUNT: break;
-        }
-    } else {
-        shaded = span_draw(cx, t, k, row, x0, x1, cx->m, cx->sh.n, 1);
-    }
-    if (cx->st) {
-        cx->st->spans++;
-        cx->st->pixels += shaded;
-        cx->st->kernel_spans[NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + cx->m]++;
-        cx->st->kernel_pixels[NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + cx->m] += shaded;
-    }
-}
-
 /* An edge's bound on a row's pixels, walked down the rows without a divide:
  * inside is 16 a x + k - t >= 0 for the row's k, so with n = k - t and
  * d = 16 |a|, x >= -floor(n / d) for a > 0 and x <= floor(n / d) for a < 0
@@ -350,7 +321,7 @@ static void draw_span(strip *cx, const tri *t, const int32_t k[3], int row, int3
  * q = floor(n / d) and its remainder step by floor(16 b / d) and its own. */
 typedef struct edge_walk { int32_t n, q, rem, d, dq, drem, dn; int lo; } edge_walk;
 
-static void walk_start(edge_walk *e, const tri *t, int i, int32_t k)
+NRM_FX_INLINE_ void walk_start(edge_walk *e, const tri *t, int i, int32_t k)
 {
     e->n = k - t->e.t[i];
     e->dn = 16 * t->e.b[i];
@@ -365,8 +336,10 @@ static void walk_start(edge_walk *e, const tri *t, int i, int32_t k)
     }
 }
 
-/* Rows ylo..yhi: on each, the pixels whose centres every edge keeps inside. */
-static void draw_rows(strip *cx, const tri *t, int ylo, int yhi)
+/* Rows ylo..yhi: on each, the pixels whose centres every edge keeps inside,
+ * drawn by span_draw() (m, lights and outputs as there); the spans and the
+ * pixels shaded added to the strip's stats at the end. */
+NRM_FX_INLINE_ void rows_draw(strip *cx, const tri *t, int ylo, int yhi, nrm_normalizer m, uint32_t lights, int outputs)
 {
     const nrm_fxr_scene *s = cx->s;
     int32_t Y = 16 * ylo + 8 - 8 * s->height, X0 = 8 - 8 * s->width; /* pixel 0's centre */
@@ -377,6 +350,7 @@ static void draw_rows(strip *cx, const tri *t, int ylo, int yhi)
         k[i] = t->e.a[i] * X0 + t->e.b[i] * Y + t->e.c[i];
         walk_start(&e[i], t, i, k[i]);
     }
+    uint32_t spans = 0, shaded = 0;
     for (int row = ylo; row <= yhi; row++) {
         int32_t lo = 0, hi = s->width - 1;
         NRM_FX_UNROLL3_
@@ -398,10 +372,42 @@ static void draw_rows(strip *cx, const tri *t, int ylo, int yhi)
                 w->q++;
             }
         }
-        if (lo <= hi)
-            draw_span(cx, t, k, row, lo, hi);
+        if (lo <= hi) {
+            spans++;
+            shaded += span_draw(cx, t, k, row, lo, hi, m, lights, outputs);
+        }
         k[1] += 16 * t->e.b[1]; /* the span's barycentrics read k[1] and k[2] */
         k[2] += 16 * t->e.b[2];
+    }
+    if (cx->st) {
+        cx->st->spans += spans;
+        cx->st->pixels += shaded;
+        cx->st->kernel_spans[NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + m] += spans;
+        cx->st->kernel_pixels[NRM_FORMAT_F32][NRM_SPAN_KIND_COUNT + m] += shaded;
+    }
+}
+
+/* One light and no outputs, a function a normalizer, its spans inline: the
+ * firmware's triangles. */
+#define ROWS_ONE_(ID, token, ...)                                                                                  \
+    static void rows_one_##token(strip *cx, const tri *t, int ylo, int yhi)                                       \
+    {                                                                                                              \
+        rows_draw(cx, t, ylo, yhi, NRM_##ID, 1, 0);                                                                \
+    }
+NRM_NORMALIZER_LIST(ROWS_ONE_)
+#undef ROWS_ONE_
+
+static void draw_rows(strip *cx, const tri *t, int ylo, int yhi)
+{
+    if (cx->sh.n == 1 && !cx->buf->linear && !cx->buf->normal) {
+        switch (cx->m) {
+#define CASE_(ID, token, ...) case NRM_##ID: rows_one_##token(cx, t, ylo, yhi); break;
+        NRM_NORMALIZER_LIST(CASE_)
+#undef CASE_
+        case NRM_NORMALIZER_COUNT: break;
+        }
+    } else {
+        rows_draw(cx, t, ylo, yhi, cx->m, cx->sh.n, 1);
     }
 }
 

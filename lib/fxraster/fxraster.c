@@ -67,7 +67,7 @@ nrm_status nrm_fxr_transform(const nrm_fxr_scene *s, nrm_fxr_screen_vertex *sv)
             uint32_t iw;
             if (w >> 32 == 0) { /* below 16: the divides by iw (div_w), 8 W w in 16 x 32-bit pieces */
                 uint32_t w32 = (uint32_t)w;
-                iw = (uint32_t)(((uint64_t)1 << 58) / w32);
+                iw = nrm_fx_recip58_(w32);
                 x = div_w(16 * row_dot(s->m[0], p) - (int64_t)nrm_fx_umul16_(8 * (uint32_t)s->width, w32), w32, iw);
                 y = div_w(16 * row_dot(s->m[1], p) - (int64_t)nrm_fx_umul16_(8 * (uint32_t)s->height, w32), w32, iw);
                 z = div_w(nz, w32, iw);

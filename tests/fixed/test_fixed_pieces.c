@@ -45,6 +45,43 @@ static void test_recip30_16_exhaustive(void **state)
             fail_msg("nrm_fx_recip30_16_(%u) = %u", d, nrm_fx_recip30_16_(d));
 }
 
+/* w against the 64-bit divide, 0 when they agree. */
+static int recip58_wrong(uint32_t w)
+{
+    return nrm_fx_recip58_(w) != (uint32_t)(((uint64_t)1 << 58) / w);
+}
+
+/* nrm_fx_recip58_ over its domain's edges, around each change of the
+ * normalizing shift, at both sides of exact quotients (where the floor
+ * steps), and at random. */
+static void test_recip58(void **state)
+{
+    (void)state;
+    const uint64_t centre[] = {(uint64_t)1 << 29, (uint64_t)1 << 30, (uint64_t)1 << 31};
+    for (uint32_t i = 0; i < 1u << 20; i++) {
+        uint32_t w[] = {(1u << 28) + i, 0xffffffffu - i};
+        for (int k = 0; k < 2; k++)
+            if (recip58_wrong(w[k]))
+                fail_msg("nrm_fx_recip58_(%u) = %u", w[k], nrm_fx_recip58_(w[k]));
+        for (int k = 0; k < 3; k++) {
+            uint32_t c = (uint32_t)(centre[k] - (1u << 19) + i);
+            if (recip58_wrong(c))
+                fail_msg("nrm_fx_recip58_(%u) = %u", c, nrm_fx_recip58_(c));
+        }
+    }
+    uint64_t r = 58;
+    for (int k = 0; k < 1 << 21; k++) {
+        uint64_t q = ((uint64_t)1 << 26) + 1 + rand32(&r) % (((uint64_t)1 << 30) - ((uint64_t)1 << 26));
+        uint64_t at = ((((uint64_t)1 << 58) + q - 1) / q); /* the least w whose quotient is below q */
+        for (uint64_t w = at - 1; w <= at + 1; w++)
+            if (w >= 1u << 28 && w <= 0xffffffffu && recip58_wrong((uint32_t)w))
+                fail_msg("nrm_fx_recip58_(%u) = %u", (uint32_t)w, nrm_fx_recip58_((uint32_t)w));
+        uint32_t w = rand32(&r) >> (3 - (k & 3)) | 1u << (28 + (k & 3)); /* top bit 28 .. 31: each shift */
+        if (recip58_wrong(w))
+            fail_msg("nrm_fx_recip58_(%u) = %u", w, nrm_fx_recip58_(w));
+    }
+}
+
 static void test_div_recip(void **state)
 {
     (void)state;
@@ -413,6 +450,7 @@ int main(void)
         cmocka_unit_test(test_mul_round),
         cmocka_unit_test(test_div_small_exhaustive),
         cmocka_unit_test(test_recip30_16_exhaustive),
+        cmocka_unit_test(test_recip58),
         cmocka_unit_test(test_div_recip),
         cmocka_unit_test(test_tstep),
         cmocka_unit_test(test_rsqrt_first_step),

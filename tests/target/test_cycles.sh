@@ -8,8 +8,10 @@
 # cortex-m4f on mps2-an386, sifive-e31 on sifive_e.  Then, where `make
 # firmware` built it, each board's costs.elf under the board's own qemu
 # command (-icount: blocks stopped and rewound by I/O) must give the same
-# takes both ways (compare_modes.sh).  A board is skipped, with the reason,
-# where its qemu or firmware is missing.
+# takes both ways (compare_modes.sh).  The profile (traced.sh --profile)
+# of the micro:bit firmware under cortex-m0 must give the regions' total
+# and the call loop's leaf functions their cycles by hand, both ways.  A
+# board is skipped, with the reason, where its qemu or firmware is missing.
 set -u
 traced=tools/target/cycles/traced.sh
 pass=0 fail=0 ran=0
@@ -60,6 +62,50 @@ rv32_expect='
 7 csr        801 1604
 '
 
+# tally LABEL RESULTS: RESULTS' "ok" and "FAIL ..." lines into pass and
+# fail, each failure printed with LABEL
+tally() {
+    pass=$((pass + $(printf '%s\n' "$2" | grep -c '^ok$')))
+    fail=$((fail + $(printf '%s\n' "$2" | grep -c '^FAIL')))
+    printf '%s\n' "$2" | grep '^FAIL' | sed "s|^FAIL|cycle models: $1:|"
+}
+
+# cortex-m0's profile of m0_loops.S: every region with its meter pair (the
+# takes of column 4, and 7 cycles a pair for take 0 and each of the 8
+# others: 12766), and take 8's callees, 100 times round its loop: leaf (bl
+# leaf and blx r6 to it) 2 x 100 bx lr of 3; leaf_mov 100 mov pc, lr of 3;
+# frame 100 x (push {r4,lr} 3, movs 1, pop {r4,pc} 6), 300 instructions.
+m0_profile='
+total 12766
+leaf 600 200
+leaf_mov 300 100
+frame 1000 300
+'
+# profile MODE: the profile's total and functions against m0_profile
+profile() {
+    flag=
+    [ "$1" = singlestep ] && flag=--singlestep
+    # shellcheck disable=SC2086
+    if ! sh "$traced" cortex-m0 build/cycles/m0_loops.elf -o "$out/profile.$1.fw" $flag --profile "$out/profile.$1" -- \
+        timeout 60 qemu-system-arm $m0 >"$out/profile.$1.takes" 2>"$out/profile.$1.err"; then
+        echo "cycle models: cortex-m0 profile ($1): $(tail -n 1 "$out/profile.$1.err")"
+        fail=$((fail + 1))
+        return
+    fi
+    got=$(awk '
+        NR == FNR { if (NF) want[$1] = $2 (NF > 2 ? " " $3 : ""); next }
+        /^profile:/ { have["total"] = $2 }
+        /^by function:/ { fn = 1; next }
+        /^by execution/ { fn = 0 }
+        fn && ($4 in want) { have[$4] = $1 " " $3 }
+        END { for (k in want) print have[k] == want[k] ? "ok" : "FAIL " k ": expected " want[k] ", got " have[k] }' \
+        - "$out/profile.$1" <<EOF
+$m0_profile
+EOF
+)
+    tally "cortex-m0 profile ($1)" "$got"
+}
+
 # run MODEL COLUMN EXPECT ELF QEMU...: compare every take with the table, in both modes
 run() {
     for mode in block singlestep; do run_mode "$mode" "$@"; done
@@ -88,11 +134,7 @@ run_mode() {
 $expect
 EOF
 )
-    p=$(printf '%s\n' "$got" | grep -c '^ok$')
-    f=$(printf '%s\n' "$got" | grep -c '^FAIL')
-    printf '%s\n' "$got" | grep '^FAIL' | sed "s|^FAIL|cycle models: $model ($mode):|"
-    pass=$((pass + p))
-    fail=$((fail + f))
+    tally "$model ($mode)" "$got"
 }
 
 if [ ! -x build/rel/tools/trace_cycles ]; then
@@ -109,6 +151,8 @@ else
     run cortex-m0 4 "$m0_expect" build/cycles/m0_loops.elf qemu-system-arm $m0
     run cortex-m0,muls=32 5 "$m0_expect" build/cycles/m0_loops.elf qemu-system-arm $m0
     run cortex-m0plus 6 "$m0_expect" build/cycles/m0_loops.elf qemu-system-arm $m0
+    profile block
+    profile singlestep
     run cortex-m4f 4 "$m4f_expect" build/cycles/m4f_loops.elf \
         qemu-system-arm -M mps2-an386 -nographic -semihosting -kernel build/cycles/m4f_loops.elf
 fi

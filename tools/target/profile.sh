@@ -1,22 +1,39 @@
 #!/bin/sh
-# profile.sh TARGET SCENE FORMAT METHOD - where one frame of the integer
-# pipeline spends its instructions on an emulated target (m0, rv32 or m4f;
-# SCENE as run_render.sh takes it): builds common/render.c for that kernel
-# alone (targets.sh: tgt_one_frame; FORMAT auto: the plan's frame), runs it twice
+# profile.sh TARGET SCENE FORMAT METHOD [--cycles] - where one frame of the
+# integer pipeline (FORMAT f32 on the m4f: the float pipeline's) spends its
+# instructions on an emulated target (m0, rv32 or m4f; SCENE as
+# run_render.sh takes it): builds common/render.c for that kernel alone
+# (targets.sh: tgt_one_frame; FORMAT auto: the plan's frame), runs it twice
 # under the board's qemu (-d in_asm for each translated block's length,
 # -d exec,nochain for every block executed), and prints the functions by
 # instructions, the top 20.  Inlined code counts to its caller; libgcc's
 # helpers (64-bit multiplies and divides, software double) show by name.
-# Needs `make firmware` first, and about 1 GB of /tmp for the log.
+# With --cycles, one traced run instead (targets.sh: tgt_trace), priced by
+# the target's first cycle model: the functions by cycles, then the
+# instructions grouped by how many times each ran (a loop body's count is
+# the frame's spans, or its pixels: render.c's count line has both), the
+# top 20 of each.  Needs `make firmware` first (--cycles: and
+# build/rel/tools/trace_cycles), and about 1 GB of /tmp for the log.
 set -eu
 . tools/target/targets.sh
 tgt_select "${1:-}" profile
-scene=${2:?usage: profile.sh TARGET SCENE FORMAT METHOD} format=${3:?} method=${4:?}
+usage="usage: profile.sh TARGET SCENE FORMAT METHOD [--cycles]"
+scene=${2:?$usage} format=${3:?$usage} method=${4:?$usage}
+case ${5:-} in
+'' | --cycles) ;;
+*) echo "profile: $5: $usage" >&2; exit 64 ;;
+esac
 tgt_need_build profile
 tgt_need_run profile
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 tgt_one_frame profile "$scene" "$format" "$method" "$tmp/p.elf"
+if [ "${5:-}" = --cycles ]; then
+    TGT_PROFILE=$tmp/profile.txt tgt_trace profile "$tmp/p.elf" "$tmp/out.txt"
+    grep '^count' "$tmp/out.txt"
+    cat "$tmp/profile.txt"
+    exit 0
+fi
 tgt_qemu "$tmp/p.elf" -d in_asm -D "$tmp/in_asm.log" >/dev/null 2>&1
 tgt_qemu "$tmp/p.elf" -d exec,nochain -D "$tmp/exec.log" >"$tmp/out.txt" 2>&1
 grep '^count' "$tmp/out.txt"

@@ -18,7 +18,9 @@
 #                               and OUT.cycles the records that carry takes again, as
 #                               "cycles MODEL RECORD" with the takes in that model's
 #                               cycles (tgt_cycles_records); exit 70 unless every take
-#                               the trace counted equals the one the firmware printed
+#                               the trace counted equals the one the firmware printed;
+#                               with $TGT_PROFILE set, the regions' profile in the
+#                               first model to that file (traced.sh --profile)
 # tgt_models: the cycle models a target's cycles are reported in, "+"-joined
 # (trace_cycles' list; docs/cycle-models.md), in this order.  tgt_clocks: the
 # chips whose frames a second run_render.sh --cycles models,
@@ -79,7 +81,7 @@ tgt_trace() {
     [ -x build/rel/tools/trace_cycles ] ||
         { echo "$1: no build/rel/tools/trace_cycles to count cycles with (make build/rel/tools/trace_cycles)" >&2; exit 70; }
     # shellcheck disable=SC2086
-    sh tools/target/cycles/traced.sh "$tgt_models" "$2" -o "$3" -- timeout "${TGT_TRACE_TIMEOUT:-7200}" \
+    sh tools/target/cycles/traced.sh "$tgt_models" "$2" -o "$3" ${TGT_PROFILE:+--profile "$TGT_PROFILE"} -- timeout "${TGT_TRACE_TIMEOUT:-7200}" \
         $tgt_qemu_tool $tgt_qemu_args -kernel "$2" >"$3.takes" 2>"$3.err" ||
         { echo "$1: $2 failed traced: $(tail -n 2 "$3.err")" >&2; exit 70; }
     tgt_finished "$@"

@@ -16,7 +16,9 @@
  * instruction and cycle totals are noted; at tgt_meter_stop the difference
  * since is added to an accumulator; at tgt_meter_take "take K INSTRUCTIONS
  * CYCLES..." (one cycle count a model, in the order named) is printed and
- * the accumulator zeroed.  Take 0 is the firmware's empty start/stop, the
+ * the accumulator zeroed.  With --profile FILE, the regions' cycles under the
+ * first model go to FILE by function and by execution count (profile.h).
+ * Take 0 is the firmware's empty start/stop, the
  * meter's own cost: it is printed as it is (a pair's worth), and every later
  * take has that much per pair taken off, so that an empty region reads 0, as
  * the firmware does with its own counter.
@@ -31,6 +33,7 @@
 
 #include "disasm.h"
 #include "model.h"
+#include "profile.h"
 #include "trace.h"
 
 static const struct model_kind *const kinds[] = {&model_cortex_m0, &model_cortex_m0plus, &model_cortex_m4f,
@@ -38,7 +41,7 @@ static const struct model_kind *const kinds[] = {&model_cortex_m0, &model_cortex
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: trace_cycles [--block] [--stats] [--KEY VALUE]... MODEL[,KEY=VALUE...][+MODEL...] ELF < qemu-exec-log\n"
+    fprintf(stderr, "usage: trace_cycles [--block] [--stats] [--profile FILE] [--KEY VALUE]... MODEL[,KEY=VALUE...][+MODEL...] ELF < qemu-exec-log\n"
                     "       trace_cycles --coverage MODEL ELF   (the ELF's mnemonics the model has no timing for)\n"
                     "models:");
     for (size_t i = 0; i < sizeof kinds / sizeof *kinds; i++) fprintf(stderr, " %s (%s)", kinds[i]->name, kinds[i]->options);
@@ -166,7 +169,7 @@ static int model_from_spec(const char *spec, size_t len, struct disasm *d, const
 
 int main(int argc, char **argv)
 {
-    const char *spec = NULL, *elf = NULL;
+    const char *spec = NULL, *elf = NULL, *profile_to = NULL;
     const char *keys[16], *vals[16];
     int nopt = 0, stats = 0, cover = 0;
     enum trace_mode mode = TRACE_SINGLESTEP;
@@ -174,6 +177,7 @@ int main(int argc, char **argv)
         if (strcmp(argv[i], "--stats") == 0) stats = 1;
         else if (strcmp(argv[i], "--coverage") == 0) cover = 1;
         else if (strcmp(argv[i], "--block") == 0) mode = TRACE_BLOCK;
+        else if (strcmp(argv[i], "--profile") == 0 && i + 1 < argc) profile_to = argv[++i];
         else if (strncmp(argv[i], "--", 2) == 0 && argv[i][2] && i + 1 < argc && nopt < 16) {
             keys[nopt] = argv[i] + 2;
             vals[nopt++] = argv[++i];
@@ -218,6 +222,12 @@ int main(int argc, char **argv)
         return 66;
     }
 
+    struct profile prof = {0};
+    FILE *pf = NULL;
+    if (profile_to && (!(pf = fopen(profile_to, "w")) || profile_init(&prof, &d))) {
+        fprintf(stderr, "trace_cycles: %s: %s\n", profile_to, pf ? "out of memory" : strerror(errno));
+        return 66;
+    }
     struct trace t;
     if (trace_open(&t, stdin, mode, &d)) abort();
     struct meter mt = {0};
@@ -246,6 +256,8 @@ int main(int argc, char **argv)
             long c = k[j]->step(m[j], in, nx);
             if (c < 0) c = 1, unknown = 1;
             total[1 + j] += c;
+            if (j == 0 && pf && mt.open && in)
+                profile_add(&prof, &d, in, c);
         }
         if (unknown && mt.open) {
             if (!unknown_in++) bad = in, bad_pc = pc;
@@ -273,6 +285,14 @@ int main(int argc, char **argv)
         if (mode == TRACE_BLOCK)
             fprintf(stderr, ", %" PRIu64 " translations (%" PRIu64 " again)", t.translations, t.retranslations);
         fprintf(stderr, ", %" PRId64 " outside regions without timing\n", unknown_out);
+    }
+    if (pf) {
+        profile_write(&prof, &d, k[0]->name, 20, pf);
+        if (fclose(pf) != 0 && !rc) {
+            fprintf(stderr, "trace_cycles: %s: %s\n", profile_to, strerror(errno));
+            rc = 66;
+        }
+        profile_free(&prof);
     }
     trace_close(&t);
     for (int j = 0; j < nm; j++) k[j]->destroy(m[j]);

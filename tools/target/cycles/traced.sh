@@ -1,5 +1,5 @@
 #!/bin/sh
-# traced.sh MODEL[,KEY=VALUE...][+MODEL...] ELF [-o FILE] [--singlestep] -- QEMU_COMMAND...
+# traced.sh MODEL[,KEY=VALUE...][+MODEL...] ELF [-o FILE] [--singlestep] [--profile FILE] -- QEMU_COMMAND...
 # Runs QEMU_COMMAND with -d in_asm,exec,nochain -D FIFO appended (block
 # mode: each translation block listed once, one Trace line a block
 # entered), or with --singlestep the reference, -singlestep -d exec,nochain
@@ -8,7 +8,9 @@
 # which prices each executed instruction with each MODEL and prints the
 # firmware's "take K INSTRUCTIONS CYCLES..." lines here, a cycle column a
 # model.  The firmware's own output (qemu's stdout and stderr) goes to FILE
-# with -o, else to stderr.  $TRACE_CYCLES names the counter (default
+# with -o, else to stderr.  --profile FILE: the counter's profile of the
+# regions under the first MODEL, by function and by execution count, to
+# FILE (trace_cycles --profile).  $TRACE_CYCLES names the counter (default
 # build/rel/tools/trace_cycles).  Where it is built, qemu runs with
 # $TRACE_PRELOAD (default build/rel/tools/trace_log_buffer.so,
 # preload/log_buffer.c; empty: none) preloaded, which writes the log in
@@ -17,15 +19,16 @@
 # counter's own status (64 usage, 65 an instruction without timing in a
 # region, 66 unusable ELF or trace) if it fails.
 set -u
-usage() { echo "usage: traced.sh MODEL[,KEY=VALUE...][+MODEL...] ELF [-o FILE] [--singlestep] -- QEMU_COMMAND..." >&2; exit 64; }
+usage() { echo "usage: traced.sh MODEL[,KEY=VALUE...][+MODEL...] ELF [-o FILE] [--singlestep] [--profile FILE] -- QEMU_COMMAND..." >&2; exit 64; }
 [ $# -ge 4 ] || usage
 model=$1 elf=$2
 shift 2
-out= mode=--block log=in_asm,exec,nochain step=
+out= mode=--block log=in_asm,exec,nochain step= profile=
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do
     case $1 in
     -o) [ $# -ge 2 ] || usage; out=$2; shift 2 ;;
     --singlestep) mode= log=exec,nochain step=-singlestep; shift ;;
+    --profile) [ $# -ge 2 ] || usage; profile=$2; shift 2 ;;
     *) usage ;;
     esac
 done
@@ -44,7 +47,7 @@ trap 'rm -rf "$dir"' EXIT
 trap 'exit 70' HUP INT TERM
 mkfifo "$dir/trace" || exit 70
 # shellcheck disable=SC2086
-"$counter" $mode "$model" "$elf" <"$dir/trace" >"$dir/takes" 2>"$dir/err" &
+"$counter" $mode ${profile:+--profile "$profile"} "$model" "$elf" <"$dir/trace" >"$dir/takes" 2>"$dir/err" &
 cpid=$!
 # qemu, with the preload where there is one (for the log named $TRACED_LOG alone)
 run_qemu() {
