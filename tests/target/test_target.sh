@@ -19,6 +19,8 @@
 # Its frame's instructions over those of the cheapest single
 # method that meets the budget at every pixel are printed, not enforced;
 # where make bench-targets measured cycles, the same in each model's cycles.
+# profile.sh --cycles's report of sphere-coarse adds up, and has the frame's
+# per-span instructions.
 set -u
 . tools/target/targets.sh
 tgt_select "${1:-}" test_target
@@ -50,6 +52,18 @@ deep=$(cat build/"$tgt"/frames-sphere-coarse/target.txt build/"$tgt"/frames-cube
          END { if (n >= 4 && !low && varied) print p, r }')
 if [ -n "$deep" ]; then ok; echo "$tgt_label: the frames' stack reached ${deep% *} of its ${deep#* } bytes"
 else bad "a stack record missing, under 1 KB, or all of them the same: the stack's paint sees nothing"; fi
+# profile.sh --cycles on sphere-coarse's q2.13 newton-2 frame: its functions' cycles add up to its total, and some
+# instructions ran once a span (the count line's spans); a bad option is exit 64
+if [ -x build/rel/tools/trace_cycles ]; then
+    p=build/$tgt/profile-sphere-coarse.txt
+    if sh tools/target/profile.sh "$tgt" sphere-coarse q2.13 newton-2 --cycles >"$p" 2>"$p.err" &&
+        awk '$1 == "count" { spans = $6 } /^profile:/ { total = $2 } /^by function:/ { f = 1; next }
+             /^by execution/ { f = 0; e = 1; next } f && $1 ~ /^[0-9]+$/ { sum += $1 } e && $1 == spans { per_span = 1 }
+             END { exit !(total > 0 && sum == total && per_span) }' "$p"; then ok
+    else bad "profile.sh --cycles: no total, functions that miss it or no instructions run once a span: $(tail -n 3 "$p" "$p.err")"; fi
+fi
+if sh tools/target/profile.sh "$tgt" sphere-coarse q2.13 newton-2 --nope >/dev/null 2>&1; then bad "profile.sh took a bad option"
+else [ $? -eq 64 ] && ok || bad "profile.sh: a bad option is not exit 64"; fi
 r=build/$tgt/frames-mixed-curvature/report.txt
 if [ -f "$r" ]; then
     verdict=$(awk '

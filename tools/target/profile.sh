@@ -18,7 +18,8 @@ set -eu
 . tools/target/targets.sh
 tgt_select "${1:-}" profile
 usage="usage: profile.sh TARGET SCENE FORMAT METHOD [--cycles]"
-scene=${2:?$usage} format=${3:?$usage} method=${4:?$usage}
+[ $# -ge 4 ] && [ $# -le 5 ] || { echo "profile: $usage" >&2; exit 64; }
+scene=$2 format=$3 method=$4
 case ${5:-} in
 '' | --cycles) ;;
 *) echo "profile: $5: $usage" >&2; exit 64 ;;

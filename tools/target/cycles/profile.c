@@ -101,9 +101,21 @@ void profile_write(const struct profile *p, const struct disasm *d, const char *
     fprintf(f, "profile: %" PRIu64 " cycles (%s), %" PRIu64 " instructions executed, in the measured regions\n", total,
             model, executed);
     fprintf(f, "by function:\n%12s %6s %12s  %s\n", "cycles", "share", "executed", "function");
-    for (int i = 0; i < top && i <= (int)d->nsym && fn[i].cycles; i++)
-        fprintf(f, "%12" PRIu64 " %5.1f%% %12" PRIu64 "  %s\n", fn[i].cycles, 100.0 * (double)fn[i].cycles / T,
-                fn[i].executed, fn[i].name);
+    struct row rest = {0};
+    int more = 0;
+    for (size_t i = 0; i <= d->nsym && fn[i].cycles; i++) {
+        if ((int)i < top) {
+            fprintf(f, "%12" PRIu64 " %5.1f%% %12" PRIu64 "  %s\n", fn[i].cycles, 100.0 * (double)fn[i].cycles / T,
+                    fn[i].executed, fn[i].name);
+            continue;
+        }
+        rest.cycles += fn[i].cycles;
+        rest.executed += fn[i].executed;
+        more++;
+    }
+    if (more) /* the rows add up to the total */
+        fprintf(f, "%12" PRIu64 " %5.1f%% %12" PRIu64 "  (%d more)\n", rest.cycles,
+                100.0 * (double)rest.cycles / T, rest.executed, more);
     fprintf(f, "by execution count (the instructions that ran that many times):\n%12s %12s %12s %6s %12s\n", "runs",
             "instructions", "cycles", "share", "cycles/run");
     for (int i = 0; i < top && i < (int)ng; i++)
