@@ -12,8 +12,9 @@
 # the target's first cycle model: the functions by cycles, then the
 # instructions grouped by how many times each ran (a loop body's count is
 # the frame's spans, or its pixels: render.c's count line has both), the
-# top 20 of each.  Needs `make firmware` first (--cycles: and
-# build/rel/tools/trace_cycles), and about 1 GB of /tmp for the log.
+# top 20 of each, its trace read through a pipe.  Needs `make firmware`
+# first (--cycles: and build/rel/tools/trace_cycles); without --cycles,
+# about 1 GB of /tmp for the logs.
 set -eu
 . tools/target/targets.sh
 tgt_select "${1:-}" profile

@@ -20,10 +20,14 @@ void profile_free(struct profile *p)
     free(p->cycles);
 }
 
-/* A row of either table: a function (name) or an execution count (runs). */
+/* A row of either table, both sorted by cycles: a function (name, and the
+ * instructions it executed) or an execution count (runs, and how many
+ * instructions ran that many times). */
 struct row {
     const char *name;
-    uint64_t runs, insns, executed, cycles;
+    uint64_t executed;
+    uint64_t runs, insns;
+    uint64_t cycles;
 };
 
 static int by_cycles(const void *a, const void *b)
@@ -74,12 +78,10 @@ void profile_write(const struct profile *p, const struct disasm *d, const char *
     for (size_t i = 0; i < p->n; i++) {
         if (!p->runs[i]) continue;
         struct row *r = &fn[symbol_of(sym, d->nsym, d->insn[i].addr)]; /* fn[nsym]: no symbol */
-        r->insns++;
         r->executed += p->runs[i];
         r->cycles += p->cycles[i];
         cls[ncls].runs = p->runs[i];
         cls[ncls].insns = 1;
-        cls[ncls].executed = p->runs[i];
         cls[ncls++].cycles = p->cycles[i];
         total += p->cycles[i];
         executed += p->runs[i];
@@ -89,7 +91,6 @@ void profile_write(const struct profile *p, const struct disasm *d, const char *
     for (size_t i = 0; i < ncls; i++) {
         if (ng && cls[ng - 1].runs == cls[i].runs) {
             cls[ng - 1].insns++;
-            cls[ng - 1].executed += cls[i].executed;
             cls[ng - 1].cycles += cls[i].cycles;
         } else {
             cls[ng++] = cls[i];
