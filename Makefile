@@ -3,7 +3,8 @@
 # `make docs` regenerates the samples in README.md and docs/*.md (and
 # `make docs-bench` their timings).
 # Only `make deps` installs Debian packages (tools/install-deps.sh); the
-# README's two set-up commands, `make demo` and `make check`, run it first.
+# README's two set-up commands, `make demo` and `make check`, run it first
+# (`make check IDIFF=1`: with OpenImageIO's idiff, as CI runs it).
 # Builds are quiet: V=1 shows every command (and every test's own output).
 
 PREFIX ?= /usr/local
@@ -45,6 +46,9 @@ DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi li
                 libegl-dev libegl-mesa0 libglfw3-dev libglx-mesa0 xvfb xauth clang libclang-rt-14-dev qemu-system-arm \
                 qemu-system-misc gcc-riscv64-unknown-elf picolibc-arm-none-eabi \
                 libstdc++-arm-none-eabi-newlib
+# IDIFF=1 (CI's): OpenImageIO's idiff too, 134 packages more, for the idiff
+# cross-check (tests/cli/test_idiff.sh), which is skipped without it.
+DEB_PACKAGES += $(if $(IDIFF),openimageio-tools)
 
 LIB_SRC := $(sort $(shell find lib -name '*.c'))
 CLI_SRC := $(sort $(shell find cli glref -name '*.c' -o -name '*.cpp'))

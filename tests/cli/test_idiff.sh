@@ -6,11 +6,11 @@
 # every threshold set below, `diff -v` must print what `idiff -v` prints,
 # line for line, and exit as it exits; -q too.  The differences left
 # (docs/diff.md: -o's image, usage errors) are not compared.  Skipped (and said) where idiff is not
-# installed: it is not among make deps's packages (it brings 170 of its own).
+# installed: make deps installs it only with IDIFF=1 (it brings 134 packages), as CI runs it.
 set -eu
 sr=${SHELLRENDER:-./shellrender}
 case "$sr" in /*) ;; *) sr=$(pwd)/$sr ;; esac
-if ! command -v idiff >/dev/null 2>&1; then echo "idiff cross-check: skipped (no idiff: apt-get install openimageio-tools)"; exit 0; fi
+if ! command -v idiff >/dev/null 2>&1; then echo "idiff cross-check: skipped (no idiff: make deps IDIFF=1)"; exit 0; fi
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 build/rel/tests/cli/make_diff_pairs "$dir"
