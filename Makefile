@@ -48,7 +48,7 @@ DEB_PACKAGES := gcc g++ make pkgconf binutils libcmocka-dev gcc-arm-none-eabi li
                 libstdc++-arm-none-eabi-newlib
 # IDIFF=1 (CI's): OpenImageIO's idiff too, 134 packages more, for the idiff
 # cross-check (tests/cli/test_idiff.sh), which is skipped without it.
-DEB_PACKAGES += $(if $(IDIFF),openimageio-tools)
+DEB_PACKAGES += $(if $(filter 1,$(IDIFF)),openimageio-tools)
 
 LIB_SRC := $(sort $(shell find lib -name '*.c'))
 CLI_SRC := $(sort $(shell find cli glref -name '*.c' -o -name '*.cpp'))
