@@ -30,6 +30,12 @@ uint32_t nrm_fx_rsqrt_q31_(uint64_t d);
 #else
 #define NRM_FX_NOINLINE_
 #endif
+/* A condition that rarely holds, for the block layout of a pixel loop. */
+#if defined(__GNUC__)
+#define NRM_FX_RARELY_(c) __builtin_expect(!!(c), 0)
+#else
+#define NRM_FX_RARELY_(c) (c)
+#endif
 /* Unroll the next loop of 3 (a vector's components): -Os keeps loops, and
  * its counter costs the M0 more than these bodies. */
 #if defined(__GNUC__) && !defined(__clang__)

@@ -104,6 +104,35 @@ NRM_FX_INLINE_ void shader_at(const shader *sh, const float p[3], uint32_t light
     }
 }
 
+/* One directional light's H at a span's middle from V/w there (vw =
+ * eye/w - P/w: V's direction, without w) into h, and w = 1/iw, by two
+ * square roots and one divide where shader_at() and w take three and two:
+ * H's direction is hw = L |vw| + vw (shader_at()'s L |V| + V over w), and
+ * q = 1/(iw |hw|) gives w = q |hw| and 1/|hw| = q iw, for iw at least
+ * 2^-40.  0 where |V| or |H| is below float's normal range: the caller
+ * takes shader_at(). */
+NRM_FX_INLINE_ int view_directional(const light_term *t, float iw, const float vw[3], float *w, float h[3])
+{
+    float vv = vw[0] * vw[0] + vw[1] * vw[1] + vw[2] * vw[2];
+    if (NRM_FX_RARELY_(!(vv >= FLT_MIN)))
+        return 0;
+    float lv = sqrtf(vv);
+    NRM_FX_UNROLL3_
+    for (int k = 0; k < 3; k++)
+        h[k] = t->v[k] * lv + vw[k];
+    float hh = h[0] * h[0] + h[1] * h[1] + h[2] * h[2];
+    if (NRM_FX_RARELY_(!(hh >= FLT_MIN)))
+        return 0;
+    /* iw in [2^-40, 2] (the caller's test; nrm_flr_vertices()'s, interpolated) and |hw| in [2^-63,
+     * 2^23): iw |hw| is normal */
+    float sh = sqrtf(hh), q = 1.0f / (iw * sh), rh = q * iw;
+    *w = q * sh;
+    NRM_FX_UNROLL3_
+    for (int k = 0; k < 3; k++)
+        h[k] *= rh;
+    return 1;
+}
+
 /* x^s for x = nh in (0, 1] from the material's Q16 table (NRM_FXR_POW_N
  * intervals, linear between), in Q16 units. */
 NRM_FX_INLINE_ float pow_lookup(const uint16_t *T, float nh)
@@ -130,13 +159,14 @@ NRM_FX_INLINE_ uint32_t q16(float c)
  * N's largest component. */
 NRM_FX_INLINE_ float rsqrt_by(nrm_normalizer m, float d, float nx, float ny, float nz)
 {
-    if (!(d >= FLT_MIN))
+    if (NRM_FX_RARELY_(!(d >= FLT_MIN)))
         return 0.0f;
+    int near = !NRM_FX_RARELY_(!(d < 3.0f)); /* a near-unit method's domain */
     switch (m) {
-    case NRM_NEWTON: return d < 3.0f ? nrm_rsqrt_newton(d) : 1.0f / sqrtf(d);
-    case NRM_NEWTON2: return d < 3.0f ? nrm_rsqrt_newton2(d) : 1.0f / sqrtf(d);
-    case NRM_NEWTON3: return d < 3.0f ? nrm_rsqrt_newton3(d) : 1.0f / sqrtf(d);
-    case NRM_TAYLOR: return d < 3.0f ? nrm_rsqrt_taylor(d) : 1.0f / sqrtf(d);
+    case NRM_NEWTON: return near ? nrm_rsqrt_newton(d) : 1.0f / sqrtf(d);
+    case NRM_NEWTON2: return near ? nrm_rsqrt_newton2(d) : 1.0f / sqrtf(d);
+    case NRM_NEWTON3: return near ? nrm_rsqrt_newton3(d) : 1.0f / sqrtf(d);
+    case NRM_TAYLOR: return near ? nrm_rsqrt_taylor(d) : 1.0f / sqrtf(d);
     case NRM_FASTINV: return nrm_rsqrt_fastinv(d);
     case NRM_FASTINV_WM: return nrm_rsqrt_fastinv_wm(d);
     case NRM_RSQRT: return nrm_rsqrt_portable(d);
@@ -169,6 +199,11 @@ NRM_FX_INLINE_ uint32_t span_pixels(const shader *sh, span *q, nrm_normalizer m,
     float nx = q->n[0], ny = q->n[1], nz = q->n[2], z = q->z, dx = q->dn[0], dy = q->dn[1], dzn = q->dn[2];
     float nl0 = q->nl[0], nh0 = q->nh[0], dnl0 = q->dnl[0], dnh0 = q->dnh[0], dz = q->dz;
     const uint16_t *pw_table = sh->pow;
+    /* the material's terms and one light's in locals, which the loop keeps in registers */
+    const float a0 = sh->ambient[0], a1 = sh->ambient[1], a2 = sh->ambient[2], cut = sh->pow_cut;
+    const light_term *t0 = lights == 1 ? &sh->light[0] : NULL;
+    const float kd0 = t0 ? t0->kd[0] : 0.0f, kd1 = t0 ? t0->kd[1] : 0.0f, kd2 = t0 ? t0->kd[2] : 0.0f;
+    const float ks0 = t0 ? t0->ks[0] : 0.0f, ks1 = t0 ? t0->ks[1] : 0.0f, ks2 = t0 ? t0->ks[2] : 0.0f;
     for (int32_t i = 0; i < q->M; i++) {
         int32_t zi = (int32_t)z;
         if (zi < q->depth[i]) {
@@ -176,21 +211,30 @@ NRM_FX_INLINE_ uint32_t span_pixels(const shader *sh, span *q, nrm_normalizer m,
             float d = nx * nx + ny * ny + nz * nz, r = rsqrt_by(m, d, nx, ny, nz), len = 0.0f;
             if (m == NRM_CLASSICAL_3DIV && r != 0.0f)
                 len = sqrtf(d);
-            float c[3] = {sh->ambient[0], sh->ambient[1], sh->ambient[2]};
+            float c[3] = {a0, a1, a2};
             for (uint32_t j = 0; j < lights; j++) {
                 const light_term *t = &sh->light[j];
                 float nl = lights == 1 ? nl0 : q->nl[j], nh = lights == 1 ? nh0 : q->nh[j];
                 nl = m == NRM_CLASSICAL_3DIV ? (r != 0.0f ? nl / len : 0.0f) : nl * r;
                 if (!(nl > 0.0f))
                     continue;
-                nl = nl < 1.0f ? nl : 1.0f;
-                c[0] += t->kd[0] * nl; c[1] += t->kd[1] * nl; c[2] += t->kd[2] * nl;
+                if (NRM_FX_RARELY_(nl > 1.0f))
+                    nl = 1.0f;
+                if (lights == 1) {
+                    c[0] += kd0 * nl; c[1] += kd1 * nl; c[2] += kd2 * nl;
+                } else {
+                    c[0] += t->kd[0] * nl; c[1] += t->kd[1] * nl; c[2] += t->kd[2] * nl;
+                }
                 if (!pw_table)
                     continue;
                 nh = m == NRM_CLASSICAL_3DIV ? nh / len : nh * r;
-                if (nh > sh->pow_cut) {
+                if (nh > cut) {
                     float pw = pow_lookup(pw_table, nh);
-                    c[0] += t->ks[0] * pw; c[1] += t->ks[1] * pw; c[2] += t->ks[2] * pw;
+                    if (lights == 1) {
+                        c[0] += ks0 * pw; c[1] += ks1 * pw; c[2] += ks2 * pw;
+                    } else {
+                        c[0] += t->ks[0] * pw; c[1] += t->ks[1] * pw; c[2] += t->ks[2] * pw;
+                    }
                 }
             }
             uint32_t r16 = q16(c[0]), g16 = q16(c[1]), b16 = q16(c[2]);
@@ -227,16 +271,14 @@ typedef struct tri {
     float fx[A_COUNT];                           /* a pixel to the right */
 } tri;
 
-/* A vertex's float terms in tri's order. */
-NRM_FX_INLINE_ void terms_of(const nrm_fxr_screen_vertex *v, const nrm_flr_vertex *f, float at[A_COUNT])
+/* Term k's plane from its values a, b, c at the vertices: a, then b - a and c - a, and its step a pixel
+ * to the right (s1, s2: the barycentrics' steps). */
+NRM_FX_INLINE_ void term_plane(tri *t, int k, float a, float b, float c, float s1, float s2)
 {
-    at[A_IW] = f->iw;
-    NRM_FX_UNROLL3_
-    for (int j = 0; j < 3; j++) {
-        at[A_NW + j] = f->nw[j];
-        at[A_PW + j] = f->pw[j];
-    }
-    at[A_Z] = (float)v->z;
+    t->f0[k] = a;
+    t->f1[k] = b - a;
+    t->f2[k] = c - a;
+    t->fx[k] = t->f1[k] * s1 + t->f2[k] * s2;
 }
 
 /* 0 for no area, or a back face where back (nrm_fxr_mesh) says which. */
@@ -246,16 +288,14 @@ static int tri_setup(tri *t, const nrm_fxr_screen_vertex *const v[3], const nrm_
     if (!area2)
         return 0;
     t->inv_area = 1.0f / (float)area2;
-    float g1[A_COUNT], g2[A_COUNT];
-    terms_of(v[0], f[0], t->f0);
-    terms_of(v[1], f[1], g1);
-    terms_of(v[2], f[2], g2);
     float s1 = 16.0f * (float)t->e.a[1] * t->inv_area, s2 = 16.0f * (float)t->e.a[2] * t->inv_area;
-    for (int k = 0; k < A_COUNT; k++) {
-        t->f1[k] = g1[k] - t->f0[k];
-        t->f2[k] = g2[k] - t->f0[k];
-        t->fx[k] = t->f1[k] * s1 + t->f2[k] * s2;
+    term_plane(t, A_IW, f[0]->iw, f[1]->iw, f[2]->iw, s1, s2);
+    NRM_FX_UNROLL3_
+    for (int j = 0; j < 3; j++) {
+        term_plane(t, A_NW + j, f[0]->nw[j], f[1]->nw[j], f[2]->nw[j], s1, s2);
+        term_plane(t, A_PW + j, f[0]->pw[j], f[1]->pw[j], f[2]->pw[j], s1, s2);
     }
+    term_plane(t, A_Z, (float)v[0]->z, (float)v[1]->z, (float)v[2]->z, s1, s2);
     return 1;
 }
 
@@ -279,12 +319,30 @@ NRM_FX_INLINE_ uint32_t span_draw(strip *cx, const tri *t, const int32_t k[3], i
     float h = (float)((M - 1) / 2); /* the middle pixel, from the first */
     float e1 = (float)(k[1] + 16 * t->e.a[1] * x0) * t->inv_area, e2 = (float)(k[2] + 16 * t->e.a[2] * x0) * t->inv_area;
     float iw = plane(t, A_IW, e1, e2) + h * t->fx[A_IW];
-    if (!(iw > 0.0f))
-        return 0;
-    float w = 1.0f / iw, P[3], n[3], dn[3];
+    int directional = lights == 1 && !cx->sh.light[0].point;
+    if (NRM_FX_RARELY_(!(iw >= 0x1p-40f))) { /* view_directional()'s domain */
+        if (!(iw > 0.0f))
+            return 0;
+        directional = 0;
+    }
+    float w, pw[3], n[3], dn[3], l[NRM_FXR_MAX_LIGHTS][3], hv[NRM_FXR_MAX_LIGHTS][3];
+    NRM_FX_UNROLL3_
+    for (int j = 0; j < 3; j++)
+        pw[j] = plane(t, A_PW + j, e1, e2) + h * t->fx[A_PW + j]; /* P/w at the middle */
+    if (directional) {
+        float vw[3] = {cx->sh.eye[0] * iw - pw[0], cx->sh.eye[1] * iw - pw[1], cx->sh.eye[2] * iw - pw[2]};
+        directional = view_directional(&cx->sh.light[0], iw, vw, &w, hv[0]);
+        NRM_FX_UNROLL3_
+        for (int j = 0; j < 3; j++)
+            l[0][j] = cx->sh.light[0].v[j];
+    }
+    if (!directional) {
+        w = 1.0f / iw;
+        float P[3] = {pw[0] * w, pw[1] * w, pw[2] * w};
+        shader_at(&cx->sh, P, lights, l, hv);
+    }
     NRM_FX_UNROLL3_
     for (int j = 0; j < 3; j++) {
-        P[j] = (plane(t, A_PW + j, e1, e2) + h * t->fx[A_PW + j]) * w;
         dn[j] = t->fx[A_NW + j] * w;
         n[j] = plane(t, A_NW + j, e1, e2) * w;
     }
@@ -292,8 +350,6 @@ NRM_FX_INLINE_ uint32_t span_draw(strip *cx, const tri *t, const int32_t k[3], i
     float L1 = (float)(M - 1), nb[3] = {n[0] + L1 * dn[0], n[1] + L1 * dn[1], n[2] + L1 * dn[2]};
     float ms = 0.5f * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2] + nb[0] * nb[0] + nb[1] * nb[1] + nb[2] * nb[2]);
     float u = ms < 3.0f ? 0.5f * (3.0f - ms) : 1.0f;
-    float l[NRM_FXR_MAX_LIGHTS][3], hv[NRM_FXR_MAX_LIGHTS][3];
-    shader_at(&cx->sh, P, lights, l, hv);
     size_t at = (size_t)(row - cx->y0) * (size_t)cx->s->width + (size_t)x0;
     span q;
     NRM_FX_UNROLL3_
