@@ -106,7 +106,7 @@ NRM_FX_INLINE_ void shader_at(const shader *sh, const float p[3], uint32_t light
 
 /* One directional light's H at a span's middle from V/w there (vw =
  * eye/w - P/w: V's direction, without w) into h, and w = 1/iw, by two
- * square roots and one divide where shader_at() and w take three and two:
+ * square roots and one divide where shader_at() and 1/iw take two and two:
  * H's direction is hw = L |vw| + vw (shader_at()'s L |V| + V over w), and
  * q = 1/(iw |hw|) gives w = q |hw| and 1/|hw| = q iw, for iw at least
  * 2^-40.  0 where |V| or |H| is below float's normal range: the caller
@@ -199,11 +199,16 @@ NRM_FX_INLINE_ uint32_t span_pixels(const shader *sh, span *q, nrm_normalizer m,
     float nx = q->n[0], ny = q->n[1], nz = q->n[2], z = q->z, dx = q->dn[0], dy = q->dn[1], dzn = q->dn[2];
     float nl0 = q->nl[0], nh0 = q->nh[0], dnl0 = q->dnl[0], dnh0 = q->dnh[0], dz = q->dz;
     const uint16_t *pw_table = sh->pow;
-    /* the material's terms and one light's in locals, which the loop keeps in registers */
+    /* the material's terms, and one light's, in locals that the loop keeps in registers */
     const float a0 = sh->ambient[0], a1 = sh->ambient[1], a2 = sh->ambient[2], cut = sh->pow_cut;
-    const light_term *t0 = lights == 1 ? &sh->light[0] : NULL;
-    const float kd0 = t0 ? t0->kd[0] : 0.0f, kd1 = t0 ? t0->kd[1] : 0.0f, kd2 = t0 ? t0->kd[2] : 0.0f;
-    const float ks0 = t0 ? t0->ks[0] : 0.0f, ks1 = t0 ? t0->ks[1] : 0.0f, ks2 = t0 ? t0->ks[2] : 0.0f;
+    float kd1[3] = {0, 0, 0}, ks1[3] = {0, 0, 0};
+    if (lights == 1) {
+        NRM_FX_UNROLL3_
+        for (int k = 0; k < 3; k++) {
+            kd1[k] = sh->light[0].kd[k];
+            ks1[k] = sh->light[0].ks[k];
+        }
+    }
     for (int32_t i = 0; i < q->M; i++) {
         int32_t zi = (int32_t)z;
         if (zi < q->depth[i]) {
@@ -213,28 +218,20 @@ NRM_FX_INLINE_ uint32_t span_pixels(const shader *sh, span *q, nrm_normalizer m,
                 len = sqrtf(d);
             float c[3] = {a0, a1, a2};
             for (uint32_t j = 0; j < lights; j++) {
-                const light_term *t = &sh->light[j];
+                const float *kd = lights == 1 ? kd1 : sh->light[j].kd, *ks = lights == 1 ? ks1 : sh->light[j].ks;
                 float nl = lights == 1 ? nl0 : q->nl[j], nh = lights == 1 ? nh0 : q->nh[j];
                 nl = m == NRM_CLASSICAL_3DIV ? (r != 0.0f ? nl / len : 0.0f) : nl * r;
                 if (!(nl > 0.0f))
                     continue;
                 if (NRM_FX_RARELY_(nl > 1.0f))
                     nl = 1.0f;
-                if (lights == 1) {
-                    c[0] += kd0 * nl; c[1] += kd1 * nl; c[2] += kd2 * nl;
-                } else {
-                    c[0] += t->kd[0] * nl; c[1] += t->kd[1] * nl; c[2] += t->kd[2] * nl;
-                }
+                c[0] += kd[0] * nl; c[1] += kd[1] * nl; c[2] += kd[2] * nl;
                 if (!pw_table)
                     continue;
                 nh = m == NRM_CLASSICAL_3DIV ? nh / len : nh * r;
                 if (nh > cut) {
                     float pw = pow_lookup(pw_table, nh);
-                    if (lights == 1) {
-                        c[0] += ks0 * pw; c[1] += ks1 * pw; c[2] += ks2 * pw;
-                    } else {
-                        c[0] += t->ks[0] * pw; c[1] += t->ks[1] * pw; c[2] += t->ks[2] * pw;
-                    }
+                    c[0] += ks[0] * pw; c[1] += ks[1] * pw; c[2] += ks[2] * pw;
                 }
             }
             uint32_t r16 = q16(c[0]), g16 = q16(c[1]), b16 = q16(c[2]);

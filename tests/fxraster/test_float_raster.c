@@ -1,9 +1,10 @@
 /* test_float_raster.c - the float pipeline (nrm/float_raster.h): on every
  * scene of data/ it shades exactly the integer pipeline's pixels, and with
  * classical stays within 0.5 levels of the exact model (the integer
- * pipeline's q16.16 classical); every normalizer's error there is what its
- * bound predicts; strips of any height draw the same frame; a zero normal
- * gets the ambient term alone; and bad input.  The M4F firmware's frames
+ * pipeline's q16.16 classical), with a point light and two lights too;
+ * every normalizer's error there is what its bound predicts; strips of any
+ * height draw the same frame; a zero normal gets the ambient term alone;
+ * and bad input.  The M4F firmware's frames
  * equal these bytes: tests/target/test_target.sh runs it beside its twin. */
 #include <stdlib.h>
 #include "fixed/fixed_compare.h"
@@ -27,10 +28,34 @@ static nrm_baked *bake(const char *path)
     return st == NRM_OK ? b : NULL; /* NRM_E_RANGE: too big for 16-bit indices (test_fixed_raster says so) */
 }
 
-/* The same pixels shaded as the integer pipeline's, and classical within
- * 0.5 levels and 0.1 degrees of its exact model, on every scene (the widest
- * angle, 0.05, is near-antiparallel's: where the lerp is short, the model's
- * Q14 weights move its direction most). */
+/* The same pixels shaded as b's integer pipeline, and classical within
+ * 0.5 levels and 0.1 degrees of its exact model (what: the scene, for the
+ * message). */
+static void assert_near_exact_model(const nrm_baked *b, const char *what)
+{
+    fixed_frame exact, f;
+    assert_int_equal(fixed_frame_draw(b, FIXED_EXACT_KERNEL, NULL, 1, &exact), NRM_OK);
+    assert_int_equal(fixed_frame_draw(b, f32(NRM_CLASSICAL), NULL, 1, &f), NRM_OK);
+    size_t lit = 0;
+    for (size_t i = 0; i < (size_t)W * H; i++) {
+        const int32_t *a = f.normal + 3 * i, *e = exact.normal + 3 * i;
+        int sa = (a[0] | a[1] | a[2]) != 0, se = (e[0] | e[1] | e[2]) != 0;
+        if (sa != se)
+            fail_msg("%s: pixel %zu shaded by one pipeline alone", what, i);
+        lit += sa;
+    }
+    assert_int_equal(f.stats.pixels, exact.stats.pixels);
+    fixed_error e;
+    fixed_frame_error(&f, &exact, 0.5, &e);
+    if (e.pixels != lit || e.over || e.max_levels > 0.5 || e.max_deg > 0.1)
+        fail_msg("%s: %zu pixels over 0.5 levels, worst %.3f levels, %.4f deg", what, e.over, e.max_levels, e.max_deg);
+    fixed_frame_free(&exact);
+    fixed_frame_free(&f);
+}
+
+/* On every scene (the widest angle, 0.05, is near-antiparallel's: where the
+ * lerp is short, the model's Q14 weights move its direction most).  Their
+ * lights are directional: a span's H by view_directional(). */
 static void test_against_exact_model(void **state)
 {
     (void)state;
@@ -42,29 +67,34 @@ static void test_against_exact_model(void **state)
         nrm_baked *b = bake(path);
         if (!b)
             continue;
-        fixed_frame exact, f;
-        assert_int_equal(fixed_frame_draw(b, FIXED_EXACT_KERNEL, NULL, 1, &exact), NRM_OK);
-        assert_int_equal(fixed_frame_draw(b, f32(NRM_CLASSICAL), NULL, 1, &f), NRM_OK);
-        size_t lit = 0;
-        for (size_t i = 0; i < (size_t)W * H; i++) {
-            const int32_t *a = f.normal + 3 * i, *e = exact.normal + 3 * i;
-            int sa = (a[0] | a[1] | a[2]) != 0, se = (e[0] | e[1] | e[2]) != 0;
-            if (sa != se)
-                fail_msg("%s: pixel %zu shaded by one pipeline alone", path, i);
-            lit += sa;
-        }
-        assert_int_equal(f.stats.pixels, exact.stats.pixels);
-        fixed_error e;
-        fixed_frame_error(&f, &exact, 0.5, &e);
-        if (e.pixels != lit || e.over || e.max_levels > 0.5 || e.max_deg > 0.1)
-            fail_msg("%s: %zu pixels over 0.5 levels, worst %.3f levels, %.4f deg", path, e.over, e.max_levels, e.max_deg);
-        fixed_frame_free(&exact);
-        fixed_frame_free(&f);
+        assert_near_exact_model(b, path);
         nrm_baked_destroy(b);
         scenes++;
     }
     closedir(d);
     assert_true(scenes >= 5);
+}
+
+/* The lights that take shader_at() instead: one point light (at the eye, a
+ * headlight), then it beside the scene's directional light. */
+static void test_point_and_two_lights(void **state)
+{
+    (void)state;
+    nrm_baked *b = bake("data/mixed-curvature.gltf");
+    assert_non_null(b);
+    const nrm_fxr_light *own = b->scene.lights;
+    nrm_fxr_light two[2] = {own[0], own[0]};
+    two[1].point = 1;
+    for (int k = 0; k < 3; k++)
+        two[1].v[k] = b->scene.eye[k];
+    b->scene.lights = two + 1;
+    assert_near_exact_model(b, "mixed-curvature, a point light");
+    b->scene.lights = two;
+    b->scene.light_count = 2;
+    assert_near_exact_model(b, "mixed-curvature, two lights");
+    b->scene.lights = own;
+    b->scene.light_count = 1;
+    nrm_baked_destroy(b);
 }
 
 /* Each normalizer as its bound says, on torus-1k: the exact ones and the
@@ -197,7 +227,8 @@ static void test_bad_input(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_against_exact_model), cmocka_unit_test(test_each_normalizer),
+        cmocka_unit_test(test_against_exact_model), cmocka_unit_test(test_point_and_two_lights),
+        cmocka_unit_test(test_each_normalizer),
         cmocka_unit_test(test_strips_change_nothing), cmocka_unit_test(test_zero_normals),
         cmocka_unit_test(test_bad_input),
     };
