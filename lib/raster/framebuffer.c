@@ -42,14 +42,17 @@ void nrm_framebuffer_clear_rows_(nrm_framebuffer *fb, int r0, int r1)
     if (fb->color) memset(fb->color + 3 * a, 0, 3 * n * sizeof(float)); /* all-zero bits are 0.0f */
     if (fb->normals) memset(fb->normals + 3 * a, 0, 3 * n * sizeof(float));
     if (fb->srgb) memset(fb->srgb + 3 * a, 0, 3 * n);
-    /* depth 1: a block of ones copied along (gcc leaves a float fill loop scalar at -O2) */
-    enum { BLOCK = 256 };
+    /* depth 1, sixteen at a time: a loop of a fixed count, which gcc stores
+     * in vectors at -O2 (it leaves a plain float fill loop scalar; copying a
+     * block of ones along instead took three times as long: `make bench`'s
+     * frames) */
     float *d = fb->depth + a;
-    size_t k = n < BLOCK ? n : BLOCK;
-    for (size_t i = 0; i < k; i++)
+    size_t i = 0;
+    for (; i + 16 <= n; i += 16)
+        for (int k = 0; k < 16; k++)
+            d[i + k] = 1.0f;
+    for (; i < n; i++)
         d[i] = 1.0f;
-    for (size_t done = k; done < n; done += k)
-        memcpy(d + done, d, (n - done < k ? n - done : k) * sizeof *d);
 }
 
 void nrm_framebuffer_clear(nrm_framebuffer *fb) { nrm_framebuffer_clear_rows_(fb, 0, fb->h - 1); }
