@@ -88,6 +88,8 @@ SIMD_FLAGS_srgb_encode_avx512 := -mavx512f
 SIMD_FLAGS_vertex_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx2 := -mavx2 -mfma
 SIMD_FLAGS_depth_avx512 := -mavx512f
+SIMD_FLAGS_group_depth_avx512 := -mavx512f
+SIMD_FLAGS_group_queue_avx512 := -mavx512f
 SIMD_FLAGS_planes_avx2 := -mavx2
 SIMD_FLAGS_planes_avx512 := -mavx512f
 # the pixel floor's paths (tools/bench/)

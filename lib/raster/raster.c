@@ -51,6 +51,7 @@ typedef struct nrm_frame_ {
     nrm_queue_fn_ queue_kernel;
     nrm_planes_kernels_ planes;
     nrm_depth_kernels_ depth;
+    nrm_group_kernels_ group_kernels;
     int strips;
     nrm_setup_cursor_ start; /* the setup's cursor at the frame's start, each setup's copy to run on */
     nrm_strip_list_ lists[MAX_THREADS]; /* each band's own strips (take_strip(), 3_pass1/band.c) */
@@ -75,7 +76,7 @@ static void band_begin(frame *f, int i, int workers, const nrm_rtri_ *tris, cons
     f->bands[i] = (nrm_band_){.opt = f->o, .tuning = &f->tuning, .fused = f->fused, .fused_norm = f->fused_norm,
                               .scale_fused_ends = f->scale_fused_ends, .fb = f->fb, .tris = tris, .bins = bins,
                               .bin_start = bin_start, .path = f->path, .queue_kernel = f->queue_kernel,
-                              .planes = f->planes, .depth = f->depth,
+                              .planes = f->planes, .depth = f->depth, .group_kernels = f->group_kernels,
                               .strip_rows = NRM_STRIP_ROWS_, .clear = clear, .index = i, .lists = f->lists,
                               .workers = workers, .chunk_no = chunk_no, .status = NRM_OK};
     f->bands[i].prm = (nrm_shade_params_){{f->eye.x, f->eye.y, f->eye.z}, NULL, 0, f->lights, f->s->light_count,
@@ -245,6 +246,7 @@ nrm_status nrm_render(const nrm_scene *s, const nrm_raster_options *o, nrm_frame
     f->queue_kernel = nrm_queue_kernel_(f->path);
     f->planes = nrm_planes_kernels_on_(f->path);
     f->depth = nrm_depth_kernels_on_(f->path);
+    f->group_kernels = nrm_group_kernels_on_(f->path);
     f->strips = (fb->h + NRM_STRIP_ROWS_ - 1) / NRM_STRIP_ROWS_;
     int nt = nrm_crew_ready_(&fb->crew, o->threads < f->strips ? o->threads : f->strips); /* any count draws every strip */
     nrm_render_stats out = {0};

@@ -9,6 +9,7 @@
 #include "raster/crew/crew.h"
 #include "raster/3_pass1/depth_kernels.h"
 #include "raster/4_pass2/queue_kernels.h"
+#include "raster/4_pass2/group_queue.h"
 #include "raster/5_shade/shade_kernels.h"
 #include "raster/6_output/srgb_lut.h"
 
@@ -48,7 +49,7 @@ void *nrm_scratch_reserve64_(nrm_scratch_ *s, size_t n);
 enum { NRM_SCR_TRIS_, NRM_SCR_OUTCODE_, NRM_SCR_WVERT_, NRM_SCR_BIN_START_, NRM_SCR_BIN_SPAN_, NRM_SCR_BINS_,
        NRM_SCR_BIN_CUR_, NRM_SCR_LIGHTS_, NRM_SCR_COUNT_ };
 enum { NRM_BAND_SCR_RAW_, NRM_BAND_SCR_QUEUE_, NRM_BAND_SCR_SPANS_, NRM_BAND_SCR_OWNER_, NRM_BAND_SCR_POOL_,
-       NRM_BAND_SCR_COUNT_ };
+       NRM_BAND_SCR_GROUPS_, NRM_BAND_SCR_COUNT_ };
 
 /* Rows r0..r1 of fb as nrm_framebuffer_clear() leaves them. */
 void nrm_framebuffer_clear_rows_(struct nrm_framebuffer *fb, int r0, int r1);
@@ -190,6 +191,7 @@ typedef struct nrm_band_ {
     nrm_queue_fn_ queue_kernel;     /* pass 2's, for path */
     nrm_planes_kernels_ planes;     /* pass 2's triangles' planes and fused spans, for path */
     nrm_depth_kernels_ depth;       /* pass 1's depth test, for path */
+    nrm_group_kernels_ group_kernels; /* both passes' for groups of spans (3_pass1/group.h); NULLs: no groups */
     int strip_rows;                 /* rows a strip */
     int clear;                      /* clear each strip before drawing it (the frame's first chunk, opt->clear) */
     int index;                      /* the band's: its scratch in the framebuffer */
@@ -207,6 +209,8 @@ typedef struct nrm_band_ {
     uint32_t *owner;                /* strip_rows x w: the id of the span that last wrote each pixel's depth */
     nrm_span_rec_ *spans;           /* the batch: nspans spans, the last with id next_id - 1 */
     size_t nspans, span_limit;
+    nrm_group_ *groups;             /* the batch's groups of spans: ngroups of group_limit, ids among the spans' */
+    size_t ngroups, group_limit;
     uint32_t next_id, id_limit;     /* ids run 0 .. id_limit - 1, then start again */
     float *pool;                    /* the batch's span-stage normals: pool_used of pool_cap pixels, 3 floats each */
     size_t pool_used, pool_cap;
@@ -237,7 +241,18 @@ static inline nrm_span_rec_ *nrm_defer_span_(nrm_band_ *b, size_t M, int pooled)
     }
     return r;
 }
-/* Pass 2 for the batch: each span's owned pixels queued, in order; the batch empty. */
+/* A record for pass 1's next group of spans, its id owner[]'s next; runs
+ * pass 2 first when the batch is full (nrm_defer_group_full_). */
+nrm_group_ *nrm_defer_group_full_(nrm_band_ *b);
+static inline nrm_group_ *nrm_defer_group_(nrm_band_ *b)
+{
+    if (b->ngroups == b->group_limit || b->next_id == b->id_limit)
+        return nrm_defer_group_full_(b);
+    nrm_group_ *g = &b->groups[b->ngroups++];
+    g->id = b->next_id++;
+    return g;
+}
+/* Pass 2 for the batch: each span's and group's owned pixels queued, in order; the batch empty. */
 void nrm_defer_resolve_(nrm_band_ *b);
 /* Shade the queue and store its colours, in the order the pixels came. */
 void nrm_defer_flush_(nrm_band_ *b);

@@ -1,7 +1,9 @@
 /* test_frame_invariance.c - what must not change a frame: the thread count,
- * the SIMD path, kept threads, the setup's chunks, the bands' clear and
- * the deferral; the pixel loop's normals are nrm_span_any()'s; every
- * method draws every scene without a NaN.  (Run under ThreadSanitizer too.) */
+ * the SIMD path (and with it whether small triangles' spans are grouped:
+ * raster/3_pass1/group.h), kept threads, the setup's chunks, the bands'
+ * clear and the deferral; the pixel loop's normals are nrm_span_any()'s;
+ * every method draws every scene without a NaN.  (Run under ThreadSanitizer
+ * too.) */
 #include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
@@ -54,8 +56,9 @@ static void test_thread_count_invariance(void **state)
 static void test_every_path_draws_the_portable_frame(void **state)
 {
     (void)state;
+    /* sphere-16k's small triangles: AVX-512 groups their spans (raster/3_pass1/group.h), the other paths do not */
     const char *scenes[] = {"data/torus.gltf", "data/big-triangles.gltf", "data/near-antiparallel.gltf",
-                            "data/paper-surface.gltf"};
+                            "data/paper-surface.gltf", "data/sphere-16k.gltf"};
     const int W = 240, H = 180;
     const unsigned flags = NRM_FB_COLOR_SRGB8 | NRM_FB_NORMALS;
     size_t compared = 0, off_by_one = 0, rsqrt_normals_off = 0;
@@ -100,7 +103,7 @@ static void test_every_path_draws_the_portable_frame(void **state)
     }
     print_message("%zu frames against the portable twin's, %zu bytes 1 level off and %zu normal components "
                   "otherwise (rsqrt)\n", compared, off_by_one, rsqrt_normals_off);
-    assert_true(compared >= 4 * NRM_NORMALIZER_COUNT);
+    assert_true(compared >= 5 * NRM_NORMALIZER_COUNT);
     assert_true(rsqrt_normals_off > 0 || !nrm_simd_supported(NRM_SIMD_SSE2));
 }
 

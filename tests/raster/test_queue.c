@@ -12,6 +12,7 @@
 #include "nrm/span.h"
 #include "raster/3_pass1/planes.h"
 #include "raster/4_pass2/queue_kernels.h"
+#include "queue_compare.h"
 #include "raster/5_shade/shade_kernels.h"
 #include "testing.h"
 
@@ -47,19 +48,6 @@ static void make_span(nrm_queue_span_ *s, uint32_t *owner, float *n, size_t M, i
         int own = pattern == 0 ? 1 : pattern == 1 ? 0 : pattern == 2 ? (int)(i & 1) : nrm_rand01(r) < 0.6;
         owner[i] = own ? s->id : s->id - 1 - (uint32_t)(i % 3);
     }
-}
-
-/* Entries from .. n-1 of a and b (what a call appended) are the same bits. */
-static int same_entries(const nrm_shade_batch_ *a, const nrm_shade_batch_ *b, size_t from)
-{
-    if (a->n != b->n)
-        return 0;
-    for (size_t i = from; i < a->n; i++)
-        if (a->px[i] != b->px[i] || memcmp(&a->nx[i], &b->nx[i], 4) || memcmp(&a->ny[i], &b->ny[i], 4) ||
-            memcmp(&a->nz[i], &b->nz[i], 4) || memcmp(&a->qx[i], &b->qx[i], 4) || memcmp(&a->qy[i], &b->qy[i], 4) ||
-            memcmp(&a->qz[i], &b->qz[i], 4) || memcmp(&a->qw[i], &b->qw[i], 4))
-            return 0;
-    return 1;
 }
 
 static void test_every_path_matches_the_portable_twin(void **state)

@@ -1,9 +1,10 @@
 /* band.c - pass 1 for one band (strips of rows): edge walking with
  * llvmpipe's tie rule (raster_internal.h), the depth test (a lane mask a
  * block on SIMD paths: 3_pass1/depth_kernels.h), and a record of
- * each span with a pixel in front, whose pixels pass 2 shades
- * (4_pass2/defer.c); the span stage's normals (3_pass1/span_stage.c) for the
- * methods the shading kernel does not fuse. */
+ * each span with a pixel in front, or of each group of a small triangle's
+ * spans (3_pass1/group.h), whose pixels pass 2 shades (4_pass2/defer.c);
+ * the span stage's normals (3_pass1/span_stage.c) for the methods the
+ * shading kernel does not fuse. */
 #include <math.h>
 #include "raster/3_pass1/planes.h"
 #include "span/span_internal.h"
@@ -49,25 +50,30 @@ typedef struct row_span {
     float *depth;       /* the depth buffer at x0 */
 } row_span;
 
-/* The row's covered pixels, from the first pixels of its short edge (xs) and
- * long edge (xl), clipped to the screen, and their depth; 0 if none. */
+/* The row's covered pixels x0 .. x1, from the first pixels of its short edge
+ * (xs) and long edge (xl), clipped to the screen; 0 if none. */
+static int row_pixels(const nrm_band_ *b, const nrm_rtri_ *t, int64_t xs, int64_t xl, int64_t *x0, int64_t *x1)
+{
+    int W = b->fb->w;
+    *x0 = t->left_short ? xs : xl;
+    *x1 = (t->left_short ? xl : xs) - 1; /* right edge excluded */
+    if (*x0 < 0) *x0 = 0;
+    if (*x1 > W - 1) *x1 = W - 1;
+    return *x1 >= *x0;
+}
+
+/* The row's span, and its depth; 0 if it has no pixel. */
 static int row_extent(const nrm_band_ *b, const nrm_rtri_ *t, const nrm_planes_ *pl, int row, int64_t xs, int64_t xl,
                       row_span *s)
 {
-    int64_t yc = 256 * (int64_t)row + 128;
-    int64_t x0 = t->left_short ? xs : xl, x1 = (t->left_short ? xl : xs) - 1; /* right edge excluded */
-    int W = b->fb->w;
-    if (x0 < 0) x0 = 0;
-    if (x1 > W - 1) x1 = W - 1;
-    if (x1 < x0)
+    int64_t x0, x1;
+    if (!row_pixels(b, t, xs, xl, &x0, &x1))
         return 0;
     s->x0 = x0;
     s->M = (size_t)(x1 - x0 + 1);
-    s->dx = 256.0 * (double)x0 + 128 - pl->x0;
-    s->dy = (double)yc - pl->y0;
-    s->at[A_Z] = pl->c0[A_Z] + pl->c1[A_Z] * s->dx + pl->c2[A_Z] * s->dy;
+    s->at[A_Z] = nrm_planes_start_(pl, x0, row, &s->dx, &s->dy);
     s->step = pl->step;
-    s->depth = b->fb->depth + (size_t)row * (size_t)W + (size_t)x0;
+    s->depth = b->fb->depth + (size_t)row * (size_t)b->fb->w + (size_t)x0;
     return 1;
 }
 
@@ -154,6 +160,72 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
     return NRM_OK;
 }
 
+/* The group pass 1 is filling for a triangle: its record, and its lanes
+ * and spans so far, kept in registers from row to row. */
+typedef struct group_fill { nrm_group_ *g; uint32_t n, spans; } group_fill;
+
+/* Pass 1 for the group being filled (f), of its triangle's planes pl: its
+ * pixels depth-tested, and the group dropped, its id unused, if none was in
+ * front. */
+static void group_close(nrm_band_ *b, const nrm_planes_ *pl, group_fill *f)
+{
+    nrm_group_ *g = f->g;
+    if (!g)
+        return;
+    f->g = NULL;
+    g->n = f->n;
+    g->spans = f->spans;
+    uint32_t W = (uint32_t)b->fb->w;
+    size_t passed = b->group_kernels.depth(g, pl, W, b->fb->depth, b->owner, (uint32_t)b->strip_top * W);
+    if (passed == 0) { /* the last record made: no span is made while a group fills */
+        b->ngroups--;
+        b->next_id--;
+    }
+    b->passed += passed;
+}
+
+/* One row's span of t into the group being filled, a new one when it does
+ * not fit (its pixels at most NRM_GROUP_LANES_: grouped()). */
+static inline void group_row(nrm_band_ *b, const nrm_rtri_ *t, const nrm_planes_ *pl, group_fill *f, int row,
+                             int64_t xs, int64_t xl)
+{
+    int64_t x0, x1;
+    if (!row_pixels(b, t, xs, xl, &x0, &x1))
+        return;
+    uint32_t M = (uint32_t)(x1 - x0 + 1);
+    if (f->g && f->n + M > NRM_GROUP_LANES_)
+        group_close(b, pl, f);
+    if (!f->g) {
+        f->g = nrm_defer_group_(b);
+        f->g->tri = t;
+        f->g->normalize = !b->opt->unnormalized;
+        f->n = f->spans = 0;
+    }
+    nrm_group_ *g = f->g;
+    uint32_t r = f->spans++;
+    g->x0[r] = (int32_t)x0;
+    g->row[r] = row;
+    g->first[r] = (uint8_t)f->n;
+    g->M[r] = (uint8_t)M;
+    f->n += M;
+}
+
+/* Whether t's spans go in groups: where this path has the kernels, no
+ * probe watches the spans, and its spans are nlerp's fused in the shading
+ * kernel alone (NRM_FUSE_ALL_: not rsqrt's) and at most NRM_GROUP_LANES_
+ * pixels (its vertices within 15 pixels across). */
+static int grouped(const nrm_band_ *b, const nrm_rtri_ *t, const nrm_planes_ *pl)
+{
+    if (!b->group_kernels.depth || b->opt->probe || !b->fused || !pl->finite_normals || b->fused_norm == NRM_RSQRT)
+        return 0;
+    int64_t lo = t->v[0].x, hi = lo;
+    for (int k = 1; k < 3; k++) {
+        lo = t->v[k].x < lo ? t->v[k].x : lo;
+        hi = t->v[k].x > hi ? t->v[k].x : hi;
+    }
+    return hi - lo < 15 * 256;
+}
+
 /* Rows r0 .. r1 of triangle t (one strip's share). */
 static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_t r1, int32_t *raw)
 {
@@ -166,6 +238,8 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
         nrm_planes_make_(t, b->opt->perspective, &pl);
         full = 1;
     }
+    group_fill fill = {NULL, 0, 0};
+    int group = grouped(b, t, &pl);
     int64_t yc = 256 * r0 + 128;
     int upper = yc <= v[1].y; /* the short edge is v0->v1 down to v1, v1->v2 below it (rows are (top, bottom]) */
     edge_walk el, es;
@@ -177,10 +251,14 @@ static nrm_status draw_rows(nrm_band_ *b, const nrm_rtri_ *t, int64_t r0, int64_
             upper = 0;
             edge_start(&es, &v[1], &v[2], yc);
         }
-        st = draw_row(b, t, &pl, &full, (int)r, es.x, el.x, raw);
+        if (group)
+            group_row(b, t, &pl, &fill, (int)r, es.x, el.x);
+        else
+            st = draw_row(b, t, &pl, &full, (int)r, es.x, el.x, raw);
         edge_step(&el);
         edge_step(&es);
     }
+    group_close(b, &pl, &fill);
     return st;
 }
 

@@ -44,6 +44,16 @@ static inline void nrm_planes_at_(const nrm_planes_ *pl, double dx, double dy, d
         at[k] = pl->c0[k] + pl->c1[k] * dx + pl->c2[k] * dy;
 }
 
+/* A span's first pixel centre (pixel x0 of row `row`) from the planes'
+ * anchor, (dx, dy), and its depth there: the span path's and a group's
+ * (3_pass1/group.h), with the same bits. */
+static inline double nrm_planes_start_(const nrm_planes_ *pl, int64_t x0, int64_t row, double *dx, double *dy)
+{
+    *dx = 256.0 * (double)x0 + 128 - pl->x0;
+    *dy = (double)(256 * row + 128) - pl->y0;
+    return pl->c0[A_Z] + pl->c1[A_Z] * *dx + pl->c2[A_Z] * *dy;
+}
+
 /* An attribute triple k .. k+2 at pixel i of a span whose first pixel has at[], as float. */
 static inline nrm_vec3 nrm_planes_vec_(const double *at, const double *step, int k, size_t i)
 {

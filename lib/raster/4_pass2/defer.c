@@ -1,6 +1,7 @@
 /* defer.c - pass 2, deferred shading for one band (raster_internal.h): the
- * batch of pass 1's spans and pass 2's replay of them into the queue, which
- * the output stage shades and stores (6_output/flush.c). */
+ * batch of pass 1's spans and groups of spans (3_pass1/group.h) and pass
+ * 2's replay of them into the queue, which the output stage shades and
+ * stores (6_output/flush.c). */
 #include <string.h>
 #include "raster/3_pass1/planes.h"
 
@@ -14,7 +15,10 @@ nrm_status nrm_defer_begin_(nrm_band_ *b)
     b->owner = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_OWNER_], cells * sizeof *b->owner);
     b->pool_cap = NRM_DEFER_POOL_ROWS_ * (size_t)W;
     b->pool = nrm_scratch_reserve_(&scr[NRM_BAND_SCR_POOL_], 3 * b->pool_cap * sizeof *b->pool);
-    if (!b->queue || !b->spans || !b->owner || !b->pool)
+    b->groups = NULL;
+    if (b->group_kernels.depth)
+        b->groups = nrm_scratch_reserve64_(&scr[NRM_BAND_SCR_GROUPS_], NRM_DEFER_GROUPS_ * sizeof *b->groups);
+    if (!b->queue || !b->spans || !b->owner || !b->pool || (b->group_kernels.depth && !b->groups))
         return NRM_E_NOMEM;
     b->queue->n = 0;
     b->queue->norm = b->fused_norm; /* the shading kernel's, for fused spans */
@@ -22,21 +26,36 @@ nrm_status nrm_defer_begin_(nrm_band_ *b)
     b->nspans = 0;
     size_t spans = b->tuning->defer_spans;
     b->span_limit = spans < 1 ? 1 : spans > NRM_DEFER_SPANS_ ? NRM_DEFER_SPANS_ : spans;
+    b->ngroups = 0;
+    b->group_limit = b->span_limit < NRM_DEFER_GROUPS_ ? b->span_limit : NRM_DEFER_GROUPS_;
     b->next_id = 0;
     b->id_limit = b->tuning->defer_ids > 0 ? b->tuning->defer_ids : 1;
     b->pool_used = 0;
     return NRM_OK;
 }
 
-nrm_span_rec_ *nrm_defer_span_full_(nrm_band_ *b, size_t M, int pooled)
+/* Room for the next record: the batch resolved where full, and where ids
+ * would repeat, every pixel back to no owner. */
+static void make_room(nrm_band_ *b, int full)
 {
-    if (b->nspans == b->span_limit || b->next_id == b->id_limit || (pooled && b->pool_used + M > b->pool_cap))
+    if (full || b->next_id == b->id_limit)
         nrm_defer_resolve_(b);
-    if (b->next_id == b->id_limit) { /* ids would repeat: the batch resolved, every pixel back to no owner */
+    if (b->next_id == b->id_limit) {
         memset(b->owner, 0xff, (size_t)b->strip_rows * (size_t)b->fb->w * sizeof *b->owner);
         b->next_id = 0;
     }
+}
+
+nrm_span_rec_ *nrm_defer_span_full_(nrm_band_ *b, size_t M, int pooled)
+{
+    make_room(b, b->nspans == b->span_limit || (pooled && b->pool_used + M > b->pool_cap));
     return nrm_defer_span_(b, M, pooled);
+}
+
+nrm_group_ *nrm_defer_group_full_(nrm_band_ *b)
+{
+    make_room(b, b->ngroups == b->group_limit);
+    return nrm_defer_group_(b);
 }
 
 /* The queue shades one material at a time, its normals normalized by the
@@ -90,6 +109,30 @@ static void scale_ends(const nrm_band_ *b, nrm_span_rec_ *r)
     }
 }
 
+/* Pass 2 for the batch's groups: the owned pixels of each, queued. */
+static void resolve_groups(nrm_band_ *b, const nrm_rtri_ **made, nrm_planes_ *pl)
+{
+    nrm_shade_batch_ *q = b->queue;
+    uint32_t W = (uint32_t)b->fb->w, off = (uint32_t)b->strip_top * W;
+    for (size_t j = 0; j < b->ngroups; j++) {
+        const nrm_group_ *g = &b->groups[j];
+        uint32_t own = b->group_kernels.owned(g, W, b->owner, off);
+        if (!own)
+            continue;
+        use_material(b, g->tri->mat, g->normalize);
+        if (*made != g->tri) {
+            b->planes.make(g->tri, b->opt->perspective, pl);
+            *made = g->tri;
+        }
+        if (nrm_queue_room_(q->n) < NRM_GROUP_LANES_)
+            nrm_defer_flush_(b);
+        size_t n = q->n;
+        b->group_kernels.queue(g, pl, W, b->scale_fused_ends, own, q);
+        b->shaded += q->n - n;
+    }
+    b->ngroups = 0;
+}
+
 /* Pass 2 runs a batch's spans in groups of GROUP: each span of a group
  * that still owns a pixel completed, then their ends scaled, then their
  * pixels queued, so that the scales' square roots and divide, a chain of
@@ -136,6 +179,7 @@ void nrm_defer_resolve_(nrm_band_ *b)
             }
         }
     }
+    resolve_groups(b, &made, &pl);
     b->nspans = 0;
     b->pool_used = 0;
 }
