@@ -252,7 +252,7 @@ static inline nrm_group_ *nrm_defer_group_(nrm_band_ *b)
     g->id = b->next_id++;
     return g;
 }
-/* Pass 2 for the batch: each span's and group's owned pixels queued, in order; the batch empty. */
+/* Pass 2 for the batch: each span's owned pixels queued, in order, then each group's; the batch empty. */
 void nrm_defer_resolve_(nrm_band_ *b);
 /* Shade the queue and store its colours, in the order the pixels came. */
 void nrm_defer_flush_(nrm_band_ *b);

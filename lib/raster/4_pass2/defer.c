@@ -133,13 +133,13 @@ static void resolve_groups(nrm_band_ *b, const nrm_rtri_ **made, nrm_planes_ *pl
     b->ngroups = 0;
 }
 
-/* Pass 2 runs a batch's spans in groups of GROUP: each span of a group
+/* Pass 2 runs a batch's spans in runs of RUN: each span of a run
  * that still owns a pixel completed, then their ends scaled, then their
  * pixels queued, so that the scales' square roots and divide, a chain of
  * latency a span, overlap from span to span (out-of-order cores run the
- * group's chains side by side; in vectors across the group they gain no
+ * run's chains side by side; in vectors across the run they gain no
  * more). */
-#define GROUP 32
+#define RUN 32
 
 void nrm_defer_resolve_(nrm_band_ *b)
 {
@@ -147,9 +147,9 @@ void nrm_defer_resolve_(nrm_band_ *b)
     const nrm_rtri_ *made = NULL;
     nrm_planes_ pl;
     int scaled = b->scale_fused_ends;
-    for (size_t j0 = 0; j0 < b->nspans; j0 += GROUP) {
-        size_t j1 = b->nspans - j0 < GROUP ? b->nspans : j0 + GROUP;
-        unsigned char live[GROUP]; /* owns a pixel */
+    for (size_t j0 = 0; j0 < b->nspans; j0 += RUN) {
+        size_t j1 = b->nspans - j0 < RUN ? b->nspans : j0 + RUN;
+        unsigned char live[RUN]; /* owns a pixel */
         for (size_t j = j0; j < j1; j++) {
             nrm_span_rec_ *r = &b->spans[j];
             live[j - j0] = !r->tri || owns_a_pixel(r);
