@@ -36,13 +36,18 @@ static inline void span_starts(const nrm_group_ *g, const nrm_planes_ *pl, __m51
     }
 }
 
-/* Plane k at (dx, dy) in two halves: c0 + c1 dx + c2 dy (nrm_planes_at_()). */
+/* Plane k at (dx, dy), 8 lanes: c0 + c1 dx + c2 dy (nrm_planes_at_()). */
+static inline __m512d plane_half(const nrm_planes_ *pl, int k, __m512d dx, __m512d dy)
+{
+    return _mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(pl->c0[k]), _mm512_mul_pd(_mm512_set1_pd(pl->c1[k]), dx)),
+                         _mm512_mul_pd(_mm512_set1_pd(pl->c2[k]), dy));
+}
+
+/* Plane k at (dx, dy) in two halves (plane_half()). */
 static inline void plane_at(const nrm_planes_ *pl, int k, const __m512d dx[2], const __m512d dy[2], __m512d at[2])
 {
-    __m512d c0 = _mm512_set1_pd(pl->c0[k]), c1 = _mm512_set1_pd(pl->c1[k]), c2 = _mm512_set1_pd(pl->c2[k]);
-#pragma GCC unroll 2
-    for (int h = 0; h < 2; h++)
-        at[h] = _mm512_add_pd(_mm512_add_pd(c0, _mm512_mul_pd(c1, dx[h])), _mm512_mul_pd(c2, dy[h]));
+    at[0] = plane_half(pl, k, dx[0], dy[0]);
+    at[1] = plane_half(pl, k, dx[1], dy[1]);
 }
 
 #endif

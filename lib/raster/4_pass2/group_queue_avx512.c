@@ -38,24 +38,21 @@ static void queue(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, in
     __m512i px0 = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_load_si512(g->row), _mm512_set1_epi32((int)width)),
                                    _mm512_load_si512(g->x0));
     __m512i px = _mm512_add_epi32(_mm512_permutexvar_epi32(span, px0), iv);
-    /* each lane's span start, from the spans' */
-    __m512d sdx[2], sdy[2], dx[2], dy[2];
+    /* each span's P/w and 1/w at its first pixel centre, rounded as they are, and N/w at its pixels 0 and
+     * M - 1 as at + step i (nrm_planes_at_(), nrm_planes_vec_()), e = a for M = 1, its ends scaled where
+     * `scale`: a span a lane, the upper half of the doubles only where there are more than 8 spans */
+    int wide = g->spans > 8;
+    __m512d sdx[2], sdy[2];
     span_starts(g, pl, sdx, sdy);
-    __m512i idx[2] = {_mm512_cvtepi32_epi64(_mm512_castsi512_si256(span)), _mm512_cvtepi32_epi64(_mm512_extracti64x4_epi64(span, 1))};
-#pragma GCC unroll 2
-    for (int h = 0; h < 2; h++) {
-        dx[h] = _mm512_permutex2var_pd(sdx[0], idx[h], sdx[1]);
-        dy[h] = _mm512_permutex2var_pd(sdy[0], idx[h], sdy[1]);
-    }
-    __m512d f[2] = {_mm512_cvtepi32_pd(_mm512_castsi512_si256(last)), _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(last, 1))};
-    /* P/w and 1/w at the span's first pixel centre, rounded as they are; N/w at pixels 0 and M - 1 as at +
-     * step i (nrm_planes_vec_()); e = a for M = 1 */
+    __m512i sM = _mm512_cvtepu8_epi32(_mm_loadu_si128((const __m128i *)(const void *)g->M)), slast = _mm512_sub_epi32(sM, one);
+    __m512d f[2] = {_mm512_cvtepi32_pd(_mm512_castsi512_si256(slast)), _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(slast, 1))};
+    __mmask16 longer = _mm512_cmpgt_epi32_mask(sM, one);
     __m512 qv[4], a[3], e[3];
-    __mmask16 longer = _mm512_cmpgt_epi32_mask(M, one);
 #pragma GCC unroll 8 /* every vector in a register, none on the stack */
     for (int k = 0; k < A_NZ + 1; k++) {
         __m512d at[2];
-        plane_at(pl, k, dx, dy, at);
+        at[0] = plane_half(pl, k, sdx[0], sdy[0]);
+        at[1] = wide ? plane_half(pl, k, sdx[1], sdy[1]) : at[0];
         if (k < A_NX) {
             qv[k] = to_float(at[0], at[1]);
             continue;
@@ -64,7 +61,7 @@ static void queue(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, in
         a[k - A_NX] = to_float(_mm512_add_pd(at[0], _mm512_mul_pd(st, zero)), _mm512_add_pd(at[1], _mm512_mul_pd(st, zero)));
         e[k - A_NX] = _mm512_mask_blend_ps(longer, a[k - A_NX],
                                            to_float(_mm512_add_pd(at[0], _mm512_mul_pd(st, f[0])),
-                                                    _mm512_add_pd(at[1], _mm512_mul_pd(st, f[1]))));
+                                                    _mm512_add_pd(at[1], _mm512_mul_pd(st, f[wide]))));
     }
     if (scale) { /* nrm_raster_span_scale_() with |a| and |e| by sqrtf */
         __m512 la = _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(a[0], a[0]), _mm512_mul_ps(a[1], a[1])), _mm512_mul_ps(a[2], a[2])));
@@ -77,6 +74,15 @@ static void queue(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, in
             a[j] = _mm512_mask_mul_ps(a[j], pos, a[j], kf);
             e[j] = _mm512_mask_mul_ps(e[j], pos, e[j], kf);
         }
+    }
+    /* then each lane its span's */
+#pragma GCC unroll 4
+    for (int j = 0; j < 4; j++)
+        qv[j] = _mm512_permutexvar_ps(span, qv[j]);
+#pragma GCC unroll 3
+    for (int j = 0; j < 3; j++) {
+        a[j] = _mm512_permutexvar_ps(span, a[j]);
+        e[j] = _mm512_permutexvar_ps(span, e[j]);
     }
     /* the lerp's t = 1 at the last pixel, i h before (nrm_span_t_), h = 1 / (M - 1) (1 for M = 1: nrm_planes_h_()) */
     __m512 fi = _mm512_cvtepi32_ps(iv), hv = _mm512_div_ps(onef, _mm512_cvtepi32_ps(_mm512_max_epi32(last, one)));
