@@ -1,11 +1,11 @@
 /* group_queue_avx512.c - pass 2 for a group (group_queue.h) on AVX-512F:
  * the owners a span at a time, by masked loads; the queue a group at a
- * time, each lane's span found among the spans' first lanes, its
- * parameters made in the lane from its span's first pixel centre, double
- * for the planes as the planes' span kernel makes them, then float for the
- * lerp and the numerators as the queue's kernel does: every lane the
- * portable twin's operations in its order (group_queue_portable.c).  Built
- * with -mavx512f and run only where the CPU has it. */
+ * time, each span's parameters made a span a lane from its first pixel
+ * centre (the planes in double, as the planes' span kernel makes them),
+ * each lane given its span's, then the lerp and the numerators in float as
+ * the queue's kernel makes them: every value the portable twin's
+ * operations in its order (group_queue_portable.c).  Built with -mavx512f
+ * and run only where the CPU has it. */
 #include "raster/4_pass2/group_queue.h"
 #if defined(__AVX512F__)
 #include "raster/3_pass1/group_avx512.h"
