@@ -79,7 +79,7 @@ static void test_avx512_matches_the_portable_twins(void **state)
     static nrm_shade_batch_ q1, q2;
     static nrm_group_ g;
     uint64_t r = 41;
-    size_t lanes = 0, queued = 0;
+    size_t lanes = 0, queued = 0, in_front = 0, owned = 0;
     for (int round = 0; round < 4000; round++) {
         make_group(&g, &r);
         uint32_t off = (uint32_t)(nrm_rand01(&r) * 2) * W; /* the strip's first row: row 0 or 1 */
@@ -93,10 +93,12 @@ static void test_avx512_matches_the_portable_twins(void **state)
             o1[i] = o2[i] = (uint32_t)(nrm_rand01(&r) * 4) + g.id - 2; /* some already g's */
         size_t p1 = nrm_group_depth_portable_(&g, &pl, W, d1, o1, off), p2 = k.depth(&g, &pl, W, d2, o2, off);
         assert_int_equal(p1, p2);
+        in_front += p1;
         assert_memory_equal(d1, d2, sizeof d1);
         assert_memory_equal(o1, o2, sizeof o1);
         uint32_t own = nrm_group_owned_portable_(&g, W, o1, off);
         assert_int_equal(own, k.owned(&g, W, o2, off));
+        owned += (size_t)__builtin_popcount(own);
         if (round % 3 == 0) /* any subset of the lanes, not only what the depth test left */
             own = (uint32_t)(nrm_rand01(&r) * 65536) & ((1u << g.n) - 1u);
         int scale = round & 1;
@@ -109,7 +111,9 @@ static void test_avx512_matches_the_portable_twins(void **state)
         lanes += g.n;
         queued += q1.n - from;
     }
-    print_message("%zu lanes, %zu queued\n", lanes, queued);
+    print_message("%zu lanes, %zu in front, %zu owned, %zu queued\n", lanes, in_front, owned, queued);
+    /* the kernels did the work they were compared on: no twin that tests, owns or queues nothing passes */
+    assert_true(in_front > lanes / 4 && in_front < lanes && owned >= in_front && queued > lanes / 4);
 }
 
 /* A group of one span queues what the span path's twin queues for it:

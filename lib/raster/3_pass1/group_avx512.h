@@ -43,11 +43,4 @@ static inline __m512d plane_half(const nrm_planes_ *pl, int k, __m512d dx, __m51
                          _mm512_mul_pd(_mm512_set1_pd(pl->c2[k]), dy));
 }
 
-/* Plane k at (dx, dy) in two halves (plane_half()). */
-static inline void plane_at(const nrm_planes_ *pl, int k, const __m512d dx[2], const __m512d dy[2], __m512d at[2])
-{
-    at[0] = plane_half(pl, k, dx[0], dy[0]);
-    at[1] = plane_half(pl, k, dx[1], dy[1]);
-}
-
 #endif

@@ -33,8 +33,8 @@ static void queue(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, in
     for (uint32_t r = 1; r < g->spans; r++)
         span = _mm512_mask_add_epi32(span, _mm512_cmpge_epi32_mask(lane, _mm512_set1_epi32(g->first[r])), span, one);
     __m512i first = _mm512_permutexvar_epi32(span, _mm512_cvtepu8_epi32(_mm_loadu_si128((const __m128i *)(const void *)g->first)));
-    __m512i M = _mm512_permutexvar_epi32(span, _mm512_cvtepu8_epi32(_mm_loadu_si128((const __m128i *)(const void *)g->M)));
-    __m512i iv = _mm512_sub_epi32(lane, first), last = _mm512_sub_epi32(M, one);
+    __m512i sM = _mm512_cvtepu8_epi32(_mm_loadu_si128((const __m128i *)(const void *)g->M)), slast = _mm512_sub_epi32(sM, one);
+    __m512i iv = _mm512_sub_epi32(lane, first), last = _mm512_permutexvar_epi32(span, slast); /* each span's M - 1, each lane's */
     __m512i px0 = _mm512_add_epi32(_mm512_mullo_epi32(_mm512_load_si512(g->row), _mm512_set1_epi32((int)width)),
                                    _mm512_load_si512(g->x0));
     __m512i px = _mm512_add_epi32(_mm512_permutexvar_epi32(span, px0), iv);
@@ -44,7 +44,6 @@ static void queue(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, in
     int wide = g->spans > 8;
     __m512d sdx[2], sdy[2];
     span_starts(g, pl, sdx, sdy);
-    __m512i sM = _mm512_cvtepu8_epi32(_mm_loadu_si128((const __m128i *)(const void *)g->M)), slast = _mm512_sub_epi32(sM, one);
     __m512d f[2] = {_mm512_cvtepi32_pd(_mm512_castsi512_si256(slast)), _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(slast, 1))};
     __mmask16 longer = _mm512_cmpgt_epi32_mask(sM, one);
     __m512 qv[4], a[3], e[3];
