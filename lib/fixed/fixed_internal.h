@@ -5,6 +5,9 @@
 
 #include "nrm/fixed.h"
 #include "fixed/fixed_tables.h"
+#if defined(__ARM_FEATURE_SAT)
+#include <arm_acle.h>
+#endif
 
 #define NRM_FX_ONE30 ((int64_t)1 << 30)
 
@@ -43,6 +46,17 @@ uint32_t nrm_fx_rsqrt_q31_(uint64_t d);
 #else
 #define NRM_FX_UNROLL3_
 #endif
+/* min(x, 65535) for x in [0, 2^31): a channel's Q16 clamp.  One USAT where
+ * the core saturates (ARMv7E-M: ACLE's __usat), else a compare. */
+NRM_FX_INLINE_ uint32_t nrm_fx_min16_(int32_t x)
+{
+#if defined(__ARM_FEATURE_SAT)
+    return __usat(x, 16);
+#else
+    return (uint32_t)x < 65535u ? (uint32_t)x : 65535u;
+#endif
+}
+
 /* a b, 32 x 32 -> 64 bits, exactly.  The Cortex-M0's multiply gives the low
  * 32 bits only, and C's (uint64_t)a * b becomes libgcc's 64 x 64 multiply
  * there (__aeabi_lmul): four 16 x 16 partial products are less than half its

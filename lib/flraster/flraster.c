@@ -145,12 +145,8 @@ NRM_FX_INLINE_ float pow_lookup(const uint16_t *T, float nh)
     return a + (x - (float)i) * ((float)T[i + 1] - a);
 }
 
-/* c in [0, 2^31): its Q16 channel, truncated and clamped (in integers: the cheaper compare) */
-NRM_FX_INLINE_ uint32_t q16(float c)
-{
-    uint32_t u = (uint32_t)c;
-    return u < 65535u ? u : 65535u;
-}
+/* c in [0, 2^31): its Q16 channel, truncated, then clamped in integers (one USAT on ARMv7E-M) */
+NRM_FX_INLINE_ uint32_t q16(float c) { return nrm_fx_min16_((int32_t)c); }
 
 /* 1/|N| for d = N.N by normalizer m (nrm/normalize.h's formulas; classical's
  * where a near-unit method leaves its domain, 0 for a zero normal).  A

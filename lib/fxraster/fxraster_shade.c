@@ -84,7 +84,7 @@ NRM_FX_INLINE_ uint16_t shade(const nrm_fxr_shader_ *sh, uint32_t lights, int32_
         }
     }
     for (int k = 0; k < 3; k++)
-        rgb[k] = rgb[k] >> 11 > 65535 ? 65535 : rgb[k] >> 11;
+        rgb[k] = nrm_fx_min16_((int32_t)(rgb[k] >> 11));
     if (linear) {
         linear[0] = (uint16_t)rgb[0]; linear[1] = (uint16_t)rgb[1]; linear[2] = (uint16_t)rgb[2];
     }

@@ -69,13 +69,13 @@ NRM_FX_INLINE_ uint16_t nrm_fxr_light565_(const nrm_fxr_shader_ *sh, const nrm_f
     if (nl > 32768)
         nl = 32768;
     uint32_t r = nrm_fxr_lit_(sh->ambient[0], t->kd[0], t->ks[0], nl, pw) >> 11;
-    r = r > 65535 ? 65535 : r;
+    r = nrm_fx_min16_((int32_t)r);
     uint32_t c = nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, r) << 11;
     uint32_t g = nrm_fxr_lit_(sh->ambient[1], t->kd[1], t->ks[1], nl, pw) >> 11;
-    g = g > 65535 ? 65535 : g;
+    g = nrm_fx_min16_((int32_t)g);
     c |= nrm_fxr_srgb_level_(nrm_fxr_srgb6_cell_, g) << 5;
     uint32_t b = nrm_fxr_lit_(sh->ambient[2], t->kd[2], t->ks[2], nl, pw) >> 11;
-    b = b > 65535 ? 65535 : b;
+    b = nrm_fx_min16_((int32_t)b);
     c |= nrm_fxr_srgb_level_(nrm_fxr_srgb5_cell_, b);
     if (linear) { /* the host's error measures */
         linear[0] = (uint16_t)r; linear[1] = (uint16_t)g; linear[2] = (uint16_t)b;
