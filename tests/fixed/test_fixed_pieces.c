@@ -1,7 +1,7 @@
 /* test_fixed_pieces.c - the fixed-point core's 32-bit forms (fixed_internal.h,
  * written for the Cortex-M0, which multiplies 32 x 32 -> 32 and has no
  * divide) give the bits of the plain 64-bit forms they replace: the
- * rounded split product, the small divide, the divide by a reciprocal, a span's t steps, the first
+ * rounded split product, the channel clamp, the small divide, the divide by a reciprocal, a span's t steps, the first
  * Newton step of the reciprocal square root, the exact unit vector's
  * shifts and small inputs, newton's and taylor's nlerp in both formats, and
  * newton-2's and newton-3's in q2.13.  Each oracle below is the 64-bit code as it was. */
@@ -25,6 +25,21 @@ static void test_mul_round(void **state)
         assert_int_equal(nrm_fx_mul_round_(a, m >> 4, 26), (uint32_t)(((uint64_t)a * (m >> 4) + (1u << 25)) >> 26));
     }
     assert_int_equal(nrm_fx_mul_round_(65535, 1u << 30, 30), 65535);
+}
+
+/* A channel's Q16 clamp, every x < 2^17 and random ones up to 2^31 - 1
+ * (on ARMv7E-M one USAT, whose frames the target tests hold to the host's). */
+static void test_min16(void **state)
+{
+    (void)state;
+    for (int32_t x = 0; x < 1 << 17; x++)
+        assert_int_equal(nrm_fx_min16_(x), x > 65535 ? 65535 : x);
+    uint64_t r = 5;
+    for (int k = 0; k < 1 << 16; k++) {
+        int32_t x = (int32_t)(rand32(&r) >> 1);
+        assert_int_equal(nrm_fx_min16_(x), x > 65535 ? 65535 : (uint32_t)x);
+    }
+    assert_int_equal(nrm_fx_min16_(INT32_MAX), 65535);
 }
 
 /* Every n < 2^16 for every divisor a span can have. */
@@ -448,6 +463,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_mul_round),
+        cmocka_unit_test(test_min16),
         cmocka_unit_test(test_div_small_exhaustive),
         cmocka_unit_test(test_recip30_16_exhaustive),
         cmocka_unit_test(test_recip58),
