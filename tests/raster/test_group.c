@@ -17,14 +17,15 @@
 #define W 64 /* a group's rows W cells apart, in a buffer of NRM_GROUP_LANES_ + 1 rows */
 #define CELLS (W * (NRM_GROUP_LANES_ + 1))
 
-/* Random spans on rows 0 .. spans - 1 of a W-wide buffer, lanes up to 16, anywhere in their rows. */
+/* Random spans on rows 0 .. spans - 1 of a W-wide buffer, lanes up to 16, anywhere in their rows; a
+ * quarter of the groups of one-pixel spans, so that many have over 8 (the kernels' upper half of span starts). */
 static void make_group(nrm_group_ *g, uint64_t *r)
 {
     memset(g, 0, sizeof *g);
     g->id = 7 + (uint32_t)(nrm_rand01(r) * 1000);
-    uint32_t want = 1 + (uint32_t)(nrm_rand01(r) * 16);
+    uint32_t want = 1 + (uint32_t)(nrm_rand01(r) * 16), longest = nrm_rand01(r) < 0.25 ? 1 : 5;
     while (g->n < want) {
-        uint32_t left = want - g->n, M = 1 + (uint32_t)(nrm_rand01(r) * (left < 5 ? left : 5)), k = g->spans++;
+        uint32_t left = want - g->n, M = 1 + (uint32_t)(nrm_rand01(r) * (left < longest ? left : longest)), k = g->spans++;
         g->x0[k] = (int32_t)(nrm_rand01(r) * (W - 16));
         g->row[k] = (int32_t)k;
         g->M[k] = (uint8_t)M;
@@ -79,7 +80,7 @@ static void test_avx512_matches_the_portable_twins(void **state)
     static nrm_shade_batch_ q1, q2;
     static nrm_group_ g;
     uint64_t r = 41;
-    size_t lanes = 0, queued = 0, in_front = 0, owned = 0;
+    size_t lanes = 0, queued = 0, in_front = 0, owned = 0, wide = 0;
     for (int round = 0; round < 4000; round++) {
         make_group(&g, &r);
         uint32_t off = (uint32_t)(nrm_rand01(&r) * 2) * W; /* the strip's first row: row 0 or 1 */
@@ -109,11 +110,13 @@ static void test_avx512_matches_the_portable_twins(void **state)
         if (!same_entries(&q1, &q2, from))
             fail_msg("round %d: %u spans, %u lanes, owned %#x, scale %d: the queues differ", round, g.spans, g.n, own, scale);
         lanes += g.n;
+        wide += g.spans > 8; /* the kernels' upper half of span starts */
         queued += q1.n - from;
     }
-    print_message("%zu lanes, %zu in front, %zu owned, %zu queued\n", lanes, in_front, owned, queued);
+    print_message("%zu lanes, %zu in front, %zu owned, %zu queued, %zu groups of over 8 spans\n", lanes, in_front, owned,
+                  queued, wide);
     /* the kernels did the work they were compared on: no twin that tests, owns or queues nothing passes */
-    assert_true(in_front > lanes / 4 && in_front < lanes && owned >= in_front && queued > lanes / 4);
+    assert_true(in_front > lanes / 4 && in_front < lanes && owned >= in_front && queued > lanes / 4 && wide > 200);
 }
 
 /* A group of one span queues what the span path's twin queues for it:

@@ -43,4 +43,14 @@ static inline __m512d plane_half(const nrm_planes_ *pl, int k, __m512d dx, __m51
                          _mm512_mul_pd(_mm512_set1_pd(pl->c2[k]), dy));
 }
 
+/* Plane k at each span's first pixel centre (span_starts()), a span a lane
+ * in two halves: the upper one only where there are more than 8 spans, a
+ * copy of the lower elsewhere, whose lanes hold no span. */
+static inline void span_plane(const nrm_group_ *g, const nrm_planes_ *pl, int k, const __m512d dx[2], const __m512d dy[2],
+                              __m512d at[2])
+{
+    at[0] = plane_half(pl, k, dx[0], dy[0]);
+    at[1] = g->spans > 8 ? plane_half(pl, k, dx[1], dy[1]) : at[0];
+}
+
 #endif

@@ -9,9 +9,10 @@
 
 static size_t depth_test(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, float *depth, uint32_t *owner, uint32_t off)
 {
-    __m512d dx[2], dy[2];
+    __m512d dx[2], dy[2], z[2];
     span_starts(g, pl, dx, dy);
-    const __m512 z0 = to_float(plane_half(pl, A_Z, dx[0], dy[0]), plane_half(pl, A_Z, dx[1], dy[1])), dzi = _mm512_mul_ps(_mm512_set1_ps((float)pl->step[A_Z]), lane_f());
+    span_plane(g, pl, A_Z, dx, dy, z);
+    const __m512 z0 = to_float(z[0], z[1]), dzi = _mm512_mul_ps(_mm512_set1_ps((float)pl->step[A_Z]), lane_f());
     const __m512i id = _mm512_set1_epi32((int)g->id);
     size_t passed = 0;
     for (uint32_t r = 0; r < g->spans; r++) { /* z0 + dz i, as depth_body.h's lanes */

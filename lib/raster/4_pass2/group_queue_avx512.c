@@ -41,7 +41,6 @@ static void queue(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, in
     /* each span's P/w and 1/w at its first pixel centre, rounded as they are, and N/w at its pixels 0 and
      * M - 1 as at + step i (nrm_planes_at_(), nrm_planes_vec_()), e = a for M = 1, its ends scaled where
      * `scale`: a span a lane, the upper half of the doubles only where there are more than 8 spans */
-    int wide = g->spans > 8;
     __m512d sdx[2], sdy[2];
     span_starts(g, pl, sdx, sdy);
     __m512d f[2] = {_mm512_cvtepi32_pd(_mm512_castsi512_si256(slast)), _mm512_cvtepi32_pd(_mm512_extracti64x4_epi64(slast, 1))};
@@ -50,8 +49,7 @@ static void queue(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, in
 #pragma GCC unroll 8 /* every vector in a register, none on the stack */
     for (int k = 0; k < A_NZ + 1; k++) {
         __m512d at[2];
-        at[0] = plane_half(pl, k, sdx[0], sdy[0]);
-        at[1] = wide ? plane_half(pl, k, sdx[1], sdy[1]) : at[0];
+        span_plane(g, pl, k, sdx, sdy, at);
         if (k < A_NX) {
             qv[k] = to_float(at[0], at[1]);
             continue;
@@ -60,7 +58,7 @@ static void queue(const nrm_group_ *g, const nrm_planes_ *pl, uint32_t width, in
         a[k - A_NX] = to_float(_mm512_add_pd(at[0], _mm512_mul_pd(st, zero)), _mm512_add_pd(at[1], _mm512_mul_pd(st, zero)));
         e[k - A_NX] = _mm512_mask_blend_ps(longer, a[k - A_NX],
                                            to_float(_mm512_add_pd(at[0], _mm512_mul_pd(st, f[0])),
-                                                    _mm512_add_pd(at[1], _mm512_mul_pd(st, f[wide]))));
+                                                    _mm512_add_pd(at[1], _mm512_mul_pd(st, f[1]))));
     }
     if (scale) { /* nrm_raster_span_scale_() with |a| and |e| by sqrtf */
         __m512 la = _mm512_sqrt_ps(_mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(a[0], a[0]), _mm512_mul_ps(a[1], a[1])), _mm512_mul_ps(a[2], a[2])));
