@@ -236,6 +236,16 @@ static void test_extremes(void **state)
         if (!nrm_format_supports(NRM_FORMAT_Q2_13, m))
             continue;
         assert_int_equal(nrm_fx_span(NRM_FORMAT_Q2_13, m, neg, full, 65, X, Y, Z), NRM_OK);
+        /* within the stated bound of the model (the slerp-type methods' holds for any
+         * non-zero endpoints); nlerp's is stated for unit ones, these are length 6.9 and
+         * 5.7: within 1 LSB (measured 0.50 classical and robust, 0.57 newton and taylor) */
+        double got = fx_error_vs_model(NRM_FORMAT_Q2_13, m, neg, full, 65, X, Y, Z);
+        double bound = m.span == NRM_SPAN_NLERP ? 1.0
+                     : nrm_fx_error_bound(NRM_FORMAT_Q2_13, m, nrm_pair_angle(nrm_v3(-4, -4, -4),
+                                                                              nrm_v3(INT16_MAX / 8192.0f, 0, -4)), 65);
+        if (!(got <= bound))
+            fail_msg("%s from the most negative to full scale: %.4g LSB from its model, bound %.4g",
+                     nrm_method_name(m), got, bound);
         assert_int_equal(nrm_fx_span(NRM_FORMAT_Q2_13, m, anti, (nrm_fx3){INT16_MIN, 0, 0}, 65, X, Y, Z), NRM_OK);
         if (m.span != NRM_SPAN_NLERP && m.span != NRM_SPAN_ANGULAR_RECURRENCE) /* through the perpendicular */
             assert_true(abs(X[32]) <= 2 && abs(Y[32]) + abs(Z[32]) >= 8180);

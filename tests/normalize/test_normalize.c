@@ -88,14 +88,30 @@ static void test_special_inputs_every_method(void **state)
         nrm_vec3 i1 = nrm_normalize(all[m], nrm_v3(-INFINITY, 5.0f, -7.0f));
         assert_true(i1.x == -1.0f && i1.y == 0.0f && !signbit(i1.y) && i1.z == 0.0f && signbit(i1.z));
         nrm_vec3 i3 = nrm_normalize(all[m], nrm_v3(INFINITY, -INFINITY, INFINITY));
-        assert_true(fabsf(i3.x - 0.577350269f) <= 1e-7f && fabsf(i3.y + 0.577350269f) <= 1e-7f);
+        assert_true(fabsf(i3.x - 0.577350269f) <= 1e-7f && fabsf(i3.y + 0.577350269f) <= 1e-7f &&
+                    fabsf(i3.z - 0.577350269f) <= 1e-7f);
     }
 }
 
 /* Finite non-zero vectors whose N.N overflows or underflows in float: every
  * method must give a finite vector in the exact direction, and every method
  * but the near-unit ones (newton, taylor: finite, but only unit near d = 1) a
- * unit one. */
+ * unit one, within its own bound: classical and classical-3div 1.5 2^-23 and
+ * robust 2^-23 (as over the whole range below; measured 1.8e-8), rsqrt
+ * NRM_RSQRT_REL_ERR (measured 8.5e-8), the bit tricks their published
+ * figures (measured 1.75e-3 and 6.2e-4). */
+static double length_bound(nrm_normalizer m)
+{
+    switch (m) {
+    case NRM_CLASSICAL: case NRM_CLASSICAL_3DIV: return 1.5 * 0x1p-23;
+    case NRM_ROBUST: return 0x1p-23;
+    case NRM_RSQRT: return NRM_RSQRT_REL_ERR;
+    case NRM_FASTINV: return NRM_FASTINV_REL_ERR;
+    case NRM_FASTINV_WM: return NRM_FASTINV_WM_REL_ERR;
+    default: return -1; /* a normalizer not listed here: the test must say what it allows */
+    }
+}
+
 static void test_no_nan_at_range_extremes(void **state)
 {
     (void)state;
@@ -114,8 +130,9 @@ static void test_no_nan_at_range_extremes(void **state)
                                  r.x, r.y, r.z);
                     nrm_dvec3 u = {r.x, r.y, r.z}, e = {cases[c].x, cases[c].y, cases[c].z};
                     assert_le(nrm_dangle(u, e), 1e-6, "direction at range extremes");
-                    if (!near_unit[m])
-                        assert_le(fabs(len3(r) - 1.0), NRM_FASTINV_REL_ERR, "length at range extremes");
+                    if (!near_unit[m] && !(fabs(len3(r) - 1.0) <= length_bound(all[m])))
+                        fail_msg("%s on (%g,%g,%g): length %.9g, allowed 1 +- %.3g", nrm_normalizer_name(all[m]),
+                                 cases[c].x, cases[c].y, cases[c].z, len3(r), length_bound(all[m]));
                 }
             }
     }
@@ -188,6 +205,22 @@ static void test_near_unit_methods_follow_closed_form(void **state)
             assert_le(fabs(fabs(1 - newton_length(2, d)) / (27.0 / 8 * pow(delta, 4)) - 1), tol, "newton-2 first order");
         if (fabs(delta) >= 0.02)
             assert_le(fabs(fabs(1 - newton_length(3, d)) / (pow(1.5, 7) * pow(delta, 8)) - 1), tol, "newton-3 first order");
+    }
+    /* and the library's newton-2 and -3 follow them on float inputs, d from 0.7 to
+     * 1.3, where their errors are far above float rounding (|1 - d| >= 0.1 and 0.3;
+     * 8 u of the length more for that rounding; measured at most 0.37 and 0.48 of
+     * the tolerance) */
+    for (double d0 = 0.7; d0 <= 1.3; d0 += 0.0037) {
+        nrm_vec3 v = nrm_v3((float)sqrt(d0), 0.3f * (float)sqrt(d0), 0.0f);
+        double d = (double)v.x * v.x + (double)v.y * v.y, delta = (1 - d) / 2, tol = 0.02 + 4 * fabs(delta);
+        if (fabs(1 - d) >= 0.1) {
+            double fo = 27.0 / 8 * pow(delta, 4), r = fabs(fabs(1 - len3(nrm_normalize_newton2(v))) / fo - 1);
+            assert_le(r, tol + 8 * 0x1p-24 / fo, "newton-2 (library) first order");
+        }
+        if (fabs(1 - d) >= 0.3) {
+            double fo = pow(1.5, 7) * pow(delta, 8), r = fabs(fabs(1 - len3(nrm_normalize_newton3(v))) / fo - 1);
+            assert_le(r, tol + 8 * 0x1p-24 / fo, "newton-3 (library) first order");
+        }
     }
     /* Beyond d = 3 one Newton step would flip the vector: the robust rule applies. */
     nrm_vec3 far = nrm_v3(10.0f, 0.0f, 0.0f);

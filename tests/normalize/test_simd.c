@@ -9,6 +9,8 @@
 #include "nrm/methods.h"
 #include "nrm/simd.h"
 #include "nrm/span.h"
+#include "normalize/normalize_kernels.h"
+#include "span/span_internal.h"
 #include "testing.h"
 
 #define N 77 /* not a multiple of any vector width: the tail runs too */
@@ -196,6 +198,37 @@ static void test_rsqrt_kernels_sample(void **state)
     assert_int_equal(nrm_rsqrt_soa_on(NRM_SIMD_PORTABLE, NRM_NEWTON, d, r, 1), NRM_E_ARG);
 }
 
+/* The comparisons above go through the dispatchers, which run the portable
+ * twin where a path's file was built without its -m flags: every path the CPU
+ * has must have its own kernels in this build, each saying it ran. */
+static void test_every_supported_path_has_its_kernels(void **state)
+{
+    (void)state;
+    typedef int (*soa_fn)(nrm_normalizer, float *, float *, float *, size_t);
+    typedef int (*rsqrt_fn)(nrm_normalizer, const float *, float *, size_t);
+    typedef int (*nlerp_fn)(nrm_normalizer, nrm_vec3, nrm_vec3, size_t, float *, float *, float *);
+    const soa_fn soa[] = {nrm_normalize_soa_sse2_, nrm_normalize_soa_avx2_, nrm_normalize_soa_avx512_};
+    const rsqrt_fn rs[] = {nrm_rsqrt_soa_sse2_, nrm_rsqrt_soa_avx2_, nrm_rsqrt_soa_avx512_};
+    const nlerp_fn nl[] = {nrm_span_nlerp_sse2_, nrm_span_nlerp_avx2_, nrm_span_nlerp_avx512_};
+    const nrm_simd paths[] = {NRM_SIMD_SSE2, NRM_SIMD_AVX2, NRM_SIMD_AVX512};
+    int ran = 0;
+    for (int k = 0; k < 3; k++) {
+        if (!nrm_simd_supported(paths[k]))
+            continue;
+        float x[N], y[N], z[N], d[N], r[N];
+        fill(x, y, z, 5);
+        for (int i = 0; i < N; i++)
+            d[i] = 1.0f + (float)i / N;
+        if (!soa[k](NRM_CLASSICAL, x, y, z, N) || !rs[k](NRM_RSQRT, d, r, N) ||
+            !nl[k](NRM_CLASSICAL, nrm_v3(1, 0, 0), nrm_v3(0, 1, 0), N, x, y, z))
+            fail_msg("%s: the CPU has it, this build lacks its kernels", nrm_simd_name(paths[k]));
+        ran++;
+    }
+#if defined(__x86_64__)
+    assert_true(ran >= 1); /* SSE2 at least */
+#endif
+}
+
 static void test_arguments(void **state)
 {
     (void)state;
@@ -218,6 +251,7 @@ int main(void)
         cmocka_unit_test(test_rsqrt_bound_every_path),
         cmocka_unit_test(test_spans_every_path),
         cmocka_unit_test(test_rsqrt_kernels_sample),
+        cmocka_unit_test(test_every_supported_path_has_its_kernels),
         cmocka_unit_test(test_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -60,6 +60,12 @@ static void test_every_path_matches_the_portable_twin(void **state)
     size_t checked = 0, queued = 0;
     for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
         nrm_queue_fn_ f = nrm_queue_kernel_((nrm_simd)p);
+        /* the path's own code where the CPU has it (a build without its -m flags
+         * falls back to the twin, which would compare the twin with itself) */
+        if (p == NRM_SIMD_AVX2 && nrm_simd_supported(NRM_SIMD_AVX2))
+            assert_true(f == nrm_queue_avx2_ && nrm_queue_avx2_(NULL, 0, 0, NULL) == 1);
+        if (p == NRM_SIMD_AVX512 && nrm_simd_supported(NRM_SIMD_AVX512))
+            assert_true(f == nrm_queue_avx512_ && nrm_queue_avx512_(NULL, 0, 0, NULL) == 1);
         for (size_t M = 1; M <= MAX_M; M++)
             for (int pooled = 0; pooled < 2; pooled++)
                 for (int pattern = 0; pattern < 4; pattern++)

@@ -60,8 +60,15 @@ static void test_every_path_matches_the_portable_twin(void **state)
         for (int p = NRM_SIMD_SSE2; p < NRM_SIMD_COUNT; p++) {
             if (!nrm_simd_supported((nrm_simd)p))
                 continue;
-            nrm_shade_batch_ b = got;
+            nrm_shade_batch_ b = got, own = got;
             nrm_shade_batch_on_((nrm_simd)p, &prm, &b);
+            /* the path's own kernel ran (a build without its -m flags has none, and the
+             * dispatcher would shade with the twin), and the dispatcher took it */
+            int ran = p == NRM_SIMD_SSE2 ? nrm_shade_sse2_(&prm, &own)
+                    : p == NRM_SIMD_AVX2 ? nrm_shade_avx2_(&prm, &own) : nrm_shade_avx512_(&prm, &own);
+            if (!ran)
+                fail_msg("%s: this build has no shade kernel for it", nrm_simd_name((nrm_simd)p));
+            assert_memory_equal(&own, &b, sizeof b);
             for (size_t i = 0; i < NRM_SHADE_BATCH; i++)
                 if (memcmp(&b.r[i], &want.r[i], 4) || memcmp(&b.g[i], &want.g[i], 4) || memcmp(&b.b[i], &want.b[i], 4) ||
                     memcmp(&b.nx[i], &want.nx[i], 4) || memcmp(&b.ny[i], &want.ny[i], 4) || memcmp(&b.nz[i], &want.nz[i], 4))

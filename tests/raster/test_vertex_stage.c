@@ -65,6 +65,10 @@ static void test_every_path_matches_the_portable_twin(void **state)
             continue;
         paths++;
         nrm_vertex_fn_ f = nrm_vertex_kernel_((nrm_simd)p);
+        /* AVX2 and AVX-512 take the AVX2 kernel, not the twin (whether that file was
+         * built with its -m flags the kernel does not say: it is a void function) */
+        if (p == NRM_SIMD_AVX2 || p == NRM_SIMD_AVX512)
+            assert_true(f == nrm_vertices_avx2_);
         for (int k = 0; k < 120; k++) {
             size_t count = k < 40 ? (size_t)k : k < 110 ? 40 + (size_t)(nrm_rand01(&r) * 200) : MAX_V;
             size_t first = k % 4 == 3 && count > 0 ? (size_t)(nrm_rand01(&r) * (double)count) : 0;

@@ -1,6 +1,7 @@
 /* test_span.c - the span interpolators: arguments, degenerate and extreme
  * endpoint pairs, and the behaviours each method's comment promises. */
 #include <stdlib.h>
+#include "nrm/error_model.h"
 #include "nrm/kernel.h"
 #include "nrm/methods.h"
 #include "testing.h"
@@ -121,7 +122,10 @@ static void test_antiparallel_endpoints(void **state)
 }
 
 /* Nearly identical and nearly antiparallel pairs, where 1 - (Na.Nb)^2
- * cancels: every method stays finite and follows its model. */
+ * cancels: every method stays finite and follows its model, within
+ * nrm_error_model()'s bounds on the length, the angle to its model and the
+ * angle to nlerp (measured worst: 0.997 of the length bound, quadratic at
+ * 179.9 deg, its parabola's own error; 0.37 of the angle to the model). */
 static void test_near_degenerate_pairs(void **state)
 {
     (void)state;
@@ -134,6 +138,14 @@ static void test_near_degenerate_pairs(void **state)
             const nrm_method_info *in = nrm_method_at(mi);
             assert_int_equal(nrm_span(in->method, a, b, 4096, X, Y, Z), NRM_OK);
             check_all_finite(in->name, 4096);
+            nrm_span_error got, bound;
+            assert_int_equal(nrm_span_measure(in->method, a, b, 4096, &got), NRM_OK);
+            assert_int_equal(nrm_error_model(in->method, fmin(nrm_pair_angle(a, b), M_PI), 4096, &bound), NRM_OK);
+            if (!(got.length <= bound.length && got.angle_model <= bound.angle_model &&
+                  got.angle_nlerp <= bound.angle_nlerp))
+                fail_msg("%s at %g deg: length %.3g, angle to model %.3g, to nlerp %.3g; bounds %.3g %.3g %.3g", in->name,
+                         psis_deg[pi], got.length, got.angle_model, got.angle_nlerp, bound.length, bound.angle_model,
+                         bound.angle_nlerp);
         }
     }
 }
@@ -193,8 +205,14 @@ static void test_near_antiparallel_stays_unit(void **state)
         }
 }
 
-/* Endpoints at the ends of the float range: every method's output is finite
- * and, apart from nlerp's unnormalized lerp, starts from the normalized Na. */
+/* Endpoints at the ends of the float range: every method's output is finite,
+ * starts from the normalized Na, and keeps its length: the slerp-type methods
+ * (which normalize the endpoints first) within nrm_error_model()'s length
+ * bound at their angle (90 deg here) plus 2^-22; nlerp, whose N.N here
+ * overflows or underflows, takes every normalizer's robust rule
+ * (nrm/normalize.h), within 1.5 2^-23 (measured: 3.7e-8 for every normalizer,
+ * 1.8e-7 slerp, 0.0107 quadratic against its bound 0.0108, 0.0038
+ * dichotomy-paper against 0.0095). */
 static void test_extreme_endpoint_magnitudes(void **state)
 {
     (void)state;
@@ -208,9 +226,17 @@ static void test_extreme_endpoint_magnitudes(void **state)
             check_all_finite(in->name, 33);
             nrm_vec3 a = nrm_normalize_robust(pairs[k][0]);
             assert_le(nrm_dangle((nrm_dvec3){X[0], Y[0], Z[0]}, (nrm_dvec3){a.x, a.y, a.z}), 1e-6, in->name);
-            if (in->method.span != NRM_SPAN_NLERP || in->method.norm != NRM_NEWTON)
-                for (size_t i = 0; i < 33; i++)
-                    assert_le(fabs(len3(nrm_v3(X[i], Y[i], Z[i])) - 1.0), 0.35, in->name);
+            double tol = 1.5 * 0x1p-23;
+            if (in->method.span != NRM_SPAN_NLERP) {
+                nrm_span_error bound;
+                double psi = nrm_pair_angle(a, nrm_normalize_robust(pairs[k][1]));
+                assert_int_equal(nrm_error_model(in->method, fmin(psi, M_PI), 33, &bound), NRM_OK);
+                tol = bound.length + 0x1p-22;
+            }
+            for (size_t i = 0; i < 33; i++)
+                if (!(fabs(len3(nrm_v3(X[i], Y[i], Z[i])) - 1.0) <= tol))
+                    fail_msg("%s, pair %zu: pixel %zu at length %.9g (allowed 1 +- %.3g)", in->name, k, i,
+                             len3(nrm_v3(X[i], Y[i], Z[i])), tol);
         }
 }
 
