@@ -18,6 +18,8 @@
 /* Print "shellrender CMD: message" as one line on stderr (any progress line
  * cleared first); return code. */
 int cli_fail(int code, const char *cmd, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* Set by cli_fail(): this run has failed, and cli_main() drops its outputs and notes. */
+extern int cli_failed;
 
 /* Parsers: 0 on success, else print the error naming the input and return EXIT_USAGE. */
 int cli_parse_vec3(const char *cmd, const char *what, const char *s, nrm_vec3 *out);
@@ -57,6 +59,9 @@ int cli_parse_format_list(const char *cmd, const char *s, nrm_format *out, size_
 /* A comma-separated list of numbers in [lo, hi], at most cap of them. */
 int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
                    size_t cap, size_t *n);
+/* The same for whole numbers, written in decimal digits only (--threads, --pixels). */
+int cli_parse_whole_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
+                         size_t cap, size_t *n);
 
 /* Formats (opts/cli_format.c). */
 int cli_parse_format(const char *cmd, const char *s, nrm_format *out);

@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
+#include "io/output_file.h"
 #include "nrm/version.h"
 #include "opts/cli_opts.h"
 
@@ -33,6 +34,23 @@ static void usage(FILE *f)
     cli_print_exit_codes(f, CLI_EXITS_ALL);
 }
 
+/* One command, then what it wrote: stdout checked, its notes shown and its
+ * files placed when it succeeded, all dropped when it failed. */
+static int run(size_t i, int argc, char **argv)
+{
+    cli_failed = 0;
+    int rc = commands[i].run(argc, argv);
+    if (!cli_failed && (fflush(stdout) != 0 || ferror(stdout)))
+        rc = cli_fail(EXIT_CANTCREAT, argv[0], "stdout: write error");
+    int placed = output_finish(!cli_failed);
+    if (placed)
+        rc = placed;
+    if (!cli_failed)
+        cli_notes_flush();
+    cli_notes_drop();
+    return rc;
+}
+
 int cli_main(int argc, char **argv)
 {
     if (argc < 2)
@@ -56,6 +74,6 @@ int cli_main(int argc, char **argv)
     }
     for (size_t i = 0; i < NCOMMANDS; i++)
         if (strcmp(argv[1], commands[i].spec->name) == 0)
-            return commands[i].run(argc - 1, argv + 1);
+            return run(i, argc - 1, argv + 1);
     return cli_fail(EXIT_USAGE, "", "unknown command '%s' (try 'shellrender --help')", argv[1]);
 }

@@ -50,6 +50,7 @@ static void *watch(void *arg)
 
 void progress_begin(const char *cmd, const char *message)
 {
+    cli_notes_flush(); /* the steps before the work have succeeded */
     if (pg.running || cli_quiet || !isatty(2))
         return;
     const char *d = getenv("SHELLRENDER_PROGRESS_DELAY");

@@ -261,7 +261,7 @@ int bench_frames(int argc, char **argv)
         case OPT_FRAMES: break;
         case OPT_SCENES_OLD: snprintf(scene_list, sizeof scene_list, "%s", arg); break;
         case OPT_SIZE: if ((rc = cli_parse_image_sizes("bench", arg, w, h, MAX_LIST, &nsz))) return rc; break;
-        case OPT_THREADS: if ((rc = cli_parse_list("bench", "--threads", arg, 1, 256, thr, MAX_LIST, &nt))) return rc; break;
+        case OPT_THREADS: if ((rc = cli_parse_whole_list("bench", "--threads", arg, 1, 256, thr, MAX_LIST, &nt))) return rc; break;
         case OPT_ROUNDS: if ((rc = cli_parse_size("bench", "--rounds", arg, 1, MAX_ROUNDS, &rounds))) return rc; break;
         case OPT_METHOD: if ((rc = cli_selection_add_methods("bench", &sel, arg, 0))) return rc; break;
         case OPT_BUFFERS:
@@ -295,6 +295,15 @@ int bench_frames(int argc, char **argv)
         return 0;
     if ((rc = report_check("bench", &d)))
         return rc;
+    static nrm_scene *loaded[MAX_LIST];
+    for (size_t si = 0; si < nscenes; si++) { /* every scene before any timing: a bad one fails alone */
+        normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
+        if ((rc = scene_open("bench", scenes[si], &no, &loaded[si]))) {
+            while (si--)
+                nrm_scene_destroy(loaded[si]);
+            return rc;
+        }
+    }
     int text = report_text_wanted(&d);
     if (text)
         printf("%-14s %-11s %2s  %-20s %9s %8s %7s\n", "scene", "size", "th", "method", "ms/frame", "ns/px", "normal.");
@@ -306,11 +315,8 @@ int bench_frames(int argc, char **argv)
     rc = 0;
     progress_begin("bench", "starting");
     for (size_t si = 0; si < nscenes && !rc; si++) {
-        normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
-        nrm_scene *s;
+        nrm_scene *s = loaded[si];
         const char *scene = scenes[si]; /* argv's or scene_list's, which outlive the results */
-        if ((rc = scene_open("bench", scene, &no, &s)))
-            break;
         for (size_t z = 0; z < nsz && !rc; z++) {
             size_t shaded = 0;
             static double ms[MAX_LIST][MAX_ROWS];
@@ -338,8 +344,9 @@ int bench_frames(int argc, char **argv)
                        ms[0][classical] / ms[k][classical], (int)thr[0], thr[0] == 1 ? "" : "s");
             fflush(stdout);
         }
-        nrm_scene_destroy(s);
     }
+    for (size_t si = 0; si < nscenes; si++)
+        nrm_scene_destroy(loaded[si]);
     progress_end();
     if (!rc)
         rc = report_write("bench", &d, d.json ? to_json(&all, rounds, float_buffers) : NULL, write_csv, &all);

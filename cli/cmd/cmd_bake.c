@@ -84,9 +84,10 @@ int cmd_bake(int argc, char **argv)
         return rc;
     if (cli_args_only)
         return 0;
+    const char *name = p.nops ? p.ops[0] : NULL;
+    output_input(name);
     if ((rc = output_check("bake", out)) || (rc = report_check("bake", &d)))
         return rc;
-    const char *name = p.nops ? p.ops[0] : NULL;
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
     nrm_scene *s;
     if ((rc = scene_open("bake", name, &no, &s)))

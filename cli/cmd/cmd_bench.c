@@ -131,7 +131,7 @@ int cmd_bench(int argc, char **argv)
         switch (c) {
         case OPT_METHOD: if ((rc = cli_selection_add_methods("bench", &sel, arg, 0))) return rc; break;
         case OPT_FORMAT: if ((rc = cli_selection_set_formats("bench", &sel, arg))) return rc; break;
-        case OPT_PIXELS: if ((rc = cli_parse_list("bench", "--pixels", arg, 2, MAX_SPAN_PX, spans, MAX_SPANS, &ns))) return rc; break;
+        case OPT_PIXELS: if ((rc = cli_parse_whole_list("bench", "--pixels", arg, 2, MAX_SPAN_PX, spans, MAX_SPANS, &ns))) return rc; break;
         case OPT_ANGLES: if ((rc = cli_parse_list("bench", "--angles", arg, 0, 180, angles, MAX_ANGLES, &na))) return rc; break;
         case OPT_ROUNDS: if ((rc = cli_parse_size("bench", "--rounds", arg, 1, MAX_ROUNDS, &rounds))) return rc; break;
         case OPT_PLOT: plot = arg; break;

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "cli.h"
 #include "compare/image_compare.h"
 #include "io/image_io.h"
@@ -51,7 +52,7 @@ const cli_command cli_cmd_diff = {
     "else PASS.  The figures show with -v or when the result is not PASS.  idiff's single-dash spellings\n"
     "(-warn, -fail, -od, ...) mean the same.  The PNG heatmap: black 0, then blue, red, yellow, white at\n"
     "8 levels (8/255) and above.  What still differs from idiff: docs/diff.md.\n",
-    opts, CLI_EXITS_DIFF, CLI_SINGLE_DASH | CLI_OWN_QUIET};
+    opts, CLI_EXITS_DIFF | CLI_EXITS_INPUT, CLI_SINGLE_DASH | CLI_OWN_QUIET};
 
 typedef struct diff_opts {
     double warn, fail, warnpct, failpct, hardwarn, hardfail, warnrel, failrel, scale;
@@ -303,11 +304,18 @@ int cmd_diff(int argc, char **argv)
     int rc = parse(argc, argv, &o, &p);
     if (rc)
         return rc < 0 ? 0 : rc;
-    if ((rc = report_check("diff", &o.d)))
-        return rc;
+    const char *pa = p.ops[0], *pb = p.ops[1];
+    output_input(pa);
+    output_input(pb);
     if (cli_args_only)
         return 0;
-    const char *pa = p.ops[0], *pb = p.ops[1];
+    if ((rc = report_check("diff", &o.d)) || (o.out && (rc = output_check("diff", o.out))))
+        return rc;
+    for (int i = 0; i < 2; i++) { /* a FIFO or a device would be read without end */
+        struct stat st;
+        if (stat(p.ops[i], &st) == 0 && !S_ISREG(st.st_mode))
+            return cli_fail(EXIT_NOINPUT, "diff", "%s: not a regular file (an image is a PNG or EXR file)", p.ops[i]);
+    }
     image_info a, b;
     image_rows *ra = NULL, *rb = NULL;
     char err[256];

@@ -78,6 +78,7 @@ int cmd_ref(int argc, char **argv)
         return rc;
     if (cli_args_only)
         return 0;
+    output_input(scene);
     if ((rc = output_check("ref", out)) || (normals_out && (rc = output_check("ref", normals_out))) ||
         (rc = report_check("ref", &d)))
         return rc;

@@ -166,7 +166,7 @@ int cmd_table(int argc, char **argv)
     while ((c = cli_next(&p, &arg)) > 0) {
         switch (c) {
         case OPT_ANGLES: if ((rc = cli_parse_list("table", "--angles", arg, 0, 180, g.angles, MAX_LIST, &g.na))) return rc; break;
-        case OPT_PIXELS: if ((rc = cli_parse_list("table", "--pixels", arg, 1, 65536, g.pix, MAX_LIST, &g.np))) return rc; break;
+        case OPT_PIXELS: if ((rc = cli_parse_whole_list("table", "--pixels", arg, 1, 65536, g.pix, MAX_LIST, &g.np))) return rc; break;
         case OPT_PAIRS: if ((rc = cli_parse_size("table", "--pairs", arg, 1, 10000, &g.pairs))) return rc; break;
         case OPT_FORMAT: if ((rc = cli_parse_format_list("table", arg, fs, &nf))) return rc; break;
         case CLI_ID_JSON: d.json = arg; break;

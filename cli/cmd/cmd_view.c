@@ -223,7 +223,7 @@ static int save_screenshot(view_state *v, view_window *win, const char *path)
     if (!view_window_read(win, px, v->w, v->h)) /* a scaled window: the image itself */
         memcpy(px, v->out, (size_t)v->w * (size_t)v->h * 3);
     image_rgb8 im = {v->w, v->h, px};
-    int rc = output_commit("view", path, image_write_png, &im);
+    int rc = output_commit_now("view", path, image_write_png, &im);
     free(px);
     return rc;
 }

@@ -94,6 +94,7 @@ int fixed_render_main(const char *cmd, const render_request *req, int fpu, const
     int rc = check_options(cmd, req, fpu, out, normals_out, costs, &k);
     if (rc || cli_args_only)
         return rc;
+    output_input(scene);
     if ((rc = output_check(cmd, out)) || (rc = report_check(cmd, d)))
         return rc;
     nrm_scene *s;

@@ -26,7 +26,7 @@ static int parse_list(const char *cmd, const char *list, targets_read *out)
         return 0;
     }
     char buf[256];
-    if (!*list || strlen(list) >= sizeof buf)
+    if (!*list || strlen(list) >= sizeof buf || list[0] == ',' || list[strlen(list) - 1] == ',' || strstr(list, ",,"))
         return cli_fail(EXIT_USAGE, cmd, "bad --target '%s': a target, all, or targets joined by commas", list);
     strcpy(buf, list);
     for (char *save = NULL, *name = strtok_r(buf, ",", &save); name; name = strtok_r(NULL, ",", &save)) {
@@ -35,6 +35,9 @@ static int parse_list(const char *cmd, const char *list, targets_read *out)
         int rc = target_find(cmd, name, &out->t[out->n]);
         if (rc)
             return rc;
+        for (size_t i = 0; i < out->n; i++)
+            if (out->t[i] == out->t[out->n])
+                return cli_fail(EXIT_USAGE, cmd, "bad --target '%s': each target once", list);
         out->n++;
     }
     return 0;

@@ -1,4 +1,5 @@
-/* output_file.c - unnamed file then link, or temporary name then rename (see output_file.h). */
+/* output_file.c - unnamed file (or temporary name) staged, then linked or
+ * renamed into place when the command has succeeded (see output_file.h). */
 #define _GNU_SOURCE /* O_TMPFILE and linkat()'s flags */
 #include <dirent.h>
 #include <errno.h>
@@ -14,21 +15,73 @@
 #include "io/output_file.h"
 #include "opts/cli_opts.h"
 
-static char pending[PATH_MAX + 32]; /* the temporary file being written, for the signal handler */
-static volatile sig_atomic_t have_pending;
+#define OUTPUT_MAX 16 /* files one command writes (view's screenshots are placed one at a time) */
+#define TMP_LEN (PATH_MAX + 32)
+
+typedef struct staged {
+    const char *cmd, *path;
+    int fd;      /* the unnamed file, or -1 for the named temporary tmp[slot] */
+    int created; /* placed where nothing was: removed if a later one cannot be placed */
+} staged;
+static staged outs[OUTPUT_MAX];
+static int nouts;
+
+/* The named temporaries (path.tmpPID) that exist now, for the signal handler. */
+static char tmp[OUTPUT_MAX][TMP_LEN];
+static volatile sig_atomic_t tmp_live[OUTPUT_MAX];
+static int handlers_set;
+
+/* The outputs checked in this run (canonical names), and its input files. */
+static char checked[OUTPUT_MAX][TMP_LEN];
+static int nchecked;
+static struct { dev_t dev; ino_t ino; const char *path; } inputs[8];
+static int ninputs;
 
 static void on_signal(int sig)
 {
-    if (have_pending)
-        unlink(pending);
+    for (int i = 0; i < OUTPUT_MAX; i++)
+        if (tmp_live[i])
+            unlink(tmp[i]);
     signal(sig, SIG_DFL);
     raise(sig);
+}
+
+static void set_handlers(int on)
+{
+    if (on == handlers_set)
+        return;
+    handlers_set = on;
+    signal(SIGINT, on ? on_signal : SIG_DFL);
+    signal(SIGTERM, on ? on_signal : SIG_DFL);
+    signal(SIGHUP, on ? on_signal : SIG_DFL);
 }
 
 static const char *kind_of(mode_t m)
 {
     return S_ISLNK(m) ? "a symbolic link" : S_ISDIR(m) ? "a directory" : S_ISCHR(m) ? "a character device"
            : S_ISBLK(m) ? "a block device" : S_ISFIFO(m) ? "a FIFO" : S_ISSOCK(m) ? "a socket" : "not a regular file";
+}
+
+/* path's directory into dir, and its base name. */
+static const char *split(const char *path, char dir[PATH_MAX + 1])
+{
+    snprintf(dir, PATH_MAX + 1, "%s", path);
+    char *slash = strrchr(dir, '/');
+    if (!slash) snprintf(dir, PATH_MAX + 1, ".");
+    else if (slash == dir) dir[1] = '\0';
+    else *slash = '\0';
+    return slash ? strrchr(path, '/') + 1 : path;
+}
+
+/* A path or base name too long to create: 0 or the exit code. */
+static int name_fits(const char *cmd, const char *path)
+{
+    char dir[PATH_MAX + 1];
+    if (strlen(path) > PATH_MAX)
+        return cli_fail(EXIT_USAGE, cmd, "%.64s...: the output path is too long", path);
+    if (strlen(split(path, dir)) > NAME_MAX)
+        return cli_fail(EXIT_USAGE, cmd, "%.64s...: the file name is longer than %d bytes", path, NAME_MAX);
+    return 0;
 }
 
 /* Refuse to replace what is not a regular file, unless --force: 0 or the exit code. */
@@ -46,12 +99,7 @@ static int replaceable(const char *cmd, const char *path)
 static void remove_stale(const char *path)
 {
     char dir[PATH_MAX + 1];
-    snprintf(dir, sizeof dir, "%s", path);
-    char *slash = strrchr(dir, '/');
-    const char *base = slash ? slash + 1 : path;
-    if (!slash) snprintf(dir, sizeof dir, ".");
-    else if (slash == dir) dir[1] = '\0';
-    else *slash = '\0';
+    const char *base = split(path, dir);
     size_t bl = strlen(base);
     DIR *d = opendir(dir);
     if (!d)
@@ -69,103 +117,183 @@ static void remove_stale(const char *path)
     closedir(d);
 }
 
-int output_check(const char *cmd, const char *path)
-{
-    char dir[PATH_MAX + 1];
-    if (strlen(path) > PATH_MAX)
-        return cli_fail(EXIT_USAGE, cmd, "%.64s...: the output path is too long", path);
-    snprintf(dir, sizeof dir, "%s", path);
-    char *slash = strrchr(dir, '/');
-    if (!slash)
-        snprintf(dir, sizeof dir, ".");
-    else if (slash == dir)
-        dir[1] = '\0';
-    else
-        *slash = '\0';
-    if (access(dir, W_OK | X_OK) != 0)
-        return cli_fail(EXIT_CANTCREAT, cmd, "%s: cannot write there: %s", path, strerror(errno));
-    return replaceable(cmd, path);
-}
-
-/* Where the filesystem has O_TMPFILE (Linux 3.11, most local filesystems): an
- * unnamed file in path's directory, written through /proc/PID/fd/N and
- * linked in only when complete, so that even a KILL leaves nothing behind.
- * 1 when done (rc set), 0 when O_TMPFILE is not to be had here. */
-static int commit_unnamed(const char *path, int (*writer)(const char *, const void *, char *, size_t), const void *ctx,
-                          char *err, size_t errlen, int *rc)
+/* Whether a file can be created in dir: an unnamed one, or else a named probe beside path. */
+static int can_create(const char *dir, const char *path)
 {
 #ifdef O_TMPFILE
-    char dir[PATH_MAX + 1], proc[64];
-    snprintf(dir, sizeof dir, "%s", path);
-    char *slash = strrchr(dir, '/');
-    if (!slash) snprintf(dir, sizeof dir, ".");
-    else if (slash == dir) dir[1] = '\0';
-    else *slash = '\0';
     int fd = open(dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
-    if (fd < 0)
-        return 0;
-    snprintf(proc, sizeof proc, "/proc/%ld/fd/%d", (long)getpid(), fd); /* not self: gnuplot, a child, writes the plot */
-    *rc = writer(proc, ctx, err, errlen);
-    if (*rc == 0 && linkat(AT_FDCWD, proc, AT_FDCWD, path, AT_SYMLINK_FOLLOW) != 0) {
-        if (errno == EEXIST) { /* replace it: link beside it, then rename over it */
-            snprintf(pending, sizeof pending, "%s.tmp%ld", path, (long)getpid());
-            have_pending = 1;
-            unlink(pending);
-            if (linkat(AT_FDCWD, proc, AT_FDCWD, pending, AT_SYMLINK_FOLLOW) != 0 || rename(pending, path) != 0) {
-                snprintf(err, errlen, "cannot move into place: %s", strerror(errno));
-                unlink(pending);
-                *rc = 1;
-            }
-            have_pending = 0;
-        } else {
-            snprintf(err, errlen, "cannot link into place: %s", strerror(errno));
-            *rc = 1;
-        }
+    if (fd >= 0) {
+        close(fd);
+        return 1;
     }
-    close(fd);
-    return 1;
-#else
-    (void)path; (void)writer; (void)ctx; (void)err; (void)errlen; (void)rc;
-    return 0;
 #endif
+    char probe[TMP_LEN];
+    snprintf(probe, sizeof probe, "%s.tmp%ld", path, (long)getpid());
+    int pfd = open(probe, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (pfd < 0)
+        return 0;
+    close(pfd);
+    unlink(probe);
+    return 1;
+}
+
+void output_input(const char *path)
+{
+    struct stat st;
+    if (ninputs < (int)(sizeof inputs / sizeof inputs[0]) && path && stat(path, &st) == 0) {
+        inputs[ninputs].dev = st.st_dev;
+        inputs[ninputs].ino = st.st_ino;
+        inputs[ninputs++].path = path;
+    }
+}
+
+int output_check(const char *cmd, const char *path)
+{
+    char dir[PATH_MAX + 1], real[PATH_MAX + 1], canon[TMP_LEN];
+    int rc = name_fits(cmd, path);
+    if (rc)
+        return rc;
+    const char *base = split(path, dir);
+    if (access(dir, W_OK | X_OK) != 0)
+        return cli_fail(EXIT_CANTCREAT, cmd, "%s: cannot write there: %s", path, strerror(errno));
+    if (!can_create(dir, path))
+        return cli_fail(EXIT_CANTCREAT, cmd, "%s: cannot write there: %s", path, strerror(errno));
+    if ((rc = replaceable(cmd, path)))
+        return rc;
+    struct stat st;
+    for (int i = 0; i < ninputs && stat(path, &st) == 0; i++)
+        if (st.st_dev == inputs[i].dev && st.st_ino == inputs[i].ino)
+            return cli_fail(EXIT_USAGE, cmd, "%s: is also an input (%s), which an output does not overwrite", path, inputs[i].path);
+    if (!realpath(dir, real))
+        return cli_fail(EXIT_CANTCREAT, cmd, "%s: cannot write there: %s", path, strerror(errno));
+    snprintf(canon, sizeof canon, "%s/%s", real, base);
+    for (int i = 0; i < nchecked; i++)
+        if (strcmp(checked[i], canon) == 0)
+            return cli_fail(EXIT_USAGE, cmd, "%s: given twice as an output", path);
+    if (nchecked < OUTPUT_MAX)
+        snprintf(checked[nchecked++], TMP_LEN, "%s", canon);
+    return 0;
 }
 
 int output_commit(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),
                   const void *ctx)
 {
-    if (strlen(path) > PATH_MAX)
-        return cli_fail(EXIT_USAGE, cmd, "%.64s...: the output path is too long", path);
-    int rc0 = replaceable(cmd, path);
-    if (rc0)
-        return rc0;
+    int rc = name_fits(cmd, path);
+    if (rc || (rc = replaceable(cmd, path)))
+        return rc;
+    if (nouts == OUTPUT_MAX)
+        return cli_fail(EXIT_INTERNAL, cmd, "%s: more than %d outputs", path, OUTPUT_MAX);
     remove_stale(path);
-    char unnamed_err[256] = "";
-    int unnamed_rc = 0;
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
-    signal(SIGHUP, on_signal);
-    if (commit_unnamed(path, writer, ctx, unnamed_err, sizeof unnamed_err, &unnamed_rc)) {
-        signal(SIGINT, SIG_DFL);
-        signal(SIGTERM, SIG_DFL);
-        signal(SIGHUP, SIG_DFL);
-        return unnamed_rc ? cli_fail(EXIT_CANTCREAT, cmd, "%s: %s", path, unnamed_err) : 0;
+    staged *o = &outs[nouts];
+    *o = (staged){cmd, path, -1, 0};
+    snprintf(tmp[nouts], TMP_LEN, "%s.tmp%ld", path, (long)getpid());
+    set_handlers(1);
+    char err[256] = "", dir[PATH_MAX + 1];
+    split(path, dir);
+#ifdef O_TMPFILE
+    /* an unnamed file in path's directory (Linux 3.11, most local filesystems),
+     * written through /proc/PID/fd/N: a KILL leaves nothing behind */
+    o->fd = open(dir, O_TMPFILE | O_WRONLY | O_CLOEXEC, 0666);
+#endif
+    if (o->fd >= 0) {
+        char proc[64];
+        snprintf(proc, sizeof proc, "/proc/%ld/fd/%d", (long)getpid(), o->fd); /* not self: gnuplot, a child, writes the plot */
+        if ((rc = writer(proc, ctx, err, sizeof err)) != 0)
+            close(o->fd);
+    } else {
+        tmp_live[nouts] = 1;
+        if ((rc = writer(tmp[nouts], ctx, err, sizeof err)) != 0) {
+            unlink(tmp[nouts]);
+            tmp_live[nouts] = 0;
+        }
     }
-    snprintf(pending, sizeof pending, "%s.tmp%ld", path, (long)getpid());
-    have_pending = 1;
-    signal(SIGINT, on_signal);
-    signal(SIGTERM, on_signal);
-    signal(SIGHUP, on_signal);
-    char err[256] = "";
-    int rc = writer(pending, ctx, err, sizeof err);
-    if (rc == 0 && rename(pending, path) != 0) {
-        snprintf(err, sizeof err, "cannot rename into place: %s", strerror(errno));
-        rc = 1;
+    if (rc)
+        return cli_fail(EXIT_CANTCREAT, cmd, "%s: %s", path, err);
+    nouts++;
+    return 0;
+}
+
+/* Staged file i into place: 0, or 1 with err set. */
+static int place(int i, char *err, size_t errlen)
+{
+    staged *o = &outs[i];
+    if (o->fd < 0) {
+        struct stat st;
+        o->created = lstat(o->path, &st) != 0;
+        if (rename(tmp[i], o->path) != 0) {
+            snprintf(err, errlen, "cannot rename into place: %s", strerror(errno));
+            return 1;
+        }
+        tmp_live[i] = 0;
+        return 0;
     }
-    if (rc != 0)
-        unlink(pending);
-    have_pending = 0;
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    signal(SIGHUP, SIG_DFL);
-    return rc ? cli_fail(EXIT_CANTCREAT, cmd, "%s: %s", path, err) : 0;
+    char proc[64];
+    snprintf(proc, sizeof proc, "/proc/%ld/fd/%d", (long)getpid(), o->fd);
+    if (linkat(AT_FDCWD, proc, AT_FDCWD, o->path, AT_SYMLINK_FOLLOW) == 0) {
+        o->created = 1;
+        return 0;
+    }
+    if (errno != EEXIST) {
+        snprintf(err, errlen, "cannot link into place: %s", strerror(errno));
+        return 1;
+    }
+    /* replace it: link beside it, then rename over it */
+    unlink(tmp[i]);
+    tmp_live[i] = 1;
+    if (linkat(AT_FDCWD, proc, AT_FDCWD, tmp[i], AT_SYMLINK_FOLLOW) != 0 || rename(tmp[i], o->path) != 0) {
+        snprintf(err, errlen, "cannot move into place: %s", strerror(errno));
+        return 1;
+    }
+    tmp_live[i] = 0;
+    return 0;
+}
+
+/* Drop staged files from..nouts-1: close the unnamed ones, remove the named temporaries. */
+static void discard(int from)
+{
+    for (int i = from; i < nouts; i++) {
+        if (outs[i].fd >= 0)
+            close(outs[i].fd);
+        if (tmp_live[i])
+            unlink(tmp[i]);
+        tmp_live[i] = 0;
+    }
+    nouts = from;
+}
+
+/* Place staged files from..nouts-1 in order; on a failure, remove those
+ * this call created and drop the rest. */
+static int place_from(int from)
+{
+    char err[256];
+    for (int i = from; i < nouts; i++) {
+        if (place(i, err, sizeof err) == 0)
+            continue;
+        int rc = cli_fail(EXIT_CANTCREAT, outs[i].cmd, "%s: %s", outs[i].path, err);
+        for (int k = from; k < i; k++)
+            if (outs[k].created)
+                unlink(outs[k].path);
+        discard(from);
+        return rc;
+    }
+    discard(from);
+    return 0;
+}
+
+int output_commit_now(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),
+                      const void *ctx)
+{
+    int from = nouts, rc = output_commit(cmd, path, writer, ctx);
+    return rc ? rc : place_from(from);
+}
+
+int output_finish(int ok)
+{
+    int rc = 0;
+    if (ok)
+        rc = place_from(0);
+    discard(0);
+    set_handlers(0);
+    nchecked = ninputs = 0;
+    return rc;
 }

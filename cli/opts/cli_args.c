@@ -9,12 +9,17 @@
 #include <ctype.h>
 #include "cli.h"
 #include "nrm/raster.h"
+#include "opts/cli_opts.h"
 #include "progress.h"
+
+int cli_failed;
 
 int cli_fail(int code, const char *cmd, const char *fmt, ...)
 {
     va_list ap;
     progress_end();
+    cli_notes_drop();
+    cli_failed = 1;
     va_start(ap, fmt);
     fprintf(stderr, "shellrender%s%s: ", *cmd ? " " : "", cmd);
     vfprintf(stderr, fmt, ap);
@@ -234,6 +239,21 @@ int cli_parse_list(const char *cmd, const char *what, const char *s, double lo, 
         if (*p++ == '\0')
             return 0;
     }
+}
+
+int cli_parse_whole_list(const char *cmd, const char *what, const char *s, double lo, double hi, double *out,
+                         size_t cap, size_t *n)
+{
+    for (const char *p = s;; p++) { /* decimal digits only: no sign, point, exponent or 0x */
+        size_t len = strspn(p, "0123456789");
+        if (len == 0 || (p[len] != ',' && p[len] != '\0'))
+            return cli_fail(EXIT_USAGE, cmd, "bad %s '%s': expected up to %zu whole numbers from %g to %g, comma-separated",
+                            what, s, cap, lo, hi);
+        p += len;
+        if (!*p)
+            break;
+    }
+    return cli_parse_list(cmd, what, s, lo, hi, out, cap, n);
 }
 
 int cli_ends_with(const char *s, const char *suffix)

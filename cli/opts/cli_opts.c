@@ -10,16 +10,38 @@
 
 int cli_quiet, cli_force, cli_allow_outside_paths;
 
+/* Notes wait here until the step that issued them has succeeded (cli_notes_flush()). */
+static char notes[4096];
+static size_t notes_len;
+
+void cli_notes_flush(void)
+{
+    fwrite(notes, 1, notes_len, stderr);
+    notes_len = 0;
+}
+
+void cli_notes_drop(void)
+{
+    notes_len = 0;
+}
+
 void cli_note(const char *cmd, const char *fmt, ...)
 {
     if (cli_quiet)
         return;
+    char line[1024];
     va_list ap;
     va_start(ap, fmt);
-    fprintf(stderr, "shellrender %s: ", cmd);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    int n = snprintf(line, sizeof line, "shellrender %s: ", cmd);
+    if (n > 0 && (size_t)n < sizeof line)
+        vsnprintf(line + n, sizeof line - (size_t)n, fmt, ap);
     va_end(ap);
+    size_t len = strlen(line);
+    if (notes_len + len + 1 > sizeof notes)
+        cli_notes_flush();
+    memcpy(notes + notes_len, line, len);
+    notes[notes_len + len] = '\n';
+    notes_len += len + 1;
 }
 
 static size_t count_opts(const cli_command *cmd)
@@ -74,6 +96,9 @@ static int is_number_operand(const cli_command *cmd, char **argv, int i)
     return number_like && !(i > 1 && takes_value(cmd, argv[i - 1]));
 }
 
+/* The "--" put in by move_number_operands(), which no option takes as its value. */
+static const char inserted_end[] = "--";
+
 /* getopt reads "-1,0,0" as options: such operands move behind a "--",
  * before anything the user already put there. */
 static char **move_number_operands(const cli_command *cmd, int argc, char **argv)
@@ -88,7 +113,7 @@ static char **move_number_operands(const cli_command *cmd, int argc, char **argv
     for (int i = 1; i < end; i++)
         if (!is_number_operand(cmd, argv, i))
             out[n++] = argv[i];
-    out[n++] = "--";
+    out[n++] = (char *)inserted_end;
     for (int i = 1; i < end; i++)
         if (is_number_operand(cmd, argv, i))
             out[n++] = argv[i];
@@ -221,6 +246,11 @@ int cli_next(cli_parser *p, const char **arg)
                 p->renamed[p->nrenamed++] = o;
         }
         *arg = optarg;
+        if (o && optarg == inserted_end) {
+            p->rc = cli_fail(EXIT_USAGE, cmd->name, "option '--%s' needs a value (%s) (try 'shellrender %s --help')", o->name,
+                             o->metavar ? o->metavar : "VALUE", cmd->name);
+            return -1;
+        }
         if (o && o->arg == CLI_OPTARG && !optarg) {
             const char *next = optind < p->argc ? p->argv[optind] : NULL;
             const char *suffix = c == CLI_ID_JSON ? ".json" : c == CLI_ID_CSV ? ".csv" : NULL;
@@ -232,6 +262,10 @@ int cli_next(cli_parser *p, const char **arg)
                 if (next && next[0] != '-')
                     p->untaken = next;
             }
+        }
+        if (o && *arg && !**arg && o->metavar && strncmp(o->metavar, "FILE", 4) == 0) {
+            p->rc = cli_fail(EXIT_USAGE, cmd->name, "option '--%s' needs a file name, not an empty one", o->name);
+            return -1;
         }
         return c;
     }

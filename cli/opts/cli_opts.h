@@ -98,7 +98,12 @@ extern int cli_quiet;
 extern int cli_force;
 /* Set by --allow-outside-paths: a scene's buffer uris may leave its directory (gltf_check.h). */
 extern int cli_allow_outside_paths;
-/* A one-line note on stderr, "shellrender CMD: ..." (nothing under --quiet). */
+/* A one-line note on stderr, "shellrender CMD: ..." (nothing under --quiet),
+ * held until cli_notes_flush(): progress_begin() (the work starts) and
+ * cli_main() after a success flush them, cli_fail() drops them, so that an
+ * error is the one line. */
 void cli_note(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void cli_notes_flush(void);
+void cli_notes_drop(void);
 
 #endif

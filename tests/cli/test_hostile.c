@@ -518,6 +518,137 @@ static void test_size_with_space(void **state)
     assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 64);
 }
 
+/* --- a failed command writes nothing but its one line --- */
+
+/* A command line for sh ($S the binary, run in build/hostile/cli), the exit
+ * code, the text its one stderr line must hold (code 0: no error, and
+ * absent is not checked), and a file that must not exist afterwards. */
+typedef struct cli_case {
+    const char *cmd;
+    int code;
+    const char *needle, *absent;
+} cli_case;
+
+#define LONG_NAME "nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn" \
+                  "nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn" \
+                  "nnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnnn"
+#define BENCH_SHORT "bench --pixels 64 --angles 30 --rounds 1 --method nlerp"
+#define FRAMES_SHORT "bench --frames --size 8x8 --rounds 1 --method nlerp"
+
+static const cli_case cli_cases[] = {
+    /* 1: a later output's failure leaves no earlier one behind */
+    {"$S render --size 8x8 -o o.png --json=/proc/r.json", 73, "/proc/r.json", "o.png"},
+    {"$S render --size 8x8 -o o.png --normals-out " LONG_NAME ".exr", 64, "nnnn", "o.png"},
+    {"$S bake -o o.c --json=/proc/r.json", 73, "/proc/r.json", "o.c"},
+    {"$S diff -o h.png --json=/proc/r.json A.png B.png", 73, "/proc/r.json", "h.png"},
+    {"$S render --size 8x8 -o o.png --json >/dev/full", 73, "stdout: write error", "o.png"},
+    /* 2: an empty FILE */
+    {"$S render --size 8x8 -o o.png --json=", 64, "'--json'", "o.png"},
+    {"$S methods --csv=", 64, "'--csv'", NULL},
+    {"$S table --json=", 64, "'--json'", NULL},
+    {"$S compare --json=", 64, "'--json'", NULL},
+    {"$S scene --json=", 64, "'--json'", NULL},
+    {"$S " BENCH_SHORT " --csv=", 64, "'--csv'", NULL},
+    {"$S render --size 8x8 -o \"\"", 64, "'--output'", NULL},
+    /* 3: stdout's write errors */
+    {"$S normalize 1,2,3 >/dev/full", 73, "stdout: write error", NULL},
+    {"$S methods >/dev/full", 73, "stdout: write error", NULL},
+    {"$S table --pixels 64 --angles 45 --pairs 1 >/dev/full", 73, "stdout: write error", NULL},
+    {"$S scene --list >/dev/full", 73, "stdout: write error", NULL},
+    {"$S span --method nlerp --from 1,0,0 --to 0,1,0 --pixels 4 >/dev/full", 73, "stdout: write error", NULL},
+    /* 4: one path as two outputs, or an output over an input */
+    {"$S render --size 8x8 -o a.png --json=a.png", 64, "a.png", "a.png"},
+    {"$S render --size 8x8 -o same.exr --normals-out ./same.exr", 64, "same.exr", "same.exr"},
+    {"$S " BENCH_SHORT " --json=o.json --csv=o.json", 64, "o.json", "o.json"},
+    {"$S bake -o o.c --json=o.c", 64, "o.c", "o.c"},
+    {"$S diff -o A.png A.png B.png; rc=$?; cmp -s A.png A0.png || exit 99; exit $rc", 64, "A.png", NULL},
+    /* 5: outputs checked before the work */
+    {"$S diff -o nodir/h.png A.png B.png", 73, "nodir/h.png", NULL},
+    {"$S table --pixels 64 --angles 45 --pairs 1 --json=/proc/x.json", 73, "/proc/x.json", NULL},
+    /* 6: an image that is a FIFO */
+    {"timeout 20 $S diff A.png fifo.png", 66, "fifo.png", NULL},
+    /* 7: every scene before any timing */
+    {"$S " FRAMES_SHORT " sphere-coarse nonexist.gltf", 66, "nonexist.gltf", NULL},
+    /* 8: whole numbers */
+    {"$S " FRAMES_SHORT " --threads 1.5 sphere-coarse", 64, "'1.5'", NULL},
+    {"$S " FRAMES_SHORT " --threads 0x10 sphere-coarse", 64, "'0x10'", NULL},
+    {"$S table --pixels 64.5 --angles 45 --pairs 1", 64, "'64.5'", NULL},
+    /* 9: no note before an error */
+    {"$S render far.gltf --size 8x8 -o o.png", 65, "far.gltf", "o.png"},
+    /* 10: conflicting or incomplete options */
+    {"$S render --pipeline integer --format f32 -o o.png", 64, "f32", "o.png"},
+    {"$S methods --target m0,", 64, "'m0,'", NULL},
+    {"$S methods --target m0,m0", 64, "'m0,m0'", NULL},
+    {"$S normalize 1,2,3 --method", 64, "option '--method' needs a value", NULL},
+    /* and on success, every output in place */
+    {"$S render --size 8x8 -o ok.png --json=ok.json >/dev/null && test -s ok.png && test -s ok.json", 0, NULL, NULL},
+};
+
+static void read_text(const char *path, char *buf, size_t n)
+{
+    FILE *f = fopen(path, "r");
+    size_t k = f ? fread(buf, 1, n - 1, f) : 0;
+    buf[k] = '\0';
+    if (f) fclose(f);
+}
+
+static void test_failures_write_nothing(void **state)
+{
+    (void)state;
+    char sub[512], bin[4096], data[4096], cmd[16384];
+    snprintf(sub, sizeof sub, "%s/cli", dir);
+    mkdir("build", 0755);
+    mkdir(dir, 0755);
+    mkdir(sub, 0755);
+    assert_non_null(realpath(binary(), bin));
+    assert_non_null(realpath(getenv("SHELLRENDER_DATA") ? getenv("SHELLRENDER_DATA") : "data", data));
+    const char *env = "cd '%s' && S='%s' SHELLRENDER_DATA='%s' sh -c '%s' >out.txt 2>err.txt";
+    /* the inputs: two small images, a FIFO, a scene too far to frame (positions at 3e38, no camera) */
+    snprintf(cmd, sizeof cmd, env, sub, bin, data,
+             "rm -f ./*; $S render --size 8x8 -o A.png && cp A.png A0.png && $S render --size 8x8 --method nlerp -o B.png"
+             " && mkfifo fifo.png");
+    assert_int_equal(system(cmd), 0);
+    static const float far[9] = {0, 0, 0, 3e38f, 0, 0, 0, 3e38f, 0};
+    unsigned char bin44[44];
+    triangle_bin(bin44);
+    memcpy(bin44, far, sizeof far);
+    snprintf(cmd, sizeof cmd, "%s/cli/far.bin", dir);
+    FILE *f = fopen(cmd, "wb");
+    assert_non_null(f);
+    fwrite(bin44, 1, sizeof bin44, f);
+    fclose(f);
+    put_tri_uri("cli/far.gltf", "far.bin", "44");
+    int failed = 0;
+    for (size_t i = 0; i < sizeof cli_cases / sizeof cli_cases[0]; i++) {
+        const cli_case *c = &cli_cases[i];
+        snprintf(cmd, sizeof cmd, env, sub, bin, data, c->cmd);
+        int st = system(cmd), code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+        char err[4096], out[4096], path[1024];
+        snprintf(path, sizeof path, "%s/err.txt", sub);
+        read_text(path, err, sizeof err);
+        snprintf(path, sizeof path, "%s/out.txt", sub);
+        read_text(path, out, sizeof out);
+        size_t len = strlen(err);
+        int one_line = len > 0 && err[len - 1] == '\n' && strchr(err, '\n') == err + len - 1;
+        int ok = code == c->code;
+        if (c->code)
+            ok = ok && one_line && strstr(err, c->needle) && !*out;
+        if (c->absent) {
+            snprintf(path, sizeof path, "%s/%s", sub, c->absent);
+            ok = ok && access(path, F_OK) != 0;
+        }
+        if (!ok) {
+            printf("exit %d (not %d): %s\n  stderr: [%.400s]\n  stdout: [%.200s]\n", code, c->code, c->cmd, err, out);
+            failed++;
+        }
+        snprintf(cmd, sizeof cmd, "cd '%s' && rm -f o.png o.c h.png a.png same.exr o.json ok.png ok.json", sub);
+        if (system(cmd) != 0)
+            failed++;
+    }
+    if (failed)
+        fail_msg("%d failed commands wrote more than their one line, or exited otherwise", failed);
+}
+
 int main(int argc, char **argv)
 {
     if (argc == 3 && strcmp(argv[1], "--write") == 0) {
@@ -539,6 +670,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_hostile_inputs),
         cmocka_unit_test(test_size_with_space),
+        cmocka_unit_test(test_failures_write_nothing),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
