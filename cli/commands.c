@@ -39,6 +39,7 @@ static void usage(FILE *f)
 static int run(size_t i, int argc, char **argv)
 {
     cli_failed = 0;
+    output_stage();
     int rc = commands[i].run(argc, argv);
     if (!cli_failed && (fflush(stdout) != 0 || ferror(stdout)))
         rc = cli_fail(EXIT_CANTCREAT, argv[0], "stdout: write error");

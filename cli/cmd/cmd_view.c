@@ -295,6 +295,7 @@ static int run(view_state *v, size_t frames, const char *screenshot)
     }
     if (v->g)
         glref_release(v->g);
+    cli_notes_flush(); /* the window is up: the scene's notes now, not when it closes */
     int rc = frame(v, win, 1), shots = 0;
     for (size_t done = 1; !rc && (frames == 0 || done < frames); done++) {
         view_input in;

@@ -25,6 +25,7 @@ typedef struct staged {
 } staged;
 static staged outs[OUTPUT_MAX];
 static int nouts;
+static int staging; /* output_stage(): a command's outputs wait for output_finish() */
 
 /* The named temporaries (path.tmpPID) that exist now, for the signal handler. */
 static char tmp[OUTPUT_MAX][TMP_LEN];
@@ -175,6 +176,8 @@ int output_check(const char *cmd, const char *path)
     return 0;
 }
 
+static int place_from(int from);
+
 int output_commit(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),
                   const void *ctx)
 {
@@ -210,7 +213,7 @@ int output_commit(const char *cmd, const char *path, int (*writer)(const char *,
     if (rc)
         return cli_fail(EXIT_CANTCREAT, cmd, "%s: %s", path, err);
     nouts++;
-    return 0;
+    return staging ? 0 : place_from(nouts - 1); /* a tool's file, outside a command: placed at once */
 }
 
 /* Staged file i into place: 0, or 1 with err set. */
@@ -284,11 +287,14 @@ int output_commit_now(const char *cmd, const char *path, int (*writer)(const cha
                       const void *ctx)
 {
     int from = nouts, rc = output_commit(cmd, path, writer, ctx);
-    return rc ? rc : place_from(from);
+    return rc || !staging ? rc : place_from(from);
 }
+
+void output_stage(void) { staging = 1; }
 
 int output_finish(int ok)
 {
+    staging = 0;
     int rc = 0;
     if (ok)
         rc = place_from(0);

@@ -25,14 +25,17 @@ int output_check(const char *cmd, const char *path);
 /* An input file of this run (nothing if it does not exist), for output_check(). */
 void output_input(const char *path);
 
-/* Write `path` through writer(tmp_path, ctx, err, errlen) (0 on success) and
- * stage it: nothing is at path until output_finish().  Returns 0, or an exit
- * code after printing one line naming the file. */
+/* Write `path` through writer(tmp_path, ctx, err, errlen) (0 on success);
+ * after output_stage() staged, nothing at path until output_finish(), else
+ * (a tool outside cli_main()) placed at once.  Returns 0, or an exit code
+ * after printing one line naming the file. */
 int output_commit(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),
                   const void *ctx);
 /* The same, placed at once (view's screenshots, taken while it runs). */
 int output_commit_now(const char *cmd, const char *path, int (*writer)(const char *, const void *, char *, size_t),
                       const void *ctx);
+/* Before a command (cli_main()): its outputs wait for output_finish(). */
+void output_stage(void);
 /* Once, after the command (cli_main()): ok, every staged file linked or
  * renamed into place in order, and where one cannot be, the files this run
  * created removed and 73 after one line; not ok, every staged file dropped.
