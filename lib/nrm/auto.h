@@ -40,12 +40,22 @@ nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad,
 void nrm_auto_plan_destroy(nrm_auto_plan *p);
 /* The candidate (index into nrm_auto_candidates()) for a span of M pixels
  * whose endpoints are psi radians apart (M <= 16384: the rasterizer's spans
- * are shorter).  unit_endpoints = 0 when the nlerp endpoints are not unit
+ * are shorter; a longer one takes the 16384-pixel cell, whose bound does
+ * not cover it), a NaN psi or one beyond pi taken as pi (the widest cell; a
+ * negative psi is the first).  unit_endpoints = 0 when the nlerp endpoints are not unit
  * (perspective's N/w): then newton and taylor, whose bounds assume unit
  * endpoints, are not chosen.  length_ratio = |Nb| / |Na| of the endpoints as
  * nlerp sees them: the further from 1, the further Phong's lerp is from the
  * slerp-type models, which a non-nlerp pick must then still fit. */
 size_t nrm_auto_pick(const nrm_auto_plan *p, double psi, size_t M, int unit_endpoints, double length_ratio);
+/* The same for a caller that rounds the endpoints to a fixed format as they
+ * are, unequal lengths and all (the software rasterizer's span stage): a
+ * fixed-format nlerp pick, whose bound holds for unit endpoints, must then
+ * meet the budget with that bound times the length ratio (or its inverse,
+ * whichever is larger), else the cheapest f32 nlerp candidate that meets it
+ * serves.  The integer pipeline's plans take nrm_auto_pick(): their
+ * endpoints' lengths are bounded by the plan's own cells. */
+size_t nrm_auto_pick_quantized(const nrm_auto_plan *p, double psi, size_t M, int unit_endpoints, double length_ratio);
 const nrm_kernel *nrm_auto_plan_candidate(const nrm_auto_plan *p, size_t i);
 /* The number of cells where no candidate met the budget. */
 size_t nrm_auto_plan_unmet(const nrm_auto_plan *p);

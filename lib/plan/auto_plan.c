@@ -13,9 +13,10 @@
 struct nrm_auto_plan {
     nrm_kernel cand[NRM_AUTO_MAX_CANDIDATES];
     size_t ncand;
-    /* [endpoints unit][any candidate, nlerp only]: see nrm_auto_pick() */
-    unsigned char pick[2][2][NRM_PSI_BINS][NRM_M_BINS];
-    float bound[2][NRM_PSI_BINS][NRM_M_BINS]; /* of the "any candidate" pick */
+    /* [endpoints unit][any candidate, nlerp only, f32 nlerp only]: see nrm_auto_pick() and
+     * nrm_auto_pick_quantized(); the bounds of the first two */
+    unsigned char pick[2][3][NRM_PSI_BINS][NRM_M_BINS];
+    float bound[2][2][NRM_PSI_BINS][NRM_M_BINS];
     double tol, w;
     size_t unmet;
 };
@@ -119,14 +120,15 @@ static int near_unit_only(const nrm_kernel *c)
 
 /* The cheapest candidate meeting tol in a cell (or the tightest), and its bound. */
 static size_t choose(const nrm_auto_plan *p, const nrm_auto_costs *costs, double tol, size_t pb, size_t mb,
-                     const double *gap, int unit, int only_nlerp, double *bound, int *met)
+                     const double *gap, int unit, int only_nlerp, int only_f32, double *bound, int *met)
 {
     int k = (int)mb / 2; /* the cost sample nearest the cell's spans: 4^(k+1) against 2^(mb+1) */
     if (k >= NRM_AUTO_COST_SPANS) k = NRM_AUTO_COST_SPANS - 1;
     size_t best = 0, tightest = 0;
     double best_cost = INFINITY, tight = INFINITY;
     for (size_t i = 0; i < p->ncand && i < costs->n; i++) {
-        if ((!unit && near_unit_only(&p->cand[i])) || (only_nlerp && p->cand[i].method.span != NRM_SPAN_NLERP))
+        if ((!unit && near_unit_only(&p->cand[i])) || (only_nlerp && p->cand[i].method.span != NRM_SPAN_NLERP) ||
+            (only_f32 && p->cand[i].format != NRM_FORMAT_F32))
             continue;
         double b = cell_bound(&p->cand[i], pb, mb, gap, p->w);
         if (b < tight) { tight = b; tightest = i; }
@@ -156,14 +158,14 @@ nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad,
             for (int md = 0; md < NRM_MODEL_COUNT; md++)
                 gap[md] = nrm_error_cell_gap_((nrm_model)md, pb, mb);
             for (int unit = 0; unit < 2; unit++)
-                for (int only_nlerp = 0; only_nlerp < 2; only_nlerp++) {
+                for (int v = 0; v < 3; v++) { /* any candidate, nlerp only, f32 nlerp only */
                     double b = INFINITY;
                     int met;
-                    size_t c = choose(p, costs, tol_rad, pb, mb, gap, unit, only_nlerp, &b, &met);
-                    p->pick[unit][only_nlerp][pb][mb] = (unsigned char)c;
-                    if (!only_nlerp)
-                        p->bound[unit][pb][mb] = (float)b;
-                    p->unmet += unit && !only_nlerp && !met;
+                    size_t c = choose(p, costs, tol_rad, pb, mb, gap, unit, v > 0, v == 2, &b, &met);
+                    p->pick[unit][v][pb][mb] = (unsigned char)c;
+                    if (v < 2)
+                        p->bound[unit][v][pb][mb] = (float)b;
+                    p->unmet += unit && v == 0 && !met;
                 }
         }
     return p;
@@ -171,11 +173,21 @@ nrm_auto_plan *nrm_auto_plan_create(const nrm_auto_costs *costs, double tol_rad,
 
 void nrm_auto_plan_destroy(nrm_auto_plan *p) { free(p); }
 
+/* The plan's cell for a span: a psi that is NaN or beyond pi in the last bin, as pi; M past the table in its last. */
+static void cell_of(double psi, size_t M, size_t *pb, size_t *mb)
+{
+    if (!(psi <= M_PI))
+        psi = M_PI;
+    *mb = nrm_m_bin_(M < 2 ? 2 : M > NRM_ERROR_MODEL_MAX_M ? NRM_ERROR_MODEL_MAX_M : M);
+    *pb = nrm_psi_bin_(psi * (180.0 / M_PI));
+    if (*mb >= NRM_M_BINS) *mb = NRM_M_BINS - 1;
+}
+
 size_t nrm_auto_pick(const nrm_auto_plan *p, double psi, size_t M, int unit_endpoints, double length_ratio)
 {
-    size_t mb = nrm_m_bin_(M < 2 ? 2 : M), pb = nrm_psi_bin_(psi * (180.0 / M_PI));
+    size_t pb, mb;
+    cell_of(psi, M, &pb, &mb);
     int u = unit_endpoints ? 1 : 0;
-    if (mb >= NRM_M_BINS) mb = NRM_M_BINS - 1;
     size_t c = p->pick[u][0][pb][mb];
     if (p->cand[c].method.span == NRM_SPAN_NLERP)
         return c;
@@ -185,7 +197,22 @@ size_t nrm_auto_pick(const nrm_auto_plan *p, double psi, size_t M, int unit_endp
      * models are that much further from it. */
     double r = length_ratio >= 1 ? length_ratio : 1 / length_ratio, q = sqrt(r);
     double extra = psi < 3.1 ? 2 * tan(0.5 * psi) * (q - 1) / (q + 1) : INFINITY;
-    return p->bound[u][pb][mb] + extra <= p->tol ? c : p->pick[u][1][pb][mb];
+    return p->bound[u][0][pb][mb] + extra <= p->tol ? c : p->pick[u][1][pb][mb];
+}
+
+size_t nrm_auto_pick_quantized(const nrm_auto_plan *p, double psi, size_t M, int unit_endpoints, double length_ratio)
+{
+    size_t c = nrm_auto_pick(p, psi, M, unit_endpoints, length_ratio), pb, mb;
+    if (p->cand[c].format == NRM_FORMAT_F32 || p->cand[c].method.span != NRM_SPAN_NLERP)
+        return c;
+    cell_of(psi, M, &pb, &mb);
+    int u = unit_endpoints ? 1 : 0;
+    /* the fixed bound is for unit ends; ends of lengths a <= b (scaled to any common length) leave the lerp at least
+     * a / b times as long as unit ones would (the segment from Na to Nb a/|Nb| lies between it and the origin), and
+     * their rounding relative to it, and the turn of a rounded t, at most r = b/a times as large */
+    double r = length_ratio >= 1 ? length_ratio : 1 / length_ratio;
+    double b = c == p->pick[u][0][pb][mb] ? p->bound[u][0][pb][mb] : p->bound[u][1][pb][mb];
+    return r < INFINITY && b * r <= p->tol ? c : p->pick[u][2][pb][mb];
 }
 
 const nrm_kernel *nrm_auto_plan_candidate(const nrm_auto_plan *p, size_t i) { return i < p->ncand ? &p->cand[i] : NULL; }

@@ -226,11 +226,60 @@ static void test_choices_follow_the_budget(void **state)
     nrm_auto_plan_destroy(tight);
 }
 
+/* Where a fixed-format nlerp is the cheap candidate (on this machine it is
+ * not), the plan must still hold: the span stage rounds N/w endpoints of
+ * unequal lengths, whose shorter end keeps fewer bits than the unit ends
+ * the fixed bounds assume (nrm_auto_pick_quantized()).  near-antiparallel's
+ * edges lerp nearly opposite normals into ends at up to 4.4 times each
+ * other's length; q16.16 classical at 0.01 deg drew 0.0146 deg there
+ * before. */
+static void test_fixed_nlerp_picks_hold_on_unequal_ends(void **state)
+{
+    (void)state;
+    const int W = 200, H = 150;
+    const double tol = 0.01 * M_PI / 180;
+    nrm_scene *s = load_scene("data/near-antiparallel.gltf");
+    nrm_kernel cand[NRM_AUTO_MAX_CANDIDATES];
+    nrm_auto_costs cheap = {0};
+    cheap.n = nrm_auto_candidates(cand, NRM_AUTO_MAX_CANDIDATES);
+    int tried = 0;
+    for (int persp = 0; persp < 2; persp++) {
+        nrm_framebuffer *ref = nrm_framebuffer_create(W, H);
+        nrm_raster_options ro = {.kernel = {{NRM_SPAN_NLERP, NRM_ROBUST}, NRM_FORMAT_F32}, .perspective = persp, .threads = 2};
+        assert_int_equal(nrm_render(s, &ro, ref, NULL), NRM_OK);
+        for (size_t j = 0; j < cheap.n; j++) {
+            if (cand[j].format == NRM_FORMAT_F32 || cand[j].method.span != NRM_SPAN_NLERP)
+                continue;
+            for (size_t i = 0; i < cheap.n; i++)
+                for (int k = 0; k < NRM_AUTO_COST_SPANS; k++)
+                    cheap.ns[i][k] = i == j ? 1.0 : 2.0;
+            for (int wi = 0; wi < 2; wi++) {
+                double w = wi ? 16 : 1;
+                nrm_auto_plan *p = nrm_auto_plan_create(&cheap, tol, w);
+                nrm_framebuffer *fb = nrm_framebuffer_create(W, H);
+                nrm_raster_options o = {.kernel = {{NRM_SPAN_NLERP, NRM_CLASSICAL}, NRM_FORMAT_F32}, .perspective = persp, .threads = 2, .plan = p};
+                assert_int_equal(nrm_render(s, &o, fb, NULL), NRM_OK);
+                double got = worst_error(nrm_framebuffer_normals(fb), nrm_framebuffer_normals(ref), (size_t)W * H, w);
+                if (!(got <= tol))
+                    fail_msg("%s/%s cheapest, w %g, %s: worst %.4g deg over 0.01", nrm_method_name(cand[j].method),
+                             nrm_format_name(cand[j].format), w, persp ? "smooth" : "noperspective", got * 180 / M_PI);
+                nrm_framebuffer_destroy(fb);
+                nrm_auto_plan_destroy(p);
+                tried++;
+            }
+        }
+        nrm_framebuffer_destroy(ref);
+    }
+    assert_true(tried >= 8);
+    nrm_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_budget_holds_on_every_scene),
         cmocka_unit_test(test_choices_follow_the_budget),
+        cmocka_unit_test(test_fixed_nlerp_picks_hold_on_unequal_ends),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }

@@ -21,7 +21,7 @@ static nrm_kernel plan_pick(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, float la, fl
         psi = half < 1.0f ? fmin(M_PI, 2.0 * asinf(half) * (1 + 1e-6) + 1e-6) : M_PI;
     }
     int unit = fabsf(la * k - 1.0f) <= 1e-4f && fabsf(lb * k - 1.0f) <= 1e-4f;
-    size_t c = nrm_auto_pick(plan, psi, M, unit, la > 0 && lb > 0 ? (double)lb / la : 1.0);
+    size_t c = nrm_auto_pick_quantized(plan, psi, M, unit, la > 0 && lb > 0 ? (double)lb / la : 1.0);
     b->auto_spans[c]++;
     b->auto_pixels[c] += M;
     return *nrm_auto_plan_candidate(plan, c);
