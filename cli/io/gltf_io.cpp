@@ -261,6 +261,15 @@ void drop_degenerate(std::vector<uint32_t> &idx)
     idx.shrink_to_fit();
 }
 
+/* Light `index` of the file into the scene, or a failure naming it. */
+void add_light(nrm_scene *s, const nrm_light &l, size_t index)
+{
+    if (nrm_status st = nrm_scene_add_light(s, &l))
+        fail(st == NRM_E_NOMEM ? std::string("out of memory")
+                               : "light " + std::to_string(index) + " has a colour, intensity, position or direction that is not finite",
+             st);
+}
+
 nrm_material map_material(const tinygltf::Model &m, int index)
 {
     nrm_material out = {{0.04f, 0.04f, 0.04f}, {0.8f, 0.8f, 0.8f}, {0.2f, 0.2f, 0.2f}, 32.0f, 1}; /* glTF's default material: single-sided */
@@ -319,7 +328,8 @@ struct loader {
     nrm_scene *s;
     gltf_report *rep;
     std::vector<char> on_path;
-    std::vector<nrm_light> point_lights; // attenuated once the bounds are known
+    struct point_light { nrm_light light; size_t index; };
+    std::vector<point_light> point_lights; // attenuated once the bounds are known
 
     void mesh(const tinygltf::Mesh &mesh, const float world[16])
     {
@@ -360,8 +370,8 @@ struct loader {
                          std::to_string(vc) + " positions");
             }
             nrm_material mat = map_material(m, p.material);
-            if (nrm_scene_add_material(s, &mat) != NRM_OK)
-                fail("out of memory", NRM_E_NOMEM);
+            if (nrm_status ms = nrm_scene_add_material(s, &mat))
+                fail(ms == NRM_E_NOMEM ? std::string("out of memory") : "mesh '" + mesh.name + "' has a material with a colour or shininess that is not finite", ms);
             nrm_status st = nrm_scene_add_mesh(s, pos.data(), nrm.empty() ? nullptr : nrm.data(), vc, idx.data(),
                                                idx.size() / 3, world, (uint32_t)(s->material_count - 1));
             if (st != NRM_OK)
@@ -439,8 +449,8 @@ struct loader {
                 l.color[k] = (float)((L.color.size() == 3 ? L.color[k] : 1.0) * L.intensity);
             l.position = nrm_mat4_point(world, nrm_v3(0, 0, 0));
             l.direction = nrm_normalize_robust(nrm_mat4_dir(world, nrm_v3(0, 0, -1)));
-            if (l.type == NRM_LIGHT_POINT) point_lights.push_back(l);
-            else if (nrm_scene_add_light(s, &l) != NRM_OK) fail("out of memory", NRM_E_NOMEM);
+            if (l.type == NRM_LIGHT_POINT) point_lights.push_back({l, li});
+            else add_light(s, l, li);
             rep->lights_from_file++;
         }
         for (int child : n.children)
@@ -556,11 +566,11 @@ extern "C" nrm_status gltf_load_with(const char *path, const gltf_policy *policy
         nrm_vec3 lo, hi;
         nrm_scene_bounds(s, &lo, &hi);
         nrm_vec3 c = nrm_v3_scale(nrm_v3_add(lo, hi), 0.5f);
-        for (nrm_light l : L.point_lights) {
-            nrm_vec3 d = nrm_v3_sub(c, l.position);
+        for (auto l : L.point_lights) {
+            nrm_vec3 d = nrm_v3_sub(c, l.light.position);
             float d2 = std::fmax(nrm_v3_dot(d, d), 1e-6f);
-            for (int k = 0; k < 3; k++) l.color[k] /= d2;
-            if (nrm_scene_add_light(s, &l) != NRM_OK) fail("out of memory", NRM_E_NOMEM);
+            for (int k = 0; k < 3; k++) l.light.color[k] /= d2;
+            add_light(s, l.light, l.index);
         }
         if (s->has_camera && !(s->camera.zfar > s->camera.znear)) { // infinite: bound the scene
             nrm_vec3 ext = nrm_v3_sub(hi, lo);

@@ -164,9 +164,12 @@ static double parabola_offset(double psi, size_t M)
 
 double nrm_model_gap(nrm_model md, double psi, size_t M)
 {
+    if (!(psi >= 0.0 && psi <= M_PI)) /* NaN too */
+        return NAN;
     switch (md) {
     case NRM_MODEL_NLERP: return 0.0;
-    case NRM_MODEL_DYADIC: return slerp_gap(psi) + psi * dyadic_offset(M);
+    case NRM_MODEL_DYADIC: /* its offset takes a walk over the M pixels' bisection */
+        return M > NRM_MODEL_GAP_MAX_DYADIC_M ? NAN : slerp_gap(psi) + psi * dyadic_offset(M);
     case NRM_MODEL_PARABOLA: return slerp_gap(psi) + parabola_offset(psi, M);
     case NRM_MODEL_SLERP:
     case NRM_MODEL_COUNT:

@@ -65,7 +65,7 @@ static double plane_lsb(nrm_format f, double psi)
 
 /* nlerp with the exact normalizer, unit endpoints: the lerp (fixed_span.c)
  * is a + t'(b - a) with t' = t_i in Q30 (|t' - t| <= 2^-31), each component
- * rounded to 2^-(F+14), then normalized within 0.5 + 2^-16 LSB.  nlerp turns
+ * rounded to 2^-(F+14), then normalized within 0.5001 LSB.  nlerp turns
  * at the rate sin psi/|L|^2 and a rounding of |E| turns it by |E|/|L|, |L|
  * least at the pixel nearest t = 1/2 (as error_model.c's nlerp_direction()):
  * 2^F (2^-31 sin psi/Lmin^2 + sqrt 3 2^-(F+15)/Lmin) LSB more, at most the 2
@@ -179,7 +179,8 @@ double nrm_fx_bound_dichotomy_(nrm_format f, nrm_method m, double psi, size_t M)
 double nrm_fx_error_bound(nrm_format f, nrm_method m, double psi, size_t M)
 {
     const nrm_method_info *r = nrm_method_info_of(m);
-    if (f == NRM_FORMAT_F32 || !nrm_format_supports(f, m) || M == 0 || !r || !r->fixed_bound)
+    if (f == NRM_FORMAT_F32 || !nrm_format_supports(f, m) || M == 0 || M > ((size_t)1 << 20) || !r || !r->fixed_bound ||
+        !(psi >= 0.0 && psi <= M_PI)) /* the domain the bounds are stated for; NaN too */
         return -1.0;
     return r->fixed_bound(f, m, psi, M);
 }

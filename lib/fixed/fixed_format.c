@@ -17,8 +17,10 @@ static int same(const char *a, const char *b) /* strcmp() == 0, without libc: th
 
 nrm_status nrm_format_parse(const char *name, nrm_format *out)
 {
+    if (!name || !out)
+        return NRM_E_ARG;
     for (int f = 0; f < NRM_FORMAT_COUNT; f++)
-        if (name && same(name, names[f])) { *out = (nrm_format)f; return NRM_OK; }
+        if (same(name, names[f])) { *out = (nrm_format)f; return NRM_OK; }
     return NRM_E_UNKNOWN;
 }
 

@@ -47,7 +47,11 @@ extern "C" {
 nrm_status nrm_error_model(nrm_method m, double psi, size_t M, nrm_span_error *bound);
 
 /* The exact-arithmetic part alone: max over the M pixels of the angle between
- * model md and nlerp (radians; an upper bound, tight as M grows). */
+ * model md and nlerp (radians; an upper bound, tight as M grows), for
+ * 0 <= psi <= pi; NaN for a psi outside that (NaN included), and for the
+ * dyadic model on more than NRM_MODEL_GAP_MAX_DYADIC_M pixels (its offset
+ * is found pixel by pixel).  An unknown md is taken as slerp. */
+#define NRM_MODEL_GAP_MAX_DYADIC_M ((size_t)1 << 20)
 double nrm_model_gap(nrm_model md, double psi, size_t M);
 
 #ifdef __cplusplus

@@ -43,15 +43,19 @@ typedef struct nrm_fx3 { int32_t x, y, z; } nrm_fx3;
 int nrm_format_frac_bits(nrm_format f);
 /* "f32", "q2.13", "q16.16"; NULL if unknown. */
 const char *nrm_format_name(nrm_format f);
+/* One of those names, exactly as written; NRM_E_UNKNOWN
+ * otherwise, NRM_E_ARG for a NULL argument. */
 nrm_status nrm_format_parse(const char *name, nrm_format *out);
-/* Raw range of a fixed format: [raw_min, raw_max]. */
+/* Raw range of a fixed format: [raw_min, raw_max] (q16.16's for f32 or an
+ * unknown format). */
 int32_t nrm_format_raw_min(nrm_format f);
 int32_t nrm_format_raw_max(nrm_format f);
 /* Which methods run in which format: nrm_format_supports() in nrm/methods.h. */
 
 /* Normalize v (raw, format f) with normalizer m into *out (raw, format f).
- * Zero gives zero.  classical and robust: within 0.5 LSB + 2^-16 LSB of
- * exact for every representable input.  newton, taylor: their formulas for
+ * Zero gives zero.  classical and robust: within 0.5001 LSB of exact for
+ * every representable input (rounding plus the reciprocal square root's
+ * error: 0.50006 LSB the worst found in q16.16, 0.500004 in q2.13).  newton, taylor: their formulas for
  * N.N < 3, the exact result beyond.  NRM_E_UNSUPPORTED for other methods,
  * NRM_E_RANGE for raw components outside the format, NRM_E_ARG otherwise. */
 nrm_status nrm_fx_normalize(nrm_format f, nrm_normalizer m, nrm_fx3 v, nrm_fx3 *out);

@@ -1,8 +1,12 @@
 /* nrm/fixed_convert.h - float vectors to and from a fixed format's raw
  * values, for hosts that have floating point (the fixed core itself,
- * nrm/fixed.h, has none).  To raw: round to nearest, then saturate to the
- * format's range; NaN becomes 0.  f32 is not a fixed format: NRM_FORMAT_F32
- * converts with F = 0. */
+ * nrm/fixed.h, has none).  To raw: round to nearest, half away from zero as
+ * the fixed core rounds (whatever the FPU's rounding mode), then saturate to
+ * the format's range; NaN becomes 0, +-Inf the range's ends.  Back to float:
+ * exact where the raw value has at most 24 significant bits (every q2.13
+ * value, and q16.16's below 2^8 in magnitude, unit normals among them); a
+ * larger q16.16 value rounds to float's 24 bits (INT32_MAX reads 32768).
+ * f32 is not a fixed format: NRM_FORMAT_F32 converts with F = 0. */
 #ifndef NRM_FIXED_CONVERT_H
 #define NRM_FIXED_CONVERT_H
 

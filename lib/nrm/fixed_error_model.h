@@ -39,10 +39,13 @@ extern "C" {
 #endif
 
 /* Per-level relative error of a dichotomy polynomial as quantized to format f
- * (exhaustive over every z of the format in its domain); 0 for exact. */
+ * (exhaustive over every z of the format in its domain); 0 for exact
+ * dichotomy, and for a kind that is not a dichotomy or a format that is not
+ * fixed (no polynomial: nothing to add). */
 double nrm_fx_dichotomy_level_error(nrm_format f, nrm_span_kind kind);
 
-/* The bound above, in LSBs; a negative value if m does not run in f. */
+/* The bound above, in LSBs; a negative value if m does not run in f, or
+ * for M = 0, M > 2^20, or psi outside [0, pi] (NaN included). */
 double nrm_fx_error_bound(nrm_format f, nrm_method m, double psi, size_t M);
 
 #ifdef __cplusplus

@@ -23,14 +23,20 @@ extern "C" {
 
 typedef enum nrm_normal_weight { NRM_WEIGHT_UNIFORM, NRM_WEIGHT_AREA, NRM_WEIGHT_ANGLE, NRM_WEIGHT_MAX } nrm_normal_weight;
 
-/* (v1 - v2) x (v2 - v3): perpendicular to the face, length twice its area. */
+/* (v1 - v2) x (v2 - v3): perpendicular to the face, length twice its area;
+ * in float: Inf for edges beyond about 1e19, subnormal (fewer bits) for
+ * edges below about 1e-19 and 0 below about 1e-23, NaN where a coordinate
+ * is NaN. */
 nrm_vec3 nrm_face_normal(nrm_vec3 v1, nrm_vec3 v2, nrm_vec3 v3);
 
 /* Replace the mesh's normals (and vertices, which split where normals differ)
- * with face normals: every triangle gets its own three vertices. */
+ * with face normals: every triangle gets its own three vertices.  NRM_E_ARG
+ * for a NULL mesh, NRM_E_NOMEM when out of memory. */
 nrm_status nrm_mesh_flat_normals(nrm_mesh *m);
-/* Smooth normals with weighting w and crease angle crease_rad (pi: no crease).
- * Vertices at the same position are joined first, then split by normal. */
+/* Smooth normals with weighting w and crease angle crease_rad (pi or more:
+ * no crease; 0: only faces of one normal join).  Vertices at the same
+ * position are joined first, then split by normal.  NRM_E_ARG for a NULL
+ * mesh, an unknown w, or a negative or NaN crease_rad. */
 nrm_status nrm_mesh_smooth_normals(nrm_mesh *m, nrm_normal_weight w, double crease_rad);
 
 #ifdef __cplusplus

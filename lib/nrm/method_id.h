@@ -24,7 +24,9 @@ typedef enum nrm_span_kind { NRM_SPAN_NLERP, NRM_SPAN_LIST(NRM_ENUM_SPAN_) NRM_S
 /* A method: the span kind, and for nlerp the per-pixel normalizer. */
 typedef struct nrm_method {
     nrm_span_kind span;
-    nrm_normalizer norm; /* read only when span == NRM_SPAN_NLERP */
+    nrm_normalizer norm; /* used only when span == NRM_SPAN_NLERP, but every method must hold a
+                          * normalizer here: one out of range makes the method unknown to the kernels
+                          * (nrm_span(), nrm_fx_span(), nrm_format_supports()); the names ignore it */
 } nrm_method;
 
 /* The list's names: of a normalizer, of a span kind (nlerp's "nlerp"), and

@@ -18,8 +18,11 @@
  * They are for inputs near unit length; normalize others with classical,
  * robust or rsqrt.
  *
- * The error bounds quoted are relative errors of the length, measured
- * exhaustively over the domain (tests/normalize/test_normalize.c holds them). */
+ * The error bounds quoted are relative errors of the length.  Each 1/sqrt
+ * scale is checked on every normal d by `make verify` (docs/verify.md); a
+ * length adds the rounding of d and of the three products, and
+ * tests/normalize/test_normalize.c holds the lengths on random and extreme
+ * vectors. */
 #ifndef NRM_NORMALIZE_H
 #define NRM_NORMALIZE_H
 
@@ -59,7 +62,11 @@ static inline nrm_vec3 nrm_normalize_robust(nrm_vec3 v)
     return nrm_v3((float)(x / l), (float)(y / l), (float)(z / l));
 }
 
-/* classical: r = 1/sqrt(d), N*r.  <= 1.5 ulp length error. */
+/* classical: r = 1/sqrt(d), N*r.  r is within 1.5 ulp of 1/sqrt(d) for every
+ * normal d (make verify); with d's rounding (3u, u = 2^-24) and the
+ * products' (u), the length is within 2.25 ulp of 1 where the squares are
+ * normal floats, 2.75 where some are subnormal; the worst found are 1.52 and
+ * 1.63 ulp. */
 static inline nrm_vec3 nrm_normalize_classical(nrm_vec3 v)
 {
     float d = nrm_v3_dot(v, v);

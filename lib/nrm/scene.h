@@ -82,7 +82,13 @@ void nrm_scene_destroy(nrm_scene *s); /* NULL is a no-op */
 nrm_status nrm_scene_add_mesh(nrm_scene *s, const float *positions, const float *normals, size_t vertex_count,
                               const uint32_t *indices, size_t triangle_count, const float model[16],
                               uint32_t material);
+/* Copy a material in: NRM_E_ARG for NULL, a colour component that is not
+ * finite, or a shininess that is negative or not finite; NRM_E_NOMEM. */
 nrm_status nrm_scene_add_material(nrm_scene *s, const nrm_material *m);
+/* Copy a light in: NRM_E_ARG for NULL, an unknown type, a colour component
+ * that is not finite, a directional light's direction that is zero or not
+ * finite (it is used as given: pass it unit), or a point light's position
+ * that is not finite; NRM_E_NOMEM. */
 nrm_status nrm_scene_add_light(nrm_scene *s, const nrm_light *l);
 
 /* Which faces of mesh m are culled: 0 when its material draws both;

@@ -31,7 +31,8 @@ nrm_simd nrm_simd_best(void);
 int nrm_simd_supported(nrm_simd p);
 /* "portable", "sse2", "avx2", "avx512"; NULL for an unknown value. */
 const char *nrm_simd_name(nrm_simd p);
-/* Parse one of the names above; NRM_E_UNKNOWN otherwise. */
+/* Parse one of the names above; NRM_E_UNKNOWN otherwise, NRM_E_ARG for a
+ * NULL argument. */
 nrm_status nrm_simd_parse(const char *name, nrm_simd *out);
 
 /* Normalize n vectors in place with method m on the best path.

@@ -12,15 +12,21 @@
  * None of the slerp-type models equals nlerp, even in exact arithmetic.
  *
  * Endpoints: nlerp takes any finite endpoints (so that edge-interpolated,
- * unnormalized normals give GL's smooth shading).  The other methods first
+ * unnormalized normals give GL's smooth shading; where no component reaches
+ * 2^-101 both are first scaled by 2^37, exactly, so that their lerp keeps its
+ * bits).  The other methods first
  * normalize both endpoints with nrm_normalize_robust().  Degenerate pairs:
  *   identical (Na = Nb)      every pixel is Na: exactly Na normalized, in
  *                            every format, for every method but nlerp; nlerp
  *                            normalizes its lerp, within 1e-6 rad of Na;
  *   antiparallel (Na+Nb = 0) the plane of rotation is taken through the fixed
  *                            perpendicular nrm_perpendicular(Na); every
- *                            slerp-type method gives a finite unit-length
- *                            path from Na to Nb.  nlerp's lerp goes through
+ *                            slerp-type method gives a finite path from Na
+ *                            to Nb, unit where the method is unit by design
+ *                            (the parabola's length is off by up to 0.134,
+ *                            the paper's dichotomy's by 0.011; in q2.13 the
+ *                            angular recurrence's accumulated error can
+ *                            saturate its components).  nlerp's lerp goes through
  *                            the zero vector (its normalizer returns it as
  *                            zero at t = 1/2) and is short near it, |1 - 2t|:
  *                            each normalizer keeps its own error there, which
@@ -70,7 +76,9 @@ nrm_status nrm_span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_
 
 /* The fixed unit perpendicular used for antiparallel endpoints: n x e, where e
  * is the axis of n's smallest-magnitude component (the first on ties), normalized.
- * n must be unit; the result is exactly orthogonal to within 1 ulp. */
+ * n must be unit; the result is exactly orthogonal to within 1 ulp.  A zero n
+ * gives zero, a NaN or infinite component NaN; a tiny one still a unit
+ * vector. */
 nrm_vec3 nrm_perpendicular(nrm_vec3 n);
 
 #ifdef __cplusplus

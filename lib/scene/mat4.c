@@ -27,6 +27,8 @@ int nrm_mat4_invert(float out[16], const float m[16])
     double a[4][8];
     for (int r = 0; r < 4; r++)
         for (int c = 0; c < 4; c++) {
+            if (!isfinite(m[c * 4 + r]))
+                return 0;
             a[r][c] = m[c * 4 + r];
             a[r][c + 4] = r == c;
         }
@@ -51,8 +53,12 @@ int nrm_mat4_invert(float out[16], const float m[16])
     return 1;
 }
 
+static int finite_v3(nrm_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
+
 int nrm_mat4_look_at(float out[16], nrm_vec3 eye, nrm_vec3 target, nrm_vec3 up)
 {
+    if (!finite_v3(eye) || !finite_v3(target) || !finite_v3(up))
+        return 0;
     nrm_vec3 f = nrm_normalize_robust(nrm_v3_sub(target, eye));
     nrm_vec3 s = nrm_normalize_robust(nrm_v3_cross(f, up));
     if (nrm_v3_dot(f, f) == 0.0f || nrm_v3_dot(s, s) == 0.0f)

@@ -81,6 +81,8 @@ static void face_normals(const nrm_mesh *m, nrm_vec3 *fn, double *area)
 
 nrm_status nrm_mesh_flat_normals(nrm_mesh *m)
 {
+    if (!m)
+        return NRM_E_ARG;
     size_t n = 3 * m->triangle_count;
     corner *c = malloc(n * sizeof *c);
     nrm_vec3 *fn = malloc(m->triangle_count * sizeof *fn);
@@ -124,6 +126,8 @@ static double corner_weight(nrm_normal_weight w, const nrm_mesh *m, size_t t, in
 
 nrm_status nrm_mesh_smooth_normals(nrm_mesh *m, nrm_normal_weight w, double crease_rad)
 {
+    if (!m || (unsigned)w > NRM_WEIGHT_MAX || !(crease_rad >= 0)) /* NaN too */
+        return NRM_E_ARG;
     size_t T = m->triangle_count, V = m->vertex_count, n = 3 * T;
     nrm_vec3 *fn = malloc(T * sizeof *fn);
     double *area = malloc(T * sizeof *area);

@@ -75,9 +75,12 @@ nrm_status nrm_scene_add_mesh(nrm_scene *s, const float *positions, const float 
     return NRM_OK;
 }
 
+static int finite3(const float v[3]) { return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]); }
+
 nrm_status nrm_scene_add_material(nrm_scene *s, const nrm_material *m)
 {
-    if (!s || !m)
+    if (!s || !m || !finite3(m->ambient) || !finite3(m->diffuse) || !finite3(m->specular) || !(m->shininess >= 0) ||
+        !isfinite(m->shininess))
         return NRM_E_ARG;
     nrm_material *arr = grow(s->materials, s->material_count, sizeof *arr);
     if (!arr)
@@ -89,7 +92,11 @@ nrm_status nrm_scene_add_material(nrm_scene *s, const nrm_material *m)
 
 nrm_status nrm_scene_add_light(nrm_scene *s, const nrm_light *l)
 {
-    if (!s || !l)
+    if (!s || !l || !finite3(l->color))
+        return NRM_E_ARG;
+    const nrm_vec3 d = l->direction, p = l->position;
+    if (l->type == NRM_LIGHT_DIRECTIONAL ? !(isfinite(d.x) && isfinite(d.y) && isfinite(d.z)) || (d.x == 0 && d.y == 0 && d.z == 0)
+        : l->type != NRM_LIGHT_POINT || !(isfinite(p.x) && isfinite(p.y) && isfinite(p.z)))
         return NRM_E_ARG;
     nrm_light *arr = grow(s->lights, s->light_count, sizeof *arr);
     if (!arr)

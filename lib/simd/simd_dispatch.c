@@ -42,7 +42,9 @@ const char *nrm_simd_name(nrm_simd p)
 
 nrm_status nrm_simd_parse(const char *name, nrm_simd *out)
 {
+    if (!name || !out)
+        return NRM_E_ARG;
     for (int p = 0; p < NRM_SIMD_COUNT; p++)
-        if (name && strcmp(name, simd_names[p]) == 0) { *out = (nrm_simd)p; return NRM_OK; }
+        if (strcmp(name, simd_names[p]) == 0) { *out = (nrm_simd)p; return NRM_OK; }
     return NRM_E_UNKNOWN;
 }

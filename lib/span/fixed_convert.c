@@ -4,7 +4,7 @@
 
 static int32_t to_raw(nrm_format f, float c)
 {
-    double q = nearbyint(ldexp((double)c, nrm_format_frac_bits(f)));
+    double q = round(ldexp((double)c, nrm_format_frac_bits(f))); /* half away from zero, in any rounding mode */
     double lo = nrm_format_raw_min(f), hi = nrm_format_raw_max(f);
     return (int32_t)(q != q ? 0 : q < lo ? lo : q > hi ? hi : q);
 }

@@ -3,6 +3,20 @@
 
 static int zero3(nrm_vec3 v) { return v.x == 0.0f && v.y == 0.0f && v.z == 0.0f; }
 
+/* nlerp's endpoints where no component reaches 2^-101, both scaled by 2^37:
+ * exact (a power of two), the same direction at every pixel, and their lerp
+ * no longer rounds in subnormals (or vanishes: (2^-149, 0, 0) to
+ * (0, 2^-149, 0)); N.N stays below FLT_MIN, so every normalizer still
+ * takes nrm_normalize_robust()'s rule (nrm/normalize.h). */
+static int tiny3(nrm_vec3 v) { return fabsf(v.x) < 0x1p-101f && fabsf(v.y) < 0x1p-101f && fabsf(v.z) < 0x1p-101f; }
+#define LIFT_TINY_(a, b)                                                                                          \
+    do {                                                                                                           \
+        if (tiny3(a) && tiny3(b)) {                                                                                \
+            a = nrm_v3_scale(a, 0x1p37f);                                                                          \
+            b = nrm_v3_scale(b, 0x1p37f);                                                                          \
+        }                                                                                                          \
+    } while (0)
+
 void nrm_span_lanes_(nrm_simd p, nrm_span_kind kind, const nrm_arc_ *arc, size_t M, float *x, float *y, float *z)
 {
     switch (p) {
@@ -23,6 +37,7 @@ nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, 
      * padded tail cost more than they save (make bench: 2-4 px, 1.5-2x) */
     if (m.span == NRM_SPAN_NLERP && (unsigned)m.norm < NRM_NORMALIZER_COUNT && M >= 1 && M < NRM_SPAN_SIMD_MIN_ && x &&
         y && z && nrm_finite3_(na) && nrm_finite3_(nb)) {
+        LIFT_TINY_(na, nb);
         nrm_span_nlerp_short_(m.norm, na, nb, M, x, y, z);
         return NRM_OK;
     }
@@ -45,6 +60,7 @@ static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, si
     if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !nrm_finite3_(na) || !nrm_finite3_(nb))
         return NRM_E_ARG;
     if (m.span == NRM_SPAN_NLERP) {
+        LIFT_TINY_(na, nb);
         if (M == 1) {
             nrm_put_(x, y, z, 0, nrm_normalize(m.norm, na));
             return NRM_OK;

@@ -1,7 +1,10 @@
 /* test_error_model.c - the error model against fresh measurement: on random
  * pairs the calibration never saw, at angles and lengths inside and between
  * its cells, every bound holds, and it is not loose. */
+#include <float.h>
+#include <stdint.h>
 #include "nrm/error_model.h"
+#include "nrm/fixed_error_model.h"
 #include "nrm/methods.h"
 #include "testing.h"
 
@@ -157,6 +160,25 @@ static void test_arguments(void **state)
     assert_int_equal(nrm_error_model(m, 1.0, 0, &e), NRM_E_ARG);
     assert_int_equal(nrm_error_model(m, 1.0, NRM_ERROR_MODEL_MAX_M + 1, &e), NRM_E_RANGE);
     assert_int_equal(nrm_error_model((nrm_method){(nrm_span_kind)99, NRM_CLASSICAL}, 1.0, 10, &e), NRM_E_ARG);
+    /* the gap outside its domain is NaN (a NaN psi once indexed the parabola's table out of range, and
+     * the dyadic model walked every pixel of M = SIZE_MAX) */
+    const double bad_psi[] = {NAN, -1.0, -INFINITY, 4.0, INFINITY};
+    for (int md = 0; md < NRM_MODEL_COUNT; md++) {
+        for (size_t i = 0; i < sizeof bad_psi / sizeof bad_psi[0]; i++)
+            assert_true(isnan(nrm_model_gap((nrm_model)md, bad_psi[i], 100)));
+        assert_true(nrm_model_gap((nrm_model)md, M_PI, 1) >= 0 && nrm_model_gap((nrm_model)md, 0.0, 0) == 0);
+    }
+    assert_true(isnan(nrm_model_gap(NRM_MODEL_DYADIC, 1.0, SIZE_MAX)));
+    assert_true(nrm_model_gap(NRM_MODEL_DYADIC, 1.0, NRM_MODEL_GAP_MAX_DYADIC_M) > 0);
+    assert_true(nrm_model_gap(NRM_MODEL_PARABOLA, 1.0, SIZE_MAX) > 0);
+    /* the fixed bounds likewise: negative outside psi in [0, pi] and 1 <= M <= 2^20 */
+    nrm_method cl = {NRM_SPAN_NLERP, NRM_CLASSICAL};
+    assert_true(nrm_fx_error_bound(NRM_FORMAT_Q2_13, cl, M_PI, (size_t)1 << 20) > 0);
+    const double bad_fx_psi[] = {NAN, -INFINITY, -1e-9, 3.1416, DBL_MAX};
+    for (size_t i = 0; i < sizeof bad_fx_psi / sizeof bad_fx_psi[0]; i++)
+        assert_true(nrm_fx_error_bound(NRM_FORMAT_Q2_13, cl, bad_fx_psi[i], 64) < 0);
+    assert_true(nrm_fx_error_bound(NRM_FORMAT_Q16_16, cl, 1.0, ((size_t)1 << 20) + 1) < 0);
+    assert_true(nrm_fx_error_bound(NRM_FORMAT_Q16_16, cl, 1.0, SIZE_MAX) < 0);
 }
 
 int main(void)

@@ -1,10 +1,12 @@
 /* test_fixed.c - the fixed-point core: exhaustive over the 16-bit inputs of
  * its 1-D functions, dense over endpoint pairs for spans, against double
  * oracles, against the float methods, and at the extremes of each format. */
+#include <fenv.h>
 #include <stdlib.h>
 #include <string.h>
 #include "fixed/fixed_internal.h"
 #include "nrm/error_model.h"
+#include "nrm/fixed_convert.h"
 #include "nrm/fixed_error_model.h"
 #include "nrm/methods.h"
 #include "testing.h"
@@ -259,6 +261,24 @@ static void test_extremes(void **state)
     free(X);
 }
 
+/* Float to raw: half away from zero, as the fixed core rounds, in every
+ * rounding mode the FPU is left in; Inf saturates, NaN is 0. */
+static void test_conversion_rounding(void **state)
+{
+    (void)state;
+    const int modes[] = {FE_TONEAREST, FE_TOWARDZERO, FE_UPWARD, FE_DOWNWARD};
+    for (size_t k = 0; k < sizeof modes / sizeof modes[0]; k++) {
+        assert_int_equal(fesetround(modes[k]), 0);
+        nrm_fx3 a = nrm_fx_from_vec3(NRM_FORMAT_Q2_13, nrm_v3(0.5f / 8192, -0.5f / 8192, 2.5f / 8192));
+        nrm_fx3 b = nrm_fx_from_vec3(NRM_FORMAT_Q2_13, nrm_v3(0.99999f, INFINITY, -INFINITY));
+        nrm_fx3 c = nrm_fx_from_vec3(NRM_FORMAT_Q16_16, nrm_v3(NAN, 1.49999f / 65536, -1e30f));
+        fesetround(FE_TONEAREST);
+        assert_true(a.x == 1 && a.y == -1 && a.z == 3);
+        assert_true(b.x == 8192 && b.y == INT16_MAX && b.z == INT16_MIN);
+        assert_true(c.x == 0 && c.y == 1 && c.z == INT32_MIN);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -270,6 +290,7 @@ int main(void)
         cmocka_unit_test(test_spans_dense_grid),
         cmocka_unit_test(test_searched_counterexamples),
         cmocka_unit_test(test_extremes),
+        cmocka_unit_test(test_conversion_rounding),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

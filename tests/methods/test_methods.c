@@ -6,6 +6,7 @@
 #include "nrm/fixed_error_model.h"
 #include "nrm/kernel.h"
 #include "nrm/methods.h"
+#include "nrm/simd.h"
 #include "testing.h"
 
 static void test_names_unique_and_parse_back(void **state)
@@ -94,10 +95,33 @@ static void test_strerror(void **state)
     assert_string_equal(nrm_strerror((nrm_status)1000), "unknown status");
 }
 
+/* The parsers refuse NULL as nrm_method_parse() does; a method whose norm is out of range runs nowhere. */
+static void test_parsers_and_unused_norm(void **state)
+{
+    (void)state;
+    nrm_format f = NRM_FORMAT_Q16_16;
+    nrm_simd p = NRM_SIMD_AVX2;
+    nrm_method m;
+    assert_int_equal(nrm_format_parse(NULL, &f), NRM_E_ARG);
+    assert_int_equal(nrm_format_parse("q2.13", NULL), NRM_E_ARG);
+    assert_int_equal(nrm_simd_parse(NULL, &p), NRM_E_ARG);
+    assert_int_equal(nrm_simd_parse("avx2", NULL), NRM_E_ARG);
+    assert_int_equal(nrm_method_parse(NULL, &m), NRM_E_ARG);
+    assert_int_equal(nrm_format_parse("Q2.13", &f), NRM_E_UNKNOWN);
+    assert_int_equal(nrm_simd_parse("", &p), NRM_E_UNKNOWN);
+    assert_true(f == NRM_FORMAT_Q16_16 && p == NRM_SIMD_AVX2); /* untouched */
+    assert_int_equal(nrm_format_parse("q2.13", &f), NRM_OK);
+    assert_int_equal(f, NRM_FORMAT_Q2_13);
+    for (int s = 0; s < NRM_SPAN_KIND_COUNT; s++)
+        for (int g = 0; g < NRM_FORMAT_COUNT; g++)
+            assert_false(nrm_format_supports((nrm_format)g, (nrm_method){(nrm_span_kind)s, (nrm_normalizer)99}));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_names_unique_and_parse_back),
+        cmocka_unit_test(test_parsers_and_unused_norm),
         cmocka_unit_test(test_error_table_rows_match_the_registry),
         cmocka_unit_test(test_formats_match_the_kernels),
         cmocka_unit_test(test_strerror),

@@ -92,6 +92,14 @@ static void test_crease_and_flat(void **state)
     assert_int_equal(nrm_mesh_flat_normals(&s->meshes[0]), NRM_OK);
     assert_int_equal(s->meshes[0].vertex_count, 24);
     check_axis_normals(&s->meshes[0]);
+    /* what they refuse, leaving the mesh as it was */
+    assert_int_equal(nrm_mesh_flat_normals(NULL), NRM_E_ARG);
+    assert_int_equal(nrm_mesh_smooth_normals(NULL, NRM_WEIGHT_ANGLE, M_PI), NRM_E_ARG);
+    assert_int_equal(nrm_mesh_smooth_normals(&s->meshes[0], (nrm_normal_weight)9, M_PI), NRM_E_ARG);
+    assert_int_equal(nrm_mesh_smooth_normals(&s->meshes[0], NRM_WEIGHT_ANGLE, NAN), NRM_E_ARG);
+    assert_int_equal(nrm_mesh_smooth_normals(&s->meshes[0], NRM_WEIGHT_ANGLE, -0.1), NRM_E_ARG);
+    assert_int_equal(s->meshes[0].vertex_count, 24);
+    check_axis_normals(&s->meshes[0]);
     nrm_scene_destroy(s);
 }
 

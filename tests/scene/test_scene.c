@@ -82,6 +82,70 @@ static void test_add_mesh_arguments(void **state)
     nrm_scene_destroy(s);
 }
 
+/* Materials and lights refuse what no renderer can draw, as meshes do; the
+ * matrix helpers refuse non-finite input. */
+static void test_materials_lights_and_matrices(void **state)
+{
+    (void)state;
+    nrm_scene *s = nrm_scene_create();
+    const float specials[3] = {NAN, INFINITY, -INFINITY};
+    nrm_material ok = {{0.1f, 0.1f, 0.1f}, {0.5f, 0.5f, 0.5f}, {0.2f, 0.2f, 0.2f}, 32, 1};
+    nrm_light dir = {NRM_LIGHT_DIRECTIONAL, {1, 1, 1}, {0, 0, 0}, {0, 0, -1}};
+    nrm_light point = {NRM_LIGHT_POINT, {1, 1, 1}, {1, 2, 3}, {0, 0, 0}};
+    assert_int_equal(nrm_scene_add_material(NULL, &ok), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_light(s, NULL), NRM_E_ARG);
+    for (int k = 0; k < 3; k++) {
+        nrm_material m = ok;
+        m.specular[2] = specials[k];
+        assert_int_equal(nrm_scene_add_material(s, &m), NRM_E_ARG);
+        m = ok;
+        m.shininess = specials[k];
+        assert_int_equal(nrm_scene_add_material(s, &m), NRM_E_ARG);
+        nrm_light l = dir;
+        l.color[1] = specials[k];
+        assert_int_equal(nrm_scene_add_light(s, &l), NRM_E_ARG);
+        l = dir;
+        l.direction.y = specials[k];
+        assert_int_equal(nrm_scene_add_light(s, &l), NRM_E_ARG);
+        l = point;
+        l.position.z = specials[k];
+        assert_int_equal(nrm_scene_add_light(s, &l), NRM_E_ARG);
+        l = point;
+        l.direction.x = specials[k]; /* a point light has no direction */
+        assert_int_equal(nrm_scene_add_light(s, &l), NRM_OK);
+    }
+    nrm_material neg = ok;
+    neg.shininess = -1;
+    assert_int_equal(nrm_scene_add_material(s, &neg), NRM_E_ARG);
+    nrm_light zero = dir, unknown = dir;
+    zero.direction = nrm_v3(0, 0, 0);
+    unknown.type = (nrm_light_type)7;
+    assert_int_equal(nrm_scene_add_light(s, &zero), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_light(s, &unknown), NRM_E_ARG);
+    assert_int_equal(nrm_scene_add_material(s, &ok), NRM_OK);
+    assert_int_equal(nrm_scene_add_light(s, &dir), NRM_OK);
+    assert_int_equal(s->material_count, 1);
+    assert_int_equal(s->light_count, 4);
+    nrm_scene_destroy(s);
+    /* the matrices */
+    float id[16], out[16], nm[9];
+    nrm_mat4_identity(id);
+    for (int k = 0; k < 3; k++) {
+        float m[16];
+        memcpy(m, id, sizeof m);
+        m[5] = specials[k];
+        out[0] = 42;
+        assert_int_equal(nrm_mat4_invert(out, m), 0);
+        assert_int_equal(nrm_mat4_normal_matrix(nm, m), 0);
+        assert_true(out[0] == 42); /* untouched */
+        assert_int_equal(nrm_mat4_look_at(out, nrm_v3(specials[k], 0, 5), nrm_v3(0, 0, 0), nrm_v3(0, 1, 0)), 0);
+        assert_int_equal(nrm_mat4_look_at(out, nrm_v3(0, 0, 5), nrm_v3(0, 0, 0), nrm_v3(0, specials[k], 0)), 0);
+    }
+    assert_int_equal(nrm_mat4_invert(out, id), 1);
+    assert_int_equal(nrm_mat4_look_at(out, nrm_v3(0, 0, 5), nrm_v3(0, 0, 0), nrm_v3(0, 1, 0)), 1);
+    assert_int_equal(nrm_mat4_look_at(out, nrm_v3(0, 0, 5), nrm_v3(0, 0, 0), nrm_v3(0, 0, 1)), 0); /* up along the view */
+}
+
 /* Counts from the generators' closed forms and, for the Khronos models, from
  * their accessors as Python's json module reads them. */
 static void test_every_scene_in_data(void **state)
@@ -181,6 +245,7 @@ static void test_malformed_files_rejected(void **state)
     expect_rejected("tests/malformed/buffer-uri-etc-passwd.gltf", "'../../../../../../../etc/passwd' leaves the model's directory");
     expect_rejected("tests/malformed/buffer-uri-absolute.gltf", "'/etc/passwd' is an absolute path");
     expect_rejected("tests/malformed/draco-required.gltf", "Draco-compressed (KHR_draco_mesh_compression)");
+    expect_rejected("tests/malformed/light-intensity-1e300.gltf", "light 0 has a colour, intensity, position or direction that is not finite");
     /* no exception text and no raw bytes from the file */
     expect_rejected("tests/malformed/raw-bytes-in-name.gltf", "parse error");
     {
@@ -393,6 +458,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_add_mesh_arguments),
+        cmocka_unit_test(test_materials_lights_and_matrices),
         cmocka_unit_test(test_every_scene_in_data),
         cmocka_unit_test(test_analytic_normals),
         cmocka_unit_test(test_malformed_files_rejected),

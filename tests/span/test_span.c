@@ -4,6 +4,7 @@
 #include "nrm/error_model.h"
 #include "nrm/kernel.h"
 #include "nrm/methods.h"
+#include "nrm/simd.h"
 #include "testing.h"
 
 #define MAXM 8192
@@ -33,6 +34,40 @@ static void test_arguments(void **state)
     /* nlerp takes a zero endpoint: the lerp starts at the origin */
     assert_int_equal(nrm_span(nl, zero, b, 3, X, Y, Z), NRM_OK);
     assert_true(X[0] == 0.0f && Y[1] == 1.0f && Y[2] == 1.0f);
+}
+
+/* nlerp of endpoints too small for their lerp to keep its bits (subnormal
+ * components, or products that would be): within 1e-6 rad of the exact
+ * nlerp on every normalizer and SIMD path; (2^-149, 0, 0) to (0, 2^-149, 0)
+ * once gave zero vectors between them. */
+static void test_tiny_nlerp_endpoints(void **state)
+{
+    (void)state;
+    const float scales[] = {0x1p-149f, 1e-45f, 1e-40f, 1e-38f, 0x1p-102f, 0x1p-101f, 0x1p-100f, 1e-20f};
+    const size_t Ms[] = {1, 2, 3, 4, 17, 40};
+    for (int p = 0; p < NRM_SIMD_COUNT; p++) {
+        if (!nrm_simd_supported((nrm_simd)p))
+            continue;
+        for (int n = 0; n < NRM_NORMALIZER_COUNT; n++)
+            for (size_t k = 0; k < sizeof scales / sizeof scales[0]; k++)
+                for (size_t j = 0; j < sizeof Ms / sizeof Ms[0]; j++) {
+                    nrm_method m = {NRM_SPAN_NLERP, (nrm_normalizer)n};
+                    float s = scales[k];
+                    size_t M = Ms[j];
+                    assert_int_equal(nrm_span_on((nrm_simd)p, m, nrm_v3(s, 0, 0), nrm_v3(0, 2 * s, s), M, X, Y, Z), NRM_OK);
+                    for (size_t i = 0; i < M; i++) {
+                        double t = M > 1 ? (double)i / (double)(M - 1) : 0.0;
+                        nrm_dvec3 want = {1 - t, 2 * t, t}, got = {X[i], Y[i], Z[i]};
+                        if (!(nrm_dangle(got, want) < 1e-6))
+                            fail_msg("%s on %s, %g: pixel %zu of %zu is %g deg off", nrm_method_name(m),
+                                     nrm_simd_name((nrm_simd)p), (double)s, i, M, nrm_dangle(got, want) * 180 / M_PI);
+                    }
+                }
+    }
+    assert_int_equal(nrm_span(method("classical"), nrm_v3(0x1p-149f, 0, 0), nrm_v3(0x1p-149f, 0, 0), 3, X, Y, Z), NRM_OK);
+    assert_true(X[1] == 1.0f && Y[1] == 0.0f && Z[1] == 0.0f);
+    nrm_method odd = {NRM_SPAN_SLERP, (nrm_normalizer)99};
+    assert_int_equal(nrm_span(odd, nrm_v3(1, 0, 0), nrm_v3(0, 1, 0), 3, X, Y, Z), NRM_E_ARG); /* nrm/method_id.h */
 }
 
 /* Every method: M = 1 gives Na, M = 2 the endpoints, and spans of every
@@ -299,6 +334,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_arguments),
         cmocka_unit_test(test_endpoints_every_method),
+        cmocka_unit_test(test_tiny_nlerp_endpoints),
         cmocka_unit_test(test_identical_endpoints),
         cmocka_unit_test(test_antiparallel_endpoints),
         cmocka_unit_test(test_near_antiparallel_stays_unit),
