@@ -69,8 +69,10 @@ int cmd_bake(int argc, char **argv)
         return p.rc;
     if ((rc = cli_operands(&p, 0, 1)))
         return rc;
-    if (!out || !cli_ends_with(out, ".c"))
+    if (!out)
         return cli_fail(EXIT_USAGE, "bake", "needs -o FILE.c");
+    if (!cli_ends_with(out, ".c"))
+        return cli_fail(EXIT_USAGE, "bake", "%s: the baked source's name must end in .c", out);
     if (w > NRM_FXR_MAX_SIZE || h > NRM_FXR_MAX_SIZE)
         return cli_fail(EXIT_USAGE, "bake", "bad --size %dx%d: the integer pipeline draws at most %dx%d", w, h,
                         NRM_FXR_MAX_SIZE, NRM_FXR_MAX_SIZE);

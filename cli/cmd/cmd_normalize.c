@@ -40,6 +40,7 @@ int cmd_normalize(int argc, char **argv)
     nrm_format fmt = NRM_FORMAT_F32;
     nrm_method m = {NRM_SPAN_NLERP, NRM_CLASSICAL};
     nrm_simd path = nrm_simd_best();
+    int simd_given = 0;
     report_dest d = {0};
     cli_parser p;
     const char *arg;
@@ -62,6 +63,7 @@ int cmd_normalize(int argc, char **argv)
                 return cli_fail(EXIT_USAGE, "normalize", "unknown SIMD path '%s'", arg);
             if (!nrm_simd_supported(path))
                 return cli_fail(EXIT_USAGE, "normalize", "this CPU does not run the %s path", arg);
+            simd_given = 1;
             break;
         case CLI_ID_JSON: d.json = arg; break;
         case CLI_ID_CSV: d.csv = arg; break;
@@ -74,6 +76,8 @@ int cmd_normalize(int argc, char **argv)
     nrm_vec3 v;
     if ((rc = cli_parse_vec3_special("normalize", "vector", p.ops[0], &v)))
         return rc;
+    if (simd_given && fmt != NRM_FORMAT_F32)
+        return cli_fail(EXIT_USAGE, "normalize", "--simd chooses f32's path; %s has none", nrm_format_name(fmt));
     if (!nrm_format_supports(fmt, m))
         return cli_fail(EXIT_USAGE, "normalize", "%s does not run in %s (see 'shellrender methods')",
                         nrm_method_name(m), nrm_format_name(fmt));

@@ -89,7 +89,7 @@ int cmd_render(int argc, char **argv)
 {
     const char *out = "render.png", *normals_out = NULL, *arg;
     target_costs_opt costs = {NULL, NULL};
-    int integer = 0, fpu = 0, size_given = 0, format_given = 0, c, rc;
+    int integer = 0, fpu = 0, size_given = 0, format_given = 0, threads_given = 0, c, rc;
     render_request req;
     report_dest d = {0};
     normals_opt no = {NORMALS_KEEP, 180, NRM_WEIGHT_ANGLE};
@@ -99,6 +99,7 @@ int cmd_render(int argc, char **argv)
     while ((c = cli_next(&p, &arg)) > 0) {
         size_given |= c == REQ_SIZE;
         format_given |= c == REQ_FORMAT;
+        threads_given |= c == REQ_THREADS;
         if ((rc = render_request_option("render", &req, c, arg)) >= 0) {
             if (rc) return rc;
             continue;
@@ -135,6 +136,9 @@ int cmd_render(int argc, char **argv)
     }
     if (integer && !fpu && format_given && req.kernel.format == NRM_FORMAT_F32)
         return cli_fail(EXIT_USAGE, "render", "--pipeline integer runs in q2.13 or q16.16, not f32 (--pipeline fpu runs in f32)");
+    if (integer && threads_given && req.threads != 1)
+        return cli_fail(EXIT_USAGE, "render", "--pipeline %s draws on one thread, as the firmware does, not %d", fpu ? "fpu" : "integer",
+                        req.threads);
     if (integer)
         return fixed_render_main("render", &req, fpu, scene, &no, out, normals_out, &costs, &d);
     if (costs.file || costs.target)

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 #include "cli.h"
 #include "fixed/target_costs.h"
 #include "input/scene_source.h"
@@ -113,6 +114,9 @@ static void read_record(target_costs *c, const char *rec, int is_cycles, double 
 
 int target_costs_read(const char *cmd, const char *path, const char *model, target_costs *out)
 {
+    struct stat st;
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode))
+        return cli_fail(EXIT_NOINPUT, cmd, "cannot read the costs '%s': not a regular file", path);
     FILE *f = fopen(path, "r");
     if (!f)
         return cli_fail(EXIT_NOINPUT, cmd, "cannot read the costs '%s'", path);

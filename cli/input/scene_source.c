@@ -68,7 +68,7 @@ int scene_open(const char *cmd, const char *name, const normals_opt *opt, nrm_sc
         char path[PATH_MAX + 16];
         if (strchr(name, '/') || cli_ends_with(name, ".gltf") || cli_ends_with(name, ".glb"))
             snprintf(path, sizeof path, "%s", name);
-        else if (strlen(name) > 64 ||
+        else if (!*name || strlen(name) > 64 ||
                  strspn(name, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789-_") != strlen(name))
             return cli_fail(EXIT_USAGE, cmd, "bad scene name '%s' (a name from 'shellrender scene --list', or a path)", name);
         else {

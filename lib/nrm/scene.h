@@ -99,8 +99,11 @@ nrm_status nrm_scene_add_light(nrm_scene *s, const nrm_light *l);
  * reverses, GL_CW): 1 for an unmirrored mesh, -1 for a mirrored one. */
 int nrm_mesh_back_sign(const nrm_scene *s, const nrm_mesh *m);
 
-/* World-space bounding box of every vertex; 0 if the scene has no vertices. */
+/* World-space bounding box of every vertex; 0 if the scene has no vertices
+ * (lo and hi untouched).  The positions are finite (nrm_scene_add_mesh());
+ * a model transform can still carry one past float's range, to Inf. */
 int nrm_scene_bounds(const nrm_scene *s, nrm_vec3 *lo, nrm_vec3 *hi);
+/* The triangles of every mesh (each below NRM_SCENE_MAX_TRIANGLES). */
 size_t nrm_scene_triangle_count(const nrm_scene *s);
 
 /* The defaults for a scene that brings none: a camera at 45 deg field of

@@ -37,7 +37,9 @@ nrm_status nrm_simd_parse(const char *name, nrm_simd *out);
 
 /* Normalize n vectors in place with method m on the best path.
  * classical and rsqrt have SSE2/AVX2/AVX-512 kernels; the others run the
- * portable loop.  n = 0 does nothing; NULL arrays with n > 0 are NRM_E_ARG. */
+ * portable loop.  Each vector as nrm_normalize() takes it, zero, NaN, Inf
+ * and extreme lengths included (nrm/normalize.h).  n = 0 does nothing; NULL
+ * arrays with n > 0, or an unknown m, are NRM_E_ARG. */
 nrm_status nrm_normalize_soa(nrm_normalizer m, float *x, float *y, float *z, size_t n);
 /* The same on path p: NRM_E_UNSUPPORTED if this CPU lacks p. */
 nrm_status nrm_normalize_soa_on(nrm_simd p, nrm_normalizer m, float *x, float *y, float *z, size_t n);

@@ -580,6 +580,12 @@ static const cli_case cli_cases[] = {
     {"$S methods --target m0,", 64, "'m0,'", NULL},
     {"$S methods --target m0,m0", 64, "'m0,m0'", NULL},
     {"$S normalize 1,2,3 --method", 64, "option '--method' needs a value", NULL},
+    {"$S render --pipeline integer --threads 4 -o o.png", 64, "one thread", "o.png"},
+    {"$S normalize --simd portable --format q2.13 0.6,0.8,0", 64, "--simd", NULL},
+    /* 11: what an input or a name is, said right */
+    {"$S render --pipeline integer --method auto --costs . -o o.png", 66, "'.': not a regular file", "o.png"},
+    {"$S bake sphere-coarse -o o.txt", 64, "o.txt: the baked source's name must end in .c", "o.txt"},
+    {"$S scene \"\"", 64, "bad scene name ''", NULL},
     /* and on success, every output in place */
     {"$S render --size 8x8 -o ok.png --json=ok.json >/dev/null && test -s ok.png && test -s ok.json", 0, NULL, NULL},
 };
