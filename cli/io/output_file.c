@@ -155,8 +155,6 @@ int output_check(const char *cmd, const char *path)
     if (rc)
         return rc;
     const char *base = split(path, dir);
-    if (access(dir, W_OK | X_OK) != 0)
-        return cli_fail(EXIT_CANTCREAT, cmd, "%s: cannot write there: %s", path, strerror(errno));
     if (!can_create(dir, path))
         return cli_fail(EXIT_CANTCREAT, cmd, "%s: cannot write there: %s", path, strerror(errno));
     if ((rc = replaceable(cmd, path)))

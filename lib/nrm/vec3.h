@@ -5,6 +5,9 @@
 #ifndef NRM_VEC3_H
 #define NRM_VEC3_H
 
+#include <float.h>
+#include <math.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -16,6 +19,11 @@ static inline nrm_vec3 nrm_v3_add(nrm_vec3 a, nrm_vec3 b) { return nrm_v3(a.x + 
 static inline nrm_vec3 nrm_v3_sub(nrm_vec3 a, nrm_vec3 b) { return nrm_v3(a.x - b.x, a.y - b.y, a.z - b.z); }
 static inline nrm_vec3 nrm_v3_scale(nrm_vec3 a, float s) { return nrm_v3(a.x * s, a.y * s, a.z * s); }
 static inline float nrm_v3_dot(nrm_vec3 a, nrm_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+/* Whether every component is finite (NaN compares false, +-Inf lie beyond FLT_MAX). */
+static inline int nrm_v3_finite(nrm_vec3 v)
+{
+    return fabsf(v.x) <= FLT_MAX && fabsf(v.y) <= FLT_MAX && fabsf(v.z) <= FLT_MAX;
+}
 static inline nrm_vec3 nrm_v3_cross(nrm_vec3 a, nrm_vec3 b)
 {
     /* seed eq. (1) */

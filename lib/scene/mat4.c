@@ -53,11 +53,9 @@ int nrm_mat4_invert(float out[16], const float m[16])
     return 1;
 }
 
-static int finite_v3(nrm_vec3 v) { return isfinite(v.x) && isfinite(v.y) && isfinite(v.z); }
-
 int nrm_mat4_look_at(float out[16], nrm_vec3 eye, nrm_vec3 target, nrm_vec3 up)
 {
-    if (!finite_v3(eye) || !finite_v3(target) || !finite_v3(up))
+    if (!nrm_v3_finite(eye) || !nrm_v3_finite(target) || !nrm_v3_finite(up))
         return 0;
     nrm_vec3 f = nrm_normalize_robust(nrm_v3_sub(target, eye));
     nrm_vec3 s = nrm_normalize_robust(nrm_v3_cross(f, up));

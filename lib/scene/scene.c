@@ -94,9 +94,9 @@ nrm_status nrm_scene_add_light(nrm_scene *s, const nrm_light *l)
 {
     if (!s || !l || !finite3(l->color))
         return NRM_E_ARG;
-    const nrm_vec3 d = l->direction, p = l->position;
-    if (l->type == NRM_LIGHT_DIRECTIONAL ? !(isfinite(d.x) && isfinite(d.y) && isfinite(d.z)) || (d.x == 0 && d.y == 0 && d.z == 0)
-        : l->type != NRM_LIGHT_POINT || !(isfinite(p.x) && isfinite(p.y) && isfinite(p.z)))
+    const nrm_vec3 d = l->direction;
+    int directional_ok = nrm_v3_finite(d) && (d.x != 0 || d.y != 0 || d.z != 0);
+    if (l->type == NRM_LIGHT_DIRECTIONAL ? !directional_ok : l->type != NRM_LIGHT_POINT || !nrm_v3_finite(l->position))
         return NRM_E_ARG;
     nrm_light *arr = grow(s->lights, s->light_count, sizeof *arr);
     if (!arr)
@@ -150,8 +150,7 @@ nrm_status nrm_scene_frame_camera(nrm_scene *s)
     float dist = 1.1f * r / sinf(0.5f * yfov);
     nrm_vec3 dir = nrm_normalize_robust(nrm_v3(0.45f, 0.35f, 1.0f));
     nrm_vec3 eye = nrm_v3_add(c, nrm_v3_scale(dir, dist));
-    if (!isfinite(dist) || !isfinite(eye.x) || !isfinite(eye.y) || !isfinite(eye.z) || !isfinite(c.x) || !isfinite(c.y) ||
-        !isfinite(c.z))
+    if (!isfinite(dist) || !nrm_v3_finite(eye) || !nrm_v3_finite(c))
         return NRM_E_RANGE; /* bounds too large for float: no camera can frame them */
     if (!nrm_mat4_look_at(s->camera.view, eye, c, nrm_v3(0, 1, 0)))
         return NRM_E_ARG;

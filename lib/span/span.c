@@ -36,7 +36,7 @@ nrm_status nrm_span(nrm_method m, nrm_vec3 na, nrm_vec3 nb, size_t M, float *x, 
      * bit, the rest within the same bounds): there the vector setup and
      * padded tail cost more than they save (make bench: 2-4 px, 1.5-2x) */
     if (m.span == NRM_SPAN_NLERP && (unsigned)m.norm < NRM_NORMALIZER_COUNT && M >= 1 && M < NRM_SPAN_SIMD_MIN_ && x &&
-        y && z && nrm_finite3_(na) && nrm_finite3_(nb)) {
+        y && z && nrm_v3_finite(na) && nrm_v3_finite(nb)) {
         LIFT_TINY_(na, nb);
         nrm_span_nlerp_short_(m.norm, na, nb, M, x, y, z);
         return NRM_OK;
@@ -57,7 +57,7 @@ static nrm_status span_on(nrm_simd p, nrm_method m, nrm_vec3 na, nrm_vec3 nb, si
 {
     if ((unsigned)m.span >= NRM_SPAN_KIND_COUNT || (unsigned)m.norm >= NRM_NORMALIZER_COUNT)
         return NRM_E_ARG;
-    if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !nrm_finite3_(na) || !nrm_finite3_(nb))
+    if (M == 0 || M > NRM_SPAN_MAX || !x || !y || !z || !nrm_v3_finite(na) || !nrm_v3_finite(nb))
         return NRM_E_ARG;
     if (m.span == NRM_SPAN_NLERP) {
         LIFT_TINY_(na, nb);

@@ -43,10 +43,6 @@ static inline void nrm_put_(float *x, float *y, float *z, size_t i, nrm_vec3 v)
     x[i] = v.x; y[i] = v.y; z[i] = v.z;
 }
 
-static inline int nrm_finite3_(nrm_vec3 v)
-{
-    return fabsf(v.x) <= FLT_MAX && fabsf(v.y) <= FLT_MAX && fabsf(v.z) <= FLT_MAX; /* NaN compares false */
-}
 
 /* nlerp on 1 <= M < NRM_SPAN_SIMD_MIN_ pixels, finite endpoints: what
  * nrm_span() runs there (the portable loop), inline for the rasterizer's

@@ -142,7 +142,7 @@ static nrm_status draw_row(nrm_band_ *b, const nrm_rtri_ *t, nrm_planes_ *pl, in
     nrm_planes_at_(pl, s.dx, s.dy, s.at);
     nrm_vec3 ends[2];
     nrm_planes_ends_(s.at, s.step, s.M, ends);
-    if (how != NRM_FUSE_NONE_ && nrm_finite3_(ends[0]) && nrm_finite3_(ends[1])) {
+    if (how != NRM_FUSE_NONE_ && nrm_v3_finite(ends[0]) && nrm_v3_finite(ends[1])) {
         nrm_planes_fused_scale_(b, ends);
         if (b->opt->probe)
             b->opt->probe(b->opt->probe_ctx, row, (int)s.x0, s.M, b->opt->kernel, ends[0], ends[1]);

@@ -34,7 +34,7 @@ nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size
     nrm_kernel k = b->opt->plan ? plan_pick(b, ea, eb, la, lb, M) : b->opt->kernel;
     /* in a fused band classical takes N/w as it comes, as the shading kernel
      * does (nrm_planes_fused_scale_()): the same bits whichever made them */
-    if (!(b->fused && !b->scale_fused_ends && nrm_finite3_(ea) && nrm_finite3_(eb)))
+    if (!(b->fused && !b->scale_fused_ends && nrm_v3_finite(ea) && nrm_v3_finite(eb)))
         nrm_raster_span_scale_(&ea, &eb, la, lb);
     /* fixed formats: near unit already (the headroom of q2.13 holds nlerp's
      * lerp); the other methods normalize their endpoints anyway: quantize them
@@ -46,7 +46,7 @@ nrm_status nrm_raster_span_normals_(nrm_band_ *b, nrm_vec3 ea, nrm_vec3 eb, size
     if (b->opt->probe)
         b->opt->probe(b->opt->probe_ctx, b->row, (int)b->x0, M, k, ea, eb);
     if (k.format == NRM_FORMAT_F32 && k.method.span == NRM_SPAN_NLERP && M < NRM_SPAN_SIMD_MIN_ &&
-        nrm_finite3_(ea) && nrm_finite3_(eb)) { /* as nrm_span() runs it, without the calls */
+        nrm_v3_finite(ea) && nrm_v3_finite(eb)) { /* as nrm_span() runs it, without the calls */
         nrm_span_nlerp_short_(k.method.norm, ea, eb, M, x, y, z);
         return NRM_OK;
     }
