@@ -2,7 +2,8 @@
 # ASan+UBSan), `make bench` benchmarks, `make install PREFIX=... DESTDIR=...`,
 # `make docs` regenerates the samples in README.md and docs/*.md (and
 # `make docs-bench` their timings).
-# Only `make deps` installs Debian packages (tools/install-deps.sh); the
+# Only `make deps` installs Debian packages (tools/install-deps.sh), and
+# Khronos's glTF-Validator from npm (tools/gltf/install_validator.sh); the
 # README's two set-up commands, `make demo` and `make check`, run it first
 # (`make check IDIFF=1`: with OpenImageIO's idiff, as CI runs it).
 # Builds are quiet: V=1 shows every command (and every test's own output).
@@ -102,6 +103,7 @@ all: lib/libnormal.a shellrender
 
 deps:
 	@sh tools/install-deps.sh $(DEB_PACKAGES)
+	@sh tools/gltf/install_validator.sh
 
 # --- objects: build/rel for the release, build/san for the sanitized twin ---
 build/rel/%.o: %.c
@@ -202,7 +204,7 @@ build/rel/tests/cli/make_diff_pairs: build/rel/tests/cli/make_diff_pairs.o build
 # build/check-summary and lets make run the rest when one fails; the last
 # line totals them (tests/check_summary.sh), and fails if anything failed.
 SUITE = sh tests/suite.sh
-test: all build/rel/tools/trace_cycles build/rel/tools/pixel_floor $(CYCLES_FW) $(DOC_NEEDS) build/san/shellrender build/rel/tests/cli/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%) build/tsan/tests/raster/test_frame_invariance
+test: all build/rel/tools/trace_cycles build/rel/tools/pixel_floor build/rel/tools/make_scenes $(CYCLES_FW) $(DOC_NEEDS) build/san/shellrender build/rel/tests/cli/make_diff_pairs $(TEST_NAMES:%=build/rel/tests/%) $(TEST_NAMES:%=build/san/tests/%) $(FUZZ_NAMES:%=build/san/tests/fuzz/replay_%) build/tsan/tests/raster/test_frame_invariance
 	@rm -f build/check-summary
 	@SHELLRENDER=./shellrender $(SUITE) rel sh tests/run-tests.sh build/rel $(TEST_NAMES)
 	@LSAN_OPTIONS=suppressions=tests/lsan.supp:print_suppressions=0 SHELLRENDER_DATA=data SHELLRENDER=build/san/shellrender \
@@ -218,6 +220,7 @@ test: all build/rel/tools/trace_cycles build/rel/tools/pixel_floor $(CYCLES_FW) 
 	@$(SUITE) "add a method" sh tests/build/check_add_method.sh
 	@SHELLRENDER=./shellrender $(SUITE) "idiff cross-check" sh tests/cli/test_idiff.sh
 	@$(SUITE) "doc sample tool" sh tests/build/test_docs_samples.sh
+	@SHELLRENDER=./shellrender $(SUITE) "gltf validator" sh tests/scene/test_gltf_validator.sh
 	@$(SUITE) version sh tests/build/test_version.sh
 	@$(SUITE) "man page" sh -c 'sh tools/gen/make_man.sh ./shellrender | cmp -s - man/shellrender.1 && echo "man page: 1 passed, 0 failed" || \
 	    { echo "man page: man/shellrender.1 differs from the --help texts (make man)"; echo "man page: 0 passed, 1 failed"; exit 1; }'

@@ -632,9 +632,14 @@ tinygltf::Value rgb_value(const float *c)
                                                   tinygltf::Value((double)c[2])});
 }
 
+// A node's matrix, or none where it is the identity: glTF's default, which
+// Khronos's glTF-Validator asks a file not to spell out (NODE_MATRIX_DEFAULT).
 std::vector<double> matrix_of(const float m[16])
 {
-    return std::vector<double>(m, m + 16);
+    for (int i = 0; i < 16; i++)
+        if (m[i] != (i % 5 == 0 ? 1.0f : 0.0f))
+            return std::vector<double>(m, m + 16);
+    return {};
 }
 
 } // namespace
