@@ -6,10 +6,12 @@
 #   a Khronos sample model carries as Khronos ships it (allowed below);
 # - the procedural scenes as make_scenes writes them now: valid, and the
 #   same bytes as data/'s (`make data` rewrites those);
-# - tests/malformed/: where the validator finds an error, or cannot finish
-#   the file, `shellrender scene` exits 65; where it finds none, the file
-#   loads, or it is one of the loader's own limits below
-#   (docs/input-limits.md), and is refused all the same.
+# - tests/malformed/ and the glTF fuzzer's corpus and regressions: where
+#   the validator finds an error, or cannot finish the file, `shellrender
+#   scene` exits 65, unless every error is one the loader is lenient with
+#   by design (below: it may then draw the file); where the validator finds
+#   none, the file loads, or it is one of the loader's own limits below, and
+#   is refused all the same (docs/input-limits.md has both lists).
 set -eu
 sr=${SHELLRENDER:-./shellrender}
 modules=${GLTF_VALIDATOR:-build/npm}
@@ -36,6 +38,17 @@ loader_limit() {
     mesh-1.0.gltf) ;;              # an index written 1.0, which tinygltf reads as no mesh
     nul-in-key.gltf) ;;            # a key holding \u0000, which tinygltf's JSON truncates
     yfov-10-rad.gltf | yfov-1e-30-rad.gltf) ;; # a perspective yfov outside (1e-4, pi)
+    *) return 1 ;;
+    esac
+}
+
+# errors the loader lets pass, drawing what the file holds
+lenient_error() { # CODE POINTER
+    case "$1" in
+    ACCESSOR_VECTOR3_NON_UNIT) ;; # a NORMAL not of unit length: every normal is normalized as it is read
+    ACCESSOR_MIN_MISMATCH | ACCESSOR_MAX_MISMATCH | ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND | ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND) ;; # bounds come from the data
+    NODE_PARENT_OVERRIDE) ;; # a node under two parents: drawn under each, within the instance budgets
+    DUPLICATE_ELEMENTS) case "$2" in /nodes/*/children/* | /scenes/*/nodes/*) ;; *) return 1 ;; esac ;; # a child listed twice: the same
     *) return 1 ;;
     esac
 }
@@ -74,20 +87,37 @@ for f in "$work"/scenes/*.gltf; do
     if cmp -s "$f" "data/$(basename "$f")"; then ok; else bad "data/$(basename "$f") is not what make_scenes writes now (make data)"; fi
 done
 validate "$work"/scenes/*.gltf && check_valid
-# the malformed files: the validator's verdict against the loader's
-if validate tests/malformed/*.gltf tests/malformed/*.glb; then
+# the malformed files and the fuzzer's: the validator's verdict against the
+# loader's (a file without .gltf or .glb copied to one, as scene needs it)
+mkdir -p "$work/inputs"
+set --
+for f in tests/malformed/*.gltf tests/malformed/*.glb tests/fuzz/corpus/gltf/* tests/fuzz/regressions/gltf/*; do
+    case "$f" in
+    *.gltf | *.glb) set -- "$@" "$f" ;;
+    *) if [ "$(head -c 4 "$f")" = glTF ]; then e=glb; else e=gltf; fi
+       cp "$f" "$work/inputs/$(basename "$f").$e"; set -- "$@" "$work/inputs/$(basename "$f").$e" ;;
+    esac
+done
+if validate "$@"; then
+    awk '/^[^ ].*: / { sub(/: [0-9]+ errors.*$/, ""); f = $0; next } $1 == "E" { print f "\t" $2 " " $3 }' "$work/report.txt" >"$work/errors.txt"
     while IFS= read -r line; do
         f=${line%%: *} verdict=${line#*: }
+        shown=${f#"$work/inputs/"} # a copy: by the fuzzer's name
         rc=0
         "$sr" scene "$f" >/dev/null 2>"$work/err.txt" || rc=$?
+        strict=$(awk -F '\t' -v f="$f" '$1 == f { print $2 }' "$work/errors.txt" | while read -r code at; do
+            lenient_error "$code" "$at" || echo "$code"; done | sort -u | tr '\n' ' ')
         case "$verdict" in
         "0 errors,"*)
             if loader_limit "$f"; then
-                if [ "$rc" = 65 ]; then ok; else bad "$f: valid, one of the loader's limits, but scene exited $rc, not 65"; fi
+                if [ "$rc" = 65 ]; then ok; else bad "$shown: valid, one of the loader's limits, but scene exited $rc, not 65"; fi
             elif [ "$rc" = 0 ]; then ok
-            else bad "$f: valid glTF, refused (exit $rc): $(head -1 "$work/err.txt")"; fi ;;
+            else bad "$shown: valid glTF, refused (exit $rc): $(head -1 "$work/err.txt")"; fi ;;
+        *" errors,"*)
+            if [ "$rc" = 65 ] || { [ -z "$strict" ] && [ "$rc" = 0 ]; }; then ok
+            else bad "$shown: invalid (${strict:-only errors the loader is lenient with}), but scene exited $rc"; fi ;;
         *)
-            if [ "$rc" = 65 ]; then ok; else bad "$f: invalid ($verdict), but scene exited $rc, not 65"; fi ;;
+            if [ "$rc" = 65 ]; then ok; else bad "$shown: $verdict, but scene exited $rc, not 65"; fi ;;
         esac
     done <<EOF2
 $(grep -a '^[^ ]' "$work/report.txt")
