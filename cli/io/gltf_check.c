@@ -210,6 +210,9 @@ enum kind {
     F_WHOLE,      /* an integer literal in [lo, hi], or one of set */
     F_NUMBER,     /* a finite number in [lo, hi] */
     F_NUMBERS,    /* an array of finite numbers, len long (0: any) */
+    F_ROTATION,   /* 4 finite numbers, a quaternion within 1e-3 of unit length */
+    F_MATRIX,     /* 16 finite numbers, column-major, whose last row is 0 0 0 1 (an affine map) */
+    F_VERSION,    /* a string "2.N": glTF 2's version (the asset's) */
     F_STRING,     /* a string, one of names (NULL: any) */
     F_STRINGS,    /* an array of strings */
     F_BOOL,
@@ -236,6 +239,8 @@ typedef struct field {
 #define ENUM(k, req, set) {k, F_WHOLE, req, 0, 0, 0, 0, set, NULL, NULL}
 #define NUMBER(k, lo, hi) {k, F_NUMBER, 0, 0, lo, hi, 0, NULL, NULL, NULL}
 #define NUMBERS(k, n) {k, F_NUMBERS, 0, 0, 0, 0, n, NULL, NULL, NULL}
+#define ROTATION(k) {k, F_ROTATION, 0, 0, 0, 0, 4, NULL, NULL, NULL}
+#define MATRIX(k) {k, F_MATRIX, 0, 0, 0, 0, 16, NULL, NULL, NULL}
 #define STRING(k, req, names) {k, F_STRING, req, 0, 0, 0, 0, NULL, names, NULL}
 #define BOOL(k) {k, F_BOOL, 0, 0, 0, 0, 0, NULL, NULL, NULL}
 #define OBJECT(k, req, sub) {k, F_OBJECT, req, 0, 0, 0, 0, NULL, NULL, sub}
@@ -291,7 +296,7 @@ static const field node_light_fields[] = {INDEX_REQ("light", A_LIGHTS), END};
 static const field node_extension_fields[] = {OBJECT("KHR_lights_punctual", 0, node_light_fields), END};
 static const field node_fields[] = {
     INDEX("camera", A_CAMERAS), {"children", F_INDICES, 0, A_NODES, 0, 0, 0, NULL, NULL, NULL}, INDEX("skin", A_SKINS),
-    INDEX("mesh", A_MESHES), NUMBERS("matrix", 16), NUMBERS("rotation", 4), NUMBERS("scale", 3), NUMBERS("translation", 3),
+    INDEX("mesh", A_MESHES), MATRIX("matrix"), ROTATION("rotation"), NUMBERS("scale", 3), NUMBERS("translation", 3),
     NUMBERS("weights", 0), OBJECT("extensions", 0, node_extension_fields), END};
 static const field sampler_fields[] = {WHOLE("magFilter", 0, 0, 65535), WHOLE("minFilter", 0, 0, 65535),
                                        WHOLE("wrapS", 0, 0, 65535), WHOLE("wrapT", 0, 0, 65535), END};
@@ -304,7 +309,8 @@ static const field light_fields[] = {STRING("type", 1, light_types), NUMBERS("co
                                      NUMBER("range", 0, INFINITY), END};
 static const field lights_fields[] = {OBJECTS("lights", 0, 0, light_fields), END};
 static const field root_extension_fields[] = {OBJECT("KHR_lights_punctual", 0, lights_fields), END};
-static const field asset_fields[] = {STRING("version", 0, NULL), END};
+static const field asset_fields[] = {{"version", F_VERSION, 0, 0, 0, 0, 0, NULL, NULL, NULL}, STRING("minVersion", 0, NULL),
+                                     STRING("generator", 0, NULL), STRING("copyright", 0, NULL), END};
 static const field root_fields[] = {
     OBJECT("asset", 0, asset_fields), INDEX("scene", A_SCENES), OBJECTS("accessors", 0, 0, accessor_fields),
     OBJECTS("animations", 0, 0, animation_fields), OBJECTS("buffers", 0, 0, buffer_fields),
@@ -348,6 +354,27 @@ static int check_field(ctx *c, const cJSON *v, const field *f, char *path, size_
     switch (f->kind) {
     case F_INDEX:
         return index_ok(c, v, f->target, path);
+    case F_ROTATION:
+    case F_MATRIX: { /* glTF 2.0, 3.5.2: a unit quaternion; a matrix that decomposes to T R S, so affine */
+        field numbers = *f;
+        numbers.kind = F_NUMBERS;
+        if (!check_field(c, v, &numbers, path, plen))
+            return 0;
+        double e[16], q = 0;
+        int n = 0;
+        for (const cJSON *x = v->child; x && n < 16; x = x->next)
+            e[n++] = x->valuedouble;
+        if (f->kind == F_ROTATION) {
+            for (int i = 0; i < 4; i++)
+                q += e[i] * e[i];
+            q = sqrt(q);
+            return fabs(q - 1) <= 1e-3 ? 1 : bad(c, NRM_E_ARG, "%s is not a unit quaternion: its length is %.6g", path, q);
+        }
+        if (fabs(e[3]) <= 1e-6 && fabs(e[7]) <= 1e-6 && fabs(e[11]) <= 1e-6 && fabs(e[15] - 1) <= 1e-6)
+            return 1;
+        return bad(c, NRM_E_ARG, "%s is not affine: its last row is %.6g %.6g %.6g %.6g, not 0 0 0 1", path, e[3], e[7],
+                   e[11], e[15]);
+    }
     case F_INDICES:
     case F_INDEX_MAPS:
     case F_NUMBERS:
@@ -436,6 +463,13 @@ static int check_field(ctx *c, const cJSON *v, const field *f, char *path, size_
             return bad(c, NRM_E_ARG, "%s is \"%.40s\", not one of glTF's values for it", path, v->valuestring);
         }
         return 1;
+    case F_VERSION: { /* glTF 2.0, 5.2: "<major>.<minor>"; this loader reads major 2 */
+        const char *t = cJSON_IsString(v) ? v->valuestring : NULL;
+        if (t && t[0] == '2' && t[1] == '.' && t[2] && strspn(t + 2, "0123456789") == strlen(t + 2))
+            return 1;
+        return t ? bad(c, NRM_E_ARG, "%s is \"%.40s\", not glTF 2's (2.0)", path, t)
+                 : bad(c, NRM_E_ARG, "%s is %s, not a string", path, type_name(v));
+    }
     case F_BOOL:
         return cJSON_IsBool(v) ? 1 : bad(c, NRM_E_ARG, "%s is %s, not true or false", path, type_name(v));
     case F_OBJECT:

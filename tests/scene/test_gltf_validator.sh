@@ -6,16 +6,18 @@
 #   a Khronos sample model carries as Khronos ships it (allowed below);
 # - the procedural scenes as make_scenes writes them now: valid, and the
 #   same bytes as data/'s (`make data` rewrites those);
-# - tests/malformed/ and the glTF fuzzer's corpus and regressions: where
+# - tests/malformed/, the glTF fuzzer's corpus and regressions, and 1000
+#   mutations of the scenes (tests/scene/mutate_gltf.mjs, seed 1): where
 #   the validator finds an error, or cannot finish the file, `shellrender
 #   scene` exits 65, unless every error is one the loader is lenient with
 #   by design (below: it may then draw the file); where the validator finds
-#   none, the file loads, or it is one of the loader's own limits below, and
-#   is refused all the same (docs/input-limits.md has both lists).
+#   none, the file loads, or the loader refuses it by one of its own rules
+#   below (exit 65; docs/input-limits.md has both lists).
 set -eu
 sr=${SHELLRENDER:-./shellrender}
 modules=${GLTF_VALIDATOR:-build/npm}
 gen=build/rel/tools/make_scenes
+MUTATIONS=${MUTATIONS:-1000}
 [ -x "$gen" ] || { echo "gltf validator: build $gen first (make $gen)"; echo "gltf validator: 0 passed, 1 failed"; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -30,25 +32,46 @@ allowed_warning() {
     esac
     return 1
 }
-# valid glTF that the loader refuses by its own limits (docs/input-limits.md)
-loader_limit() {
-    case "$(basename "$1")" in
-    huge-positions.gltf) ;;        # positions of 3.4e38: no float camera frames them
-    light-intensity-1e300.gltf) ;; # a light's colour past float's range
-    mesh-1.0.gltf) ;;              # an index written 1.0, which tinygltf reads as no mesh
-    nul-in-key.gltf) ;;            # a key holding \u0000, which tinygltf's JSON truncates
-    yfov-10-rad.gltf | yfov-1e-30-rad.gltf) ;; # a perspective yfov outside (1e-4, pi)
+# valid glTF that the loader refuses by its own rules (docs/input-limits.md),
+# by the message it refuses it with
+loader_rule() {
+    case "$1" in
+    *"positions reach"*) ;;                       # positions no float camera frames
+    *"has a colour, intensity, position or direction that is not finite"*) ;; # a light past float's range
+    *"written with a fraction or an exponent"*) ;; # an index written 0.0, which tinygltf reads as none
+    *"\\u0000"*) ;;                               # a string holding \u0000, which tinygltf's JSON truncates
+    *"a perspective camera needs 1e-4 <= yfov < pi"*) ;;
+    *"material extras.phong."*) ;;                # this project's own material extras, malformed
+    *"not one of glTF's values for it"*) ;;       # an enum value glTF lists none of (the validator warns)
+    *"has no valid buffer view"* | *"invalid bufferView"*) ;; # an accessor without a view (zeros) where data is read
+    *"not a multiple of 3"*) ;;                   # a triangle list cut short (the validator warns)
+    *"has no triangles to draw"*) ;;
     *) return 1 ;;
     esac
 }
 
-# errors the loader lets pass, drawing what the file holds
-lenient_error() { # CODE POINTER
-    case "$1" in
-    ACCESSOR_VECTOR3_NON_UNIT) ;; # a NORMAL not of unit length: every normal is normalized as it is read
-    ACCESSOR_MIN_MISMATCH | ACCESSOR_MAX_MISMATCH | ACCESSOR_ELEMENT_OUT_OF_MIN_BOUND | ACCESSOR_ELEMENT_OUT_OF_MAX_BOUND) ;; # bounds come from the data
-    NODE_PARENT_OVERRIDE) ;; # a node under two parents: drawn under each, within the instance budgets
-    DUPLICATE_ELEMENTS) case "$2" in /nodes/*/children/* | /scenes/*/nodes/*) ;; *) return 1 ;; esac ;; # a child listed twice: the same
+# errors the loader lets pass by design, drawing what the file holds
+# (docs/input-limits.md): CODE POINTER
+lenient_error() {
+    case "$1 $2" in
+    "ACCESSOR_VECTOR3_NON_UNIT "*) ;; # every normal is normalized as it is read
+    "ACCESSOR_MIN_MISMATCH "* | "ACCESSOR_MAX_MISMATCH "* | "ACCESSOR_ELEMENT_OUT_OF_M"* | \
+        "MESH_PRIMITIVE_POSITION_ACCESSOR_WITHOUT_BOUNDS "* | *" /accessors/"*/min* | *" /accessors/"*/max*) ;; # min and max are not read
+    "NODE_PARENT_OVERRIDE "* | "SCENE_NON_ROOT_NODE "* | "DUPLICATE_ELEMENTS /nodes/"*/children/* | \
+        "DUPLICATE_ELEMENTS /scenes/"*/nodes/*) ;; # a node reached twice is drawn each time, within the budgets
+    "NODE_MATRIX_NON_TRS "*) ;; # an affine matrix that is no T R S (a shear): drawn as given; one not affine is refused
+    "MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT "*/attributes/POSITION | \
+        "MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT "*/attributes/NORMAL | "UNDECLARED_EXTENSION "*) ;; # integers read as KHR_mesh_quantization's
+    "MESH_PRIMITIVE_ACCESSOR_UNALIGNED "* | "MESH_PRIMITIVE_ACCESSOR_WITHOUT_BYTESTRIDE "* | "BUFFER_VIEW_TARGET_OVERRIDE "* | \
+        "BUFFER_VIEW_INVALID_BYTE_STRIDE "* | \
+        "UNSATISFIED_DEPENDENCY /accessors/"*/byteOffset) ;; # bytes copied out whatever their alignment or use
+    "ACCESSOR_NON_CLAMPED "*/attributes/COLOR_* | "VALUE_NOT_IN_RANGE /materials/"*/baseColorFactor/* | \
+        "VALUE_NOT_IN_RANGE /extensions/KHR_lights_punctual/lights/"*/color/*) ;; # vertex colours unread, colours past 1 as given
+    "TYPE_MISMATCH /"*/name) ;; # a name only labels a message
+    "EMPTY_ENTITY /scenes") ;; # no scene: every root node is drawn
+    "NON_REQUIRED_EXTENSION "*) ;; # KHR_mesh_quantization listed as used only: read all the same
+    "ACCESSOR_SPARSE_INDICES_NON_INCREASING "*) ;; # sparse values applied in order, the last one kept
+    "ACCESSOR_TOO_LONG "*) ;; # checked where read (\"runs past its buffer view\"); a texture coordinate is not
     *) return 1 ;;
     esac
 }
@@ -87,31 +110,20 @@ for f in "$work"/scenes/*.gltf; do
     if cmp -s "$f" "data/$(basename "$f")"; then ok; else bad "data/$(basename "$f") is not what make_scenes writes now (make data)"; fi
 done
 validate "$work"/scenes/*.gltf && check_valid
-# the malformed files and the fuzzer's: the validator's verdict against the
-# loader's (a file without .gltf or .glb copied to one, as scene needs it)
-mkdir -p "$work/inputs"
-set --
-for f in tests/malformed/*.gltf tests/malformed/*.glb tests/fuzz/corpus/gltf/* tests/fuzz/regressions/gltf/*; do
-    case "$f" in
-    *.gltf | *.glb) set -- "$@" "$f" ;;
-    *) if [ "$(head -c 4 "$f")" = glTF ]; then e=glb; else e=gltf; fi
-       cp "$f" "$work/inputs/$(basename "$f").$e"; set -- "$@" "$work/inputs/$(basename "$f").$e" ;;
-    esac
-done
-if validate "$@"; then
+# FILE...: the validator's verdict on each against the loader's
+against_loader() {
+    validate "$@" || return 0
     awk '/^[^ ].*: / { sub(/: [0-9]+ errors.*$/, ""); f = $0; next } $1 == "E" { print f "\t" $2 " " $3 }' "$work/report.txt" >"$work/errors.txt"
     while IFS= read -r line; do
         f=${line%%: *} verdict=${line#*: }
-        shown=${f#"$work/inputs/"} # a copy: by the fuzzer's name
+        shown=${f#"$work/inputs/"} # a copy or a mutation: by its own name
         rc=0
         "$sr" scene "$f" >/dev/null 2>"$work/err.txt" || rc=$?
         strict=$(awk -F '\t' -v f="$f" '$1 == f { print $2 }' "$work/errors.txt" | while read -r code at; do
             lenient_error "$code" "$at" || echo "$code"; done | sort -u | tr '\n' ' ')
         case "$verdict" in
         "0 errors,"*)
-            if loader_limit "$f"; then
-                if [ "$rc" = 65 ]; then ok; else bad "$shown: valid, one of the loader's limits, but scene exited $rc, not 65"; fi
-            elif [ "$rc" = 0 ]; then ok
+            if [ "$rc" = 0 ] || { [ "$rc" = 65 ] && loader_rule "$(head -1 "$work/err.txt")"; }; then ok
             else bad "$shown: valid glTF, refused (exit $rc): $(head -1 "$work/err.txt")"; fi ;;
         *" errors,"*)
             if [ "$rc" = 65 ] || { [ -z "$strict" ] && [ "$rc" = 0 ]; }; then ok
@@ -122,6 +134,24 @@ if validate "$@"; then
     done <<EOF2
 $(grep -a '^[^ ]' "$work/report.txt")
 EOF2
-fi
+}
+
+# the malformed files and the fuzzer's (a file without .gltf or .glb copied
+# to one, as scene needs it)
+mkdir -p "$work/inputs/mutations"
+set --
+for f in tests/malformed/*.gltf tests/malformed/*.glb tests/fuzz/corpus/gltf/* tests/fuzz/regressions/gltf/*; do
+    case "$f" in
+    *.gltf | *.glb) set -- "$@" "$f" ;;
+    *) if [ "$(head -c 4 "$f")" = glTF ]; then e=glb; else e=gltf; fi
+       cp "$f" "$work/inputs/$(basename "$f").$e"; set -- "$@" "$work/inputs/$(basename "$f").$e" ;;
+    esac
+done
+against_loader "$@"
+# mutations of the scenes with embedded buffers, the same ones on every run
+node tests/scene/mutate_gltf.mjs 1 "$MUTATIONS" "$work/inputs/mutations" data/cube-hard.gltf data/sphere-coarse.gltf \
+    data/BoxVertexColors.gltf tests/models/Cameras.gltf tests/models/SimpleSparseAccessor.gltf tests/models/BoxQuantized.gltf \
+    tests/models/StripsAndFans.gltf tests/models/TriangleWithoutIndices.gltf
+against_loader "$work"/inputs/mutations/*.gltf
 echo "gltf validator: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -225,6 +225,9 @@ static void test_malformed_files_rejected(void **state)
     expect_rejected("tests/malformed/glb-version-1.glb", "version 1");
     expect_rejected("tests/malformed/negative-byte-offset.gltf", "bufferViews[0].byteOffset");
     expect_rejected("tests/malformed/matrix-15.gltf", "nodes[0].matrix has 15 elements");
+    expect_rejected("tests/malformed/matrix-projective.gltf", "nodes[0].matrix is not affine: its last row is 0.5 0 0 1"); /* was drawn affine */
+    expect_rejected("tests/malformed/rotation-length-3.gltf", "nodes[0].rotation is not a unit quaternion: its length is 3.16228");
+    expect_rejected("tests/malformed/asset-version-1.0.gltf", "asset.version is \"1.0\", not glTF 2's (2.0)");
     expect_rejected("tests/malformed/misaligned-accessor.gltf", "not aligned");
     expect_rejected("tests/malformed/yfov-10-rad.gltf", "yfov");
     expect_rejected("tests/malformed/yfov-1e-30-rad.gltf", "yfov"); /* degenerate: GL draws noise from it */
