@@ -210,7 +210,7 @@ enum kind {
     F_WHOLE,      /* an integer literal in [lo, hi], or one of set */
     F_NUMBER,     /* a finite number in [lo, hi] */
     F_NUMBERS,    /* an array of finite numbers, len long (0: any) */
-    F_ROTATION,   /* 4 finite numbers, a quaternion within 1e-3 of unit length */
+    F_ROTATION,   /* 4 finite numbers, a quaternion within 0.0077 of unit length (Khronos's validator's) */
     F_MATRIX,     /* 16 finite numbers, column-major, whose last row is 0 0 0 1 (an affine map) */
     F_VERSION,    /* a string "2.N": glTF 2's version (the asset's) */
     F_STRING,     /* a string, one of names (NULL: any) */
@@ -368,7 +368,7 @@ static int check_field(ctx *c, const cJSON *v, const field *f, char *path, size_
             for (int i = 0; i < 4; i++)
                 q += e[i] * e[i];
             q = sqrt(q);
-            return fabs(q - 1) <= 1e-3 ? 1 : bad(c, NRM_E_ARG, "%s is not a unit quaternion: its length is %.6g", path, q);
+            return fabs(q - 1) <= 0.0077 ? 1 : bad(c, NRM_E_ARG, "%s is not a unit quaternion: its length is %.6g", path, q);
         }
         if (fabs(e[3]) <= 1e-6 && fabs(e[7]) <= 1e-6 && fabs(e[11]) <= 1e-6 && fabs(e[15] - 1) <= 1e-6)
             return 1;

@@ -13,7 +13,7 @@
  *    keeps the first of two, tinygltf the last);
  *  - every index an integer literal in range, every count, offset and
  *    length a whole number, every matrix, rotation, scale and translation
- *    of its length and finite, a rotation a unit quaternion (within 1e-3),
+ *    of its length and finite, a rotation a unit quaternion (within 0.0077),
  *    a matrix affine (glTF 2.0, 5.x): one line naming the JSON path;
  *  - Draco-compressed meshes refused with the project's own message;
  *  - buffers: a relative uri resolves inside the model's directory (a ".."

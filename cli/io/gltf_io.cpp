@@ -281,6 +281,8 @@ nrm_material map_material(const tinygltf::Model &m, int index)
     out.single_sided = !mat.doubleSided;
     if (mat.extras.Has("phong")) {
         const tinygltf::Value &ph = mat.extras.Get("phong");
+        if (!ph.IsObject()) // Get() on anything else is an assertion in tiny_gltf.h
+            fail("material extras.phong is not an object");
         auto rgb = [&](const char *key, float *dst) {
             const tinygltf::Value &v = ph.Get(key);
             if (!v.IsArray() || v.ArrayLen() != 3) fail(std::string("material extras.phong.") + key + " is not an RGB triple");
@@ -374,6 +376,15 @@ struct loader {
                 fail(ms == NRM_E_NOMEM ? std::string("out of memory") : "mesh '" + mesh.name + "' has a material with a colour or shininess that is not finite", ms);
             nrm_status st = nrm_scene_add_mesh(s, pos.data(), nrm.empty() ? nullptr : nrm.data(), vc, idx.data(),
                                                idx.size() / 3, world, (uint32_t)(s->material_count - 1));
+            if (st == NRM_E_ARG) { // what add_mesh() refused, said: the data in float, or the nodes' transform
+                auto finite = [](const std::vector<float> &v) {
+                    return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+                };
+                if (!finite(pos) || !finite(nrm))
+                    fail("mesh '" + mesh.name + "' has a position or a normal that is not finite");
+                if (!std::all_of(world, world + 16, [](float x) { return std::isfinite(x); }))
+                    fail("mesh '" + mesh.name + "' is placed by node transforms past float's range");
+            }
             if (st != NRM_OK)
                 fail("mesh '" + mesh.name + "' was rejected: " + nrm_strerror(st), st);
             bool flat = nrm.empty();
@@ -424,6 +435,14 @@ struct loader {
                 snprintf(yfov, sizeof yfov, "%g", c.perspective.yfov);
                 fail("camera " + std::to_string(n.camera) + " has yfov " + yfov +
                      " rad; a perspective camera needs 1e-4 <= yfov < pi");
+            }
+            // glTF 2.0, 5.13: znear above 0, and zfar, where given (0: none, infinite), greater than znear
+            if (c.type == "perspective" &&
+                (!(c.perspective.znear > 0) || (c.perspective.zfar > 0 && !(c.perspective.zfar > c.perspective.znear)))) {
+                char planes[64];
+                snprintf(planes, sizeof planes, "znear %g and zfar %g", c.perspective.znear, c.perspective.zfar);
+                fail("camera " + std::to_string(n.camera) + " has " + planes +
+                     "; a perspective camera needs 0 < znear < zfar (zfar 0: none, infinite)");
             }
             if (c.type == "perspective" && c.perspective.yfov > 0 && c.perspective.znear > 0 &&
                 nrm_mat4_invert(s->camera.view, world)) {

@@ -37,15 +37,17 @@ allowed_warning() {
 loader_rule() {
     case "$1" in
     *"positions reach"*) ;;                       # positions no float camera frames
-    *"has a colour, intensity, position or direction that is not finite"*) ;; # a light past float's range
+    *"has a colour, intensity, position or direction that is not finite"* | \
+        *"has a material with a colour or shininess that is not finite"* | *"has a position or a normal that is not finite"* | \
+        *"is placed by node transforms past float's range"*) ;; # values past float's range
     *"written with a fraction or an exponent"*) ;; # an index written 0.0, which tinygltf reads as none
     *"\\u0000"*) ;;                               # a string holding \u0000, which tinygltf's JSON truncates
     *"a perspective camera needs 1e-4 <= yfov < pi"*) ;;
-    *"material extras.phong."*) ;;                # this project's own material extras, malformed
+    *"material extras.phong"*) ;;                 # this project's own material extras, malformed
     *"not one of glTF's values for it"*) ;;       # an enum value glTF lists none of (the validator warns)
     *"has no valid buffer view"* | *"invalid bufferView"*) ;; # an accessor without a view (zeros) where data is read
     *"not a multiple of 3"*) ;;                   # a triangle list cut short (the validator warns)
-    *"has no triangles to draw"*) ;;
+    *"has no triangles to draw"* | *"has no POSITION"*) ;; # nothing to draw (the validator warns)
     *) return 1 ;;
     esac
 }
@@ -69,7 +71,17 @@ lenient_error() {
         "VALUE_NOT_IN_RANGE /extensions/KHR_lights_punctual/lights/"*/color/*) ;; # vertex colours unread, colours past 1 as given
     "TYPE_MISMATCH /"*/name) ;; # a name only labels a message
     "EMPTY_ENTITY /scenes") ;; # no scene: every root node is drawn
-    "NON_REQUIRED_EXTENSION "*) ;; # KHR_mesh_quantization listed as used only: read all the same
+    "EMPTY_ENTITY /samplers" | "EMPTY_ENTITY /textures" | "EMPTY_ENTITY /images" | "EMPTY_ENTITY /animations" | \
+        "EMPTY_ENTITY /skins") ;; # an empty list of what is not read
+    *" /extensionsUsed"* | *" /extensionsRequired"* | "UNUSED_EXTENSION_REQUIRED "*) ;; # the declarations are not read
+    "MESH_PRIMITIVE_UNEQUAL_ACCESSOR_COUNT "*) ;; # NORMAL against POSITION is checked ("N normals for M positions"), the rest unread
+    "MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT "*/attributes/COLOR_* | \
+        "MESH_PRIMITIVE_ATTRIBUTES_ACCESSOR_INVALID_FORMAT "*/attributes/TEXCOORD_*) ;; # attributes not read
+    *" /cameras/"*/orthographic* | *" /cameras/"*/perspective/aspectRatio) ;; # not read: a perspective camera, the frame's aspect
+    "VALUE_NOT_IN_RANGE /cameras/"*/perspective/zfar) ;; # zfar 0: none, an infinite projection
+    "CAMERA_"*) ;; # a camera the scene is not drawn from is not read; the one it is, is checked (yfov, znear < zfar)
+    "ACCESSOR_TOTAL_OFFSET_ALIGNMENT "* | "ACCESSOR_OFFSET_ALIGNMENT "*) ;; # checked where read ("not aligned to its 4-byte"); unread attributes are not
+    "EMPTY_ENTITY /scenes/"*/nodes) ;; # a scene with nothing in it (the default one: nothing to draw, refused)
     "ACCESSOR_SPARSE_INDICES_NON_INCREASING "*) ;; # sparse values applied in order, the last one kept
     "ACCESSOR_TOO_LONG "*) ;; # checked where read (\"runs past its buffer view\"); a texture coordinate is not
     *) return 1 ;;
@@ -148,10 +160,11 @@ for f in tests/malformed/*.gltf tests/malformed/*.glb tests/fuzz/corpus/gltf/* t
     esac
 done
 against_loader "$@"
-# mutations of the scenes with embedded buffers, the same ones on every run
+# mutations of the scenes with embedded buffers, a third of them as GLB, the
+# same ones on every run
 node tests/scene/mutate_gltf.mjs 1 "$MUTATIONS" "$work/inputs/mutations" data/cube-hard.gltf data/sphere-coarse.gltf \
-    data/BoxVertexColors.gltf tests/models/Cameras.gltf tests/models/SimpleSparseAccessor.gltf tests/models/BoxQuantized.gltf \
+    data/BoxVertexColors.gltf data/Box.glb tests/models/Cameras.gltf tests/models/SimpleSparseAccessor.gltf tests/models/BoxQuantized.gltf \
     tests/models/StripsAndFans.gltf tests/models/TriangleWithoutIndices.gltf
-against_loader "$work"/inputs/mutations/*.gltf
+against_loader "$work"/inputs/mutations/*
 echo "gltf validator: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

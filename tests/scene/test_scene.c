@@ -228,6 +228,9 @@ static void test_malformed_files_rejected(void **state)
     expect_rejected("tests/malformed/matrix-projective.gltf", "nodes[0].matrix is not affine: its last row is 0.5 0 0 1"); /* was drawn affine */
     expect_rejected("tests/malformed/rotation-length-3.gltf", "nodes[0].rotation is not a unit quaternion: its length is 3.16228");
     expect_rejected("tests/malformed/asset-version-1.0.gltf", "asset.version is \"1.0\", not glTF 2's (2.0)");
+    expect_rejected("tests/malformed/zfar-below-znear.gltf", "camera 0 has znear 10 and zfar 2; a perspective camera needs 0 < znear < zfar");
+    expect_rejected("tests/malformed/znear-0.gltf", "camera 0 has znear 0 and zfar 100; a perspective camera needs 0 < znear"); /* was dropped */
+    expect_rejected("tests/malformed/extras-phong-100.gltf", "material extras.phong is not an object"); /* was an abort */
     expect_rejected("tests/malformed/misaligned-accessor.gltf", "not aligned");
     expect_rejected("tests/malformed/yfov-10-rad.gltf", "yfov");
     expect_rejected("tests/malformed/yfov-1e-30-rad.gltf", "yfov"); /* degenerate: GL draws noise from it */
