@@ -377,12 +377,12 @@ struct loader {
             nrm_status st = nrm_scene_add_mesh(s, pos.data(), nrm.empty() ? nullptr : nrm.data(), vc, idx.data(),
                                                idx.size() / 3, world, (uint32_t)(s->material_count - 1));
             if (st == NRM_E_ARG) { // what add_mesh() refused, said: the data in float, or the nodes' transform
-                auto finite = [](const std::vector<float> &v) {
-                    return std::all_of(v.begin(), v.end(), [](float x) { return std::isfinite(x); });
+                auto finite = [](const float *a, size_t n) {
+                    return std::all_of(a, a + n, [](float x) { return std::isfinite(x); });
                 };
-                if (!finite(pos) || !finite(nrm))
+                if (!finite(pos.data(), pos.size()) || !finite(nrm.data(), nrm.size()))
                     fail("mesh '" + mesh.name + "' has a position or a normal that is not finite");
-                if (!std::all_of(world, world + 16, [](float x) { return std::isfinite(x); }))
+                if (!finite(world, 16))
                     fail("mesh '" + mesh.name + "' is placed by node transforms past float's range");
             }
             if (st != NRM_OK)
@@ -444,8 +444,7 @@ struct loader {
                 fail("camera " + std::to_string(n.camera) + " has " + planes +
                      "; a perspective camera needs 0 < znear < zfar (zfar 0: none, infinite)");
             }
-            if (c.type == "perspective" && c.perspective.yfov > 0 && c.perspective.znear > 0 &&
-                nrm_mat4_invert(s->camera.view, world)) {
+            if (c.type == "perspective" && nrm_mat4_invert(s->camera.view, world)) { // yfov and znear checked above
                 s->camera.yfov = (float)c.perspective.yfov;
                 s->camera.znear = (float)c.perspective.znear;
                 s->camera.zfar = (float)c.perspective.zfar; // 0: infinite, set from the bounds later

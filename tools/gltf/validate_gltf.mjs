@@ -33,8 +33,8 @@ for (const file of files) {
             uri: path.basename(file),
             maxIssues: 0, // all of them
             externalResourceFunction: async (uri) => {
-                const at = path.resolve(dir, decodeURIComponent(uri)); // as the loader: never outside the file's folder
-                if (path.relative(path.resolve(dir), at).startsWith('..') || path.isAbsolute(decodeURIComponent(uri)))
+                const name = decodeURIComponent(uri), at = path.resolve(dir, name); // as the loader: never outside the file's folder
+                if (path.isAbsolute(name) || path.relative(path.resolve(dir), at).startsWith('..'))
                     throw new Error(`${uri}: outside the file's folder, not read`);
                 return new Uint8Array(await readFile(at));
             },
