@@ -296,6 +296,29 @@ TGT_FLOAT_SRC := $(wildcard lib/span/*.c lib/span/*/*.c lib/normalize/*.c lib/si
 TGT_FLOAT_FW = $(if $(filter $1,$(TGT_FPU)),$(TGT_ALL_SCENES:%=build/$1/render-float-%.elf) \
                  $(TGT_ALL_SCENES:%=build/$1/host/render-float-%))
 
+# A folder's firmware from its baked scenes, $2/scene-SCENE.c: render-SCENE.elf
+# (common/render.c on target $1) and its host twin host/render-SCENE, and on a
+# board with an FPU the float pipeline's, render-float-SCENE.elf and
+# host/render-float-SCENE.  The folders: build/$1 (data/'s scenes), build/race/$1
+# (tools/bench/tgx_race.sh's) and build/scenes/$1 (tools/target/run_scene.sh's:
+# any scene file, baked there).
+define FIRMWARE_RULES
+$2/scene-%.o: $2/scene-%.c | build/$1/tools.ok
+	$$(TGT_CC_$1) $$(call TGT_FLAGS,$1) -c $$< -o $$@
+$2/render-%.elf: $$(call TGT_OBJ,$1) build/$1/tools/target/common/render.o $2/scene-%.o $$(call TGT_LD,$1)
+	$$(TGT_CC_$1) $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) -lgcc
+$2/host/scene-%.o: $2/scene-%.c
+	@mkdir -p $$(dir $$@)
+	$$(CC) $$(ALL_CFLAGS) -c $$< -o $$@
+$2/host/render-%: build/rel/tools/target/common/render.o build/rel/tools/target/common/host_runtime.o \
+                  build/rel/tools/target/common/text.o $2/host/scene-%.o lib/libnormal.a
+	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^
+$2/render-float-%.elf: build/$1/float/render_float.o $$(call TGT_OBJ,$1) $2/scene-%.o build/$1/float/libfloat.a $$(call TGT_LD,$1)
+	$$(TGT_CC_$1) --specs=picolibc.specs $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) build/$1/float/libfloat.a -lc -lgcc
+$2/host/render-float-%: build/rel/tools/target/common/render_float.o build/rel/tools/target/common/host_runtime.o \
+                        build/rel/tools/target/common/text.o $2/host/scene-%.o lib/libnormal.a
+	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^ -lm
+endef
 # One target's rules: $1 the target.
 define TARGET_RULES
 build/$1/tools.ok:
@@ -320,16 +343,6 @@ build/$1/scene-$(TGT_AUTO_SCENE).c: data/$(TGT_AUTO_SCENE).gltf shellrender data
 	./shellrender bake $$< --size 160x128 $(call TGT_PLAN,$1) --tolerance 0.5lv -o $$@ >/dev/null
 build/$1/scene-$(TGT_AUTO_SCENE)-240x240.c: data/$(TGT_AUTO_SCENE).gltf shellrender data/targets/$1.costs
 	./shellrender bake $$< --size 240x240 $(call TGT_PLAN,$1) --tolerance 0.5lv -o $$@ >/dev/null
-build/$1/scene-%.o: build/$1/scene-%.c | build/$1/tools.ok
-	$$(TGT_CC_$1) $$(call TGT_FLAGS,$1) -c $$< -o $$@
-build/$1/render-%.elf: $$(call TGT_OBJ,$1) build/$1/tools/target/common/render.o build/$1/scene-%.o $$(call TGT_LD,$1)
-	$$(TGT_CC_$1) $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) -lgcc
-build/$1/host/scene-%.o: build/$1/scene-%.c
-	@mkdir -p $$(dir $$@)
-	$$(CC) $$(ALL_CFLAGS) -c $$< -o $$@
-build/$1/host/render-%: build/rel/tools/target/common/render.o build/rel/tools/target/common/host_runtime.o \
-                        build/rel/tools/target/common/text.o build/$1/host/scene-%.o lib/libnormal.a
-	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^
 # the race against tgx (tools/bench/tgx_race.sh): any scene of data/, baked with auto's plan at 0.5 levels
 build/race/$1/scene-%.c: data/%.gltf shellrender build/$1/costs.txt
 	@mkdir -p $$(dir $$@)
@@ -337,21 +350,6 @@ build/race/$1/scene-%.c: data/%.gltf shellrender build/$1/costs.txt
 build/race/$1/scene-%-240x240.c: data/%.gltf shellrender build/$1/costs.txt
 	@mkdir -p $$(dir $$@)
 	./shellrender bake $$< --size 240x240 --costs build/$1/costs.txt --tolerance 0.5lv -o $$@ >/dev/null
-build/race/$1/scene-%.o: build/race/$1/scene-%.c | build/$1/tools.ok
-	$$(TGT_CC_$1) $$(call TGT_FLAGS,$1) -c $$< -o $$@
-build/race/$1/render-%.elf: $$(call TGT_OBJ,$1) build/$1/tools/target/common/render.o build/race/$1/scene-%.o $$(call TGT_LD,$1)
-	$$(TGT_CC_$1) $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) -lgcc
-build/race/$1/host/scene-%.o: build/race/$1/scene-%.c
-	@mkdir -p $$(dir $$@)
-	$$(CC) $$(ALL_CFLAGS) -c $$< -o $$@
-build/race/$1/host/render-%: build/rel/tools/target/common/render.o build/rel/tools/target/common/host_runtime.o \
-                             build/rel/tools/target/common/text.o build/race/$1/host/scene-%.o lib/libnormal.a
-	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^
-build/race/$1/render-float-%.elf: build/$1/float/render_float.o $$(call TGT_OBJ,$1) build/race/$1/scene-%.o build/$1/float/libfloat.a $$(call TGT_LD,$1)
-	$$(TGT_CC_$1) --specs=picolibc.specs $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) build/$1/float/libfloat.a -lc -lgcc
-build/race/$1/host/render-float-%: build/rel/tools/target/common/render_float.o build/rel/tools/target/common/host_runtime.o \
-                                   build/rel/tools/target/common/text.o build/race/$1/host/scene-%.o lib/libnormal.a
-	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^ -lm
 build/$1/float/%.o: %.c | build/$1/tools.ok
 	@mkdir -p $$(dir $$@)
 	$$(TGT_CC_$1) $$(call TGT_FLOAT_FLAGS,$1) $$(call TGT_OPT,$$<) -MMD -MP -c $$< -o $$@
@@ -362,11 +360,6 @@ build/$1/float_costs.elf: build/$1/float/tools/target/common/float_costs.o $$(ca
 build/$1/float/render_float.o: tools/target/common/render.c | build/$1/tools.ok
 	@mkdir -p $$(dir $$@)
 	$$(TGT_CC_$1) $$(call TGT_FLOAT_FLAGS,$1) -DTGT_FLOAT_FRAMES -MMD -MP -c $$< -o $$@
-build/$1/render-float-%.elf: build/$1/float/render_float.o $$(call TGT_OBJ,$1) build/$1/scene-%.o build/$1/float/libfloat.a $$(call TGT_LD,$1)
-	$$(TGT_CC_$1) --specs=picolibc.specs $$(call TGT_LDFLAGS,$1) -o $$@ $$(filter %.o,$$^) build/$1/float/libfloat.a -lc -lgcc
-build/$1/host/render-float-%: build/rel/tools/target/common/render_float.o build/rel/tools/target/common/host_runtime.o \
-                              build/rel/tools/target/common/text.o build/$1/host/scene-%.o lib/libnormal.a
-	$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^ -lm
 firmware-$1: build/$1/costs.elf build/$1/costs.txt $(if $(filter $1,$(TGT_FPU)),build/$1/float_costs.elf) \
              $(TGT_ALL_SCENES:%=build/$1/render-%.elf) $(TGT_ALL_SCENES:%=build/$1/host/render-%) $(call TGT_FLOAT_FW,$1) \
              build/rel/tools/strips_to_png build/rel/tools/frame_errors
@@ -376,6 +369,7 @@ target-env-$1:
 	    "$$(call TGT_LDFLAGS,$1)" "$$(call TGT_OBJ,$1)" "$$(call TGT_FLOAT_FLAGS,$1)"
 endef
 $(foreach t,$(TARGETS),$(eval $(call TARGET_RULES,$t)))
+$(foreach t,$(TARGETS),$(foreach d,build/$t build/race/$t build/scenes/$t,$(eval $(call FIRMWARE_RULES,$t,$d))))
 build/rel/tools/target/common/render_float.o: tools/target/common/render.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -DTGT_FLOAT_FRAMES -c $< -o $@

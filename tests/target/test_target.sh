@@ -20,7 +20,8 @@
 # method that meets the budget at every pixel are printed, not enforced;
 # where make bench-targets measured cycles, the same in each model's cycles.
 # profile.sh --cycles's report of sphere-coarse adds up, and has the frame's
-# per-span instructions.
+# per-span instructions.  run_scene.sh runs a scene from outside data/ the
+# same way, and refuses what its firmware cannot hold.
 set -u
 . tools/target/targets.sh
 tgt_select "${1:-}" test_target
@@ -104,5 +105,23 @@ for tol in 0.25 2 8; do
         done
     done
 done
+# run_scene.sh on a scene from outside data/ (Khronos's Box.glb, copied under a name with a space and a dot):
+# its firmware's frames are its twin's (run_render.sh), the classical q2.13 frame is render --pipeline
+# integer's, auto is within 0.5 levels; a scene over the firmware's 512 vertices is exit 65 naming it and
+# leaving no baked scene, an unreadable one 66, a bad --size 64
+u=build/$tgt/user-scene
+rm -rf "$u" build/scenes/"$tgt"/*my_box_v2* build/scenes/"$tgt"/host/*my_box_v2* && mkdir -p "$u" && cp tests/models/Box.glb "$u/my box.v2.glb"
+f=build/scenes/$tgt/frames-my_box_v2-240x240
+if sh tools/target/run_scene.sh "$tgt" "$u/my box.v2.glb" --size 240x240 >"$u/table.txt" 2>"$u/err.txt"; then ok
+else bad "run_scene.sh on Box.glb: $(tail -n 2 "$u/err.txt")"; fi
+./shellrender render "$u/my box.v2.glb" --pipeline integer --size 240x240 -o "$u/render.png" >/dev/null 2>&1 &&
+    cmp -s "$u/render.png" "$f/q2.13-classical.png" && ok || bad "run_scene.sh: its q2.13 classical frame is not render --pipeline integer's"
+awk '$1 == "auto" { n++; if ($NF == 0 && $(NF - 3) <= 0.5) good++ } END { exit !(n == 1 && good == 1) }' "$u/table.txt" && ok ||
+    bad "run_scene.sh: no auto row within 0.5 levels: $(grep '^auto' "$u/table.txt")"
+sh tools/target/run_scene.sh "$tgt" data/sphere-16k.gltf >/dev/null 2>"$u/err.txt"
+[ $? -eq 65 ] && grep -q 'sphere-16k.gltf: .* vertices' "$u/err.txt" && [ ! -e build/scenes/"$tgt"/scene-sphere-16k-160x128.c ] && ok ||
+    bad "run_scene.sh: a scene over 512 vertices is not exit 65 naming it, or left its bake: $(cat "$u/err.txt")"
+sh tools/target/run_scene.sh "$tgt" "$u/none.gltf" >/dev/null 2>&1; [ $? -eq 66 ] && ok || bad "run_scene.sh: a missing file is not exit 66"
+sh tools/target/run_scene.sh "$tgt" "$u/my box.v2.glb" --size 12 >/dev/null 2>&1; [ $? -eq 64 ] && ok || bad "run_scene.sh: --size 12 is not exit 64"
 echo "$tgt_label: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -25,7 +25,8 @@
 # cheapest single kernel's that keeps every pixel within 0.5 levels, in
 # instructions and in each model's cycles.  $TGT_FIRMWARE names another
 # folder of firmware and twins than build/TARGET (the race's, build/race/TARGET:
-# tools/bench/tgx_race.sh).
+# tools/bench/tgx_race.sh); $TGT_SCENE_FILE the scene file the errors are
+# measured on, where SCENE is not data/'s (run_scene.sh).
 set -eu
 . tools/target/targets.sh
 cycles=0
@@ -78,7 +79,7 @@ build/rel/tools/strips_to_png "$dir" <"$dir/target.txt"
 plan=
 if grep -q '^frame auto' "$dir/target.txt"; then plan="$tgt_table 0.5lv $tgt"; fi # the firmware's plan (Makefile: TGT_PLAN)
 # shellcheck disable=SC2086
-SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "$name" "$size" 0.5 $plan >"$dir/errors.txt"
+SHELLRENDER_DATA=${SHELLRENDER_DATA:-data} build/rel/tools/frame_errors "${TGT_SCENE_FILE:-$name}" "$size" 0.5 $plan >"$dir/errors.txt"
 awk '
 FNR == NR { err[$2 " " $3] = $4 " " $5 " " $6 " " $8; next }
 $1 == "count" { k = $2 " " $3; fr = $4 + $5
