@@ -123,5 +123,10 @@ sh tools/target/run_scene.sh "$tgt" data/sphere-16k.gltf >/dev/null 2>"$u/err.tx
     bad "run_scene.sh: a scene over 512 vertices is not exit 65 naming it, or left its bake: $(cat "$u/err.txt")"
 sh tools/target/run_scene.sh "$tgt" "$u/none.gltf" >/dev/null 2>&1; [ $? -eq 66 ] && ok || bad "run_scene.sh: a missing file is not exit 66"
 sh tools/target/run_scene.sh "$tgt" "$u/my box.v2.glb" --size 12 >/dev/null 2>&1; [ $? -eq 64 ] && ok || bad "run_scene.sh: --size 12 is not exit 64"
+sh tools/target/run_scene.sh "$tgt" "$u/my box.v2.glb" --mhz=0 >/dev/null 2>&1; [ $? -eq 64 ] && ok || bad "run_scene.sh: --mhz=0 is not exit 64"
+# --mhz=F: the frames a second at F MHz, F / 48 of the 48 MHz column's
+fps() { sh tools/target/run_render.sh "$tgt" sphere-coarse "build/$tgt/frames-sphere-coarse" "$@" | awk '$1 == "q2.13" && $2 == "classical" { print $5 }'; }
+a=$(fps) b=$(fps --mhz=96)
+awk -v a="$a" -v b="$b" 'BEGIN { exit !(a > 0 && b > 1.99 * a && b < 2.01 * a) }' && ok || bad "run_render.sh --mhz=96: $b fps where 48 MHz makes $a"
 echo "$tgt_label: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

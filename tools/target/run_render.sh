@@ -1,5 +1,5 @@
 #!/bin/sh
-# run_render.sh TARGET SCENE [DIR] [--cycles] - the integer pipeline on an
+# run_render.sh TARGET SCENE [DIR] [--cycles] [--mhz=F] - the integer pipeline on an
 # emulated target (m0, rv32 or m4f: targets.sh).  SCENE is a scene of data/
 # at 160x128 (an ST7735's panel) or SCENE-240x240 (an ST7789's).  Runs
 # build/TARGET/render-SCENE.elf (common/render.c, made by `make firmware`)
@@ -23,19 +23,28 @@
 # column (a model: below); then which kernels reach issue 35's frame rates
 # there, and, where the scene has an auto frame, auto's frame over the
 # cheapest single kernel's that keeps every pixel within 0.5 levels, in
-# instructions and in each model's cycles.  $TGT_FIRMWARE names another
+# instructions and in each model's cycles.  --mhz=F adds the frames a
+# second at a clock of F MHz, your chip's: in place of the 48 MHz column,
+# and with --cycles a column on the target's first model and the fastest
+# kernel within 0.5 levels there (the same model: zero wait states).
+# $TGT_FIRMWARE names another
 # folder of firmware and twins than build/TARGET (the race's, build/race/TARGET:
 # tools/bench/tgx_race.sh); $TGT_SCENE_FILE the scene file the errors are
 # measured on, where SCENE is not data/'s (run_scene.sh).
 set -eu
 . tools/target/targets.sh
-cycles=0
+cycles=0 mhz=''
 for a; do
     shift
-    case $a in --cycles) cycles=1 ;; *) set -- "$@" "$a" ;; esac
+    case $a in
+    --cycles) cycles=1 ;;
+    --mhz=*) mhz=${a#--mhz=}; tgt_check_mhz run_render "$mhz" ;;
+    *) set -- "$@" "$a" ;;
+    esac
 done
 tgt_select "${1:-}" run_render
-scene=${2:?usage: run_render.sh TARGET SCENE [DIR] [--cycles]}
+scene=${2:?usage: run_render.sh TARGET SCENE [DIR] [--cycles] [--mhz=F]}
+[ -z "$mhz" ] || tgt_clocks="${tgt_clocks:+$tgt_clocks }${mhz}MHz:$mhz:1:0" # FPS 0: no frame rate asked of it
 case $scene in
 *-[0-9]*x[0-9]*) size=${scene##*-} name=${scene%-*} ;;
 *) size=160x128 name=$scene ;;
@@ -93,9 +102,10 @@ if [ -f "$felf" ]; then
 fi
 echo "$tgt_title: $name at $size, the integer pipeline, strips of $rows rows$also"
 if [ "$cycles" = 0 ]; then
-printf "%-8s %-19s %12s %9s %9s %9s %9s %9s %8s\n" format method instr/frame instr/px "48MHz fps" "max lv" "mean lv" "max deg" "px>0.5lv"
-awk '{ printf "%-8s %-19s %12d %9.0f %9.2f %9.3f %9.4f %9.4f %8d\n", $2, $3, $4, $5, 48e6 / $4, $6, $7, $8, $9 }' "$dir/report.txt"
-echo "(instructions counted exactly on the emulated target; fps models a 48 MHz core at one instruction a cycle, no stalls; errors against the exact model: the same pipeline with Phong's nlerp normal normalized exactly, q16.16 classical; host twin byte-identical)"
+clock=${mhz:-48}
+printf "%-8s %-19s %12s %9s %9s %9s %9s %9s %8s\n" format method instr/frame instr/px "${clock}MHz fps" "max lv" "mean lv" "max deg" "px>0.5lv"
+awk -v c="$clock" '{ printf "%-8s %-19s %12d %9.0f %9.2f %9.3f %9.4f %9.4f %8d\n", $2, $3, $4, $5, c * 1e6 / $4, $6, $7, $8, $9 }' "$dir/report.txt"
+echo "(instructions counted exactly on the emulated target; fps models a $clock MHz core at one instruction a cycle, no stalls; errors against the exact model: the same pipeline with Phong's nlerp normal normalized exactly, q16.16 classical; host twin byte-identical)"
 exit 0
 fi
 # the table with cycles: a column pair a model (cycles a frame, a shaded pixel), and
@@ -113,11 +123,13 @@ FNR == NR { if ($1 == "cycles" && $3 == "count") { cyc[$2, $4 " " $5] = $6 + $7;
       for (i = 1; i <= nc; i++) if (cmod[i] == j) printf " %9.2f", mhz[i] * 1e6 / c }
   printf " %8.3f %8.4f %8.4f %8d\n", $6, $7, $8, $9
   for (i = 1; i <= nc; i++) if ($2 != "auto") { r = mhz[i] * 1e6 / cyc[mn[cmod[i]], k]
-      if (r >= cfps[i]) reach[i] = reach[i] sprintf(" %s %s (%.1f fps, max %.2f lv),", $2, $3, r, $6)
+      if (cfps[i] > 0 && r >= cfps[i]) reach[i] = reach[i] sprintf(" %s %s (%.1f fps, max %.2f lv),", $2, $3, r, $6)
       if ($9 == 0 && r > bestf[i]) { bestf[i] = r; best[i] = k } } }
 END { for (i = 1; i <= nc; i++) { r = reach[i]; sub(/,$/, "", r)
-          printf "%d fps on the %s model (%s MHz, %s):%s; the fastest kernel within 0.5 lv everywhere: %s, %.1f fps\n",
-                 cfps[i], cname[i], mhz[i], mn[cmod[i]], r == "" ? " none" : r, best[i], bestf[i] } }
+          if (cfps[i] == 0) # --mhz: no frame rate asked of it
+              printf "at %s MHz (%s): the fastest kernel within 0.5 lv everywhere: %s, %.1f fps\n", mhz[i], mn[cmod[i]], best[i], bestf[i]
+          else printf "%d fps on the %s model (%s MHz, %s):%s; the fastest kernel within 0.5 lv everywhere: %s, %.1f fps\n",
+                      cfps[i], cname[i], mhz[i], mn[cmod[i]], r == "" ? " none" : r, best[i], bestf[i] } }
 ' "$dir/cycles.txt" "$dir/report.txt"
 if grep -q '^row auto' "$dir/report.txt"; then
     tgt_auto_ratio "$dir/report.txt" "$dir/cycles.txt" | awk '{ printf "auto, 0.5 lv everywhere: %s of %s %s, in %s\n", $2, $3, $4, $1 }'

@@ -1,5 +1,5 @@
 #!/bin/sh
-# run_scene.sh TARGET FILE [--size WxH] [--cycles] - any glTF scene on an
+# run_scene.sh TARGET FILE [--size WxH] [--cycles] [--mhz=F] - any glTF scene on an
 # emulated target (m0, rv32 or m4f: targets.sh), as run_render.sh runs
 # data/'s: FILE baked at WxH (default 160x128) with auto's plan at 0.5
 # levels from the target's table (the Makefile's TGT_PLAN), into
@@ -8,7 +8,8 @@
 # built there (the Makefile's FIRMWARE_RULES); then run_render.sh's table:
 # every method and format, and auto, with instructions (with --cycles,
 # cycles and frames a second at the target's clocks), the host twin byte for
-# byte, and each frame's error against the exact model measured on FILE.
+# byte, and each frame's error against the exact model measured on FILE;
+# --mhz=F adds frames a second at your chip's clock (run_render.sh).
 # The frames are PNGs in build/scenes/TARGET/frames-NAME-WxH/.
 # The firmware holds at most 512 vertices and 240 columns
 # (tools/target/common/render.c); a larger scene is refused.
@@ -16,16 +17,17 @@
 # not fit, 66 FILE unreadable, 69 a tool missing (make deps), 70 a build or
 # run that failed.
 set -eu
-usage="usage: run_scene.sh TARGET FILE [--size WxH] [--cycles]"
-size=160x128 cycles=''
+usage="usage: run_scene.sh TARGET FILE [--size WxH] [--cycles] [--mhz=F]"
+size=160x128 cycles='' mhz=''
 tgt_arg='' file=''
 while [ $# -gt 0 ]; do
     case $1 in
-    -h | --help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h | --help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --size) [ $# -ge 2 ] || { echo "run_scene: --size needs WxH: $usage" >&2; exit 64; }
         size=$2; shift 2 ;;
     --size=*) size=${1#--size=}; shift ;;
     --cycles) cycles=--cycles; shift ;;
+    --mhz=*) mhz=$1; shift ;; # checked below, before the bake
     -*) echo "run_scene: $1: unknown option: $usage" >&2; exit 64 ;;
     *) if [ -z "$tgt_arg" ]; then tgt_arg=$1; elif [ -z "$file" ]; then file=$1
        else echo "run_scene: $1: one scene at a time: $usage" >&2; exit 64; fi
@@ -35,6 +37,7 @@ done
 [ -n "$file" ] || { echo "run_scene: $usage" >&2; exit 64; }
 . tools/target/targets.sh
 tgt_select "$tgt_arg" run_scene
+[ -z "$mhz" ] || tgt_check_mhz run_scene "${mhz#--mhz=}"
 case $size in
 [1-9]*x[1-9]*) w=${size%x*} h=${size#*x} ;;
 *) w='' h='' ;;
@@ -70,4 +73,5 @@ elves="$fw/render-$id.elf $fw/host/render-$id"
 # shellcheck disable=SC2086
 make -s --no-print-directory $elves >"$fw/build-$id.log" 2>&1 ||
     { echo "run_scene: cannot build $file's firmware for $tgt: $(tail -n 1 "$fw/build-$id.log")" >&2; exit 70; }
-TGT_FIRMWARE=$fw TGT_SCENE_FILE=$file sh tools/target/run_render.sh "$tgt" "$id" "$fw/frames-$id" $cycles
+# shellcheck disable=SC2086 # each option empty or one word
+TGT_FIRMWARE=$fw TGT_SCENE_FILE=$file sh tools/target/run_render.sh "$tgt" "$id" "$fw/frames-$id" $cycles $mhz

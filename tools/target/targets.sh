@@ -8,6 +8,7 @@
 #                               sources the board's qemu.sh (tgt_title, tgt_qemu_tool,
 #                               tgt_qemu_args)
 #   tgt_qemu ELF [OPTIONS...]   ELF on the board's qemu, killed after 10 minutes
+#   tgt_check_mhz PROGRAM F     exit 64 unless F is a clock in MHz (--mhz=F)
 #   tgt_need_build PROGRAM      exit 69 naming the first build tool missing
 #   tgt_need_run PROGRAM        the same for qemu
 #   tgt_run PROGRAM ELF OUT     ELF's output into OUT (qemu prints semihosting on
@@ -53,6 +54,12 @@ tgt_qemu() {
     shift
     # shellcheck disable=SC2086
     timeout 600 $tgt_qemu_tool $tgt_qemu_args -kernel "$elf" "$@"
+}
+
+# tgt_check_mhz PROGRAM F: exit 64 with one line unless F is a clock in MHz (0 < F <= 10000)
+tgt_check_mhz() {
+    case $2 in '' | *[!0-9.]* | *.*.* | .* | *.) echo "$1: --mhz=$2: not a clock in MHz" >&2; exit 64 ;; esac
+    awk -v f="$2" 'BEGIN { exit !(f > 0 && f <= 10000) }' || { echo "$1: --mhz=$2: not a clock in MHz (0 to 10000)" >&2; exit 64; }
 }
 
 tgt_need_build() {
