@@ -11,8 +11,8 @@
 # byte, and each frame's error against the exact model measured on FILE;
 # --mhz=F adds frames a second at your chip's clock (run_render.sh).
 # The frames are PNGs in build/scenes/TARGET/frames-NAME-WxH/.
-# The firmware holds at most 512 vertices and 240 columns
-# (tools/target/common/render.c); a larger scene is refused.
+# The firmware holds at most MAX_VERTICES vertices and MAX_WIDTH columns
+# (tools/target/common/render.c: 512 and 240); a larger scene is refused.
 # Exit: 64 usage, 65 a scene bake refuses (its line names FILE) or that does
 # not fit, 66 FILE unreadable, 69 a tool missing (make deps), 70 a build or
 # run that failed.
@@ -63,8 +63,15 @@ case $fits in
 *' '*) ;;
 *) echo "run_scene: $file: bake printed no size and vertex count" >&2; exit 70 ;;
 esac
-if [ "${fits% *}" -gt 240 ] || [ "${fits#* }" -gt 512 ]; then
-    echo "run_scene: $file: ${fits#* } vertices, $w columns: the firmware holds at most 512 and 240" >&2
+# the firmware's own limits, read from its source
+max_w=$(sed -n 's/^#define MAX_WIDTH \([0-9][0-9]*\).*/\1/p' tools/target/common/render.c)
+max_v=$(sed -n 's/^#define MAX_VERTICES \([0-9][0-9]*\).*/\1/p' tools/target/common/render.c)
+if [ -z "$max_w" ] || [ -z "$max_v" ]; then
+    echo "run_scene: no MAX_WIDTH or MAX_VERTICES in tools/target/common/render.c" >&2
+    exit 70
+fi
+if [ "${fits% *}" -gt "$max_w" ] || [ "${fits#* }" -gt "$max_v" ]; then
+    echo "run_scene: $file: ${fits#* } vertices, ${fits% *} columns: the firmware holds at most $max_v and $max_w" >&2
     rm -f "$fw/scene-$id.c"
     exit 65
 fi
